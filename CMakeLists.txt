@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(grainshake VERSION 0.1.0 LANGUAGES C CXX)
+
+# Model version: bump whenever a change alters the numbers a scene produces. It enters every
+# run id (study/), so cached runs of an older model are never reused.
+set(GS_MODEL_VERSION 1)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GS_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GS_BUILD_BENCH "Build the Google Benchmark target (never part of ctest)" ON)
+option(GS_NATIVE "Optimise for the build machine (-march=native)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(GS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GS_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+
+# Build provenance baked into the binary (git revision when built from a checkout).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GS_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GS_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GS_GIT_REV)
+  set(GS_GIT_REV "unknown")
+elseif(GS_GIT_DIRTY)
+  set(GS_GIT_REV "${GS_GIT_REV}-dirty")
+endif()
+configure_file(engine/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/core/version.hpp @ONLY)
+
+# --- theory: exact two-body collision (GSL), Pade, the paper's eta formula -------------------
+file(GLOB GS_THEORY_SOURCES CONFIGURE_DEPENDS analysis/eta/*.cpp)
+add_library(gs_theory STATIC ${GS_THEORY_SOURCES})
+target_include_directories(gs_theory PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gs_theory PUBLIC GSL::gsl)
+
+# --- engine: one run of one scene ------------------------------------------------------------
+file(GLOB GS_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*/*.cpp)
+add_library(gs_engine STATIC ${GS_ENGINE_SOURCES})
+target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
+                                            ${HDF5_INCLUDE_DIRS})
+target_link_libraries(gs_engine PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
+target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
+
+# --- study: the command-line front end (bin: build/study) -----------------------------------
+file(GLOB GS_STUDY_SOURCES CONFIGURE_DEPENDS study/*/*.cpp)
+list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
+add_library(gs_study STATIC ${GS_STUDY_SOURCES})
+target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gs_study PUBLIC gs_engine gs_theory Boost::program_options)
+
+add_executable(study study/cli/main.cpp)
+target_link_libraries(study PRIVATE gs_study)
+set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(GS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GS_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(tests/bench)
+  endif()
+endif()

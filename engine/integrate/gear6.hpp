@@ -1,0 +1,110 @@
+// Gear predictor-corrector with 6 values for second-order equations (physics.md §4.1, [AT]),
+// applied to x, y and, when the law needs rotation, the spin angle phi. State: scaled
+// derivatives r_k = dt^k/k! d^k q/dt^k, k = 1..5 (r_0 is the particle column itself). Forces
+// are evaluated at the predicted positions and velocities v = r_1/dt.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "engine/run/system.hpp"
+
+namespace gs::engine {
+
+class Gear6 {
+  public:
+    static constexpr const char* name = "gear6";
+    /// Corrector coefficients for q = 6 ([AT] table); c_0 = 3/20 rather than 3/16 because the
+    /// forces depend on velocity (Gear's recommendation, §4.1).
+    static constexpr std::array<double, 6> c = {3.0 / 20.0,  251.0 / 360.0, 1.0,
+                                                11.0 / 18.0, 1.0 / 6.0,     1.0 / 60.0};
+
+    /// Start-up: r_1 = dt v, r_2 = dt^2 a/2 from one force call, r_3..r_5 = 0 (§4.1).
+    template <bool Rot, class Forces>
+    void init(System& s, Forces&& forces) {
+        const auto ng = static_cast<std::size_t>(s.p.ng);
+        for (auto& d : {&dx_, &dy_, &dp_})
+            for (auto& col : *d)
+                col.assign(d == &dp_ && !Rot ? 0 : ng, 0.0);
+        const double t = s.time();
+        s.place_walls(t);
+        forces(t);
+        const double dt = s.dt, h2 = 0.5 * dt * dt;
+        const Particles& p = s.p;
+        for (std::size_t i = 0; i < ng; ++i) {
+            dx_[0][i] = dt * p.vx[i];
+            dy_[0][i] = dt * p.vy[i];
+            dx_[1][i] = h2 * p.fx[i] * p.inv_mass[i];
+            dy_[1][i] = h2 * (p.fy[i] * p.inv_mass[i] - s.gravity);
+            if constexpr (Rot) {
+                dp_[0][i] = dt * p.omega[i];
+                dp_[1][i] = h2 * p.tau[i] * p.inv_inertia[i];
+            }
+        }
+    }
+
+    template <bool Rot, class Forces>
+    void step(System& s, Forces&& forces) {
+        Particles& p = s.p;
+        const Index ng = p.ng;
+        const double dt = s.dt, inv_dt = 1.0 / dt, h2 = 0.5 * dt * dt;
+        predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt);
+        predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt);
+        if constexpr (Rot) predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt);
+        ++s.step;
+        const double t = s.time();
+        s.place_walls(t);
+        forces(t);
+        correct(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(), p.inv_mass.data(), 0.0);
+        correct(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(), p.inv_mass.data(),
+                s.gravity);
+        if constexpr (Rot)
+            correct(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2, p.tau.data(),
+                    p.inv_inertia.data(), 0.0);
+    }
+
+  private:
+    using Cols = std::array<std::vector<double>, 5>; // r_1 .. r_5
+
+    static void predict(Index n, double* __restrict q, double* __restrict v, Cols& r,
+                        double inv_dt) {
+        double* __restrict r1 = r[0].data();
+        double* __restrict r2 = r[1].data();
+        double* __restrict r3 = r[2].data();
+        double* __restrict r4 = r[3].data();
+        double* __restrict r5 = r[4].data();
+        for (Index i = 0; i < n; ++i) {
+            // Pascal-triangle Taylor step in scaled variables.
+            q[i] += r1[i] + r2[i] + r3[i] + r4[i] + r5[i];
+            r1[i] += 2 * r2[i] + 3 * r3[i] + 4 * r4[i] + 5 * r5[i];
+            r2[i] += 3 * r3[i] + 6 * r4[i] + 10 * r5[i];
+            r3[i] += 4 * r4[i] + 10 * r5[i];
+            r4[i] += 5 * r5[i];
+            v[i] = r1[i] * inv_dt;
+        }
+    }
+
+    static void correct(Index n, double* __restrict q, double* __restrict v, Cols& r, double inv_dt,
+                        double h2, const double* __restrict f, const double* __restrict inv_m,
+                        double g) {
+        double* __restrict r1 = r[0].data();
+        double* __restrict r2 = r[1].data();
+        double* __restrict r3 = r[2].data();
+        double* __restrict r4 = r[3].data();
+        double* __restrict r5 = r[4].data();
+        for (Index i = 0; i < n; ++i) {
+            const double delta = h2 * (f[i] * inv_m[i] - g) - r2[i];
+            q[i] += c[0] * delta;
+            r1[i] += c[1] * delta;
+            r2[i] += delta;
+            r3[i] += c[3] * delta;
+            r4[i] += c[4] * delta;
+            r5[i] += c[5] * delta;
+            v[i] = r1[i] * inv_dt;
+        }
+    }
+
+    Cols dx_, dy_, dp_;
+};
+
+} // namespace gs::engine

@@ -1,0 +1,115 @@
+// Neighbour search: a bounded cell grid in the container frame plus an overflow list for grains
+// above it, feeding Verlet pair lists with a skin (design.md "Neighbour search"). Wall-wall pairs
+// are never listed. Grain-grain and grain-wall pairs are kept apart so the kernel for wall pairs
+// skips the writes and spin loads of the kinematic partner.
+#pragma once
+
+#include <vector>
+
+#include "engine/contact/laws.hpp"
+#include "engine/core/particles.hpp"
+
+namespace gs::engine {
+
+/// What the pair coefficients are made of (scene-wide constants, see PairCoeffs).
+struct CoeffRecipe {
+    double k = 0;                 // (2/3) Y/(1-nu^2)
+    double gamma_n = 0;           // g/(cm s)
+    double gamma_s = 0;           // 1/s
+    bool wall_meff_grain = false; // HW m_eff at wall contacts: m_i instead of nominal m_eff
+    double overlap_fraction = 0.5;
+
+    contact::PairCoeffs pair(double ri, double rj, double mi, double mj, bool wall) const;
+    /// Grain against a flat wall: R_eff = R_i, m_eff = m_i (an immovable plane).
+    contact::PairCoeffs plane(double ri, double mi) const;
+};
+
+/// Candidate pairs (i, j) with i a grain; per-pair constants cached at build time.
+struct PairList {
+    std::vector<Index> i, j;
+    std::vector<double> rsum; // R_i + R_j
+    std::vector<contact::PairCoeffs> c;
+    void clear() {
+        i.clear();
+        j.clear();
+        rsum.clear();
+        c.clear();
+    }
+    std::size_t size() const { return i.size(); }
+    void push(Index a, Index b, double rs, const contact::PairCoeffs& k) {
+        i.push_back(a);
+        j.push_back(b);
+        rsum.push_back(rs);
+        c.push_back(k);
+    }
+};
+
+/// Grains that may touch a flat backing wall (sign: +1 left wall, normal +x; -1 right wall).
+struct PlaneList {
+    std::vector<Index> i;
+    std::vector<contact::PairCoeffs> c;
+    void clear() {
+        i.clear();
+        c.clear();
+    }
+};
+
+/// Geometry of the flat walls that continue the side walls upward (container frame): the
+/// half-lines {x = x_left, y >= y_start_left} and {x = x_right, y >= y_start_right}.
+struct FlatWalls {
+    bool enabled = false;
+    double x_left = 0, x_right = 0;
+    double y_start_left = 0, y_start_right = 0; // tops of the highest wall particles
+    /// Distance from a container-frame point to a half-line (side: 0 left, 1 right).
+    double distance(int side, double xc, double y) const;
+};
+
+/// Cell grid + Verlet lists. Memory is reserved once; rebuilds do not allocate once the lists
+/// have reached their working size.
+class NeighborList {
+  public:
+    struct Geometry {
+        double x_lo, x_hi; // container-frame extent of the grid
+        double y_lo, y_hi; // grains with y >= y_hi go to the overflow list
+        double cell;       // >= largest cutoff R_i + R_j + skin
+    };
+
+    void setup(const Geometry& g, double skin, const CoeffRecipe& recipe, const FlatWalls& flat);
+
+    /// Rebuild all lists from the current state; x_box is the container displacement.
+    void build(const Particles& p, double x_box);
+
+    /// True when some grain moved more than skin/2 (container frame) since the last build, or a
+    /// coordinate is not finite (so that the build's checks see it at once).
+    bool needs_rebuild(const Particles& p, double x_box) const;
+
+    const PairList& grain_pairs() const { return gg_; }
+    const PairList& wall_pairs() const { return gw_; }
+    const PlaneList& left_plane() const { return left_; }
+    const PlaneList& right_plane() const { return right_; }
+    const FlatWalls& flat() const { return flat_; }
+    long builds() const { return builds_; }
+    std::size_t overflow_count() const { return over_.size(); }
+    double skin() const { return skin_; }
+
+  private:
+    void consider(const Particles& p, Index a, Index b);
+
+    Geometry g_{};
+    int nx_ = 0, ny_ = 0;
+    double skin_ = 0;
+    CoeffRecipe recipe_;
+    FlatWalls flat_;
+    std::vector<int> cell_start_, cell_of_, next_;
+    std::vector<Index> sorted_, over_;
+    std::vector<double> x0_, y0_; // container-frame grain positions at the last build
+    PairList gg_, gw_;
+    PlaneList left_, right_;
+    long builds_ = 0;
+};
+
+/// O(N^2) reference: every non-wall-wall pair closer than R_i + R_j + skin, as (min, max)
+/// index pairs, sorted. For tests of NeighborList.
+std::vector<std::pair<Index, Index>> brute_force_pairs(const Particles& p, double skin);
+
+} // namespace gs::engine

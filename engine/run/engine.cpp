@@ -1,0 +1,237 @@
+// Engine time loop: the single place where law, integrator and ledger are visited (all
+// instantiations of the kernel live in this translation unit), plus the guard's diagnosis.
+#include "engine/run/engine.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "analysis/eta/restitution.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/run/forces.hpp"
+
+namespace gs::engine {
+
+EnergyParts energy_parts(const System& s) {
+    EnergyParts e;
+    const Particles& p = s.p;
+    for (Index i = 0; i < p.ng; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        e.kin_trans += 0.5 * p.mass[u] * (p.vx[u] * p.vx[u] + p.vy[u] * p.vy[u]);
+        if (p.inv_inertia[u] > 0) e.kin_rot += 0.5 * p.omega[u] * p.omega[u] / p.inv_inertia[u];
+        e.potential += p.mass[u] * s.gravity * p.y[u];
+    }
+    return e;
+}
+
+void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
+    law_ = law;
+    if (gear6)
+        integ_.emplace<Gear6>();
+    else
+        integ_.emplace<Verlet>();
+    ledger_ = ledger;
+}
+
+bool Engine::rotation() const {
+    return std::visit([](const auto& l) { return std::decay_t<decltype(l)>::needs_rotation; },
+                      law_);
+}
+
+const char* Engine::integrator_name() const {
+    return std::visit([](const auto& g) { return std::decay_t<decltype(g)>::name; }, integ_);
+}
+
+void Engine::init() {
+    std::visit(
+        [&](auto& integ, const auto& law) {
+            using Law = std::decay_t<decltype(law)>;
+            auto forces = [&](double t) {
+                const double xb = sys.drive.x(t);
+                sys.nl.build(sys.p, xb);
+                compute_forces<Law, true>(sys, t);
+            };
+            integ.template init<Law::needs_rotation>(sys, forces);
+        },
+        integ_, law_);
+}
+
+template <class Law, class Integ, bool Ledger>
+void Engine::run(Integ& integ, long n) {
+    System& s = sys;
+    const GuardLimits lim = limits;
+    bool lost = false;
+    auto forces = [&](double t) {
+        const double xb = s.drive.x(t);
+        if (s.nl.needs_rebuild(s.p, xb)) {
+            // Guard, at every rebuild (at the latest after a skin/2 displacement): finite and
+            // inside the box. The negated comparisons catch NaN.
+            const Particles& p = s.p;
+            for (Index i = 0; i < p.ng; ++i) {
+                const auto u = static_cast<std::size_t>(i);
+                const double xc = p.x[u] - xb;
+                lost |= !(xc >= lim.x_min && xc <= lim.x_max && p.y[u] >= lim.y_min &&
+                          p.y[u] <= lim.y_max && std::isfinite(p.vx[u]) && std::isfinite(p.vy[u]));
+            }
+            s.nl.build(s.p, xb);
+        }
+        compute_forces<Law, Ledger>(s, t);
+    };
+    LedgerRates prev = s.rates;
+    for (long k = 0; k < n; ++k) {
+        integ.template step<Law::needs_rotation>(s, forces);
+        if constexpr (Ledger) {
+            const double h = 0.5 * s.dt;
+            s.ledger.wall_work += h * (prev.wall_power + s.rates.wall_power);
+            s.ledger.diss_normal += h * (prev.diss_normal + s.rates.diss_normal);
+            s.ledger.diss_tangential += h * (prev.diss_tangential + s.rates.diss_tangential);
+            prev = s.rates;
+        }
+        if (lost || s.overlap_flag) [[unlikely]] {
+            tripped_ = true;
+            break;
+        }
+    }
+}
+
+void Engine::advance(long n) {
+    tripped_ = false;
+    std::visit(
+        [&](auto& integ, const auto& law) {
+            using Law = std::decay_t<decltype(law)>;
+            using Integ = std::decay_t<decltype(integ)>;
+            if (ledger_)
+                run<Law, Integ, true>(integ, n);
+            else
+                run<Law, Integ, false>(integ, n);
+        },
+        integ_, law_);
+    if (tripped_) diagnose(sys.overlap_flag ? "overlap" : "lost");
+}
+
+double Engine::mechanical_energy() const {
+    const EnergyParts e = energy_parts(sys);
+    return e.kin_trans + e.kin_rot + e.potential + sys.rates.elastic;
+}
+
+void Engine::reset_ledger() {
+    // Probe the rates at the current state (forces are recomputed by the next step anyway).
+    std::visit(
+        [&](const auto& law) {
+            using Law = std::decay_t<decltype(law)>;
+            const double t = sys.time();
+            sys.place_walls(t);
+            sys.nl.build(sys.p, sys.drive.x(t));
+            compute_forces<Law, true>(sys, t);
+        },
+        law_);
+    sys.ledger = LedgerTotals{};
+    sys.ledger.e0 = mechanical_energy();
+}
+
+double Engine::ledger_residual() const {
+    const LedgerTotals& l = sys.ledger;
+    return mechanical_energy() - (l.e0 + l.wall_work - l.diss_normal - l.diss_tangential);
+}
+
+long Engine::count_contacts() const {
+    long c = 0;
+    const Particles& p = sys.p;
+    for (const PairList* L : {&sys.nl.grain_pairs(), &sys.nl.wall_pairs()}) {
+        for (std::size_t k = 0; k < L->size(); ++k) {
+            const auto i = static_cast<std::size_t>(L->i[k]);
+            const auto j = static_cast<std::size_t>(L->j[k]);
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+            c += dx * dx + dy * dy < L->rsum[k] * L->rsum[k];
+        }
+    }
+    return c;
+}
+
+namespace {
+
+std::string fmt(const char* f, auto... a) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, f, a...);
+    return buf;
+}
+
+} // namespace
+
+void Engine::diagnose(const std::string& cause) const {
+    const Particles& p = sys.p;
+    const double t = sys.time();
+    const double xb = sys.drive.x(t);
+    std::string what;
+    double suggest = 0.5 * sys.dt;
+    if (cause == "overlap") {
+        // Find the deepest overlap relative to its limit.
+        double worst = 0;
+        std::size_t wi = 0, wj = 0;
+        double wxi = 0, wlim = 0, wv = 0;
+        bool wall = false;
+        for (const PairList* L : {&sys.nl.grain_pairs(), &sys.nl.wall_pairs()}) {
+            for (std::size_t k = 0; k < L->size(); ++k) {
+                const auto i = static_cast<std::size_t>(L->i[k]);
+                const auto j = static_cast<std::size_t>(L->j[k]);
+                const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+                const double xi = L->rsum[k] - std::sqrt(dx * dx + dy * dy);
+                const double r = xi / L->c[k].xi_lim;
+                if (r > worst) {
+                    worst = r;
+                    wi = i;
+                    wj = j;
+                    wxi = xi;
+                    wlim = L->c[k].xi_lim;
+                    wall = L == &sys.nl.wall_pairs();
+                    wv = std::hypot(p.vx[i] - p.vx[j], p.vy[i] - p.vy[j]);
+                }
+            }
+        }
+        if (worst > 0) {
+            what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
+                       "(R = %.3g, at x = %.4g, y = %.4g in the box) and %s %zu (R = %.3g); "
+                       "relative speed %.4g cm/s",
+                       wxi, wlim, wi, p.radius[wi], p.x[wi] - xb, p.y[wi],
+                       wall ? "wall particle" : "grain", wj, p.radius[wj], wv);
+            // Elastic contact time of this pair at its relative speed: resolve it with >= 50 steps.
+            const double mi = p.mass[wi], mj = p.mass[wj];
+            const double meff = wall ? mi : mi * mj / (mi + mj);
+            const double reff = p.radius[wi] * p.radius[wj] / (p.radius[wi] + p.radius[wj]);
+            const double tc =
+                theory::hertz_contact_time(1.5 * sys.recipe.k, reff, meff, std::max(wv, 1.0));
+            suggest = std::min(suggest, tc / 50.0);
+        } else {
+            what = "overlap beyond the guard limit against a flat wall";
+        }
+    } else {
+        std::size_t bad = 0;
+        for (Index i = 0; i < p.ng; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            const double xc = p.x[u] - xb;
+            if (!(std::isfinite(xc) && std::isfinite(p.y[u]) && std::isfinite(p.vx[u]) &&
+                  std::isfinite(p.vy[u]))) {
+                bad = u;
+                what = fmt("grain %zu has a non-finite state (x = %g, y = %g, vx = %g, vy = %g): "
+                           "the integration diverged",
+                           u, p.x[u], p.y[u], p.vx[u], p.vy[u]);
+                break;
+            }
+            if (!(xc >= limits.x_min && xc <= limits.x_max && p.y[u] >= limits.y_min &&
+                  p.y[u] <= limits.y_max)) {
+                bad = u;
+                what = fmt("grain %zu left the box: at x = %.4g, y = %.4g (container frame), "
+                           "allowed x in [%.4g, %.4g], y in [%.4g, %.4g], speed %.4g cm/s",
+                           u, xc, p.y[u], limits.x_min, limits.x_max, limits.y_min, limits.y_max,
+                           std::hypot(p.vx[u], p.vy[u]));
+                break;
+            }
+        }
+        (void)bad;
+    }
+    throw RunError(fmt("stability guard stopped the run at t = %.6f s (step %ld, dt = %.3g s): ", t,
+                       sys.step, sys.dt) +
+                   what + fmt("; suggested dt <= %.3g s", suggest));
+}
+
+} // namespace gs::engine

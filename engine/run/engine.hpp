@@ -1,0 +1,64 @@
+// Engine: a System plus its contact law, integrator and ledger switch, each fixed at set-up;
+// advance() visits them once and runs a time loop with no virtual calls or allocation. Guard
+// trips (NaN, excessive overlap, lost grain) end the loop and are turned into a RunError with a
+// diagnosis and a suggested time step.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <variant>
+
+#include "engine/contact/registry.hpp"
+#include "engine/integrate/gear6.hpp"
+#include "engine/integrate/verlet.hpp"
+#include "engine/run/system.hpp"
+
+namespace gs::engine {
+
+using AnyIntegrator = std::variant<Verlet, Gear6>;
+
+/// Region a grain centre must stay in (container frame); outside means the grain is lost.
+struct GuardLimits {
+    double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
+};
+
+class Engine {
+  public:
+    System sys;
+    GuardLimits limits;
+
+    /// Choose law, integrator and whether the ledger kernels run. Call init() afterwards.
+    void configure(contact::AnyLaw law, bool gear6, bool ledger);
+    /// Integrator start-up from the current state (one force evaluation).
+    void init();
+    /// Advance n steps. Throws RunError with a diagnosis if the guard trips.
+    void advance(long n);
+    /// Switch the ledger kernels on or off (takes effect at the next advance()).
+    void set_ledger(bool on) { ledger_ = on; }
+    /// Reset the energy ledger at the current state.
+    void reset_ledger();
+    /// Current closure residual: E_now - (E0 + W_wall - D_n - D_t), erg.
+    double ledger_residual() const;
+    double mechanical_energy() const; // kinetic + rotational + potential + elastic
+
+    const contact::AnyLaw& law() const { return law_; }
+    std::string law_name() const { return contact::law_name(law_); }
+    const char* integrator_name() const;
+    bool rotation() const;
+    long rebuilds() const { return sys.nl.builds(); }
+
+    /// Number of touching pairs (xi > 0) in the current lists (not used in the time loop).
+    long count_contacts() const;
+
+  private:
+    template <class Law, class Integ, bool Ledger>
+    void run(Integ& integ, long n);
+    [[noreturn]] void diagnose(const std::string& cause) const;
+
+    contact::AnyLaw law_;
+    AnyIntegrator integ_;
+    bool ledger_ = false;
+    bool tripped_ = false;
+};
+
+} // namespace gs::engine

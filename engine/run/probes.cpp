@@ -1,0 +1,101 @@
+// collide() and bench() (see probes.hpp).
+#include "engine/run/probes.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "engine/core/errors.hpp"
+#include "engine/run/setup.hpp"
+
+namespace gs::engine {
+
+CollideResult collide(const CollideSpec& c) {
+    Engine e;
+    Particles& p = e.sys.p;
+    const Index ng = c.wall ? 1 : 2;
+    p.resize(2, ng);
+    const double m1 = c.density * 4.0 / 3.0 * std::numbers::pi * c.r1 * c.r1 * c.r1;
+    const double m2 = c.density * 4.0 / 3.0 * std::numbers::pi * c.r2 * c.r2 * c.r2;
+    const double rs = c.r1 + c.r2;
+    const double gap = 3.0 * c.v * c.dt; // a few steps of free flight before the contact
+    p.radius = {c.r1, c.r2};
+    p.mass = {m1, m2};
+    p.inv_mass = {1.0 / m1, c.wall ? 0.0 : 1.0 / m2};
+    p.inv_inertia = {1.0 / (0.4 * m1 * c.r1 * c.r1), c.wall ? 0.0 : 1.0 / (0.4 * m2 * c.r2 * c.r2)};
+    p.x = {0.0, rs + gap};
+    p.vx = c.wall ? std::vector<double>{c.v, 0.0}
+                  : std::vector<double>{c.v * m2 / (m1 + m2), -c.v * m1 / (m1 + m2)};
+    if (c.wall) p.wall_x0 = {rs + gap};
+
+    CoeffRecipe rec;
+    rec.k = 2.0 / 3.0 * c.y_eff;
+    rec.gamma_n = c.gamma_n;
+    rec.overlap_fraction = 1.0;
+    NeighborList::Geometry g{-4 * rs, 8 * rs, -4 * rs, 4 * rs, 2 * rs + 0.5};
+    e.sys.recipe = rec;
+    e.sys.nl.setup(g, 0.5, rec, FlatWalls{});
+    e.sys.dt = c.dt;
+    e.configure(contact::select_law(c.gamma_n > 0, c.clamp, false),
+                c.integrator == IntegratorKind::gear6, false);
+    e.init();
+
+    // Contact window: from xi = 0 (approach) to the end of the force, i.e. xi = 0 (unclamped)
+    // or F_N = 0 <=> xi + (gamma_n/k) xi_dot = 0 (clamped). Both crossings are located by
+    // linear interpolation of these smooth functions between steps.
+    const double c_end = c.clamp ? c.gamma_n / rec.k : 0.0;
+    auto end_fn = [&](double xi, double xi_dot) { return std::min(xi, xi + c_end * xi_dot); };
+    CollideResult r;
+    double xi_prev = rs - (p.x[1] - p.x[0]), e_prev = 0, t_on = -1;
+    const long max_steps = std::lround(1.0 / c.dt); // 1 s: far beyond any contact here
+    for (long k = 0; k < max_steps; ++k) {
+        const double t_prev = e.sys.time();
+        e.advance(1);
+        ++r.steps;
+        const double xi = rs - (p.x[1] - p.x[0]);
+        const double ef = end_fn(xi, p.vx[0] - p.vx[1]);
+        r.xi_max = std::max(r.xi_max, xi);
+        if (t_on < 0 && xi > 0) {
+            t_on = t_prev + c.dt * (-xi_prev) / (xi - xi_prev);
+        } else if (t_on >= 0 && r.contact_time == 0 && ef <= 0) {
+            r.contact_time = t_prev + c.dt * e_prev / (e_prev - ef) - t_on;
+        }
+        if (t_on >= 0 && xi < 0) { // separated: the relative velocity is final
+            r.eps = -(p.vx[0] - p.vx[1]) / c.v;
+            return r;
+        }
+        xi_prev = xi;
+        e_prev = ef;
+    }
+    throw RunError("collide: the bodies did not separate within 1 s of simulated time");
+}
+
+BenchResult bench(const Scene& s, long steps, double warm_cycles) {
+    Engine e = build_engine(s);
+    settle_and_start_drive(e, s);
+    if (s.output.ledger) e.reset_ledger();
+    const Timing tm = resolve_timing(s);
+    e.advance(std::lround(warm_cycles * tm.steps_per_cycle));
+    BenchResult b;
+    const long chunks = 10, per = std::max(1L, steps / chunks);
+    double secs = 0, contacts = 0;
+    const long builds0 = e.rebuilds();
+    for (long k = 0; k < chunks; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        e.advance(per);
+        secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        contacts += static_cast<double>(e.count_contacts());
+    }
+    b.steps = chunks * per;
+    b.particles = e.sys.p.n;
+    b.us_per_step = 1e6 * secs / static_cast<double>(b.steps);
+    b.ns_per_particle_step = 1e3 * b.us_per_step / static_cast<double>(b.particles);
+    b.contacts_per_step = contacts / chunks;
+    b.rebuilds = e.rebuilds() - builds0;
+    b.integrator = e.integrator_name();
+    b.law = e.law_name();
+    b.dt = e.sys.dt;
+    return b;
+}
+
+} // namespace gs::engine

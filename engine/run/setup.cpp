@@ -1,0 +1,198 @@
+// Scene -> Engine set-up and settling (see setup.hpp).
+#include "engine/run/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "analysis/eta/restitution.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/walls/container.hpp"
+
+namespace gs::engine {
+
+namespace {
+
+double sphere_mass(double density, double r) {
+    return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+contact::AnyLaw law_for(const Scene& s, double gamma_n) {
+    const MaterialSpec& m = s.material;
+    const bool friction = m.tangential == TangentialLaw::haff_werner && m.mu > 0 && m.gamma_s > 0;
+    return contact::select_law(gamma_n > 0, m.clamp == ClampPolicy::zero, friction);
+}
+
+CoeffRecipe recipe_for(const Scene& s, double gamma_n) {
+    CoeffRecipe r;
+    r.k = 2.0 / 3.0 * s.material.y_eff;
+    r.gamma_n = gamma_n;
+    r.gamma_s = s.material.gamma_s;
+    r.wall_meff_grain = s.material.wall_meff == WallMeff::grain;
+    r.overlap_fraction = s.guard.max_overlap_fraction;
+    return r;
+}
+
+double grid_top(const Scene& s) {
+    const double rmax = std::max(s.grains.radii.max, s.container.wall_radii.max);
+    return s.container.wall_height + 2.0 * (2.0 * rmax + s.neighbor.skin);
+}
+
+void setup_neighbors(Engine& e, const Scene& s, double gamma_n, const FlatWalls& flat) {
+    const double rmax = std::max(s.grains.radii.max, s.container.wall_radii.max);
+    const double margin = s.container.wall_radii.max + s.neighbor.skin;
+    NeighborList::Geometry g;
+    g.x_lo = -margin;
+    g.x_hi = s.container.width + margin;
+    g.y_lo = -margin;
+    g.y_hi = grid_top(s);
+    g.cell = 2.0 * rmax + s.neighbor.skin;
+    e.sys.recipe = recipe_for(s, gamma_n);
+    e.sys.nl.setup(g, s.neighbor.skin, e.sys.recipe, flat);
+}
+
+} // namespace
+
+double shortest_contact_time(const Scene& s) {
+    const double v = std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
+    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double m = sphere_mass(s.grains.density, r);
+    const double pair = theory::hertz_contact_time(s.material.y_eff, 0.5 * r, 0.5 * m, v);
+    const double wall = theory::hertz_contact_time(s.material.y_eff, r * rw / (r + rw), m, v);
+    return std::min(pair, wall);
+}
+
+double resolved_dt(const Scene& s) {
+    if (!s.integrator.dt_auto) return s.integrator.dt;
+    const double raw = s.integrator.dt_fraction * shortest_contact_time(s);
+    const double snap = 1.0 / (s.drive.frequency * s.schedule.snapshots_per_cycle);
+    return snap / std::ceil(snap / raw);
+}
+
+Timing resolve_timing(const Scene& s) {
+    Timing t;
+    t.dt = resolved_dt(s);
+    t.period = 1.0 / s.drive.frequency;
+    t.steps_per_cycle = std::lround(t.period / t.dt);
+    return t;
+}
+
+Engine build_engine(const Scene& s) {
+    Engine e;
+    Rng rng(s.seed);
+    const ContainerLayout box = build_container(s.container, rng);
+    const GrainSpec& gs = s.grains;
+    const auto ng = static_cast<Index>(gs.count);
+    const auto nw = static_cast<Index>(box.particles.size());
+    Particles& p = e.sys.p;
+    p.resize(ng + nw, ng);
+
+    // Grains: hexagonal lattice, rows from the floor up, radii from the seeded RNG.
+    const double rmax = gs.radii.max;
+    const double d = 2.07 * rmax; // spacing: touching would be 2 R_max
+    const double x_lo = s.container.wall_radii.max + rmax + 0.05 * rmax;
+    const double x_hi = s.container.width - x_lo;
+    const double y0 = s.container.wall_radii.max + rmax + 0.05 * rmax;
+    if (x_hi < x_lo)
+        throw InputError(s.source + ": container.width " + std::to_string(s.container.width) +
+                         " leaves no room for grains between the walls");
+    Index k = 0;
+    for (int row = 0; k < ng; ++row) {
+        const double y = y0 + row * d * std::sqrt(3.0) / 2.0;
+        for (double x = x_lo + ((row % 2) ? 0.5 * d : 0.0); x <= x_hi && k < ng; x += d) {
+            const auto u = static_cast<std::size_t>(k++);
+            p.x[u] = x;
+            p.y[u] = y;
+        }
+    }
+    for (Index i = 0; i < ng; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        const double r = rng.uniform(gs.radii.min, gs.radii.max);
+        const double m = sphere_mass(gs.density, r);
+        p.radius[u] = r;
+        p.mass[u] = m;
+        p.inv_mass[u] = 1.0 / m;
+        p.inv_inertia[u] = 1.0 / (gs.inertia_factor * m * r * r);
+    }
+    for (Index w = 0; w < nw; ++w) {
+        const auto u = static_cast<std::size_t>(ng + w);
+        const WallParticle& wp = box.particles[static_cast<std::size_t>(w)];
+        p.wall_x0[static_cast<std::size_t>(w)] = wp.x;
+        p.x[u] = wp.x;
+        p.y[u] = wp.y;
+        p.radius[u] = wp.r;
+        p.mass[u] = sphere_mass(gs.density, wp.r); // nominal, for m_eff of the HW term
+    }
+
+    FlatWalls flat;
+    flat.enabled = s.container.flat_backing;
+    flat.x_left = box.x_flat_left;
+    flat.x_right = box.x_flat_right;
+    flat.y_start_left = box.y_top_left;
+    flat.y_start_right = box.y_top_right;
+    setup_neighbors(e, s, s.material.gamma_n, flat);
+
+    e.sys.mu = s.material.mu;
+    e.sys.gravity = s.gravity;
+    e.sys.dt = resolved_dt(s);
+    e.sys.drive.amplitude = s.drive.amplitude;
+    e.sys.drive.omega = 2.0 * std::numbers::pi * s.drive.frequency;
+    e.sys.drive.on = false;
+    e.limits.x_min = 0.0;
+    e.limits.x_max = s.container.width;
+    e.limits.y_min = 0.0;
+    e.limits.y_max = s.guard.max_height;
+    e.configure(law_for(s, s.material.gamma_n), s.integrator.kind == IntegratorKind::gear6,
+                s.output.ledger);
+    return e;
+}
+
+SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
+    SettleInfo info;
+    const SettleSpec& st = s.schedule.settle;
+    const FlatWalls flat = e.sys.nl.flat();
+    const bool ledger = s.output.ledger;
+    if (s.gravity > 0) {
+        setup_neighbors(e, s, st.gamma_n, flat);
+        e.configure(law_for(s, st.gamma_n), s.integrator.kind == IntegratorKind::gear6, false);
+        e.init();
+        double ytop = 0;
+        for (Index i = 0; i < e.sys.p.ng; ++i)
+            ytop = std::max(ytop, e.sys.p.y[static_cast<std::size_t>(i)]);
+        const double t_fall = std::sqrt(2.0 * ytop / s.gravity);
+        const long chunk = std::max(1L, std::lround(st.check_interval / e.sys.dt));
+        const double t_start = e.sys.time();
+        for (;;) {
+            e.advance(chunk);
+            info.steps += chunk;
+            info.time = e.sys.time() - t_start;
+            double vmax2 = 0;
+            const Particles& p = e.sys.p;
+            for (Index i = 0; i < p.ng; ++i) {
+                const auto u = static_cast<std::size_t>(i);
+                vmax2 = std::max(vmax2, p.vx[u] * p.vx[u] + p.vy[u] * p.vy[u]);
+            }
+            info.max_speed = std::sqrt(vmax2);
+            if (info.time >= t_fall && info.max_speed < st.v_rest) break;
+            if (info.time >= st.max_time) {
+                char buf[400];
+                std::snprintf(buf, sizeof buf,
+                              "settling did not reach rest within schedule.settle.max_time = %g s: "
+                              "the fastest grain still moves at %.3g cm/s (v_rest = %g cm/s); "
+                              "raise max_time or schedule.settle.gamma_n",
+                              st.max_time, info.max_speed, st.v_rest);
+                throw RunError(buf);
+            }
+        }
+    }
+    // The scene's own law from here on; the drive starts at phase 0 now.
+    setup_neighbors(e, s, s.material.gamma_n, flat);
+    e.configure(law_for(s, s.material.gamma_n), s.integrator.kind == IntegratorKind::gear6, ledger);
+    e.sys.drive.t0 = e.sys.time();
+    e.sys.drive.on = true;
+    e.init();
+    return info;
+}
+
+} // namespace gs::engine

@@ -1,0 +1,46 @@
+// From a Scene to a ready Engine (physics.md §1): time step (fixed or `auto`), wall particles,
+// grains on a loose lattice with seeded radii, neighbour geometry, guard limits; and settling
+// under gravity until the grains are at rest.
+#pragma once
+
+#include "engine/run/engine.hpp"
+#include "engine/scene/scene.hpp"
+
+namespace gs::engine {
+
+/// Shortest elastic Hertz contact time among the scene's contact types (smallest grain pair,
+/// smallest grain on the smallest wall particle) at the drive's peak velocity 2 pi f A (at least
+/// 10 cm/s), in seconds.
+double shortest_contact_time(const Scene& s);
+
+/// The time step a scene runs with. `auto`: dt_fraction * shortest_contact_time, rounded down
+/// so that a snapshot interval 1/(f * snapshots_per_cycle) is a whole number of steps.
+double resolved_dt(const Scene& s);
+
+/// Steps between drive phases t0 + k T/m (T = 1/f, m = snapshots_per_cycle) and per cycle.
+struct Timing {
+    double dt;
+    double period;        // s
+    long steps_per_cycle; // round(T/dt)
+};
+Timing resolve_timing(const Scene& s);
+
+/// Engine with walls and grains placed (not yet settled), configured with the scene's law,
+/// integrator and ledger choice. Grains start on a hexagonal lattice of spacing 2.07 R_max above
+/// the floor, at rest; radii U[min, max] from Rng(seed).
+Engine build_engine(const Scene& s);
+
+/// Settling result (for provenance and the progress line).
+struct SettleInfo {
+    double time = 0;      // s of simulated settling
+    double max_speed = 0; // cm/s at the end
+    long steps = 0;
+};
+
+/// Gravity only, no drive, normal damping schedule.settle.gamma_n: advance until the largest
+/// grain speed is below v_rest, checked every check_interval once the free-fall time of the
+/// highest grain has passed. Throws RunError if not at rest by max_time. Afterwards the
+/// scene's own law is configured, the integrator restarted, and the drive starts at phase 0.
+SettleInfo settle_and_start_drive(Engine& e, const Scene& s);
+
+} // namespace gs::engine

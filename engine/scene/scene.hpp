@@ -1,0 +1,112 @@
+// Scene: the plain, validated description of one run (physics.md §1). Parsing lives in
+// scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in resolve.hpp.
+// All quantities are cgs: cm, g, s.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace gs::engine {
+
+/// Uniform radius distribution [min, max] (cm). min == max gives a monodisperse set.
+struct RadiusRange {
+    double min = 0.6;
+    double max = 1.4;
+};
+
+/// The box: side walls at x = 0 and x = width (centre lines of the wall particles, container
+/// frame), bottom row centred on y = 0. The side walls are particle-lined up to `wall_height`
+/// and continue upward as flat walls of the same material (infinite height in effect).
+struct ContainerSpec {
+    double width = 100.0;       // cm, distance between the side-wall centre lines
+    double wall_height = 120.0; // cm, height of the particle-lined part of the side walls
+    RadiusRange wall_radii;     // cm, radius distribution of the wall particles
+    bool flat_backing = true;   // flat wall above the particle-lined part
+};
+
+struct GrainSpec {
+    int count = 1000;
+    RadiusRange radii;           // cm
+    double density = 2.0;        // g/cm^3; sphere masses m = rho 4/3 pi R^3 (physics.md §1.2)
+    double inertia_factor = 0.4; // I/(m R^2): 0.4 spheres, 0.5 discs
+};
+
+enum class ClampPolicy { zero, none }; // attractive normal force: clamp at 0 or keep (§1.3)
+enum class TangentialLaw { none, haff_werner };
+enum class WallMeff { pair, grain }; // m_eff of the HW term at wall contacts (§1.4, §7.4)
+
+struct MaterialSpec {
+    double y_eff = 1.0e8;   // Y/(1-nu^2), dyn/cm^2
+    double gamma_n = 1.0e3; // normal damping, g/(cm s): B = gamma_n / y_eff; 0 = elastic kernel
+    double gamma_s = 1.0e3; // tangential (Haff-Werner) damping, 1/s
+    double mu = 0.5; // Coulomb friction coefficient; mu or gamma_s = 0 -> no tangential kernel
+    ClampPolicy clamp = ClampPolicy::zero;
+    TangentialLaw tangential = TangentialLaw::haff_werner;
+    WallMeff wall_meff = WallMeff::pair;
+};
+
+/// Container motion x_box(t) = amplitude sin(2 pi frequency t), horizontal.
+struct DriveSpec {
+    double amplitude = 4.0;  // cm
+    double frequency = 10.0; // Hz
+};
+
+enum class IntegratorKind { gear6, verlet };
+
+struct IntegratorSpec {
+    IntegratorKind kind = IntegratorKind::gear6;
+    bool dt_auto = false;
+    double dt = 2.0e-5; // s; used when !dt_auto
+    double dt_fraction =
+        0.02; // dt = dt_fraction * shortest Hertz contact time at the drive velocity
+};
+
+struct NeighborSpec {
+    double skin = 0.5; // cm; list rebuilt when the largest displacement exceeds skin/2
+};
+
+/// Settling before the drive starts: gravity only, until every grain is slower than v_rest.
+struct SettleSpec {
+    double gamma_n = 1.0e4; // normal damping while settling (the scene's own value is used after)
+    double v_rest = 1.0;    // cm/s: at rest when max |v| < v_rest (checked every check_interval)
+    double check_interval = 0.01; // s
+    double max_time = 10.0;       // s: not at rest by then -> the run fails with a diagnosis
+};
+
+struct ScheduleSpec {
+    SettleSpec settle;
+    int transient_cycles = 50;
+    int averaged_cycles = 200;
+    int snapshots_per_cycle = 2; // field snapshots per cycle, at phases k / snapshots_per_cycle
+};
+
+struct OutputSpec {
+    double field_cell = 2.0;     // cm, cell edge of the displacement field
+    double field_height = 100.0; // cm, top of the field grid (container frame, from y = 0)
+    int block_cycles = 10;       // cycles per block for the standard errors
+    bool ledger = true;          // energy ledger, one row per cycle
+    int snapshot_every = 0;      // cycles between particle snapshots; 0 = none
+};
+
+struct GuardSpec {
+    double max_overlap_fraction = 0.9; // stop when xi > fraction * min(R_i, R_j)
+    double max_height = 1.0e5;         // cm: a grain above this is treated as lost
+};
+
+struct Scene {
+    std::string source; // file the scene came from (for messages and provenance)
+    std::string name = "scene";
+    ContainerSpec container;
+    GrainSpec grains;
+    MaterialSpec material;
+    double gravity = 981.0; // cm/s^2, acting in -y
+    DriveSpec drive;
+    IntegratorSpec integrator;
+    NeighborSpec neighbor;
+    ScheduleSpec schedule;
+    OutputSpec output;
+    GuardSpec guard;
+    std::uint64_t seed = 1;
+};
+
+} // namespace gs::engine

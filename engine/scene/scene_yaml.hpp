@@ -1,0 +1,39 @@
+// Scene files: YAML text -> validated Scene, and the canonical YAML form of a resolved Scene
+// (provenance, run-id hashing). The schema (keys, types, units, defaults, ranges) is one table in
+// scene_yaml.cpp and is documented in docs/scene-schema.md. Every error is a gs::InputError of the
+// form "<file>:<line>: key '<dotted.key>': expected ..., got '...'".
+#pragma once
+
+#include "engine/scene/scene.hpp"
+
+#include <string>
+
+namespace YAML {
+class Node;
+}
+
+namespace gs::engine {
+
+/// Parse a scene from YAML text; `source` names the file in error messages and is stored in
+/// Scene::source. Throws gs::InputError on a syntax error, an unknown, duplicate or missing key,
+/// a value of the wrong type or out of range, or a failed cross-key check.
+Scene parse_scene(const std::string& yaml_text, const std::string& source);
+
+/// Read and parse a scene file; an unreadable file is a gs::InputError naming the path.
+Scene load_scene(const std::string& path);
+
+/// Parse from an already-loaded node (the sweep runner edits keys by dotted path before parsing).
+/// Lines come from the nodes' marks; an edited node without a mark is reported at the line of its
+/// key or enclosing map, or without a line if none is known.
+Scene scene_from_node(const YAML::Node& root, const std::string& source);
+
+/// Canonical YAML text of a resolved scene: every schema key present, in schema order, two-space
+/// block indentation, doubles as "%.17g", `dt: auto` when dt_auto. parse -> text -> parse -> text
+/// is a fixed point, and scenes equal in every schema field give the same text. Excludes `source`.
+std::string to_canonical_yaml(const Scene& s);
+
+/// True if `dotted` (e.g. "material.gamma_n") is a scalar-valued key of the schema. Map keys
+/// ("material", "grains.radii") are not: a sweep axis must name a single value.
+bool is_scene_key(const std::string& dotted);
+
+} // namespace gs::engine

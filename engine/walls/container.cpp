@@ -1,0 +1,51 @@
+// Wall-particle layout of the container (see container.hpp).
+#include "engine/walls/container.hpp"
+
+#include <algorithm>
+
+namespace gs::engine {
+
+ContainerLayout build_container(const ContainerSpec& c, Rng& rng) {
+    ContainerLayout out;
+    const double L = c.width;
+    auto draw = [&] { return rng.uniform(c.wall_radii.min, c.wall_radii.max); };
+    const double ra = draw(), rb = draw();
+    // Bottom chain from the left corner (0, 0) towards the right corner (L, 0).
+    std::vector<double> radii{ra};
+    std::vector<double> xs{0.0};
+    for (;;) {
+        const double r2 = draw();
+        const double x2 = xs.back() + radii.back() + r2;
+        if (x2 + r2 + rb > L) break;
+        xs.push_back(x2);
+        radii.push_back(r2);
+    }
+    const double leftover = L - (xs.back() + radii.back() + rb);
+    const double gap = leftover / static_cast<double>(xs.size()); // joints incl. the last one
+    for (std::size_t k = 0; k < xs.size(); ++k)
+        out.particles.push_back({xs[k] + gap * static_cast<double>(k), 0.0, radii[k]});
+    out.particles.push_back({L, 0.0, rb});
+    // Side columns, starting on the corner particles.
+    double tops[2] = {0, 0};
+    for (int side = 0; side < 2; ++side) {
+        const double xw = side == 0 ? 0.0 : L;
+        double y = 0.0, r = side == 0 ? ra : rb;
+        for (;;) {
+            const double r2 = draw();
+            const double y2 = y + r + r2;
+            if (y2 > c.wall_height) break;
+            out.particles.push_back({xw, y2, r2});
+            y = y2;
+            r = r2;
+        }
+        tops[side] = y + r;
+    }
+    out.y_top_left = tops[0];
+    out.y_top_right = tops[1];
+    const double rmean = 0.5 * (c.wall_radii.min + c.wall_radii.max);
+    out.x_flat_left = rmean;
+    out.x_flat_right = L - rmean;
+    return out;
+}
+
+} // namespace gs::engine

@@ -1,0 +1,235 @@
+// study: the command-line front end. Subcommands: run (one scene), bench (time loop speed),
+// collide (one head-on collision in the engine). Exit status: 0 success, 1 run failure,
+// 2 usage or input error.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "engine/core/errors.hpp"
+#include "engine/core/version.hpp"
+#include "engine/run/probes.hpp"
+#include "engine/run/setup.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_yaml.hpp"
+#include "study/cli/progress.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace gs;
+
+namespace {
+
+constexpr int kOk = 0, kRunFailed = 1, kUsage = 2;
+
+const char* kTopHelp = R"(usage: study <command> [options]
+
+commands:
+  run <scene.yaml> [--out DIR]    run one scene, write DIR/run.h5
+  bench <scene.yaml> [--steps N]  time the shaken scene's time loop
+  collide --r1 R --r2 R ...       one head-on collision in the engine
+  version                         print version and build information
+
+'study <command> --help' describes each command's options.
+Exit status: 0 success, 1 run failure, 2 usage or input error.
+)";
+
+/// A path as given, or under studies/ if it does not exist relative to the working directory.
+std::string find_input(const std::string& path) {
+    if (fs::exists(path)) return path;
+    const fs::path alt = fs::path("studies") / path;
+    if (fs::exists(alt)) return alt.string();
+    return path; // load_scene reports the missing file by the name the user gave
+}
+
+po::variables_map parse(int argc, char** argv, const po::options_description& opts,
+                        const po::positional_options_description& pos) {
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+    return vm;
+}
+
+int cmd_run(int argc, char** argv) {
+    po::options_description opts("study run <scene.yaml> [options]");
+    opts.add_options()("help,h", "show this help")(
+        "scene", po::value<std::string>(), "scene file (YAML); looked up under studies/ too")(
+        "out,o", po::value<std::string>(),
+        "output folder (default: results/<scene name>)")("quiet,q", "no progress output");
+    po::positional_options_description pos;
+    pos.add("scene", 1);
+    const auto vm = parse(argc, argv, opts, pos);
+    if (vm.count("help")) {
+        std::cout << opts << "\nWrites DIR/run.h5 (see README, 'Run file').\n";
+        return kOk;
+    }
+    if (!vm.count("scene")) throw InputError("study run: missing the scene file argument");
+    const engine::Scene scene = engine::load_scene(find_input(vm["scene"].as<std::string>()));
+    const std::string dir =
+        vm.count("out") ? vm["out"].as<std::string>() : (fs::path("results") / scene.name).string();
+    fs::create_directories(dir);
+    const std::string out = (fs::path(dir) / "run.h5").string();
+
+    engine::RunOptions ro;
+    ro.out_file = out;
+    Progress bar(!vm.count("quiet"));
+    ro.progress = [&](const engine::RunProgress& p) { bar.update(p); };
+    try {
+        const engine::RunSummary s = engine::run_scene(scene, ro);
+        bar.finish();
+        std::printf("wrote %s: %ld steps in %.1f s (%.2f us/step), %ld list rebuilds, "
+                    "ledger residual %.2e of the wall work\n",
+                    out.c_str(), s.steps, s.wall_seconds, 1e6 * s.wall_seconds / s.steps,
+                    s.rebuilds, s.ledger_relative_residual);
+    } catch (const RunError& e) {
+        bar.finish();
+        std::fprintf(stderr, "study run: %s: %s\n(partial results kept in %s)\n",
+                     scene.source.c_str(), e.what(), engine::failed_path(out).c_str());
+        return kRunFailed;
+    }
+    return kOk;
+}
+
+int cmd_bench(int argc, char** argv) {
+    po::options_description opts("study bench <scene.yaml> [options]");
+    opts.add_options()("help,h", "show this help")("scene", po::value<std::string>(),
+                                                   "scene file (YAML)")(
+        "steps,n", po::value<long>()->default_value(20000),
+        "timed steps")("warm", po::value<double>()->default_value(1.0),
+                       "shaking cycles before timing")("json", "print one JSON object");
+    po::positional_options_description pos;
+    pos.add("scene", 1);
+    const auto vm = parse(argc, argv, opts, pos);
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nSettles and shakes the scene, then times N steps (ledger as in the "
+                     "scene).\nparticles = grains + wall particles.\n";
+        return kOk;
+    }
+    if (!vm.count("scene")) throw InputError("study bench: missing the scene file argument");
+    const long steps = vm["steps"].as<long>();
+    if (steps < 10) throw InputError("study bench: --steps must be >= 10");
+    engine::Scene scene = engine::load_scene(find_input(vm["scene"].as<std::string>()));
+    if (vm.count("integrator")) {
+        const std::string k = vm["integrator"].as<std::string>();
+        if (k != "gear6" && k != "verlet")
+            throw InputError("study bench: --integrator: expected gear6 or verlet, got '" + k +
+                             "'");
+        scene.integrator.kind =
+            k == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
+    }
+    if (vm.count("dt")) {
+        const double dt = vm["dt"].as<double>();
+        if (!(dt > 0 && dt <= 1e-2)) throw InputError("study bench: --dt must be in (0, 1e-2]");
+        scene.integrator.dt = dt;
+        scene.integrator.dt_auto = false;
+    }
+    const engine::BenchResult b = engine::bench(scene, steps, vm["warm"].as<double>());
+    if (vm.count("json")) {
+        std::printf("{\"us_per_step\": %.4f, \"ns_per_particle_step\": %.4f, "
+                    "\"contacts_per_step\": %.2f, \"particles\": %ld, \"steps\": %ld, "
+                    "\"integrator\": \"%s\", \"dt\": %.6g, \"rebuilds\": %ld, \"law\": \"%s\"}\n",
+                    b.us_per_step, b.ns_per_particle_step, b.contacts_per_step, b.particles,
+                    b.steps, b.integrator.c_str(), b.dt, b.rebuilds, b.law.c_str());
+    } else {
+        std::printf("%s: %ld particles, %s, dt = %g s, law %s\n", scene.source.c_str(), b.particles,
+                    b.integrator.c_str(), b.dt, b.law.c_str());
+        std::printf("  %.3f us/step, %.3f ns per particle-step, %.1f contacts/step, "
+                    "%ld rebuilds in %ld steps\n",
+                    b.us_per_step, b.ns_per_particle_step, b.contacts_per_step, b.rebuilds,
+                    b.steps);
+    }
+    return kOk;
+}
+
+int cmd_collide(int argc, char** argv) {
+    engine::CollideSpec c;
+    std::string integ = "gear6";
+    po::options_description opts("study collide [options]");
+    opts.add_options()("help,h", "show this help")("r1", po::value<double>(&c.r1)->required(),
+                                                   "radius of body 1, cm")(
+        "r2", po::value<double>(&c.r2)->required(), "radius of body 2, cm")(
+        "gamma-n", po::value<double>(&c.gamma_n)->required(), "normal damping, g/(cm s)")(
+        "v", po::value<double>(&c.v)->required(), "relative approach speed, cm/s")(
+        "y-eff", po::value<double>(&c.y_eff)->default_value(1e8), "Y/(1-nu^2), dyn/cm^2")(
+        "density", po::value<double>(&c.density)->default_value(2.0), "g/cm^3")(
+        "integrator", po::value<std::string>(&integ)->default_value("gear6"),
+        "gear6 | verlet")("dt", po::value<double>(&c.dt)->default_value(2e-5),
+                          "time step, s")("wall", "body 2 is a kinematic wall particle at rest")(
+        "no-clamp", "keep the attractive normal force")("json", "print one JSON object");
+    po::positional_options_description pos;
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nHead-on collision of two spheres (m = rho 4/3 pi R^3), no gravity, no "
+                     "friction.\nReports the restitution coefficient and the contact time.\n";
+        return kOk;
+    }
+    po::notify(vm);
+    if (integ != "gear6" && integ != "verlet")
+        throw InputError("study collide: --integrator: expected gear6 or verlet, got '" + integ +
+                         "'");
+    for (const auto& [name, v] : {std::pair{"r1", c.r1},
+                                  {"r2", c.r2},
+                                  {"v", c.v},
+                                  {"dt", c.dt},
+                                  {"y-eff", c.y_eff},
+                                  {"density", c.density}})
+        if (!(v > 0)) throw InputError(std::string("study collide: --") + name + " must be > 0");
+    if (!(c.gamma_n >= 0)) throw InputError("study collide: --gamma-n must be >= 0");
+    c.integrator =
+        integ == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
+    c.wall = vm.count("wall") > 0;
+    c.clamp = vm.count("no-clamp") == 0;
+    const engine::CollideResult r = engine::collide(c);
+    if (vm.count("json")) {
+        std::printf("{\"eps\": %.10f, \"contact_time\": %.10g, \"xi_max\": %.8g, \"steps\": %ld}\n",
+                    r.eps, r.contact_time, r.xi_max, r.steps);
+    } else {
+        std::printf("eps = %.6f, contact time = %.6g s, max overlap = %.5g cm (%ld steps)\n", r.eps,
+                    r.contact_time, r.xi_max, r.steps);
+    }
+    return kOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+        std::string(argv[1]) == "help") {
+        std::fputs(kTopHelp, argc < 2 ? stderr : stdout);
+        return argc < 2 ? kUsage : kOk;
+    }
+    const std::string cmd = argv[1];
+    try {
+        if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+        if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
+        if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);
+        if (cmd == "version") {
+            std::printf("grainshake %s (model %d, git %s, %s, %s)\n", engine::build::version,
+                        engine::build::model_version, engine::build::git_revision,
+                        engine::build::compiler, engine::build::build_type);
+            return kOk;
+        }
+        std::fprintf(stderr, "study: unknown command '%s'\n\n%s", cmd.c_str(), kTopHelp);
+        return kUsage;
+    } catch (const po::error& e) {
+        std::fprintf(stderr, "study %s: %s (see 'study %s --help')\n", cmd.c_str(), e.what(),
+                     cmd.c_str());
+        return kUsage;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "study %s: %s\n", cmd.c_str(), e.what());
+        return kUsage;
+    } catch (const RunError& e) {
+        std::fprintf(stderr, "study %s: run failed: %s\n", cmd.c_str(), e.what());
+        return kRunFailed;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "study %s: error: %s\n", cmd.c_str(), e.what());
+        return kRunFailed;
+    }
+}

@@ -1,0 +1,235 @@
+// Hot-loop benchmarks on the shaken paper scene (studies/scenes/paper.yaml): the force kernel for
+// the paper law and the frictionless law, a neighbour-list rebuild, the rebuild test, and one
+// time step for gear6 and verlet with and without the energy ledger (physics.md §1.3-1.5, §4).
+// Each family prints its median and min over 5 repetitions and a ratio against an in-run baseline.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/errors.hpp"
+#include "engine/run/forces.hpp"
+#include "engine/run/setup.hpp"
+#include "engine/scene/scene_yaml.hpp"
+
+namespace fs = std::filesystem;
+using namespace gs;
+using namespace gs::engine;
+
+namespace {
+
+/// The scene: $GS_SCENE, else studies/scenes/paper.yaml in the working directory or above it,
+/// else the copy in the source tree this file was compiled from.
+std::string scene_path() {
+    if (const char* env = std::getenv("GS_SCENE"); env && *env) return env;
+    const fs::path rel = fs::path("studies") / "scenes" / "paper.yaml";
+    std::error_code ec;
+    for (fs::path d = fs::current_path(ec); !ec && !d.empty(); d = d.parent_path()) {
+        if (fs::exists(d / rel)) return (d / rel).string();
+        if (d == d.root_path()) break;
+    }
+    const fs::path src = fs::path(__FILE__).parent_path().parent_path().parent_path() / rel;
+    if (fs::exists(src)) return src.string();
+    throw InputError("gs_bench: cannot find " + rel.string() +
+                     " (set GS_SCENE, or run from inside the repository)");
+}
+
+/// A settled engine shaken for about one drive cycle, built once per process per integrator.
+struct Fixture {
+    Engine engine;
+    long steps_per_cycle = 0;
+};
+
+const Fixture& fixture(IntegratorKind kind) {
+    static std::map<IntegratorKind, std::unique_ptr<Fixture>> cache;
+    auto& slot = cache[kind];
+    if (!slot) {
+        const auto t0 = std::chrono::steady_clock::now();
+        Scene s = load_scene(scene_path());
+        s.integrator.kind = kind;
+        auto f = std::make_unique<Fixture>();
+        f->engine = build_engine(s);
+        settle_and_start_drive(f->engine, s);
+        if (s.output.ledger) f->engine.reset_ledger();
+        f->steps_per_cycle = resolve_timing(s).steps_per_cycle;
+        f->engine.advance(f->steps_per_cycle);
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr,
+                     "gs_bench: %s fixture from %s (%d particles, settled + %ld steps) in %.1f s\n",
+                     f->engine.integrator_name(), s.source.c_str(), f->engine.sys.p.n,
+                     f->steps_per_cycle, secs);
+        slot = std::move(f);
+    }
+    return *slot;
+}
+
+/// Pairs in the lists that touch (xi > 0) and all listed pairs, for the counters.
+void pair_counters(benchmark::State& st, const Engine& e) {
+    st.counters["pairs"] =
+        static_cast<double>(e.sys.nl.grain_pairs().size() + e.sys.nl.wall_pairs().size());
+    st.counters["contacts"] = static_cast<double>(e.count_contacts());
+}
+
+double stat_min(const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
+double stat_max(const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+template <class Law>
+void BM_ForceKernel(benchmark::State& st) {
+    Engine e = fixture(IntegratorKind::gear6).engine;
+    const double t = e.sys.time();
+    e.sys.place_walls(t);
+    for (auto _ : st) {
+        compute_forces<Law, false>(e.sys, t);
+        benchmark::DoNotOptimize(e.sys.p.fx.data());
+        benchmark::ClobberMemory();
+    }
+    pair_counters(st, e);
+}
+
+void BM_NeighborRebuild(benchmark::State& st) {
+    Engine e = fixture(IntegratorKind::gear6).engine;
+    const double xb = e.sys.drive.x(e.sys.time());
+    for (auto _ : st) {
+        e.sys.nl.build(e.sys.p, xb);
+        benchmark::ClobberMemory();
+    }
+    pair_counters(st, e);
+}
+
+void BM_NeedsRebuild(benchmark::State& st) {
+    const Engine& e = fixture(IntegratorKind::gear6).engine;
+    const double xb = e.sys.drive.x(e.sys.time());
+    for (auto _ : st) {
+        bool need = e.sys.nl.needs_rebuild(e.sys.p, xb);
+        benchmark::DoNotOptimize(need);
+    }
+}
+
+/// One Engine::advance(1) per iteration from the shaken state.
+void BM_Step(benchmark::State& st, IntegratorKind kind, bool ledger) {
+    Engine e = fixture(kind).engine;
+    e.set_ledger(ledger);
+    const long b0 = e.rebuilds();
+    try {
+        for (auto _ : st)
+            e.advance(1);
+    } catch (const RunError& err) {
+        st.SkipWithError(err.what());
+        return;
+    }
+    st.counters["rebuilds_per_step"] = benchmark::Counter(static_cast<double>(e.rebuilds() - b0),
+                                                          benchmark::Counter::kAvgIterations);
+}
+
+template <class B>
+B* common(B* b) {
+    return b->Unit(benchmark::kMicrosecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true)
+        ->ComputeStatistics("min", stat_min)
+        ->ComputeStatistics("max", stat_max);
+}
+
+/// Ratio table rows in registration order: name and the baseline it is divided by.
+struct Row {
+    std::string name, baseline;
+};
+std::vector<Row> rows;
+
+void add(const std::string& name, const std::string& baseline, auto fn, auto... args) {
+    common(benchmark::RegisterBenchmark(name.c_str(), fn, args...));
+    rows.push_back({name, baseline});
+}
+
+// Baselines: the paper law's force pass for kernels and rebuilds; the `study bench`
+// configuration of the paper scene (gear6, ledger on) for steps.
+[[maybe_unused]] const bool registered = [] {
+    const std::string force = "BM_ForceKernel/paper_ViscoHW";
+    const std::string step = "BM_Step/gear6/ledger";
+    add(force, force, BM_ForceKernel<contact::ViscoHW>);
+    add("BM_ForceKernel/frictionless_Visco", force, BM_ForceKernel<contact::Visco>);
+    add("BM_NeighborRebuild", force, BM_NeighborRebuild);
+    add("BM_NeedsRebuild", force, BM_NeedsRebuild);
+    add(step, step, BM_Step, IntegratorKind::gear6, true);
+    add("BM_Step/gear6/no_ledger", step, BM_Step, IntegratorKind::gear6, false);
+    add("BM_Step/verlet/ledger", step, BM_Step, IntegratorKind::verlet, true);
+    add("BM_Step/verlet/no_ledger", step, BM_Step, IntegratorKind::verlet, false);
+    return true;
+}();
+
+/// Passes everything to the display reporter and keeps the medians for the ratio table.
+class RatioReporter : public benchmark::BenchmarkReporter {
+  public:
+    explicit RatioReporter(benchmark::BenchmarkReporter* inner)
+        : inner_(inner) {}
+    bool ReportContext(const Context& c) override { return inner_->ReportContext(c); }
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Aggregate || r.error_occurred) continue;
+            // run_name.str() carries a "/repeats:5" suffix; the function name does not.
+            const std::string name = r.run_name.function_name;
+            if (r.aggregate_name == "median") median_[name] = r.GetAdjustedRealTime();
+            if (r.aggregate_name == "min") min_[name] = r.GetAdjustedRealTime();
+            if (r.aggregate_name == "max") max_[name] = r.GetAdjustedRealTime();
+        }
+        inner_->ReportRuns(runs);
+    }
+    void Finalize() override {
+        inner_->Finalize();
+        std::printf("\n%-36s %10s %10s %10s  %s\n", "benchmark (5 repetitions)", "median us",
+                    "min us", "max us", "median / baseline median");
+        for (const Row& r : rows) {
+            if (!median_.count(r.name)) continue;
+            const double m = median_[r.name];
+            std::printf("%-36s %10.3f %10.3f %10.3f", r.name.c_str(), m, min_[r.name],
+                        max_[r.name]);
+            if (median_.count(r.baseline))
+                std::printf("  %.3f x %s", m / median_[r.baseline], r.baseline.c_str());
+            std::printf("\n");
+        }
+    }
+
+  private:
+    benchmark::BenchmarkReporter* inner_;
+    std::map<std::string, double> median_, min_, max_;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // Interleave repetitions across benchmarks by default (noisy shared cores).
+    std::vector<char*> args(argv, argv + argc);
+    bool has_interleave = false;
+    for (int k = 1; k < argc; ++k)
+        has_interleave |=
+            std::string(argv[k]).rfind("--benchmark_enable_random_interleaving", 0) == 0;
+    static char interleave[] = "--benchmark_enable_random_interleaving=true";
+    if (!has_interleave) args.push_back(interleave);
+    int n = static_cast<int>(args.size());
+    args.push_back(nullptr);
+    benchmark::Initialize(&n, args.data());
+    if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
+    try {
+        std::unique_ptr<benchmark::BenchmarkReporter> display(
+            benchmark::CreateDefaultDisplayReporter());
+        RatioReporter rep(display.get());
+        benchmark::RunSpecifiedBenchmarks(&rep);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "gs_bench: %s\n", e.what());
+        return 1;
+    }
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,491 @@
+// Scene files (engine/scene/scene_yaml.hpp): the shipped scenes parse into the right fields,
+// defaults fill the rest, the canonical text is a fixed point independent of formatting, and each
+// kind of bad input names the file, line, dotted key and what was expected.
+
+#include "engine/scene/scene_yaml.hpp"
+
+#include "engine/core/errors.hpp"
+
+#include <catch2/catch.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+using namespace gs::engine;
+using Catch::Contains;
+
+namespace {
+
+// A valid scene with only the required keys (plus name and clamp); line numbers below refer to it.
+const std::string base = R"(name: base
+seed: 7
+container:
+  width: 30
+  wall_height: 40
+grains:
+  count: 150
+  radii: {min: 0.6, max: 1.4}
+  density: 2.0
+material:
+  y_eff: 1.0e8
+  gamma_n: 1.0e3
+  clamp: zero
+drive:
+  amplitude: 4
+  frequency: 10
+integrator:
+  scheme: verlet
+  dt: 2.0e-5
+schedule:
+  transient_cycles: 3
+  averaged_cycles: 6
+)";
+
+/// `text` with the single occurrence of `from` replaced by `to`.
+std::string with(std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    REQUIRE(text.find(from, at + 1) == std::string::npos);
+    return text.replace(at, from.size(), to);
+}
+
+/// The InputError message of parsing `text` as "bad.yaml".
+std::string error_of(const std::string& text) {
+    try {
+        parse_scene(text, "bad.yaml");
+    } catch (const gs::InputError& e) {
+        return e.what();
+    }
+    FAIL("no InputError for:\n" << text);
+    return {};
+}
+
+const std::string scenes_dir = std::string(GS_SOURCE_DIR) + "/studies/scenes/";
+
+} // namespace
+
+TEST_CASE("scene_yaml: paper.yaml is the paper's system") {
+    const Scene s = load_scene(scenes_dir + "paper.yaml");
+    CHECK(s.source == scenes_dir + "paper.yaml");
+    CHECK(s.name == "paper");
+    CHECK(s.seed == 1);
+    CHECK(s.container.width == 100.0);
+    CHECK(s.container.wall_height == 120.0);
+    CHECK(s.container.wall_radii.min == 0.6);
+    CHECK(s.container.wall_radii.max == 1.4);
+    CHECK(s.container.flat_backing);
+    CHECK(s.grains.count == 1000);
+    CHECK(s.grains.radii.min == 0.6);
+    CHECK(s.grains.radii.max == 1.4);
+    CHECK(s.grains.density == 2.0);
+    CHECK(s.grains.inertia_factor == 0.4);
+    CHECK(s.material.y_eff == 1.0e8);
+    CHECK(s.material.gamma_n == 1.0e3);
+    CHECK(s.material.gamma_s == 1.0e3);
+    CHECK(s.material.mu == 0.5);
+    CHECK(s.material.clamp == ClampPolicy::zero);
+    CHECK(s.material.tangential == TangentialLaw::haff_werner);
+    CHECK(s.material.wall_meff == WallMeff::pair);
+    CHECK(s.gravity == 981.0);
+    CHECK(s.drive.amplitude == 4.0);
+    CHECK(s.drive.frequency == 10.0);
+    CHECK(s.integrator.kind == IntegratorKind::gear6);
+    CHECK_FALSE(s.integrator.dt_auto);
+    CHECK(s.integrator.dt == 2.0e-5);
+    CHECK(s.schedule.settle.gamma_n == 1.0e4);
+    CHECK(s.schedule.settle.v_rest == 1.0);
+    CHECK(s.schedule.settle.check_interval == 0.01);
+    CHECK(s.schedule.settle.max_time == 10.0);
+    CHECK(s.schedule.transient_cycles == 50);
+    CHECK(s.schedule.averaged_cycles == 200);
+    CHECK(s.schedule.snapshots_per_cycle == 2);
+    CHECK(s.output.field_cell == 2.0);
+    CHECK(s.output.field_height == 100.0);
+    CHECK(s.output.ledger);
+    CHECK(s.output.snapshot_every == 0);
+    CHECK(s.guard.max_height == 1.0e5);
+}
+
+TEST_CASE("scene_yaml: small.yaml is the small version") {
+    const Scene s = load_scene(scenes_dir + "small.yaml");
+    CHECK(s.name == "small");
+    CHECK(s.grains.count == 150);
+    CHECK(s.container.width == 30.0);
+    CHECK(s.container.wall_height == 40.0);
+    CHECK(s.output.field_height == 40.0);
+    CHECK(s.output.field_cell == 2.0);
+    CHECK(s.schedule.transient_cycles == 3);
+    CHECK(s.schedule.averaged_cycles == 6);
+    CHECK(s.integrator.kind == IntegratorKind::verlet);
+    CHECK(s.integrator.dt == 2.0e-5);
+    // Same physics as the paper's scene.
+    const Scene paper = load_scene(scenes_dir + "paper.yaml");
+    CHECK(s.material.y_eff == paper.material.y_eff);
+    CHECK(s.material.gamma_n == paper.material.gamma_n);
+    CHECK(s.material.gamma_s == paper.material.gamma_s);
+    CHECK(s.material.mu == paper.material.mu);
+    CHECK(s.grains.radii.min == paper.grains.radii.min);
+    CHECK(s.grains.radii.max == paper.grains.radii.max);
+    CHECK(s.grains.density == paper.grains.density);
+    CHECK(s.drive.amplitude == paper.drive.amplitude);
+    CHECK(s.drive.frequency == paper.drive.frequency);
+    CHECK(s.gravity == paper.gravity);
+}
+
+TEST_CASE("scene_yaml: given values land in their fields, the rest take the defaults") {
+    const Scene s = parse_scene(base, "base.yaml");
+    const Scene d;
+    CHECK(s.source == "base.yaml");
+    CHECK(s.name == "base");
+    CHECK(s.seed == 7);
+    CHECK(s.container.width == 30.0);
+    CHECK(s.container.wall_height == 40.0);
+    CHECK(s.grains.count == 150);
+    CHECK(s.grains.radii.min == 0.6);
+    CHECK(s.grains.radii.max == 1.4);
+    CHECK(s.material.gamma_n == 1000.0);
+    CHECK(s.integrator.kind == IntegratorKind::verlet);
+    CHECK(s.schedule.transient_cycles == 3);
+    CHECK(s.schedule.averaged_cycles == 6);
+
+    CHECK(s.container.wall_radii.min == d.container.wall_radii.min);
+    CHECK(s.container.wall_radii.max == d.container.wall_radii.max);
+    CHECK(s.container.flat_backing == d.container.flat_backing);
+    CHECK(s.grains.inertia_factor == d.grains.inertia_factor);
+    CHECK(s.material.gamma_s == d.material.gamma_s);
+    CHECK(s.material.mu == d.material.mu);
+    CHECK(s.material.tangential == d.material.tangential);
+    CHECK(s.material.wall_meff == d.material.wall_meff);
+    CHECK(s.gravity == d.gravity);
+    CHECK(s.integrator.dt_fraction == d.integrator.dt_fraction);
+    CHECK(s.neighbor.skin == d.neighbor.skin);
+    CHECK(s.schedule.settle.gamma_n == d.schedule.settle.gamma_n);
+    CHECK(s.schedule.settle.max_time == d.schedule.settle.max_time);
+    CHECK(s.schedule.snapshots_per_cycle == d.schedule.snapshots_per_cycle);
+    CHECK(s.output.field_cell == d.output.field_cell);
+    CHECK(s.output.block_cycles == d.output.block_cycles);
+    CHECK(s.output.ledger == d.output.ledger);
+    CHECK(s.guard.max_overlap_fraction == d.guard.max_overlap_fraction);
+    CHECK(s.guard.max_height == d.guard.max_height);
+
+    // Optional keys given explicitly, including partial nested maps.
+    const Scene t = parse_scene(
+        with(base, "  averaged_cycles: 6\n", "  averaged_cycles: 6\n  settle: {max_time: 3}\n") +
+            "output: {ledger: false, snapshot_every: 5}\n",
+        "t.yaml");
+    CHECK(t.schedule.settle.max_time == 3.0);
+    CHECK(t.schedule.settle.v_rest == d.schedule.settle.v_rest);
+    CHECK_FALSE(t.output.ledger);
+    CHECK(t.output.snapshot_every == 5);
+    CHECK(t.output.field_cell == d.output.field_cell);
+}
+
+TEST_CASE("scene_yaml: dt auto sets dt_auto, a number clears it") {
+    const Scene a = parse_scene(with(base, "dt: 2.0e-5", "dt: auto"), "a.yaml");
+    CHECK(a.integrator.dt_auto);
+    const Scene q = parse_scene(with(base, "dt: 2.0e-5", "dt: \"auto\""), "q.yaml");
+    CHECK(q.integrator.dt_auto);
+    const Scene n = parse_scene(with(base, "dt: 2.0e-5", "dt: 1e-5"), "n.yaml");
+    CHECK_FALSE(n.integrator.dt_auto);
+    CHECK(n.integrator.dt == 1e-5);
+    CHECK_THAT(to_canonical_yaml(a), Contains("\n  dt: auto\n"));
+    CHECK(parse_scene(to_canonical_yaml(a), "c.yaml").integrator.dt_auto);
+}
+
+TEST_CASE("scene_yaml: canonical text is complete, ordered and a fixed point") {
+    for (const std::string file : {"paper.yaml", "small.yaml"}) {
+        const Scene s = load_scene(scenes_dir + file);
+        const std::string text = to_canonical_yaml(s);
+        CHECK(to_canonical_yaml(parse_scene(text, "canonical.yaml")) == text);
+    }
+    const std::string text = to_canonical_yaml(parse_scene(base, "base.yaml"));
+    CHECK(to_canonical_yaml(parse_scene(text, "canonical.yaml")) == text);
+    // Every key, defaults filled in, in schema order, two-space indentation.
+    std::string keys;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        keys += line.substr(0, line.find(':') + 1) + "\n";
+    }
+    CHECK(keys == "name:\nseed:\ncontainer:\n  width:\n  wall_height:\n  wall_radii:\n"
+                  "    min:\n    max:\n  flat_backing:\ngrains:\n  count:\n  radii:\n    min:\n"
+                  "    max:\n  density:\n  inertia_factor:\nmaterial:\n  y_eff:\n  gamma_n:\n"
+                  "  gamma_s:\n  mu:\n  clamp:\n  tangential:\n  wall_meff:\ngravity:\ndrive:\n"
+                  "  amplitude:\n  frequency:\nintegrator:\n  scheme:\n  dt:\n  dt_fraction:\n"
+                  "neighbor:\n  skin:\nschedule:\n  settle:\n    gamma_n:\n    v_rest:\n"
+                  "    check_interval:\n    max_time:\n  transient_cycles:\n  averaged_cycles:\n"
+                  "  snapshots_per_cycle:\noutput:\n  field_cell:\n  field_height:\n"
+                  "  block_cycles:\n  ledger:\n  snapshot_every:\nguard:\n"
+                  "  max_overlap_fraction:\n  max_height:\n");
+    // Values as given, doubles as %.17g, strings quoted, enums by name.
+    CHECK(
+        text.starts_with("name: \"base\"\nseed: 7\ncontainer:\n  width: 30\n  wall_height: 40\n"));
+    CHECK_THAT(text, Contains("\ngrains:\n  count: 150\n  radii:\n    min: 0.59999999999999998\n"
+                              "    max: 1.3999999999999999\n  density: 2\n"));
+    CHECK_THAT(text, Contains("\nmaterial:\n  y_eff: 100000000\n  gamma_n: 1000\n"));
+    CHECK_THAT(text, Contains("\n  clamp: zero\n"));
+    CHECK_THAT(text, Contains("\n  scheme: verlet\n  dt: 2.0000000000000002e-05\n"));
+    // Defaults come from Scene's own values.
+    const Scene d;
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "\n  max_overlap_fraction: %.17g\n",
+                  d.guard.max_overlap_fraction);
+    CHECK_THAT(text, Contains(expected));
+    std::snprintf(expected, sizeof expected, "\n  inertia_factor: %.17g\n",
+                  d.grains.inertia_factor);
+    CHECK_THAT(text, Contains(expected));
+    CHECK(text.find("base.yaml") == std::string::npos);
+    CHECK(text.find("source") == std::string::npos);
+}
+
+TEST_CASE("scene_yaml: reformatting a scene does not change its canonical text") {
+    // The base scene in flow style, other key order, comments, other number spellings, and
+    // some defaults spelled out.
+    const std::string reformatted = R"(# same scene
+schedule: {averaged_cycles: 6, transient_cycles: 3}
+integrator: {dt: 0.00002, scheme: "verlet"}
+drive: {frequency: 10.0, amplitude: 4.0e0}   # cm, Hz
+material:
+  clamp: 'zero'
+  gamma_n: 1000.0
+  mu: 0.5
+  y_eff: 100000000
+grains:
+  density: 2
+  radii:
+    max: 1.4
+    min: 6e-1
+  count: 1.5e2
+container: {wall_height: 40, width: +30.0}
+seed: 7
+name: 'base'
+guard: {max_height: 1e5}
+)";
+    CHECK(to_canonical_yaml(parse_scene(reformatted, "r.yaml")) ==
+          to_canonical_yaml(parse_scene(base, "base.yaml")));
+    // A value that differs in the last bit gives a different text (and so a different run id).
+    CHECK(to_canonical_yaml(
+              parse_scene(with(base, "gamma_n: 1.0e3", "gamma_n: 1000.0000000000001"), "u.yaml")) !=
+          to_canonical_yaml(parse_scene(base, "base.yaml")));
+    // -0 prints as 0.
+    CHECK(to_canonical_yaml(parse_scene(with(base, "gamma_n: 1.0e3", "gamma_n: -0.0"), "z.yaml")) ==
+          to_canonical_yaml(parse_scene(with(base, "gamma_n: 1.0e3", "gamma_n: 0"), "z.yaml")));
+}
+
+TEST_CASE("scene_yaml: names with quotes and escapes survive the canonical text") {
+    Scene s = parse_scene(base, "base.yaml");
+    s.name = "a \"quoted\" name: with \\ backslash\tand tab # not a comment";
+    const Scene back = parse_scene(to_canonical_yaml(s), "c.yaml");
+    CHECK(back.name == s.name);
+}
+
+TEST_CASE("scene_yaml: large seeds and integral numbers as integers") {
+    const Scene s = parse_scene(
+        with(with(base, "seed: 7", "seed: 18446744073709551615"), "count: 150", "count: 1e3"),
+        "s.yaml");
+    CHECK(s.seed == 18446744073709551615ull);
+    CHECK(s.grains.count == 1000);
+    CHECK_THAT(to_canonical_yaml(s), Contains("seed: 18446744073709551615\n"));
+}
+
+TEST_CASE("scene_yaml: is_scene_key knows the scalar keys of the schema") {
+    CHECK(is_scene_key("material.gamma_n"));
+    CHECK(is_scene_key("seed"));
+    CHECK(is_scene_key("name"));
+    CHECK(is_scene_key("gravity"));
+    CHECK(is_scene_key("grains.radii.max"));
+    CHECK(is_scene_key("container.wall_radii.min"));
+    CHECK(is_scene_key("schedule.settle.gamma_n"));
+    CHECK(is_scene_key("integrator.dt"));
+    CHECK(is_scene_key("guard.max_height"));
+    CHECK_FALSE(is_scene_key("material"));
+    CHECK_FALSE(is_scene_key("grains.radii"));
+    CHECK_FALSE(is_scene_key("material.gamma"));
+    CHECK_FALSE(is_scene_key("gamma_n"));
+    CHECK_FALSE(is_scene_key("material.gamma_n.x"));
+    CHECK_FALSE(is_scene_key(""));
+    CHECK_FALSE(is_scene_key("source"));
+}
+
+TEST_CASE("scene_yaml: scene_from_node parses an edited node") {
+    YAML::Node root = YAML::Load(base);
+    root["material"]["gamma_n"] = 250.0;
+    root["output"]["snapshot_every"] = 4;
+    const Scene s = scene_from_node(root, "edited.yaml");
+    CHECK(s.material.gamma_n == 250.0);
+    CHECK(s.output.snapshot_every == 4);
+    // An edited value has no mark: the error points at its key's line.
+    root["material"]["gamma_n"] = -1.0;
+    CHECK_THROWS_WITH(scene_from_node(root, "edited.yaml"),
+                      Contains("edited.yaml:12: key 'material.gamma_n': expected a number >= 0, "
+                               "got '-1'"));
+    // A key added in code has no mark either: the error points at its map (first key, line 15).
+    root["material"]["gamma_n"] = 1.0;
+    root["drive"]["phase"] = 1.0;
+    CHECK_THROWS_WITH(scene_from_node(root, "edited.yaml"),
+                      Contains("edited.yaml:15: unknown key 'drive.phase'"));
+    // A node built in code has no lines at all.
+    YAML::Node built;
+    built["seed"] = "x";
+    CHECK_THROWS_WITH(scene_from_node(built, "built"),
+                      Contains("built: key 'seed': expected a non-negative integer, got 'x'"));
+}
+
+TEST_CASE("scene_yaml: unreadable file") {
+    const std::string missing = scenes_dir + "no-such-scene.yaml";
+    CHECK_THROWS_AS(load_scene(missing), gs::InputError);
+    CHECK_THROWS_WITH(load_scene(missing), Contains(missing) && Contains("cannot read"));
+    CHECK_THROWS_WITH(load_scene(scenes_dir), Contains("directory"));
+}
+
+TEST_CASE("scene_yaml: YAML syntax errors name file and line") {
+    CHECK_THAT(
+        error_of(with(base, "  radii: {min: 0.6, max: 1.4}", "  radii: {min: 0.6, max: 1.4")),
+        Contains("bad.yaml:9:") && Contains("YAML syntax error"));
+    CHECK_THAT(error_of(with(base, "  count: 150\n", "  count: 150\n   bad: 1\n")),
+               Contains("bad.yaml:8:") && Contains("YAML syntax error"));
+}
+
+TEST_CASE("scene_yaml: top level must be a map") {
+    CHECK_THAT(error_of(""), Contains("bad.yaml:1:") && Contains("got an empty document"));
+    CHECK_THAT(error_of("# nothing\n"), Contains("bad.yaml:1:") && Contains("empty document"));
+    CHECK_THAT(error_of("\n- seed: 1\n"),
+               Contains("bad.yaml:2:") &&
+                   Contains("expected a map of scene keys at the top level, got a sequence"));
+    CHECK_THAT(error_of("paper\n"), Contains("bad.yaml:1:") && Contains("got 'paper'"));
+}
+
+TEST_CASE("scene_yaml: unknown keys are named and the accepted keys listed") {
+    CHECK_THAT(error_of(with(base, "  gamma_n: 1.0e3", "  gamma: 1.0e3")),
+               Contains("bad.yaml:12: unknown key 'material.gamma'") &&
+                   Contains("accepted keys of 'material': y_eff, gamma_n, gamma_s, mu, clamp, "
+                            "tangential, wall_meff"));
+    CHECK_THAT(error_of(base + "gravty: 981\n"),
+               Contains("bad.yaml:23: unknown key 'gravty'") &&
+                   Contains("accepted keys at the top level: name, seed, container, grains"));
+    CHECK_THAT(error_of(with(base, "{min: 0.6, max: 1.4}", "{min: 0.6, mx: 1.4}")),
+               Contains("bad.yaml:8: unknown key 'grains.radii.mx'") && Contains("min, max"));
+    // Keys are checked in document order, before missing keys are reported.
+    CHECK_THAT(error_of("seed: 1\nmaterial:\n  gamma: 1\n"),
+               Contains("bad.yaml:3: unknown key 'material.gamma'"));
+}
+
+TEST_CASE("scene_yaml: duplicate keys") {
+    CHECK_THAT(error_of(with(base, "  clamp: zero\n", "  clamp: zero\n  clamp: none\n")),
+               Contains("bad.yaml:14: duplicate key 'material.clamp' (first given on line 13)"));
+}
+
+TEST_CASE("scene_yaml: missing required keys are reported at the enclosing map") {
+    // The grains map starts (its first key) on line 7.
+    CHECK_THAT(error_of(with(base, "  count: 150\n", "")),
+               Contains("bad.yaml:7: missing required key 'grains.count'") &&
+                   Contains("an integer in [1, 10000000]"));
+    CHECK_THAT(error_of(with(base, "  gamma_n: 1.0e3\n", "")),
+               Contains("bad.yaml:11: missing required key 'material.gamma_n'") &&
+                   Contains("a number >= 0"));
+    CHECK_THAT(error_of(with(base, "seed: 7\n", "")),
+               Contains("bad.yaml:1: missing required key 'seed' (a non-negative integer)"));
+    CHECK_THAT(error_of(with(base, "drive:\n  amplitude: 4\n  frequency: 10\n", "")),
+               Contains("bad.yaml:1: missing required key 'drive'") &&
+                   Contains("a map with keys amplitude, frequency"));
+    CHECK_THAT(error_of(with(base, "{min: 0.6, max: 1.4}", "{min: 0.6}")),
+               Contains("bad.yaml:8: missing required key 'grains.radii.max'"));
+}
+
+TEST_CASE("scene_yaml: values of the wrong type") {
+    CHECK_THAT(error_of(with(base, "density: 2.0", "density: heavy")),
+               Contains("bad.yaml:9: key 'grains.density': expected a number > 0, got 'heavy'"));
+    CHECK_THAT(error_of(with(base, "density: 2.0", "density: \"2.0\"")),
+               Contains("bad.yaml:9: key 'grains.density'") &&
+                   Contains("got the quoted string '2.0'"));
+    CHECK_THAT(error_of(with(base, "amplitude: 4", "amplitude: {cm: 4}")),
+               Contains("bad.yaml:15: key 'drive.amplitude': expected a number >= 0, got a map"));
+    CHECK_THAT(error_of(with(base, "amplitude: 4", "amplitude: [4]")),
+               Contains("bad.yaml:15: key 'drive.amplitude'") && Contains("got a sequence"));
+    CHECK_THAT(error_of(with(base, "amplitude: 4", "amplitude:")),
+               Contains("bad.yaml:15: key 'drive.amplitude'") && Contains("got null"));
+    CHECK_THAT(error_of(with(base, "count: 150", "count: 2.5")),
+               Contains("bad.yaml:7: key 'grains.count': expected an integer in [1, 10000000], "
+                        "got '2.5'"));
+    CHECK_THAT(error_of(with(base, "  radii: {min: 0.6, max: 1.4}", "  radii: 1.0")),
+               Contains("bad.yaml:8: key 'grains.radii': expected a map with keys min, max, "
+                        "got '1.0'"));
+    CHECK_THAT(error_of(base + "output: {ledger: yes}\n"),
+               Contains("bad.yaml:23: key 'output.ledger': expected true or false, got 'yes'"));
+    CHECK_THAT(error_of(with(base, "seed: 7", "seed: -1")),
+               Contains("bad.yaml:2: key 'seed': expected a non-negative integer, got '-1'"));
+    CHECK_THAT(error_of(with(base, "name: base", "name: ''")),
+               Contains("bad.yaml:1: key 'name': expected a non-empty string"));
+    CHECK_THAT(error_of(with(base, "gamma_n: 1.0e3", "gamma_n: .inf")),
+               Contains("bad.yaml:12: key 'material.gamma_n'") && Contains("got '.inf'"));
+}
+
+TEST_CASE("scene_yaml: values out of range state the accepted range") {
+    CHECK_THAT(error_of(with(base, "gamma_n: 1.0e3", "gamma_n: -3")),
+               Contains("bad.yaml:12: key 'material.gamma_n': expected a number >= 0, got '-3'"));
+    CHECK_THAT(error_of(with(base, "width: 30", "width: 0")),
+               Contains("bad.yaml:4: key 'container.width': expected a number > 0, got '0'"));
+    CHECK_THAT(error_of(with(base, "count: 150", "count: 0")),
+               Contains("bad.yaml:7: key 'grains.count': expected an integer in [1, 10000000], "
+                        "got '0'"));
+    CHECK_THAT(error_of(with(base, "count: 150", "count: 99999999999")),
+               Contains("bad.yaml:7: key 'grains.count'") && Contains("got '99999999999'"));
+    CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  inertia_factor: 1.5\n")),
+               Contains("bad.yaml:10: key 'grains.inertia_factor': expected a number in (0, 1], "
+                        "got '1.5'"));
+    CHECK_THAT(error_of(with(base, "transient_cycles: 3", "transient_cycles: -1")),
+               Contains("bad.yaml:21: key 'schedule.transient_cycles': expected an integer >= 0"));
+    CHECK_THAT(
+        error_of(
+            with(base, "averaged_cycles: 6\n", "averaged_cycles: 6\n  snapshots_per_cycle: 0\n")),
+        Contains(
+            "bad.yaml:23: key 'schedule.snapshots_per_cycle': expected an integer in [1, 1000]"));
+    CHECK_THAT(error_of(base + "output:\n  block_cycles: 0\n"),
+               Contains("bad.yaml:24: key 'output.block_cycles': expected an integer >= 1"));
+}
+
+TEST_CASE("scene_yaml: bad enum values list the accepted values") {
+    CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: clip")),
+               Contains("bad.yaml:13: key 'material.clamp': expected one of 'zero', 'none', "
+                        "got 'clip'"));
+    CHECK_THAT(error_of(with(base, "scheme: verlet", "scheme: rk4")),
+               Contains("bad.yaml:18: key 'integrator.scheme': expected one of 'gear6', 'verlet', "
+                        "got 'rk4'"));
+}
+
+TEST_CASE("scene_yaml: dt is a positive number up to 0.01 or auto") {
+    const std::string expected =
+        "key 'integrator.dt': expected a number of seconds in (0, 0.01] or 'auto'";
+    CHECK_THAT(error_of(with(base, "dt: 2.0e-5", "dt: fast")),
+               Contains("bad.yaml:19: " + expected + ", got 'fast'"));
+    CHECK_THAT(error_of(with(base, "dt: 2.0e-5", "dt: -1e-5")),
+               Contains("bad.yaml:19: " + expected + ", got '-1e-5'"));
+    CHECK_THAT(error_of(with(base, "dt: 2.0e-5", "dt: 0.1")),
+               Contains("bad.yaml:19: " + expected + ", got '0.1'"));
+    CHECK_THAT(error_of(with(base, "dt: 2.0e-5", "dt: 0")),
+               Contains("bad.yaml:19: " + expected + ", got '0'"));
+}
+
+TEST_CASE("scene_yaml: cross-key checks") {
+    CHECK_THAT(error_of(with(base, "{min: 0.6, max: 1.4}", "{min: 1.5, max: 1.4}")),
+               Contains("bad.yaml:8: key 'grains.radii.min': expected a number <= "
+                        "grains.radii.max = 1.4, got '1.5'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  wall_radii:\n    min: 1.0\n    max: 0.5\n")),
+               Contains("bad.yaml:7: key 'container.wall_radii.min': expected a number <= "
+                        "container.wall_radii.max = 0.5, got '1.0'"));
+    CHECK_THAT(error_of(base + "guard:\n  max_height: 40\n"),
+               Contains("bad.yaml:24: key 'guard.max_height': expected a number > "
+                        "container.wall_height = 40, got '40'"));
+    CHECK_THAT(error_of(with(base, "wall_height: 40", "wall_height: 2e5")),
+               Contains("bad.yaml:5: key 'container.wall_height': expected a number < "
+                        "guard.max_height = 100000"));
+    CHECK_THAT(error_of(with(base, "width: 30", "width: 5.6")),
+               Contains("bad.yaml:4: key 'container.width': expected a number > 4 * "
+                        "grains.radii.max = 5.6, got '5.6'"));
+    CHECK_THAT(error_of(with(with(base, "width: 30", "width: 7"), "  wall_height: 40\n",
+                             "  wall_height: 40\n  wall_radii: {min: 1, max: 2}\n")),
+               Contains("bad.yaml:4: key 'container.width': expected a number > 4 * "
+                        "container.wall_radii.max = 8, got '7'"));
+}
