@@ -63,6 +63,14 @@ class Gear6 {
                     p.inv_inertia.data(), 0.0);
     }
 
+    /// Overwrite the scaled derivative r_k (k = 2..5) of coordinate q (0 = x, 1 = y, 2 = phi)
+    /// of grain i after init(): an exact start on a known smooth trajectory (tests of the
+    /// scheme's order).
+    void set_scaled(int q, int k, Index i, double value) {
+        Cols& d = q == 0 ? dx_ : q == 1 ? dy_ : dp_;
+        d[static_cast<std::size_t>(k - 1)][static_cast<std::size_t>(i)] = value;
+    }
+
   private:
     using Cols = std::array<std::vector<double>, 5>; // r_1 .. r_5
 

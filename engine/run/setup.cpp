@@ -63,9 +63,26 @@ double shortest_contact_time(const Scene& s) {
     return std::min(pair, wall);
 }
 
+double damping_rate(const Scene& s) {
+    const MaterialSpec& m = s.material;
+    const bool friction = m.tangential == TangentialLaw::haff_werner && m.mu > 0 && m.gamma_s > 0;
+    const double tangential = friction ? (1.0 + 1.0 / s.grains.inertia_factor) * m.gamma_s : 0.0;
+    const double v = std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
+    const double r = s.grains.radii.min, reff = 0.5 * r;
+    const double meff = 0.5 * sphere_mass(s.grains.density, r);
+    const double xi = theory::hertz_max_overlap(m.y_eff, reff, meff, v);
+    const double normal = m.gamma_n * std::sqrt(reff * xi) / meff;
+    constexpr double z = 4.0; // contacts acting on one grain at once
+    return z * (tangential + normal);
+}
+
 double resolved_dt(const Scene& s) {
     if (!s.integrator.dt_auto) return s.integrator.dt;
-    const double raw = s.integrator.dt_fraction * shortest_contact_time(s);
+    const double limit =
+        s.integrator.kind == IntegratorKind::gear6 ? kGearDampingLimit : kVerletDampingLimit;
+    const double rate = damping_rate(s);
+    double raw = s.integrator.dt_fraction * shortest_contact_time(s);
+    if (rate > 0) raw = std::min(raw, limit / rate);
     const double snap = 1.0 / (s.drive.frequency * s.schedule.snapshots_per_cycle);
     return snap / std::ceil(snap / raw);
 }

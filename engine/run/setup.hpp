@@ -13,8 +13,22 @@ namespace gs::engine {
 /// 10 cm/s), in seconds.
 double shortest_contact_time(const Scene& s);
 
-/// The time step a scene runs with. `auto`: dt_fraction * shortest_contact_time, rounded down
-/// so that a snapshot interval 1/(f * snapshots_per_cycle) is a whole number of steps.
+/// Largest velocity-damping rate a grain can see (1/s): z = 4 simultaneous contacts, each
+/// relaxing its slip at (1 + 1/kappa) gamma_s (Haff-Werner viscous branch, kappa = I/(m R^2);
+/// the same for any pair of free spheres) and its normal velocity at gamma_n sqrt(R_eff xi) /
+/// m_eff (smallest grain pair at its Hertz overlap for the drive speed).
+double damping_rate(const Scene& s);
+
+/// Stability limit of each integrator for a pure velocity damping x'' = -lambda x': the step
+/// is stable for lambda dt below it (measured on the schemes as implemented; tests/physics).
+/// Gear-6's interval is small: with many sticking Haff-Werner contacts it, not the contact
+/// time, limits dt.
+inline constexpr double kGearDampingLimit = 0.163;
+inline constexpr double kVerletDampingLimit = 1.0;
+
+/// The time step a scene runs with. `auto`: the smaller of dt_fraction * shortest_contact_time
+/// and the integrator's damping limit / damping_rate, rounded down so that a snapshot interval
+/// 1/(f * snapshots_per_cycle) is a whole number of steps.
 double resolved_dt(const Scene& s);
 
 /// Steps between drive phases t0 + k T/m (T = 1/f, m = snapshots_per_cycle) and per cycle.

@@ -1,0 +1,76 @@
+// Test helper: an Engine over a few hand-placed spheres (grains and kinematic wall particles),
+// no container, for the physics tests.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "engine/run/engine.hpp"
+
+namespace gs::test {
+
+struct Body {
+    double x = 0, y = 0, vx = 0, vy = 0, omega = 0, r = 1;
+    bool wall = false; // kinematic wall particle (must come after all grains)
+};
+
+struct World {
+    double y_eff = 1e8, gamma_n = 1e3, gamma_s = 1e3, mu = 0.5, gravity = 0, density = 2;
+    double dt = 1e-5, skin = 0.5;
+    bool gear6 = true, ledger = false, clamp = true, friction = true;
+};
+
+inline double sphere_mass(double density, double r) {
+    return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+inline engine::Engine make_engine(const std::vector<Body>& bodies, const World& w) {
+    engine::Engine e;
+    engine::Particles& p = e.sys.p;
+    engine::Index ng = 0;
+    for (const Body& b : bodies)
+        ng += b.wall ? 0 : 1;
+    p.resize(static_cast<engine::Index>(bodies.size()), ng);
+    double lo = 1e300, hi = -1e300, rmax = 0;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+        const Body& b = bodies[k];
+        const double m = sphere_mass(w.density, b.r);
+        p.x[k] = b.x;
+        p.y[k] = b.y;
+        p.vx[k] = b.wall ? 0 : b.vx;
+        p.vy[k] = b.wall ? 0 : b.vy;
+        p.omega[k] = b.wall ? 0 : b.omega;
+        p.radius[k] = b.r;
+        p.mass[k] = m;
+        p.inv_mass[k] = b.wall ? 0 : 1 / m;
+        p.inv_inertia[k] = b.wall ? 0 : 1 / (0.4 * m * b.r * b.r);
+        if (b.wall) p.wall_x0[k - static_cast<std::size_t>(ng)] = b.x;
+        lo = std::min({lo, b.x, b.y});
+        hi = std::max({hi, b.x, b.y});
+        rmax = std::max(rmax, b.r);
+    }
+    engine::CoeffRecipe rec;
+    rec.k = 2.0 / 3.0 * w.y_eff;
+    rec.gamma_n = w.gamma_n;
+    rec.gamma_s = w.gamma_s;
+    rec.overlap_fraction = 1.0;
+    const double pad = 50 * rmax;
+    engine::NeighborList::Geometry g{lo - pad, hi + pad, lo - pad, hi + pad, 2 * rmax + w.skin};
+    e.sys.recipe = rec;
+    e.sys.nl.setup(g, w.skin, rec, engine::FlatWalls{});
+    e.sys.mu = w.mu;
+    e.sys.gravity = w.gravity;
+    e.sys.dt = w.dt;
+    e.configure(engine::contact::select_law(w.gamma_n > 0, w.clamp, w.friction && w.mu > 0),
+                w.gear6, w.ledger);
+    e.init();
+    return e;
+}
+
+inline double total_energy(const engine::Engine& e) {
+    const engine::EnergyParts p = engine::energy_parts(e.sys);
+    return p.kin_trans + p.kin_rot + p.potential;
+}
+
+} // namespace gs::test

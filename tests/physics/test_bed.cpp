@@ -1,0 +1,111 @@
+// The shaken bed as a whole (small scene): energy-ledger closure and its convergence in dt,
+// and bit-for-bit reproducibility of a run file from the same seed.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "engine/io/h5file.hpp"
+#include "engine/run/setup.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_yaml.hpp"
+
+using namespace gs::engine;
+namespace fs = std::filesystem;
+
+namespace {
+
+Scene small_scene() {
+    return load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+}
+
+/// |residual| / wall work after `cycles` shaking cycles.
+double ledger_closure(IntegratorKind k, double dt, int cycles) {
+    Scene s = small_scene();
+    s.integrator.kind = k;
+    s.integrator.dt = dt;
+    Engine e = build_engine(s);
+    settle_and_start_drive(e, s);
+    e.reset_ledger();
+    e.advance(std::lround(cycles / s.drive.frequency / dt));
+    REQUIRE(e.sys.ledger.wall_work > 0);
+    return std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+}
+
+} // namespace
+
+TEST_CASE("bed: the energy ledger closes and converges with dt", "[physics][ledger]") {
+    // residual = E_now - (E0 + W_walls - D_n - D_t). The rates are exact at each force
+    // evaluation and integrated by the trapezoid rule, and the trajectory error of both schemes
+    // is second order in smooth stretches, so the residual must fall ~4x per halving of dt
+    // (require > 2.5x: contact onsets and chaos spread the ratio). Acceptance at the production
+    // time steps: below 1e-3 of the wall work (Verlet, 2e-5) and 1e-5 (Gear-6, 1e-5).
+    const double v2 = ledger_closure(IntegratorKind::verlet, 2e-5, 3);
+    const double v1 = ledger_closure(IntegratorKind::verlet, 1e-5, 3);
+    INFO("verlet residual/W: dt 2e-5 " << v2 << ", 1e-5 " << v1);
+    CHECK(v2 < 1e-3);
+    CHECK(v1 < v2 / 2.5);
+    const double g1 = ledger_closure(IntegratorKind::gear6, 1e-5, 3);
+    const double g05 = ledger_closure(IntegratorKind::gear6, 5e-6, 3);
+    INFO("gear6 residual/W: dt 1e-5 " << g1 << ", 5e-6 " << g05);
+    CHECK(g1 < 1e-5);
+    CHECK(g05 < g1);
+}
+
+TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger; dt: auto stays inside",
+          "[physics][ledger][stability]") {
+    // At dt = 2e-5 sticking Haff-Werner contacts (rate 3.5 gamma_s each) push lambda dt past
+    // Gear-6's 0.163: the friction forces oscillate at the Coulomb cap and dissipate spurious
+    // energy, visible as a ledger residual of order the wall work itself. dt: auto must pick a
+    // step where the ledger closes as at the production dt.
+    CHECK(ledger_closure(IntegratorKind::gear6, 2e-5, 3) > 1e-2);
+    Scene s = small_scene();
+    s.integrator.kind = IntegratorKind::gear6;
+    s.integrator.dt_auto = true;
+    const double dt = resolved_dt(s);
+    INFO("auto dt " << dt);
+    CHECK(dt <= kGearDampingLimit / damping_rate(s));
+    CHECK(ledger_closure(IntegratorKind::gear6, dt, 3) < 1e-5);
+}
+
+TEST_CASE("bed: the same seed gives bit-identical run files", "[physics][regression]") {
+    Scene s = small_scene();
+    s.schedule.transient_cycles = 1;
+    s.schedule.averaged_cycles = 2;
+    s.output.block_cycles = 1;
+    s.output.snapshot_every = 1;
+    const fs::path dir = fs::temp_directory_path() / "gs_determinism";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string a = (dir / "a.h5").string(), b = (dir / "b.h5").string();
+    RunOptions oa, ob;
+    oa.out_file = a;
+    ob.out_file = b;
+    run_scene(s, oa);
+    run_scene(s, ob);
+    const io::RunFileReader ra(a), rb(b);
+    int compared = 0;
+    for (const std::string g : {"/fields/displacement", "/observables/energy",
+                                "/particles/grains/final", "/particles/grains/position"}) {
+        REQUIRE(ra.has(g));
+        for (const std::string& name : ra.list(g)) {
+            const std::string path = g + "/" + name;
+            const auto x = ra.read_doubles(path), y = rb.read_doubles(path);
+            REQUIRE(x.size() == y.size());
+            INFO(path);
+            CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+            ++compared;
+        }
+    }
+    CHECK(compared >= 15);
+    // A different seed changes the result.
+    s.seed = 2;
+    RunOptions oc;
+    oc.out_file = (dir / "c.h5").string();
+    run_scene(s, oc);
+    const io::RunFileReader rc(oc.out_file);
+    const auto x = ra.read_doubles("/particles/grains/final/position");
+    const auto z = rc.read_doubles("/particles/grains/final/position");
+    CHECK(std::memcmp(x.data(), z.data(), x.size() * sizeof(double)) != 0);
+    fs::remove_all(dir);
+}

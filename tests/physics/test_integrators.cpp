@@ -1,0 +1,130 @@
+// Integrator convergence order on a smooth test problem (physics.md §4): a damped harmonic
+// oscillator x'' = -w^2 x - 2 z w x', integrated by Gear-6 and velocity Verlet through their
+// common interface (init/step with a force callable), against the closed-form solution.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/integrate/gear6.hpp"
+#include "engine/integrate/verlet.hpp"
+#include "engine/run/setup.hpp"
+
+using namespace gs::engine;
+
+namespace {
+
+constexpr double kW = 2.0 * M_PI, kZ = 0.1, kT = 2.0; // 2 periods
+
+double exact_x(double t) { // x(0) = 1, v(0) = 0, underdamped
+    const double wd = kW * std::sqrt(1 - kZ * kZ);
+    return std::exp(-kZ * kW * t) * (std::cos(wd * t) + kZ * kW / wd * std::sin(wd * t));
+}
+
+/// d^k x/dt^k at t = 0 of the exact solution: from x'' = -w^2 x - 2 z w x' repeatedly.
+double exact_derivative(int k) {
+    double d[6] = {1.0, 0.0, 0, 0, 0, 0};
+    for (int j = 2; j < 6; ++j)
+        d[j] = -kW * kW * d[j - 2] - 2 * kZ * kW * d[j - 1];
+    return d[k];
+}
+
+template <class Integ>
+double error_at_end(double dt, bool exact_start = false) {
+    System s;
+    s.p.resize(1, 1);
+    s.p.x = {1.0};
+    s.p.mass = {1.0};
+    s.p.inv_mass = {1.0};
+    s.p.inv_inertia = {0.0};
+    s.dt = dt;
+    auto forces = [&](double) { s.p.fx[0] = -kW * kW * s.p.x[0] - 2 * kZ * kW * s.p.vx[0]; };
+    Integ integ;
+    integ.template init<false>(s, forces);
+    if constexpr (std::is_same_v<Integ, Gear6>) {
+        if (exact_start) {
+            for (int k = 2; k <= 5; ++k) // r_k = dt^k/k! x^(k)
+                integ.set_scaled(0, k, 0,
+                                 std::pow(dt, k) / std::tgamma(k + 1.0) * exact_derivative(k));
+        }
+    }
+    const long n = std::lround(kT / dt);
+    for (long k = 0; k < n; ++k)
+        integ.template step<false>(s, forces);
+    return std::abs(s.p.x[0] - exact_x(kT));
+}
+
+template <class Integ>
+double observed_order(bool exact_start = false, double dt = 1e-3) {
+    const double e1 = error_at_end<Integ>(2 * dt, exact_start),
+                 e2 = error_at_end<Integ>(dt, exact_start);
+    return std::log2(e1 / e2);
+}
+
+} // namespace
+
+TEST_CASE("integrators: velocity Verlet is second order on a smooth problem",
+          "[physics][integrator]") {
+    // The half-step velocity estimate v + a dt/2 errs by O(dt^2) in the damping force, which
+    // keeps the global order at 2 (physics.md §4.2). Require 1.9 < order < 2.1 (asymptotic
+    // range: the next term is O(dt) smaller, ~1 % at w dt = 0.006).
+    const double order = observed_order<Verlet>();
+    INFO("order " << order);
+    CHECK(order > 1.9);
+    CHECK(order < 2.1);
+}
+
+TEST_CASE("integrators: Gear-6 with the customary start-up converges at second order",
+          "[physics][integrator]") {
+    // With r_3..r_5 = 0 at start-up (physics.md §4.1) the first steps carry an O(dt^3) error in
+    // r_3 that the corrector damps only partly: the global error is second order (physics.md
+    // [NUM]), and far smaller than Verlet's at equal dt. Require order in (1.8, 2.2) and a
+    // Gear error at least 10x below Verlet's.
+    const double order = observed_order<Gear6>();
+    INFO("order " << order);
+    CHECK(order > 1.8);
+    CHECK(order < 2.2);
+    CHECK(error_at_end<Gear6>(1e-3) < 0.1 * error_at_end<Verlet>(1e-3));
+}
+
+TEST_CASE("integrators: Gear-6 started on the exact derivatives is fifth order",
+          "[physics][integrator]") {
+    // With r_2..r_5 from the exact solution the start-up error vanishes and the scheme shows
+    // its nominal order q - 1 = 5 ([AT]; physics.md §4.1 [NUM]: ~5th order on a damped
+    // oscillator). Measured at w dt = 0.025-0.05, where the error (~1e-9) is far above
+    // rounding; require order in (4.5, 5.5).
+    const double order = observed_order<Gear6>(true, 4e-3);
+    INFO("order " << order);
+    CHECK(order > 4.5);
+    CHECK(order < 5.5);
+}
+
+namespace {
+
+template <class Integ>
+double damped_speed_after(double lambda_dt, long steps) {
+    System s;
+    s.p.resize(1, 1);
+    s.p.vx = {1.0};
+    s.p.mass = {1.0};
+    s.p.inv_mass = {1.0};
+    s.p.inv_inertia = {0.0};
+    s.dt = 1.0;
+    auto forces = [&](double) { s.p.fx[0] = -lambda_dt * s.p.vx[0]; };
+    Integ integ;
+    integ.template init<false>(s, forces);
+    for (long k = 0; k < steps; ++k)
+        integ.template step<false>(s, forces);
+    return std::abs(s.p.vx[0]);
+}
+
+} // namespace
+
+TEST_CASE("integrators: stability interval for velocity damping", "[physics][integrator]") {
+    // x'' = -lambda x' (a sticking Haff-Werner contact, a normal dashpot). The constants that
+    // dt: auto uses (setup.hpp) must be inside each scheme's stable interval, and 1.25x beyond
+    // them the scheme must be unstable (so the constants are not needlessly small). 20000
+    // steps: a stable run decays below 1, an unstable one grows past 1e10.
+    CHECK(damped_speed_after<Gear6>(kGearDampingLimit, 20000) < 1.0);
+    CHECK(!(damped_speed_after<Gear6>(1.25 * kGearDampingLimit, 20000) < 1e10)); // or NaN
+    CHECK(damped_speed_after<Verlet>(kVerletDampingLimit * 0.999, 20000) < 1.0);
+    CHECK(!(damped_speed_after<Verlet>(1.25 * kVerletDampingLimit, 20000) < 1e10));
+}
