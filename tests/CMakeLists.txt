@@ -16,3 +16,9 @@ target_link_libraries(gs_physics_tests PRIVATE gs_study Catch2::Catch2)
 target_compile_definitions(gs_physics_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(gs_physics_tests PROPERTIES LABELS physics)
+
+add_subdirectory(cli)
+# The study runner's tests (sweeps, executors, MPI) live in their own folder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/study/CMakeLists.txt)
+  add_subdirectory(study)
+endif()

@@ -1,0 +1,10 @@
+# After a guard stop: DIR/run.failed.h5 exists (partial data kept), DIR/run.h5 and any .tmp do not.
+if(EXISTS ${DIR}/run.h5)
+  message(FATAL_ERROR "${DIR}/run.h5 exists after a failed run")
+endif()
+if(EXISTS ${DIR}/run.h5.tmp)
+  message(FATAL_ERROR "${DIR}/run.h5.tmp left behind")
+endif()
+if(NOT EXISTS ${DIR}/run.failed.h5)
+  message(FATAL_ERROR "${DIR}/run.failed.h5 missing: the partial data were lost")
+endif()
