@@ -46,8 +46,7 @@ endif()
 configure_file(engine/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/core/version.hpp @ONLY)
 
 # --- theory: exact two-body collision (GSL), Pade, the paper's eta formula -------------------
-file(GLOB GS_THEORY_SOURCES CONFIGURE_DEPENDS analysis/eta/*.cpp)
-add_library(gs_theory STATIC ${GS_THEORY_SOURCES})
+add_library(gs_theory STATIC analysis/eta/restitution.cpp)
 target_include_directories(gs_theory PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gs_theory PUBLIC GSL::gsl)
 
@@ -59,12 +58,29 @@ target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_D
 target_link_libraries(gs_engine PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
 target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 
-# --- study: the command-line front end (bin: build/study) -----------------------------------
+# --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
+# Reads run files only (engine/io); knows nothing of sweeps or executors.
+file(GLOB GS_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*/*.cpp)
+list(FILTER GS_ANALYSIS_SOURCES EXCLUDE REGEX ".*/analysis/eta/restitution\\.cpp$")
+if(GS_ANALYSIS_SOURCES)
+  add_library(gs_analysis STATIC ${GS_ANALYSIS_SOURCES})
+  target_include_directories(gs_analysis PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_options)
+else()
+  add_library(gs_analysis INTERFACE)
+endif()
+
+# --- study: sweeps, executors and the command-line front end (bin: build/study) --------------
+find_package(MPI COMPONENTS C)
 file(GLOB GS_STUDY_SOURCES CONFIGURE_DEPENDS study/*/*.cpp)
 list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
 add_library(gs_study STATIC ${GS_STUDY_SOURCES})
 target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(gs_study PUBLIC gs_engine gs_theory Boost::program_options)
+target_link_libraries(gs_study PUBLIC gs_engine gs_theory gs_analysis Boost::program_options)
+if(MPI_C_FOUND)
+  target_link_libraries(gs_study PUBLIC MPI::MPI_C)
+  target_compile_definitions(gs_study PUBLIC GS_HAVE_MPI=1)
+endif()
 
 add_executable(study study/cli/main.cpp)
 target_link_libraries(study PRIVATE gs_study)
