@@ -93,7 +93,7 @@ TEST_CASE("scene_yaml: paper.yaml is the paper's system") {
     CHECK(s.drive.frequency == 10.0);
     CHECK(s.integrator.kind == IntegratorKind::gear6);
     CHECK_FALSE(s.integrator.dt_auto);
-    CHECK(s.integrator.dt == 2.0e-5);
+    CHECK(s.integrator.dt == 1.0e-5); // Gear-6 production dt (README "Numerical findings")
     CHECK(s.schedule.settle.gamma_n == 1.0e4);
     CHECK(s.schedule.settle.v_rest == 1.0);
     CHECK(s.schedule.settle.check_interval == 0.01);
@@ -119,7 +119,7 @@ TEST_CASE("scene_yaml: small.yaml is the small version") {
     CHECK(s.schedule.transient_cycles == 3);
     CHECK(s.schedule.averaged_cycles == 6);
     CHECK(s.integrator.kind == IntegratorKind::verlet);
-    CHECK(s.integrator.dt == 2.0e-5);
+    CHECK(s.integrator.dt == 1.0e-5); // Gear-6 production dt (README "Numerical findings")
     // Same physics as the paper's scene.
     const Scene paper = load_scene(scenes_dir + "paper.yaml");
     CHECK(s.material.y_eff == paper.material.y_eff);
