@@ -119,7 +119,7 @@ TEST_CASE("scene_yaml: small.yaml is the small version") {
     CHECK(s.schedule.transient_cycles == 3);
     CHECK(s.schedule.averaged_cycles == 6);
     CHECK(s.integrator.kind == IntegratorKind::verlet);
-    CHECK(s.integrator.dt == 1.0e-5); // Gear-6 production dt (README "Numerical findings")
+    CHECK(s.integrator.dt == 2.0e-5);
     // Same physics as the paper's scene.
     const Scene paper = load_scene(scenes_dir + "paper.yaml");
     CHECK(s.material.y_eff == paper.material.y_eff);
