@@ -26,6 +26,17 @@ double FlatWalls::distance(int side, double xc, double y) const {
     return ey >= 0 ? std::abs(ex) : std::sqrt(ex * ex + ey * ey);
 }
 
+namespace {
+
+/// Cell index of a scaled coordinate u in [0, n): clamped, NaN -> 0, no undefined conversion.
+int cell_coord(double u, int n) {
+    if (!(u >= 0)) return 0;
+    if (!(u < n)) return n - 1;
+    return static_cast<int>(u);
+}
+
+} // namespace
+
 void NeighborList::setup(const Geometry& g, double skin, const CoeffRecipe& recipe,
                          const FlatWalls& flat) {
     g_ = g;
@@ -101,9 +112,10 @@ void NeighborList::build(const Particles& p, double x_box) {
             over_.push_back(static_cast<Index>(k));
             continue;
         }
-        // Out-of-range coordinates are clamped to the edge cells; the guard reports escapes.
-        const int cx = std::clamp(static_cast<int>((xc - g_.x_lo) * inv), 0, nx_ - 1);
-        const int cy = std::clamp(static_cast<int>((p.y[k] - g_.y_lo) * inv), 0, ny_ - 1);
+        // Out-of-range (and NaN) coordinates go to the edge cells before the integer conversion,
+        // which would be undefined for them; the guard reports escapes and NaN.
+        const int cx = cell_coord((xc - g_.x_lo) * inv, nx_);
+        const int cy = cell_coord((p.y[k] - g_.y_lo) * inv, ny_);
         const int c = cy * nx_ + cx;
         cell_of_[k] = c;
         ++cell_start_[static_cast<std::size_t>(c) + 1];

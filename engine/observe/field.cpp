@@ -11,7 +11,8 @@ void DisplacementField::setup(double width, double height, double cell, int bloc
     width_ = width;
     nx_ = std::max(1, static_cast<int>(std::lround(width / cell)));
     cell_ = width / nx_;
-    ny_ = std::max(1, static_cast<int>(std::floor(height / cell_)));
+    // height/cell_ may land an ulp below a whole number (cell_ is width/nx, rounded): allow it.
+    ny_ = std::max(1, static_cast<int>(std::floor(height / cell_ * (1 + 1e-12))));
     height_ = ny_ * cell_;
     block_intervals_ = std::max(1, block_intervals);
     const auto nc = static_cast<std::size_t>(nx_ * ny_);

@@ -22,9 +22,10 @@ struct ContainerLayout {
     double x_flat_right = 0;
 };
 
-/// Bottom row spanning [0, width] between two corner particles (leftover length spread evenly
-/// over the joints, so gaps stay below (r_max)/row length), then columns of touching particles
-/// up both sides to `wall_height`.
+/// Bottom row spanning [0, width] between two corner particles, the leftover length (less than
+/// the diameter 2 r_max of the particle that no longer fitted) spread evenly over the J joints,
+/// so every gap is below 2 r_max / J; then columns of touching particles up both sides to
+/// `wall_height`.
 ContainerLayout build_container(const ContainerSpec& c, Rng& rng);
 
 } // namespace gs::engine

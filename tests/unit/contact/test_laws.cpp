@@ -1,0 +1,526 @@
+// Contact-law parts (engine/contact/laws.hpp) against hand values, the registry's law choice
+// (registry.hpp), and the force kernel (engine/run/forces.hpp) on hand-made two-body systems:
+// Newton's third law, normal and tangential components, the torque convention of physics.md
+// §1.4, gear rolling and co-rotation, wall particles, the flat walls, and the ledger rates.
+#include "engine/contact/laws.hpp"
+
+#include "engine/contact/registry.hpp"
+#include "engine/run/forces.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <variant>
+
+using namespace gs::engine;
+using namespace gs::engine::contact;
+
+namespace {
+
+constexpr double eps = 0x1p-52; // double machine epsilon
+constexpr double y_eff = 1e8;   // Y/(1-nu^2), dyn/cm^2 [P]
+constexpr double k_hertz = 2.0 / 3.0 * y_eff;
+constexpr double gamma_n = 1e3; // g/(cm s)
+constexpr double gamma_s = 1e3; // 1/s
+constexpr double mu = 0.5;
+
+// Kernel values vs hand values built from the same stored positions: the overlap
+// xi = R_i + R_j - d is computed from d (error ~ 1 ulp of d ~ 2e-16 d), which the cancellation
+// amplifies by d / xi <~ 40 here, and F ~ xi^{3/2} by another 1.5: relative errors <~ 1e-14.
+// 1e-12 keeps a factor ~100 margin and is still far below any modelling difference.
+constexpr double kernel_tol = 1e-12;
+
+bool close(double a, double b, double rel, double scale) {
+    return std::abs(a - b) <= rel * scale;
+}
+
+double sphere_mass(double r) {
+    return 2.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+CoeffRecipe recipe(bool wall_meff_grain = false) {
+    CoeffRecipe r;
+    r.k = k_hertz;
+    r.gamma_n = gamma_n;
+    r.gamma_s = gamma_s;
+    r.wall_meff_grain = wall_meff_grain;
+    r.overlap_fraction = 0.9;
+    return r;
+}
+
+void set_grain(Particles& p, Index k, double r) {
+    const auto u = static_cast<std::size_t>(k);
+    p.radius[u] = r;
+    p.mass[u] = sphere_mass(r);
+    p.inv_mass[u] = 1.0 / p.mass[u];
+    p.inv_inertia[u] = 1.0 / (0.4 * p.mass[u] * r * r);
+}
+
+void set_wall(Particles& p, Index k, double r) {
+    const auto u = static_cast<std::size_t>(k);
+    p.radius[u] = r;
+    p.mass[u] = sphere_mass(r); // nominal (for m_eff), inverse mass and inertia stay 0
+}
+
+// Particle 1 at (10, 10), particle 0 at distance R_0 + R_1 - xi0 in direction theta; particle 1
+// is a wall particle when `wall`. Lists built on a grid covering both.
+System two_body(double r0, double r1, double theta, double xi0, bool wall = false,
+                bool wall_meff_grain = false, FlatWalls flat = {}) {
+    System s;
+    s.p.resize(2, wall ? 1 : 2);
+    set_grain(s.p, 0, r0);
+    if (wall)
+        set_wall(s.p, 1, r1);
+    else
+        set_grain(s.p, 1, r1);
+    const double d = r0 + r1 - xi0;
+    s.p.x[1] = 10.0;
+    s.p.y[1] = 10.0;
+    s.p.x[0] = 10.0 + d * std::cos(theta);
+    s.p.y[0] = 10.0 + d * std::sin(theta);
+    s.recipe = recipe(wall_meff_grain);
+    s.mu = mu;
+    s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, s.recipe, flat);
+    s.nl.build(s.p, 0.0);
+    return s;
+}
+
+// Contact quantities from physics.md §1.3-1.4 written out directly (pow, hypot, min).
+struct Hand {
+    double nx, ny, tx, ty; // n from 1 to 0, t = z x n
+    double xi, xi_dot, g_t;
+    double f_el, f_n, f_t_mag, f_t; // f_t: signed force on 0 along t
+};
+
+Hand hand(const Particles& p, double mu_, bool damping, bool clamp, bool friction,
+          bool meff_grain = false) {
+    Hand h{};
+    const double dx = p.x[0] - p.x[1], dy = p.y[0] - p.y[1];
+    const double d = std::hypot(dx, dy);
+    h.nx = dx / d;
+    h.ny = dy / d;
+    h.tx = -h.ny;
+    h.ty = h.nx;
+    const double r0 = p.radius[0], r1 = p.radius[1];
+    h.xi = r0 + r1 - d;
+    const double dvx = p.vx[0] - p.vx[1], dvy = p.vy[0] - p.vy[1];
+    h.xi_dot = -(dvx * h.nx + dvy * h.ny);
+    const bool wall = p.ng == 1;
+    const double spin1 = wall ? 0.0 : p.omega[1] * r1; // wall particles do not rotate
+    h.g_t = dvx * h.tx + dvy * h.ty - (p.omega[0] * r0 + spin1);
+    const double reff = r0 * r1 / (r0 + r1);
+    const double m0 = p.mass[0], m1 = p.mass[1];
+    const double meff = meff_grain ? m0 : m0 * m1 / (m0 + m1);
+    h.f_el = std::sqrt(reff) * k_hertz * std::pow(h.xi, 1.5);
+    h.f_n = h.f_el + (damping ? std::sqrt(reff) * gamma_n * std::sqrt(h.xi) * h.xi_dot : 0.0);
+    if (clamp) h.f_n = std::max(h.f_n, 0.0);
+    h.f_t_mag = friction && h.f_n > 0 ? std::min(gamma_s * meff * std::abs(h.g_t), mu_ * h.f_n) : 0;
+    h.f_t = h.g_t > 0 ? -h.f_t_mag : (h.g_t < 0 ? h.f_t_mag : 0.0);
+    return h;
+}
+
+template <class Law>
+constexpr bool clamps() {
+    return std::is_same_v<typename Law::clamp, ClampZero>;
+}
+
+template <class Law>
+Hand hand_for(const System& s, bool meff_grain = false) {
+    return hand(s.p, s.mu, Law::damping::enabled, clamps<Law>(), Law::tangential::enabled,
+                meff_grain);
+}
+
+double sign(double v) {
+    return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
+}
+
+} // namespace
+
+TEST_CASE("contact: HertzElastic force is k sqrt(R_eff) xi^{3/2}", "[contact][laws]") {
+    // xi sqrt(xi) k: three roundings; pow: < 1 ulp. Relative difference < 2.5 eps < 1e-15.
+    const double k_r = k_hertz * std::sqrt(0.5);
+    for (const double xi : {1e-6, 1e-3, 0.05, 0.138, 0.3}) {
+        const double f = HertzElastic::force(k_r, xi, std::sqrt(xi));
+        CHECK(close(f, k_r * std::pow(xi, 1.5), 1e-15, f));
+    }
+    // Hand value: xi = 0.04 -> xi^{3/2} = 0.008 (exact decimal), F = 0.008 k_r.
+    CHECK(close(HertzElastic::force(k_r, 0.04, 0.2), 0.008 * k_r, 1e-15, 0.008 * k_r));
+}
+
+TEST_CASE("contact: HertzElastic energy is the integral of the force", "[contact][laws]") {
+    // E(xi) = int_0^xi F(s) ds; with s = u^2, ds = 2u du the integrand 2u F(u^2) = 2 k_r u^4 is
+    // smooth, and Simpson's rule with N intervals has the exact error (b - a) h^4 f''''/180 =
+    // U (U/N)^4 48 k_r / 180, i.e. a relative error (2/3)/N^4 = 6.7e-13 for N = 1000, plus
+    // summation roundoff <= N eps ~ 2e-13. Tolerance 2e-12.
+    const double k_r = k_hertz * std::sqrt(0.4);
+    for (const double xi : {1e-4, 0.02, 0.138, 0.25}) {
+        const int n = 1000;
+        const double U = std::sqrt(xi), h = U / n;
+        auto f = [&](double u) {
+            const double s = u * u;
+            return 2.0 * u * HertzElastic::force(k_r, s, std::sqrt(s));
+        };
+        double sum = f(0.0) + f(U);
+        for (int m = 1; m < n; ++m)
+            sum += (m % 2 ? 4.0 : 2.0) * f(m * h);
+        const double integral = sum * h / 3.0;
+        const double e = HertzElastic::energy(k_r, xi, std::sqrt(xi));
+        INFO("xi " << xi);
+        CHECK(close(e, integral, 2e-12, integral));
+        CHECK(close(e, 0.4 * k_r * std::pow(xi, 2.5), 2e-15, e)); // <= 7 roundings + pow
+    }
+}
+
+TEST_CASE("contact: damping parts and clamp policies", "[contact][laws]") {
+    const double g_r = gamma_n * std::sqrt(0.5);
+    // gamma_n sqrt(R_eff) sqrt(xi) xi_dot with xi = 0.01: sqrt(xi) = 0.1 exactly in decimal.
+    // Three roundings plus the representation error of 0.1 (5.6e-17 relative): < 4 eps.
+    CHECK(close(Viscoelastic::force(g_r, 0.1, 50.0), 5.0 * g_r, 4 * eps, 5.0 * g_r));
+    CHECK(Viscoelastic::force(g_r, 0.1, -50.0) == -Viscoelastic::force(g_r, 0.1, 50.0));
+    CHECK(Viscoelastic::enabled);
+    CHECK_FALSE(NoDamping::enabled);
+    CHECK(NoDamping::force(g_r, 0.1, 50.0) == 0.0);
+
+    CHECK(ClampZero::apply(-3.5) == 0.0);
+    CHECK(ClampZero::apply(0.0) == 0.0);
+    CHECK(ClampZero::apply(2.25) == 2.25);
+    CHECK(NoClamp::apply(-3.5) == -3.5);
+    CHECK(NoClamp::apply(2.25) == 2.25);
+
+    // The composed normal force: elastic + damping, then the clamp.
+    const PairCoeffs c{k_hertz * std::sqrt(0.5), g_r, 1.0, 1.0};
+    const double xi = 0.04, sxi = 0.2;
+    const double fel = HertzElastic::force(c.k_r, xi, sxi);
+    const double v_attr = -2.0 * fel / (g_r * sxi); // damping = -2 F_el: net -F_el
+    const double fd = Viscoelastic::force(g_r, sxi, 10.0);
+    CHECK(close(Visco::normal(c, xi, sxi, 10.0), fel + fd, 4 * eps, fel + fd));
+    CHECK(Visco::normal(c, xi, sxi, v_attr) == 0.0);
+    // -F_el as the difference of F_el and ~2 F_el, each with a few roundings: ~5 eps of F_el.
+    CHECK(close(ViscoNoClamp::normal(c, xi, sxi, v_attr), -fel, 16 * eps, fel));
+    CHECK(Elastic::normal(c, xi, sxi, v_attr) == fel); // no damping: xi_dot unused
+}
+
+TEST_CASE("contact: HaffWerner viscous branch, Coulomb cap, sign and F_N <= 0", "[contact][laws]") {
+    const double gs_m = 2000.0; // gamma_s m_eff, g/s
+    const double fn = 1.0e4;    // dyn: cap mu F_N = 5000 dyn
+    // Viscous below the cap: -gamma_s m_eff g_t (exact products of small integers).
+    CHECK(HaffWerner::force(gs_m, mu, fn, 1.5) == -3000.0);
+    CHECK(HaffWerner::force(gs_m, mu, fn, -1.5) == 3000.0);
+    // Capped: -sign(g_t) mu F_N.
+    CHECK(HaffWerner::force(gs_m, mu, fn, 4.0) == -5000.0);
+    CHECK(HaffWerner::force(gs_m, mu, fn, -400.0) == 5000.0);
+    CHECK(HaffWerner::force(gs_m, mu, fn, 2.5) == -5000.0); // exactly at the cap
+    CHECK(HaffWerner::force(gs_m, mu, fn, 0.0) == 0.0);
+    // No normal load, or an attractive one (NoClamp): no friction.
+    CHECK(HaffWerner::force(gs_m, mu, 0.0, 3.0) == 0.0);
+    CHECK(HaffWerner::force(gs_m, mu, -50.0, 3.0) == 0.0);
+    CHECK(HaffWerner::force(gs_m, mu, -50.0, -3.0) == 0.0);
+    CHECK(NoTangential::force(gs_m, mu, fn, 3.0) == 0.0);
+
+    STATIC_REQUIRE(HaffWerner::enabled);
+    STATIC_REQUIRE(HaffWerner::needs_rotation);
+    STATIC_REQUIRE_FALSE(NoTangential::enabled);
+    STATIC_REQUIRE_FALSE(NoTangential::needs_rotation);
+    STATIC_REQUIRE(ViscoHW::needs_rotation);
+    STATIC_REQUIRE(ElasticHW::needs_rotation);
+    STATIC_REQUIRE_FALSE(Visco::needs_rotation);
+    STATIC_REQUIRE_FALSE(Elastic::needs_rotation);
+}
+
+TEST_CASE("contact: select_law picks the instantiation for each scene combination",
+          "[contact][registry]") {
+    // (damping, clamp_zero, friction) -> law; without damping the clamp is irrelevant.
+    CHECK(std::holds_alternative<ViscoHW>(select_law(true, true, true)));
+    CHECK(std::holds_alternative<ViscoHWNoClamp>(select_law(true, false, true)));
+    CHECK(std::holds_alternative<Visco>(select_law(true, true, false)));
+    CHECK(std::holds_alternative<ViscoNoClamp>(select_law(true, false, false)));
+    CHECK(std::holds_alternative<ElasticHW>(select_law(false, true, true)));
+    CHECK(std::holds_alternative<ElasticHW>(select_law(false, false, true)));
+    CHECK(std::holds_alternative<Elastic>(select_law(false, true, false)));
+    CHECK(std::holds_alternative<Elastic>(select_law(false, false, false)));
+
+    CHECK(law_name(AnyLaw{ViscoHW{}}) == "hertz+viscoelastic+clamp0+haff_werner");
+    CHECK(law_name(AnyLaw{ViscoHWNoClamp{}}) == "hertz+viscoelastic+haff_werner");
+    CHECK(law_name(AnyLaw{Visco{}}) == "hertz+viscoelastic+clamp0");
+    CHECK(law_name(AnyLaw{ViscoNoClamp{}}) == "hertz+viscoelastic");
+    CHECK(law_name(AnyLaw{ElasticHW{}}) == "hertz+haff_werner");
+    CHECK(law_name(AnyLaw{Elastic{}}) == "hertz");
+}
+
+TEMPLATE_TEST_CASE("contact: kernel on two grains: Newton 3, components, torques, ledger",
+                   "[contact][kernel]", ViscoHW, ViscoHWNoClamp, Visco, ViscoNoClamp, ElasticHW,
+                   Elastic) {
+    using Law = TestType;
+    // R = 1 and 0.75, normal at 35 degrees, xi = 0.05; approaching at 20 cm/s with slip.
+    System s = two_body(1.0, 0.75, 35.0 * std::numbers::pi / 180.0, 0.05);
+    REQUIRE(s.nl.grain_pairs().size() == 1);
+    Particles& p = s.p;
+    const double n[2] = {std::cos(35.0 * std::numbers::pi / 180.0),
+                         std::sin(35.0 * std::numbers::pi / 180.0)};
+    const double t[2] = {-n[1], n[0]};
+    p.vx[0] = -12.0 * n[0] + 3.0 * t[0];
+    p.vy[0] = -12.0 * n[1] + 3.0 * t[1];
+    p.vx[1] = 8.0 * n[0] - 1.0 * t[0];
+    p.vy[1] = 8.0 * n[1] - 1.0 * t[1];
+    p.omega[0] = 2.0;
+    p.omega[1] = -1.0;
+    compute_forces<Law, true>(s, 0.0);
+    const Hand h = hand_for<Law>(s);
+    INFO("xi " << h.xi << ", xi_dot " << h.xi_dot << ", g_t " << h.g_t);
+    REQUIRE(h.f_n > 0);
+
+    // Newton 3: the kernel writes +f on i and -f on j, so the sums cancel exactly.
+    CHECK(p.fx[0] == -p.fx[1]);
+    CHECK(p.fy[0] == -p.fy[1]);
+    const double scale = h.f_n + h.f_t_mag;
+    const double fn_got = p.fx[0] * h.nx + p.fy[0] * h.ny;
+    const double ft_got = p.fx[0] * h.tx + p.fy[0] * h.ty;
+    CHECK(close(fn_got, h.f_n, kernel_tol, scale));
+    CHECK(close(ft_got, h.f_t, kernel_tol, scale));
+    if constexpr (Law::needs_rotation) {
+        // tau_i = +R_i sign(g_t) F_t, tau_j = +R_j sign(g_t) F_t (§1.4).
+        REQUIRE(h.f_t_mag > 0);
+        CHECK(close(p.tau[0], 1.0 * sign(h.g_t) * h.f_t_mag, kernel_tol, h.f_t_mag));
+        CHECK(close(p.tau[1], 0.75 * sign(h.g_t) * h.f_t_mag, kernel_tol, h.f_t_mag));
+    } else {
+        CHECK(p.tau[0] == 0.0);
+        CHECK(p.tau[1] == 0.0);
+    }
+    // Ledger rates: D_n = (F_N - F_el) xi_dot >= 0, D_t = -F_t g_t >= 0, elastic (2/5) F_el xi.
+    const double dn = (h.f_n - h.f_el) * h.xi_dot;
+    CHECK(s.rates.diss_normal >= 0);
+    CHECK(close(s.rates.diss_normal, dn, kernel_tol, h.f_el * std::abs(h.xi_dot)));
+    CHECK(s.rates.diss_tangential >= 0);
+    CHECK(close(s.rates.diss_tangential, -h.f_t * h.g_t, kernel_tol,
+                h.f_t_mag * std::abs(h.g_t) + 1e-300));
+    CHECK(close(s.rates.elastic, 0.4 * h.f_el * h.xi, kernel_tol, h.f_el * h.xi));
+    CHECK(s.rates.wall_power == 0.0);
+    CHECK_FALSE(s.overlap_flag);
+}
+
+TEST_CASE("contact: kernel: gear rolling feels no friction, co-rotation the full slip",
+          "[contact][kernel]") {
+    const double theta = -70.0 * std::numbers::pi / 180.0;
+    SECTION("gear-like rolling, omega_i R_i = -omega_j R_j, no translation") {
+        for (const auto& [r1, w0, w1] : {std::tuple{1.0, 2.0, -2.0}, std::tuple{0.75, 3.0, -4.0}}) {
+            System s = two_body(1.0, r1, theta, 0.05);
+            s.p.omega[0] = w0;
+            s.p.omega[1] = w1; // w0 * 1 + w1 * r1 == 0 exactly for these values
+            compute_forces<ViscoHW, true>(s, 0.0);
+            const Hand h = hand_for<ViscoHW>(s);
+            REQUIRE(h.g_t == 0.0);
+            CHECK(s.p.tau[0] == 0.0);
+            CHECK(s.p.tau[1] == 0.0);
+            CHECK(s.rates.diss_tangential == 0.0);
+            // Purely normal: the tangential component is roundoff of n (~1 ulp) times F_N.
+            CHECK(std::abs(s.p.fx[0] * h.tx + s.p.fy[0] * h.ty) <= 1e-14 * h.f_n);
+            CHECK(close(s.p.fx[0] * h.nx + s.p.fy[0] * h.ny, h.f_n, kernel_tol, h.f_n));
+        }
+    }
+    SECTION("co-rotating spheres: |F_t| = min(gamma_s m_eff |g_t|, mu F_N)") {
+        const double r1 = 0.75;
+        const double m0 = sphere_mass(1.0), m1 = sphere_mass(r1), meff = m0 * m1 / (m0 + m1);
+        // omega = 10: g_t = -17.5 cm/s, viscous (4.3e4 dyn < mu F_N = 2.4e5 dyn);
+        // omega = 200: g_t = -350 cm/s, capped.
+        for (const double w : {10.0, 200.0}) {
+            System s = two_body(1.0, r1, theta, 0.05);
+            s.p.omega[0] = s.p.omega[1] = w;
+            compute_forces<ViscoHW, true>(s, 0.0);
+            const Hand h = hand_for<ViscoHW>(s);
+            INFO("omega " << w << ", g_t " << h.g_t << ", F_N " << h.f_n);
+            CHECK(close(h.g_t, -w * (1.0 + r1), 4 * eps, w));
+            const double viscous = gamma_s * meff * std::abs(h.g_t), cap = mu * h.f_n;
+            CHECK((w == 10.0 ? viscous < cap : viscous > cap));
+            const double ft = s.p.fx[0] * h.tx + s.p.fy[0] * h.ty;
+            CHECK(close(std::abs(ft), std::min(viscous, cap), kernel_tol, h.f_n));
+            CHECK(ft > 0); // opposite to the slip g_t < 0
+            // Both torques oppose the common spin: tau = R sign(g_t) F_t < 0.
+            CHECK(close(s.p.tau[0], -1.0 * std::abs(ft), kernel_tol, h.f_n));
+            CHECK(close(s.p.tau[1], -r1 * std::abs(ft), kernel_tol, h.f_n));
+            // The forces reduce |g_t| (§1.4): d g_t/dt = -sign(g_t) F_t (1/m_i + 1/m_j +
+            // R_i^2/I_i + R_j^2/I_j).
+            const Particles& p = s.p;
+            const double dgt =
+                (p.fx[0] * p.inv_mass[0] - p.fx[1] * p.inv_mass[1]) * h.tx +
+                (p.fy[0] * p.inv_mass[0] - p.fy[1] * p.inv_mass[1]) * h.ty -
+                (p.tau[0] * p.inv_inertia[0] * 1.0 + p.tau[1] * p.inv_inertia[1] * r1);
+            const double rate =
+                p.inv_mass[0] + p.inv_mass[1] + 1.0 * p.inv_inertia[0] + r1 * r1 * p.inv_inertia[1];
+            CHECK(dgt > 0);
+            CHECK(close(dgt, std::abs(ft) * rate, kernel_tol, h.f_n * rate));
+        }
+    }
+}
+
+TEST_CASE("contact: kernel: attractive normal force is clamped or kept as the law says",
+          "[contact][kernel]") {
+    // Receding at 5000 cm/s with xi = 0.05: the dashpot term (-7.3e5 dyn) exceeds the elastic
+    // term (4.9e5 dyn), so the unclamped F_N is attractive.
+    auto receding = [] {
+        System s = two_body(1.0, 0.75, 0.3, 0.05);
+        s.p.vx[0] = 5000.0 * std::cos(0.3);
+        s.p.vy[0] = 5000.0 * std::sin(0.3);
+        s.p.omega[0] = 30.0; // slip, which must not produce friction without a normal load
+        return s;
+    };
+    SECTION("ClampZero: no force; D_n = -F_el xi_dot > 0") {
+        System s = receding();
+        compute_forces<ViscoHW, true>(s, 0.0);
+        const Hand h = hand_for<ViscoHW>(s);
+        REQUIRE(h.xi_dot < 0);
+        CHECK(s.p.fx[0] == 0.0);
+        CHECK(s.p.fy[0] == 0.0);
+        CHECK(s.p.tau[0] == 0.0);
+        CHECK(close(s.rates.diss_normal, -h.f_el * h.xi_dot, kernel_tol, -h.f_el * h.xi_dot));
+        CHECK(s.rates.diss_normal > 0);
+        CHECK(s.rates.diss_tangential == 0.0);
+    }
+    SECTION("NoClamp: attraction along -n, still dissipative, no friction") {
+        System s = receding();
+        compute_forces<ViscoHWNoClamp, true>(s, 0.0);
+        const Hand h = hand_for<ViscoHWNoClamp>(s);
+        REQUIRE(h.f_n < 0);
+        const double fn_got = s.p.fx[0] * h.nx + s.p.fy[0] * h.ny;
+        CHECK(close(fn_got, h.f_n, kernel_tol, h.f_el));
+        CHECK(std::abs(s.p.fx[0] * h.tx + s.p.fy[0] * h.ty) <= 1e-14 * h.f_el);
+        CHECK(s.p.tau[0] == 0.0);
+        CHECK(close(s.rates.diss_normal, (h.f_n - h.f_el) * h.xi_dot, kernel_tol,
+                    h.f_el * -h.xi_dot));
+        CHECK(s.rates.diss_normal > 0);
+    }
+}
+
+TEST_CASE("contact: kernel: separated pairs in the list and the overlap guard",
+          "[contact][kernel]") {
+    System s = two_body(1.0, 0.75, 1.0, -0.3); // 0.3 apart, within the 0.5 skin
+    REQUIRE(s.nl.grain_pairs().size() == 1);
+    s.p.vx[0] = -100.0;
+    compute_forces<ViscoHW, true>(s, 0.0);
+    CHECK(s.p.fx[0] == 0.0);
+    CHECK(s.p.fy[0] == 0.0);
+    CHECK(s.rates.elastic == 0.0);
+    CHECK_FALSE(s.overlap_flag);
+    // xi = 0.7 > xi_lim = 0.9 * 0.75 = 0.675 sets the flag.
+    System deep = two_body(1.0, 0.75, 1.0, 0.7);
+    compute_forces<Visco, false>(deep, 0.0);
+    CHECK(deep.overlap_flag);
+    System shallow = two_body(1.0, 0.75, 1.0, 0.65);
+    compute_forces<Visco, false>(shallow, 0.0);
+    CHECK_FALSE(shallow.overlap_flag);
+}
+
+TEST_CASE("contact: kernel: grain against a wall particle", "[contact][kernel][walls]") {
+    for (const bool meff_grain : {false, true}) {
+        System s = two_body(0.9, 1.2, 2.0, 0.08, true, meff_grain);
+        REQUIRE(s.nl.wall_pairs().size() == 1);
+        REQUIRE(s.nl.grain_pairs().size() == 0);
+        Particles& p = s.p;
+        // Relative velocity -30 n + 20 t, spin 4: g_t = 20 - 3.6 = 16.4 cm/s, viscous branch.
+        const double n[2] = {std::cos(2.0), std::sin(2.0)}, t[2] = {-n[1], n[0]};
+        p.vx[1] = -150.0; // the wall moves with the box
+        p.vx[0] = p.vx[1] - 30.0 * n[0] + 20.0 * t[0];
+        p.vy[0] = -30.0 * n[1] + 20.0 * t[1];
+        p.omega[0] = 4.0;
+        p.omega[1] = 77.0; // not read: wall particles do not spin
+        p.fx[1] = 111.0;   // sentinels: the kernel never writes wall particles
+        p.fy[1] = 222.0;
+        p.tau[1] = 333.0;
+        compute_forces<ViscoHW, true>(s, 0.0);
+        p.omega[1] = 0.0; // for the hand value (wall spin is zero by definition)
+        const Hand h = hand_for<ViscoHW>(s, meff_grain);
+        INFO("wall_meff_grain " << meff_grain << ", g_t " << h.g_t << ", F_t " << h.f_t);
+        REQUIRE(h.f_n > 0);
+        REQUIRE(h.f_t_mag > 0);
+        REQUIRE(h.f_t_mag < mu * h.f_n); // viscous branch: m_eff matters
+        const double scale = h.f_n + h.f_t_mag;
+        CHECK(close(p.fx[0] * h.nx + p.fy[0] * h.ny, h.f_n, kernel_tol, scale));
+        CHECK(close(p.fx[0] * h.tx + p.fy[0] * h.ty, h.f_t, kernel_tol, scale));
+        CHECK(close(p.tau[0], 0.9 * sign(h.g_t) * h.f_t_mag, kernel_tol, h.f_t_mag));
+        CHECK(p.fx[1] == 111.0);
+        CHECK(p.fy[1] == 222.0);
+        CHECK(p.tau[1] == 333.0);
+        // Power fed in by the wall: force on the grain times the wall velocity.
+        CHECK(close(s.rates.wall_power, p.fx[0] * p.vx[1] + p.fy[0] * p.vy[1], 4 * eps,
+                    std::abs(p.fx[0] * p.vx[1])));
+        CHECK(s.rates.diss_normal >= 0);
+        CHECK(close(s.rates.diss_tangential, -h.f_t * h.g_t, kernel_tol,
+                    h.f_t_mag * std::abs(h.g_t)));
+    }
+}
+
+TEST_CASE("contact: kernel: grain against the flat walls and their end points",
+          "[contact][kernel][walls]") {
+    FlatWalls flat;
+    flat.enabled = true;
+    flat.x_left = 1.0;
+    flat.x_right = 29.0;
+    flat.y_start_left = 10.0;
+    flat.y_start_right = 12.0;
+    const double R = 0.8, xi0 = 0.04;
+    // Drive phase with x_box = 2.92 cm, v_box = 172 cm/s (checks the container frame).
+    const double t_probe = 0.013;
+
+    struct Case {
+        const char* name;
+        double xc, y; // container frame
+        double nx, ny;
+        bool left;
+    };
+    const double a = -50.0 * std::numbers::pi / 180.0;
+    const Case cases[] = {
+        {"left half-line", 1.0 + R - xi0, 20.0, 1.0, 0.0, true},
+        {"right half-line", 29.0 - (R - xi0), 30.0, -1.0, 0.0, false},
+        {"left end point", 1.0 + (R - xi0) * std::cos(a), 10.0 + (R - xi0) * std::sin(a),
+         std::cos(a), std::sin(a), true},
+        {"right end point", 29.0 - (R - xi0) * std::cos(a), 12.0 + (R - xi0) * std::sin(a),
+         -std::cos(a), std::sin(a), false},
+    };
+    for (const Case& c : cases) {
+        INFO(c.name);
+        System s;
+        s.p.resize(1, 1);
+        set_grain(s.p, 0, R);
+        s.recipe = recipe();
+        s.mu = mu;
+        s.drive.amplitude = 4.0;
+        s.drive.omega = 2.0 * std::numbers::pi * 10.0;
+        s.drive.on = true;
+        const double xb = s.drive.x(t_probe), vb = s.drive.v(t_probe);
+        s.nl.setup({-2.0, 32.0, -2.0, 40.0, 3.3}, 0.5, s.recipe, flat);
+        Particles& p = s.p;
+        p.x[0] = c.xc + xb;
+        p.y[0] = c.y;
+        p.vx[0] = vb - 15.0 * c.nx + 6.0 * -c.ny; // approaching at 15 cm/s, sliding at 6 cm/s
+        p.vy[0] = -15.0 * c.ny + 6.0 * c.nx;
+        p.omega[0] = 2.0; // g_t = 6 - omega R = 4.4 cm/s
+        s.nl.build(p, xb);
+        REQUIRE((c.left ? s.nl.left_plane() : s.nl.right_plane()).i.size() == 1);
+        REQUIRE((c.left ? s.nl.right_plane() : s.nl.left_plane()).i.empty());
+        compute_forces<ViscoHW, true>(s, t_probe);
+
+        // Hand values from the stored position (R_eff = R, m_eff = m).
+        const double ex = p.x[0] - xb - (c.left ? 1.0 : 29.0);
+        const double ey = p.y[0] - (c.left ? 10.0 : 12.0);
+        const double gap = ey >= 0 ? std::abs(ex) : std::hypot(ex, ey);
+        const double xi = R - gap;
+        const double xi_dot = 15.0, g_t = 6.0 - 2.0 * R; // by construction of v
+        const double fel = k_hertz * std::sqrt(R) * std::pow(xi, 1.5);
+        const double fn = fel + gamma_n * std::sqrt(R) * std::sqrt(xi) * xi_dot;
+        const double ft_mag = std::min(gamma_s * sphere_mass(R) * g_t, mu * fn);
+        const double tx = -c.ny, ty = c.nx;
+        const double scale = fn + ft_mag;
+        // xi ~ 0.04 from a gap ~ 0.76: cancellation ~ 20 ulp, as for pairs.
+        CHECK(close(p.fx[0] * c.nx + p.fy[0] * c.ny, fn, kernel_tol, scale));
+        CHECK(close(p.fx[0] * tx + p.fy[0] * ty, -ft_mag, kernel_tol, scale)); // g_t > 0
+        CHECK(close(p.tau[0], R * ft_mag, kernel_tol, scale));
+        CHECK(close(s.rates.wall_power, p.fx[0] * vb, 4 * eps, std::abs(p.fx[0] * vb)));
+        CHECK(close(s.rates.diss_normal, (fn - fel) * xi_dot, kernel_tol, fel * xi_dot));
+        CHECK(close(s.rates.diss_tangential, ft_mag * g_t, kernel_tol, ft_mag * g_t));
+        CHECK(close(s.rates.elastic, 0.4 * fel * xi, kernel_tol, fel * xi));
+    }
+}

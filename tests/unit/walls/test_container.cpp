@@ -1,0 +1,153 @@
+// Wall-particle layout of the rough container (engine/walls/container.hpp, physics.md §1.1):
+// radii in range, bottom row gaps bounded by the construction, touching side columns on the
+// centre lines x = 0 and x = width, column tops, flat-wall positions, and seed determinism.
+#include "engine/walls/container.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using namespace gs::engine;
+
+namespace {
+
+struct Case {
+    double width, wall_height, r_min, r_max;
+};
+
+// The scenes' boxes (small.yaml, paper.yaml), a monodisperse one and a narrow radius range.
+constexpr Case cases[] = {
+    {30, 40, 0.6, 1.4}, {100, 120, 0.6, 1.4}, {25, 30, 1.0, 1.0}, {50, 20, 0.9, 1.1}};
+
+ContainerSpec spec(const Case& c) {
+    ContainerSpec s;
+    s.width = c.width;
+    s.wall_height = c.wall_height;
+    s.wall_radii.min = c.r_min;
+    s.wall_radii.max = c.r_max;
+    return s;
+}
+
+ContainerLayout layout(const Case& c, std::uint64_t seed) {
+    Rng rng(seed);
+    return build_container(spec(c), rng);
+}
+
+// Particles whose centres satisfy pred, sorted by `key`.
+template <class Pred, class Key>
+std::vector<WallParticle> select(const ContainerLayout& l, Pred pred, Key key) {
+    std::vector<WallParticle> out;
+    for (const WallParticle& w : l.particles)
+        if (pred(w)) out.push_back(w);
+    std::sort(out.begin(), out.end(),
+              [&](const WallParticle& a, const WallParticle& b) { return key(a) < key(b); });
+    return out;
+}
+
+// Positions are sums of at most ~100 terms of size <= 3 cm below 120 cm; each rounding is at
+// most 120 * 2^-53 ~ 1.4e-14 cm, so accumulated errors stay below ~1.4e-12 cm. Lengths compared
+// with this absolute tolerance.
+constexpr double len_tol = 1e-11;
+
+} // namespace
+
+TEST_CASE("container: radii lie in the wall radius range", "[container][walls]") {
+    for (const Case& c : cases) {
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+            const ContainerLayout l = layout(c, seed);
+            REQUIRE(l.particles.size() > 10);
+            for (const WallParticle& w : l.particles) {
+                CHECK(w.r >= c.r_min);
+                CHECK(w.r <= c.r_max);
+            }
+        }
+    }
+}
+
+TEST_CASE("container: bottom row spans [0, width] with equal gaps below the construction bound",
+          "[container][walls]") {
+    // Construction: a chain of touching particles from (0, 0) stops when the next draw r would
+    // overshoot, i.e. when the leftover length between the chain and the right corner particle is
+    // < 2 r <= 2 r_max. The leftover is shared equally by the J joints of the row (J + 1
+    // particles), so every gap is in [0, 2 r_max / J). Since each particle is at most 2 r_max wide,
+    // J > (width - 2 r_max) / (2 r_max), hence also gap < 4 r_max^2 / (width - 2 r_max).
+    for (const Case& c : cases) {
+        for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {
+            const ContainerLayout l = layout(c, seed);
+            const auto row = select(
+                l, [](const WallParticle& w) { return w.y == 0.0; },
+                [](const WallParticle& w) { return w.x; });
+            INFO("width " << c.width << ", seed " << seed << ", " << row.size() << " in the row");
+            REQUIRE(row.size() >= 3);
+            CHECK(row.front().x == 0.0);
+            CHECK(row.back().x == c.width);
+            const double joints = static_cast<double>(row.size() - 1);
+            const double bound = 2.0 * c.r_max / joints;
+            const double loose = 4.0 * c.r_max * c.r_max / (c.width - 2.0 * c.r_max);
+            std::vector<double> gaps;
+            for (std::size_t k = 0; k + 1 < row.size(); ++k)
+                gaps.push_back(row[k + 1].x - row[k].x - row[k].r - row[k + 1].r);
+            const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
+            CHECK(*lo >= -len_tol);          // touching or apart, never overlapping
+            CHECK(*hi - *lo <= 2 * len_tol); // the leftover is spread evenly
+            CHECK(*hi < bound + len_tol);
+            CHECK(*hi < loose);
+        }
+    }
+}
+
+TEST_CASE("container: side columns touch exactly on x = 0 and x = width, tops near wall_height",
+          "[container][walls]") {
+    for (const Case& c : cases) {
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+            const ContainerLayout l = layout(c, seed);
+            INFO("width " << c.width << ", seed " << seed);
+            // Every particle is on the bottom row or on one of the two centre lines.
+            for (const WallParticle& w : l.particles)
+                CHECK((w.y == 0.0 || w.x == 0.0 || w.x == c.width));
+            for (int side = 0; side < 2; ++side) {
+                const double xw = side == 0 ? 0.0 : c.width;
+                const auto col = select(
+                    l, [&](const WallParticle& w) { return w.x == xw; },
+                    [](const WallParticle& w) { return w.y; });
+                // The corner particle of the bottom row is the column's foot.
+                REQUIRE(col.size() >= 2);
+                CHECK(col.front().y == 0.0);
+                for (std::size_t k = 0; k + 1 < col.size(); ++k) {
+                    // Each centre is the previous one plus r1 + r2: one rounding per step, so
+                    // the relative error is <= a few 2^-53 ~ 1e-16 (1e-12 is generous).
+                    const double d = col[k + 1].y - col[k].y, rs = col[k].r + col[k + 1].r;
+                    CHECK(std::abs(d - rs) <= 1e-12 * rs);
+                }
+                const WallParticle& top = col.back();
+                const double y_top = side == 0 ? l.y_top_left : l.y_top_right;
+                CHECK(y_top == top.y + top.r);
+                CHECK(top.y <= c.wall_height); // centres stop at wall_height
+                CHECK(y_top <= c.wall_height + c.r_max);
+                CHECK(y_top > c.wall_height - c.r_max); // the rejected next particle overshot
+            }
+            // Flat walls: the mean wall radius inside the centre lines.
+            const double rmean = 0.5 * (c.r_min + c.r_max);
+            CHECK(l.x_flat_left == rmean);
+            CHECK(l.x_flat_right == c.width - rmean);
+        }
+    }
+}
+
+TEST_CASE("container: the layout is a function of the seed", "[container][walls]") {
+    const Case c = cases[0];
+    auto same = [](const ContainerLayout& a, const ContainerLayout& b) {
+        if (a.particles.size() != b.particles.size()) return false;
+        for (std::size_t k = 0; k < a.particles.size(); ++k) {
+            const WallParticle &p = a.particles[k], &q = b.particles[k];
+            if (p.x != q.x || p.y != q.y || p.r != q.r) return false;
+        }
+        return a.y_top_left == b.y_top_left && a.y_top_right == b.y_top_right;
+    };
+    CHECK(same(layout(c, 5), layout(c, 5)));
+    CHECK_FALSE(same(layout(c, 5), layout(c, 6)));
+    CHECK_FALSE(same(layout(c, 1), layout(c, 2)));
+}
