@@ -55,7 +55,7 @@ file(GLOB GS_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*/*.cpp)
 add_library(gs_engine STATIC ${GS_ENGINE_SOURCES})
 target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
                                             ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gs_engine PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
+target_link_libraries(gs_engine PUBLIC gs_theory Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
 target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
