@@ -1,0 +1,234 @@
+// `study analyze` and `study eta` (see commands.hpp; docs/analysis.md).
+#include "analysis/cli/commands.hpp"
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/cli/options.hpp"
+#include "analysis/eta/eta_table.hpp"
+#include "analysis/report/pipeline.hpp"
+#include "engine/core/errors.hpp"
+
+namespace gs::analysis {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+po::variables_map parse(int argc, char** argv, const po::options_description& opts,
+                        const po::positional_options_description& pos, const char* cmd) {
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+        if (!vm.count("help")) po::notify(vm);
+    } catch (const po::error& e) {
+        throw InputError(std::string(e.what()) + " (see 'study " + cmd + " --help')");
+    }
+    return vm;
+}
+
+const char* kAnalyzeMore = R"(
+Reads DIR/runs/*/run.h5 (complete runs only; failed, partial and foreign files are listed as
+left out) and DIR/sweep.yaml's optional `analysis:` block; flags override that block. Writes
+DIR/analysis/ (or --out): runs.csv, left_out.csv, surface.csv, profiles.csv, profiles_mean.csv,
+fields_mean.csv, rolls.csv, transitions.json, eta.csv, report.md, and the figures fig1_fields,
+fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside). Without gnuplot
+(or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
+Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
+Details: docs/analysis.md.
+)";
+
+} // namespace
+
+int analyze_command(int argc, char** argv) {
+    double cell = 0, bulk_x = 0, surface_x = 0, col_w = 0, bottom = 0, band = 0, frac = 0, sig = 0,
+           kw = 0, kc = 0, psi_t = 0, psi_k = 0;
+    int boot = 0, min_cells = 0;
+    std::uint64_t boot_seed = 0;
+    std::string kernel, colour, prun, sweep, out, dir;
+    po::options_description opts("study analyze [DIR] [options]");
+    opts.add_options()("help,h", "show this help")(
+        "dir", po::value<std::string>(&dir)->default_value("results/damping"), "study folder")(
+        "out,o", po::value<std::string>(&out), "output folder (default DIR/analysis)")(
+        "cell", po::value<double>(&cell),
+        "cell size in cm: a whole multiple of the stored cell (binning) or the kernel grid")(
+        "bulk-x", po::value<double>(&bulk_x), "bulk-roll column x, cm (default 0.1 width)")(
+        "surface-x", po::value<double>(&surface_x),
+        "surface-roll column x, cm (default 0.3 width)")("column-width", po::value<double>(&col_w),
+                                                         "column width, cm (default 2)")(
+        "bottom", po::value<double>(&bottom), "bottom layer excluded, cm (default 6)")(
+        "surface-band", po::value<double>(&band), "top band depth, cm (default 4)")(
+        "surface-fraction", po::value<double>(&frac),
+        "surface: area fraction below this fraction of its bulk value (default 0.5)")(
+        "significance", po::value<double>(&sig), "standard errors for presence (default 2)")(
+        "bootstrap", po::value<int>(&boot), "bootstrap resamples (default 1000)")(
+        "bootstrap-seed", po::value<std::uint64_t>(&boot_seed), "bootstrap seed (default 1)")(
+        "kernel", po::value<std::string>(&kernel),
+        "binning (default) | gaussian | lucy (needs particle frames)")(
+        "kernel-width", po::value<double>(&kw), "cm: Gaussian sigma (default 1) or Lucy support h")(
+        "kernel-cutoff", po::value<double>(&kc),
+        "cm: Gaussian cutoff (default 3)")("psi-threshold", po::value<double>(&psi_t),
+                                           "pattern cells: fraction of max |psi| (default 0.2)")(
+        "psi-min-cells", po::value<int>(&min_cells), "pattern cells: minimum size (default 3)")(
+        "psi-significance", po::value<double>(&psi_k),
+        "pattern cells: standard errors of the extremum (default 3)")(
+        "no-figures", "write data and scripts only, no PNGs")(
+        "particles-colour", po::value<std::string>(&colour), "radius (default) | speed")(
+        "particles-run", po::value<std::string>(&prun), "run id for the particle picture")(
+        "sweep", po::value<std::string>(&sweep),
+        "expected sweep name (default: sweep.yaml's name, else the most common)")(
+        "quiet,q", "no progress output");
+    po::positional_options_description pos;
+    pos.add("dir", 1);
+    const po::variables_map vm = parse(argc, argv, opts, pos, "analyze");
+    if (vm.count("help")) {
+        std::cout << opts << kAnalyzeMore;
+        return 0;
+    }
+
+    AnalysisOptions o;
+    const fs::path sweep_file = fs::path(dir) / "sweep.yaml";
+    if (fs::exists(sweep_file)) {
+        std::ifstream in(sweep_file);
+        std::ostringstream text;
+        text << in.rdbuf();
+        apply_analysis_block(o, text.str(), sweep_file.string());
+    }
+    auto flag = [&](const char* name, const char* key, auto& target, const auto& value) {
+        if (!vm.count(name)) return;
+        target = value;
+        o.source[key] = "flag";
+    };
+    flag("cell", "cell", o.cell, cell);
+    flag("bulk-x", "columns.bulk_x", o.bulk_x, bulk_x);
+    flag("surface-x", "columns.surface_x", o.surface_x, surface_x);
+    flag("column-width", "columns.width", o.column_width, col_w);
+    flag("bottom", "bottom", o.bottom, bottom);
+    flag("surface-band", "surface.band", o.surface_band, band);
+    flag("surface-fraction", "surface.fraction", o.surface_fraction, frac);
+    flag("significance", "significance", o.significance, sig);
+    flag("bootstrap", "bootstrap.count", o.bootstrap, boot);
+    flag("bootstrap-seed", "bootstrap.seed", o.bootstrap_seed, boot_seed);
+    if (vm.count("kernel")) {
+        o.kernel.type = parse_kernel_type(kernel);
+        o.source["kernel.type"] = "flag";
+    }
+    flag("kernel-width", "kernel.width", o.kernel.width, kw);
+    flag("kernel-cutoff", "kernel.cutoff", o.kernel.cutoff, kc);
+    flag("psi-threshold", "pattern.threshold", o.psi_threshold, psi_t);
+    flag("psi-min-cells", "pattern.min_cells", o.psi_min_cells, min_cells);
+    flag("psi-significance", "pattern.significance", o.psi_significance, psi_k);
+    if (vm.count("no-figures")) {
+        o.figures = false;
+        o.source["figures"] = "flag";
+    }
+    flag("particles-colour", "particles.colour", o.particles_colour, colour);
+    flag("particles-run", "particles.run", o.particles_run, prun);
+    if (vm.count("sweep")) o.sweep = sweep;
+    if (vm.count("out")) o.out = out;
+
+    const bool quiet = vm.count("quiet") > 0;
+    const AnalysisResults r = run_analysis(dir, o, quiet ? nullptr : &std::cout);
+    if (!quiet) {
+        for (const Transition& t : r.transitions) {
+            std::printf("%-16s %-32s ", t.key.c_str(), t.name.c_str());
+            if (t.status == "located")
+                std::printf("%.4g  (16-84 %%: %.4g .. %.4g; total %.4g .. %.4g)\n", t.estimate,
+                            t.q16, t.q84, t.total_lo, t.total_hi);
+            else if (t.status == "absent")
+                std::printf("absent in [%.4g, %.4g]\n", t.range_min, t.range_max);
+            else
+                std::printf("%s\n", t.status.c_str());
+        }
+        std::printf("report: %s\n", (fs::path(r.out_dir) / "report.md").string().c_str());
+    }
+    if (r.figure_errors > 0) {
+        std::fprintf(stderr, "study analyze: %d figure(s) failed: %s\n", r.figure_errors,
+                     r.figures_note.c_str());
+        return 1;
+    }
+    return 0;
+}
+
+int eta_command(int argc, char** argv) {
+    std::vector<double> gammas;
+    double r1 = 1.0, r2 = -1, v = 2.0 * std::numbers::pi * 10.0 * 4.0;
+    EtaSetup st;
+    std::string integ;
+    po::options_description opts("study eta [options]");
+    opts.add_options()("help,h", "show this help")(
+        "gamma-n", po::value<std::vector<double>>(&gammas)->multitoken(),
+        "normal damping values, g/(cm s) (default 10000 2000 1000 200 50)")(
+        "r1", po::value<double>(&r1)->default_value(1.0), "radius of sphere 1, cm")(
+        "r2", po::value<double>(&r2), "radius of sphere 2 (or the wall particle), cm; default r1")(
+        "v", po::value<double>(&v)->default_value(v, "251.327 (2 pi f A of the paper)"),
+        "approach speed, cm/s")("wall", "sphere 2 is an immovable wall particle")(
+        "y-eff", po::value<double>(&st.y_eff)->default_value(1e8), "Y/(1-nu^2), dyn/cm^2")(
+        "density", po::value<double>(&st.density)->default_value(2.0),
+        "g/cm^3")("integrator", po::value<std::string>(&integ)->default_value("gear6"),
+                  "engine integrator: gear6 | verlet")(
+        "dt", po::value<double>(&st.dt)->default_value(2e-5),
+        "engine time step, s")("no-clamp", "keep the attractive normal force")(
+        "no-engine", "skip the engine collision")("csv", "print CSV (the columns of eta.csv)");
+    po::positional_options_description pos;
+    const po::variables_map vm = parse(argc, argv, opts, pos, "eta");
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nRelative energy loss eta = 1 - eps^2 of a head-on collision of spheres "
+                     "(m = rho 4/3 pi R^3):\nthe paper's formula (physics.md §2.3), the Pade "
+                     "(§2.2), the exact ODE (GSL odeiv2, §2.5)\nand the engine's own collision "
+                     "(as `study collide`).\n";
+        return 0;
+    }
+    if (gammas.empty()) gammas = {1e4, 2e3, 1e3, 2e2, 50};
+    if (!vm.count("r2")) r2 = r1;
+    for (const auto& [name, x] : {std::pair{"r1", r1},
+                                  {"r2", r2},
+                                  {"v", v},
+                                  {"dt", st.dt},
+                                  {"y-eff", st.y_eff},
+                                  {"density", st.density}})
+        if (!(x > 0) || !std::isfinite(x))
+            throw InputError(std::string("study eta: --") + name + " must be > 0");
+    for (double g : gammas)
+        if (!(g >= 0) || !std::isfinite(g))
+            throw InputError("study eta: --gamma-n values must be >= 0");
+    if (integ != "gear6" && integ != "verlet")
+        throw InputError("study eta: --integrator: expected gear6 or verlet, got '" + integ + "'");
+    st.integrator =
+        integ == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
+    st.v = v;
+    st.clamp = vm.count("no-clamp") == 0;
+    st.engine = vm.count("no-engine") == 0;
+    const bool wall = vm.count("wall") > 0;
+    std::vector<EtaRow> rows;
+    for (double g : gammas)
+        rows.push_back(eta_row(st, g, r1, r2, wall));
+    if (vm.count("csv")) {
+        std::printf("%s\n", eta_csv_header().c_str());
+        for (const EtaRow& e : rows)
+            std::printf("%s\n", eta_csv_row(e).c_str());
+        return 0;
+    }
+    std::printf("head-on %s, R1 = %g cm, R2 = %g cm, v = %g cm/s, Y/(1-nu^2) = %g, rho = %g, "
+                "%s; engine %s dt = %g s\n",
+                wall ? "sphere vs wall particle" : "pair of spheres", r1, r2, v, st.y_eff,
+                st.density, st.clamp ? "clamped" : "unclamped", integ.c_str(), st.dt);
+    std::printf("%10s %8s %10s %10s %10s %10s %10s %10s\n", "gamma_n", "v*", "eta_paper",
+                "eta_pade", "eta_exact", "eta_engine", "eps_exact", "eps_engine");
+    for (const EtaRow& e : rows)
+        std::printf("%10.5g %8.4f %10.5f %10.5f %10.5f %10.5f %10.6f %10.6f\n", e.gamma_n, e.vstar,
+                    e.eta_paper, e.eta_pade, e.eta_exact, e.eta_engine, e.eps_exact, e.eps_engine);
+    return 0;
+}
+
+} // namespace gs::analysis

@@ -1,0 +1,220 @@
+// Analysis options: sweep-file block, resolution and listing (see options.hpp).
+#include "analysis/cli/options.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "engine/core/errors.hpp"
+
+namespace gs::analysis {
+
+namespace {
+
+std::string fmt(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+std::string where(const std::string& source, const YAML::Node& n) {
+    const YAML::Mark m = n.Mark();
+    return m.line >= 0 ? source + ":" + std::to_string(m.line + 1) : source;
+}
+
+double as_number(const YAML::Node& n, const std::string& key, const std::string& src) {
+    try {
+        if (n.IsScalar() && n.Tag() != "!") return n.as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    throw InputError(where(src, n) + ": key '" + key + "': expected a number, got '" +
+                     (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+}
+
+long as_integer(const YAML::Node& n, const std::string& key, const std::string& src) {
+    const double v = as_number(n, key, src);
+    if (v != std::floor(v) || std::abs(v) > 9e15)
+        throw InputError(where(src, n) + ": key '" + key + "': expected an integer, got '" +
+                         n.Scalar() + "'");
+    return static_cast<long>(v);
+}
+
+bool as_bool(const YAML::Node& n, const std::string& key, const std::string& src) {
+    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false"))
+        return n.Scalar() == "true";
+    throw InputError(where(src, n) + ": key '" + key + "': expected true or false, got '" +
+                     (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+}
+
+std::string as_string(const YAML::Node& n, const std::string& key, const std::string& src) {
+    if (n.IsScalar()) return n.Scalar();
+    throw InputError(where(src, n) + ": key '" + key + "': expected a string");
+}
+
+using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std::string& key,
+                                  const std::string& src)>;
+
+/// Dotted key (below `analysis.`) -> setter. The option name recorded in `source` is the key.
+const std::map<std::string, Setter>& setters() {
+    static const std::map<std::string, Setter> t = {
+        {"cell", [](auto& o, auto& n, auto& k, auto& s) { o.cell = as_number(n, k, s); }},
+        {"columns.bulk_x",
+         [](auto& o, auto& n, auto& k, auto& s) { o.bulk_x = as_number(n, k, s); }},
+        {"columns.surface_x",
+         [](auto& o, auto& n, auto& k, auto& s) { o.surface_x = as_number(n, k, s); }},
+        {"columns.width",
+         [](auto& o, auto& n, auto& k, auto& s) { o.column_width = as_number(n, k, s); }},
+        {"bottom", [](auto& o, auto& n, auto& k, auto& s) { o.bottom = as_number(n, k, s); }},
+        {"surface.band",
+         [](auto& o, auto& n, auto& k, auto& s) { o.surface_band = as_number(n, k, s); }},
+        {"surface.fraction",
+         [](auto& o, auto& n, auto& k, auto& s) { o.surface_fraction = as_number(n, k, s); }},
+        {"significance",
+         [](auto& o, auto& n, auto& k, auto& s) { o.significance = as_number(n, k, s); }},
+        {"bootstrap.count", [](auto& o, auto& n, auto& k,
+                               auto& s) { o.bootstrap = static_cast<int>(as_integer(n, k, s)); }},
+        {"bootstrap.seed",
+         [](auto& o, auto& n, auto& k, auto& s) {
+             const long v = as_integer(n, k, s);
+             if (v < 0)
+                 throw InputError(where(s, n) + ": key '" + k + "': expected an integer >= 0");
+             o.bootstrap_seed = static_cast<std::uint64_t>(v);
+         }},
+        {"kernel.type",
+         [](auto& o, auto& n, auto& k, auto& s) {
+             try {
+                 o.kernel.type = parse_kernel_type(as_string(n, k, s));
+             } catch (const InputError& e) {
+                 throw InputError(where(s, n) + ": key '" + k + "': " + e.what());
+             }
+         }},
+        {"kernel.width",
+         [](auto& o, auto& n, auto& k, auto& s) { o.kernel.width = as_number(n, k, s); }},
+        {"kernel.cutoff",
+         [](auto& o, auto& n, auto& k, auto& s) { o.kernel.cutoff = as_number(n, k, s); }},
+        {"pattern.threshold",
+         [](auto& o, auto& n, auto& k, auto& s) { o.psi_threshold = as_number(n, k, s); }},
+        {"pattern.min_cells",
+         [](auto& o, auto& n, auto& k,
+            auto& s) { o.psi_min_cells = static_cast<int>(as_integer(n, k, s)); }},
+        {"pattern.significance",
+         [](auto& o, auto& n, auto& k, auto& s) { o.psi_significance = as_number(n, k, s); }},
+        {"figures", [](auto& o, auto& n, auto& k, auto& s) { o.figures = as_bool(n, k, s); }},
+        {"particles.colour",
+         [](auto& o, auto& n, auto& k, auto& s) { o.particles_colour = as_string(n, k, s); }},
+        {"particles.run",
+         [](auto& o, auto& n, auto& k, auto& s) { o.particles_run = as_string(n, k, s); }},
+        {"fig1.base", [](auto& o, auto& n, auto& k, auto& s) { o.fig1_base = as_number(n, k, s); }},
+        {"fig1.count", [](auto& o, auto& n, auto& k, auto& s) {
+             o.fig1_count = static_cast<int>(as_integer(n, k, s));
+         }}};
+    return t;
+}
+
+void walk(AnalysisOptions& o, const YAML::Node& node, const std::string& prefix,
+          const std::string& src) {
+    for (const auto& kv : node) {
+        const std::string name = kv.first.as<std::string>();
+        const std::string key = prefix.empty() ? name : prefix + "." + name;
+        const YAML::Node& v = kv.second;
+        if (v.IsMap()) {
+            bool known_prefix = false;
+            for (const auto& [k, f] : setters())
+                if (k.rfind(key + ".", 0) == 0) known_prefix = true;
+            if (!known_prefix)
+                throw InputError(where(src, kv.first) + ": key 'analysis." + key +
+                                 "': unknown key");
+            walk(o, v, key, src);
+            continue;
+        }
+        const auto it = setters().find(key);
+        if (it == setters().end())
+            throw InputError(where(src, kv.first) + ": key 'analysis." + key + "': unknown key");
+        it->second(o, v, "analysis." + key, src);
+        o.source[key] = where(src, v);
+    }
+}
+
+void check(bool ok, const std::string& what) {
+    if (!ok) throw InputError("analysis option " + what);
+}
+
+} // namespace
+
+void apply_analysis_block(AnalysisOptions& o, const std::string& text, const std::string& src) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(src + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    if (!root.IsMap() || !root["analysis"]) return;
+    const YAML::Node a = root["analysis"];
+    if (a.IsNull()) return;
+    if (!a.IsMap()) throw InputError(where(src, a) + ": key 'analysis': expected a map");
+    walk(o, a, "", src);
+}
+
+void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
+    const double w = s.container.width;
+    if (o.bulk_x < 0) o.bulk_x = 0.1 * w;
+    if (o.surface_x < 0) o.surface_x = 0.3 * w;
+    if (o.kernel.type == KernelType::lucy) o.kernel.cutoff = o.kernel.width;
+    check(o.bulk_x > 0 && o.bulk_x < w, "columns.bulk_x: expected 0 < x < width (" + fmt(w) + ")");
+    check(o.surface_x > 0 && o.surface_x < w,
+          "columns.surface_x: expected 0 < x < width (" + fmt(w) + ")");
+    check(o.column_width >= 0 && o.column_width < w, "columns.width: expected 0 <= width < box");
+    check(o.cell >= 0, "cell: expected >= 0");
+    check(o.bottom >= 0, "bottom: expected >= 0");
+    check(o.surface_band > 0, "surface.band: expected > 0");
+    check(o.surface_fraction > 0 && o.surface_fraction < 1, "surface.fraction: expected in (0, 1)");
+    check(o.significance >= 0, "significance: expected >= 0");
+    check(o.bootstrap >= 0 && o.bootstrap <= 1000000, "bootstrap.count: expected 0 .. 1e6");
+    check(o.kernel.width > 0, "kernel.width: expected > 0");
+    check(o.kernel.cutoff > 0, "kernel.cutoff: expected > 0");
+    check(o.psi_threshold >= 0 && o.psi_threshold < 1, "pattern.threshold: expected in [0, 1)");
+    check(o.psi_min_cells >= 1, "pattern.min_cells: expected >= 1");
+    check(o.psi_significance >= 0, "pattern.significance: expected >= 0");
+    check(o.particles_colour == "radius" || o.particles_colour == "speed",
+          "particles.colour: expected radius or speed, got '" + o.particles_colour + "'");
+    check(o.fig1_base > 0, "fig1.base: expected > 0");
+    check(o.fig1_count >= 0 && o.fig1_count <= 30, "fig1.count: expected 0 .. 30");
+}
+
+std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptions& o) {
+    return {{"cell", o.cell > 0 ? fmt(o.cell) : "stored"},
+            {"columns.bulk_x", fmt(o.bulk_x)},
+            {"columns.surface_x", fmt(o.surface_x)},
+            {"columns.width", fmt(o.column_width)},
+            {"bottom", fmt(o.bottom)},
+            {"surface.band", fmt(o.surface_band)},
+            {"surface.fraction", fmt(o.surface_fraction)},
+            {"significance", fmt(o.significance)},
+            {"bootstrap.count", std::to_string(o.bootstrap)},
+            {"bootstrap.seed", std::to_string(o.bootstrap_seed)},
+            {"kernel.type", kernel_type_name(o.kernel.type)},
+            {"kernel.width", fmt(o.kernel.width)},
+            {"kernel.cutoff", fmt(o.kernel.cutoff)},
+            {"pattern.threshold", fmt(o.psi_threshold)},
+            {"pattern.min_cells", std::to_string(o.psi_min_cells)},
+            {"pattern.significance", fmt(o.psi_significance)},
+            {"figures", o.figures ? "true" : "false"},
+            {"particles.colour", o.particles_colour},
+            {"particles.run", o.particles_run.empty() ? "auto" : o.particles_run},
+            {"fig1.base", fmt(o.fig1_base)},
+            {"fig1.count", std::to_string(o.fig1_count)}};
+}
+
+std::string option_line(const AnalysisOptions& o) {
+    std::string s;
+    for (const auto& [k, v] : option_list(o)) {
+        const auto it = o.source.find(k);
+        s += (s.empty() ? "" : "; ") + k + "=" + v +
+             (it != o.source.end() ? " (" + it->second + ")" : "");
+    }
+    return s;
+}
+
+} // namespace gs::analysis

@@ -1,0 +1,340 @@
+// Study-folder discovery and run-file loading (see runs.hpp).
+#include "analysis/fields/runs.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "engine/core/errors.hpp"
+#include "engine/io/h5file.hpp"
+#include "engine/scene/scene_yaml.hpp"
+
+namespace gs::analysis {
+
+namespace fs = std::filesystem;
+using engine::io::RunFileReader;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string attr_or(const RunFileReader& r, const std::string& obj, const std::string& name,
+                    const std::string& fallback = "") {
+    if (!r.has_attr(obj, name)) return fallback;
+    try {
+        return r.attr_string(obj, name);
+    } catch (const std::exception&) {
+        return fallback;
+    }
+}
+
+/// Canonical scene text with gamma_n and seed neutralised: runs of one study differ only there.
+std::string base_form(engine::Scene s) {
+    s.material.gamma_n = 0;
+    s.seed = 0;
+    return engine::to_canonical_yaml(s);
+}
+
+/// Lines of a that differ from b (canonical forms have the same key order), trimmed.
+std::string differing_keys(const std::string& a, const std::string& b) {
+    std::istringstream sa(a), sb(b);
+    std::string la, lb, out;
+    int shown = 0;
+    while (std::getline(sa, la)) {
+        if (!std::getline(sb, lb)) lb.clear();
+        if (la == lb) continue;
+        const auto t = la.find_first_not_of(' ');
+        if (shown++ < 4)
+            out += (out.empty() ? "" : "; ") + la.substr(t == std::string::npos ? 0 : t);
+    }
+    if (shown > 4) out += "; ...";
+    return out.empty() ? "layout" : out;
+}
+
+template <class T>
+T most_common(const std::vector<T>& v) {
+    std::map<T, int> count;
+    for (const T& x : v)
+        ++count[x];
+    T best{};
+    int n = -1;
+    for (const auto& [k, c] : count)
+        if (c > n) {
+            best = k;
+            n = c;
+        }
+    return best;
+}
+
+struct Candidate {
+    RunRecord rec;
+    std::string base;
+};
+
+} // namespace
+
+Discovery discover_runs(const std::string& dir, const std::string& expected_sweep) {
+    if (!fs::is_directory(dir)) throw InputError(dir + ": no such study folder");
+    const fs::path runs = fs::path(dir) / "runs";
+    if (!fs::is_directory(runs))
+        throw InputError(dir + ": no runs/ folder (expected " + runs.string() + "/*/run.h5)");
+    Discovery d;
+    const fs::path sweep_file = fs::path(dir) / "sweep.yaml";
+    std::string sweep_name = expected_sweep;
+    if (fs::exists(sweep_file)) {
+        d.sweep_text = read_text(sweep_file);
+        if (sweep_name.empty()) {
+            try {
+                const YAML::Node n = YAML::Load(d.sweep_text);
+                if (n.IsMap() && n["name"] && n["name"].IsScalar())
+                    sweep_name = n["name"].as<std::string>();
+            } catch (const YAML::Exception&) {
+                // analysis options are parsed (and reported) separately; no name here
+            }
+        }
+    }
+
+    std::vector<fs::path> folders;
+    for (const auto& e : fs::directory_iterator(runs))
+        folders.push_back(e.path());
+    std::sort(folders.begin(), folders.end());
+
+    std::vector<Candidate> cands;
+    for (const fs::path& f : folders) {
+        if (!fs::is_directory(f)) {
+            d.left_out.push_back({f.string(), "not a run folder"});
+            continue;
+        }
+        std::vector<fs::path> files;
+        for (const auto& e : fs::directory_iterator(f))
+            files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& p : files) {
+            const std::string name = p.filename().string();
+            if (name.ends_with(".tmp"))
+                d.left_out.push_back({p.string(), "partial: temporary file (run incomplete or "
+                                                  "still being written)"});
+            else if (name == "run.failed.h5") {
+                std::string why = "failed run";
+                try {
+                    RunFileReader r(p.string());
+                    const std::string err = attr_or(r, "/provenance", "error");
+                    if (!err.empty()) why += ": " + err;
+                } catch (const std::exception&) {
+                }
+                d.left_out.push_back({p.string(), why});
+            }
+        }
+        const fs::path rp = f / "run.h5";
+        if (!fs::exists(rp)) {
+            const bool other = std::any_of(files.begin(), files.end(), [](const fs::path& p) {
+                const std::string n = p.filename().string();
+                return n.ends_with(".tmp") || n == "run.failed.h5";
+            });
+            if (!other) d.left_out.push_back({f.string(), "no run.h5 in the run folder"});
+            continue;
+        }
+        Candidate c;
+        RunRecord& rec = c.rec;
+        rec.path = rp.string();
+        try {
+            RunFileReader r(rec.path);
+            const std::string status = attr_or(r, "/provenance", "status", "(none)");
+            const bool complete =
+                r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1;
+            if (!complete || status != "complete") {
+                d.left_out.push_back(
+                    {rec.path,
+                     "not a result: /provenance complete != 1 (status '" + status + "')"});
+                continue;
+            }
+            if (!r.has("/fields/displacement/ux")) {
+                d.left_out.push_back({rec.path, "no /fields/displacement"});
+                continue;
+            }
+            rec.scene = engine::parse_scene(r.read_string("/parameters/scene"), rec.path);
+            rec.gamma_n = r.attr_double("/parameters", "gamma_n");
+            rec.seed = static_cast<std::uint64_t>(r.attr_int("/parameters", "seed"));
+            for (const char* k : {"sweep", "run_id", "replica", "git_revision", "engine_version",
+                                  "start_time", "end_time", "host", "scene_file"})
+                if (r.has_attr("/provenance", k)) rec.provenance[k] = attr_or(r, "/provenance", k);
+            rec.sweep = rec.provenance.count("sweep") ? rec.provenance["sweep"] : "";
+            rec.replica = rec.provenance.count("replica") ? rec.provenance["replica"] : "";
+            rec.id = rec.provenance.count("run_id") && !rec.provenance["run_id"].empty()
+                         ? rec.provenance["run_id"]
+                         : f.filename().string();
+            const std::vector<double> m = r.read_doubles("/particles/grains/mass");
+            rec.mean_grain_mass =
+                m.empty() ? 0.0 : std::accumulate(m.begin(), m.end(), 0.0) / m.size();
+            rec.has_frames = r.has("/particles/grains/position/value");
+        } catch (const std::exception& e) {
+            d.left_out.push_back({rec.path, std::string("unreadable: ") + e.what()});
+            continue;
+        }
+        c.base = base_form(rec.scene);
+        cands.push_back(std::move(c));
+    }
+
+    if (!cands.empty()) {
+        // A name from sweep.yaml that no run records (e.g. a renamed sweep) is not trusted over
+        // the runs themselves; an explicit expected_sweep is.
+        const bool from_file = expected_sweep.empty() && !sweep_name.empty();
+        if (from_file && std::none_of(cands.begin(), cands.end(), [&](const Candidate& c) {
+                return c.rec.sweep == sweep_name;
+            })) {
+            d.note = "sweep.yaml names the sweep '" + sweep_name +
+                     "', but no run records it; the most common sweep of the runs is used";
+            sweep_name.clear();
+        }
+        if (sweep_name.empty()) {
+            std::vector<std::string> sw;
+            for (const Candidate& c : cands)
+                sw.push_back(c.rec.sweep);
+            sweep_name = most_common(sw);
+        }
+        std::vector<Candidate> kept;
+        for (Candidate& c : cands) {
+            if (c.rec.sweep != sweep_name)
+                d.left_out.push_back({c.rec.path, "foreign: sweep '" + c.rec.sweep + "' (study: '" +
+                                                      sweep_name + "')"});
+            else
+                kept.push_back(std::move(c));
+        }
+        cands.swap(kept);
+    }
+    d.sweep = sweep_name;
+    if (!cands.empty()) {
+        std::vector<std::string> names;
+        for (const Candidate& c : cands)
+            names.push_back(c.rec.scene.name);
+        d.scene_name = most_common(names);
+        std::vector<std::string> bases;
+        for (const Candidate& c : cands)
+            if (c.rec.scene.name == d.scene_name) bases.push_back(c.base);
+        const std::string base = most_common(bases);
+        std::set<std::pair<double, std::uint64_t>> seen;
+        std::map<std::pair<double, std::uint64_t>, std::string> first;
+        for (Candidate& c : cands) {
+            if (c.rec.scene.name != d.scene_name) {
+                d.left_out.push_back({c.rec.path, "foreign: scene '" + c.rec.scene.name +
+                                                      "' (study: '" + d.scene_name + "')"});
+                continue;
+            }
+            if (c.base != base) {
+                d.left_out.push_back({c.rec.path, "foreign: scene differs from the study's "
+                                                  "beyond gamma_n and seed (" +
+                                                      differing_keys(c.base, base) + ")"});
+                continue;
+            }
+            const auto key = std::make_pair(c.rec.gamma_n, c.rec.seed);
+            if (!seen.insert(key).second) {
+                d.left_out.push_back(
+                    {c.rec.path, "duplicate of " + first[key] + " (same gamma_n and seed)"});
+                continue;
+            }
+            first[key] = c.rec.id;
+            d.used.push_back(std::move(c.rec));
+        }
+    }
+    std::sort(d.used.begin(), d.used.end(), [](const RunRecord& a, const RunRecord& b) {
+        if (a.gamma_n != b.gamma_n) return a.gamma_n > b.gamma_n;
+        return a.seed < b.seed;
+    });
+    return d;
+}
+
+Field load_binned_field(const RunRecord& run) {
+    RunFileReader r(run.path);
+    const std::string g = "/fields/displacement";
+    Grid grid;
+    grid.nx = static_cast<int>(r.attr_int(g, "nx"));
+    grid.ny = static_cast<int>(r.attr_int(g, "ny"));
+    grid.cell = r.attr_double(g, "cell_size");
+    Field f;
+    f.allocate(grid);
+    auto get = [&](const char* name, std::vector<double>& v) {
+        std::vector<std::size_t> dims;
+        v = r.read_doubles(g + "/" + name, &dims);
+        if (v.size() != grid.size())
+            throw InputError(run.path + ": " + g + "/" + name + " has " + std::to_string(v.size()) +
+                             " values, expected ny x nx = " + std::to_string(grid.size()));
+    };
+    get("ux", f.ux);
+    get("uy", f.uy);
+    get("ux_se", f.ux_se);
+    get("uy_se", f.uy_se);
+    get("samples", f.samples);
+    get("blocks", f.blocks);
+    get("area_fraction", f.phi);
+    get("jx", f.jx);
+    get("jy", f.jy);
+    const double intervals = static_cast<double>(r.attr_int(g, "intervals"));
+    const double area = grid.cell * grid.cell;
+    for (std::size_t c = 0; c < grid.size(); ++c)
+        f.jx_se[c] = intervals > 0 && std::isfinite(f.ux_se[c])
+                         ? run.mean_grain_mass * f.samples[c] * f.ux_se[c] / (area * intervals)
+                         : (f.samples[c] > 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
+    f.method = "binning";
+    return f;
+}
+
+std::optional<Frames> load_frames(const RunRecord& run) {
+    if (!run.has_frames) return std::nullopt;
+    RunFileReader r(run.path);
+    std::vector<std::size_t> dims;
+    const std::vector<double> xy = r.read_doubles("/particles/grains/position/value", &dims);
+    const std::vector<double> t = r.read_doubles("/particles/grains/position/time");
+    if (dims.size() != 3 || dims[2] != 2 || dims[0] != t.size()) return std::nullopt;
+    Frames f;
+    f.grains = dims[1];
+    f.mass = r.read_doubles("/particles/grains/mass");
+    f.radius = r.read_doubles("/particles/grains/radius");
+    const engine::Scene& s = run.scene;
+    const double period = 1.0 / s.drive.frequency;
+    f.interval = period / s.schedule.snapshots_per_cycle;
+    const double t0 = s.schedule.transient_cycles * period - 1e-6 * period;
+    const std::size_t per = f.grains * 2;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k] < t0) continue;
+        f.time.push_back(t[k]);
+        f.xy.insert(f.xy.end(), xy.begin() + static_cast<std::ptrdiff_t>(k * per),
+                    xy.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
+    }
+    if (f.count() < 2) return std::nullopt;
+    const long every = std::max(1, s.output.snapshot_every);
+    f.block_pairs = std::max(1L, static_cast<long>(s.output.block_cycles) / every);
+    return f;
+}
+
+ParticlePicture load_particles(const RunRecord& run) {
+    RunFileReader r(run.path);
+    ParticlePicture p;
+    const std::vector<double> pos = r.read_doubles("/particles/grains/final/position");
+    const std::vector<double> vel = r.read_doubles("/particles/grains/final/velocity");
+    p.r = r.read_doubles("/particles/grains/radius");
+    for (std::size_t i = 0; i < p.r.size(); ++i) {
+        p.x.push_back(pos[2 * i]);
+        p.y.push_back(pos[2 * i + 1]);
+        p.speed.push_back(std::hypot(vel[2 * i], vel[2 * i + 1]));
+    }
+    if (r.has("/particles/walls/x0")) {
+        p.wx = r.read_doubles("/particles/walls/x0");
+        p.wy = r.read_doubles("/particles/walls/y");
+        p.wr = r.read_doubles("/particles/walls/radius");
+    }
+    return p;
+}
+
+} // namespace gs::analysis

@@ -1,0 +1,513 @@
+// Figure data and gnuplot scripts (see figures.hpp).
+#include "analysis/plot/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/fields/surface.hpp"
+#include "analysis/plot/gnuplot.hpp"
+
+namespace gs::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "NaN";
+    char b[40];
+    std::snprintf(b, sizeof b, "%.7g", v);
+    return b;
+}
+
+/// text for an enhanced-text gnuplot label in single quotes: literal underscores and carets.
+std::string esc(const std::string& t) {
+    std::string o;
+    for (const char c : t) {
+        if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}')
+            o += '\\';
+        if (c == '\'')
+            o += "''";
+        else
+            o += c;
+    }
+    return o;
+}
+
+/// "P_cw" -> "P_{cw}" (subscript the whole tail in enhanced text).
+std::string indicator_label(const std::string& ind) {
+    const auto u = ind.find('_');
+    return u == std::string::npos ? ind : ind.substr(0, u) + "_{" + ind.substr(u + 1) + "}";
+}
+
+/// A figure: its data files and script (written into the output folder).
+struct Figure {
+    std::string name; // base name: name.gp, name.png
+    std::vector<std::pair<std::string, std::string>> data;
+    std::string script;
+};
+
+double quantile_abs(std::vector<double> v, double q) {
+    std::vector<double> a;
+    for (double x : v)
+        if (std::isfinite(x)) a.push_back(std::abs(x));
+    if (a.empty()) return 0;
+    std::sort(a.begin(), a.end());
+    return a[static_cast<std::size_t>(std::floor(q * static_cast<double>(a.size() - 1)))];
+}
+
+std::string header(const AnalysisResults& r, const std::string& name, const std::string& what,
+                   int w, int h) {
+    std::ostringstream s;
+    s << "# " << what << "\n";
+    s << "# grainshake analysis (git " << r.git_revision << ", " << r.created << ") of " << r.dir
+      << "\n# method: " << r.method << "\n# options: " << option_line(r.options) << "\n";
+    s << "# Re-run in this folder with: gnuplot " << name << ".gp\n";
+    s << "set terminal pngcairo size " << w << "," << h << " enhanced font 'Sans,10'\n";
+    s << "set output '" << name << ".png'\n";
+    return s.str();
+}
+
+const Transition* find(const AnalysisResults& r, const std::string& key) {
+    for (const Transition& t : r.transitions)
+        if (t.key == key) return &t;
+    return nullptr;
+}
+
+/// gnuplot commands drawing a located transition as a vertical line (and its total interval as
+/// a shaded band) on a log-gamma_n axis; an absent one becomes a label.
+std::string mark(const Transition* t, const std::string& colour, const std::string& dash, int& obj,
+                 double label_y) {
+    if (!t) return "";
+    std::ostringstream s;
+    if (t->status == "located") {
+        if (std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
+            s << "set object " << ++obj << " rect from " << num(t->total_lo) << ", graph 0 to "
+              << num(t->total_hi) << ", graph 1 front fc rgb '" << colour
+              << "' fs transparent solid 0.12 noborder\n";
+        s << "set arrow from " << num(t->estimate) << ", graph 0 to " << num(t->estimate)
+          << ", graph 1 nohead lc rgb '" << colour << "' lw 2 dt " << dash << " front\n";
+        s << "set label '" << indicator_label(t->indicator) << ": " << num(std::round(t->estimate))
+          << "' at " << num(t->estimate) << ", graph " << label_y << " offset 0.5,0 tc rgb '"
+          << colour << "' front\n";
+    } else {
+        s << "set label '" << indicator_label(t->indicator) << ": " << t->status
+          << "' at graph 0.02, graph " << label_y << " tc rgb '" << colour << "' front\n";
+    }
+    return s.str();
+}
+
+/// x-range edges of a log axis showing the groups, decreasing.
+std::pair<double, double> gamma_range(const AnalysisResults& r) {
+    double lo = r.groups.back().gamma_n, hi = r.groups.front().gamma_n;
+    return {hi * 1.25, lo / 1.25};
+}
+
+Figure fig1(const AnalysisResults& r) {
+    Figure f;
+    f.name = "fig1_fields";
+    const AnalysisOptions& o = r.options;
+    double gmin = r.groups.back().gamma_n, gmax = r.groups.front().gamma_n;
+    struct Panel {
+        std::vector<int> ks; // targets base / 2^k this group is the nearest run of
+        const GammaGroup* g;
+    };
+    std::vector<Panel> panels;
+    for (int k = 0; k < o.fig1_count; ++k) {
+        const double t = o.fig1_base / std::pow(2.0, k);
+        if (t > gmax * std::sqrt(2.0) || t < gmin / std::sqrt(2.0)) continue;
+        const GammaGroup* best = nullptr;
+        for (const GammaGroup& g : r.groups)
+            if (!best || std::abs(std::log(g.gamma_n / t)) < std::abs(std::log(best->gamma_n / t)))
+                best = &g;
+        if (!panels.empty() && panels.back().g == best)
+            panels.back().ks.push_back(k);
+        else
+            panels.push_back({{k}, best});
+    }
+    if (panels.empty()) // the grid lies outside base / 2^k: show the largest gamma_n
+        panels.push_back({{}, &r.groups.front()});
+    const Grid& g0 = panels.front().g->pooled.grid;
+    double hmax = 0;
+    for (const Panel& p : panels)
+        if (std::isfinite(p.g->h)) hmax = std::max(hmax, p.g->h);
+    const double ymax = std::min(g0.height(), (hmax > 0 ? hmax : g0.height()) + 3 * g0.cell);
+    const int cols = std::min<int>(3, static_cast<int>(panels.size()));
+    const int rows = static_cast<int>((panels.size() + 2) / 3);
+    const int pw = 480;
+    const int ph = static_cast<int>(pw * ymax / g0.width()) + 70;
+    std::ostringstream s;
+    s << header(r, f.name,
+                "Fig. 1-like: seed-pooled displacement field per snapshot interval (container "
+                "frame); arrows scaled by S_k (edit to restyle); dashed: surface",
+                cols * pw, rows * ph + 40);
+    s << "set multiplot layout " << rows << "," << cols << " title '"
+      << esc("cycle-averaged displacement field (" + r.method + ")") << "'\n";
+    s << "unset key\nset size ratio -1\nset xrange [0:" << num(g0.width())
+      << "]\nset yrange [0:" << num(ymax) << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
+    for (std::size_t pi = 0; pi < panels.size(); ++pi) {
+        const Panel& p = panels[pi];
+        const Field& fl = p.g->pooled;
+        const std::string dat = "fig1_panel" + std::to_string(pi + 1) + ".dat";
+        const std::string sdat = "fig1_panel" + std::to_string(pi + 1) + "_surface.dat";
+        std::ostringstream d, sd;
+        d << "# x y ux uy (cm, cm per snapshot interval); gamma_n = " << num(p.g->gamma_n) << ", "
+          << p.g->runs.size() << " seeds\n";
+        std::vector<double> mag;
+        for (int iy = 0; iy < fl.grid.ny; ++iy)
+            for (int ix = 0; ix < fl.grid.nx; ++ix) {
+                const std::size_t c = fl.grid.at(ix, iy);
+                if (fl.grid.y(iy) > ymax || !(fl.samples[c] > 0) || !std::isfinite(fl.ux[c]))
+                    continue;
+                d << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(fl.ux[c]) << " "
+                  << num(fl.uy[c]) << "\n";
+                mag.push_back(std::hypot(fl.ux[c], fl.uy[c]));
+            }
+        const std::vector<double> h = surface_heights(fl, {o.surface_fraction, o.bottom});
+        sd << "# x h (cm)\n";
+        for (int ix = 0; ix < fl.grid.nx; ++ix)
+            sd << num(fl.grid.x(ix)) << " " << num(h[static_cast<std::size_t>(ix)]) << "\n";
+        const double q = quantile_abs(mag, 0.95);
+        const double scale = q > 0 ? 1.5 * fl.grid.cell / q : 1.0;
+        f.data.emplace_back(dat, d.str());
+        f.data.emplace_back(sdat, sd.str());
+        const std::string sk = std::string("S_").append(std::to_string(pi + 1));
+        std::string ks;
+        for (int k : p.ks) {
+            if (!ks.empty()) ks.push_back(',');
+            ks.append(std::to_string(k));
+        }
+        s << sk << " = " << num(scale) << "\n";
+        s << "set title sprintf('{/Symbol g}_n = %g";
+        if (!p.ks.empty()) s << " (nearest to " << num(o.fig1_base) << "/2^{" << ks << "})";
+        s << ", %d seeds', " << num(p.g->gamma_n) << ", " << p.g->runs.size() << ")\n";
+        s << "plot '" << dat << "' using 1:2:($3*" << sk << "):($4*" << sk
+          << ") with vectors head size 0.6,20 filled lc rgb 'black', '" << sdat
+          << "' using 1:2 with lines dt 2 lc rgb 'grey40'\n";
+    }
+    s << "unset multiplot\n";
+    f.script = s.str();
+    return f;
+}
+
+Figure fig2(const AnalysisResults& r) {
+    Figure f;
+    f.name = "fig2_map";
+    const std::size_t n = r.groups.size();
+    std::vector<double> lg(n);
+    for (std::size_t i = 0; i < n; ++i)
+        lg[i] = std::log(r.groups[i].gamma_n);
+    auto edges = [&](std::size_t i) {
+        double up, down; // log edges above and below gamma_i (groups are descending)
+        if (n == 1) return std::pair{lg[0] + std::log(1.1), lg[0] - std::log(1.1)};
+        up = i == 0 ? lg[0] + 0.5 * (lg[0] - lg[1]) : 0.5 * (lg[i - 1] + lg[i]);
+        down = i + 1 == n ? lg[i] - 0.5 * (lg[i - 1] - lg[i]) : 0.5 * (lg[i] + lg[i + 1]);
+        return std::pair{up, down};
+    };
+    double hmax = 0;
+    for (const GammaGroup& g : r.groups)
+        hmax = std::max({hmax, std::isfinite(g.h_surface_col) ? g.h_surface_col : 0.0,
+                         std::isfinite(g.h_bulk_col) ? g.h_bulk_col : 0.0});
+    const Grid& g0 = r.groups.front().pooled.grid;
+    const double ymax = std::min(g0.height(), (hmax > 0 ? hmax : g0.height()) + 2 * g0.cell);
+    std::ostringstream du, dv, ds;
+    const std::string cols = "# gamma_lo gamma_hi y_lo y_hi value gamma_n y (value: seed mean, "
+                             "cm per snapshot interval)\n";
+    du << "# u_x at x = " << num(r.options.surface_x)
+       << " (folded with x = " << num(g0.width() - r.options.surface_x) << ")\n"
+       << cols;
+    dv << "# u_y at x = " << num(r.options.bulk_x)
+       << " (folded with x = " << num(g0.width() - r.options.bulk_x) << ")\n"
+       << cols;
+    ds << "# gamma_n h_surface_col h_bulk_col (cm)\n";
+    std::vector<double> vu, vv;
+    for (std::size_t i = 0; i < n; ++i) {
+        const GammaGroup& g = r.groups[i];
+        const auto [up, down] = edges(i);
+        const double cell = g.pooled.grid.cell;
+        for (std::size_t k = 0; k < g.ux_surface.y.size(); ++k) {
+            const double y = g.ux_surface.y[k];
+            if (y > ymax) continue;
+            const std::string row = num(std::exp(down)) + " " + num(std::exp(up)) + " " +
+                                    num(y - 0.5 * cell) + " " + num(y + 0.5 * cell) + " ";
+            du << row << num(g.ux_surface.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
+               << "\n";
+            dv << row << num(g.uy_bulk.mean[k]) << " " << num(g.gamma_n) << " " << num(y) << "\n";
+            vu.push_back(g.ux_surface.mean[k]);
+            vv.push_back(g.uy_bulk.mean[k]);
+        }
+        ds << num(g.gamma_n) << " " << num(g.h_surface_col) << " " << num(g.h_bulk_col) << "\n";
+    }
+    f.data.emplace_back("fig2_ux_surface.dat", du.str());
+    f.data.emplace_back("fig2_uy_bulk.dat", dv.str());
+    f.data.emplace_back("fig2_surface.dat", ds.str());
+    const double mu = std::max(quantile_abs(vu, 0.95), 1e-12);
+    const double mv = std::max(quantile_abs(vv, 0.95), 1e-12);
+    const auto [xa, xb] = gamma_range(r);
+    std::ostringstream s;
+    s << header(r, f.name,
+                "Fig. 2-like: seed-mean displacement per snapshot interval vs height and "
+                "decreasing gamma_n; white = positive (right/up), black = negative; lines: "
+                "transitions (dashed: columns, dotted: pattern; shaded: total interval)",
+                1200, 560);
+    s << "set multiplot layout 1,2\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+      << "]\nset yrange [0:" << num(ymax) << "]\n";
+    s << "set palette defined (0 'black', 0.5 'grey50', 1 'white')\nunset key\n";
+    s << "set xlabel '{/Symbol g}_n (decreasing)'\nset ylabel 'y (cm)'\n";
+    int obj = 0;
+    s << "set title 'u_x at x = " << num(r.options.surface_x) << " (and mirrored)'\n";
+    s << "set cbrange [" << num(-mu) << ":" << num(mu) << "]\n";
+    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.95)
+      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.90);
+    s << "plot 'fig2_ux_surface.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
+         "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:2 with linespoints pt 7 "
+         "ps 0.4 lc rgb 'orange'\n";
+    s << "unset arrow\nunset label\nunset object\n";
+    s << "set title 'u_y at x = " << num(r.options.bulk_x) << " (and mirrored)'\n";
+    s << "set cbrange [" << num(-mv) << ":" << num(mv) << "]\n";
+    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.95)
+      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.90);
+    s << "plot 'fig2_uy_bulk.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
+         "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:3 with linespoints pt 7 "
+         "ps 0.4 lc rgb 'orange'\n";
+    s << "unset multiplot\n";
+    f.script = s.str();
+    return f;
+}
+
+Figure fig_indicators(const AnalysisResults& r) {
+    Figure f;
+    f.name = "fig_indicators";
+    std::ostringstream dr, dm;
+    dr << "# gamma_n S S_se D D_se seed run_id (cm per snapshot interval)\n";
+    dm << "# gamma_n S_mean S_err D_mean D_err n (err: sd/sqrt(n) over seeds for n >= 2, else "
+          "the run's own standard error)\n";
+    for (const GammaGroup& g : r.groups) {
+        double ss = 0, ss2 = 0, sd = 0, sd2 = 0;
+        int ns = 0, nd = 0;
+        double se_s = 0, se_d = 0;
+        for (std::size_t i : g.runs) {
+            const ColumnIndicators& c = r.runs[i].ind;
+            dr << num(g.gamma_n) << " " << num(c.S) << " " << num(c.S_se) << " " << num(c.D) << " "
+               << num(c.D_se) << " " << r.runs[i].run.seed << " " << r.runs[i].run.id << "\n";
+            if (std::isfinite(c.S)) {
+                ss += c.S;
+                ss2 += c.S * c.S;
+                ++ns;
+                se_s = c.S_se;
+            }
+            if (std::isfinite(c.D)) {
+                sd += c.D;
+                sd2 += c.D * c.D;
+                ++nd;
+                se_d = c.D_se;
+            }
+        }
+        auto err = [](double s, double s2, int n, double single) {
+            if (n >= 2) return std::sqrt(std::max(0.0, (s2 - s * s / n) / (n - 1)) / n);
+            return single;
+        };
+        dm << num(g.gamma_n) << " " << num(ns ? ss / ns : NAN) << " " << num(err(ss, ss2, ns, se_s))
+           << " " << num(nd ? sd / nd : NAN) << " " << num(err(sd, sd2, nd, se_d)) << " "
+           << g.runs.size() << "\n";
+    }
+    f.data.emplace_back("indicators_runs.dat", dr.str());
+    f.data.emplace_back("indicators_mean.dat", dm.str());
+    const auto [xa, xb] = gamma_range(r);
+    std::ostringstream s;
+    s << header(r, f.name,
+                "roll indicators against gamma_n: grey = seeds (own standard errors), black = "
+                "seed means (errors over seeds); lines: located transitions",
+                900, 800);
+    s << "set multiplot layout 2,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+      << "]\nset xzeroaxis lt -1\nset key top right\nset grid\n";
+    s << "set xlabel '{/Symbol g}_n (decreasing)'\n";
+    int obj = 0;
+    s << "set ylabel 'S (cm per interval)'\nset title 'surface-roll indicator S (top "
+      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
+      << "): > 0 surface rolls'\n";
+    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.12)
+      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.05);
+    s << "plot 'indicators_runs.dat' using 1:2:3 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
+         "title 'seeds', 'indicators_mean.dat' using 1:2:3 with yerrorlines pt 7 lc rgb "
+         "'black' title 'seed mean'\n";
+    s << "unset arrow\nunset label\nunset object\n";
+    s << "set ylabel 'D (cm per interval)'\nset title 'bulk-roll indicator D (downward flow at x "
+         "= "
+      << num(r.options.bulk_x) << ", debiased): < 0 bulk rolls'\n";
+    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.12)
+      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.05);
+    s << "plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
+         "title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb "
+         "'black' title 'seed mean'\n";
+    s << "unset multiplot\n";
+    f.script = s.str();
+    return f;
+}
+
+Figure fig_eta(const AnalysisResults& r) {
+    Figure f;
+    f.name = "fig_eta";
+    std::ostringstream d;
+    d << "# blocks (gnuplot index) per (kind, R): gamma_n eta_paper eta_pade eta_exact "
+         "eta_engine\n";
+    std::vector<std::string> titles;
+    for (const char* kind : {"pair", "wall"})
+        for (double rad : r.radii) {
+            d << "# " << kind << " R = " << num(rad) << "\n";
+            std::vector<const EtaRow*> rows;
+            for (const EtaRow& e : r.eta)
+                if (e.point == "grid" && e.kind == kind && std::abs(e.r1 - rad) < 1e-12)
+                    rows.push_back(&e);
+            std::sort(rows.begin(), rows.end(),
+                      [](const EtaRow* a, const EtaRow* b) { return a->gamma_n < b->gamma_n; });
+            for (const EtaRow* e : rows)
+                d << num(e->gamma_n) << " " << num(e->eta_paper) << " " << num(e->eta_pade) << " "
+                  << num(e->eta_exact) << " " << num(e->eta_engine) << "\n";
+            d << "\n\n";
+            titles.push_back(std::string(kind) + " R = " + num(rad));
+        }
+    f.data.emplace_back("fig_eta.dat", d.str());
+    const auto [xa, xb] = gamma_range(r);
+    std::ostringstream s;
+    s << header(r, f.name,
+                "eta = 1 - eps^2 at v = 2 pi f A: lines exact ODE, dashed paper formula, points "
+                "engine collision; red/blue lines: located transitions",
+                900, 650);
+    s << "set logscale xy\nset xrange [" << num(xb) << ":" << num(xa)
+      << "]\nset grid\nset key top left\nset xlabel '{/Symbol g}_n'\nset ylabel "
+         "'{/Symbol h} = 1 - {/Symbol e}^2'\n";
+    s << "set title sprintf('relative energy loss at v = %.1f cm/s', " << num(r.eta_setup.v)
+      << ")\n";
+    int obj = 0;
+    for (const char* k : {"gamma_1_columns", "gamma_2_columns"})
+        s << mark(find(r, k), "red", "2", obj, std::string(k) == "gamma_1_columns" ? 0.1 : 0.15);
+    s << "plot ";
+    for (std::size_t i = 0; i < titles.size(); ++i) {
+        const int lc = static_cast<int>(i) + 1;
+        s << (i ? ", \\\n     " : "") << "'fig_eta.dat' index " << i
+          << " using 1:4 with lines lw 2 lc " << lc << " title '" << titles[i]
+          << " exact', '' index " << i << " using 1:2 with lines dt 2 lc " << lc
+          << " notitle, '' index " << i << " using 1:5 with points pt 7 ps 0.6 lc " << lc
+          << " notitle";
+    }
+    s << "\n";
+    f.script = s.str();
+    return f;
+}
+
+Figure fig_particles(const AnalysisResults& r, std::string& note) {
+    Figure f;
+    f.name = "fig_particles";
+    const AnalysisOptions& o = r.options;
+    const RunAnalysis* pick = nullptr;
+    if (!o.particles_run.empty()) {
+        for (const RunAnalysis& a : r.runs)
+            if (a.run.id == o.particles_run) pick = &a;
+        if (!pick) note = "particles.run '" + o.particles_run + "' not among the runs used; ";
+    }
+    if (!pick) {
+        const double mid =
+            std::sqrt(r.groups.front().gamma_n * r.groups.back().gamma_n); // geometric centre
+        for (const RunAnalysis& a : r.runs)
+            if (!pick || std::abs(std::log(a.run.gamma_n / mid)) <
+                             std::abs(std::log(pick->run.gamma_n / mid)))
+                pick = &a;
+    }
+    const ParticlePicture p = load_particles(pick->run);
+    std::ostringstream d, w;
+    d << "# final state of run " << pick->run.id << " (gamma_n = " << num(pick->run.gamma_n)
+      << ", seed " << pick->run.seed << "), container frame: x y r speed (cm, cm/s)\n";
+    double ymax = 0;
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+        d << num(p.x[i]) << " " << num(p.y[i]) << " " << num(p.r[i]) << " " << num(p.speed[i])
+          << "\n";
+        ymax = std::max(ymax, p.y[i] + p.r[i]);
+    }
+    const double width = pick->run.scene.container.width;
+    ymax = std::min(ymax + 2.0, 1.5 * width + 10);
+    w << "# wall particles: x y r (cm)\n";
+    for (std::size_t i = 0; i < p.wx.size(); ++i)
+        if (p.wy[i] <= ymax)
+            w << num(p.wx[i]) << " " << num(p.wy[i]) << " " << num(p.wr[i]) << "\n";
+    f.data.emplace_back("fig_particles.dat", d.str());
+    f.data.emplace_back("fig_walls.dat", w.str());
+    const bool speed = o.particles_colour == "speed";
+    const int h = static_cast<int>(800 * (ymax + 2) / (width + 4)) + 80;
+    std::ostringstream s;
+    s << header(r, f.name,
+                "one run's grains at the end of the run, coloured by " +
+                    std::string(speed ? "speed (cm/s)" : "radius (cm)") + "; grey: wall particles",
+                900, std::min(std::max(h, 300), 2000));
+    s << "set size ratio -1\nunset key\nset xrange [-2:" << num(width + 2)
+      << "]\nset yrange [-2:" << num(ymax) << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
+    s << "set palette rgb 33,13,10\nset cblabel '" << (speed ? "speed (cm/s)" : "radius (cm)")
+      << "'\n";
+    s << "set title sprintf('run %s: {/Symbol g}_n = %g, seed %d', '" << esc(pick->run.id) << "', "
+      << num(pick->run.gamma_n) << ", " << pick->run.seed << ")\n";
+    s << "plot 'fig_walls.dat' using 1:2:3 with circles fc rgb 'grey70' fs solid noborder, "
+         "'fig_particles.dat' using 1:2:3:"
+      << (speed ? 4 : 3) << " with circles lc palette fs solid 0.9 border lc rgb 'grey30'\n";
+    f.script = s.str();
+    return f;
+}
+
+} // namespace
+
+void make_figures(AnalysisResults& r, std::ostream* log) {
+    r.figures.clear();
+    r.figure_errors = 0;
+    fs::create_directories(r.out_dir);
+    std::string note;
+    std::vector<Figure> figs;
+    figs.push_back(fig1(r));
+    figs.push_back(fig2(r));
+    figs.push_back(fig_indicators(r));
+    figs.push_back(fig_eta(r));
+    figs.push_back(fig_particles(r, note));
+    for (const Figure& f : figs) {
+        for (const auto& [name, text] : f.data) {
+            std::ofstream(fs::path(r.out_dir) / name) << text;
+            r.files.push_back(name);
+        }
+        std::ofstream(fs::path(r.out_dir) / (f.name + ".gp")) << f.script;
+        r.files.push_back(f.name + ".gp");
+    }
+    GnuplotCheck gc;
+    if (!r.options.figures)
+        gc.reason = "disabled by the options (figures: false / --no-figures)";
+    else
+        gc = gnuplot_check();
+    if (!gc.ok) {
+        r.figures_made = false;
+        r.figures_note = gc.reason +
+                         "; the data files and gnuplot scripts are written, run "
+                         "'gnuplot <name>.gp' in " +
+                         r.out_dir + " to make them";
+        return;
+    }
+    r.figures_made = true;
+    for (const Figure& f : figs) {
+        const std::string png = f.name + ".png";
+        std::error_code ec;
+        fs::remove(fs::path(r.out_dir) / png, ec);
+        const std::string err = run_gnuplot(r.out_dir, f.name + ".gp");
+        if (err.empty() && is_png((fs::path(r.out_dir) / png).string())) {
+            r.figures.push_back(png);
+            r.files.push_back(png);
+            if (log) *log << "figure " << png << "\n";
+        } else {
+            ++r.figure_errors;
+            note += (err.empty() ? png + ": no valid PNG written" : err) + "; ";
+        }
+    }
+    r.figures_note = note;
+}
+
+} // namespace gs::analysis
