@@ -1,6 +1,7 @@
-# A small version of the paper's system for CI and quick looks (runs in seconds): same material,
-# drive and radii as paper.yaml, 150 grains in a 30 x 40 cm box, 3 + 6 cycles, velocity Verlet.
-# cgs units. Schema: docs/scene-schema.md; omitted keys take the defaults listed there.
+# A small version of the paper's system for CI and quick looks (runs in seconds): same material
+# and radii as paper.yaml, drive scaled to the same A 2 pi f/sqrt(L g), 150 grains in a 30 x 40 cm
+# box, 3 + 6 cycles, velocity Verlet.
+# cgs units. Schema: README, "Scene file"; omitted keys take the defaults listed there.
 name: small
 seed: 1
 
@@ -27,9 +28,12 @@ material:
 
 gravity: 981 # cm/s^2
 
-# Drive, §1.1: amplitude in cm, frequency in Hz.
+# Drive, §1.1: amplitude in cm, frequency in Hz. The amplitude is scaled with the box so that
+# the dimensionless velocity A 2 pi f / sqrt(L g) stays at the paper's 0.80 (§6, [SEP99]):
+# A = 0.80 sqrt(30 * 981) / (2 pi 10) = 2.18 cm. With the paper's A = 4 the 30 cm box is shaken
+# almost twice as hard (1.46) and grains reach relative speeds above 2500 cm/s.
 drive:
-  amplitude: 4
+  amplitude: 2.18
   frequency: 10
 
 # Velocity Verlet, §4.2; dt in s (§3).
