@@ -7,6 +7,7 @@
 #include "engine/core/errors.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -129,9 +130,15 @@ TEST_CASE("scene_yaml: small.yaml is the small version") {
     CHECK(s.grains.radii.min == paper.grains.radii.min);
     CHECK(s.grains.radii.max == paper.grains.radii.max);
     CHECK(s.grains.density == paper.grains.density);
-    CHECK(s.drive.amplitude == paper.drive.amplitude);
     CHECK(s.drive.frequency == paper.drive.frequency);
     CHECK(s.gravity == paper.gravity);
+    // Same dimensionless velocity A 2 pi f / sqrt(L g) as the paper's box (0.80), to 1 % (the
+    // amplitude is given to 3 digits).
+    auto velocity = [](const Scene& x) {
+        return x.drive.amplitude * 2 * M_PI * x.drive.frequency /
+               std::sqrt(x.container.width * x.gravity);
+    };
+    CHECK(velocity(s) == Approx(velocity(paper)).epsilon(0.01));
 }
 
 TEST_CASE("scene_yaml: given values land in their fields, the rest take the defaults") {
