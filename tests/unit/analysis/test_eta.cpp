@@ -70,7 +70,8 @@ TEST_CASE("analysis: eta setup takes the study's drive, material and resolved st
     const gs::engine::Scene s =
         gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
     const EtaSetup e = eta_setup(s);
-    CHECK(e.v == Approx(2.0 * std::numbers::pi * 10.0 * 4.0));
+    CHECK(e.v == Approx(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude));
+    CHECK(s.drive.amplitude == 2.18);
     CHECK(e.y_eff == 1e8);
     CHECK(e.density == 2.0);
     CHECK(e.clamp);
