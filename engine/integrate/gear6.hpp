@@ -63,6 +63,45 @@ class Gear6 {
                     p.inv_inertia.data(), 0.0);
     }
 
+    /// Run up to n steps; after_step() is called after each force evaluation and returns false
+    /// to stop. Each step's corrector is fused with the next step's predictor into one pass over
+    /// the columns (the same operations in the same order as step(), so bit-identical results);
+    /// the last step ends with a plain corrector, so the state between calls is corrected.
+    template <bool Rot, class Forces, class AfterStep>
+    long run(System& s, Forces&& forces, long n, AfterStep&& after_step) {
+        if (n <= 0) return 0;
+        Particles& p = s.p;
+        const Index ng = p.ng;
+        const double dt = s.dt, inv_dt = 1.0 / dt, h2 = 0.5 * dt * dt;
+        predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt);
+        predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt);
+        if constexpr (Rot) predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt);
+        for (long k = 0;; ++k) {
+            ++s.step;
+            const double t = s.time();
+            s.place_walls(t);
+            forces(t);
+            const bool go_on = after_step() && k + 1 < n;
+            if (!go_on) {
+                correct(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(),
+                        p.inv_mass.data(), 0.0);
+                correct(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(),
+                        p.inv_mass.data(), s.gravity);
+                if constexpr (Rot)
+                    correct(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2, p.tau.data(),
+                            p.inv_inertia.data(), 0.0);
+                return k + 1;
+            }
+            correct_predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(),
+                            p.inv_mass.data(), 0.0);
+            correct_predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(),
+                            p.inv_mass.data(), s.gravity);
+            if constexpr (Rot)
+                correct_predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2, p.tau.data(),
+                                p.inv_inertia.data(), 0.0);
+        }
+    }
+
     /// Overwrite the scaled derivative r_k (k = 2..5) of coordinate q (0 = x, 1 = y, 2 = phi)
     /// of grain i after init(): an exact start on a known smooth trajectory (tests of the
     /// scheme's order).
@@ -109,6 +148,35 @@ class Gear6 {
             r4[i] += c[4] * delta;
             r5[i] += c[5] * delta;
             v[i] = r1[i] * inv_dt;
+        }
+    }
+
+    /// correct() of this step followed by predict() of the next, in one pass.
+    static void correct_predict(Index n, double* __restrict q, double* __restrict v, Cols& r,
+                                double inv_dt, double h2, const double* __restrict f,
+                                const double* __restrict inv_m, double g) {
+        double* __restrict r1 = r[0].data();
+        double* __restrict r2 = r[1].data();
+        double* __restrict r3 = r[2].data();
+        double* __restrict r4 = r[3].data();
+        double* __restrict r5 = r[4].data();
+        for (Index i = 0; i < n; ++i) {
+            const double delta = h2 * (f[i] * inv_m[i] - g) - r2[i];
+            double a0 = q[i] + c[0] * delta, a1 = r1[i] + c[1] * delta, a2 = r2[i] + delta;
+            double a3 = r3[i] + c[3] * delta, a4 = r4[i] + c[4] * delta;
+            const double a5 = r5[i] + c[5] * delta;
+            a0 += a1 + a2 + a3 + a4 + a5;
+            a1 += 2 * a2 + 3 * a3 + 4 * a4 + 5 * a5;
+            a2 += 3 * a3 + 6 * a4 + 10 * a5;
+            a3 += 4 * a4 + 10 * a5;
+            a4 += 5 * a5;
+            q[i] = a0;
+            r1[i] = a1;
+            r2[i] = a2;
+            r3[i] = a3;
+            r4[i] = a4;
+            r5[i] = a5;
+            v[i] = a1 * inv_dt;
         }
     }
 

@@ -94,6 +94,16 @@ class Verlet {
         }
     }
 
+    /// Run up to n steps; after_step() is called after each step and returns false to stop.
+    template <bool Rot, class Forces, class AfterStep>
+    long run(System& s, Forces&& forces, long n, AfterStep&& after_step) {
+        for (long k = 0; k < n; ++k) {
+            step<Rot>(s, forces);
+            if (!after_step()) return k + 1;
+        }
+        return n;
+    }
+
   private:
     template <bool Rot>
     void accelerations(System& s) {

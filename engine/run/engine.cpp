@@ -78,8 +78,7 @@ void Engine::run(Integ& integ, long n) {
         compute_forces<Law, Ledger>(s, t);
     };
     LedgerRates prev = s.rates;
-    for (long k = 0; k < n; ++k) {
-        integ.template step<Law::needs_rotation>(s, forces);
+    auto after_step = [&] {
         if constexpr (Ledger) {
             const double h = 0.5 * s.dt;
             s.ledger.wall_work += h * (prev.wall_power + s.rates.wall_power);
@@ -87,11 +86,10 @@ void Engine::run(Integ& integ, long n) {
             s.ledger.diss_tangential += h * (prev.diss_tangential + s.rates.diss_tangential);
             prev = s.rates;
         }
-        if (lost || s.overlap_flag) [[unlikely]] {
-            tripped_ = true;
-            break;
-        }
-    }
+        return !(lost || s.overlap_flag);
+    };
+    integ.template run<Law::needs_rotation>(s, forces, n, after_step);
+    tripped_ = lost || s.overlap_flag;
 }
 
 void Engine::advance(long n) {
@@ -188,7 +186,34 @@ void Engine::diagnose(const std::string& cause) const {
                 }
             }
         }
-        if (worst > 0) {
+        // The kernel saw the overlap at the force evaluation (Gear: the predicted state); the
+        // corrected state may sit a little below the limit, so report the largest ratio found.
+        // Flat-wall contacts are checked too.
+        const FlatWalls& fw = sys.nl.flat();
+        double plane_worst = 0, plane_xi = 0, plane_lim = 0;
+        std::size_t plane_i = 0;
+        if (fw.enabled) {
+            for (int side = 0; side < 2; ++side) {
+                const PlaneList& L = side == 0 ? sys.nl.left_plane() : sys.nl.right_plane();
+                for (std::size_t k = 0; k < L.i.size(); ++k) {
+                    const auto i = static_cast<std::size_t>(L.i[k]);
+                    const double xi = p.radius[i] - fw.distance(side, p.x[i] - xb, p.y[i]);
+                    if (xi / L.c[k].xi_lim > plane_worst) {
+                        plane_worst = xi / L.c[k].xi_lim;
+                        plane_i = i;
+                        plane_xi = xi;
+                        plane_lim = L.c[k].xi_lim;
+                    }
+                }
+            }
+        }
+        if (plane_worst > worst) {
+            what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
+                       "(R = %.3g, at x = %.4g, y = %.4g in the box, speed %.4g cm/s) and a flat "
+                       "wall",
+                       plane_xi, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
+                       p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]));
+        } else if (worst > 0) {
             what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
                        "(R = %.3g, at x = %.4g, y = %.4g in the box) and %s %zu (R = %.3g); "
                        "relative speed %.4g cm/s",
@@ -202,7 +227,7 @@ void Engine::diagnose(const std::string& cause) const {
                 theory::hertz_contact_time(1.5 * sys.recipe.k, reff, meff, std::max(wv, 1.0));
             suggest = std::min(suggest, tc / 50.0);
         } else {
-            what = "overlap beyond the guard limit against a flat wall";
+            what = "overlap beyond the guard limit (contact not found after the step)";
         }
     } else {
         std::size_t bad = 0;

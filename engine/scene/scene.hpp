@@ -62,7 +62,7 @@ struct IntegratorSpec {
 };
 
 struct NeighborSpec {
-    double skin = 0.5; // cm; list rebuilt when the largest displacement exceeds skin/2
+    double skin = 0.8; // cm; list rebuilt when the largest displacement exceeds skin/2
 };
 
 /// Settling before the drive starts: gravity only, until every grain is slower than v_rest.

@@ -48,9 +48,10 @@ integrator:
   dt: 1.0e-5
   dt_fraction: 0.02
 
-# Verlet-list skin in cm, §3 (overlaps reach 15-30 % of R: skins >= 0.5 cm).
+# Verlet-list skin in cm, §3 (overlaps reach 15-30 % of R: skins >= 0.5 cm); 0.8 measured fastest
+# (fewer rebuilds than 0.5, 0.3; no gain beyond).
 neighbor:
-  skin: 0.5
+  skin: 0.8
 
 # Settling under gravity (raised damping, s and cm/s), then transient and averaged drive cycles
 # (§7.8: >= 50 transient cycles), 2 field snapshots per cycle (§5.1).

@@ -1,6 +1,7 @@
-// study: the command-line front end. Subcommands: run (one scene), bench (time loop speed),
-// collide (one head-on collision in the engine). Exit status: 0 success, 1 run failure,
-// 2 usage or input error.
+// study: the command-line front end. Subcommands: run (one scene, or a sweep: docs/study.md),
+// status (a sweep's results folder), bench (time loop speed), collide (one head-on collision in
+// the engine). Exit status: 0 success, 1 run failure, 2 usage or input error (sweeps: 128 + signal
+// when interrupted).
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <string>
 
+#include "analysis/cli/commands.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/run/probes.hpp"
@@ -17,6 +19,9 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
 #include "study/cli/progress.hpp"
+#include "study/exec/mpi.hpp"
+#include "study/exec/runner.hpp"
+#include "study/sweep/sweep.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -30,6 +35,12 @@ const char* kTopHelp = R"(usage: study <command> [options]
 
 commands:
   run <scene.yaml> [--out DIR]    run one scene, write DIR/run.h5
+  run <sweep.yaml> [options]      run a sweep: DIR/runs/<id>/run.h5, cached and resumable
+                                  (--jobs N, --shard K/N, --retry-failed, --dry-run)
+  status [DIR]                    summarise a sweep's results folder (default: results)
+  analyze [DIR]                   profiles, transitions, eta, figures, report.md into DIR/analysis
+                                  (default DIR: results/damping)
+  eta [--gamma-n G ...]           restitution and energy loss: paper formula, exact ODE, engine
   bench <scene.yaml> [--steps N]  time the shaken scene's time loop
   collide --r1 R --r2 R ...       one head-on collision in the engine
   version                         print version and build information
@@ -55,20 +66,55 @@ po::variables_map parse(int argc, char** argv, const po::options_description& op
 }
 
 int cmd_run(int argc, char** argv) {
-    po::options_description opts("study run <scene.yaml> [options]");
+    po::options_description opts("study run <scene.yaml | sweep.yaml> [options]");
     opts.add_options()("help,h", "show this help")(
-        "scene", po::value<std::string>(), "scene file (YAML); looked up under studies/ too")(
+        "scene", po::value<std::string>(),
+        "scene or sweep file (YAML); looked up under studies/ too")(
         "out,o", po::value<std::string>(),
-        "output folder (default: results/<scene name>)")("quiet,q", "no progress output");
+        "output folder (default: results/<scene name>, or the sweep's output)")(
+        "quiet,q", "no progress output")("jobs,j", po::value<int>(),
+                                         "sweeps: runs at a time (default: one per core)")(
+        "shard", po::value<std::string>(),
+        "sweeps: only runs with index % N == K (K/N, for job arrays)")(
+        "retry-failed", "sweeps: rerun runs that failed earlier")(
+        "dry-run,n", "sweeps: list the runs (ids, seeds, state) and write nothing");
     po::positional_options_description pos;
     pos.add("scene", 1);
     const auto vm = parse(argc, argv, opts, pos);
     if (vm.count("help")) {
-        std::cout << opts << "\nWrites DIR/run.h5 (see README, 'Run file').\n";
+        std::cout << opts
+                  << "\nA scene writes DIR/run.h5 (see README, 'Run file'). A sweep writes "
+                     "DIR/runs/<id>/run.h5,\nDIR/index.csv and DIR/sweep.yaml; finished runs "
+                     "are skipped (docs/study.md).\nUnder mpirun, rank 0 hands the runs to the "
+                     "other ranks.\n";
         return kOk;
     }
-    if (!vm.count("scene")) throw InputError("study run: missing the scene file argument");
-    const engine::Scene scene = engine::load_scene(find_input(vm["scene"].as<std::string>()));
+    if (!vm.count("scene")) throw InputError("missing the scene or sweep file argument");
+    const std::string input = find_input(vm["scene"].as<std::string>());
+    if (study::is_sweep_file(input)) {
+        study::RunRequest req;
+        req.input = input;
+        if (vm.count("out")) req.out = vm["out"].as<std::string>();
+        if (vm.count("jobs")) {
+            req.jobs = vm["jobs"].as<int>();
+            if (req.jobs < 1) throw InputError("--jobs: expected an integer >= 1");
+        }
+        if (vm.count("shard"))
+            study::parse_shard(vm["shard"].as<std::string>(), req.shard_k, req.shard_n);
+        req.retry_failed = vm.count("retry-failed") > 0;
+        req.quiet = vm.count("quiet") > 0;
+        return vm.count("dry-run") ? study::dry_run(req) : study::run_sweep(req);
+    }
+    for (const char* o : {"jobs", "shard", "retry-failed", "dry-run"})
+        if (vm.count(o))
+            throw InputError(std::string("--") + o + " applies to sweeps; " + input +
+                             " is a scene (a sweep file has a top-level 'scene' key)");
+    if (study::launcher_size() > 1) {
+        if (study::launcher_rank() != 0) return kUsage;
+        throw InputError(input + " is a single scene: under mpirun every rank would write the "
+                                 "same run file; run it without mpirun");
+    }
+    const engine::Scene scene = engine::load_scene(input);
     const std::string dir =
         vm.count("out") ? vm["out"].as<std::string>() : (fs::path("results") / scene.name).string();
     fs::create_directories(dir);
@@ -92,6 +138,24 @@ int cmd_run(int argc, char** argv) {
         return kRunFailed;
     }
     return kOk;
+}
+
+int cmd_status(int argc, char** argv) {
+    po::options_description opts("study status [DIR]");
+    opts.add_options()("help,h",
+                       "show this help")("dir", po::value<std::string>()->default_value("results"),
+                                         "a sweep's results folder, or a folder of them");
+    po::positional_options_description pos;
+    pos.add("dir", 1);
+    const auto vm = parse(argc, argv, opts, pos);
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nCounts per state (done, failed, running, pending), failed runs with "
+                     "their errors\nand the total wall time, from DIR/index.csv and the run "
+                     "folders.\n";
+        return kOk;
+    }
+    return study::show_status(vm["dir"].as<std::string>());
 }
 
 int cmd_bench(int argc, char** argv) {
@@ -208,6 +272,9 @@ int main(int argc, char** argv) {
     const std::string cmd = argv[1];
     try {
         if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+        if (cmd == "status") return cmd_status(argc - 1, argv + 1);
+        if (cmd == "analyze") return analysis::analyze_command(argc - 1, argv + 1);
+        if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);
         if (cmd == "version") {

@@ -1,7 +1,8 @@
-// Hot-loop benchmarks on the shaken paper scene (studies/scenes/paper.yaml): the force kernel for
-// the paper law and the frictionless law, a neighbour-list rebuild, the rebuild test, and one
-// time step for gear6 and verlet with and without the energy ledger (physics.md §1.3-1.5, §4).
-// Each family prints its median and min over 5 repetitions and a ratio against an in-run baseline.
+// Hot-loop benchmarks on the shaken paper scene (studies/scenes/paper.yaml, or $GS_SCENE): the
+// force kernel for the paper law and the frictionless law, a neighbour-list rebuild, the rebuild
+// test, and one time step for gear6 and verlet with and without the energy ledger (physics.md
+// §1.3-1.5, §4). 5 interleaved repetitions each; a closing table gives medians and ratios
+// against an in-run baseline.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -63,9 +64,10 @@ const Fixture& fixture(IntegratorKind kind) {
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::fprintf(stderr,
-                     "gs_bench: %s fixture from %s (%d particles, settled + %ld steps) in %.1f s\n",
+                     "gs_bench: %s fixture from %s (%d particles, dt = %g s, settled + %ld "
+                     "steps) in %.1f s\n",
                      f->engine.integrator_name(), s.source.c_str(), f->engine.sys.p.n,
-                     f->steps_per_cycle, secs);
+                     f->engine.sys.dt, f->steps_per_cycle, secs);
         slot = std::move(f);
     }
     return *slot;
@@ -117,7 +119,8 @@ void BM_NeedsRebuild(benchmark::State& st) {
     }
 }
 
-/// One Engine::advance(1) per iteration from the shaken state.
+/// One Engine::advance(1) per iteration from the shaken state. Rebuilds happen when due, so the
+/// time per step includes them at their natural rate (counter rebuilds_per_step).
 void BM_Step(benchmark::State& st, IntegratorKind kind, bool ledger) {
     Engine e = fixture(kind).engine;
     e.set_ledger(ledger);
@@ -169,7 +172,9 @@ void add(const std::string& name, const std::string& baseline, auto fn, auto... 
     return true;
 }();
 
-/// Passes everything to the display reporter and keeps the medians for the ratio table.
+/// Passes everything to the display reporter and keeps the aggregates for the ratio table.
+/// Ratios use CPU time, which time slices lost to other processes on a shared machine do not
+/// inflate (both are single-threaded, so CPU time = real time on an idle machine).
 class RatioReporter : public benchmark::BenchmarkReporter {
   public:
     explicit RatioReporter(benchmark::BenchmarkReporter* inner)
@@ -179,31 +184,41 @@ class RatioReporter : public benchmark::BenchmarkReporter {
         for (const Run& r : runs) {
             if (r.run_type != Run::RT_Aggregate || r.error_occurred) continue;
             // run_name.str() carries a "/repeats:5" suffix; the function name does not.
-            const std::string name = r.run_name.function_name;
-            if (r.aggregate_name == "median") median_[name] = r.GetAdjustedRealTime();
-            if (r.aggregate_name == "min") min_[name] = r.GetAdjustedRealTime();
-            if (r.aggregate_name == "max") max_[name] = r.GetAdjustedRealTime();
+            Agg& a = agg_[r.run_name.function_name];
+            if (r.aggregate_name == "median") {
+                a.real = r.GetAdjustedRealTime();
+                a.cpu = r.GetAdjustedCPUTime();
+            }
+            if (r.aggregate_name == "min") a.cpu_min = r.GetAdjustedCPUTime();
+            if (r.aggregate_name == "max") a.cpu_max = r.GetAdjustedCPUTime();
         }
         inner_->ReportRuns(runs);
     }
     void Finalize() override {
         inner_->Finalize();
-        std::printf("\n%-36s %10s %10s %10s  %s\n", "benchmark (5 repetitions)", "median us",
-                    "min us", "max us", "median / baseline median");
+        std::printf(
+            "\nus per iteration, 5 repetitions: median real, median / min / max CPU; ratio of "
+            "CPU medians to the baseline\n");
+        std::printf("%-34s %9s %9s %9s %9s  %s\n", "benchmark", "real", "cpu", "cpu min", "cpu max",
+                    "ratio");
         for (const Row& r : rows) {
-            if (!median_.count(r.name)) continue;
-            const double m = median_[r.name];
-            std::printf("%-36s %10.3f %10.3f %10.3f", r.name.c_str(), m, min_[r.name],
-                        max_[r.name]);
-            if (median_.count(r.baseline))
-                std::printf("  %.3f x %s", m / median_[r.baseline], r.baseline.c_str());
+            const auto it = agg_.find(r.name);
+            if (it == agg_.end()) continue;
+            const Agg& a = it->second;
+            std::printf("%-34s %9.3f %9.3f %9.3f %9.3f", r.name.c_str(), a.real, a.cpu, a.cpu_min,
+                        a.cpu_max);
+            if (const auto b = agg_.find(r.baseline); b != agg_.end())
+                std::printf("  %.3f x %s", a.cpu / b->second.cpu, r.baseline.c_str());
             std::printf("\n");
         }
     }
 
   private:
+    struct Agg {
+        double real = 0, cpu = 0, cpu_min = 0, cpu_max = 0;
+    };
     benchmark::BenchmarkReporter* inner_;
-    std::map<std::string, double> median_, min_, max_;
+    std::map<std::string, Agg> agg_;
 };
 
 } // namespace

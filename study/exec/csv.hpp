@@ -1,0 +1,20 @@
+// CSV as RFC 4180 writes it: fields with a comma, a quote, CR or LF are quoted, quotes doubled;
+// rows end in "\n". Used for <output>/index.csv (docs/study.md, "index.csv").
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gs::study {
+
+/// One field, quoted when needed.
+std::string csv_field(const std::string& value);
+
+/// One row including its "\n".
+std::string csv_row(const std::vector<std::string>& fields);
+
+/// All rows of a CSV text (quoted fields may span lines; CRLF accepted). Throws
+/// std::runtime_error on an unterminated quote.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+
+} // namespace gs::study

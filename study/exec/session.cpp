@@ -1,0 +1,267 @@
+// Preparation, claims, records, index and summary of one `study run` (session.hpp).
+#include "study/exec/session.hpp"
+
+#include <sched.h>
+#include <string.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "engine/core/errors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace gs::study {
+
+void parse_shard(const std::string& text, int& k, int& n) {
+    const std::size_t slash = text.find('/');
+    auto number = [](const std::string& s, int& v) {
+        if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+            return false;
+        v = std::stoi(s);
+        return true;
+    };
+    if (slash == std::string::npos || !number(text.substr(0, slash), k) ||
+        !number(text.substr(slash + 1), n) || n < 1 || k >= n)
+        throw InputError("--shard: expected K/N with 0 <= K < N (e.g. 0/4), got '" + text + "'");
+}
+
+int available_cores() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+double epoch_now() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+Prepared prepare(const RunRequest& req) {
+    Prepared p;
+    p.sweep = load_sweep(req.input);
+    p.runs = expand(p.sweep);
+    for (std::size_t i = 0; i < p.runs.size(); ++i)
+        if (static_cast<int>(i % static_cast<std::size_t>(req.shard_n)) == req.shard_k)
+            p.scope.push_back(i);
+    if (req.shard_n > 1) p.shard = std::to_string(req.shard_k) + "/" + std::to_string(req.shard_n);
+    p.dir = ResultsDir(req.out.empty() ? p.sweep.output : req.out);
+    if (!req.out.empty())
+        p.where = "--out " + req.out;
+    else if (p.sweep.output_line > 0)
+        p.where = p.sweep.file + ":" + std::to_string(p.sweep.output_line) + ": key 'output'";
+    else
+        p.where = p.sweep.file + ": default output folder (results/<name>)";
+    p.dir.check_owner(p.sweep, p.where);
+    return p;
+}
+
+ClaimResult claim_run(const ResultsDir& dir, const RunSpec& run, bool retry_failed, double since) {
+    ClaimResult c;
+    c.lock = dir.claim(run.id);
+    if (!c.lock) return c; // busy
+    c.record = dir.probe(run.id, false);
+    if (c.record.state == RunState::done) {
+        c.what = Claimed::done;
+        c.lock.reset();
+        return c;
+    }
+    if (c.record.state == RunState::failed && !(retry_failed && dir.failure_time(run.id) < since)) {
+        c.what = Claimed::failed;
+        c.lock.reset();
+        return c;
+    }
+    std::error_code ec;
+    fs::remove(dir.run_file(run.id) + ".tmp", ec);
+    dir.write_scene(run);
+    c.what = Claimed::run;
+    return c;
+}
+
+void record_outcome(const ResultsDir& dir, const RunSpec& run, const Outcome& o) {
+    if (o.state == RunState::failed) dir.write_failure(run.id, o.error, o.wall_seconds);
+    if (o.state == RunState::done) dir.clear_failure(run.id);
+}
+
+Session::Session(Prepared& p, const RunRequest& req, std::string executor, int workers)
+    : p_(p)
+    , req_(req)
+    , executor_(std::move(executor))
+    , workers_(workers)
+    , since_(epoch_now())
+    , t0_(std::chrono::steady_clock::now()) {}
+
+std::vector<std::size_t> Session::begin() {
+    p_.dir.adopt(p_.sweep, p_.where);
+    const int removed = p_.dir.remove_stale(p_.runs);
+    const std::size_t n = p_.runs.size();
+    records_.resize(n);
+    in_scope_.assign(n, false);
+    busy_.assign(n, false);
+    for (const std::size_t i : p_.scope)
+        in_scope_[i] = true;
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < n; ++i) {
+        records_[i] = p_.dir.probe(p_.runs[i].id);
+        if (!in_scope_[i]) continue;
+        const RunState s = records_[i].state;
+        if (s == RunState::done) {
+            ++cached_done_;
+        } else if (s == RunState::failed && !req_.retry_failed) {
+            ++cached_failed_;
+        } else {
+            todo.push_back(i);
+        }
+    }
+    write_index(true);
+    monitor_ = std::make_unique<Monitor>(!req_.quiet, p_.scope.size(), cached_done_, cached_failed_,
+                                         workers_);
+    if (!req_.quiet) {
+        const Sweep& s = p_.sweep;
+        std::printf("%s: %zu runs (%zu points x %d replicas)", s.name.c_str(), p_.runs.size(),
+                    s.points(), s.replicas);
+        if (!p_.shard.empty())
+            std::printf(", shard %s: %zu runs", p_.shard.c_str(), p_.scope.size());
+        std::printf("; %zu already done, %zu failed earlier%s, %zu to run with %d %s -> %s\n",
+                    cached_done_, cached_failed_,
+                    cached_failed_ > 0 && !req_.retry_failed ? " (kept; --retry-failed reruns)"
+                                                             : "",
+                    todo.size(), workers_,
+                    executor_ == "mpi" ? "MPI workers" : (workers_ == 1 ? "job" : "jobs"),
+                    p_.dir.root().c_str());
+        if (removed > 0)
+            std::printf("removed %d partial run file%s left by interrupted runs\n", removed,
+                        removed == 1 ? "" : "s");
+        std::fflush(stdout);
+    }
+    return todo;
+}
+
+void Session::started(std::size_t index) {
+    records_[index].state = RunState::running;
+    busy_[index] = true;
+    monitor_->started(p_.runs[index]);
+    index_dirty_ = true;
+}
+
+void Session::progress(std::size_t index, double fraction) {
+    monitor_->progress(index, fraction);
+}
+
+void Session::finished(std::size_t index, Claimed how, const Outcome& o) {
+    if (how == Claimed::busy) { // started elsewhere: not ours after all
+        busy_[index] = false;
+        records_[index] = p_.dir.probe(p_.runs[index].id);
+        monitor_->cancelled(index);
+        return;
+    }
+    records_[index] = RunRecord{o.state, o.wall_seconds, o.error};
+    busy_[index] = false;
+    if (how == Claimed::run) {
+        if (o.state == RunState::done) ++computed_done_;
+        if (o.state == RunState::failed) ++computed_failed_;
+    } else if (how == Claimed::done) {
+        ++found_done_;
+    } else if (how == Claimed::failed) {
+        ++found_failed_;
+    }
+    if (o.state == RunState::pending) {
+        records_[index].error.clear();
+    } else {
+        monitor_->finished(p_.runs[index], o, how == Claimed::run);
+    }
+    index_dirty_ = true;
+    write_index(false);
+}
+
+void Session::tick() {
+    monitor_->tick();
+    write_index(false);
+}
+
+void Session::write_index(bool force) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    if (!force && (!index_dirty_ || t - last_index_ < 2.0)) return;
+    // Runs nobody here is running may have been finished by another runner (shards, a second
+    // `study run`): their state comes from disk.
+    for (std::size_t i = 0; i < records_.size(); ++i)
+        if (!busy_[i] && records_[i].state != RunState::done)
+            records_[i] = p_.dir.probe(p_.runs[i].id);
+    p_.dir.write_index(p_.sweep, p_.runs, records_);
+    index_dirty_ = false;
+    last_index_ = t;
+}
+
+int Session::end(bool interrupted) {
+    if (monitor_) monitor_->finish();
+    for (std::size_t i = 0; i < busy_.size(); ++i)
+        if (busy_[i]) records_[i].state = RunState::pending;
+    busy_.assign(busy_.size(), false);
+    write_index(true);
+    std::size_t done = 0, failed = 0, open = 0;
+    std::vector<std::size_t> failures;
+    for (const std::size_t i : p_.scope) {
+        if (records_[i].state == RunState::done)
+            ++done;
+        else if (records_[i].state == RunState::failed) {
+            ++failed;
+            failures.push_back(i);
+        } else {
+            ++open;
+        }
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    std::printf("%s: %zu of %zu runs done, %zu failed", p_.sweep.name.c_str(), done,
+                p_.scope.size(), failed);
+    if (open > 0) std::printf(", %zu not run", open);
+    std::printf(" (%zu computed now, %zu already done", computed_done_ + computed_failed_,
+                cached_done_);
+    if (found_done_ + found_failed_ > 0)
+        std::printf(", %zu by another runner", found_done_ + found_failed_);
+    std::printf(") in %.1f s -> %s\n", wall,
+                (fs::path(p_.dir.root()) / "index.csv").string().c_str());
+    if (!failures.empty()) {
+        std::printf("failed runs (reasons also in index.csv and runs/<id>/failure.yaml):\n");
+        std::size_t shown = 0;
+        for (const std::size_t i : failures) {
+            if (++shown > 20) {
+                std::printf("  ... and %zu more (study status %s)\n", failures.size() - 20,
+                            p_.dir.root().c_str());
+                break;
+            }
+            std::printf("  %s  %s: %s\n", p_.runs[i].id.c_str(), p_.runs[i].label().c_str(),
+                        records_[i].error.c_str());
+        }
+        if (cached_failed_ > 0 && !req_.retry_failed)
+            std::printf("%zu of them failed in an earlier invocation; --retry-failed reruns "
+                        "them\n",
+                        cached_failed_);
+    }
+    if (interrupted) {
+        const int sig = InterruptGuard::signal_number();
+        std::printf("interrupted by signal %d (%s): runs in flight were abandoned (no partial "
+                    "file is kept); rerun the same command to resume\n",
+                    sig, strsignal(sig));
+    }
+    std::fflush(stdout);
+    if (interrupted) return interrupted_exit_code();
+    return failed > 0 || open > 0 ? 1 : 0;
+}
+
+Provenance Session::common(int rank) const {
+    Provenance c;
+    std::error_code ec;
+    c.emplace_back("sweep", p_.sweep.name);
+    c.emplace_back("sweep_file", fs::absolute(p_.sweep.file, ec).lexically_normal().string());
+    c.emplace_back("master_seed", std::to_string(p_.sweep.seed));
+    c.emplace_back("executor", executor_);
+    c.emplace_back("rank", std::to_string(rank));
+    if (!p_.shard.empty()) c.emplace_back("shard", p_.shard);
+    return c;
+}
+
+} // namespace gs::study

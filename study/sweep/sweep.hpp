@@ -1,0 +1,103 @@
+// Sweep files (docs/study.md, "Sweep file"): a base scene, fixed values and axes over dotted scene
+// keys (values, linspace, logspace; a product, with zipped groups), replicas and a master seed.
+// expand() turns a sweep into its runs in a fixed order, each with a derived seed and a
+// content-addressed id.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/scene/scene.hpp"
+
+namespace gs::study {
+
+/// One value of an axis, as YAML scalar text (numbers of linspace/logspace are formatted here).
+struct AxisValue {
+    std::string text;
+    bool quoted = false; // a quoted scalar stays a string for the scene parser
+};
+
+/// The values of one dotted scene key.
+struct Axis {
+    std::string key; // e.g. "material.gamma_n"
+    std::vector<AxisValue> values;
+    int line = 0; // line of the key in the sweep file
+};
+
+/// One factor of the product: a single axis, or a zipped group of axes of equal length whose i-th
+/// values go together.
+struct AxisGroup {
+    std::vector<Axis> axes;
+    bool zipped = false;
+    int line = 0;
+    std::size_t size() const { return axes.empty() ? 0 : axes.front().values.size(); }
+};
+
+struct Sweep {
+    std::string file;       // the sweep file, as read
+    std::string text;       // its text (copied to <output>/sweep.yaml)
+    std::string name;       // [A-Za-z0-9._-]+
+    std::string scene_file; // base scene: the sweep file's folder / `scene`
+    std::string scene_text;
+    int scene_line = 0;
+    std::uint64_t seed = 0; // master seed
+    int replicas = 1;
+    std::string output;            // results folder, relative to the working directory
+    int output_line = 0;           // line of `output` in the sweep file; 0 for the default
+    std::vector<Axis> set;         // `set`: fixed values (one each) applied to every run
+    std::vector<AxisGroup> groups; // `vary` axes in file order, then `zip` groups in file order
+
+    /// Varied keys in column order (the order of groups and of axes within them).
+    std::vector<std::string> keys() const;
+    /// Number of parameter points (product of the group sizes; 1 without axes).
+    std::size_t points() const;
+};
+
+/// One run of a sweep.
+struct RunSpec {
+    std::size_t index = 0; // position in the expansion (display, --shard); not part of identity
+    std::string id;        // 16 hex digits: hash of the canonical scene and model version
+    std::uint64_t seed = 0;
+    int replica = 0;
+    /// Varied key and its value in canonical text ("%.17g" for numbers), in Sweep::keys() order.
+    std::vector<std::pair<std::string, std::string>> params;
+    engine::Scene scene;   // fully resolved, seed set
+    std::string canonical; // engine::to_canonical_yaml(scene)
+
+    /// Value for display and index.csv: numbers in their shortest round-trip form.
+    static std::string display(const std::string& canonical_value);
+    /// "material.gamma_n=50 replica=0".
+    std::string label() const;
+};
+
+/// True if the file parses as a YAML map with a top-level `scene` key (a scene has none). Missing
+/// or unparsable files count as scenes, so the scene loader reports them in its own words.
+bool is_sweep_file(const std::string& path);
+
+/// Parse a sweep from text; `path` names it in messages and anchors the relative `scene` path.
+/// Reads the base scene file. Throws gs::InputError "<file>:<line>: ..." on any bad input.
+Sweep parse_sweep(const std::string& text, const std::string& path);
+
+/// Read and parse a sweep file.
+Sweep load_sweep(const std::string& path);
+
+/// All runs in order: the product over groups (first group slowest, last fastest), replicas
+/// innermost. Builds and validates each run's scene; an invalid value is an InputError naming the
+/// sweep file, the axis line and the scene's message; two runs with the same id are an error.
+std::vector<RunSpec> expand(const Sweep& sweep);
+
+/// Seed of a run: stable_hash("grainshake seed v1\nmaster: <m>\nreplica: <r>\n" + the canonical
+/// text of its resolved scene with seed 0) shifted right by one (63 bits). It depends on the run's
+/// own parameters only, so adding points, axes at the scene's value or replicas never changes it.
+std::uint64_t derive_seed(std::uint64_t master, int replica, const std::string& canonical_seed0);
+
+/// Id of a run: hex16(stable_hash("grainshake run v1\nmodel_version: <v>\n" + canonical)).
+std::string run_id(const std::string& canonical_scene, int model_version);
+
+/// Leaf keys of the scene schema, in schema order (from the canonical text of a default scene).
+const std::vector<std::string>& scene_keys();
+
+} // namespace gs::study
