@@ -1,4 +1,4 @@
-// `study analyze` and `study eta` (see commands.hpp; docs/analysis.md).
+// `study analyze` and `study eta` (see commands.hpp; README, "Analysis").
 #include "analysis/cli/commands.hpp"
 
 #include <boost/program_options.hpp>
@@ -44,7 +44,7 @@ fields_mean.csv, rolls.csv, transitions.json, eta.csv, report.md, and the figure
 fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside). Without gnuplot
 (or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
-Details: docs/analysis.md.
+Details: README, "Analysis".
 )";
 
 } // namespace

@@ -1,4 +1,4 @@
-// Analysis options (docs/analysis.md, "Options"): defaults, the `analysis:` block of a study's
+// Analysis options (README, "Analysis", "Options"): defaults, the `analysis:` block of a study's
 // sweep.yaml, and command-line flags, applied in that order; each option remembers where its
 // value came from, and the resolved list is written into every output.
 #pragma once

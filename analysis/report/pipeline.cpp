@@ -1,4 +1,4 @@
-// Study analysis pipeline and its tables (see pipeline.hpp; file formats in docs/analysis.md).
+// Study analysis pipeline and its tables (see pipeline.hpp; file formats in README, "Analysis").
 #include "analysis/report/pipeline.hpp"
 
 #include <algorithm>

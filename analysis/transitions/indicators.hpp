@@ -1,5 +1,5 @@
 // Per-run roll indicators from the two folded columns (physics.md §5.2-5.3, with the changes
-// documented in docs/analysis.md):
+// documented in README, "Analysis"):
 //   S  surface-roll indicator: mean u_x at the surface column over the top band (h - band, h);
 //      > 0 is flow away from the wall along the surface (surface roll), < 0 the return flow of a
 //      bulk roll. Surface rolls are present iff S > k se(S) and the return flow R < -k se(R),

@@ -17,7 +17,7 @@ namespace gs::analysis {
 struct PatternSpec {
     double bottom = 6.0;        // cm: cells below are not searched
     double significance = 3.0;  // k: |psi_f| > k se(psi_f) (a field-wide search: stricter
-                                // than the 2 s.e. of one pre-chosen band, docs/analysis.md)
+                                // than the 2 s.e. of one pre-chosen band, README, "Analysis")
     double rel_threshold = 0.2; // and |psi_f| > rel_threshold max |psi_f|
     int min_cells = 3;          // smaller regions are ignored
     bool smooth = true;         // 3 x 3 binomial smoothing of psi_f before the search

@@ -1,6 +1,6 @@
 // Scene files: YAML text -> validated Scene, and the canonical YAML form of a resolved Scene
 // (provenance, run-id hashing). The schema (keys, types, units, defaults, ranges) is one table in
-// scene_yaml.cpp and is documented in docs/scene-schema.md. Every error is a gs::InputError of the
+// scene_yaml.cpp and is documented in README, "Scene file". Every error is a gs::InputError of the
 // form "<file>:<line>: key '<dotted.key>': expected ..., got '...'".
 #pragma once
 

@@ -1,7 +1,7 @@
 # The paper's Fig. 2 study (Saluena & Poeschel): the normal damping gamma_n (g/(cm s)) log-spaced
 # over [50, 10000] in 30 points, 3 seeds each, on the paper's system (1000 grains, 50 + 200
 # cycles): 90 runs. `study run sweeps/damping.yaml` from the repository root; schema in
-# docs/study.md. Runs that are done are skipped, so the command also resumes and extends it.
+# README, "Study runner". Runs that are done are skipped, so the command also resumes and extends it.
 name: damping
 scene: ../scenes/paper.yaml
 seed: 2004

@@ -1,7 +1,7 @@
-// study: the command-line front end. Subcommands: run (one scene, or a sweep: docs/study.md),
-// status (a sweep's results folder), bench (time loop speed), collide (one head-on collision in
-// the engine). Exit status: 0 success, 1 run failure, 2 usage or input error (sweeps: 128 + signal
-// when interrupted).
+// study: the command-line front end. Subcommands: run (one scene, or a sweep: README, "Study
+// runner"), status (a sweep's results folder), bench (time loop speed), collide (one head-on
+// collision in the engine). Exit status: 0 success, 1 run failure, 2 usage or input error (sweeps:
+// 128 + signal when interrupted).
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -82,11 +82,12 @@ int cmd_run(int argc, char** argv) {
     pos.add("scene", 1);
     const auto vm = parse(argc, argv, opts, pos);
     if (vm.count("help")) {
-        std::cout << opts
-                  << "\nA scene writes DIR/run.h5 (see README, 'Run file'). A sweep writes "
-                     "DIR/runs/<id>/run.h5,\nDIR/index.csv and DIR/sweep.yaml; finished runs "
-                     "are skipped (docs/study.md).\nUnder mpirun, rank 0 hands the runs to the "
-                     "other ranks.\n";
+        std::cout
+            << opts
+            << "\nA scene writes DIR/run.h5 (see README, 'Run file'). A sweep writes "
+               "DIR/runs/<id>/run.h5,\nDIR/index.csv and DIR/sweep.yaml; finished runs "
+               "are skipped (README, 'Study runner').\nUnder mpirun, rank 0 hands the runs to the "
+               "other ranks.\n";
         return kOk;
     }
     if (!vm.count("scene")) throw InputError("missing the scene or sweep file argument");

@@ -1,5 +1,5 @@
 // CSV as RFC 4180 writes it: fields with a comma, a quote, CR or LF are quoted, quotes doubled;
-// rows end in "\n". Used for <output>/index.csv (docs/study.md, "index.csv").
+// rows end in "\n". Used for <output>/index.csv (README, "Study runner", "index.csv").
 #pragma once
 
 #include <string>

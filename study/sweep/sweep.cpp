@@ -359,7 +359,7 @@ class SweepReader {
                                    [&](const std::string& k) { return k.starts_with(key + "."); }) +
                      "')");
         fail(line, noun + " '" + key + "': not a scene key" + suggestion(key) +
-                       "; scene keys are listed in docs/scene-schema.md");
+                       "; scene keys are listed in README, 'Scene file'");
     }
 
     double endpoint(const YAML::Node& n, const std::string& what, int line) const {

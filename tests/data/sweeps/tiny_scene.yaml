@@ -1,5 +1,5 @@
 # A tiny scene for the study runner tests: studies/scenes/small.yaml with 1 + 2 cycles.
-# cgs units. Schema: docs/scene-schema.md; omitted keys take the defaults listed there.
+# cgs units. Schema: README, "Scene file"; omitted keys take the defaults listed there.
 name: tiny
 seed: 1
 
