@@ -163,9 +163,11 @@ int cmd_bench(int argc, char** argv) {
     po::options_description opts("study bench <scene.yaml> [options]");
     opts.add_options()("help,h", "show this help")("scene", po::value<std::string>(),
                                                    "scene file (YAML)")(
-        "steps,n", po::value<long>()->default_value(20000),
-        "timed steps")("warm", po::value<double>()->default_value(1.0),
-                       "shaking cycles before timing")("json", "print one JSON object");
+        "steps,n", po::value<long>()->default_value(20000), "timed steps")(
+        "warm", po::value<double>()->default_value(1.0), "shaking cycles before timing")(
+        "integrator", po::value<std::string>(), "override the scene's integrator: gear6 | verlet")(
+        "dt", po::value<double>(), "override the scene's time step, s")("json",
+                                                                        "print one JSON object");
     po::positional_options_description pos;
     pos.add("scene", 1);
     const auto vm = parse(argc, argv, opts, pos);

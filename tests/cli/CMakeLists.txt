@@ -30,6 +30,10 @@ gs_cli_test(run_bad_scene EXPECT_EXIT 2 MATCH "bad_gamma.yaml:[0-9]+: key 'mater
 gs_cli_test(bench_json EXPECT_EXIT 0
             MATCH "\"us_per_step\": [0-9.]+, \"ns_per_particle_step\": [0-9.]+, \"contacts_per_step\": [0-9.]+, \"particles\": [0-9]+, \"steps\": 200, \"integrator\": \"verlet\", \"dt\": 2e-05"
             COMMAND ${STUDY}|bench|studies/scenes/small.yaml|--steps|200|--json)
+gs_cli_test(bench_overrides EXPECT_EXIT 0 MATCH "\"integrator\": \"gear6\", \"dt\": 1e-05"
+            COMMAND ${STUDY}|bench|studies/scenes/small.yaml|--steps|100|--integrator|gear6|--dt|1e-5|--json)
+gs_cli_test(bench_bad_integrator EXPECT_EXIT 2 MATCH "gear6 or verlet"
+            COMMAND ${STUDY}|bench|studies/scenes/small.yaml|--integrator|euler)
 # Found under studies/ when not relative to the working directory.
 gs_cli_test(run_small EXPECT_EXIT 0 MATCH "wrote .*run.h5"
             COMMAND ${STUDY}|run|scenes/small.yaml|--out|${SCRATCH}/small|--quiet)
