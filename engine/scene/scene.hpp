@@ -89,7 +89,7 @@ struct OutputSpec {
 };
 
 struct GuardSpec {
-    double max_overlap_fraction = 0.9; // stop when xi > fraction * min(R_i, R_j)
+    double max_overlap_fraction = 1.0; // stop when xi > fraction * min(R_i, R_j)
     double max_height = 1.0e5;         // cm: a grain above this is treated as lost
 };
 

@@ -218,6 +218,7 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
                 } else {
                     const double x = std::stod(v);
                     nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
+                    if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1, capped at 1
                     if (key == "seed") nv = "12345";
                 }
                 line = line.substr(0, colon + 2) + nv;
