@@ -1,6 +1,7 @@
-// Distributed executor (README, "Study runner", "Executors"): under mpirun, rank 0 hands out runs one at a
-// time to ranks 1..N-1 as they finish (dynamic balance) and writes index.csv and the summary;
-// every worker forks one child per run (a crashing run loses only itself) into the shared folder.
+// Distributed executor (README, "Study runner", "Executors"): under mpirun, rank 0 hands out runs
+// one at a time to ranks 1..N-1 as they finish (dynamic balance) and writes index.csv and the
+// summary; every worker forks one child per run (a crashing run loses only itself) into the shared
+// folder.
 #pragma once
 
 #include "study/exec/session.hpp"

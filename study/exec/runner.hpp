@@ -1,5 +1,6 @@
 // Entry points of the study runner behind the command line: `study run <sweep>` (local or MPI
-// executor), `study run <sweep> --dry-run` and `study status [DIR]`. README, "Study runner" describes them.
+// executor), `study run <sweep> --dry-run` and `study status [DIR]`. README, "Study runner"
+// describes them.
 #pragma once
 
 #include <string>

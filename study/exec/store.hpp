@@ -1,6 +1,6 @@
-// A sweep's results folder (README, "Study runner", "Results folder"): sweep.yaml, index.csv, .lock and
-// runs/<id>/{run.h5, run.failed.h5, failure.yaml, scene.yaml, run.log, .lock}. The state of a run
-// is read from disk, so several runners (shards, a second `study run`, MPI ranks) can share one
+// A sweep's results folder (README, "Study runner", "Results folder"): sweep.yaml, index.csv, .lock
+// and runs/<id>/{run.h5, run.failed.h5, failure.yaml, scene.yaml, run.log, .lock}. The state of a
+// run is read from disk, so several runners (shards, a second `study run`, MPI ranks) can share one
 // folder: a run is claimed by an flock on its own .lock, and index.csv and sweep.yaml are written
 // under the folder's .lock, each atomically (tmp + rename).
 #pragma once
