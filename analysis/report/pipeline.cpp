@@ -16,6 +16,7 @@
 #include "analysis/plot/figures.hpp"
 #include "analysis/report/json.hpp"
 #include "analysis/report/report.hpp"
+#include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 
@@ -32,15 +33,6 @@ std::string num(double v) {
     char b[40];
     std::snprintf(b, sizeof b, "%.8g", v);
     return b;
-}
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
 }
 
 /// The field a run is analysed with, per the options.

@@ -8,6 +8,7 @@
 #include <ctime>
 #include <limits>
 
+#include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
@@ -18,15 +19,6 @@
 namespace gs::engine {
 
 namespace {
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
 
 std::string host_name() {
     char buf[256] = {0};

@@ -1,6 +1,8 @@
 // Progress display (see progress.hpp).
 #include "study/cli/progress.hpp"
 
+#include "study/exec/monitor.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -8,21 +10,6 @@
 #include <string>
 
 namespace gs {
-
-namespace {
-
-std::string clock(double s) {
-    if (!std::isfinite(s) || s < 0) return "--:--";
-    char buf[32];
-    const long t = std::lround(s);
-    if (t >= 3600)
-        std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-    else
-        std::snprintf(buf, sizeof buf, "%02ld:%02ld", t / 60, t % 60);
-    return buf;
-}
-
-} // namespace
 
 Progress::Progress(bool enabled)
     : enabled_(enabled)
@@ -47,12 +34,13 @@ void Progress::update(const engine::RunProgress& p) {
         std::string bar(static_cast<std::size_t>(fill), '#');
         bar.resize(width, '.');
         std::fprintf(stderr, "\r[%s] cycle %ld/%ld  %.0f steps/s  ETA %s ", bar.c_str(), p.cycle,
-                     p.cycles, rate, clock(eta).c_str());
+                     p.cycles, rate, study::format_clock(eta).c_str());
         std::fflush(stderr);
         drawn_ = true;
     } else if (p.wall_seconds - last_print_ >= 10.0 || p.cycle == p.cycles) {
         std::fprintf(stderr, "cycle %ld/%ld (%.0f%%), %.0f steps/s, elapsed %s, ETA %s\n", p.cycle,
-                     p.cycles, 100 * frac, rate, clock(p.wall_seconds).c_str(), clock(eta).c_str());
+                     p.cycles, 100 * frac, rate, study::format_clock(p.wall_seconds).c_str(),
+                     study::format_clock(eta).c_str());
         last_print_ = p.wall_seconds;
     }
 }

@@ -164,7 +164,11 @@ void ResultsDir::check_owner(const Sweep& sweep, const std::string& where) const
 }
 
 void ResultsDir::adopt(const Sweep& sweep, const std::string& where) const {
-    check_owner(sweep, where);
+    // Check before creating anything, so a refused folder is left untouched; but if a lock file
+    // is there, another runner may be adopting the folder right now (its sweep.yaml temp file
+    // would look foreign), so then only the check under the lock counts.
+    std::error_code ec;
+    if (!fs::exists(fs::path(root_) / ".lock", ec)) check_owner(sweep, where);
     fs::create_directories(root_);
     const FileLock lock = FileLock::lock((fs::path(root_) / ".lock").string());
     check_owner(sweep, where); // another runner may have adopted it meanwhile

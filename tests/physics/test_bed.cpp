@@ -77,7 +77,7 @@ TEST_CASE("bed: the same seed gives bit-identical run files", "[physics][regress
     s.schedule.averaged_cycles = 2;
     s.output.block_cycles = 1;
     s.output.snapshot_every = 1;
-    const fs::path dir = fs::temp_directory_path() / "gs_determinism";
+    const fs::path dir = fs::path(GS_BINARY_DIR) / "physics-scratch" / "determinism";
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string a = (dir / "a.h5").string(), b = (dir / "b.h5").string();

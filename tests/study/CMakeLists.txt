@@ -14,7 +14,7 @@ function(gs_study_expect name)
   add_test(NAME study.${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=${T_COMMAND} -DEXPECT_EXIT=${T_EXPECT_EXIT}
                    -DMATCH=${T_MATCH} -DWORKDIR=${CMAKE_SOURCE_DIR}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+                   -P ${CMAKE_SOURCE_DIR}/tests/cli/expect.cmake)
   set_tests_properties(study.${name} PROPERTIES LABELS study)
 endfunction()
 
