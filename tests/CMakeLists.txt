@@ -1,6 +1,13 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function in
+# _State), which Catch2's main instantiates, when optimising with the sanitizers on. It is in the
+# system headers' code, not ours: silence it for that one file only.
+if(GS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
+
 # Unit tests: parts against hand values, YAML errors, neighbour lists against brute force, I/O.
 file(GLOB_RECURSE GS_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(gs_unit_tests main.cpp ${GS_UNIT_TESTS})
