@@ -43,24 +43,10 @@ class Gear6 {
         }
     }
 
+    /// One predict -> forces -> correct step.
     template <bool Rot, class Forces>
     void step(System& s, Forces&& forces) {
-        Particles& p = s.p;
-        const Index ng = p.ng;
-        const double dt = s.dt, inv_dt = 1.0 / dt, h2 = 0.5 * dt * dt;
-        predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt);
-        predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt);
-        if constexpr (Rot) predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt);
-        ++s.step;
-        const double t = s.time();
-        s.place_walls(t);
-        forces(t);
-        correct(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(), p.inv_mass.data(), 0.0);
-        correct(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(), p.inv_mass.data(),
-                s.gravity);
-        if constexpr (Rot)
-            correct(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2, p.tau.data(),
-                    p.inv_inertia.data(), 0.0);
+        run<Rot>(s, forces, 1, [] { return true; });
     }
 
     /// Run up to n steps; after_step() is called after each force evaluation and returns false
