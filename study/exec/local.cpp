@@ -17,38 +17,25 @@ struct Active {
     ChildRun child;
 };
 
-double seconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
 } // namespace
 
 bool run_local(Session& session, const std::vector<std::size_t>& todo, int jobs) {
     const Prepared& p = session.prepared();
     const Provenance common = session.common(0);
     InterruptGuard guard;
-    std::deque<std::size_t> queue(todo.begin(), todo.end());
-    std::deque<std::pair<std::size_t, double>> busy; // held by another runner: retry at
+    RunQueue queue(todo);
     std::list<Active> active;
 
     // Takes the next run that can be started now and starts it; false if there is none.
     auto launch_one = [&]() -> bool {
         while (true) {
-            std::size_t index;
-            if (!queue.empty()) {
-                index = queue.front();
-                queue.pop_front();
-            } else if (!busy.empty() && busy.front().second <= seconds()) {
-                index = busy.front().first;
-                busy.pop_front();
-            } else {
-                return false;
-            }
+            const std::optional<std::size_t> next = queue.next();
+            if (!next) return false;
+            const std::size_t index = *next;
             const RunSpec& run = p.runs[index];
             ClaimResult c = claim_run(p.dir, run, session.retry_failed(), session.since());
             if (c.what == Claimed::busy) {
-                busy.emplace_back(index, seconds() + 1.0);
+                queue.retry_later(index);
                 continue;
             }
             if (c.what != Claimed::run) {
@@ -79,7 +66,7 @@ bool run_local(Session& session, const std::vector<std::size_t>& todo, int jobs)
     while (!InterruptGuard::interrupted()) {
         while (static_cast<int>(active.size()) < jobs && launch_one()) {
         }
-        if (active.empty() && queue.empty() && busy.empty()) break;
+        if (active.empty() && queue.empty()) break;
         std::vector<pollfd> fds;
         fds.push_back({InterruptGuard::fd(), POLLIN, 0});
         for (const Active& a : active)

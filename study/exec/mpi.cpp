@@ -159,8 +159,7 @@ void worker(const Prepared& p, const RunRequest& req, int rank, const Provenance
 }
 
 void master(Session& session, const std::vector<std::size_t>& todo, int size) {
-    std::deque<std::size_t> queue(todo.begin(), todo.end());
-    std::deque<std::pair<std::size_t, double>> busy;
+    RunQueue queue(todo);
     std::deque<int> idle;
     std::set<int> working, retired;
     char since_text[40];
@@ -181,13 +180,13 @@ void master(Session& session, const std::vector<std::size_t>& todo, int size) {
             const Outcome o{static_cast<RunState>(std::stoi(f[2])), std::stod(f[3]), f[4]};
             working.erase(m.from);
             if (how == Claimed::busy) {
-                busy.emplace_back(index, seconds() + 1.0);
+                queue.retry_later(index);
                 session.finished(index, how, o);
             } else {
                 session.finished(index, how, o);
                 if (how == Claimed::run && o.state == RunState::pending) { // the worker stopped
                     retired.insert(m.from);
-                    queue.push_front(index);
+                    queue.put_back(index);
                 }
             }
             if (!retired.contains(m.from)) idle.push_back(m.from);
@@ -202,22 +201,15 @@ void master(Session& session, const std::vector<std::size_t>& todo, int size) {
         }
         if (InterruptGuard::interrupted()) break;
         while (!idle.empty()) {
-            std::size_t index;
-            if (!queue.empty()) {
-                index = queue.front();
-                queue.pop_front();
-            } else if (!busy.empty() && busy.front().second <= seconds()) {
-                index = busy.front().first;
-                busy.pop_front();
-            } else {
-                break;
-            }
+            const std::optional<std::size_t> next = queue.next();
+            if (!next) break;
+            const std::size_t index = *next;
             const int w = idle.front();
             idle.pop_front();
             working.insert(w);
             send(w, kRun, std::to_string(index) + "\t" + since_text);
         }
-        const bool left = !queue.empty() || !busy.empty();
+        const bool left = !queue.empty();
         if (working.empty() && (!left || static_cast<int>(retired.size()) == size - 1)) break;
         if (!any) nap();
         session.tick();

@@ -81,6 +81,33 @@ ClaimResult claim_run(const ResultsDir& dir, const RunSpec& run, bool retry_fail
     return c;
 }
 
+namespace {
+
+double steady_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+} // namespace
+
+std::optional<std::size_t> RunQueue::next() {
+    if (!fresh_.empty()) {
+        const std::size_t i = fresh_.front();
+        fresh_.pop_front();
+        return i;
+    }
+    if (!held_.empty() && held_.front().second <= steady_seconds()) {
+        const std::size_t i = held_.front().first;
+        held_.pop_front();
+        return i;
+    }
+    return std::nullopt;
+}
+
+void RunQueue::retry_later(std::size_t index) {
+    held_.emplace_back(index, steady_seconds() + 1.0);
+}
+
 void record_outcome(const ResultsDir& dir, const RunSpec& run, const Outcome& o) {
     if (o.state == RunState::failed) dir.write_failure(run.id, o.error, o.wall_seconds);
     if (o.state == RunState::done) dir.clear_failure(run.id);

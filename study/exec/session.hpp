@@ -3,6 +3,7 @@
 // The executors (local.hpp, mpi.hpp) only decide who runs what, and when.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -64,6 +65,25 @@ void record_outcome(const ResultsDir& dir, const RunSpec& run, const Outcome& o)
 
 /// Seconds since the epoch.
 double epoch_now();
+
+/// Runs still to hand out, shared by the executors: fresh runs in order first, then runs that
+/// another runner held when they were tried, each retried one second after its last attempt.
+class RunQueue {
+  public:
+    explicit RunQueue(const std::vector<std::size_t>& todo)
+        : fresh_(todo.begin(), todo.end()) {}
+    /// The next run that can be tried now, if any.
+    std::optional<std::size_t> next();
+    /// Another runner holds this run: try it again in a second.
+    void retry_later(std::size_t index);
+    /// Hand this run out again first (its worker stopped before running it).
+    void put_back(std::size_t index) { fresh_.push_front(index); }
+    bool empty() const { return fresh_.empty() && held_.empty(); }
+
+  private:
+    std::deque<std::size_t> fresh_;
+    std::deque<std::pair<std::size_t, double>> held_; // index, steady-clock time to retry
+};
 
 class Session {
   public:

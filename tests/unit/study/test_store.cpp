@@ -118,3 +118,15 @@ TEST_CASE("study: --shard takes K/N with 0 <= K < N", "[study]") {
         CHECK_THROWS_WITH(parse_shard(bad, k, n), Contains("--shard: expected K/N"));
     CHECK(available_cores() >= 1);
 }
+
+TEST_CASE("study: the run queue hands out fresh runs in order, held ones only later") {
+    gs::study::RunQueue q({3, 1, 2});
+    CHECK(*q.next() == 3);
+    q.retry_later(3); // held by another runner: not before a second has passed
+    q.put_back(7);    // a stopped worker's run goes first
+    CHECK(*q.next() == 7);
+    CHECK(*q.next() == 1);
+    CHECK(*q.next() == 2);
+    CHECK_FALSE(q.next().has_value());
+    CHECK_FALSE(q.empty()); // run 3 is still to be retried
+}
