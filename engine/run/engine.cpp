@@ -162,6 +162,7 @@ void Engine::diagnose(const std::string& cause) const {
     const double xb = sys.drive.x(t);
     std::string what;
     double suggest = 0.5 * sys.dt;
+    bool resolved = false; // the offending contact is resolved in time: no dt advice
     if (cause == "overlap") {
         // Find the deepest overlap relative to its limit.
         double worst = 0;
@@ -207,25 +208,47 @@ void Engine::diagnose(const std::string& cause) const {
                 }
             }
         }
+        // Whether the offending contact is resolved: its Hertz contact time at the impact speed
+        // that the stored elastic energy implies, in steps. A resolved contact this deep is a
+        // physical impact, not an instability: a smaller dt would not help.
+        auto resolution = [&](double reff, double meff, double xi, double vn) {
+            const double k_r = sys.recipe.k * std::sqrt(reff);
+            const double v0 = std::sqrt(vn * vn + 2.0 * 0.4 * k_r * std::pow(xi, 2.5) / meff);
+            const double tc =
+                theory::hertz_contact_time(1.5 * sys.recipe.k, reff, meff, std::max(v0, 1.0));
+            suggest = std::min(suggest, tc / 50.0);
+            const double steps = tc / sys.dt;
+            resolved = steps >= 50;
+            return fmt("; the contact is %s: impact speed ~%.4g cm/s from its elastic energy, "
+                       "Hertz contact time %.3g ms = %.0f steps%s",
+                       steps >= 50 ? "resolved" : "under-resolved", v0, 1e3 * tc, steps,
+                       steps >= 50 ? ", so the overlap is physical: raise "
+                                     "guard.max_overlap_fraction (at most 2) rather than lower dt"
+                                   : "");
+        };
         if (plane_worst > worst) {
+            const double vn = p.vx[plane_i] - sys.drive.v(t);
             what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
                        "(R = %.3g, at x = %.4g, y = %.4g in the box, speed %.4g cm/s) and a flat "
                        "wall",
                        plane_xi, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
                        p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]));
+            what += resolution(p.radius[plane_i], p.mass[plane_i], plane_xi, vn);
         } else if (worst > 0) {
             what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
                        "(R = %.3g, at x = %.4g, y = %.4g in the box) and %s %zu (R = %.3g); "
                        "relative speed %.4g cm/s",
                        wxi, wlim, wi, p.radius[wi], p.x[wi] - xb, p.y[wi],
                        wall ? "wall particle" : "grain", wj, p.radius[wj], wv);
-            // Elastic contact time of this pair at its relative speed: resolve it with >= 50 steps.
             const double mi = p.mass[wi], mj = p.mass[wj];
             const double meff = wall ? mi : mi * mj / (mi + mj);
             const double reff = p.radius[wi] * p.radius[wj] / (p.radius[wi] + p.radius[wj]);
-            const double tc =
-                theory::hertz_contact_time(1.5 * sys.recipe.k, reff, meff, std::max(wv, 1.0));
-            suggest = std::min(suggest, tc / 50.0);
+            const double d = std::hypot(p.x[wi] - p.x[wj], p.y[wi] - p.y[wj]);
+            const double vn = d > 0 ? ((p.vx[wi] - p.vx[wj]) * (p.x[wi] - p.x[wj]) +
+                                       (p.vy[wi] - p.vy[wj]) * (p.y[wi] - p.y[wj])) /
+                                          d
+                                    : wv;
+            what += resolution(reff, meff, wxi, vn);
         } else {
             what = "overlap beyond the guard limit (contact not found after the step)";
         }
@@ -256,7 +279,7 @@ void Engine::diagnose(const std::string& cause) const {
     }
     throw RunError(fmt("stability guard stopped the run at t = %.6f s (step %ld, dt = %.3g s): ", t,
                        sys.step, sys.dt) +
-                   what + fmt("; suggested dt <= %.3g s", suggest));
+                   what + (resolved ? std::string() : fmt("; suggested dt <= %.3g s", suggest)));
 }
 
 } // namespace gs::engine

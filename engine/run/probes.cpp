@@ -1,11 +1,17 @@
 // collide() and bench() (see probes.hpp).
 #include "engine/run/probes.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
+#include "analysis/eta/restitution.hpp"
+#include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/io/h5file.hpp"
 #include "engine/run/setup.hpp"
 
 namespace gs::engine {
@@ -31,7 +37,7 @@ CollideResult collide(const CollideSpec& c) {
     CoeffRecipe rec;
     rec.k = 2.0 / 3.0 * c.y_eff;
     rec.gamma_n = c.gamma_n;
-    rec.overlap_fraction = 1.0;
+    rec.overlap_fraction = c.overlap_fraction;
     NeighborList::Geometry g{-4 * rs, 8 * rs, -4 * rs, 4 * rs, 2 * rs + 0.5};
     e.sys.recipe = rec;
     e.sys.nl.setup(g, 0.5, rec, FlatWalls{});
@@ -68,6 +74,84 @@ CollideResult collide(const CollideSpec& c) {
         e_prev = ef;
     }
     throw RunError("collide: the bodies did not separate within 1 s of simulated time");
+}
+
+RunSummary run_collision_probe(const Scene& s, const RunOptions& opts) {
+    const auto t_wall0 = std::chrono::steady_clock::now();
+    const std::string start = utc_now();
+    io::RunFileWriter w(opts.out_file);
+
+    CollideSpec c;
+    c.r1 = s.probe.r1;
+    c.r2 = s.probe.r2;
+    c.v = s.probe.velocity;
+    c.gamma_n = s.material.gamma_n;
+    c.y_eff = s.material.y_eff;
+    c.density = s.grains.density;
+    c.wall = s.probe.wall;
+    c.clamp = s.material.clamp == ClampPolicy::zero;
+    c.integrator = s.integrator.kind;
+    c.dt = s.integrator.dt_auto ? resolved_dt(s) : s.integrator.dt;
+
+    const theory::Contact tc =
+        theory::sphere_pair(c.y_eff, c.gamma_n, c.density, c.r1, c.r2, c.wall, c.clamp);
+    const theory::CollisionResult exact = theory::exact_collision(tc, c.v);
+    const CollideResult r = collide(c);
+
+    // Cost: the median of repeat timed collisions (each one whole collide(), setup included).
+    std::vector<double> secs;
+    for (int k = 0; k < s.probe.repeat; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const CollideResult again = collide(c);
+        secs.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (again.eps != r.eps) throw RunError("collision probe: a repetition gave another result");
+    }
+    std::sort(secs.begin(), secs.end());
+    const double median = secs[secs.size() / 2];
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+
+    RunSummary sum;
+    sum.steps = r.steps;
+    sum.wall_seconds = wall;
+    sum.ledger_relative_residual = std::numeric_limits<double>::quiet_NaN();
+    write_run_header(w, s, opts,
+                     {start, wall, r.steps, "complete", "", c.dt,
+                      c.integrator == IntegratorKind::gear6 ? "gear6" : "verlet",
+                      contact::law_name(contact::select_law(c.gamma_n > 0, c.clamp, false))});
+    const char* g = "/observables/collision";
+    w.create_group(g);
+    auto put = [&](const char* name, double v, const char* unit) {
+        w.attr(g, name, v);
+        w.attr(g, std::string(name) + "_unit", std::string(unit));
+    };
+    put("r1", c.r1, "cm");
+    put("r2", c.r2, "cm");
+    w.attr(g, "wall", static_cast<std::int64_t>(c.wall ? 1 : 0));
+    put("velocity", c.v, "cm/s");
+    put("reff", tc.reff, "cm");
+    put("meff", tc.meff, "g");
+    put("dt", c.dt, "s");
+    put("eps", r.eps, "1");
+    put("eps_exact", exact.eps, "1");
+    put("eps_error", r.eps - exact.eps, "1");
+    put("contact_time", r.contact_time, "s");
+    put("contact_time_exact", exact.contact_time, "s");
+    put("contact_time_error", r.contact_time / exact.contact_time - 1.0, "1");
+    put("xi_max", r.xi_max, "cm");
+    put("xi_max_exact", exact.xi_max, "cm");
+    put("steps", static_cast<double>(r.steps), "1");
+    put("seconds_per_collision", median, "s");
+    put("seconds_per_step", median / static_cast<double>(r.steps), "s");
+    w.attr(g, "repeat", static_cast<std::int64_t>(s.probe.repeat));
+    w.attr(g, "meaning",
+           std::string("head-on collision in the engine vs the exact ODE (rk8pd); eps_error = "
+                       "eps - eps_exact, contact_time_error relative; cost: median of repeat "
+                       "timed collisions"));
+    w.attr("/provenance", "complete", static_cast<std::int64_t>(1));
+    w.commit();
+    return sum;
 }
 
 BenchResult bench(const Scene& s, long steps, double warm_cycles) {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "engine/run/simulation.hpp"
 #include "engine/scene/scene.hpp"
 
 namespace gs::engine {
@@ -18,7 +19,8 @@ struct CollideSpec {
     bool wall = false;         // body 2 is a kinematic wall particle at rest
     bool clamp = true;
     IntegratorKind integrator = IntegratorKind::gear6;
-    double dt = 2.0e-5; // s
+    double dt = 2.0e-5;            // s
+    double overlap_fraction = 1.0; // guard: stop when xi > fraction * min(r1, r2)
 };
 
 struct CollideResult {
@@ -30,6 +32,13 @@ struct CollideResult {
 
 /// One head-on collision, no gravity, no friction; runs until the bodies separate.
 CollideResult collide(const CollideSpec& c);
+
+/// The scene's collision probe (scene `probe.kind: collision`, README "Scene file"): one
+/// collision as collide() with the scene's material, density, integrator and dt, compared with
+/// the exact collision ODE (gs::theory::exact_collision), then probe.repeat timed repetitions.
+/// Writes opts.out_file (group /observables/collision) like a run; throws InputError for a scene
+/// the probe cannot run (e.g. a tangential law is irrelevant, but gamma_n must be finite).
+RunSummary run_collision_probe(const Scene& s, const RunOptions& opts);
 
 struct BenchResult {
     double us_per_step = 0;

@@ -13,6 +13,7 @@
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/observe/field.hpp"
+#include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
@@ -64,10 +65,10 @@ struct Frames {
     std::size_t count() const { return time.size(); }
 };
 
-void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timing& tm,
-               const DisplacementField& field, const LedgerSeries& led, const Frames& frames,
-               const SettleInfo& settle, const RunOptions& opts, const std::string& start,
-               double wall, long steps, const std::string& status, const std::string& error) {
+} // namespace
+
+void write_run_header(io::RunFileWriter& w, const Scene& s, const RunOptions& opts,
+                      const RunHeader& h) {
     w.create_group("/h5md");
     const double h5md_version[2] = {1, 1};
     w.attr("/h5md", "version", std::span<const double>(h5md_version, 2));
@@ -84,9 +85,9 @@ void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timi
     w.attr("/parameters", "frequency", s.drive.frequency);
     w.attr("/parameters", "width", s.container.width);
     w.attr("/parameters", "grains", static_cast<std::int64_t>(s.grains.count));
-    w.attr("/parameters", "dt", tm.dt);
-    w.attr("/parameters", "integrator", std::string(e.integrator_name()));
-    w.attr("/parameters", "contact_law", e.law_name());
+    w.attr("/parameters", "dt", h.dt);
+    w.attr("/parameters", "integrator", h.integrator);
+    w.attr("/parameters", "contact_law", h.law);
     w.attr("/parameters", "seed", static_cast<std::int64_t>(s.seed));
 
     w.create_group("/provenance");
@@ -98,14 +99,24 @@ void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timi
     w.attr("/provenance", "host", host_name());
     w.attr("/provenance", "scene_file", s.source);
     w.attr("/provenance", "seed", static_cast<std::int64_t>(s.seed));
-    w.attr("/provenance", "start_time", start);
+    w.attr("/provenance", "start_time", h.start);
     w.attr("/provenance", "end_time", utc_now());
-    w.attr("/provenance", "wall_seconds", wall);
-    w.attr("/provenance", "steps", static_cast<std::int64_t>(steps));
-    w.attr("/provenance", "status", status);
-    w.attr("/provenance", "error", error);
+    w.attr("/provenance", "wall_seconds", h.wall);
+    w.attr("/provenance", "steps", static_cast<std::int64_t>(h.steps));
+    w.attr("/provenance", "status", h.status);
+    w.attr("/provenance", "error", h.error);
     for (const auto& [k, v] : opts.provenance)
         w.attr("/provenance", k, v);
+}
+
+namespace {
+
+void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timing& tm,
+               const DisplacementField& field, const LedgerSeries& led, const Frames& frames,
+               const SettleInfo& settle, const RunOptions& opts, const std::string& start,
+               double wall, long steps, const std::string& status, const std::string& error) {
+    write_run_header(w, s, opts,
+                     {start, wall, steps, status, error, tm.dt, e.integrator_name(), e.law_name()});
 
     const DisplacementField::Result f = field.result();
     const std::vector<std::size_t> dims = {static_cast<std::size_t>(field.ny()),
@@ -210,6 +221,7 @@ std::string failed_path(const std::string& out_file) {
 }
 
 RunSummary run_scene(const Scene& s, const RunOptions& opts) {
+    if (s.probe.kind == ProbeKind::collision) return run_collision_probe(s, opts);
     const auto t_wall0 = std::chrono::steady_clock::now();
     auto wall = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();

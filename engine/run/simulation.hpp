@@ -41,6 +41,26 @@ struct RunSummary {
 /// it, containing the data up to the stop and the diagnosis) or InputError.
 RunSummary run_scene(const Scene& scene, const RunOptions& opts);
 
+namespace io {
+class RunFileWriter;
+}
+
+/// What every run file records besides its data (README, "Run file": /h5md, /parameters,
+/// /provenance).
+struct RunHeader {
+    std::string start; // UTC start time
+    double wall = 0;   // s
+    long steps = 0;
+    std::string status; // "complete" or "failed"
+    std::string error;
+    double dt = 0; // s, as resolved
+    std::string integrator, law;
+};
+
+/// Writes /h5md, /parameters (the canonical scene and its main numbers) and /provenance.
+void write_run_header(io::RunFileWriter& w, const Scene& s, const RunOptions& opts,
+                      const RunHeader& h);
+
 /// Path of the file a failed run leaves: "<dir>/run.failed.h5" for "<dir>/run.h5".
 std::string failed_path(const std::string& out_file);
 

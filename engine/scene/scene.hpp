@@ -89,8 +89,26 @@ struct OutputSpec {
 };
 
 struct GuardSpec {
-    double max_overlap_fraction = 1.0; // stop when xi > fraction * min(R_i, R_j)
-    double max_height = 1.0e5;         // cm: a grain above this is treated as lost
+    // Stop when xi > fraction * min(R_i, R_j). Resolved impacts reach xi ~ R physically in this
+    // soft model (a grain of R = 0.66 squeezed out at ~2700 cm/s hits a flat wall with xi = R),
+    // so the default leaves room up to 1.5 R (elastic impact at ~4000 cm/s).
+    double max_overlap_fraction = 1.5;
+    double max_height = 1.0e5; // cm: a grain above this is treated as lost
+};
+
+/// What a scene runs: the shaken bed (default), or a probe of the contact law alone.
+enum class ProbeKind { none, collision };
+
+/// A head-on two-body collision without gravity or friction (physics.md §2.5(c)), run with the
+/// scene's material (y_eff, gamma_n, clamp), grain density and integrator, and compared with the
+/// exact collision ODE; `repeat` timed repetitions give the cost per collision. The container,
+/// grains, drive and schedule keys are then unused.
+struct ProbeSpec {
+    ProbeKind kind = ProbeKind::none;
+    double r1 = 1.0, r2 = 1.0;            // cm; body 2 is a wall particle if `wall`
+    bool wall = false;                    // body 2 immovable (m_eff = m_1)
+    double velocity = 251.32741228718345; // cm/s approach speed: the paper's 2 pi A f
+    int repeat = 21;                      // timed repetitions (median per collision)
 };
 
 struct Scene {
@@ -106,6 +124,7 @@ struct Scene {
     ScheduleSpec schedule;
     OutputSpec output;
     GuardSpec guard;
+    ProbeSpec probe;
     std::uint64_t seed = 1;
 };
 

@@ -70,6 +70,8 @@ constexpr Choice tangential_choices[] = {{"haff_werner", int(TangentialLaw::haff
                                          {"none", int(TangentialLaw::none)}};
 constexpr Choice wall_meff_choices[] = {{"pair", int(WallMeff::pair)},
                                         {"grain", int(WallMeff::grain)}};
+constexpr Choice probe_choices[] = {{"none", int(ProbeKind::none)},
+                                    {"collision", int(ProbeKind::collision)}};
 constexpr Choice scheme_choices[] = {{"gear6", int(IntegratorKind::gear6)},
                                      {"verlet", int(IntegratorKind::verlet)}};
 
@@ -88,7 +90,16 @@ struct Entry {
     std::uint64_t& (*seed)(Scene&) = nullptr;
     int (*get_choice)(const Scene&) = nullptr;
     void (*set_choice)(Scene&, int) = nullptr;
+    /// Left out of the canonical text while it holds its default (and a map while all of its
+    /// keys are left out). Keys added to the schema after model version 1 carry it, so that the
+    /// canonical text, and with it the id, of every scene that does not use them stays the same.
+    bool omit_default = false;
 };
+
+Entry omitted_at_default(Entry e) {
+    e.omit_default = true;
+    return e;
+}
 
 constexpr bool required = true;
 constexpr bool optional = false;
@@ -238,10 +249,25 @@ std::vector<Entry> make_entries() {
                           [](Scene& s) -> int& { return s.output.snapshot_every; }));
 
     e.push_back(map_key("guard", optional));
-    e.push_back(real_key("guard.max_overlap_fraction", optional, left_open(0, 1),
+    e.push_back(real_key("guard.max_overlap_fraction", optional, left_open(0, 2),
                          [](Scene& s) -> double& { return s.guard.max_overlap_fraction; }));
     e.push_back(real_key("guard.max_height", optional, above(0),
                          [](Scene& s) -> double& { return s.guard.max_height; }));
+
+    e.push_back(omitted_at_default(map_key("probe", optional)));
+    e.push_back(omitted_at_default(choice_key(
+        "probe.kind", optional, probe_choices, [](const Scene& s) { return int(s.probe.kind); },
+        [](Scene& s, int v) { s.probe.kind = ProbeKind(v); })));
+    e.push_back(omitted_at_default(
+        real_key("probe.r1", optional, above(0), [](Scene& s) -> double& { return s.probe.r1; })));
+    e.push_back(omitted_at_default(
+        real_key("probe.r2", optional, above(0), [](Scene& s) -> double& { return s.probe.r2; })));
+    e.push_back(
+        omitted_at_default(flag_key("probe.wall", [](Scene& s) -> bool& { return s.probe.wall; })));
+    e.push_back(omitted_at_default(real_key("probe.velocity", optional, above(0),
+                                            [](Scene& s) -> double& { return s.probe.velocity; })));
+    e.push_back(omitted_at_default(count_key("probe.repeat", optional, closed(1, 100000),
+                                             [](Scene& s) -> int& { return s.probe.repeat; })));
     return e;
 }
 
@@ -670,15 +696,31 @@ std::string canonical_value(const Entry& e, Scene& s) {
     return {};
 }
 
-void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out) {
+/// Whether an omit_default entry (or map) is left out of the canonical text of s.
+bool omitted(const SchemaNode& node, Scene& s) {
+    if (!node.entry->omit_default) return false;
+    if (node.entry->kind == Kind::map) {
+        for (const std::size_t c : node.children) {
+            if (!omitted(schema().nodes[c], s)) return false;
+        }
+        return true;
+    }
+    static Scene defaults;
+    return canonical_value(*node.entry, s) == canonical_value(*node.entry, defaults);
+}
+
+void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
+              const std::vector<std::string>& skip = {}) {
     for (const std::size_t c : node.children) {
         const SchemaNode& child = schema().nodes[c];
+        if (omitted(child, s)) continue;
+        if (std::find(skip.begin(), skip.end(), child.entry->path) != skip.end()) continue;
         out.append(2 * static_cast<std::size_t>(depth), ' ');
         out += child.name;
         out += ':';
         if (child.entry->kind == Kind::map) {
             out += '\n';
-            emit_map(child, depth + 1, s, out);
+            emit_map(child, depth + 1, s, out, skip);
         } else {
             out += ' ' + canonical_value(*child.entry, s) + '\n';
         }
@@ -729,6 +771,27 @@ std::string to_canonical_yaml(const Scene& s) {
     std::string out;
     emit_map(schema().nodes[0], 0, copy, out);
     return out;
+}
+
+std::string canonical_yaml_without(const Scene& s, const std::vector<std::string>& keys) {
+    Scene copy = s;
+    std::string out;
+    emit_map(schema().nodes[0], 0, copy, out, keys);
+    return out;
+}
+
+std::vector<std::string> scene_key_list() {
+    std::vector<std::string> out;
+    for (const Entry& e : schema().entries)
+        if (e.kind != Kind::map) out.emplace_back(e.path);
+    return out;
+}
+
+std::string canonical_value_of(const Scene& s, const std::string& dotted) {
+    Scene copy = s;
+    for (const Entry& e : schema().entries)
+        if (e.kind != Kind::map && e.path == dotted) return canonical_value(e, copy);
+    return {};
 }
 
 bool is_scene_key(const std::string& dotted) {

@@ -7,6 +7,7 @@
 #include "engine/scene/scene.hpp"
 
 #include <string>
+#include <vector>
 
 namespace YAML {
 class Node;
@@ -27,10 +28,23 @@ Scene load_scene(const std::string& path);
 /// key or enclosing map, or without a line if none is known.
 Scene scene_from_node(const YAML::Node& root, const std::string& source);
 
-/// Canonical YAML text of a resolved scene: every schema key present, in schema order, two-space
+/// Canonical YAML text of a resolved scene: every schema key present (except keys added after
+/// model version 1, e.g. `probe`, while they hold their defaults), in schema order, two-space
 /// block indentation, doubles as "%.17g", `dt: auto` when dt_auto. parse -> text -> parse -> text
 /// is a fixed point, and scenes equal in every schema field give the same text. Excludes `source`.
 std::string to_canonical_yaml(const Scene& s);
+
+/// The canonical text without the given dotted leaf keys (e.g. {"material.gamma_n", "seed"}):
+/// scenes that differ only in those keys give equal texts. Unknown keys are ignored.
+std::string canonical_yaml_without(const Scene& s, const std::vector<std::string>& keys);
+
+/// Every scalar key of the schema, dotted ("material.gamma_n"), in canonical order, including
+/// the keys the canonical text leaves out at their defaults.
+std::vector<std::string> scene_key_list();
+
+/// The canonical text of the value of one scalar key in s (as to_canonical_yaml would print it,
+/// also when it is left out at its default); "" for a key that is not a scalar key.
+std::string canonical_value_of(const Scene& s, const std::string& dotted);
 
 /// True if `dotted` (e.g. "material.gamma_n") is a scalar-valued key of the schema. Map keys
 /// ("material", "grains.radii") are not: a sweep axis must name a single value.

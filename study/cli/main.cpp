@@ -128,6 +128,12 @@ int cmd_run(int argc, char** argv) {
     try {
         const engine::RunSummary s = engine::run_scene(scene, ro);
         bar.finish();
+        if (scene.probe.kind == engine::ProbeKind::collision) {
+            std::printf("wrote %s: collision probe, %ld steps per collision, %.1f s with %d timed "
+                        "repetitions (h5dump -g /observables/collision %s)\n",
+                        out.c_str(), s.steps, s.wall_seconds, scene.probe.repeat, out.c_str());
+            return kOk;
+        }
         std::printf("wrote %s: %ld steps in %.1f s (%.2f us/step), %ld list rebuilds, "
                     "ledger residual %.2e of the wall work\n",
                     out.c_str(), s.steps, s.wall_seconds, 1e6 * s.wall_seconds / s.steps,

@@ -450,21 +450,6 @@ class SweepReader {
     std::string file_;
 };
 
-/// The scalar at a dotted path of a canonical scene text.
-std::string canonical_value(const YAML::Node& root, const std::string& key) {
-    YAML::Node cur = root;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t dot = key.find('.', start);
-        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-        YAML::Node next = cur[part];
-        cur.reset(next);
-        if (dot == std::string::npos) break;
-        start = dot + 1;
-    }
-    return cur.Scalar();
-}
-
 /// Set a dotted key in a scene tree, creating missing maps.
 void set_key(YAML::Node& root, const std::string& key, const AxisValue& value) {
     YAML::Node cur = root;
@@ -515,27 +500,7 @@ std::string RunSpec::label() const {
 }
 
 const std::vector<std::string>& scene_keys() {
-    static const std::vector<std::string> keys = [] {
-        std::vector<std::string> out;
-        std::vector<std::string> stack; // enclosing maps by depth
-        std::istringstream in(engine::to_canonical_yaml(engine::Scene{}));
-        for (std::string line; std::getline(in, line);) {
-            const std::size_t indent = line.find_first_not_of(' ');
-            const std::size_t colon = line.find(':');
-            if (indent == std::string::npos || colon == std::string::npos) continue;
-            const std::size_t depth = indent / 2;
-            stack.resize(depth);
-            std::string dotted;
-            for (const std::string& s : stack)
-                dotted += s + ".";
-            dotted += line.substr(indent, colon - indent);
-            if (colon + 1 == line.size())
-                stack.push_back(line.substr(indent, colon - indent));
-            else
-                out.push_back(dotted);
-        }
-        return out;
-    }();
+    static const std::vector<std::string> keys = engine::scene_key_list();
     return keys;
 }
 
@@ -648,10 +613,9 @@ std::vector<RunSpec> expand(const Sweep& sw) {
         }
         scene.seed = 0;
         const std::string canonical0 = engine::to_canonical_yaml(scene);
-        const YAML::Node canon = YAML::Load(canonical0);
         std::vector<std::pair<std::string, std::string>> params;
         for (const std::string& k : keys)
-            params.emplace_back(k, canonical_value(canon, k));
+            params.emplace_back(k, engine::canonical_value_of(scene, k));
         for (int r = 0; r < sw.replicas; ++r) {
             RunSpec run;
             run.index = runs.size();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analysis/eta/restitution.hpp"
+#include "engine/core/errors.hpp"
 #include "engine/run/probes.hpp"
 
 using namespace gs;
@@ -124,5 +125,52 @@ TEST_CASE("restitution: observed convergence order of the collision", "[physics]
         CHECK(e2 < e1);
         CHECK(e4 < e2);
         CHECK(order > 0.9);
+    }
+}
+
+// The guard's diagnosis of a deep overlap (engine.cpp, diagnose): it estimates the impact speed
+// from the contact's elastic energy and normal speed and says whether the contact was resolved
+// in time (>= 50 steps of the Hertz contact time at that speed). A head-on R = 1 pair at
+// 3000 cm/s has t_c = 0.99 ms (theory::hertz_contact_time), so a guard limit of 0.2 R trips
+// early in the contact, at an impact speed within a few per cent of 3000 cm/s: at dt = 1e-6
+// (990 steps) the overlap is physical and no smaller dt is suggested; at dt = 4e-5 (25 steps) it
+// is under-resolved and the suggestion is t_c / 50.
+TEST_CASE("guard: a deep overlap is diagnosed as physical when its contact is resolved",
+          "[collision][guard]") {
+    engine::CollideSpec c;
+    c.r1 = c.r2 = 1.0;
+    c.v = 3000;
+    c.gamma_n = 1e3;
+    c.y_eff = kYeff;
+    c.density = kRho;
+    c.integrator = IntegratorKind::verlet;
+    c.overlap_fraction = 0.2;
+    const double m = kRho * 4.0 / 3.0 * M_PI;
+    const double tc = theory::hertz_contact_time(kYeff, 0.5, 0.5 * m, c.v);
+    REQUIRE(tc == Approx(0.99e-3).epsilon(0.01));
+
+    c.dt = 1e-6;
+    try {
+        engine::collide(c);
+        FAIL("the guard did not stop the collision");
+    } catch (const RunError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK_THAT(what, Catch::Matchers::Contains("the contact is resolved"));
+        CHECK_THAT(what, !Catch::Matchers::Contains("suggested dt"));
+        const auto at = what.find("impact speed ~");
+        REQUIRE(at != std::string::npos);
+        CHECK(std::stod(what.substr(at + 14)) == Approx(3000).epsilon(0.03));
+    }
+
+    c.dt = 4e-5;
+    try {
+        engine::collide(c);
+        FAIL("the guard did not stop the collision");
+    } catch (const RunError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK_THAT(what, Catch::Matchers::Contains("under-resolved"));
+        CHECK_THAT(what, Catch::Matchers::Contains("suggested dt"));
     }
 }

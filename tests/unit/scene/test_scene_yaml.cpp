@@ -496,3 +496,39 @@ TEST_CASE("scene_yaml: cross-key checks") {
                Contains("bad.yaml:4: key 'container.width': expected a number > 4 * "
                         "container.wall_radii.max = 8, got '7'"));
 }
+
+TEST_CASE("scene_yaml: keys added after model version 1 leave the canonical text at defaults") {
+    // The probe block is left out while it holds its defaults (so the ids of scenes that do not
+    // use it are those of model version 1), appears in full once any of its keys differs, and
+    // reads back to the same scene.
+    const Scene plain = parse_scene(base, "base.yaml");
+    CHECK(to_canonical_yaml(plain).find("probe") == std::string::npos);
+    const Scene probe =
+        parse_scene(base + "probe: {kind: collision, r1: 0.6, wall: true}\n", "probe.yaml");
+    CHECK(probe.probe.kind == ProbeKind::collision);
+    CHECK(probe.probe.r1 == 0.6);
+    CHECK(probe.probe.wall);
+    const std::string text = to_canonical_yaml(probe);
+    CHECK_THAT(text, Contains("\nprobe:\n  kind: collision\n  r1: 0.59999999999999998\n"
+                              "  wall: true\n"));
+    CHECK(text.find("  r2:") == std::string::npos); // r2 at its default
+    CHECK(to_canonical_yaml(parse_scene(text, "again.yaml")) == text);
+    const Scene other = parse_scene(base + "probe: {r2: 2.0}\n", "r2.yaml");
+    CHECK_THAT(to_canonical_yaml(other), Contains("\nprobe:\n  r2: 2\n"));
+    CHECK_THROWS_WITH(parse_scene(base + "probe: {kind: bed}\n", "bad.yaml"),
+                      Contains("key 'probe.kind': expected one of 'none', 'collision'"));
+}
+
+TEST_CASE("scene_yaml: the canonical text without chosen keys") {
+    Scene a = parse_scene(base, "a.yaml");
+    Scene b = a;
+    b.material.gamma_n = 50;
+    b.integrator.dt = 1e-6;
+    b.seed = 99;
+    CHECK(to_canonical_yaml(a) != to_canonical_yaml(b));
+    const std::vector<std::string> free = {"material.gamma_n", "integrator.dt", "seed"};
+    CHECK(canonical_yaml_without(a, free) == canonical_yaml_without(b, free));
+    CHECK(canonical_yaml_without(a, free).find("gamma_n: ") != std::string::npos); // settle's
+    CHECK(canonical_yaml_without(a, {"material.gamma_n"}) !=
+          canonical_yaml_without(b, {"material.gamma_n"}));
+}

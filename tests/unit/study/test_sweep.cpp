@@ -11,6 +11,7 @@
 #include "study/sweep/hash.hpp"
 
 #include <catch2/catch.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <map>
@@ -191,41 +192,41 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
     const Sweep sw = parse_sweep(sweep_text(""), data + "mem.yaml");
     const RunSpec base = expand(sw).at(0);
     const std::map<std::string, std::string> flip = {
-        {"true", "false"}, {"false", "true"},       {"gear6", "verlet"}, {"verlet", "gear6"},
-        {"zero", "none"},  {"haff_werner", "none"}, {"pair", "grain"},   {"\"tiny\"", "tiny2"}};
+        {"true", "false"},   {"false", "true"},     {"gear6", "verlet"},
+        {"verlet", "gear6"}, {"zero", "none"},      {"haff_werner", "none"},
+        {"pair", "grain"},   {"\"tiny\"", "tiny2"}, {"none", "collision"}};
     std::size_t changed = 0;
     for (const std::string& key : scene_keys()) {
-        // The canonical text with this key's value altered.
-        std::string text;
-        bool altered = false;
-        std::istringstream in(base.canonical);
-        std::vector<std::string> path;
-        for (std::string line; std::getline(in, line);) {
-            const std::size_t indent = line.find_first_not_of(' ');
-            const std::size_t colon = line.find(':');
-            path.resize(indent / 2);
-            const std::string name = line.substr(indent, colon - indent);
-            std::string dotted;
-            for (const std::string& p : path)
-                dotted += p + ".";
-            dotted += name;
-            if (colon + 1 == line.size()) path.push_back(name);
-            if (dotted == key) {
-                const std::string v = line.substr(colon + 2);
-                std::string nv;
-                if (flip.contains(v)) {
-                    nv = flip.at(v);
-                } else {
-                    const double x = std::stod(v);
-                    nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
-                    if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1, capped at 1
-                    if (key == "seed") nv = "12345";
-                }
-                line = line.substr(0, colon + 2) + nv;
-                altered = true;
-            }
-            text += line + "\n";
+        // The canonical scene with this key's value altered (set in the tree, so that keys the
+        // canonical text leaves out at their defaults are covered too).
+        const std::string v = gs::engine::canonical_value_of(base.scene, key);
+        std::string nv;
+        if (flip.contains(v)) {
+            nv = flip.at(v);
+        } else {
+            const double x = std::stod(v);
+            nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
+            if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1.5, in (0, 2]
+            if (key == "seed") nv = "12345";
         }
+        YAML::Node root = YAML::Load(base.canonical);
+        std::vector<YAML::Node> chain{root};
+        for (std::size_t start = 0;;) {
+            const std::size_t dot = key.find('.', start);
+            const std::string part =
+                key.substr(start, dot == std::string::npos ? dot : dot - start);
+            if (dot == std::string::npos) {
+                chain.back()[part] = nv;
+                break;
+            }
+            if (!chain.back()[part]) chain.back()[part] = YAML::Node(YAML::NodeType::Map);
+            chain.push_back(chain.back()[part]);
+            start = dot + 1;
+        }
+        YAML::Emitter emit;
+        emit << root;
+        const std::string text = emit.c_str();
+        const bool altered = !v.empty() && nv != v;
         REQUIRE(altered);
         gs::engine::Scene s;
         try {
