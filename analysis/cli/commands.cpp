@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/accuracy/accuracy.hpp"
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"
@@ -137,7 +138,34 @@ int analyze_command(int argc, char** argv) {
     if (vm.count("out")) o.out = out;
 
     const bool quiet = vm.count("quiet") > 0;
-    const AnalysisResults r = run_analysis(dir, o, quiet ? nullptr : &std::cout);
+    std::ostream* log = quiet ? nullptr : &std::cout;
+    if (is_collision_study(dir)) {
+        CollisionStudy c = analyse_collisions(dir);
+        write_collision_study(c, o.out, o.figures, log);
+        if (!quiet) {
+            for (const StepSummary& s : c.steps)
+                std::printf("%-7s dt %-8.3g max |eps error| %.2e  max |t_c error| %.2e  %s\n",
+                            s.integrator.c_str(), s.dt, s.max_eps_error, s.max_contact_time_error,
+                            s.worst.c_str());
+            std::printf("report: %s\n", (fs::path(c.out_dir) / "report.md").string().c_str());
+        }
+        return c.figures_note.find(": ") != std::string::npos &&
+                       c.figures_note.rfind("figures skipped", 0) != 0
+                   ? 1
+                   : 0;
+    }
+    if (o.kind == "accuracy") {
+        BedStudy b = analyse_bed_accuracy(dir, o.collisions, o, log);
+        write_bed_study(b, o.figures, log);
+        if (!quiet)
+            std::printf("default: %s\nreport: %s\n", b.choice.c_str(),
+                        (fs::path(b.out_dir) / "report.md").string().c_str());
+        return b.figures_note.find(": ") != std::string::npos &&
+                       b.figures_note.rfind("figures skipped", 0) != 0
+                   ? 1
+                   : 0;
+    }
+    const AnalysisResults r = run_analysis(dir, o, log);
     if (!quiet) {
         for (const Transition& t : r.transitions) {
             std::printf("%-16s %-32s ", t.key.c_str(), t.name.c_str());

@@ -58,58 +58,121 @@ using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std
 
 /// Dotted key (below `analysis.`) -> setter. The option name recorded in `source` is the key.
 const std::map<std::string, Setter>& setters() {
-    static const std::map<std::string, Setter> t = {
-        {"cell", [](auto& o, auto& n, auto& k, auto& s) { o.cell = as_number(n, k, s); }},
-        {"columns.bulk_x",
-         [](auto& o, auto& n, auto& k, auto& s) { o.bulk_x = as_number(n, k, s); }},
-        {"columns.surface_x",
-         [](auto& o, auto& n, auto& k, auto& s) { o.surface_x = as_number(n, k, s); }},
-        {"columns.width",
-         [](auto& o, auto& n, auto& k, auto& s) { o.column_width = as_number(n, k, s); }},
-        {"bottom", [](auto& o, auto& n, auto& k, auto& s) { o.bottom = as_number(n, k, s); }},
-        {"surface.band",
-         [](auto& o, auto& n, auto& k, auto& s) { o.surface_band = as_number(n, k, s); }},
-        {"surface.fraction",
-         [](auto& o, auto& n, auto& k, auto& s) { o.surface_fraction = as_number(n, k, s); }},
-        {"significance",
-         [](auto& o, auto& n, auto& k, auto& s) { o.significance = as_number(n, k, s); }},
-        {"bootstrap.count", [](auto& o, auto& n, auto& k,
-                               auto& s) { o.bootstrap = static_cast<int>(as_integer(n, k, s)); }},
-        {"bootstrap.seed",
-         [](auto& o, auto& n, auto& k, auto& s) {
-             const long v = as_integer(n, k, s);
-             if (v < 0)
-                 throw InputError(where(s, n) + ": key '" + k + "': expected an integer >= 0");
-             o.bootstrap_seed = static_cast<std::uint64_t>(v);
-         }},
-        {"kernel.type",
-         [](auto& o, auto& n, auto& k, auto& s) {
-             try {
-                 o.kernel.type = parse_kernel_type(as_string(n, k, s));
-             } catch (const InputError& e) {
-                 throw InputError(where(s, n) + ": key '" + k + "': " + e.what());
-             }
-         }},
-        {"kernel.width",
-         [](auto& o, auto& n, auto& k, auto& s) { o.kernel.width = as_number(n, k, s); }},
-        {"kernel.cutoff",
-         [](auto& o, auto& n, auto& k, auto& s) { o.kernel.cutoff = as_number(n, k, s); }},
-        {"pattern.threshold",
-         [](auto& o, auto& n, auto& k, auto& s) { o.psi_threshold = as_number(n, k, s); }},
-        {"pattern.min_cells",
-         [](auto& o, auto& n, auto& k,
-            auto& s) { o.psi_min_cells = static_cast<int>(as_integer(n, k, s)); }},
-        {"pattern.significance",
-         [](auto& o, auto& n, auto& k, auto& s) { o.psi_significance = as_number(n, k, s); }},
-        {"figures", [](auto& o, auto& n, auto& k, auto& s) { o.figures = as_bool(n, k, s); }},
-        {"particles.colour",
-         [](auto& o, auto& n, auto& k, auto& s) { o.particles_colour = as_string(n, k, s); }},
-        {"particles.run",
-         [](auto& o, auto& n, auto& k, auto& s) { o.particles_run = as_string(n, k, s); }},
-        {"fig1.base", [](auto& o, auto& n, auto& k, auto& s) { o.fig1_base = as_number(n, k, s); }},
-        {"fig1.count", [](auto& o, auto& n, auto& k, auto& s) {
-             o.fig1_count = static_cast<int>(as_integer(n, k, s));
-         }}};
+    static const std::map<std::string, Setter> t = {{"cell",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.cell = as_number(n, k, s);
+                                                     }},
+                                                    {"columns.bulk_x",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.bulk_x = as_number(n, k, s);
+                                                     }},
+                                                    {"columns.surface_x",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.surface_x = as_number(n, k, s);
+                                                     }},
+                                                    {"columns.width",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.column_width = as_number(n, k, s);
+                                                     }},
+                                                    {"bottom",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.bottom = as_number(n, k, s);
+                                                     }},
+                                                    {"surface.band",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.surface_band = as_number(n, k, s);
+                                                     }},
+                                                    {"surface.fraction",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.surface_fraction = as_number(n, k, s);
+                                                     }},
+                                                    {"significance",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.significance = as_number(n, k, s);
+                                                     }},
+                                                    {"bootstrap.count",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.bootstrap =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"bootstrap.seed",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         const long v = as_integer(n, k, s);
+                                                         if (v < 0)
+                                                             throw InputError(
+                                                                 where(s, n) + ": key '" + k +
+                                                                 "': expected an integer >= 0");
+                                                         o.bootstrap_seed =
+                                                             static_cast<std::uint64_t>(v);
+                                                     }},
+                                                    {"kernel.type",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         try {
+                                                             o.kernel.type = parse_kernel_type(
+                                                                 as_string(n, k, s));
+                                                         } catch (const InputError& e) {
+                                                             throw InputError(where(s, n) +
+                                                                              ": key '" + k +
+                                                                              "': " + e.what());
+                                                         }
+                                                     }},
+                                                    {"kernel.width",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.kernel.width = as_number(n, k, s);
+                                                     }},
+                                                    {"kernel.cutoff",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.kernel.cutoff = as_number(n, k, s);
+                                                     }},
+                                                    {"pattern.threshold",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.psi_threshold = as_number(n, k, s);
+                                                     }},
+                                                    {"pattern.min_cells",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.psi_min_cells =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"pattern.significance",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.psi_significance = as_number(n, k, s);
+                                                     }},
+                                                    {"figures",
+                                                     [](
+                                                         auto& o, auto& n, auto& k,
+                                                         auto& s) { o.figures = as_bool(n, k, s); }},
+                                                    {"particles.colour",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.particles_colour = as_string(n, k, s);
+                                                     }},
+                                                    {"particles.run",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.particles_run = as_string(n, k, s);
+                                                     }},
+                                                    {"fig1.base",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.fig1_base = as_number(n, k, s);
+                                                     }},
+                                                    {"kind",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.kind = as_string(n, k, s);
+                                                         if (o.kind != "damping" &&
+                                                             o.kind != "accuracy")
+                                                             throw InputError(
+                                                                 where(s, n) + ": key '" + k +
+                                                                 "': expected 'damping' or "
+                                                                 "'accuracy', got '" +
+                                                                 o.kind + "'");
+                                                     }},
+                                                    {"collisions",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.collisions = as_string(n, k, s);
+                                                     }},
+                                                    {"fig1.count",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.fig1_count =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }}};
     return t;
 }
 
@@ -204,7 +267,9 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
             {"particles.colour", o.particles_colour},
             {"particles.run", o.particles_run.empty() ? "auto" : o.particles_run},
             {"fig1.base", fmt(o.fig1_base)},
-            {"fig1.count", std::to_string(o.fig1_count)}};
+            {"fig1.count", std::to_string(o.fig1_count)},
+            {"kind", o.kind},
+            {"collisions", o.collisions.empty() ? "(none)" : o.collisions}};
 }
 
 std::string option_line(const AnalysisOptions& o) {

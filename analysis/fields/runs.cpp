@@ -40,11 +40,18 @@ std::string attr_or(const RunFileReader& r, const std::string& obj, const std::s
     }
 }
 
-/// Canonical scene text with gamma_n and seed neutralised: runs of one study differ only there.
-std::string base_form(engine::Scene s) {
-    s.material.gamma_n = 0;
-    s.seed = 0;
-    return engine::to_canonical_yaml(s);
+/// Canonical scene text without the study's free keys and the seed: runs of one study differ
+/// only there.
+std::string base_form(const engine::Scene& s, std::vector<std::string> free_keys) {
+    free_keys.push_back("seed");
+    return engine::canonical_yaml_without(s, free_keys);
+}
+
+std::string key_names(const std::vector<std::string>& keys) {
+    std::string out;
+    for (const std::string& k : keys)
+        out += (out.empty() ? "" : ", ") + k;
+    return out;
 }
 
 /// Lines of a that differ from b (canonical forms have the same key order), trimmed.
@@ -85,7 +92,8 @@ struct Candidate {
 
 } // namespace
 
-Discovery discover_runs(const std::string& dir, const std::string& expected_sweep) {
+Discovery discover_runs(const std::string& dir, const std::string& expected_sweep,
+                        const std::vector<std::string>& free_keys) {
     if (!fs::is_directory(dir)) throw InputError(dir + ": no such study folder");
     const fs::path runs = fs::path(dir) / "runs";
     if (!fs::is_directory(runs))
@@ -183,7 +191,7 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
             d.left_out.push_back({rec.path, std::string("unreadable: ") + e.what()});
             continue;
         }
-        c.base = base_form(rec.scene);
+        c.base = base_form(rec.scene, free_keys);
         cands.push_back(std::move(c));
     }
 
@@ -224,8 +232,9 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         for (const Candidate& c : cands)
             if (c.rec.scene.name == d.scene_name) bases.push_back(c.base);
         const std::string base = most_common(bases);
-        std::set<std::pair<double, std::uint64_t>> seen;
-        std::map<std::pair<double, std::uint64_t>, std::string> first;
+        // Duplicates: the same resolved scene, seed included (the same run computed twice).
+        std::set<std::string> seen;
+        std::map<std::string, std::string> first;
         for (Candidate& c : cands) {
             if (c.rec.scene.name != d.scene_name) {
                 d.left_out.push_back({c.rec.path, "foreign: scene '" + c.rec.scene.name +
@@ -234,14 +243,15 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
             }
             if (c.base != base) {
                 d.left_out.push_back({c.rec.path, "foreign: scene differs from the study's "
-                                                  "beyond gamma_n and seed (" +
+                                                  "beyond " +
+                                                      key_names(free_keys) + " and seed (" +
                                                       differing_keys(c.base, base) + ")"});
                 continue;
             }
-            const auto key = std::make_pair(c.rec.gamma_n, c.rec.seed);
+            const std::string key = engine::to_canonical_yaml(c.rec.scene);
             if (!seen.insert(key).second) {
                 d.left_out.push_back(
-                    {c.rec.path, "duplicate of " + first[key] + " (same gamma_n and seed)"});
+                    {c.rec.path, "duplicate of " + first[key] + " (the same scene and seed)"});
                 continue;
             }
             first[key] = c.rec.id;

@@ -46,11 +46,13 @@ struct Discovery {
 /// Scans dir/runs/*: a folder's run.h5 is used if /provenance has complete = 1 and status
 /// "complete", its scene parses, it has /fields/displacement, it belongs to the study's sweep
 /// (expected_sweep, else sweep.yaml's `name`, else the most common provenance sweep) and scene
-/// (most common scene name), and its scene equals the study's base scene up to gamma_n and seed
-/// (most common form). Duplicates of (gamma_n, seed) keep the first folder in name order.
+/// (most common scene name), and its scene equals the study's base scene up to the free keys and
+/// the seed (most common form). Duplicates (the same scene and seed) keep the first folder in name
+/// order.
 /// run.failed.h5, *.tmp files, unreadable and foreign files are listed in left_out with reasons.
 /// Throws gs::InputError if dir or dir/runs does not exist.
-Discovery discover_runs(const std::string& dir, const std::string& expected_sweep = "");
+Discovery discover_runs(const std::string& dir, const std::string& expected_sweep = "",
+                        const std::vector<std::string>& free_keys = {"material.gamma_n"});
 
 /// The binned field of a run (/fields/displacement); jx_se is estimated from ux_se with the
 /// run's mean grain mass: se(jx) = m_mean samples se(ux) / (cell area intervals).

@@ -256,7 +256,7 @@ TEST_CASE("analysis: failed, partial and foreign runs are left out and named") {
             0);
     CHECK_THAT(read_file(out / "left_out.csv"),
                Contains("other_drive/run.h5,\"foreign: scene differs from the study's beyond "
-                        "gamma_n and seed (amplitude: 3"));
+                        "material.gamma_n and seed (amplitude: 3"));
 }
 
 TEST_CASE("analysis: study analyze input errors and help") {
