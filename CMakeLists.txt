@@ -79,7 +79,8 @@ target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gs_study PUBLIC gs_engine gs_theory gs_analysis Boost::program_options)
 if(MPI_C_FOUND)
   target_link_libraries(gs_study PUBLIC MPI::MPI_C)
-  target_compile_definitions(gs_study PUBLIC GS_HAVE_MPI=1)
+  # Only study/exec/mpi.cpp looks at it (tests/study links the no-MPI variant of that file).
+  target_compile_definitions(gs_study PRIVATE GS_HAVE_MPI=1)
 endif()
 
 add_executable(study study/cli/main.cpp)

@@ -77,7 +77,10 @@ int cmd_run(int argc, char** argv) {
         "shard", po::value<std::string>(),
         "sweeps: only runs with index % N == K (K/N, for job arrays)")(
         "retry-failed", "sweeps: rerun runs that failed earlier")(
-        "dry-run,n", "sweeps: list the runs (ids, seeds, state) and write nothing");
+        "dry-run,n", "sweeps: list the runs (ids, seeds, state) and write nothing")(
+        "mpi-timeout", po::value<double>(),
+        "sweeps under mpirun: seconds without a heartbeat after which a rank counts as dead "
+        "(default 60)");
     po::positional_options_description pos;
     pos.add("scene", 1);
     const auto vm = parse(argc, argv, opts, pos);
@@ -87,7 +90,8 @@ int cmd_run(int argc, char** argv) {
             << "\nA scene writes DIR/run.h5 (see README, 'Run file'). A sweep writes "
                "DIR/runs/<id>/run.h5,\nDIR/index.csv and DIR/sweep.yaml; finished runs "
                "are skipped (README, 'Study runner').\nUnder mpirun, rank 0 hands the runs to the "
-               "other ranks.\n";
+               "other ranks; start it with `mpirun --enable-recovery`\nso that a rank that dies "
+               "loses only its run (README, 'Executors').\n";
         return kOk;
     }
     if (!vm.count("scene")) throw InputError("missing the scene or sweep file argument");
@@ -102,16 +106,23 @@ int cmd_run(int argc, char** argv) {
         }
         if (vm.count("shard"))
             study::parse_shard(vm["shard"].as<std::string>(), req.shard_k, req.shard_n);
+        if (vm.count("mpi-timeout")) {
+            req.mpi_timeout = vm["mpi-timeout"].as<double>();
+            if (!(req.mpi_timeout >= 1 && req.mpi_timeout <= 86400))
+                throw InputError("--mpi-timeout: expected a number of seconds in [1, 86400]");
+        }
         req.retry_failed = vm.count("retry-failed") > 0;
         req.quiet = vm.count("quiet") > 0;
         return vm.count("dry-run") ? study::dry_run(req) : study::run_sweep(req);
     }
-    for (const char* o : {"jobs", "shard", "retry-failed", "dry-run"})
+    for (const char* o : {"jobs", "shard", "retry-failed", "dry-run", "mpi-timeout"})
         if (vm.count(o))
             throw InputError(std::string("--") + o + " applies to sweeps; " + input +
                              " is a scene (a sweep file has a top-level 'scene' key)");
     if (study::launcher_size() > 1) {
-        if (study::launcher_rank() != 0) return kUsage;
+        // Rank 0 reports the refusal and exits 2: a non-zero exit of another rank could make
+        // mpirun kill rank 0 before it has printed why.
+        if (study::launcher_rank() != 0) return kOk;
         throw InputError(input + " is a single scene: under mpirun every rank would write the "
                                  "same run file; run it without mpirun");
     }
@@ -145,18 +156,21 @@ int cmd_status(int argc, char** argv) {
     po::options_description opts("study status [DIR]");
     opts.add_options()("help,h",
                        "show this help")("dir", po::value<std::string>()->default_value("results"),
-                                         "a sweep's results folder, or a folder of them");
+                                         "a sweep's results folder, or a folder of them")(
+        "check", "exit status 1 unless every run listed in index.csv is done");
     po::positional_options_description pos;
     pos.add("dir", 1);
     const auto vm = parse(argc, argv, opts, pos);
     if (vm.count("help")) {
         std::cout << opts
                   << "\nCounts per state (done, failed, running, pending), failed runs with "
-                     "their errors\nand the total wall time, from DIR/index.csv and the run "
-                     "folders.\n";
+                     "their errors,\nruns lost with a dead MPI rank and the total wall time, "
+                     "from DIR/index.csv and the\nrun folders. --check: exit status 1 unless "
+                     "every run is done (a script's test after\n`mpirun --enable-recovery`, "
+                     "which exits 0 whatever the ranks return).\n";
         return kOk;
     }
-    return study::show_status(vm["dir"].as<std::string>());
+    return study::show_status(vm["dir"].as<std::string>(), vm.count("check") > 0);
 }
 
 int cmd_bench(int argc, char** argv) {

@@ -58,12 +58,23 @@ void Monitor::finished(const RunSpec& run, const Outcome& o, bool computed) {
     const std::string how = !computed ? " (by another runner)" : "";
     if (o.state == RunState::done) {
         if (!tty_)
-            std::fprintf(stderr, "[%zu/%zu] done    %s  %s  %.1f s%s\n", done_ + failed_, total_,
-                         run.id.c_str(), run.label().c_str(), o.wall_seconds, how.c_str());
+            std::fprintf(stderr, "[%zu/%zu] done    %s  %s  %.1f s%s\n", done_ + failed_ + lost_,
+                         total_, run.id.c_str(), run.label().c_str(), o.wall_seconds, how.c_str());
     } else {
-        std::fprintf(stderr, "[%zu/%zu] FAILED  %s  %s%s: %s\n", done_ + failed_, total_,
+        std::fprintf(stderr, "[%zu/%zu] FAILED  %s  %s%s: %s\n", done_ + failed_ + lost_, total_,
                      run.id.c_str(), run.label().c_str(), how.c_str(), o.error.c_str());
     }
+    draw();
+}
+
+void Monitor::lost(const RunSpec& run, const std::string& why) {
+    running_.erase(run.index);
+    ++lost_;
+    if (!enabled_) return;
+    if (tty_ && drawn_) std::fputs("\r\033[K", stderr);
+    drawn_ = false;
+    std::fprintf(stderr, "[%zu/%zu] LOST    %s  %s: %s\n", done_ + failed_ + lost_, total_,
+                 run.id.c_str(), run.label().c_str(), why.c_str());
     draw();
 }
 
@@ -81,7 +92,7 @@ double Monitor::eta() const {
         if (n == 0) return NAN;
         per_run = sum / n;
     }
-    const std::size_t finished = done_ + failed_;
+    const std::size_t finished = done_ + failed_ + lost_;
     const std::size_t waiting = total_ - std::min(total_, finished + running_.size());
     double work = static_cast<double>(waiting) * per_run;
     for (const auto& [i, r] : running_)
@@ -92,7 +103,8 @@ double Monitor::eta() const {
 void Monitor::draw() {
     const double t = now();
     if (tty_) {
-        const double frac = total_ > 0 ? static_cast<double>(done_ + failed_) / total_ : 1.0;
+        const std::size_t ended = done_ + failed_ + lost_;
+        const double frac = total_ > 0 ? static_cast<double>(ended) / total_ : 1.0;
         const int width = 24, fill = static_cast<int>(std::lround(frac * width));
         std::string bar(static_cast<std::size_t>(fill), '#');
         bar.resize(width, '.');
@@ -108,14 +120,14 @@ void Monitor::draw() {
             runs += b;
         }
         std::fprintf(stderr, "\r\033[K[%s] %zu/%zu  done %zu  failed %zu  running %zu%s%s  ETA %s",
-                     bar.c_str(), done_ + failed_, total_, done_, failed_, running_.size(),
+                     bar.c_str(), ended, total_, done_, failed_, running_.size(),
                      runs.empty() ? "" : " (", runs.empty() ? "" : (runs.substr(1) + ")").c_str(),
                      format_clock(eta()).c_str());
         std::fflush(stderr);
         drawn_ = true;
     } else if (t - last_line_ >= 60) {
         std::fprintf(stderr, "[%zu/%zu] %zu done, %zu failed, %zu running, elapsed %s, ETA %s\n",
-                     done_ + failed_, total_, done_, failed_, running_.size(),
+                     done_ + failed_ + lost_, total_, done_, failed_, running_.size(),
                      format_clock(t).c_str(), format_clock(eta()).c_str());
         last_line_ = t;
     }

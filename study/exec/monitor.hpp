@@ -22,6 +22,8 @@ class Monitor {
     void finished(const RunSpec& run, const Outcome& o, bool computed);
     /// A started run that turned out to be held by another runner.
     void cancelled(std::size_t index) { running_.erase(index); }
+    /// A run lost with its worker (an MPI rank that died): one line saying why.
+    void lost(const RunSpec& run, const std::string& why);
     /// Redraws (at most 5 times a second) or prints the periodic line.
     void tick();
     /// Clears the bar line.
@@ -34,7 +36,7 @@ class Monitor {
     double now() const;
 
     bool enabled_, tty_;
-    std::size_t total_, done_, failed_;
+    std::size_t total_, done_, failed_, lost_ = 0;
     int workers_;
     std::size_t computed_ = 0;
     double computed_wall_ = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "engine/core/errors.hpp"
@@ -43,15 +44,15 @@ std::string seconds_text(double s) {
     return buf;
 }
 
-/// One results folder; false if it has no index.csv.
-bool summarize(const std::string& root) {
+/// One results folder: nullopt if it has no index.csv, else whether every run is done.
+std::optional<bool> summarize(const std::string& root) {
     std::error_code ec;
-    if (!fs::exists(fs::path(root) / "index.csv", ec)) return false;
+    if (!fs::exists(fs::path(root) / "index.csv", ec)) return std::nullopt;
     const Index idx = read_index(root);
     const ResultsDir dir(root);
     std::size_t count[4] = {0, 0, 0, 0};
     double wall_done = 0, wall_failed = 0;
-    std::vector<std::pair<const IndexRow*, RunRecord>> failed;
+    std::vector<std::pair<const IndexRow*, RunRecord>> failed, lost;
     std::set<std::string> listed;
     for (const IndexRow& row : idx.rows) {
         listed.insert(row.id);
@@ -63,6 +64,9 @@ bool summarize(const std::string& root) {
             if (rec.state == RunState::failed) wall_failed += rec.wall_seconds;
         }
         if (rec.state == RunState::failed) failed.emplace_back(&row, rec);
+        // A pending run with an error in index.csv was lost with its MPI rank.
+        if (rec.state == RunState::pending && !row.record.error.empty())
+            lost.emplace_back(&row, RunRecord{rec.state, rec.wall_seconds, row.record.error});
     }
     const std::string owner = owner_name(root);
     std::printf("%s: sweep '%s', %zu runs\n", root.c_str(), owner.c_str(), idx.rows.size());
@@ -73,16 +77,19 @@ bool summarize(const std::string& root) {
     std::printf("  wall time %s summed over runs (done %s, failed %s)\n",
                 seconds_text(wall_done + wall_failed).c_str(), seconds_text(wall_done).c_str(),
                 seconds_text(wall_failed).c_str());
-    if (!failed.empty()) {
-        std::printf("  failed runs:\n");
-        for (const auto& [row, rec] : failed) {
+    auto list = [&](const char* title, const auto& rows) {
+        if (rows.empty()) return;
+        std::printf("  %s:\n", title);
+        for (const auto& [row, rec] : rows) {
             std::string label;
             for (std::size_t k = 0; k < idx.keys.size(); ++k)
                 label += idx.keys[k] + "=" + row->params[k] + " ";
             std::printf("    %s  %sreplica=%s: %s\n", row->id.c_str(), label.c_str(),
                         row->replica.c_str(), rec.error.c_str());
         }
-    }
+    };
+    list("failed runs", failed);
+    list("lost runs (pending: the next `study run` computes them)", lost);
     std::size_t others = 0;
     for (const auto& e : fs::directory_iterator(fs::path(root) / "runs", ec))
         if (e.is_directory() && !listed.contains(e.path().filename().string())) ++others;
@@ -90,7 +97,7 @@ bool summarize(const std::string& root) {
         std::printf("  %zu other run folder%s in runs/ (not in the current sweep: an earlier "
                     "version of it)\n",
                     others, others == 1 ? "" : "s");
-    return true;
+    return count[static_cast<int>(RunState::done)] == idx.rows.size();
 }
 
 } // namespace
@@ -142,11 +149,11 @@ int dry_run(const RunRequest& req) {
     return 0;
 }
 
-int show_status(const std::string& dir) {
+int show_status(const std::string& dir, bool check) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
         throw InputError(dir + ": no such folder (expected a results folder of `study run`)");
-    if (summarize(dir)) return 0;
+    if (const std::optional<bool> all_done = summarize(dir)) return check && !*all_done ? 1 : 0;
     std::vector<std::string> subs;
     for (const auto& e : fs::directory_iterator(dir, ec))
         if (e.is_directory() && fs::exists(e.path() / "index.csv", ec))
@@ -155,9 +162,10 @@ int show_status(const std::string& dir) {
     if (subs.empty())
         throw InputError(dir + ": no index.csv here or in its subfolders (expected a results "
                                "folder of `study run <sweep>`)");
+    bool all_done = true;
     for (const std::string& s : subs)
-        summarize(s);
-    return 0;
+        all_done = *summarize(s) && all_done;
+    return check && !all_done ? 1 : 0;
 }
 
 } // namespace gs::study

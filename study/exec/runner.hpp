@@ -18,8 +18,9 @@ int run_sweep(const RunRequest& req);
 /// writes nothing. Returns 0.
 int dry_run(const RunRequest& req);
 
-/// Summary of a results folder (counts per state, failed runs with errors, total wall time), or
-/// of each results folder directly inside `dir`. Throws InputError if there is none.
-int show_status(const std::string& dir);
+/// Summary of a results folder (counts per state, failed and lost runs with their errors, total
+/// wall time), or of each results folder directly inside `dir`. Throws InputError if there is
+/// none. Returns 0, or with `check` 1 if some run listed in an index.csv is not done.
+int show_status(const std::string& dir, bool check = false);
 
 } // namespace gs::study

@@ -128,6 +128,7 @@ std::vector<std::size_t> Session::begin() {
     records_.resize(n);
     in_scope_.assign(n, false);
     busy_.assign(n, false);
+    lost_.assign(n, "");
     for (const std::size_t i : p_.scope)
         in_scope_[i] = true;
     std::vector<std::size_t> todo;
@@ -204,6 +205,15 @@ void Session::finished(std::size_t index, Claimed how, const Outcome& o) {
     write_index(false);
 }
 
+void Session::lost(std::size_t index, const std::string& why) {
+    busy_[index] = false;
+    lost_[index] = why;
+    records_[index] = RunRecord{RunState::pending, NAN, why};
+    monitor_->lost(p_.runs[index], why);
+    index_dirty_ = true;
+    write_index(false);
+}
+
 void Session::tick() {
     monitor_->tick();
     write_index(false);
@@ -214,9 +224,13 @@ void Session::write_index(bool force) {
     if (!force && (!index_dirty_ || t - last_index_ < 2.0)) return;
     // Runs nobody here is running may have been finished by another runner (shards, a second
     // `study run`): their state comes from disk.
+    // A lost run stays pending on disk (so that a rerun computes it): keep saying why.
     for (std::size_t i = 0; i < records_.size(); ++i)
-        if (!busy_[i] && records_[i].state != RunState::done)
+        if (!busy_[i] && records_[i].state != RunState::done) {
             records_[i] = p_.dir.probe(p_.runs[i].id);
+            if (records_[i].state == RunState::pending && !lost_[i].empty())
+                records_[i].error = lost_[i];
+        }
     p_.dir.write_index(p_.sweep, p_.runs, records_);
     index_dirty_ = false;
     last_index_ = t;
@@ -229,13 +243,15 @@ int Session::end(bool interrupted) {
     busy_.assign(busy_.size(), false);
     write_index(true);
     std::size_t done = 0, failed = 0, open = 0;
-    std::vector<std::size_t> failures;
+    std::vector<std::size_t> failures, lost;
     for (const std::size_t i : p_.scope) {
         if (records_[i].state == RunState::done)
             ++done;
         else if (records_[i].state == RunState::failed) {
             ++failed;
             failures.push_back(i);
+        } else if (!lost_[i].empty()) {
+            lost.push_back(i);
         } else {
             ++open;
         }
@@ -244,6 +260,7 @@ int Session::end(bool interrupted) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     std::printf("%s: %zu of %zu runs done, %zu failed", p_.sweep.name.c_str(), done,
                 p_.scope.size(), failed);
+    if (!lost.empty()) std::printf(", %zu lost", lost.size());
     if (open > 0) std::printf(", %zu not run", open);
     std::printf(" (%zu computed now, %zu already done", computed_done_ + computed_failed_,
                 cached_done_);
@@ -268,6 +285,13 @@ int Session::end(bool interrupted) {
                         "them\n",
                         cached_failed_);
     }
+    if (!lost.empty()) {
+        std::printf(
+            "lost runs (their MPI worker rank died; the next `study run` computes them):\n");
+        for (const std::size_t i : lost)
+            std::printf("  %s  %s: %s\n", p_.runs[i].id.c_str(), p_.runs[i].label().c_str(),
+                        lost_[i].c_str());
+    }
     if (interrupted) {
         const int sig = InterruptGuard::signal_number();
         std::printf("interrupted by signal %d (%s): runs in flight were abandoned (no partial "
@@ -276,7 +300,7 @@ int Session::end(bool interrupted) {
     }
     std::fflush(stdout);
     if (interrupted) return interrupted_exit_code();
-    return failed > 0 || open > 0 ? 1 : 0;
+    return failed > 0 || open > 0 || !lost.empty() ? 1 : 0;
 }
 
 Provenance Session::common(int rank) const {

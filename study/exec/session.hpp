@@ -25,6 +25,7 @@ struct RunRequest {
     int shard_n = 1;   //
     bool retry_failed = false;
     bool quiet = false;
+    double mpi_timeout = 60; // --mpi-timeout: seconds of silence after which an MPI rank is dead
 };
 
 /// Parses "K/N" with 0 <= K < N; throws InputError naming --shard.
@@ -99,6 +100,9 @@ class Session {
     /// A run of the scope ended (how: run = computed here; done/failed = found so; busy = held by
     /// another runner after all, so it goes back to waiting).
     void finished(std::size_t index, Claimed how, const Outcome& o);
+    /// A run handed out to a worker that died (an MPI rank): not done here, and not a failure on
+    /// disk, so the next `study run` computes it; index.csv and the summary give `why`.
+    void lost(std::size_t index, const std::string& why);
     /// Redraws progress; rewrites index.csv if it changed and 2 s have passed.
     void tick();
     /// Final index.csv and summary on stdout; the exit status (0, 1, or 128 + signal).
@@ -120,7 +124,8 @@ class Session {
     double since_;
     std::vector<RunRecord> records_;
     std::vector<bool> in_scope_;
-    std::vector<bool> busy_; // running in this invocation
+    std::vector<bool> busy_;        // running in this invocation
+    std::vector<std::string> lost_; // why a run was lost in this invocation ("" if it was not)
     std::unique_ptr<Monitor> monitor_;
     std::size_t cached_done_ = 0, cached_failed_ = 0, computed_done_ = 0, computed_failed_ = 0,
                 found_done_ = 0, found_failed_ = 0;
