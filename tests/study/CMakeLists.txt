@@ -1,5 +1,6 @@
 # Study runner tests (label `study`): bad sweep files and command lines, the local and MPI
-# executors, caching, resume after SIGKILL, Ctrl-C, failure isolation and concurrent runners, on
+# executors (a worker rank SIGKILLed under mpirun --enable-recovery; a build without MPI under
+# mpirun), caching, resume after SIGKILL, Ctrl-C, failure isolation and concurrent runners, on
 # the tiny sweeps of tests/data/sweeps. The shell tests use check_runs to inspect run files.
 set(STUDY $<TARGET_FILE:study>)
 set(SWEEPS ${CMAKE_SOURCE_DIR}/tests/data/sweeps)
@@ -42,6 +43,8 @@ gs_study_expect(bad_shard EXPECT_EXIT 2 MATCH "--shard: expected K/N with 0 <= K
                 COMMAND ${STUDY}|run|${SWEEPS}/tiny.yaml|--dry-run|--shard|2/2)
 gs_study_expect(bad_jobs EXPECT_EXIT 2 MATCH "--jobs: expected an integer >= 1"
                 COMMAND ${STUDY}|run|${SWEEPS}/tiny.yaml|--jobs|0)
+gs_study_expect(bad_mpi_timeout EXPECT_EXIT 2 MATCH "--mpi-timeout: expected a number of seconds in \\[1, 86400\\]"
+                COMMAND ${STUDY}|run|${SWEEPS}/tiny.yaml|--mpi-timeout|0.5)
 gs_study_expect(scene_with_sweep_option EXPECT_EXIT 2 MATCH "--shard applies to sweeps; .*small.yaml is a scene"
                 COMMAND ${STUDY}|run|scenes/small.yaml|--shard|0/2)
 gs_study_expect(missing_sweep EXPECT_EXIT 2 MATCH "no_such_sweep.yaml"
@@ -89,8 +92,18 @@ gs_study_script(kill_resume)
 gs_study_script(interrupt)
 gs_study_script(concurrent)
 if(MPI_C_FOUND)
+  # The study command as a build without MPI has it: linked with the no-MPI variant of
+  # study/exec/mpi.cpp, the only source GS_HAVE_MPI changes (it is private to gs_study, so this
+  # copy compiles without it and the library's MPI variant is not linked in). Built with
+  # check_runs, which every study test needs.
+  add_executable(study_nompi ${CMAKE_SOURCE_DIR}/study/cli/main.cpp
+                             ${CMAKE_SOURCE_DIR}/study/exec/mpi.cpp)
+  target_link_libraries(study_nompi PRIVATE gs_study)
+  add_dependencies(check_runs study_nompi)
   find_program(GS_MPIRUN NAMES mpirun mpiexec)
   if(GS_MPIRUN)
     gs_study_script(mpi)
+    gs_study_script(mpi_kill)
+    gs_study_script(nompi)
   endif()
 endif()
