@@ -124,7 +124,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
-/// " (did you mean 'x'?)" for the closest scene key, if one is close.
+/// " (did you mean 'x'?)" for the closest scene key, if one is close; of several keys with the
+/// same leaf name the shortest path (material.gamma_n before container.material.gamma_n).
 std::string suggestion(const std::string& key) {
     std::string best;
     std::size_t best_d = 4;
@@ -132,7 +133,7 @@ std::string suggestion(const std::string& key) {
         const std::size_t tail = k.rfind('.');
         const bool same_leaf = tail != std::string::npos && k.substr(tail + 1) == key;
         const std::size_t d = same_leaf ? 0 : edit_distance(key, k);
-        if (d < best_d) {
+        if (d < best_d || (d == 0 && best_d == 0 && k.size() < best.size())) {
             best_d = d;
             best = k;
         }
