@@ -4,10 +4,12 @@
 // skips the writes and spin loads of the kinematic partner.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "engine/contact/laws.hpp"
 #include "engine/core/particles.hpp"
+#include "engine/neighbor/contact_history.hpp"
 
 namespace gs::engine {
 
@@ -18,10 +20,20 @@ struct CoeffRecipe {
     double gamma_s = 0;           // 1/s
     bool wall_meff_grain = false; // HW m_eff at wall contacts: m_i instead of nominal m_eff
     double overlap_fraction = 0.5;
+    // Values at grain-wall contacts (wall particles and flat walls); empty: the ones above.
+    std::optional<double> gamma_n_wall, gamma_s_wall, gamma_t_wall;
+    // Cundall-Strack spring, read only by laws with a contact history.
+    double k_t_ratio = 2.0 / 7.0; // k_t / linear_normal_stiffness
+    double gamma_t = 0;           // 1/s
+    double v_ref = 10;            // cm/s, impact speed of linear_normal_stiffness
 
     contact::PairCoeffs pair(double ri, double rj, double mi, double mj, bool wall) const;
     /// Grain against a flat wall: R_eff = R_i, m_eff = m_i (an immovable plane).
     contact::PairCoeffs plane(double ri, double mi) const;
+    /// Spring constants of a pair: k_t from the pair's normal dynamics (m_eff = m_i against a
+    /// kinematic wall particle), gamma_t m_eff with the m_eff of the friction term (wall_meff).
+    SpringCoeffs spring(double ri, double rj, double mi, double mj, bool wall) const;
+    SpringCoeffs spring_plane(double ri, double mi) const;
 };
 
 /// Candidate pairs (i, j) with i a grain; per-pair constants cached at build time.
@@ -88,7 +100,15 @@ class NeighborList {
     const PlaneList& left_plane() const { return left_; }
     const PlaneList& right_plane() const { return right_; }
     const FlatWalls& flat() const { return flat_; }
+    const CoeffRecipe& recipe() const { return recipe_; }
     long builds() const { return builds_; }
+
+    /// Keep a per-contact history for the law's tangential spring (carried across rebuilds by
+    /// build()); off clears it. Switching it on marks the lists stale: build() before the next
+    /// force evaluation sizes the history. Laws without history leave it off and pay nothing.
+    void set_history(bool on);
+    ContactHistory& history() { return hist_; }
+    const ContactHistory& history() const { return hist_; }
     std::size_t overflow_count() const { return over_.size(); }
     double skin() const { return skin_; }
 
@@ -105,6 +125,7 @@ class NeighborList {
     std::vector<double> x0_, y0_; // container-frame grain positions at the last build
     PairList gg_, gw_;
     PlaneList left_, right_;
+    ContactHistory hist_;
     long builds_ = 0;
 };
 

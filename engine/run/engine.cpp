@@ -26,6 +26,8 @@ EnergyParts energy_parts(const System& s) {
 
 void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
     law_ = law;
+    sys.nl.set_history(std::visit(
+        [](const auto& l) { return std::decay_t<decltype(l)>::tangential::history; }, law_));
     if (gear6)
         integ_.emplace<Gear6>();
     else
@@ -49,7 +51,7 @@ void Engine::init() {
             auto forces = [&](double t) {
                 const double xb = sys.drive.x(t);
                 sys.nl.build(sys.p, xb);
-                compute_forces<Law, true>(sys, t);
+                compute_forces<Law, true, false>(sys, t); // start-up: the springs stay put
             };
             integ.template init<Law::needs_rotation>(sys, forces);
         },
@@ -84,6 +86,10 @@ void Engine::run(Integ& integ, long n) {
             s.ledger.wall_work += h * (prev.wall_power + s.rates.wall_power);
             s.ledger.diss_normal += h * (prev.diss_normal + s.rates.diss_normal);
             s.ledger.diss_tangential += h * (prev.diss_tangential + s.rates.diss_tangential);
+            // Tangential springs: of the work done against the tangential forces, the part now
+            // stored in the springs is not dissipated (D_t = W_t - (E_s - E_s0)).
+            if constexpr (Law::tangential::history)
+                s.ledger.diss_tangential -= s.rates.spring - prev.spring;
             prev = s.rates;
         }
         return !(lost || s.overlap_flag);
@@ -109,7 +115,7 @@ void Engine::advance(long n) {
 
 double Engine::mechanical_energy() const {
     const EnergyParts e = energy_parts(sys);
-    return e.kin_trans + e.kin_rot + e.potential + sys.rates.elastic;
+    return e.kin_trans + e.kin_rot + e.potential + sys.rates.elastic + sys.rates.spring;
 }
 
 void Engine::reset_ledger() {
@@ -120,7 +126,7 @@ void Engine::reset_ledger() {
             const double t = sys.time();
             sys.place_walls(t);
             sys.nl.build(sys.p, sys.drive.x(t));
-            compute_forces<Law, true>(sys, t);
+            compute_forces<Law, true, false>(sys, t);
         },
         law_);
     sys.ledger = LedgerTotals{};

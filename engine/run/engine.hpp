@@ -39,7 +39,7 @@ class Engine {
     void reset_ledger();
     /// Current closure residual: E_now - (E0 + W_wall - D_n - D_t), erg.
     double ledger_residual() const;
-    double mechanical_energy() const; // kinetic + rotational + potential + elastic
+    double mechanical_energy() const; // kinetic + rotational + potential + elastic + springs
 
     const contact::AnyLaw& law() const { return law_; }
     std::string law_name() const { return contact::law_name(law_); }

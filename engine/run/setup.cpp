@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "analysis/eta/restitution.hpp"
 #include "engine/core/errors.hpp"
@@ -12,25 +13,71 @@
 
 namespace gs::engine {
 
+double disc_thickness(const GrainSpec& g) {
+    // (4/3) <R^3>/<R^2> for R uniform in [a, b] = (b^4 - a^4)/(b^3 - a^3), factored so that
+    // a = b gives 4a/3.
+    const double a = g.radii.min, b = g.radii.max;
+    return (a + b) * (a * a + b * b) / (a * a + a * b + b * b);
+}
+
+double grain_mass(const GrainSpec& g, double r) {
+    if (g.mass == MassModel::disc) return g.density * std::numbers::pi * r * r * disc_thickness(g);
+    return g.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
 namespace {
 
-double sphere_mass(double density, double r) {
-    return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+double drive_speed(const Scene& s) {
+    return std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
 }
 
-contact::AnyLaw law_for(const Scene& s, double gamma_n) {
+/// The tangential part of a scene: none unless some contact type (grain-grain or grain-wall)
+/// has friction: mu > 0, and for Haff-Werner also gamma_s > 0.
+contact::Friction friction_of(const Scene& s) {
     const MaterialSpec& m = s.material;
-    const bool friction = m.tangential == TangentialLaw::haff_werner && m.mu > 0 && m.gamma_s > 0;
-    return contact::select_law(gamma_n > 0, m.clamp == ClampPolicy::zero, friction);
+    const WallMaterial& w = s.container.material;
+    const double mu_w = w.mu.value_or(m.mu), gs_w = w.gamma_s.value_or(m.gamma_s);
+    const bool hw = (m.mu > 0 && m.gamma_s > 0) || (mu_w > 0 && gs_w > 0);
+    switch (m.tangential) {
+    case TangentialLaw::none:
+        break;
+    case TangentialLaw::haff_werner:
+        if (hw) return contact::Friction::haff_werner;
+        break;
+    case TangentialLaw::haff_werner_paper:
+        if (hw) return contact::Friction::haff_werner_paper;
+        break;
+    case TangentialLaw::cundall_strack:
+        if (m.mu > 0 || mu_w > 0) return contact::Friction::cundall_strack;
+        break;
+    }
+    return contact::Friction::none;
 }
 
-CoeffRecipe recipe_for(const Scene& s, double gamma_n) {
+/// While settling (gamma_n = schedule.settle.gamma_n) every contact uses that damping; afterwards
+/// wall contacts use container.material.gamma_n when given.
+std::optional<double> wall_gamma_n(const Scene& s, bool settling) {
+    return settling ? std::nullopt : s.container.material.gamma_n;
+}
+
+contact::AnyLaw law_for(const Scene& s, double gamma_n, bool settling) {
+    const bool damping = gamma_n > 0 || wall_gamma_n(s, settling).value_or(gamma_n) > 0;
+    return contact::select_law(damping, s.material.clamp == ClampPolicy::zero, friction_of(s));
+}
+
+CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
     CoeffRecipe r;
     r.k = 2.0 / 3.0 * s.material.y_eff;
     r.gamma_n = gamma_n;
     r.gamma_s = s.material.gamma_s;
     r.wall_meff_grain = s.material.wall_meff == WallMeff::grain;
     r.overlap_fraction = s.guard.max_overlap_fraction;
+    r.gamma_n_wall = wall_gamma_n(s, settling);
+    r.gamma_s_wall = s.container.material.gamma_s;
+    r.gamma_t_wall = s.container.material.gamma_t;
+    r.k_t_ratio = s.material.k_t_ratio;
+    r.gamma_t = s.material.gamma_t;
+    r.v_ref = drive_speed(s);
     return r;
 }
 
@@ -39,7 +86,8 @@ double grid_top(const Scene& s) {
     return s.container.wall_height + 2.0 * (2.0 * rmax + s.neighbor.skin);
 }
 
-void setup_neighbors(Engine& e, const Scene& s, double gamma_n, const FlatWalls& flat) {
+void setup_neighbors(Engine& e, const Scene& s, double gamma_n, bool settling,
+                     const FlatWalls& flat) {
     const double rmax = std::max(s.grains.radii.max, s.container.wall_radii.max);
     const double margin = s.container.wall_radii.max + s.neighbor.skin;
     NeighborList::Geometry g;
@@ -48,30 +96,51 @@ void setup_neighbors(Engine& e, const Scene& s, double gamma_n, const FlatWalls&
     g.y_lo = -margin;
     g.y_hi = grid_top(s);
     g.cell = 2.0 * rmax + s.neighbor.skin;
-    e.sys.recipe = recipe_for(s, gamma_n);
+    e.sys.recipe = recipe_for(s, gamma_n, settling);
     e.sys.nl.setup(g, s.neighbor.skin, e.sys.recipe, flat);
 }
 
 } // namespace
 
 double shortest_contact_time(const Scene& s) {
-    const double v = std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
+    const double v = drive_speed(s);
     const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
-    const double m = sphere_mass(s.grains.density, r);
+    const double m = grain_mass(s.grains, r);
     const double pair = theory::hertz_contact_time(s.material.y_eff, 0.5 * r, 0.5 * m, v);
     const double wall = theory::hertz_contact_time(s.material.y_eff, r * rw / (r + rw), m, v);
     return std::min(pair, wall);
 }
 
+double shortest_tangential_half_period(const Scene& s) {
+    if (friction_of(s) != contact::Friction::cundall_strack) return HUGE_VAL;
+    const CoeffRecipe rec = recipe_for(s, s.material.gamma_n, false);
+    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double m = grain_mass(s.grains, r), mw = grain_mass(s.grains, rw);
+    const double rot = 1.0 + 1.0 / s.grains.inertia_factor; // m R^2 / I + 1
+    // Omega^2 = k_t (1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j); wall particles are immovable.
+    double omega2 = rec.spring(r, r, m, m, false).k_t * 2.0 * rot / m;
+    omega2 = std::max(omega2, rec.spring(r, rw, m, mw, true).k_t * rot / m);
+    if (s.container.flat_backing) omega2 = std::max(omega2, rec.spring_plane(r, m).k_t * rot / m);
+    return std::numbers::pi / std::sqrt(omega2);
+}
+
 double damping_rate(const Scene& s) {
     const MaterialSpec& m = s.material;
-    const bool friction = m.tangential == TangentialLaw::haff_werner && m.mu > 0 && m.gamma_s > 0;
-    const double tangential = friction ? (1.0 + 1.0 / s.grains.inertia_factor) * m.gamma_s : 0.0;
-    const double v = std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
+    const WallMaterial& w = s.container.material;
+    // Slip relaxation of the viscous part (Haff-Werner: gamma_s, Cundall-Strack: gamma_t).
+    const contact::Friction f = friction_of(s);
+    double gamma_tan = 0.0;
+    if (f == contact::Friction::cundall_strack)
+        gamma_tan = std::max(m.gamma_t, w.gamma_t.value_or(m.gamma_t));
+    else if (f != contact::Friction::none)
+        gamma_tan = std::max(m.gamma_s, w.gamma_s.value_or(m.gamma_s));
+    const double tangential = (1.0 + 1.0 / s.grains.inertia_factor) * gamma_tan;
+    const double v = drive_speed(s);
     const double r = s.grains.radii.min, reff = 0.5 * r;
-    const double meff = 0.5 * sphere_mass(s.grains.density, r);
+    const double meff = 0.5 * grain_mass(s.grains, r);
     const double xi = theory::hertz_max_overlap(m.y_eff, reff, meff, v);
-    const double normal = m.gamma_n * std::sqrt(reff * xi) / meff;
+    const double normal =
+        std::max(m.gamma_n, w.gamma_n.value_or(m.gamma_n)) * std::sqrt(reff * xi) / meff;
     constexpr double z = 4.0; // contacts acting on one grain at once
     return z * (tangential + normal);
 }
@@ -81,7 +150,8 @@ double resolved_dt(const Scene& s) {
     const double limit =
         s.integrator.kind == IntegratorKind::gear6 ? kGearDampingLimit : kVerletDampingLimit;
     const double rate = damping_rate(s);
-    double raw = s.integrator.dt_fraction * shortest_contact_time(s);
+    double raw = s.integrator.dt_fraction *
+                 std::min(shortest_contact_time(s), shortest_tangential_half_period(s));
     if (rate > 0) raw = std::min(raw, limit / rate);
     const double snap = 1.0 / (s.drive.frequency * s.schedule.snapshots_per_cycle);
     return snap / std::ceil(snap / raw);
@@ -126,7 +196,7 @@ Engine build_engine(const Scene& s) {
     for (Index i = 0; i < ng; ++i) {
         const auto u = static_cast<std::size_t>(i);
         const double r = rng.uniform(gs.radii.min, gs.radii.max);
-        const double m = sphere_mass(gs.density, r);
+        const double m = grain_mass(gs, r);
         p.radius[u] = r;
         p.mass[u] = m;
         p.inv_mass[u] = 1.0 / m;
@@ -139,7 +209,7 @@ Engine build_engine(const Scene& s) {
         p.x[u] = wp.x;
         p.y[u] = wp.y;
         p.radius[u] = wp.r;
-        p.mass[u] = sphere_mass(gs.density, wp.r); // nominal, for m_eff of the HW term
+        p.mass[u] = grain_mass(gs, wp.r); // nominal, for m_eff of the friction term
     }
 
     FlatWalls flat;
@@ -148,9 +218,10 @@ Engine build_engine(const Scene& s) {
     flat.x_right = box.x_flat_right;
     flat.y_start_left = box.y_top_left;
     flat.y_start_right = box.y_top_right;
-    setup_neighbors(e, s, s.material.gamma_n, flat);
+    setup_neighbors(e, s, s.material.gamma_n, false, flat);
 
     e.sys.mu = s.material.mu;
+    e.sys.mu_wall = s.container.material.mu;
     e.sys.gravity = s.gravity;
     e.sys.dt = resolved_dt(s);
     e.sys.drive.amplitude = s.drive.amplitude;
@@ -160,7 +231,7 @@ Engine build_engine(const Scene& s) {
     e.limits.x_max = s.container.width;
     e.limits.y_min = 0.0;
     e.limits.y_max = s.guard.max_height;
-    e.configure(law_for(s, s.material.gamma_n), s.integrator.kind == IntegratorKind::gear6,
+    e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
                 s.output.ledger);
     return e;
 }
@@ -171,8 +242,9 @@ SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
     const FlatWalls flat = e.sys.nl.flat();
     const bool ledger = s.output.ledger;
     if (s.gravity > 0) {
-        setup_neighbors(e, s, st.gamma_n, flat);
-        e.configure(law_for(s, st.gamma_n), s.integrator.kind == IntegratorKind::gear6, false);
+        setup_neighbors(e, s, st.gamma_n, true, flat);
+        e.configure(law_for(s, st.gamma_n, true), s.integrator.kind == IntegratorKind::gear6,
+                    false);
         e.init();
         double ytop = 0;
         for (Index i = 0; i < e.sys.p.ng; ++i)
@@ -204,8 +276,9 @@ SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
         }
     }
     // The scene's own law from here on; the drive starts at phase 0 now.
-    setup_neighbors(e, s, s.material.gamma_n, flat);
-    e.configure(law_for(s, s.material.gamma_n), s.integrator.kind == IntegratorKind::gear6, ledger);
+    setup_neighbors(e, s, s.material.gamma_n, false, flat);
+    e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
+                ledger);
     e.sys.drive.t0 = e.sys.time();
     e.sys.drive.on = true;
     e.init();

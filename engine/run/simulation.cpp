@@ -35,7 +35,7 @@ struct LedgerSeries {
         kin_t.push_back(p.kin_trans);
         kin_r.push_back(p.kin_rot);
         pot.push_back(p.potential);
-        el.push_back(e.sys.rates.elastic);
+        el.push_back(e.sys.rates.elastic + e.sys.rates.spring);
         work.push_back(e.sys.ledger.wall_work);
         dn.push_back(e.sys.ledger.diss_normal);
         dt_.push_back(e.sys.ledger.diss_tangential);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/pair_list.hpp"
@@ -27,7 +28,8 @@ struct LedgerRates {
     double wall_power = 0;      // erg/s, power fed in by the walls
     double diss_normal = 0;     // erg/s, >= 0
     double diss_tangential = 0; // erg/s, >= 0
-    double elastic = 0;         // erg, energy stored in the contacts
+    double elastic = 0;         // erg, energy stored in the contacts (normal, Hertz)
+    double spring = 0;          // erg, energy stored in the tangential springs (Cundall-Strack)
 };
 
 /// Accumulated energy terms since the ledger was reset (trapezoidal integration of the rates).
@@ -41,11 +43,12 @@ struct System {
     NeighborList nl;
     Drive drive;
     CoeffRecipe recipe;
-    double mu = 0;       // Coulomb coefficient
-    double gravity = 0;  // cm/s^2, -y
-    double dt = 1e-5;    // s
-    long step = 0;       // steps since t = 0
-    double t_offset = 0; // s, time at step 0
+    double mu = 0;                 // Coulomb coefficient
+    std::optional<double> mu_wall; // at grain-wall contacts; empty: mu
+    double gravity = 0;            // cm/s^2, -y
+    double dt = 1e-5;              // s
+    long step = 0;                 // steps since t = 0
+    double t_offset = 0;           // s, time at step 0
 
     LedgerRates rates;
     LedgerTotals ledger;

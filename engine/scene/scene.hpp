@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace gs::engine {
@@ -14,6 +15,15 @@ struct RadiusRange {
     double max = 1.4;
 };
 
+/// Contact coefficients at grain-wall contacts (wall particles and flat walls) that differ from
+/// the grain-grain ones in MaterialSpec; an empty value means "same as the material".
+struct WallMaterial {
+    std::optional<double> mu;      // Coulomb coefficient
+    std::optional<double> gamma_n; // normal damping, g/(cm s)
+    std::optional<double> gamma_s; // Haff-Werner damping, 1/s
+    std::optional<double> gamma_t; // Cundall-Strack tangential damping, 1/s
+};
+
 /// The box: side walls at x = 0 and x = width (centre lines of the wall particles, container
 /// frame), bottom row centred on y = 0. The side walls are particle-lined up to `wall_height`
 /// and continue upward as flat walls of the same material (infinite height in effect).
@@ -22,17 +32,27 @@ struct ContainerSpec {
     double wall_height = 120.0; // cm, height of the particle-lined part of the side walls
     RadiusRange wall_radii;     // cm, radius distribution of the wall particles
     bool flat_backing = true;   // flat wall above the particle-lined part
+    double wall_gap = 0.0; // cm, surface gap between neighbouring wall particles (< 0: overlap)
+    WallMaterial material; // overrides at grain-wall contacts
 };
+
+/// Mass of a grain of radius R: a sphere, rho 4/3 pi R^3 (physics.md §1.2), or a disc of a
+/// fixed thickness h, rho pi R^2 h, with h = (4/3) <R^3>/<R^2> over the radius distribution so
+/// that the mean grain mass is the sphere model's (grain_mass() in engine/run/setup.hpp).
+enum class MassModel { sphere, disc };
 
 struct GrainSpec {
     int count = 1000;
-    RadiusRange radii;           // cm
-    double density = 2.0;        // g/cm^3; sphere masses m = rho 4/3 pi R^3 (physics.md §1.2)
+    RadiusRange radii;    // cm
+    double density = 2.0; // g/cm^3
+    MassModel mass = MassModel::sphere;
     double inertia_factor = 0.4; // I/(m R^2): 0.4 spheres, 0.5 discs
 };
 
 enum class ClampPolicy { zero, none }; // attractive normal force: clamp at 0 or keep (§1.3)
-enum class TangentialLaw { none, haff_werner };
+/// Tangential force law: none; Haff-Werner with the consistent signs (§1.4); Haff-Werner with
+/// the paper's printed torque signs (§1.4, §7.1); Cundall-Strack spring with Coulomb limit (§1.4b).
+enum class TangentialLaw { none, haff_werner, haff_werner_paper, cundall_strack };
 enum class WallMeff { pair, grain }; // m_eff of the HW term at wall contacts (§1.4, §7.4)
 
 struct MaterialSpec {
@@ -42,6 +62,12 @@ struct MaterialSpec {
     double mu = 0.5; // Coulomb friction coefficient; mu or gamma_s = 0 -> no tangential kernel
     ClampPolicy clamp = ClampPolicy::zero;
     TangentialLaw tangential = TangentialLaw::haff_werner;
+    // Cundall-Strack: k_t = k_t_ratio * k_n,lin, k_n,lin = dF_el/dxi at the pair's Hertz maximum
+    // overlap for a head-on impact at the drive's peak speed (setup.hpp, tangential_stiffness);
+    // 2/7 matches the stuck tangential period of two equal spheres (I = 0.4 m R^2) to the normal.
+    double k_t_ratio = 2.0 / 7.0;
+    double gamma_t =
+        1.0e3; // Cundall-Strack tangential damping, 1/s: F = -k_t zeta - gamma_t m_eff g_t
     WallMeff wall_meff = WallMeff::pair;
 };
 

@@ -31,7 +31,10 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-enum class Kind { map, text, flag, count, seed, real, choice, step };
+enum class Kind { map, text, flag, count, seed, real, choice, step, same_or_real };
+
+/// The word a `same_or_real` key takes to inherit the grain-grain value.
+constexpr std::string_view same_word = "same";
 
 /// Accepted interval of a number; an open end excludes its bound.
 struct Range {
@@ -66,8 +69,13 @@ struct Choice {
 
 constexpr Choice clamp_choices[] = {{"zero", int(ClampPolicy::zero)},
                                     {"none", int(ClampPolicy::none)}};
-constexpr Choice tangential_choices[] = {{"haff_werner", int(TangentialLaw::haff_werner)},
-                                         {"none", int(TangentialLaw::none)}};
+constexpr Choice tangential_choices[] = {
+    {"haff_werner", int(TangentialLaw::haff_werner)},
+    {"haff_werner_paper", int(TangentialLaw::haff_werner_paper)},
+    {"cundall_strack", int(TangentialLaw::cundall_strack)},
+    {"none", int(TangentialLaw::none)}};
+constexpr Choice mass_choices[] = {{"sphere", int(MassModel::sphere)},
+                                   {"disc", int(MassModel::disc)}};
 constexpr Choice wall_meff_choices[] = {{"pair", int(WallMeff::pair)},
                                         {"grain", int(WallMeff::grain)}};
 constexpr Choice scheme_choices[] = {{"gear6", int(IntegratorKind::gear6)},
@@ -88,6 +96,7 @@ struct Entry {
     std::uint64_t& (*seed)(Scene&) = nullptr;
     int (*get_choice)(const Scene&) = nullptr;
     void (*set_choice)(Scene&, int) = nullptr;
+    std::optional<double>& (*maybe)(Scene&) = nullptr;
 };
 
 constexpr bool required = true;
@@ -116,6 +125,11 @@ Entry seed_key(std::string_view path, std::uint64_t& (*ref)(Scene&)) {
 /// The time step: a number in `range`, or "auto" (sets dt_auto).
 Entry step_key(std::string_view path, Range range, double& (*ref)(Scene&)) {
     return {.path = path, .kind = Kind::step, .required = true, .range = range, .real = ref};
+}
+
+/// A number in `range`, or "same" (empty optional: the grain-grain value applies).
+Entry same_or_real_key(std::string_view path, Range range, std::optional<double>& (*ref)(Scene&)) {
+    return {.path = path, .kind = Kind::same_or_real, .range = range, .maybe = ref};
 }
 
 Entry flag_key(std::string_view path, bool& (*ref)(Scene&)) {
@@ -150,6 +164,21 @@ std::vector<Entry> make_entries() {
                          [](Scene& s) -> double& { return s.container.wall_radii.max; }));
     e.push_back(flag_key("container.flat_backing",
                          [](Scene& s) -> bool& { return s.container.flat_backing; }));
+    e.push_back(real_key("container.wall_gap", optional, Range{},
+                         [](Scene& s) -> double& { return s.container.wall_gap; }));
+    e.push_back(map_key("container.material", optional));
+    e.push_back(same_or_real_key(
+        "container.material.mu", at_least(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.material.mu; }));
+    e.push_back(same_or_real_key(
+        "container.material.gamma_n", at_least(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.material.gamma_n; }));
+    e.push_back(same_or_real_key(
+        "container.material.gamma_s", at_least(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.material.gamma_s; }));
+    e.push_back(same_or_real_key(
+        "container.material.gamma_t", at_least(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.material.gamma_t; }));
 
     e.push_back(map_key("grains", required));
     e.push_back(count_key("grains.count", required, closed(1, 1e7),
@@ -161,6 +190,9 @@ std::vector<Entry> make_entries() {
                          [](Scene& s) -> double& { return s.grains.radii.max; }));
     e.push_back(real_key("grains.density", required, above(0),
                          [](Scene& s) -> double& { return s.grains.density; }));
+    e.push_back(choice_key(
+        "grains.mass", optional, mass_choices, [](const Scene& s) { return int(s.grains.mass); },
+        [](Scene& s, int v) { s.grains.mass = MassModel(v); }));
     e.push_back(real_key("grains.inertia_factor", optional, left_open(0, 1),
                          [](Scene& s) -> double& { return s.grains.inertia_factor; }));
 
@@ -181,6 +213,10 @@ std::vector<Entry> make_entries() {
         "material.tangential", optional, tangential_choices,
         [](const Scene& s) { return int(s.material.tangential); },
         [](Scene& s, int v) { s.material.tangential = TangentialLaw(v); }));
+    e.push_back(real_key("material.k_t_ratio", optional, above(0),
+                         [](Scene& s) -> double& { return s.material.k_t_ratio; }));
+    e.push_back(real_key("material.gamma_t", optional, at_least(0),
+                         [](Scene& s) -> double& { return s.material.gamma_t; }));
     e.push_back(choice_key(
         "material.wall_meff", optional, wall_meff_choices,
         [](const Scene& s) { return int(s.material.wall_meff); },
@@ -339,6 +375,8 @@ std::string expectation(const SchemaNode& node) {
         return describe_range(e.range, "a number");
     case Kind::step:
         return describe_range(e.range, "a number of seconds") + " or 'auto'";
+    case Kind::same_or_real:
+        return describe_range(e.range, "a number") + " or '" + std::string(same_word) + "'";
     case Kind::choice: {
         std::string out = "one of ";
         for (std::size_t i = 0; i < e.choices.size(); ++i) {
@@ -569,6 +607,16 @@ class SceneReader {
             e.set_choice(scene_, c->value);
             break;
         }
+        case Kind::same_or_real: {
+            if (!quoted && text == same_word) {
+                e.maybe(scene_).reset();
+                break;
+            }
+            const std::optional<double> v = quoted ? std::nullopt : to_number(text);
+            if (!v || !e.range.contains(*v)) fail_value(line, node, got);
+            e.maybe(scene_) = *v;
+            break;
+        }
         }
     }
 
@@ -610,6 +658,16 @@ class SceneReader {
         // between them.
         const bool grain_wider = s.grains.radii.max >= s.container.wall_radii.max;
         const double largest = std::max(s.grains.radii.max, s.container.wall_radii.max);
+        // Wall particles closer than a wall radius would sit inside each other; a gap of the
+        // smallest grain's radius or more lets a grain through a side column with overlaps of
+        // < R_min/2 on two contacts, which the bed's weight at 16 g exceeds (README, "Scene file").
+        if (!(s.container.wall_gap > -s.container.wall_radii.min &&
+              s.container.wall_gap < s.grains.radii.min)) {
+            fail_cross("container.wall_gap", s.container.wall_gap,
+                       "a number > -container.wall_radii.min = " +
+                           format_short(-s.container.wall_radii.min) +
+                           " and < grains.radii.min = " + format_short(s.grains.radii.min));
+        }
         if (!(s.container.width > 4 * largest)) {
             fail_cross("container.width", s.container.width,
                        std::string("a number > 4 * ") +
@@ -665,6 +723,10 @@ std::string canonical_value(const Entry& e, Scene& s) {
             if (c.value == v) return std::string(c.name);
         }
         return "invalid";
+    }
+    case Kind::same_or_real: {
+        const std::optional<double>& v = e.maybe(s);
+        return v ? format_canonical(*v) : std::string(same_word);
     }
     }
     return {};

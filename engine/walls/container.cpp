@@ -8,6 +8,7 @@ namespace gs::engine {
 ContainerLayout build_container(const ContainerSpec& c, Rng& rng) {
     ContainerLayout out;
     const double L = c.width;
+    const double g = c.wall_gap; // surface gap between neighbours (0: touching)
     auto draw = [&] { return rng.uniform(c.wall_radii.min, c.wall_radii.max); };
     const double ra = draw(), rb = draw();
     // Bottom chain from the left corner (0, 0) towards the right corner (L, 0).
@@ -15,12 +16,12 @@ ContainerLayout build_container(const ContainerSpec& c, Rng& rng) {
     std::vector<double> xs{0.0};
     for (;;) {
         const double r2 = draw();
-        const double x2 = xs.back() + radii.back() + r2;
-        if (x2 + r2 + rb > L) break;
+        const double x2 = xs.back() + radii.back() + r2 + g;
+        if (x2 + r2 + g + rb > L) break;
         xs.push_back(x2);
         radii.push_back(r2);
     }
-    const double leftover = L - (xs.back() + radii.back() + rb);
+    const double leftover = L - (xs.back() + radii.back() + g + rb);
     const double gap = leftover / static_cast<double>(xs.size()); // joints incl. the last one
     for (std::size_t k = 0; k < xs.size(); ++k)
         out.particles.push_back({xs[k] + gap * static_cast<double>(k), 0.0, radii[k]});
@@ -32,7 +33,7 @@ ContainerLayout build_container(const ContainerSpec& c, Rng& rng) {
         double y = 0.0, r = side == 0 ? ra : rb;
         for (;;) {
             const double r2 = draw();
-            const double y2 = y + r + r2;
+            const double y2 = y + r + r2 + g;
             if (y2 > c.wall_height) break;
             out.particles.push_back({xw, y2, r2});
             y = y2;

@@ -1,9 +1,10 @@
 // Test helper: an Engine over a few hand-placed spheres (grains and kinematic wall particles),
-// no container, for the physics tests.
+// no container (optionally flat walls), for the physics tests.
 #pragma once
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "engine/run/engine.hpp"
@@ -19,6 +20,10 @@ struct World {
     double y_eff = 1e8, gamma_n = 1e3, gamma_s = 1e3, mu = 0.5, gravity = 0, density = 2;
     double dt = 1e-5, skin = 0.5;
     bool gear6 = true, ledger = false, clamp = true, friction = true;
+    engine::contact::Friction tangential = engine::contact::Friction::haff_werner;
+    double k_t_ratio = 2.0 / 7.0, gamma_t = 0, v_ref = 10; // Cundall-Strack
+    std::optional<double> mu_wall, gamma_n_wall, gamma_s_wall, gamma_t_wall;
+    engine::FlatWalls flat; // disabled unless enabled here (container frame = lab frame)
 };
 
 inline double sphere_mass(double density, double r) {
@@ -55,14 +60,24 @@ inline engine::Engine make_engine(const std::vector<Body>& bodies, const World& 
     rec.gamma_n = w.gamma_n;
     rec.gamma_s = w.gamma_s;
     rec.overlap_fraction = 1.0;
+    rec.k_t_ratio = w.k_t_ratio;
+    rec.gamma_t = w.gamma_t;
+    rec.v_ref = w.v_ref;
+    rec.gamma_n_wall = w.gamma_n_wall;
+    rec.gamma_s_wall = w.gamma_s_wall;
+    rec.gamma_t_wall = w.gamma_t_wall;
     const double pad = 50 * rmax;
     engine::NeighborList::Geometry g{lo - pad, hi + pad, lo - pad, hi + pad, 2 * rmax + w.skin};
     e.sys.recipe = rec;
-    e.sys.nl.setup(g, w.skin, rec, engine::FlatWalls{});
+    e.sys.nl.setup(g, w.skin, rec, w.flat);
     e.sys.mu = w.mu;
+    e.sys.mu_wall = w.mu_wall;
     e.sys.gravity = w.gravity;
     e.sys.dt = w.dt;
-    e.configure(engine::contact::select_law(w.gamma_n > 0, w.clamp, w.friction && w.mu > 0),
+    const bool damping = w.gamma_n > 0 || w.gamma_n_wall.value_or(0) > 0;
+    const bool friction = w.friction && (w.mu > 0 || w.mu_wall.value_or(0) > 0);
+    e.configure(engine::contact::select_law(
+                    damping, w.clamp, friction ? w.tangential : engine::contact::Friction::none),
                 w.gear6, w.ledger);
     e.init();
     return e;

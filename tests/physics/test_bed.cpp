@@ -20,16 +20,20 @@ Scene small_scene() {
 }
 
 /// |residual| / wall work after `cycles` shaking cycles.
-double ledger_closure(IntegratorKind k, double dt, int cycles) {
+double ledger_closure(IntegratorKind k, double dt, int cycles,
+                      TangentialLaw law = TangentialLaw::haff_werner, Engine* out = nullptr) {
     Scene s = small_scene();
     s.integrator.kind = k;
     s.integrator.dt = dt;
+    s.material.tangential = law;
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
     e.reset_ledger();
     e.advance(std::lround(cycles / s.drive.frequency / dt));
     REQUIRE(e.sys.ledger.wall_work > 0);
-    return std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+    const double r = std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+    if (out) *out = std::move(e);
+    return r;
 }
 
 } // namespace
@@ -53,6 +57,32 @@ TEST_CASE("bed: the energy ledger closes and converges with dt", "[physics][ledg
     // steadily with dt, so only the acceptance bound is asserted for both steps.
     CHECK(g1 < 1e-5);
     CHECK(g05 < 1e-5);
+}
+
+TEST_CASE("bed: the ledger closes with Cundall-Strack springs",
+          "[physics][ledger][cundall_strack]") {
+    // The springs' stored energy (1/2) k_t zeta^2 is part of E_el, and D_t is the work done
+    // against the tangential forces less the change of that stored energy, so the residual
+    // measures the same trajectory error as with Haff-Werner: the same acceptance bounds. The
+    // springs must hold energy (the bed is loaded) and the tangential dissipation is positive.
+    Engine e;
+    const double v2 =
+        ledger_closure(IntegratorKind::verlet, 2e-5, 3, TangentialLaw::cundall_strack, &e);
+    INFO("verlet residual/W: dt 2e-5 " << v2 << ", spring energy " << e.sys.rates.spring
+                                       << " erg, D_t " << e.sys.ledger.diss_tangential);
+    CHECK(v2 < 1e-3);
+    CHECK(e.sys.rates.spring > 0);
+    CHECK(e.sys.ledger.diss_tangential > 0);
+    const double g1 =
+        ledger_closure(IntegratorKind::gear6, 1e-5, 3, TangentialLaw::cundall_strack, &e);
+    INFO("gear6 residual/W: dt 1e-5 " << g1);
+    CHECK(g1 < 1e-5);
+    CHECK(e.sys.rates.spring > 0);
+    CHECK(e.sys.ledger.diss_tangential > 0);
+    const double v1 =
+        ledger_closure(IntegratorKind::verlet, 1e-5, 3, TangentialLaw::cundall_strack);
+    INFO("verlet residual/W: dt 1e-5 " << v1);
+    CHECK(v1 < v2 / 2.5);
 }
 
 TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger; dt: auto stays inside",

@@ -524,3 +524,275 @@ TEST_CASE("contact: kernel: grain against the flat walls and their end points",
         CHECK(close(s.rates.elastic, 0.4 * fel * xi, kernel_tol, fel * xi));
     }
 }
+
+TEST_CASE("contact: CundallStrack stick, Coulomb cut and spring energy", "[contact][laws]") {
+    // k_t = 1e6 dyn/cm, gamma_t m_eff = 2000 g/s, F_N = 1e4 dyn: cap mu F_N = 5000 dyn. Values
+    // are products and sums of dyadic fractions: exact in double.
+    const double k_t = 1e6, gt_m = 2000.0, fn = 1e4, h = 1.0 / 1024;
+    const double z = 0.0015625; // 1/640: not dyadic, so compared to 2 ulp
+    SECTION("stuck: the trial force, zeta advanced by g_t h") {
+        double zeta = 0.001953125; // 2^-9
+        const double f = CundallStrack::force(k_t, gt_m, mu, fn, 0.5, h, zeta);
+        CHECK(zeta == 0.001953125 + 0.5 / 1024);
+        CHECK(f == -k_t * (0.001953125 + 0.5 / 1024) - gt_m * 0.5); // -2441.40625 - 1000
+        CHECK(std::abs(f) < mu * fn);
+    }
+    SECTION("probe: h = 0 leaves zeta") {
+        double zeta = z;
+        const double f = CundallStrack::force(k_t, gt_m, mu, fn, -0.25, 0.0, zeta);
+        CHECK(zeta == z);
+        CHECK(close(f, -k_t * z + gt_m * 0.25, 2 * eps, std::abs(f)));
+    }
+    SECTION("sliding: cut to mu F_N in the trial's direction, spring shortened (Luding)") {
+        double zeta = 0.01; // trial -1e4 - 1000 dyn
+        const double f = CundallStrack::force(k_t, gt_m, mu, fn, 0.5, 0.0, zeta);
+        CHECK(f == -5000.0);
+        CHECK(close(zeta, (5000.0 - 1000.0) / k_t, 2 * eps, zeta)); // -(F + gamma m g)/k
+        // The shortened spring reproduces the cut force exactly at the next probe.
+        double again = zeta;
+        CHECK(close(CundallStrack::force(k_t, gt_m, mu, fn, 0.5, 0.0, again), -5000.0, 2 * eps,
+                    5000.0));
+        double neg = -0.01;
+        CHECK(CundallStrack::force(k_t, gt_m, mu, fn, -0.5, 0.0, neg) == 5000.0);
+        CHECK(close(neg, -(5000.0 - 1000.0) / k_t, 2 * eps, -neg));
+    }
+    SECTION("no normal load (or an attractive one): no force, the spring relaxes to -gamma m g/k") {
+        double zeta = 0.01;
+        CHECK(CundallStrack::force(k_t, gt_m, mu, -50.0, 0.5, 0.0, zeta) == 0.0);
+        CHECK(zeta == -gt_m * 0.5 / k_t);
+    }
+    CHECK(CundallStrack::energy(k_t, 0.001953125) == 0.5 * k_t * 0.001953125 * 0.001953125);
+    STATIC_REQUIRE(CundallStrack::history);
+    STATIC_REQUIRE(CundallStrack::needs_rotation);
+    STATIC_REQUIRE_FALSE(HaffWerner::history);
+    STATIC_REQUIRE(HaffWernerPaper::paper_torques);
+    STATIC_REQUIRE_FALSE(HaffWerner::paper_torques);
+    STATIC_REQUIRE(ViscoCS::tangential::history);
+}
+
+TEST_CASE("contact: linear_normal_stiffness is dF/dxi at the Hertz maximum overlap",
+          "[contact][laws]") {
+    // xi_max = (5 m v^2 / (4 k_r))^{2/5} (physics.md §3), k_lin = (3/2) k_r sqrt(xi_max); the
+    // pair R = 1 at 251.33 cm/s has xi_max = 0.138 cm (§3 table: m_eff = m/2 = 4.19 g).
+    const double k_r = k_hertz * std::sqrt(0.5), meff = 0.5 * sphere_mass(1.0), v = 251.33;
+    const double xi = std::pow(5.0 * meff * v * v / (4.0 * k_r), 0.4);
+    CHECK(xi == Approx(0.138).epsilon(5e-3));
+    CHECK(close(linear_normal_stiffness(k_r, meff, v), 1.5 * k_r * std::sqrt(xi), 1e-14,
+                k_r * std::sqrt(xi)));
+}
+
+TEST_CASE("contact: select_law with the tangential kinds", "[contact][registry]") {
+    CHECK(std::holds_alternative<ViscoCS>(select_law(true, true, Friction::cundall_strack)));
+    CHECK(
+        std::holds_alternative<ViscoCSNoClamp>(select_law(true, false, Friction::cundall_strack)));
+    CHECK(std::holds_alternative<ElasticCS>(select_law(false, false, Friction::cundall_strack)));
+    CHECK(
+        std::holds_alternative<ViscoHWPaper>(select_law(true, true, Friction::haff_werner_paper)));
+    CHECK(std::holds_alternative<ViscoHWPaperNoClamp>(
+        select_law(true, false, Friction::haff_werner_paper)));
+    CHECK(std::holds_alternative<ElasticHWPaper>(
+        select_law(false, true, Friction::haff_werner_paper)));
+    CHECK(std::holds_alternative<ViscoHW>(select_law(true, true, Friction::haff_werner)));
+    CHECK(std::holds_alternative<Elastic>(select_law(false, true, Friction::none)));
+    CHECK(law_name(AnyLaw{ViscoCS{}}) == "hertz+viscoelastic+clamp0+cundall_strack");
+    CHECK(law_name(AnyLaw{ElasticCS{}}) == "hertz+cundall_strack");
+    CHECK(law_name(AnyLaw{ViscoHWPaper{}}) == "hertz+viscoelastic+clamp0+haff_werner_paper");
+    CHECK(law_name(AnyLaw{ElasticHWPaper{}}) == "hertz+haff_werner_paper");
+}
+
+namespace {
+
+/// Rebuild `s`'s lists with recipe `r` and the contact history on.
+void with_history(System& s, const CoeffRecipe& r, FlatWalls flat = {}) {
+    s.recipe = r;
+    s.nl.setup({-2.0, 40.0, -2.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, r, flat);
+    s.nl.set_history(true);
+    s.nl.build(s.p, 0.0);
+}
+
+CoeffRecipe cs_recipe() {
+    CoeffRecipe r = recipe();
+    r.k_t_ratio = 0.3;
+    r.gamma_t = 500.0;
+    r.v_ref = 100.0;
+    return r;
+}
+
+} // namespace
+
+TEST_CASE("contact: kernel: Cundall-Strack on two grains, probe vs step, history reset",
+          "[contact][kernel][cundall_strack]") {
+    const double theta = 35.0 * std::numbers::pi / 180.0;
+    System s = two_body(1.0, 0.75, theta, 0.05);
+    with_history(s, cs_recipe());
+    s.dt = 1e-5;
+    HistoryColumn& h = s.nl.history().gg;
+    REQUIRE(h.size() == 1);
+    Particles& p = s.p;
+    const double n[2] = {std::cos(theta), std::sin(theta)}, t[2] = {-n[1], n[0]};
+    p.vx[0] = -12.0 * n[0] + 3.0 * t[0];
+    p.vy[0] = -12.0 * n[1] + 3.0 * t[1];
+    p.omega[0] = 2.0;
+    p.omega[1] = -1.0;
+    // Spring constants by hand: k_t = 0.3 (3/2) k_r sqrt(xi_ref) with the pair's m_eff.
+    const double m0 = sphere_mass(1.0), m1 = sphere_mass(0.75), meff = m0 * m1 / (m0 + m1);
+    const double k_r = k_hertz * std::sqrt(0.75 / 1.75);
+    const double k_t = 0.3 * 1.5 * k_r * std::sqrt(std::pow(5 * meff * 1e4 / (4 * k_r), 0.4));
+    CHECK(close(h.c[0].k_t, k_t, 1e-14, k_t));
+    CHECK(close(h.c[0].gt_m, 500.0 * meff, 2 * eps, 500.0 * meff));
+
+    const double zeta0 = 2e-4;
+    const Hand hd = hand_for<ViscoHW>(s); // normal force and slip (the tangential part is ours)
+    REQUIRE(hd.f_n > 0);
+    auto expect = [&](double z) { return -h.c[0].k_t * z - h.c[0].gt_m * hd.g_t; };
+    SECTION("a step advances zeta by g_t dt and uses it") {
+        h.zeta[0] = zeta0;
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        const double z = zeta0 + hd.g_t * s.dt, ft = expect(z);
+        REQUIRE(std::abs(ft) < mu * hd.f_n);
+        CHECK(close(h.zeta[0], z, 4 * eps, z));
+        const double scale = hd.f_n + std::abs(ft);
+        CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, ft, kernel_tol, scale));
+        CHECK(close(p.fx[0] * hd.nx + p.fy[0] * hd.ny, hd.f_n, kernel_tol, scale));
+        CHECK(p.fx[0] == -p.fx[1]);
+        CHECK(close(p.tau[0], -1.0 * ft, kernel_tol, scale));
+        CHECK(close(p.tau[1], -0.75 * ft, kernel_tol, scale));
+        CHECK(close(s.rates.spring, 0.5 * h.c[0].k_t * z * z, kernel_tol, h.c[0].k_t * z * z));
+        CHECK(close(s.rates.diss_tangential, -ft * hd.g_t, kernel_tol, std::abs(ft * hd.g_t)));
+    }
+    SECTION("a probe (Commit = false) evaluates zeta as it is and leaves it") {
+        h.zeta[0] = zeta0;
+        compute_forces<ViscoCS, true, false>(s, 0.0);
+        CHECK(h.zeta[0] == zeta0);
+        CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, expect(zeta0), kernel_tol, hd.f_n));
+    }
+    SECTION("beyond mu F_N the force is cut and the spring shortened") {
+        h.zeta[0] = -0.5; // k_t zeta ~ 2e6 dyn >> mu F_N ~ 2.4e5 dyn
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        const double ft = p.fx[0] * hd.tx + p.fy[0] * hd.ty;
+        CHECK(close(ft, mu * hd.f_n, kernel_tol, hd.f_n));
+        CHECK(close(h.zeta[0], -(mu * hd.f_n + h.c[0].gt_m * hd.g_t) / h.c[0].k_t, 1e-12,
+                    std::abs(h.zeta[0])));
+    }
+    SECTION("a contact that ends drops its zeta; a new one starts from g_t dt") {
+        h.zeta[0] = zeta0;
+        const double x0 = p.x[0], y0 = p.y[0];
+        p.x[0] = 10.0 + 1.9 * n[0]; // 0.15 apart: in the list, not touching
+        p.y[0] = 10.0 + 1.9 * n[1];
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        CHECK(h.zeta[0] == 0.0);
+        CHECK(p.fx[0] == 0.0);
+        CHECK(s.rates.spring == 0.0);
+        p.x[0] = x0;
+        p.y[0] = y0;
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        CHECK(close(h.zeta[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
+    }
+}
+
+TEST_CASE("contact: kernel: Cundall-Strack at wall particles and flat walls",
+          "[contact][kernel][cundall_strack][walls]") {
+    SECTION("wall particle: k_t from m_eff = m_i (the wall does not move)") {
+        System s = two_body(0.9, 1.2, 2.0, 0.08, true);
+        with_history(s, cs_recipe());
+        s.dt = 1e-5;
+        HistoryColumn& h = s.nl.history().gw;
+        REQUIRE(h.size() == 1);
+        const double k_r = k_hertz * std::sqrt(0.9 * 1.2 / 2.1), m = sphere_mass(0.9);
+        CHECK(close(h.c[0].k_t, 0.3 * linear_normal_stiffness(k_r, m, 100.0), 4 * eps, h.c[0].k_t));
+        s.p.vx[0] = 7.0;
+        s.p.omega[0] = 3.0;
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        const Hand hd = hand_for<ViscoHW>(s);
+        CHECK(close(h.zeta[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
+        const double ft = -h.c[0].k_t * h.zeta[0] - h.c[0].gt_m * hd.g_t;
+        CHECK(close(s.p.fx[0] * hd.tx + s.p.fy[0] * hd.ty, ft, kernel_tol, hd.f_n));
+        CHECK(close(s.p.tau[0], -0.9 * ft, kernel_tol, hd.f_n));
+    }
+    SECTION("flat wall: R_eff = R, m_eff = m; history per grain and wall") {
+        FlatWalls flat;
+        flat.enabled = true;
+        flat.x_left = 1.0;
+        flat.x_right = 29.0;
+        flat.y_start_left = flat.y_start_right = 0.0;
+        System s;
+        s.p.resize(1, 1);
+        set_grain(s.p, 0, 0.8);
+        s.mu = mu;
+        s.dt = 1e-5;
+        s.p.x[0] = 1.0 + 0.8 - 0.04;
+        s.p.y[0] = 20.0;
+        s.p.vy[0] = 6.0;
+        s.p.omega[0] = 2.0; // g_t = 6 - 1.6 = 4.4 cm/s along t = +y
+        with_history(s, cs_recipe(), flat);
+        HistoryColumn& h = s.nl.history().left;
+        REQUIRE(h.size() == 1);
+        CHECK(s.nl.history().right.size() == 0);
+        CHECK(h.key[0] == plane_key(s.p, 0));
+        const double m = sphere_mass(0.8);
+        CHECK(close(h.c[0].k_t, 0.3 * linear_normal_stiffness(k_hertz * std::sqrt(0.8), m, 100.0),
+                    4 * eps, h.c[0].k_t));
+        compute_forces<ViscoCS, true, true>(s, 0.0);
+        CHECK(close(h.zeta[0], 4.4 * 1e-5, 4 * eps, 4.4e-5));
+        const double ft = -h.c[0].k_t * h.zeta[0] - 500.0 * m * (6.0 - 0.8 * 2.0);
+        CHECK(close(s.p.fy[0], ft, kernel_tol, std::abs(s.p.fx[0])));
+        CHECK(close(s.p.tau[0], -0.8 * ft, kernel_tol, std::abs(s.p.fx[0])));
+    }
+}
+
+TEST_CASE("contact: kernel: the paper's torque signs flip the torque on i only",
+          "[contact][kernel][haff_werner_paper]") {
+    // Same force as the consistent law; tau_i = +R_i F_t instead of -R_i F_t, tau_j unchanged.
+    const double theta = -70.0 * std::numbers::pi / 180.0;
+    for (const bool wall : {false, true}) {
+        INFO((wall ? "wall particle" : "grain pair"));
+        System a = two_body(1.0, 0.75, theta, 0.05, wall);
+        System b = two_body(1.0, 0.75, theta, 0.05, wall);
+        for (System* s : {&a, &b}) {
+            s->p.omega[0] = 10.0;
+            s->p.vx[0] = 3.0;
+            if (!wall) s->p.omega[1] = 4.0;
+        }
+        compute_forces<ViscoHW, true>(a, 0.0);
+        compute_forces<ViscoHWPaper, true>(b, 0.0);
+        REQUIRE(a.p.tau[0] != 0.0);
+        CHECK(b.p.fx[0] == a.p.fx[0]);
+        CHECK(b.p.fy[0] == a.p.fy[0]);
+        CHECK(b.p.tau[0] == -a.p.tau[0]);
+        if (!wall) CHECK(b.p.tau[1] == a.p.tau[1]);
+        CHECK(b.rates.diss_tangential == a.rates.diss_tangential); // -F_t g_t: the force's power
+    }
+}
+
+TEST_CASE("contact: kernel: wall contacts use the wall's mu, gamma_s and gamma_n",
+          "[contact][kernel][walls]") {
+    // Grain R = 0.9 on a wall particle R = 1.2, and the same geometry as a grain pair: the pair
+    // keeps the material's coefficients, the wall contact takes the overrides.
+    CoeffRecipe r = recipe();
+    r.gamma_s_wall = 3000.0;
+    r.gamma_n_wall = 50.0;
+    for (const bool wall : {false, true}) {
+        INFO((wall ? "wall particle" : "grain pair"));
+        for (const double slip : {5.0, 400.0}) { // viscous, capped
+            System s = two_body(0.9, 1.2, 2.0, 0.08, wall);
+            s.recipe = r;
+            s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, r, FlatWalls{});
+            s.nl.build(s.p, 0.0);
+            s.mu_wall = 0.1;
+            Particles& p = s.p;
+            const double n[2] = {std::cos(2.0), std::sin(2.0)};
+            p.vx[0] = -30.0 * n[0] - slip * n[1];
+            p.vy[0] = -30.0 * n[1] + slip * n[0];
+            compute_forces<ViscoHW, true>(s, 0.0);
+            const Hand hd = hand(p, 0.0, true, true, false); // normal part with gamma_n
+            const double m0 = sphere_mass(0.9), m1 = sphere_mass(1.2), meff = m0 * m1 / (m0 + m1);
+            const double sr = std::sqrt(0.9 * 1.2 / 2.1);
+            const double fel = k_hertz * sr * std::pow(hd.xi, 1.5);
+            const double fn = fel + (wall ? 50.0 : gamma_n) * sr * std::sqrt(hd.xi) * hd.xi_dot;
+            const double ft =
+                std::min((wall ? 3000.0 : gamma_s) * meff * hd.g_t, (wall ? 0.1 : mu) * fn);
+            CHECK(close(p.fx[0] * hd.nx + p.fy[0] * hd.ny, fn, kernel_tol, fn + ft));
+            CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, -ft, kernel_tol, fn + ft));
+        }
+    }
+}

@@ -216,9 +216,11 @@ TEST_CASE("scene_yaml: canonical text is complete, ordered and a fixed point") {
         keys += line.substr(0, line.find(':') + 1) + "\n";
     }
     CHECK(keys == "name:\nseed:\ncontainer:\n  width:\n  wall_height:\n  wall_radii:\n"
-                  "    min:\n    max:\n  flat_backing:\ngrains:\n  count:\n  radii:\n    min:\n"
-                  "    max:\n  density:\n  inertia_factor:\nmaterial:\n  y_eff:\n  gamma_n:\n"
-                  "  gamma_s:\n  mu:\n  clamp:\n  tangential:\n  wall_meff:\ngravity:\ndrive:\n"
+                  "    min:\n    max:\n  flat_backing:\n  wall_gap:\n  material:\n    mu:\n"
+                  "    gamma_n:\n    gamma_s:\n    gamma_t:\ngrains:\n  count:\n  radii:\n"
+                  "    min:\n    max:\n  density:\n  mass:\n  inertia_factor:\nmaterial:\n"
+                  "  y_eff:\n  gamma_n:\n  gamma_s:\n  mu:\n  clamp:\n  tangential:\n"
+                  "  k_t_ratio:\n  gamma_t:\n  wall_meff:\ngravity:\ndrive:\n"
                   "  amplitude:\n  frequency:\nintegrator:\n  scheme:\n  dt:\n  dt_fraction:\n"
                   "neighbor:\n  skin:\nschedule:\n  settle:\n    gamma_n:\n    v_rest:\n"
                   "    check_interval:\n    max_time:\n  transient_cycles:\n  averaged_cycles:\n"
@@ -367,7 +369,7 @@ TEST_CASE("scene_yaml: unknown keys are named and the accepted keys listed") {
     CHECK_THAT(error_of(with(base, "  gamma_n: 1.0e3", "  gamma: 1.0e3")),
                Contains("bad.yaml:12: unknown key 'material.gamma'") &&
                    Contains("accepted keys of 'material': y_eff, gamma_n, gamma_s, mu, clamp, "
-                            "tangential, wall_meff"));
+                            "tangential, k_t_ratio, gamma_t, wall_meff"));
     CHECK_THAT(error_of(base + "gravty: 981\n"),
                Contains("bad.yaml:23: unknown key 'gravty'") &&
                    Contains("accepted keys at the top level: name, seed, container, grains"));
@@ -495,4 +497,89 @@ TEST_CASE("scene_yaml: cross-key checks") {
                              "  wall_height: 40\n  wall_radii: {min: 1, max: 2}\n")),
                Contains("bad.yaml:4: key 'container.width': expected a number > 4 * "
                         "container.wall_radii.max = 8, got '7'"));
+}
+
+TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model, wall gap") {
+    const Scene d = parse_scene(base, "base.yaml");
+    CHECK(d.material.tangential == TangentialLaw::haff_werner);
+    CHECK(d.material.k_t_ratio == 2.0 / 7.0);
+    CHECK(d.material.gamma_t == 1000.0);
+    CHECK_FALSE(d.container.material.mu.has_value());
+    CHECK_FALSE(d.container.material.gamma_n.has_value());
+    CHECK_FALSE(d.container.material.gamma_s.has_value());
+    CHECK_FALSE(d.container.material.gamma_t.has_value());
+    CHECK(d.grains.mass == MassModel::sphere);
+    CHECK(d.container.wall_gap == 0.0);
+    const std::string dc = to_canonical_yaml(d);
+    CHECK_THAT(dc, Contains("\n  flat_backing: true\n  wall_gap: 0\n  material:\n    mu: same\n"
+                            "    gamma_n: same\n    gamma_s: same\n    gamma_t: same\n"));
+    CHECK_THAT(dc, Contains("\n  density: 2\n  mass: sphere\n"));
+    CHECK_THAT(dc, Contains("\n  tangential: haff_werner\n  k_t_ratio: 0.2857142857142857"));
+
+    const std::string given = with(
+        with(with(base, "  clamp: zero\n",
+                  "  clamp: zero\n  tangential: cundall_strack\n  k_t_ratio: 0.5\n"
+                  "  gamma_t: 250\n"),
+             "  density: 2.0\n", "  density: 2.0\n  mass: disc\n"),
+        "  wall_height: 40\n",
+        "  wall_height: 40\n  wall_gap: -0.1\n  material: {mu: 0.2, gamma_t: same, gamma_n: 0}\n");
+    const Scene g = parse_scene(given, "g.yaml");
+    CHECK(g.material.tangential == TangentialLaw::cundall_strack);
+    CHECK(g.material.k_t_ratio == 0.5);
+    CHECK(g.material.gamma_t == 250.0);
+    CHECK(g.grains.mass == MassModel::disc);
+    CHECK(g.container.wall_gap == -0.1);
+    CHECK(g.container.material.mu == 0.2);
+    CHECK(g.container.material.gamma_n == 0.0);
+    CHECK_FALSE(g.container.material.gamma_s.has_value());
+    CHECK_FALSE(g.container.material.gamma_t.has_value());
+    const std::string gc = to_canonical_yaml(g);
+    CHECK(to_canonical_yaml(parse_scene(gc, "c.yaml")) == gc);
+    CHECK_THAT(gc, Contains("\n  material:\n    mu: 0.20000000000000001\n    gamma_n: 0\n"
+                            "    gamma_s: same\n    gamma_t: same\n"));
+    CHECK(parse_scene(with(base, "clamp: zero", "clamp: zero\n  tangential: haff_werner_paper"),
+                      "p.yaml")
+              .material.tangential == TangentialLaw::haff_werner_paper);
+    CHECK(is_scene_key("container.material.mu"));
+    CHECK(is_scene_key("material.k_t_ratio"));
+    CHECK(is_scene_key("grains.mass"));
+    CHECK(is_scene_key("container.wall_gap"));
+    CHECK_FALSE(is_scene_key("container.material"));
+
+    // Bad values name the key, the line and what is accepted.
+    CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
+               Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
+                        "'haff_werner_paper', 'cundall_strack', 'none', got 'spring'"));
+    CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  k_t_ratio: 0")),
+               Contains("bad.yaml:14: key 'material.k_t_ratio': expected a number > 0, got '0'"));
+    CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  gamma_t: -1")),
+               Contains("bad.yaml:14: key 'material.gamma_t': expected a number >= 0, got '-1'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  material:\n"
+                             "    mu: lots\n")),
+               Contains("bad.yaml:7: key 'container.material.mu': expected a number >= 0 or "
+                        "'same', got 'lots'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  material:\n"
+                             "    gamma_s: \"same\"\n")),
+               Contains("bad.yaml:7: key 'container.material.gamma_s'") &&
+                   Contains("got the quoted string 'same'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  material:\n"
+                             "    friction: 1\n")),
+               Contains("bad.yaml:7: unknown key 'container.material.friction'"));
+    CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  mass: cube\n")),
+               Contains("bad.yaml:10: key 'grains.mass': expected one of 'sphere', 'disc', got "
+                        "'cube'"));
+    // Wall gap: wider than the smallest grain's radius lets grains through; overlapping by a
+    // wall radius puts centres inside neighbours.
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.6\n")),
+               Contains("bad.yaml:6: key 'container.wall_gap': expected a number > "
+                        "-container.wall_radii.min = -0.6 and < grains.radii.min = 0.6, got "
+                        "'0.6'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: -0.6\n")),
+               Contains("key 'container.wall_gap'") && Contains("got '-0.6'"));
+    CHECK(parse_scene(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.59\n"),
+                      "ok.yaml")
+              .container.wall_gap == 0.59);
 }

@@ -192,7 +192,8 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
     const RunSpec base = expand(sw).at(0);
     const std::map<std::string, std::string> flip = {
         {"true", "false"}, {"false", "true"},       {"gear6", "verlet"}, {"verlet", "gear6"},
-        {"zero", "none"},  {"haff_werner", "none"}, {"pair", "grain"},   {"\"tiny\"", "tiny2"}};
+        {"zero", "none"},  {"haff_werner", "none"}, {"pair", "grain"},   {"\"tiny\"", "tiny2"},
+        {"same", "0.5"},   {"sphere", "disc"}};
     std::size_t changed = 0;
     for (const std::string& key : scene_keys()) {
         // The canonical text with this key's value altered.
@@ -219,6 +220,7 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
                     const double x = std::stod(v);
                     nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
                     if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1, capped at 1
+                    if (key == "container.wall_gap") nv = "0.25";        // default 0, below R_min
                     if (key == "seed") nv = "12345";
                 }
                 line = line.substr(0, colon + 2) + nv;

@@ -151,3 +151,47 @@ TEST_CASE("container: the layout is a function of the seed", "[container][walls]
     CHECK_FALSE(same(layout(c, 5), layout(c, 6)));
     CHECK_FALSE(same(layout(c, 1), layout(c, 2)));
 }
+
+TEST_CASE("container: wall_gap sets the surface gap between neighbouring wall particles",
+          "[container][walls]") {
+    // Side columns: centre distance r1 + r2 + gap exactly (one rounding per step, as above).
+    // Bottom row: the chain is built with the gap, and the leftover (< 2 r_max + gap) is spread
+    // over the J joints as before, so every gap is in [gap, gap + (2 r_max + gap) / J).
+    for (const double gap : {0.3, -0.2}) {
+        for (const Case& c : cases) {
+            for (const std::uint64_t seed : {1u, 2u, 3u}) {
+                ContainerSpec s = spec(c);
+                s.wall_gap = gap;
+                Rng rng(seed);
+                const ContainerLayout l = build_container(s, rng);
+                INFO("gap " << gap << ", width " << c.width << ", seed " << seed);
+                for (int side = 0; side < 2; ++side) {
+                    const double xw = side == 0 ? 0.0 : c.width;
+                    const auto col = select(
+                        l, [&](const WallParticle& w) { return w.x == xw; },
+                        [](const WallParticle& w) { return w.y; });
+                    REQUIRE(col.size() >= 2);
+                    for (std::size_t k = 0; k + 1 < col.size(); ++k) {
+                        const double d = col[k + 1].y - col[k].y, rs = col[k].r + col[k + 1].r;
+                        CHECK(std::abs(d - rs - gap) <= 1e-12 * rs);
+                    }
+                    CHECK(col.back().y <= c.wall_height);
+                    const double y_top = side == 0 ? l.y_top_left : l.y_top_right;
+                    CHECK(y_top > c.wall_height - c.r_max - gap);
+                }
+                const auto row = select(
+                    l, [](const WallParticle& w) { return w.y == 0.0; },
+                    [](const WallParticle& w) { return w.x; });
+                REQUIRE(row.size() >= 3);
+                CHECK(row.front().x == 0.0);
+                CHECK(row.back().x == c.width);
+                const double joints = static_cast<double>(row.size() - 1);
+                for (std::size_t k = 0; k + 1 < row.size(); ++k) {
+                    const double g = row[k + 1].x - row[k].x - row[k].r - row[k + 1].r;
+                    CHECK(g >= gap - len_tol);
+                    CHECK(g < gap + (2.0 * c.r_max + gap) / joints + len_tol);
+                }
+            }
+        }
+    }
+}

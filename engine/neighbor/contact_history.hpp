@@ -1,0 +1,74 @@
+// Per-contact history for tangential laws with a spring (Cundall-Strack, physics.md §1.4b): the
+// accumulated tangential displacement zeta of every slot of the candidate lists, kept parallel to
+// the lists and carried across list rebuilds by pair identity (stable particle ids), plus the
+// slot's spring constants. Laws without history never enable it.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "engine/core/particles.hpp"
+
+namespace gs::engine {
+
+class NeighborList;
+
+/// Spring constants of one contact (cached with the slot at each rebuild).
+struct SpringCoeffs {
+    double k_t;  // dyn/cm
+    double gt_m; // gamma_t m_eff, g/s
+};
+
+/// History of one candidate list, slot k belonging to the list's pair k.
+struct HistoryColumn {
+    std::vector<double> zeta;       // cm; 0 = no contact (or one that has just formed)
+    std::vector<SpringCoeffs> c;    // per slot
+    std::vector<std::uint64_t> key; // pair identity: (id_i << 32) | id_j, i the lower id
+    /// Scratch of the last remap: (key, zeta) of the old slots with zeta != 0, sorted by key.
+    std::vector<std::pair<std::uint64_t, double>> carry;
+
+    std::size_t size() const { return zeta.size(); }
+    void clear() {
+        zeta.clear();
+        c.clear();
+        key.clear();
+        carry.clear();
+    }
+    /// zeta of the pair with key `k` (0 if it has none), by a linear scan of the slots; for
+    /// tests and diagnostics, not for the time loop.
+    double find(std::uint64_t k) const;
+};
+
+/// The four lists' histories: grain-grain, grain-wall particle, left and right flat wall.
+struct ContactHistory {
+    bool enabled = false;
+    HistoryColumn gg, gw, left, right;
+    void clear() {
+        for (HistoryColumn* h : {&gg, &gw, &left, &right})
+            h->clear();
+    }
+};
+
+/// Identity of the contact between particles a and b (order-free for grain pairs: zeta and g_t
+/// do not change sign when i and j swap, since n, t and u_i - u_j all flip).
+inline std::uint64_t pair_key(const Particles& p, Index a, Index b) {
+    auto id = [&](Index k) {
+        return static_cast<std::uint64_t>(
+            static_cast<std::uint32_t>(p.id[static_cast<std::size_t>(k)]));
+    };
+    const std::uint64_t x = id(a), y = id(b);
+    return x < y ? (x << 32) | y : (y << 32) | x;
+}
+/// Identity of a grain's contact with a flat wall (one column per wall).
+inline std::uint64_t plane_key(const Particles& p, Index a) {
+    return static_cast<std::uint32_t>(p.id[static_cast<std::size_t>(a)]);
+}
+
+/// After NeighborList::build: give every slot of the new lists the zeta its pair had in the old
+/// lists (0 for a pair that had none), and the slot's spring constants from the list's recipe.
+/// Sorting the old non-zero entries and one binary search per new slot: no allocation once the
+/// vectors have reached their working size. Called by NeighborList::build when enabled.
+void remap(ContactHistory& h, const Particles& p, const NeighborList& nl);
+
+} // namespace gs::engine
