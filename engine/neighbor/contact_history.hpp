@@ -25,15 +25,23 @@ struct HistoryColumn {
     std::vector<double> zeta;       // cm; 0 = no contact (or one that has just formed)
     std::vector<SpringCoeffs> c;    // per slot
     std::vector<std::uint64_t> key; // pair identity: (id_i << 32) | id_j, i the lower id
-    /// Scratch of the last remap: (key, zeta) of the old slots with zeta != 0, sorted by key.
-    std::vector<std::pair<std::uint64_t, double>> carry;
+
+    /// Scratch of the last remap: the old slots grouped by the first id of their key (CSR:
+    /// old[start[a] .. start[a + 1]) are the slots whose key starts with id a).
+    struct Old {
+        std::uint32_t partner; // second id of the key
+        double zeta;
+        SpringCoeffs c;
+    };
+    std::vector<Old> old;
+    std::vector<std::int32_t> start, cursor;
 
     std::size_t size() const { return zeta.size(); }
     void clear() {
         zeta.clear();
         c.clear();
         key.clear();
-        carry.clear();
+        old.clear();
     }
     /// zeta of the pair with key `k` (0 if it has none), by a linear scan of the slots; for
     /// tests and diagnostics, not for the time loop.
@@ -43,6 +51,7 @@ struct HistoryColumn {
 /// The four lists' histories: grain-grain, grain-wall particle, left and right flat wall.
 struct ContactHistory {
     bool enabled = false;
+    bool stale_coeffs = true; // recompute every slot's spring constants at the next remap
     HistoryColumn gg, gw, left, right;
     void clear() {
         for (HistoryColumn* h : {&gg, &gw, &left, &right})
@@ -60,15 +69,18 @@ inline std::uint64_t pair_key(const Particles& p, Index a, Index b) {
     const std::uint64_t x = id(a), y = id(b);
     return x < y ? (x << 32) | y : (y << 32) | x;
 }
-/// Identity of a grain's contact with a flat wall (one column per wall).
+/// Identity of a grain's contact with a flat wall (one column per wall): (id << 32).
 inline std::uint64_t plane_key(const Particles& p, Index a) {
-    return static_cast<std::uint32_t>(p.id[static_cast<std::size_t>(a)]);
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(p.id[static_cast<std::size_t>(a)]))
+           << 32;
 }
 
 /// After NeighborList::build: give every slot of the new lists the zeta its pair had in the old
-/// lists (0 for a pair that had none), and the slot's spring constants from the list's recipe.
-/// Sorting the old non-zero entries and one binary search per new slot: no allocation once the
-/// vectors have reached their working size. Called by NeighborList::build when enabled.
+/// lists (0 for a pair that had none), and the slot's spring constants: carried with the pair,
+/// from the list's recipe for new pairs (or all pairs when stale_coeffs). The old slots are
+/// grouped by their first id (counting sort), and each new slot scans its id's few old entries:
+/// O(pairs + particles), no allocation once the vectors have reached their working size.
+/// Called by NeighborList::build when enabled.
 void remap(ContactHistory& h, const Particles& p, const NeighborList& nl);
 
 } // namespace gs::engine

@@ -41,7 +41,10 @@ SpringCoeffs CoeffRecipe::spring_plane(double ri, double mi) const {
 void NeighborList::set_history(bool on) {
     if (on && !hist_.enabled) builds_ = 0; // the next check rebuilds, which sizes the history
     hist_.enabled = on;
-    if (!on) hist_.clear();
+    if (!on) {
+        hist_.clear();
+        hist_.stale_coeffs = true;
+    }
 }
 
 double FlatWalls::distance(int side, double xc, double y) const {
@@ -76,6 +79,7 @@ void NeighborList::setup(const Geometry& g, double skin, const CoeffRecipe& reci
     }
     cell_start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
     builds_ = 0;
+    hist_.stale_coeffs = true; // the recipe may have changed
 }
 
 bool NeighborList::needs_rebuild(const Particles& p, double x_box) const {

@@ -1,8 +1,9 @@
 // Hot-loop benchmarks on the shaken paper scene (studies/scenes/paper.yaml, or $GS_SCENE): the
-// force kernel for the paper law and the frictionless law, a neighbour-list rebuild, the rebuild
-// test, and one time step for gear6 and verlet with and without the energy ledger (physics.md
-// §1.3-1.5, §4). 5 interleaved repetitions each; a closing table gives medians and ratios
-// against an in-run baseline.
+// force kernel for the paper law, the frictionless law and the Cundall-Strack law (same state,
+// springs started at zero), a neighbour-list rebuild without and with the contact history, the
+// rebuild test, and one time step for gear6 and verlet with and without the energy ledger
+// (physics.md §1.3-1.5, §4). 5 interleaved repetitions each; a closing table gives medians and
+// ratios against an in-run baseline.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -100,9 +101,30 @@ void BM_ForceKernel(benchmark::State& st) {
     pair_counters(st, e);
 }
 
-void BM_NeighborRebuild(benchmark::State& st) {
+/// The Cundall-Strack kernel on the Haff-Werner fixture's state: history on, lists rebuilt, the
+/// springs advancing by dt at every evaluation (as in the time loop).
+void BM_ForceKernelHistory(benchmark::State& st) {
+    Engine e = fixture(IntegratorKind::gear6).engine;
+    const double t = e.sys.time();
+    e.sys.place_walls(t);
+    e.sys.nl.set_history(true);
+    e.sys.nl.build(e.sys.p, e.sys.drive.x(t));
+    for (auto _ : st) {
+        compute_forces<contact::ViscoCS, false>(e.sys, t);
+        benchmark::DoNotOptimize(e.sys.p.fx.data());
+        benchmark::ClobberMemory();
+    }
+    pair_counters(st, e);
+}
+
+void BM_NeighborRebuild(benchmark::State& st, bool history) {
     Engine e = fixture(IntegratorKind::gear6).engine;
     const double xb = e.sys.drive.x(e.sys.time());
+    e.sys.nl.set_history(history);
+    if (history) { // touching pairs get a non-zero zeta, which every rebuild then carries
+        e.sys.nl.build(e.sys.p, xb);
+        compute_forces<contact::ViscoCS, false>(e.sys, e.sys.time());
+    }
     for (auto _ : st) {
         e.sys.nl.build(e.sys.p, xb);
         benchmark::ClobberMemory();
@@ -163,7 +185,9 @@ void add(const std::string& name, const std::string& baseline, auto fn, auto... 
     const std::string step = "BM_Step/gear6/ledger";
     add(force, force, BM_ForceKernel<contact::ViscoHW>);
     add("BM_ForceKernel/frictionless_Visco", force, BM_ForceKernel<contact::Visco>);
-    add("BM_NeighborRebuild", force, BM_NeighborRebuild);
+    add("BM_ForceKernel/cundall_strack_ViscoCS", force, BM_ForceKernelHistory);
+    add("BM_NeighborRebuild", force, BM_NeighborRebuild, false);
+    add("BM_NeighborRebuild/history", "BM_NeighborRebuild", BM_NeighborRebuild, true);
     add("BM_NeedsRebuild", force, BM_NeedsRebuild);
     add(step, step, BM_Step, IntegratorKind::gear6, true);
     add("BM_Step/gear6/no_ledger", step, BM_Step, IntegratorKind::gear6, false);

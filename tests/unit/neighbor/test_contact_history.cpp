@@ -137,7 +137,15 @@ TEST_CASE("history: zeta follows its pair through rebuilds in another order and 
     CHECK(nl.grain_pairs().i != order0); // the slots and the order did change
     const std::map<std::uint64_t, double> after = read(nl);
     CHECK(after == before); // same pairs (rigid shift), each with its own zeta
-    CHECK(nl.history().gg.carry.size() + nl.history().gw.carry.size() == before.size());
+    CHECK(nl.history().gg.old.size() + nl.history().gw.old.size() == before.size());
+    // The spring constants travelled with their pairs (not recomputed): still the pair's own.
+    const HistoryColumn& gg = nl.history().gg;
+    for (std::size_t k = 0; k < gg.size(); ++k) {
+        const auto i = static_cast<std::size_t>(nl.grain_pairs().i[k]);
+        const auto j = static_cast<std::size_t>(nl.grain_pairs().j[k]);
+        CHECK(gg.c[k].k_t ==
+              recipe().spring(p.radius[i], p.radius[j], p.mass[i], p.mass[j], false).k_t);
+    }
 }
 
 TEST_CASE("history: a pair that left the lists loses its zeta; new pairs start at zero",
