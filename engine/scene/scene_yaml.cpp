@@ -658,15 +658,17 @@ class SceneReader {
         // between them.
         const bool grain_wider = s.grains.radii.max >= s.container.wall_radii.max;
         const double largest = std::max(s.grains.radii.max, s.container.wall_radii.max);
-        // Wall particles closer than a wall radius would sit inside each other; a gap of the
-        // smallest grain's radius or more lets a grain through a side column with overlaps of
-        // < R_min/2 on two contacts, which the bed's weight at 16 g exceeds (README, "Scene file").
+        // Overlapping by a wall radius or more would put a neighbour's centre inside a wall
+        // particle. A grain whose centre passes between two wall particles a gap g apart overlaps
+        // each by R - g/2; g < R_min/2 keeps that above 0.75 R_min, beyond the deepest wall
+        // overlaps of the paper scene at 16 g (README, "Scene file").
         if (!(s.container.wall_gap > -s.container.wall_radii.min &&
-              s.container.wall_gap < s.grains.radii.min)) {
-            fail_cross("container.wall_gap", s.container.wall_gap,
-                       "a number > -container.wall_radii.min = " +
-                           format_short(-s.container.wall_radii.min) +
-                           " and < grains.radii.min = " + format_short(s.grains.radii.min));
+              s.container.wall_gap < 0.5 * s.grains.radii.min)) {
+            fail_cross(
+                "container.wall_gap", s.container.wall_gap,
+                "a number > -container.wall_radii.min = " +
+                    format_short(-s.container.wall_radii.min) +
+                    " and < grains.radii.min / 2 = " + format_short(0.5 * s.grains.radii.min));
         }
         if (!(s.container.width > 4 * largest)) {
             fail_cross("container.width", s.container.width,

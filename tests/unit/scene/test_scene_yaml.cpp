@@ -571,15 +571,15 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  mass: cube\n")),
                Contains("bad.yaml:10: key 'grains.mass': expected one of 'sphere', 'disc', got "
                         "'cube'"));
-    // Wall gap: wider than the smallest grain's radius lets grains through; overlapping by a
-    // wall radius puts centres inside neighbours.
-    CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.6\n")),
+    // Wall gap: half the smallest grain's radius or more could let grains through; overlapping
+    // by a wall radius puts centres inside neighbours.
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.3\n")),
                Contains("bad.yaml:6: key 'container.wall_gap': expected a number > "
-                        "-container.wall_radii.min = -0.6 and < grains.radii.min = 0.6, got "
-                        "'0.6'"));
+                        "-container.wall_radii.min = -0.6 and < grains.radii.min / 2 = 0.3, got "
+                        "'0.3'"));
     CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: -0.6\n")),
                Contains("key 'container.wall_gap'") && Contains("got '-0.6'"));
-    CHECK(parse_scene(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.59\n"),
+    CHECK(parse_scene(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.29\n"),
                       "ok.yaml")
-              .container.wall_gap == 0.59);
+              .container.wall_gap == 0.29);
 }

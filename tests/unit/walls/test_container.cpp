@@ -157,7 +157,7 @@ TEST_CASE("container: wall_gap sets the surface gap between neighbouring wall pa
     // Side columns: centre distance r1 + r2 + gap exactly (one rounding per step, as above).
     // Bottom row: the chain is built with the gap, and the leftover (< 2 r_max + gap) is spread
     // over the J joints as before, so every gap is in [gap, gap + (2 r_max + gap) / J).
-    for (const double gap : {0.3, -0.2}) {
+    for (const double gap : {0.25, -0.2}) {
         for (const Case& c : cases) {
             for (const std::uint64_t seed : {1u, 2u, 3u}) {
                 ContainerSpec s = spec(c);
