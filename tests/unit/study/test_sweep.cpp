@@ -192,9 +192,9 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
     const Sweep sw = parse_sweep(sweep_text(""), data + "mem.yaml");
     const RunSpec base = expand(sw).at(0);
     const std::map<std::string, std::string> flip = {
-        {"true", "false"},   {"false", "true"},     {"gear6", "verlet"},
-        {"verlet", "gear6"}, {"zero", "none"},      {"haff_werner", "none"},
-        {"pair", "grain"},   {"\"tiny\"", "tiny2"}, {"none", "collision"}};
+        {"true", "false"},     {"false", "true"},       {"gear6", "verlet"}, {"verlet", "gear6"},
+        {"zero", "none"},      {"haff_werner", "none"}, {"pair", "grain"},   {"\"tiny\"", "tiny2"},
+        {"none", "collision"}, {"same", "0.5"},         {"sphere", "disc"}};
     std::size_t changed = 0;
     for (const std::string& key : scene_keys()) {
         // The canonical scene with this key's value altered (set in the tree, so that keys the
@@ -207,6 +207,7 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
             const double x = std::stod(v);
             nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
             if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1.5, in (0, 2]
+            if (key == "container.wall_gap") nv = "0.25";        // default 0, below R_min
             if (key == "seed") nv = "12345";
         }
         YAML::Node root = YAML::Load(base.canonical);
