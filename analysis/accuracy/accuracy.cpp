@@ -600,26 +600,27 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
                      std::abs(p.S_z) < b.z_threshold && std::abs(p.D_z) < b.z_threshold;
     }
 
-    // Pareto front over the stable points: wall time per cycle against restitution error.
-    auto stable = [](const BedPoint& p) { return p.runs > 0 && p.failed == 0; };
+    // Admissible points: stable, field and indicators within seed noise of the reference, a
+    // closing ledger, a known restitution error. The Pareto front is taken over them (wall time
+    // per cycle against worst restitution error); the default is the cheapest admissible point
+    // whose restitution error is below the bound, and so lies on that front.
+    auto admissible = [&](const BedPoint& p) {
+        return p.runs > 0 && p.failed == 0 && p.field_ok && p.restitution_error >= 0 &&
+               std::isfinite(p.residual) && p.residual < b.residual_threshold;
+    };
     for (BedPoint& p : b.points) {
-        if (!stable(p) || p.restitution_error < 0) continue;
+        if (!admissible(p)) continue;
         p.on_front = std::none_of(b.points.begin(), b.points.end(), [&](const BedPoint& q) {
-            if (&q == &p || !stable(q) || q.restitution_error < 0) return false;
+            if (&q == &p || !admissible(q)) return false;
             return q.restitution_error <= p.restitution_error &&
                    q.seconds_per_cycle <= p.seconds_per_cycle &&
                    (q.restitution_error < p.restitution_error ||
                     q.seconds_per_cycle < p.seconds_per_cycle);
         });
     }
-    // The default: the cheapest stable point with restitution error below the bound, field and
-    // indicators within seed noise of the reference, and a closing ledger.
     BedPoint* best = nullptr;
     for (BedPoint& p : b.points) {
-        if (!stable(p) || !p.field_ok || p.restitution_error < 0 ||
-            !(p.restitution_error < b.eps_threshold) ||
-            !(std::isfinite(p.residual) && p.residual < b.residual_threshold))
-            continue;
+        if (!admissible(p) || !(p.restitution_error < b.eps_threshold)) continue;
         if (!best || p.seconds_per_cycle < best->seconds_per_cycle) best = &p;
     }
     if (best) {
@@ -676,9 +677,7 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
                       << num(p.dt) << " " << num(p.q_field) << "\n";
             d << "\n\n";
         };
-        auto known = [](const BedPoint& p) {
-            return p.runs > 0 && p.failed == 0 && p.restitution_error >= 0;
-        };
+        auto known = [](const BedPoint& p) { return p.runs > 0 && p.restitution_error >= 0; };
         block([&](const BedPoint& p) { return known(p) && p.integrator == "gear6"; });
         block([&](const BedPoint& p) { return known(p) && p.integrator == "verlet"; });
         std::vector<const BedPoint*> front;
@@ -692,13 +691,19 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
               << " " << num(p->q_field) << "\n";
         d << "\n\n";
         block([](const BedPoint& p) { return p.chosen; });
+        // Points that fail a criterion other than the restitution bound (crossed out).
+        block([&](const BedPoint& p) {
+            return known(p) && !p.on_front && !p.chosen &&
+                   (p.failed > 0 || !p.field_ok || !(p.residual < b.residual_threshold));
+        });
         write_text(b.files, b.out_dir, "fig_pareto.dat", d.str());
         std::ostringstream g;
         g << png_header("fig_pareto", 900, 650)
           << "set logscale xy\nset grid\nset key top right\nset format x '10^{%L}'\n"
              "set xlabel 'worst restitution error |eps - eps_{exact}| (collision study)'\n"
              "set ylabel 'wall time per drive cycle (s), paper scene'\n"
-             "set title 'Run time against error; labels: dt (s); line: Pareto front'\n"
+             "set title 'Run time against error; labels: dt (s); line: front of the admissible "
+             "points'\n"
              "set arrow from first "
           << num(b.eps_threshold) << ", graph 0 to first " << num(b.eps_threshold)
           << ", graph 1 nohead dt 3 lc rgb 'gray40'\n"
@@ -707,7 +712,9 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
              "index 1 using 1:2 with points pt 5 ps 1.3 lc 2 title 'Verlet', '' index 0 using "
              "1:2:(sprintf('%.2g', $3)) with labels offset 1.5,0.8 font ',8' notitle, '' index 1 "
              "using 1:2:(sprintf('%.2g', $3)) with labels offset 1.5,-0.8 font ',8' notitle, '' "
-             "index 3 using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'black' title 'default'\n";
+             "index 3 using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'black' title 'default', '' "
+             "index 4 using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb 'red' title 'fails field, "
+             "ledger or stability'\n";
         write_text(b.files, b.out_dir, "fig_pareto.gp", g.str());
     }
     {

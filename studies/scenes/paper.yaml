@@ -39,13 +39,16 @@ drive:
   amplitude: 4
   frequency: 10
 
-# Time stepping, §4.1 (Gear predictor-corrector, 6 values, as the paper) and §3 (time step vs
-# contact time; shortest contacts ~0.8 ms). dt in s; dt_fraction is used only with dt: auto.
-# Gear-6 needs dt = 1e-5 for |eps - eps_exact| < 1e-3 on every contact (tests/physics); at 2e-5
-# the R = 0.6 pair at gamma_n = 1e4 misses it by 1 %. Velocity Verlet meets it at 2e-5.
+# Time stepping, chosen from the accuracy studies (README, "Accuracy and cost";
+# results/accuracy-bed): velocity Verlet at dt = 3e-5 s is the cheapest (integrator, dt) whose
+# worst head-on restitution error is < 1e-3 (4.7e-4), whose averaged field and roll indicators
+# at gamma_n = 1e3 are within seed noise of Gear-6 at 2.5e-6 s, and whose energy ledger closes to
+# < 1e-3 of the wall work (7.4e-4). The paper's Gear-6 needs dt <= 1e-5 s: at 2e-5 its sticking
+# Haff-Werner contacts leave its damping-stability interval (ledger residual 50 % of the wall
+# work). dt in s; dt_fraction is used only with dt: auto.
 integrator:
-  scheme: gear6
-  dt: 1.0e-5
+  scheme: verlet
+  dt: 3.0e-5
   dt_fraction: 0.02
 
 # Verlet-list skin in cm, §3 (overlaps reach 15-30 % of R: skins >= 0.5 cm); 0.8 measured fastest
