@@ -16,6 +16,7 @@
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"
+#include "analysis/sensitivity/sensitivity.hpp"
 #include "engine/core/errors.hpp"
 
 namespace gs::analysis {
@@ -164,6 +165,13 @@ int analyze_command(int argc, char** argv) {
                        b.figures_note.rfind("figures skipped", 0) != 0
                    ? 1
                    : 0;
+    }
+    if (o.kind == "sensitivity") {
+        SensitivityStudy st = analyse_sensitivity(dir, o, log);
+        write_sensitivity(st);
+        if (!quiet)
+            std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        return 0;
     }
     const AnalysisResults r = run_analysis(dir, o, log);
     if (!quiet) {

@@ -34,7 +34,7 @@ struct AnalysisOptions {
     std::string particles_run;               // run id for the particle picture ("" = auto)
     double fig1_base = 1e4;                  // Fig. 1 frames gamma_n = base / 2^k
     int fig1_count = 9;                      // k = 0 .. count - 1
-    std::string kind = "damping"; // "damping": the gamma_n study; "accuracy": integrator x dt
+    std::string kind = "damping"; // the gamma_n study; "accuracy": integrator x dt; "sensitivity"
     std::string collisions;       // accuracy: the collision study's folder ("" = none)
     std::string sweep;            // expected sweep name ("" = sweep.yaml / majority)
     std::string out;              // output folder ("" = DIR/analysis)
@@ -47,8 +47,9 @@ struct AnalysisOptions {
 /// cell, columns.{bulk_x, surface_x, width}, bottom, surface.{band, fraction}, significance,
 /// bootstrap.{count, seed}, kernel.{type, width, cutoff}, pattern.{threshold, min_cells,
 /// significance}, figures, particles.{colour, run}, fig1.{base, count}, kind (damping |
-/// accuracy), collisions (a folder, relative to the working directory). Throws gs::InputError
-/// naming the file, line and key for unknown keys, wrong types and YAML syntax errors.
+/// accuracy | sensitivity), collisions (a folder, relative to the working directory). Throws
+/// gs::InputError naming the file, line and key for unknown keys, wrong types and YAML syntax
+/// errors.
 void apply_analysis_block(AnalysisOptions& o, const std::string& yaml_text,
                           const std::string& source);
 

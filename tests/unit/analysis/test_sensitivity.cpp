@@ -1,0 +1,59 @@
+// Sensitivity analysis (analysis/sensitivity): runs differing in a model option besides gamma_n
+// and the seed are grouped into variants labelled by the differing keys, with per-point
+// indicators, the wall-column flow and the regime; failed runs are counted with their variant.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/sensitivity/sensitivity.hpp"
+#include "capture.hpp"
+#include "engine/run/simulation.hpp"
+#include "engine/scene/scene_yaml.hpp"
+
+namespace fs = std::filesystem;
+using namespace gs::analysis;
+using namespace gs::analysis::test;
+
+TEST_CASE("sensitivity: variants, their labels and per-point rows", "[sensitivity]") {
+    ScratchDir dir("gs_sens");
+    int n = 0;
+    for (const auto law : {gs::engine::TangentialLaw::haff_werner, gs::engine::TangentialLaw::none})
+        for (const std::uint64_t seed : {1, 2}) {
+            gs::engine::Scene s =
+                gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+            s.material.tangential = law;
+            s.seed = seed;
+            s.schedule.transient_cycles = 1;
+            s.schedule.averaged_cycles = 4;
+            s.output.block_cycles = 2;
+            std::string id = "r";
+            id += std::to_string(n++);
+            fs::create_directories(dir.path() / "runs" / id);
+            gs::engine::RunOptions o;
+            o.out_file = (dir.path() / "runs" / id / "run.h5").string();
+            o.provenance = {{"sweep", "sens"}, {"run_id", id}};
+            gs::engine::run_scene(s, o);
+        }
+    AnalysisOptions o;
+    SensitivityStudy st = analyse_sensitivity(dir.str(), o, nullptr);
+    REQUIRE(st.varied == std::vector<std::string>{"material.tangential"});
+    REQUIRE(st.labels.size() == 2);
+    CHECK((st.labels[0] == "material.tangential=haff_werner" ||
+           st.labels[0] == "material.tangential=none"));
+    CHECK(st.labels[0] != st.labels[1]);
+    REQUIRE(st.rows.size() == 2);
+    for (const SensitivityRow& r : st.rows) {
+        CHECK(r.runs == 2);
+        CHECK(r.failed == 0);
+        CHECK(std::isfinite(r.S));
+        CHECK(std::isfinite(r.S_se));
+        CHECK(std::isfinite(r.uy_wall));
+        CHECK(r.surface > 5);
+        CHECK((r.wall_flow == "up" || r.wall_flow == "down" || r.wall_flow == "unclear"));
+        CHECK(!r.regime.empty());
+    }
+    write_sensitivity(st);
+    CHECK(fs::exists(dir.path() / "analysis" / "sensitivity.csv"));
+    CHECK(fs::exists(dir.path() / "analysis" / "report.md"));
+}
