@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <limits>
 
@@ -220,6 +221,33 @@ std::string failed_path(const std::string& out_file) {
     return out_file + ".failed";
 }
 
+namespace {
+
+/// Energy guard (scene guard.max_ledger_residual): the ledger's residual against the wall work
+/// at a cycle end. Throws RunError with a diagnosis naming the integrator's damping limit.
+void check_energy(const Engine& e, const Scene& s, long cycle) {
+    const double work = std::abs(e.sys.ledger.wall_work);
+    const double rel = std::abs(e.ledger_residual()) / work;
+    if (work > 0 && !(rel <= s.guard.max_ledger_residual)) {
+        const bool gear = s.integrator.kind == IntegratorKind::gear6;
+        const double limit = gear ? kGearDampingLimit : kVerletDampingLimit;
+        const double lam = damping_rate(s);
+        char buf[640];
+        std::snprintf(buf, sizeof buf,
+                      "energy guard stopped the run after cycle %ld (t = %.6f s, dt = %.3g s): "
+                      "the energy ledger's residual is %.3g of the wall work, above "
+                      "guard.max_ledger_residual = %.3g: the integration does not conserve "
+                      "energy. %s damping-stability limit is lambda dt < %.3g; this scene's "
+                      "largest damping rate lambda = %.3g /s gives lambda dt = %.3g; lower dt or "
+                      "use dt: auto",
+                      cycle, e.sys.time(), e.sys.dt, rel, s.guard.max_ledger_residual,
+                      gear ? "Gear-6's" : "Verlet's", limit, lam, lam * e.sys.dt);
+        throw RunError(buf);
+    }
+}
+
+} // namespace
+
 RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     if (s.probe.kind == ProbeKind::collision) return run_collision_probe(s, opts);
     const auto t_wall0 = std::chrono::steady_clock::now();
@@ -264,7 +292,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
                 e.advance(target(c, k) - (e.sys.step - s0));
                 if (averaging) field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
             }
-            if (s.output.ledger) led.add(e);
+            if (s.output.ledger) {
+                led.add(e);
+                check_energy(e, s, c + 1);
+            }
             if (s.output.snapshot_every > 0 && (c + 1) % s.output.snapshot_every == 0)
                 frames.add(e);
             report("shake", c + 1);

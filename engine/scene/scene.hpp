@@ -120,6 +120,11 @@ struct GuardSpec {
     // so the default leaves room up to 1.5 R (elastic impact at ~4000 cm/s).
     double max_overlap_fraction = 1.5;
     double max_height = 1.0e5; // cm: a grain above this is treated as lost
+    // Stop when the energy ledger's residual exceeds this fraction of the wall work at a cycle
+    // end (with output.ledger): an integration that creates or destroys energy, e.g. Gear-6 past
+    // its damping-stability limit, where no overlap or NaN shows it (ledger residual 0.5 of the
+    // wall work on the paper scene at dt = 2e-5). Stable steps give < 1e-3.
+    double max_ledger_residual = 0.05;
 };
 
 /// What a scene runs: the shaken bed (default), or a probe of the contact law alone.

@@ -292,6 +292,9 @@ std::vector<Entry> make_entries() {
                          [](Scene& s) -> double& { return s.guard.max_overlap_fraction; }));
     e.push_back(real_key("guard.max_height", optional, above(0),
                          [](Scene& s) -> double& { return s.guard.max_height; }));
+    e.push_back(omitted_at_default(
+        real_key("guard.max_ledger_residual", optional, above(0),
+                 [](Scene& s) -> double& { return s.guard.max_ledger_residual; })));
 
     e.push_back(omitted_at_default(map_key("probe", optional)));
     e.push_back(omitted_at_default(choice_key(

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
@@ -140,5 +141,41 @@ TEST_CASE("bed: the same seed gives bit-identical run files", "[physics][regress
     const auto x = ra.read_doubles("/particles/grains/final/position");
     const auto z = rc.read_doubles("/particles/grains/final/position");
     CHECK(std::memcmp(x.data(), z.data(), x.size() * sizeof(double)) != 0);
+    fs::remove_all(dir);
+}
+
+// The energy guard (guard.max_ledger_residual, run_scene): Gear-6 at dt = 2e-5 on the small
+// scene is past its damping-stability limit (lambda dt = 0.29 > 0.163) and its ledger residual
+// exceeds half the wall work within a cycle (see the ledger test above: > 1e-2 after 3 cycles),
+// so the run stops after its first cycle with a diagnosis naming the limit, keeping the data in
+// run.failed.h5 and leaving no run.h5; Verlet at the same dt (residual ~2e-4) runs to the end.
+TEST_CASE("bed: the energy guard stops an integration that does not conserve energy",
+          "[physics][guard]") {
+    Scene s = small_scene();
+    s.schedule.transient_cycles = 1;
+    s.schedule.averaged_cycles = 1;
+    s.output.block_cycles = 1;
+    s.integrator.kind = IntegratorKind::gear6;
+    s.integrator.dt = 2e-5;
+    const fs::path dir = fs::path(GS_BINARY_DIR) / "physics-scratch" / "energy-guard";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions o;
+    o.out_file = (dir / "run.h5").string();
+    try {
+        run_scene(s, o);
+        FAIL("the energy guard did not stop Gear-6 at dt = 2e-5");
+    } catch (const gs::RunError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK_THAT(what, Catch::Matchers::Contains("energy guard stopped the run after cycle 1"));
+        CHECK_THAT(what, Catch::Matchers::Contains("lambda dt < 0.163"));
+    }
+    CHECK(fs::exists(dir / "run.failed.h5"));
+    CHECK_FALSE(fs::exists(dir / "run.h5"));
+    s.integrator.kind = IntegratorKind::verlet;
+    const RunSummary sum = run_scene(s, o);
+    CHECK(sum.ledger_relative_residual < 1e-3);
+    CHECK(fs::exists(dir / "run.h5"));
     fs::remove_all(dir);
 }
