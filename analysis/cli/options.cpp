@@ -157,11 +157,13 @@ const std::map<std::string, Setter>& setters() {
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.kind = as_string(n, k, s);
                                                          if (o.kind != "damping" &&
-                                                             o.kind != "accuracy")
+                                                             o.kind != "accuracy" &&
+                                                             o.kind != "sensitivity")
                                                              throw InputError(
                                                                  where(s, n) + ": key '" + k +
-                                                                 "': expected 'damping' or "
-                                                                 "'accuracy', got '" +
+                                                                 "': expected 'damping', "
+                                                                 "'accuracy' or 'sensitivity', "
+                                                                 "got '" +
                                                                  o.kind + "'");
                                                      }},
                                                     {"collisions",

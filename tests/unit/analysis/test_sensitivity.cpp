@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
+#include "analysis/cli/commands.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
 #include "capture.hpp"
 #include "engine/run/simulation.hpp"
@@ -56,4 +58,13 @@ TEST_CASE("sensitivity: variants, their labels and per-point rows", "[sensitivit
     write_sensitivity(st);
     CHECK(fs::exists(dir.path() / "analysis" / "sensitivity.csv"));
     CHECK(fs::exists(dir.path() / "analysis" / "report.md"));
+    // Through `study analyze`, chosen by the sweep file's analysis block.
+    fs::remove_all(dir.path() / "analysis");
+    std::ofstream(dir.path() / "sweep.yaml") << "name: sens\nanalysis:\n  kind: sensitivity\n";
+    {
+        StdoutCapture cap;
+        Args a({"analyze", dir.str(), "--quiet"});
+        CHECK(analyze_command(a.argc(), a.argv()) == 0);
+    }
+    CHECK(fs::exists(dir.path() / "analysis" / "sensitivity.csv"));
 }
