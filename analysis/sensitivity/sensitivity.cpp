@@ -206,7 +206,14 @@ void write_sensitivity(SensitivityStudy& st) {
     put("sensitivity.csv", c.str());
 
     std::ostringstream m;
-    m << "# Sensitivity study: " << st.dir << "\n\n" << head << ".\n\nVariants differ in: ";
+    int used = 0, failed = 0;
+    for (const SensitivityRow& r : st.rows) {
+        used += r.runs;
+        failed += r.failed;
+    }
+    m << "# Sensitivity study: " << st.dir << "\n\n"
+      << head << ". " << used << " complete runs used, " << failed
+      << " failed (runs still missing from the sweep are not counted).\n\nVariants differ in: ";
     for (std::size_t k = 0; k < st.varied.size(); ++k)
         m << (k ? ", " : "") << "`" << st.varied[k] << "`";
     m << ".\n\n| variant | gamma_n | runs | failed | surface (cm) | S (x = 0.3 L) | D (x = 0.1 L) "
