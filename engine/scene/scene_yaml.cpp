@@ -789,8 +789,15 @@ void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
         out += child.name;
         out += ':';
         if (child.entry->kind == Kind::map) {
+            std::string inner;
+            emit_map(child, depth + 1, s, inner, skip);
+            if (inner.empty() && !skip.empty()) { // every key skipped: no empty map header
+                out.resize(out.size() - child.name.size() - 1 -
+                           2 * static_cast<std::size_t>(depth));
+                continue;
+            }
             out += '\n';
-            emit_map(child, depth + 1, s, out, skip);
+            out += inner;
         } else {
             out += ' ' + canonical_value(*child.entry, s) + '\n';
         }

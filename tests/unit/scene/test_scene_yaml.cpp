@@ -573,7 +573,8 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK_FALSE(g.container.material.gamma_t.has_value());
     const std::string gc = to_canonical_yaml(g);
     CHECK(to_canonical_yaml(parse_scene(gc, "c.yaml")) == gc);
-    CHECK_THAT(gc, Contains("\n  material:\n    mu: 0.20000000000000001\n    gamma_n: 0\ngrains:\n"));
+    CHECK_THAT(gc,
+               Contains("\n  material:\n    mu: 0.20000000000000001\n    gamma_n: 0\ngrains:\n"));
     CHECK(parse_scene(with(base, "clamp: zero", "clamp: zero\n  tangential: haff_werner_paper"),
                       "p.yaml")
               .material.tangential == TangentialLaw::haff_werner_paper);
@@ -619,4 +620,17 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK(parse_scene(with(base, "  wall_height: 40\n", "  wall_height: 40\n  wall_gap: 0.29\n"),
                       "ok.yaml")
               .container.wall_gap == 0.29);
+}
+
+TEST_CASE("scene_yaml: without all of its keys a map leaves no header") {
+    // A scene with a wall override and one without differ only in container.material.mu: without
+    // that key their texts are equal (no empty "material:" header is left behind).
+    const Scene a = parse_scene(base, "a.yaml");
+    Scene b = a;
+    b.container.material.mu = 0.2;
+    CHECK(to_canonical_yaml(a) != to_canonical_yaml(b));
+    CHECK(canonical_yaml_without(a, {"container.material.mu"}) ==
+          canonical_yaml_without(b, {"container.material.mu"}));
+    CHECK(canonical_yaml_without(b, {"container.material.mu"}).find("  material:") ==
+          std::string::npos);
 }
