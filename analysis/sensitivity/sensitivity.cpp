@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -32,6 +33,16 @@ std::string num(double v) {
     if (!std::isfinite(v)) return "nan";
     char b[40];
     std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+/// A canonical scalar as a table shows it: numbers to 6 significant digits, text as it is.
+std::string short_value(const std::string& v) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size()) return v;
+    char b[40];
+    std::snprintf(b, sizeof b, "%.6g", x);
     return b;
 }
 
@@ -126,11 +137,62 @@ SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, 
             }))
             st.varied.push_back(k);
     }
+    // A key's reference value is its most common one; labels name only the keys where a variant
+    // leaves its reference (a key without a unique most common value is always named), so a
+    // one-change-at-a-time design reads "grains.count=1500" and its base "reference".
+    std::vector<std::string> reference(st.varied.size());
+    std::vector<bool> tied(st.varied.size(), false);
+    for (std::size_t k = 0; k < st.varied.size(); ++k) {
+        std::map<std::string, int> count;
+        for (const engine::Scene& s : variant_scene)
+            ++count[engine::canonical_value_of(s, st.varied[k])];
+        int best = 0;
+        for (const auto& [value, n] : count) {
+            if (n > best) {
+                best = n;
+                reference[k] = value;
+                tied[k] = false;
+            } else if (n == best) {
+                tied[k] = true;
+            }
+        }
+        if (!tied[k]) st.reference.push_back(st.varied[k] + "=" + short_value(reference[k]));
+    }
+    std::vector<std::string> labels;
     for (const engine::Scene& s : variant_scene) {
         std::string label;
-        for (const std::string& k : st.varied)
-            label += (label.empty() ? "" : ", ") + k + "=" + engine::canonical_value_of(s, k);
-        st.labels.push_back(label.empty() ? "(single variant)" : label);
+        for (std::size_t k = 0; k < st.varied.size(); ++k) {
+            const std::string v = engine::canonical_value_of(s, st.varied[k]);
+            if (tied[k] || v != reference[k])
+                label += (label.empty() ? "" : ", ") + st.varied[k] + "=" + short_value(v);
+        }
+        labels.push_back(
+            label.empty() ? (variant_scene.size() > 1 ? "reference" : "(single variant)") : label);
+    }
+    // Variants numbered with the reference first, then by label.
+    std::vector<int> order(variant_scene.size());
+    for (std::size_t v = 0; v < order.size(); ++v)
+        order[v] = static_cast<int>(v);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const bool ra = labels[static_cast<std::size_t>(a)] == "reference";
+        const bool rb = labels[static_cast<std::size_t>(b)] == "reference";
+        if (ra != rb) return ra;
+        return labels[static_cast<std::size_t>(a)] < labels[static_cast<std::size_t>(b)];
+    });
+    std::vector<int> rank(order.size());
+    for (std::size_t r = 0; r < order.size(); ++r) {
+        rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+        st.labels.push_back(labels[static_cast<std::size_t>(order[r])]);
+    }
+    {
+        std::map<std::pair<int, double>, std::vector<RunValues>> renumbered;
+        for (auto& [key, runs] : groups)
+            renumbered[{rank[static_cast<std::size_t>(key.first)], key.second}] = std::move(runs);
+        groups = std::move(renumbered);
+        std::map<std::pair<int, double>, std::pair<int, std::string>> f2;
+        for (auto& [key, v] : failures)
+            f2[{rank[static_cast<std::size_t>(key.first)], key.second}] = std::move(v);
+        failures = std::move(f2);
     }
     for (const auto& [key, n_msg] : failures)
         groups.try_emplace(key);
@@ -216,7 +278,14 @@ void write_sensitivity(SensitivityStudy& st) {
       << " failed (runs still missing from the sweep are not counted).\n\nVariants differ in: ";
     for (std::size_t k = 0; k < st.varied.size(); ++k)
         m << (k ? ", " : "") << "`" << st.varied[k] << "`";
-    m << ".\n\n| variant | gamma_n | runs | failed | surface (cm) | S (x = 0.3 L) | D (x = 0.1 L) "
+    m << ".";
+    if (!st.reference.empty()) {
+        m << " Reference values (the most common value of each; labels name the departures): ";
+        for (std::size_t k = 0; k < st.reference.size(); ++k)
+            m << (k ? ", " : "") << "`" << st.reference[k] << "`";
+        m << ".";
+    }
+    m << "\n\n| variant | gamma_n | runs | failed | surface (cm) | S (x = 0.3 L) | D (x = 0.1 L) "
          "| "
          "u_y at the wall column | wall flow | regime "
          "|\n|---|---|---|---|---|---|---|---|---|---|\n";

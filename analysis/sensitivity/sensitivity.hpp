@@ -30,9 +30,10 @@ struct SensitivityRow {
 
 struct SensitivityStudy {
     std::string dir, out_dir;
-    std::vector<std::string> varied;  // the keys in which the variants differ
-    std::vector<std::string> labels;  // per variant: "key=value, ..." over `varied`
-    std::vector<SensitivityRow> rows; // variant, then gamma_n descending
+    std::vector<std::string> varied;    // the keys in which the variants differ
+    std::vector<std::string> reference; // "key=value": each varied key's most common value
+    std::vector<std::string> labels;    // per variant: departures from `reference`, "key=value, .."
+    std::vector<SensitivityRow> rows;   // variant, then gamma_n descending
     std::vector<LeftOut> left_out;
     std::vector<std::string> files;
 };

@@ -280,14 +280,19 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
             e.reset_ledger();
             led.add(e);
         }
-        // Steps from the drive start to phase (c + k/spc) cycles.
+        // Steps from the drive start to phase (c + k/spc + snapshot_phase) cycles; a phase > 0
+        // lengthens the first transient cycle (or, without one, precedes the first snapshot).
+        const double phase = s.schedule.snapshot_phase;
         auto target = [&](long c, long k) {
-            return std::lround(static_cast<double>(c * spc + k) * tm.period / (spc * tm.dt));
+            return std::lround((static_cast<double>(c * spc + k) / spc + phase) * tm.period /
+                               tm.dt);
         };
         for (long c = 0; c < cycles; ++c) {
             const bool averaging = c >= s.schedule.transient_cycles;
-            if (averaging && field.snapshots() == 0)
+            if (averaging && field.snapshots() == 0) {
+                if (const long n0 = target(c, 0) - (e.sys.step - s0); n0 > 0) e.advance(n0);
                 field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
+            }
             for (long k = 1; k <= spc; ++k) {
                 e.advance(target(c, k) - (e.sys.step - s0));
                 if (averaging) field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));

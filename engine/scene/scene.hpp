@@ -104,6 +104,7 @@ struct ScheduleSpec {
     int transient_cycles = 50;
     int averaged_cycles = 200;
     int snapshots_per_cycle = 2; // field snapshots per cycle, at phases k / snapshots_per_cycle
+    double snapshot_phase = 0.0; // drive phase (in cycles, [0, 1)) of the first snapshot
 };
 
 struct OutputSpec {

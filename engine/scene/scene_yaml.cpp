@@ -60,6 +60,9 @@ constexpr Range left_open(double lo, double hi) {
 constexpr Range closed(double lo, double hi) {
     return {lo, false, hi, false};
 }
+constexpr Range right_open(double lo, double hi) {
+    return {lo, false, hi, true};
+}
 
 /// One accepted spelling of an enum key and the enum's value.
 struct Choice {
@@ -275,6 +278,9 @@ std::vector<Entry> make_entries() {
                           [](Scene& s) -> int& { return s.schedule.averaged_cycles; }));
     e.push_back(count_key("schedule.snapshots_per_cycle", optional, closed(1, 1000),
                           [](Scene& s) -> int& { return s.schedule.snapshots_per_cycle; }));
+    e.push_back(omitted_at_default(
+        real_key("schedule.snapshot_phase", optional, right_open(0, 1),
+                 [](Scene& s) -> double& { return s.schedule.snapshot_phase; })));
 
     e.push_back(map_key("output", optional));
     e.push_back(real_key("output.field_cell", optional, above(0),

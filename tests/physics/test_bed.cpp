@@ -179,3 +179,35 @@ TEST_CASE("bed: the energy guard stops an integration that does not conserve ene
     CHECK(fs::exists(dir / "run.h5"));
     fs::remove_all(dir);
 }
+
+// schedule.snapshot_phase shifts every snapshot (and cycle end) by phi cycles: the run takes
+// exactly round(phi T / dt) more steps, and the field, sampled at other drive phases, differs,
+// while phi = 0 reproduces the default bit for bit.
+TEST_CASE("bed: the snapshot phase shifts the sampling of the field", "[physics][schedule]") {
+    Scene s = small_scene();
+    s.schedule.transient_cycles = 1;
+    s.schedule.averaged_cycles = 2;
+    s.output.block_cycles = 1;
+    const fs::path dir = fs::path(GS_BINARY_DIR) / "physics-scratch" / "snapshot-phase";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    auto run = [&](double phase, const char* name) {
+        s.schedule.snapshot_phase = phase;
+        RunOptions o;
+        o.out_file = (dir / name).string();
+        return std::pair{run_scene(s, o), o.out_file};
+    };
+    const auto [s0, f0] = run(0.0, "a.h5");
+    const auto [q0, g0] = run(0.0, "b.h5");
+    const auto [s1, f1] = run(0.25, "c.h5");
+    const Timing tm = resolve_timing(s);
+    CHECK(s1.steps - s0.steps == std::lround(0.25 * tm.period / tm.dt));
+    const io::RunFileReader ra(f0), rb(g0), rc(f1);
+    const std::string mean = "/fields/displacement/uy";
+    REQUIRE(ra.has(mean));
+    const auto x = ra.read_doubles(mean), y = rb.read_doubles(mean), z = rc.read_doubles(mean);
+    REQUIRE(x.size() == z.size());
+    CHECK(std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+    CHECK(std::memcmp(x.data(), z.data(), x.size() * sizeof(double)) != 0);
+    fs::remove_all(dir);
+}

@@ -68,3 +68,43 @@ TEST_CASE("sensitivity: variants, their labels and per-point rows", "[sensitivit
     }
     CHECK(fs::exists(dir.path() / "analysis" / "sensitivity.csv"));
 }
+
+TEST_CASE("sensitivity: labels name the departures from the most common values", "[sensitivity]") {
+    // Three variants, one change each from A: B without friction, C with mu = 0.3. Every key's
+    // most common value is A's, so A is "reference" and listed first, and B and C name only
+    // their one change, with numbers in short form.
+    ScratchDir dir("gs_sens_ref");
+    struct V {
+        gs::engine::TangentialLaw law;
+        double mu;
+    };
+    int n = 0;
+    for (const V v :
+         {V{gs::engine::TangentialLaw::none, 0.5}, V{gs::engine::TangentialLaw::haff_werner, 0.3},
+          V{gs::engine::TangentialLaw::haff_werner, 0.5}}) {
+        gs::engine::Scene s =
+            gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+        s.material.tangential = v.law;
+        s.material.mu = v.mu;
+        s.schedule.transient_cycles = 0;
+        s.schedule.averaged_cycles = 2;
+        s.output.block_cycles = 1;
+        std::string id = "r";
+        id += std::to_string(n++);
+        fs::create_directories(dir.path() / "runs" / id);
+        gs::engine::RunOptions o;
+        o.out_file = (dir.path() / "runs" / id / "run.h5").string();
+        o.provenance = {{"sweep", "sens"}, {"run_id", id}};
+        gs::engine::run_scene(s, o);
+    }
+    AnalysisOptions o;
+    const SensitivityStudy st = analyse_sensitivity(dir.str(), o, nullptr);
+    CHECK(st.varied == std::vector<std::string>{"material.mu", "material.tangential"});
+    CHECK(st.reference ==
+          std::vector<std::string>{"material.mu=0.5", "material.tangential=haff_werner"});
+    CHECK(st.labels ==
+          std::vector<std::string>{"reference", "material.mu=0.3", "material.tangential=none"});
+    REQUIRE(st.rows.size() == 3);
+    for (std::size_t k = 0; k < 3; ++k)
+        CHECK(st.rows[k].variant == static_cast<int>(k));
+}

@@ -584,6 +584,19 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK(is_scene_key("container.wall_gap"));
     CHECK_FALSE(is_scene_key("container.material"));
 
+    // The snapshot phase: left out at 0, kept when given, in [0, 1).
+    CHECK(d.schedule.snapshot_phase == 0.0);
+    CHECK(dc.find("snapshot_phase") == std::string::npos);
+    const Scene ph = parse_scene(
+        with(base, "averaged_cycles: 6\n", "averaged_cycles: 6\n  snapshot_phase: 0.25\n"),
+        "p.yaml");
+    CHECK(ph.schedule.snapshot_phase == 0.25);
+    CHECK_THAT(to_canonical_yaml(ph), Contains("\n  snapshot_phase: 0.25\n"));
+    CHECK_THAT(
+        error_of(with(base, "averaged_cycles: 6\n", "averaged_cycles: 6\n  snapshot_phase: 1\n")),
+        Contains("bad.yaml:23: key 'schedule.snapshot_phase': expected a number in [0, 1), "
+                 "got '1'"));
+
     // Bad values name the key, the line and what is accepted.
     CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
                Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
