@@ -8,6 +8,8 @@ set(SCRATCH ${CMAKE_BINARY_DIR}/study-scratch)
 
 add_executable(check_runs check_runs.cpp)
 target_link_libraries(check_runs PRIVATE gs_study)
+add_executable(check_transitions check_transitions.cpp)
+target_link_libraries(check_transitions PRIVATE yaml-cpp)
 
 # A command line: exit status and a regular expression on its output.
 function(gs_study_expect name)
@@ -107,3 +109,10 @@ if(MPI_C_FOUND)
     gs_study_script(nompi)
   endif()
 endif()
+
+# The transition check (label `transitions`, issue 6): the CI sweep, its analysis and the bands
+# of ci_transitions.yaml; a few minutes on two cores.
+add_test(NAME transitions.ci
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_transitions.sh ${STUDY}
+                 $<TARGET_FILE:check_transitions> ${CMAKE_SOURCE_DIR} ${SCRATCH}/ci_transitions)
+set_tests_properties(transitions.ci PROPERTIES LABELS transitions TIMEOUT 1500 COST 10000)
