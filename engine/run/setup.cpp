@@ -177,7 +177,9 @@ Engine build_engine(const Scene& s) {
 
     // Grains: hexagonal lattice, rows from the floor up, radii from the seeded RNG.
     const double rmax = gs.radii.max;
-    const double d = 2.07 * rmax; // spacing: touching would be 2 R_max
+    // Spacing: touching would be 2 R_max; grains.start_overlap packs the lattice so that two R_max
+    // neighbours overlap by start_overlap R_max (a deliberately violent start).
+    const double d = gs.start_overlap > 0 ? (2.0 - gs.start_overlap) * rmax : 2.07 * rmax;
     const double x_lo = s.container.wall_radii.max + rmax + 0.05 * rmax;
     const double x_hi = s.container.width - x_lo;
     const double y0 = s.container.wall_radii.max + rmax + 0.05 * rmax;

@@ -55,7 +55,8 @@ struct Timing {
 Timing resolve_timing(const Scene& s);
 
 /// Engine with walls and grains placed (not yet settled), configured with the scene's law,
-/// integrator and ledger choice. Grains start on a hexagonal lattice of spacing 2.07 R_max above
+/// integrator and ledger choice. Grains start on a hexagonal lattice of spacing 2.07 R_max (or
+/// (2 - grains.start_overlap) R_max, neighbours overlapping) above
 /// the floor, at rest; radii U[min, max] from Rng(seed).
 Engine build_engine(const Scene& s);
 

@@ -47,6 +47,9 @@ struct GrainSpec {
     double density = 2.0; // g/cm^3
     MassModel mass = MassModel::sphere;
     double inertia_factor = 0.4; // I/(m R^2): 0.4 spheres, 0.5 discs
+    /// Start with neighbours overlapping: lattice spacing (2 - start_overlap) R_max, so two R_max
+    /// grains overlap by start_overlap R_max; 0 = the loose lattice (spacing 2.07 R_max).
+    double start_overlap = 0.0;
 };
 
 enum class ClampPolicy { zero, none }; // attractive normal force: clamp at 0 or keep (§1.3)

@@ -207,6 +207,9 @@ std::vector<Entry> make_entries() {
         [](Scene& s, int v) { s.grains.mass = MassModel(v); })));
     e.push_back(real_key("grains.inertia_factor", optional, left_open(0, 1),
                          [](Scene& s) -> double& { return s.grains.inertia_factor; }));
+    e.push_back(
+        omitted_at_default(real_key("grains.start_overlap", optional, Range{0, false, 1, true},
+                                    [](Scene& s) -> double& { return s.grains.start_overlap; })));
 
     e.push_back(map_key("material", required));
     e.push_back(real_key("material.y_eff", required, above(0),

@@ -108,3 +108,24 @@ TEST_CASE("setup: dt auto resolves the Cundall-Strack spring", "[setup][cundall_
     s.integrator.kind = IntegratorKind::verlet; // accuracy-limited
     CHECK(resolved_dt(s) <= s.integrator.dt_fraction * t_half * (1 + 1e-12));
 }
+
+TEST_CASE("setup: grains.start_overlap packs the lattice so that neighbours overlap", "[setup]") {
+    // Lattice spacing (2 - f) R_max: the first two grains of the bottom row are d apart, so two
+    // R_max grains would overlap by f R_max; the default keeps the loose 2.07 R_max.
+    Scene s = small_scene();
+    const double rmax = s.grains.radii.max;
+    auto spacing = [](const Engine& e) { return e.sys.p.x[1] - e.sys.p.x[0]; };
+    CHECK(spacing(build_engine(s)) == Approx(2.07 * rmax).epsilon(1e-12));
+    s.grains.start_overlap = 0.5;
+    const Engine e = build_engine(s);
+    CHECK(spacing(e) == Approx(1.5 * rmax).epsilon(1e-12));
+    // Some neighbouring pair overlaps: radii are U[0.6, 1.4], so a pair with R_i + R_j > 2.1 does.
+    bool overlap = false;
+    for (Index i = 0; i + 1 < e.sys.p.ng; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        const double d =
+            std::hypot(e.sys.p.x[u + 1] - e.sys.p.x[u], e.sys.p.y[u + 1] - e.sys.p.y[u]);
+        overlap |= d < e.sys.p.radius[u] + e.sys.p.radius[u + 1];
+    }
+    CHECK(overlap);
+}

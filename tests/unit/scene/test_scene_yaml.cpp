@@ -634,3 +634,21 @@ TEST_CASE("scene_yaml: without all of its keys a map leaves no header") {
     CHECK(canonical_yaml_without(b, {"container.material.mu"}).find("  material:") ==
           std::string::npos);
 }
+
+TEST_CASE("scene_yaml: grains.start_overlap is in [0, 1) and left out of the canonical text at 0") {
+    const Scene d = parse_scene(base, "base.yaml");
+    CHECK(d.grains.start_overlap == 0.0);
+    CHECK(to_canonical_yaml(d).find("start_overlap") == std::string::npos); // ids unchanged
+    const Scene g =
+        parse_scene(with(base, "  density: 2.0\n", "  density: 2.0\n  start_overlap: 0.5\n"), "g");
+    CHECK(g.grains.start_overlap == 0.5);
+    const std::string gc = to_canonical_yaml(g);
+    CHECK_THAT(gc, Contains("\n  inertia_factor: 0.40000000000000002\n  start_overlap: 0.5\n"));
+    CHECK(to_canonical_yaml(parse_scene(gc, "c.yaml")) == gc);
+    CHECK(is_scene_key("grains.start_overlap"));
+    CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  start_overlap: 1\n")),
+               Contains("bad.yaml:10: key 'grains.start_overlap': expected a number in [0, 1), got "
+                        "'1'"));
+    CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  start_overlap: -0.1\n")),
+               Contains("key 'grains.start_overlap'") && Contains("got '-0.1'"));
+}
