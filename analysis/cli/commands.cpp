@@ -17,6 +17,7 @@
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
+#include "analysis/stability/stability.hpp"
 #include "engine/core/errors.hpp"
 
 namespace gs::analysis {
@@ -171,6 +172,21 @@ int analyze_command(int argc, char** argv) {
         write_sensitivity(st);
         if (!quiet)
             std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        return 0;
+    }
+    if (o.kind == "stability") {
+        StabilityStudy st = analyse_stability(dir, o, log);
+        write_stability(st);
+        if (!quiet)
+            std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        if (st.violations > 0) {
+            std::fprintf(stderr,
+                         "study analyze: %d stability violation(s): a stable run failed the "
+                         "ledger check, an output holds a non-finite value or a runaway energy, "
+                         "or dt: auto failed (see %s)\n",
+                         st.violations, (fs::path(st.out_dir) / "report.md").string().c_str());
+            return 1;
+        }
         return 0;
     }
     const AnalysisResults r = run_analysis(dir, o, log);

@@ -158,12 +158,13 @@ const std::map<std::string, Setter>& setters() {
                                                          o.kind = as_string(n, k, s);
                                                          if (o.kind != "damping" &&
                                                              o.kind != "accuracy" &&
-                                                             o.kind != "sensitivity")
+                                                             o.kind != "sensitivity" &&
+                                                             o.kind != "stability")
                                                              throw InputError(
                                                                  where(s, n) + ": key '" + k +
                                                                  "': expected 'damping', "
-                                                                 "'accuracy' or 'sensitivity', "
-                                                                 "got '" +
+                                                                 "'accuracy', 'sensitivity' or "
+                                                                 "'stability', got '" +
                                                                  o.kind + "'");
                                                      }},
                                                     {"collisions",

@@ -583,6 +583,15 @@ std::vector<double> RunFileReader::attr_doubles(const std::string& obj,
         H5T_NATIVE_DOUBLE, true, nullptr);
 }
 
+bool RunFileReader::is_group(const std::string& path) const {
+    const auto parts = split_path(path);
+    if (!object_exists(file_.get(), parts)) return false;
+    const std::string name = join_path(parts, parts.size());
+    const H5Handle o = checked(H5Oopen(file_.get(), name.c_str(), H5P_DEFAULT), H5Oclose, path_,
+                               "cannot open object '" + name + "'");
+    return H5Iget_type(o.get()) == H5I_GROUP;
+}
+
 std::vector<std::string> RunFileReader::list(const std::string& group) const {
     const auto parts = split_path(group);
     const std::string name = join_path(parts, parts.size());

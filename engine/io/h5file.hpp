@@ -149,6 +149,8 @@ class RunFileReader {
 
     /// Names of the members of group, sorted.
     std::vector<std::string> list(const std::string& group) const;
+    /// True if path names a group (false for a dataset or a missing path).
+    bool is_group(const std::string& path) const;
 
     /// The path the reader was opened with.
     const std::string& path() const { return path_; }

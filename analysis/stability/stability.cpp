@@ -1,0 +1,427 @@
+// Numerical-stability studies (see stability.hpp).
+#include "analysis/stability/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/eta/restitution.hpp"
+#include "engine/core/clock.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/version.hpp"
+#include "engine/run/setup.hpp"
+#include "engine/scene/scene_yaml.hpp"
+
+namespace gs::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char b[40];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return b;
+}
+
+/// CSV/Markdown-safe text: no line breaks, double quotes doubled (CSV) or pipes escaped (md).
+std::string csv_text(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '"')
+            o += "\"\"";
+        else if (c == '\n')
+            o += ' ';
+        else
+            o += c;
+    }
+    return "\"" + o + "\"";
+}
+std::string md_text(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '|')
+            o += "\\|";
+        else if (c == '\n')
+            o += ' ';
+        else
+            o += c;
+    }
+    return o;
+}
+
+/// Where the field's datasets may hold NaN by design (no data): the mask of allowed cells.
+std::vector<bool> allowed_nan(const engine::io::RunFileReader& r, const std::string& name,
+                              std::size_t n) {
+    const std::string g = "/fields/displacement/";
+    auto where = [&](const char* count, double below) {
+        std::vector<bool> m(n, false);
+        if (!r.has(g + count)) return m;
+        const std::vector<double> c = r.read_doubles(g + count);
+        for (std::size_t k = 0; k < n && k < c.size(); ++k)
+            m[k] = c[k] < below;
+        return m;
+    };
+    auto all_if = [&](const char* attr) {
+        const bool none = r.has_attr("/fields/displacement", attr) &&
+                          r.attr_double("/fields/displacement", attr) == 0;
+        return std::vector<bool>(n, none);
+    };
+    if (name == g + "ux" || name == g + "uy") return where("samples", 1);
+    if (name == g + "ux_se" || name == g + "uy_se") return where("blocks", 2);
+    if (name == g + "area_fraction") return all_if("snapshots");
+    if (name == g + "jx" || name == g + "jy") return all_if("intervals");
+    return std::vector<bool>(n, false);
+}
+
+void scan(const engine::io::RunFileReader& r, const std::string& group, FiniteCheck& out) {
+    for (const std::string& m : r.list(group)) {
+        const std::string path = (group == "/" ? "" : group) + "/" + m;
+        if (r.is_group(path)) {
+            scan(r, path, out);
+            continue;
+        }
+        std::vector<double> v;
+        try {
+            v = r.read_doubles(path);
+        } catch (const std::exception&) {
+            continue; // a string dataset (/parameters/scene)
+        }
+        ++out.datasets;
+        const std::vector<bool> ok = allowed_nan(r, path, v.size());
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            if (std::isfinite(v[k]) || (std::isnan(v[k]) && ok[k])) continue;
+            if (out.bad_values++ == 0)
+                out.first_bad = path + " [" + std::to_string(k) + "] = " + num(v[k]);
+        }
+    }
+}
+
+/// A canonical value for a label: numbers to 4 digits (%.17g is unreadable in a table).
+std::string short_value(const std::string& v) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size()) return v;
+    char b[40];
+    std::snprintf(b, sizeof b, "%.4g", x);
+    return b;
+}
+
+double drive_speed(const engine::Scene& s) {
+    return std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
+}
+
+} // namespace
+
+StepLimits step_limits(const engine::Scene& s) {
+    StepLimits L;
+    const double v = drive_speed(s), y = s.material.y_eff;
+    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double m = engine::grain_mass(s.grains, r);
+    // F = (2/3) y sqrt(R_eff) xi^{3/2}: k_lin = dF/dxi = y sqrt(R_eff xi) at the impact overlap.
+    auto omega = [&](double reff, double meff) {
+        const double xi = theory::hertz_max_overlap(y, reff, meff, v);
+        return std::sqrt(y * std::sqrt(reff * xi) / meff);
+    };
+    auto consider = [&](double w, const char* what) {
+        if (w > L.omega) {
+            L.omega = w;
+            L.contact = what;
+        }
+    };
+    consider(omega(0.5 * r, 0.5 * m), "grain pair");
+    consider(omega(r * rw / (r + rw), m), "grain on wall particle");
+    if (s.container.flat_backing) consider(omega(r, m), "grain on flat wall");
+    const bool gear = s.integrator.kind == engine::IntegratorKind::gear6;
+    L.dt_oscillation = (gear ? kGearOscillationLimit : kVerletOscillationLimit) / L.omega;
+    L.lambda = engine::damping_rate(s);
+    L.dt_damping = L.lambda > 0
+                       ? (gear ? engine::kGearDampingLimit : engine::kVerletDampingLimit) / L.lambda
+                       : HUGE_VAL;
+    L.dt_stable = std::min(L.dt_oscillation, L.dt_damping);
+    return L;
+}
+
+FiniteCheck check_finite(const engine::io::RunFileReader& r) {
+    FiniteCheck c;
+    scan(r, "/", c);
+    return c;
+}
+
+LedgerCheck check_ledger(const engine::io::RunFileReader& r) {
+    LedgerCheck c;
+    const std::string g = "/observables/energy/";
+    if (!r.has(g + "residual")) return c;
+    c.present = true;
+    auto col = [&](const char* n) { return r.read_doubles(g + n); };
+    const std::vector<double> t = col("time"), kt = col("kinetic_translation"),
+                              kr = col("kinetic_rotation"), pot = col("potential"),
+                              el = col("elastic"), w = col("wall_work"),
+                              dn = col("dissipated_normal"), dt = col("dissipated_tangential"),
+                              res = col("residual");
+    const double e0 = r.attr_double("/observables/energy", "e0");
+    c.rows = static_cast<long>(res.size());
+    for (std::size_t k = 0; k < res.size(); ++k) {
+        const double e = kt[k] + kr[k] + pot[k] + el[k];
+        const double parts[] = {t[k], kt[k], kr[k], pot[k], el[k], w[k], dn[k], dt[k], res[k]};
+        for (double x : parts)
+            c.finite = c.finite && std::isfinite(x);
+        const double scale =
+            std::abs(e) + std::abs(w[k]) + std::abs(dn[k]) + std::abs(dt[k]) + std::abs(e0);
+        if (scale > 0)
+            c.max_consistency = std::max(
+                c.max_consistency, std::abs(res[k] - (e - (e0 + w[k] - dn[k] - dt[k]))) / scale);
+        if (w[k] == 0) continue;
+        const double rel = std::abs(res[k]) / std::abs(w[k]);
+        if (!(rel <= c.max_relative)) {
+            c.max_relative = rel; // NaN sticks
+            c.at_time = t[k];
+        }
+        c.last_relative = rel;
+    }
+    return c;
+}
+
+StabilityCase read_case(const std::string& path) {
+    StabilityCase c;
+    c.file = fs::path(path).filename().string();
+    c.folder = fs::path(path).parent_path().filename().string();
+    const engine::io::RunFileReader r(path);
+    c.scene = engine::parse_scene(r.read_string("/parameters/scene"), path + ":/parameters/scene");
+    c.dt_auto = c.scene.integrator.dt_auto;
+    c.dt = r.attr_double("/parameters", "dt");
+    c.limits = step_limits(c.scene);
+    c.ledger_bound = c.scene.guard.max_ledger_residual;
+    c.ledger = check_ledger(r);
+    c.finite = check_finite(r);
+    const std::string status =
+        r.has_attr("/provenance", "status") ? r.attr_string("/provenance", "status") : "";
+    const bool complete =
+        r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1;
+    c.message = r.has_attr("/provenance", "error") ? r.attr_string("/provenance", "error") : "";
+    c.stop_step = r.has_attr("/provenance", "steps") ? r.attr_int("/provenance", "steps") : 0;
+    if (complete && status == "complete") {
+        c.outcome = "completed";
+        c.ledger_closed = c.ledger.present && c.ledger.finite &&
+                          c.ledger.max_relative <= c.ledger_bound &&
+                          c.ledger.max_consistency <= 1e-9;
+        c.stop_step = 0;
+        return c;
+    }
+    // A guard stop: the diagnosis starts with the guard's name (engine/run/engine.cpp,
+    // simulation.cpp); anything else (settling that never reached rest, ...) is another failure.
+    const bool guard =
+        c.message.rfind("stability guard", 0) == 0 || c.message.rfind("energy guard", 0) == 0;
+    c.outcome = guard ? "stopped by guard" : "failed (not the guard)";
+    if (r.has_attr("/provenance", "stop_time"))
+        c.stop_time = r.attr_double("/provenance", "stop_time");
+    if (r.has_attr("/provenance", "stop_phase"))
+        c.phase = r.attr_string("/provenance", "stop_phase");
+    return c;
+}
+
+std::vector<std::string> contract_problems(const StabilityCase& c) {
+    std::vector<std::string> p;
+    if (c.finite.bad_values > 0)
+        p.push_back("non-finite value in " + c.file + ": " + std::to_string(c.finite.bad_values) +
+                    " value(s), first " + c.finite.first_bad);
+    if (c.ledger.present && !c.ledger.finite) p.push_back("non-finite energy ledger row");
+    if (c.ledger.present && !(c.ledger.max_relative <= c.ledger_bound))
+        p.push_back("runaway energy in " + c.file + ": ledger residual " +
+                    num(c.ledger.max_relative) +
+                    " of the wall work at t = " + num(c.ledger.at_time) +
+                    " s, above guard.max_ledger_residual = " + num(c.ledger_bound));
+    if (c.outcome == "completed" && !c.ledger_closed) {
+        if (!c.ledger.present)
+            p.push_back("completed without an energy ledger (output.ledger: false): unchecked");
+        else if (!(c.ledger.max_consistency <= 1e-9))
+            p.push_back("ledger rows inconsistent: stored residual differs from its parts by " +
+                        num(c.ledger.max_consistency));
+    }
+    if (c.dt_auto) {
+        if (c.outcome != "completed")
+            p.push_back("dt: auto run did not complete (" + c.outcome + ")");
+        if (!(c.dt <= c.limits.dt_stable * (1 + 1e-12))) // dt: auto rounds down to the limit
+            p.push_back("dt: auto chose dt = " + num(c.dt) + " s above the stable limit " +
+                        num(c.limits.dt_stable) + " s");
+    }
+    return p;
+}
+
+StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& o,
+                                 std::ostream* log) {
+    StabilityStudy st;
+    st.dir = dir;
+    st.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
+    const fs::path runs = fs::path(dir) / "runs";
+    if (!fs::is_directory(runs)) throw InputError(dir + ": no runs/ folder (run the sweep first)");
+    std::vector<fs::path> folders;
+    for (const auto& e : fs::directory_iterator(runs))
+        if (e.is_directory()) folders.push_back(e.path());
+    std::sort(folders.begin(), folders.end());
+    for (const fs::path& f : folders) {
+        const fs::path done = f / "run.h5", failed = f / "run.failed.h5";
+        const fs::path file = fs::exists(done) ? done : failed;
+        if (!fs::exists(file)) {
+            st.left_out.push_back({f.string(), fs::exists(f / "run.h5.tmp")
+                                                   ? "partial: temporary file"
+                                                   : "no run.h5 or run.failed.h5"});
+            continue;
+        }
+        try {
+            st.cases.push_back(read_case(file.string()));
+        } catch (const std::exception& e) {
+            st.left_out.push_back({file.string(), std::string("unreadable: ") + e.what()});
+        }
+    }
+    if (st.cases.empty()) throw InputError(dir + ": no run file to analyse in runs/");
+
+    // The keys in which the runs differ label each case (the seed is the same or irrelevant).
+    for (const std::string& k : engine::scene_key_list()) {
+        if (k == "seed") continue;
+        const std::string first = engine::canonical_value_of(st.cases.front().scene, k);
+        if (std::any_of(st.cases.begin(), st.cases.end(), [&](const StabilityCase& c) {
+                return engine::canonical_value_of(c.scene, k) != first;
+            }))
+            st.varied.push_back(k);
+    }
+    for (StabilityCase& c : st.cases) {
+        for (const std::string& k : st.varied)
+            c.label += (c.label.empty() ? "" : ", ") + k + "=" +
+                       short_value(engine::canonical_value_of(c.scene, k));
+        if (c.label.empty()) c.label = "(single case)";
+        c.problems = contract_problems(c);
+        st.stopped += c.outcome == "stopped by guard";
+        st.failed_other += c.outcome == "failed (not the guard)";
+        st.completed_closed += c.outcome == "completed" && c.ledger_closed;
+        st.violations += !c.problems.empty();
+        if (c.dt_auto) {
+            ++st.auto_runs;
+            st.auto_ok += c.problems.empty();
+        }
+    }
+    // Case order: scheme, then the label (stable across runs of the study).
+    std::stable_sort(
+        st.cases.begin(), st.cases.end(),
+        [](const StabilityCase& a, const StabilityCase& b) { return a.label < b.label; });
+    if (log)
+        *log << "analysed " << st.cases.size() << " runs: " << st.stopped
+             << " stopped by the guard, " << st.completed_closed
+             << " completed with a closed ledger, " << st.failed_other << " other failures, "
+             << st.violations << " violation(s)\n";
+    return st;
+}
+
+void write_stability(StabilityStudy& st) {
+    fs::create_directories(st.out_dir);
+    auto put = [&](const std::string& name, const std::string& text) {
+        std::ofstream out(fs::path(st.out_dir) / name);
+        out << text;
+        if (!out)
+            throw std::runtime_error("cannot write " + (fs::path(st.out_dir) / name).string());
+        st.files.push_back(name);
+    };
+    const std::string head = "grainshake " + std::string(engine::build::version) + " (" +
+                             std::string(engine::build::git_revision) + "), " + utc_now();
+    auto problems = [](const StabilityCase& c) {
+        std::string s;
+        for (const std::string& p : c.problems)
+            s += (s.empty() ? "" : "; ") + p;
+        return s;
+    };
+    auto scheme = [](const StabilityCase& c) {
+        return c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6" : "verlet";
+    };
+    std::ostringstream csv;
+    csv << "# " << head << ", study " << st.dir << "\n"
+        << "# dt_stable: min(oscillation limit / omega of the stiffest contact, damping limit / "
+           "lambda) (README, \"Numerical stability\"); stop_time: s since the run's start\n"
+        << "run,label,scheme,dt_auto,dt,dt_stable,dt_ratio,dt_oscillation,dt_damping,omega,"
+           "lambda,outcome,phase,stop_time,stop_step,ledger_rows,max_residual,ledger_bound,"
+           "ledger_closed,nonfinite_values,violation,message,problems\n";
+    for (const StabilityCase& c : st.cases)
+        csv << c.folder << "," << csv_text(c.label) << "," << scheme(c) << ","
+            << (c.dt_auto ? 1 : 0) << "," << num(c.dt) << "," << num(c.limits.dt_stable) << ","
+            << num(c.dt / c.limits.dt_stable) << "," << num(c.limits.dt_oscillation) << ","
+            << num(c.limits.dt_damping) << "," << num(c.limits.omega) << "," << num(c.limits.lambda)
+            << "," << c.outcome << "," << c.phase << ","
+            << (c.outcome == "completed" ? "" : num(c.stop_time)) << ","
+            << (c.outcome == "completed" ? "" : std::to_string(c.stop_step)) << "," << c.ledger.rows
+            << "," << num(c.ledger.max_relative) << "," << num(c.ledger_bound) << ","
+            << (c.ledger_closed ? 1 : 0) << "," << c.finite.bad_values << ","
+            << (c.problems.empty() ? 0 : 1) << "," << csv_text(c.message) << ","
+            << csv_text(problems(c)) << "\n";
+    put("stability.csv", csv.str());
+
+    std::ostringstream m;
+    m << "# Numerical stability: " << st.dir << "\n\n"
+      << head << ". " << st.cases.size() << " runs: **" << st.stopped
+      << " stopped by the guard**, **" << st.completed_closed
+      << " completed with a closed ledger**, " << st.failed_other << " failed otherwise; **"
+      << st.violations << " violation(s)**";
+    m << (st.violations == 0 ? " — every unstable run was stopped before a non-finite value or "
+                               "a runaway energy reached its output.\n"
+                             : ".\n");
+    if (st.violations > 0) {
+        m << "\n## VIOLATIONS\n\n";
+        for (const StabilityCase& c : st.cases)
+            if (!c.problems.empty())
+                m << "- **" << md_text(c.label) << "** (" << c.folder
+                  << "): " << md_text(problems(c)) << "\n";
+    }
+    m << "\n## dt: auto\n\n"
+      << st.auto_ok << " of " << st.auto_runs
+      << " `dt: auto` runs completed with a closed ledger at a step at or below the stable "
+         "limit.\n\n| case | scheme | chosen dt (s) | stable limit (s) | dt / limit | outcome | "
+         "max \\|residual\\| / wall work |\n|---|---|---|---|---|---|---|\n";
+    for (const StabilityCase& c : st.cases)
+        if (c.dt_auto)
+            m << "| " << md_text(c.label) << " | " << scheme(c) << " | " << num(c.dt) << " | "
+              << num(c.limits.dt_stable) << " | " << num(c.dt / c.limits.dt_stable) << " | "
+              << c.outcome << (c.problems.empty() ? "" : " — **VIOLATION**") << " | "
+              << num(c.ledger.max_relative) << " |\n";
+    m << "\n## Cases\n\nVaried keys: ";
+    for (std::size_t k = 0; k < st.varied.size(); ++k)
+        m << (k ? ", " : "") << "`" << st.varied[k] << "`";
+    m << ".\n\n| case | dt / stable limit | outcome | detected (phase, t in s, step) | max "
+         "\\|residual\\| / wall work | non-finite values | message "
+         "|\n|---|---|---|---|---|---|---|\n";
+    for (const StabilityCase& c : st.cases) {
+        std::string outcome = c.outcome;
+        if (c.outcome == "completed")
+            outcome += c.ledger_closed ? ", ledger closed" : ", ledger VIOLATION";
+        if (!c.problems.empty()) outcome += " — **VIOLATION**";
+        m << "| " << md_text(c.label) << " | " << num(c.dt / c.limits.dt_stable) << " | " << outcome
+          << " | "
+          << (c.outcome == "completed"
+                  ? std::string("—")
+                  : c.phase + ", " + num(c.stop_time) + ", " + std::to_string(c.stop_step))
+          << " | " << num(c.ledger.max_relative) << " | " << c.finite.bad_values << " | "
+          << md_text(c.message.empty() ? "—" : c.message) << " |\n";
+    }
+    m << "\nThe stable limit is min(c_osc / omega, c_damp / lambda): omega = sqrt(k_lin / m_eff) "
+         "of the stiffest contact at its Hertz impact overlap for the drive speed, c_osc = 2 "
+         "(Verlet) or 0.6 (Gear-6: 1 % amplitude growth per period), lambda the largest damping "
+         "rate of `dt: auto`, c_damp = 1.0 (Verlet) or 0.163 (Gear-6). A violation is a "
+         "non-finite value in any dataset of a run's file (the field's documented no-data NaNs "
+         "excepted), a ledger row beyond guard.max_ledger_residual in any output, a completed "
+         "run whose ledger does not close, or a `dt: auto` run that did not complete or chose "
+         "a step above the limit. Per-case data: `stability.csv`.\n";
+    if (!st.left_out.empty()) {
+        m << "\nLeft out:\n\n";
+        for (const LeftOut& l : st.left_out)
+            m << "- " << l.path << ": " << l.reason << "\n";
+    }
+    put("report.md", m.str());
+}
+
+} // namespace gs::analysis
