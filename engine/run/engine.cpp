@@ -169,6 +169,18 @@ void Engine::diagnose(const std::string& cause) const {
     std::string what;
     double suggest = 0.5 * sys.dt;
     bool resolved = false; // the offending contact is resolved in time: no dt advice
+    // Outside the integrator's damping-stability interval no contact is "physical": the scheme
+    // itself diverges (Gear-6 at lambda dt > 0.163 shoots grains off at 100x the drive speed).
+    const double lambda_dt = limits.damping_rate * sys.dt;
+    const bool damping_unstable = limits.damping_limit > 0 && lambda_dt > limits.damping_limit;
+    const std::string damping_note =
+        damping_unstable
+            ? fmt("; dt is outside the %s damping-stability interval (lambda dt < %.3g; the "
+                  "largest damping rate lambda = %.3g /s gives lambda dt = %.3g): the integration "
+                  "is unstable",
+                  integrator_name(), limits.damping_limit, limits.damping_rate, lambda_dt)
+            : std::string();
+    if (damping_unstable) suggest = std::min(suggest, limits.damping_limit / limits.damping_rate);
     if (cause == "overlap") {
         // Find the deepest overlap relative to its limit.
         double worst = 0;
@@ -224,27 +236,32 @@ void Engine::diagnose(const std::string& cause) const {
                 theory::hertz_contact_time(1.5 * sys.recipe.k, reff, meff, std::max(v0, 1.0));
             suggest = std::min(suggest, tc / 50.0);
             const double steps = tc / sys.dt;
-            resolved = steps >= 50;
+            resolved = steps >= 50 && !damping_unstable;
             return fmt("; the contact is %s: impact speed ~%.4g cm/s from its elastic energy, "
                        "Hertz contact time %.3g ms = %.0f steps%s",
                        steps >= 50 ? "resolved" : "under-resolved", v0, 1e3 * tc, steps,
-                       steps >= 50 ? ", so the overlap is physical: raise "
-                                     "guard.max_overlap_fraction (at most 2) rather than lower dt"
-                                   : "");
+                       resolved ? ", so the overlap is physical: raise "
+                                  "guard.max_overlap_fraction (at most 2) rather than lower dt"
+                                : "");
         };
+        // Gear-6 evaluates forces on the predicted state: the corrected one may sit below.
+        const char* verb = std::max(worst, plane_worst) > 1.0
+                               ? "exceeds the limit"
+                               : "is deepest after the step (the predicted state exceeded its "
+                                 "limit), limit";
         if (plane_worst > worst) {
             const double vn = p.vx[plane_i] - sys.drive.v(t);
-            what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
+            what = fmt("overlap xi = %.4g cm %s %.4g cm between grain %zu "
                        "(R = %.3g, at x = %.4g, y = %.4g in the box, speed %.4g cm/s) and a flat "
                        "wall",
-                       plane_xi, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
+                       plane_xi, verb, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
                        p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]));
             what += resolution(p.radius[plane_i], p.mass[plane_i], plane_xi, vn);
         } else if (worst > 0) {
-            what = fmt("overlap xi = %.4g cm exceeds the limit %.4g cm between grain %zu "
+            what = fmt("overlap xi = %.4g cm %s %.4g cm between grain %zu "
                        "(R = %.3g, at x = %.4g, y = %.4g in the box) and %s %zu (R = %.3g); "
                        "relative speed %.4g cm/s",
-                       wxi, wlim, wi, p.radius[wi], p.x[wi] - xb, p.y[wi],
+                       wxi, verb, wlim, wi, p.radius[wi], p.x[wi] - xb, p.y[wi],
                        wall ? "wall particle" : "grain", wj, p.radius[wj], wv);
             const double mi = p.mass[wi], mj = p.mass[wj];
             const double meff = wall ? mi : mi * mj / (mi + mj);
@@ -285,7 +302,8 @@ void Engine::diagnose(const std::string& cause) const {
     }
     throw RunError(fmt("stability guard stopped the run at t = %.6f s (step %ld, dt = %.3g s): ", t,
                        sys.step, sys.dt) +
-                   what + (resolved ? std::string() : fmt("; suggested dt <= %.3g s", suggest)));
+                   what + damping_note +
+                   (resolved ? std::string() : fmt("; suggested dt <= %.3g s", suggest)));
 }
 
 } // namespace gs::engine

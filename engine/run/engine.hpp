@@ -20,6 +20,9 @@ using AnyIntegrator = std::variant<Verlet, Gear6>;
 /// Region a grain centre must stay in (container frame); outside means the grain is lost.
 struct GuardLimits {
     double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
+    /// For the diagnosis: the largest damping rate a grain sees (1/s, damping_rate in setup.hpp)
+    /// and the integrator's damping limit on lambda dt; a step beyond limit / rate is unstable.
+    double damping_rate = 0, damping_limit = 0;
 };
 
 class Engine {

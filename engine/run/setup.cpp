@@ -145,6 +145,23 @@ double damping_rate(const Scene& s) {
     return z * (tangential + normal);
 }
 
+namespace {
+
+/// The guard's damping figures (for its diagnosis) while settling (every contact at
+/// schedule.settle.gamma_n) or afterwards (the scene's own coefficients).
+void set_damping_guard(Engine& e, const Scene& s, bool settling) {
+    Scene phase = s;
+    if (settling) {
+        phase.material.gamma_n = s.schedule.settle.gamma_n;
+        phase.container.material.gamma_n.reset();
+    }
+    e.limits.damping_rate = damping_rate(phase);
+    e.limits.damping_limit =
+        s.integrator.kind == IntegratorKind::gear6 ? kGearDampingLimit : kVerletDampingLimit;
+}
+
+} // namespace
+
 double resolved_dt(const Scene& s) {
     if (!s.integrator.dt_auto) return s.integrator.dt;
     const double limit =
@@ -233,6 +250,7 @@ Engine build_engine(const Scene& s) {
     e.limits.x_max = s.container.width;
     e.limits.y_min = 0.0;
     e.limits.y_max = s.guard.max_height;
+    set_damping_guard(e, s, false);
     e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
                 s.output.ledger);
     return e;
@@ -245,6 +263,7 @@ SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
     const bool ledger = s.output.ledger;
     if (s.gravity > 0) {
         setup_neighbors(e, s, st.gamma_n, true, flat);
+        set_damping_guard(e, s, true);
         e.configure(law_for(s, st.gamma_n, true), s.integrator.kind == IntegratorKind::gear6,
                     false);
         e.init();
@@ -279,6 +298,7 @@ SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
     }
     // The scene's own law from here on; the drive starts at phase 0 now.
     setup_neighbors(e, s, s.material.gamma_n, false, flat);
+    set_damping_guard(e, s, false);
     e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
                 ledger);
     e.sys.drive.t0 = e.sys.time();

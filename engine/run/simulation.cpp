@@ -293,8 +293,8 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
                 if (averaging) field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
             }
             if (s.output.ledger) {
+                check_energy(e, s, c + 1); // before the row: no runaway energy reaches the file
                 led.add(e);
-                check_energy(e, s, c + 1);
             }
             if (s.output.snapshot_every > 0 && (c + 1) % s.output.snapshot_every == 0)
                 frames.add(e);
@@ -304,6 +304,8 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
         // Keep what was computed, under a name no reader takes as a result.
         write_run(writer, s, e, tm, field, led, frames, settle, opts, start, wall(), e.sys.step,
                   "failed", err.what());
+        writer.attr("/provenance", "stop_time", e.sys.time());
+        writer.attr("/provenance", "stop_phase", std::string(e.sys.drive.on ? "shake" : "settle"));
         writer.commit(failed_path(opts.out_file));
         throw;
     }
