@@ -181,6 +181,7 @@ LedgerCheck check_ledger(const engine::io::RunFileReader& r) {
             c.max_consistency = std::max(
                 c.max_consistency, std::abs(res[k] - (e - (e0 + w[k] - dn[k] - dt[k]))) / scale);
         if (w[k] == 0) continue;
+        ++c.rows_with_work;
         const double rel = std::abs(res[k]) / std::abs(w[k]);
         if (!(rel <= c.max_relative)) {
             c.max_relative = rel; // NaN sticks
@@ -294,11 +295,29 @@ StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& 
             }))
             st.varied.push_back(k);
     }
+    // A case is labelled by its scheme and step and by the other keys in which it departs from
+    // the study's most common value (the base scene): "gear6 dt=1e-05, material.gamma_n=1e+06".
+    std::map<std::string, std::string> mode;
+    for (const std::string& k : st.varied) {
+        std::map<std::string, int> count;
+        for (const StabilityCase& c : st.cases)
+            ++count[engine::canonical_value_of(c.scene, k)];
+        mode[k] = std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) {
+                      return a.second < b.second;
+                  })->first;
+    }
     for (StabilityCase& c : st.cases) {
-        for (const std::string& k : st.varied)
-            c.label += (c.label.empty() ? "" : ", ") + k + "=" +
-                       short_value(engine::canonical_value_of(c.scene, k));
-        if (c.label.empty()) c.label = "(single case)";
+        c.group.clear();
+        for (const std::string& k : st.varied) {
+            if (k == "integrator.scheme" || k == "integrator.dt") continue;
+            const std::string v = engine::canonical_value_of(c.scene, k);
+            if (v != mode[k]) c.group += (c.group.empty() ? "" : ", ") + k + "=" + short_value(v);
+        }
+        if (c.group.empty()) c.group = "base";
+        c.label = std::string(c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6"
+                                                                                       : "verlet") +
+                  " dt=" + (c.dt_auto ? std::string("auto") : short_value(num(c.dt))) + ", " +
+                  c.group;
         c.problems = contract_problems(c);
         st.stopped += c.outcome == "stopped by guard";
         st.failed_other += c.outcome == "failed (not the guard)";
@@ -309,10 +328,17 @@ StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& 
             st.auto_ok += c.problems.empty();
         }
     }
-    // Case order: scheme, then the label (stable across runs of the study).
-    std::stable_sort(
-        st.cases.begin(), st.cases.end(),
-        [](const StabilityCase& a, const StabilityCase& b) { return a.label < b.label; });
+    // Case order: by group (base first), scheme, then dt rising with auto last.
+    std::stable_sort(st.cases.begin(), st.cases.end(),
+                     [](const StabilityCase& a, const StabilityCase& b) {
+                         const bool ab = a.group == "base", bb = b.group == "base";
+                         if (ab != bb) return ab;
+                         if (a.group != b.group) return a.group < b.group;
+                         if (a.scene.integrator.kind != b.scene.integrator.kind)
+                             return a.scene.integrator.kind < b.scene.integrator.kind;
+                         if (a.dt_auto != b.dt_auto) return b.dt_auto;
+                         return a.dt < b.dt;
+                     });
     if (log)
         *log << "analysed " << st.cases.size() << " runs: " << st.stopped
              << " stopped by the guard, " << st.completed_closed
@@ -338,6 +364,10 @@ void write_stability(StabilityStudy& st) {
             s += (s.empty() ? "" : "; ") + p;
         return s;
     };
+    // No row with wall work yet (a stop in settling or the first cycle): nothing to show.
+    auto residual = [](const StabilityCase& c) {
+        return c.ledger.rows_with_work > 0 ? num(c.ledger.max_relative) : std::string("—");
+    };
     auto scheme = [](const StabilityCase& c) {
         return c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6" : "verlet";
     };
@@ -356,9 +386,9 @@ void write_stability(StabilityStudy& st) {
             << "," << c.outcome << "," << c.phase << ","
             << (c.outcome == "completed" ? "" : num(c.stop_time)) << ","
             << (c.outcome == "completed" ? "" : std::to_string(c.stop_step)) << "," << c.ledger.rows
-            << "," << num(c.ledger.max_relative) << "," << num(c.ledger_bound) << ","
-            << (c.ledger_closed ? 1 : 0) << "," << c.finite.bad_values << ","
-            << (c.problems.empty() ? 0 : 1) << "," << csv_text(c.message) << ","
+            << "," << (c.ledger.rows_with_work > 0 ? num(c.ledger.max_relative) : "") << ","
+            << num(c.ledger_bound) << "," << (c.ledger_closed ? 1 : 0) << "," << c.finite.bad_values
+            << "," << (c.problems.empty() ? 0 : 1) << "," << csv_text(c.message) << ","
             << csv_text(problems(c)) << "\n";
     put("stability.csv", csv.str());
 
@@ -387,8 +417,8 @@ void write_stability(StabilityStudy& st) {
         if (c.dt_auto)
             m << "| " << md_text(c.label) << " | " << scheme(c) << " | " << num(c.dt) << " | "
               << num(c.limits.dt_stable) << " | " << num(c.dt / c.limits.dt_stable) << " | "
-              << c.outcome << (c.problems.empty() ? "" : " — **VIOLATION**") << " | "
-              << num(c.ledger.max_relative) << " |\n";
+              << c.outcome << (c.problems.empty() ? "" : " — **VIOLATION**") << " | " << residual(c)
+              << " |\n";
     m << "\n## Cases\n\nVaried keys: ";
     for (std::size_t k = 0; k < st.varied.size(); ++k)
         m << (k ? ", " : "") << "`" << st.varied[k] << "`";
@@ -405,7 +435,7 @@ void write_stability(StabilityStudy& st) {
           << (c.outcome == "completed"
                   ? std::string("—")
                   : c.phase + ", " + num(c.stop_time) + ", " + std::to_string(c.stop_step))
-          << " | " << num(c.ledger.max_relative) << " | " << c.finite.bad_values << " | "
+          << " | " << residual(c) << " | " << c.finite.bad_values << " | "
           << md_text(c.message.empty() ? "—" : c.message) << " |\n";
     }
     m << "\nThe stable limit is min(c_osc / omega, c_damp / lambda): omega = sqrt(k_lin / m_eff) "

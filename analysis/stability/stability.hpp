@@ -53,6 +53,7 @@ FiniteCheck check_finite(const engine::io::RunFileReader& r);
 struct LedgerCheck {
     bool present = false;
     long rows = 0;
+    long rows_with_work = 0;    // rows with wall work != 0 (the ratio below is defined)
     double max_relative = 0;    // max over rows with wall work != 0 of |residual| / |wall work|
     double at_time = 0;         // s from the drive start, of that row
     double last_relative = 0;   // the last row's |residual| / |wall work|
@@ -65,7 +66,8 @@ LedgerCheck check_ledger(const engine::io::RunFileReader& r);
 struct StabilityCase {
     std::string folder; // run folder name (the run id)
     std::string file;   // run.h5 or run.failed.h5
-    std::string label;  // "key=value, ..." over the keys in which the study's runs differ
+    std::string group;  // "key=value, ..." where the case departs from the study's base ("base")
+    std::string label;  // "<scheme> dt=<dt or auto>, <group>"
     engine::Scene scene;
     bool dt_auto = false;
     double dt = 0; // s, as run (/parameters@dt)

@@ -148,6 +148,7 @@ TEST_CASE("stability: the ledger check recomputes the residual and its largest r
     const LedgerCheck l = check_ledger(RunFileReader(path));
     CHECK(l.present);
     CHECK(l.rows == 3);
+    CHECK(l.rows_with_work == 2);
     CHECK(l.finite);
     CHECK(l.max_relative == Approx(0.075));
     CHECK(l.at_time == 0.2);
