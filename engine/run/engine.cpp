@@ -295,6 +295,15 @@ void Engine::diagnose(const std::string& cause) const {
                            "allowed x in [%.4g, %.4g], y in [%.4g, %.4g], speed %.4g cm/s",
                            u, xc, p.y[u], limits.x_min, limits.x_max, limits.y_min, limits.y_max,
                            std::hypot(p.vx[u], p.vy[u]));
+                // Through a side wall below its top: between two wall particles. The bed's load
+                // can press a soft grain through the lining at any step (an 80 g shake does).
+                if (!(xc >= limits.x_min && xc <= limits.x_max) && p.y[u] <= limits.wall_top &&
+                    !damping_unstable)
+                    what += fmt("; it went through the particle-lined side wall (below its top "
+                                "at y = %.4g): if the bed pressed it through rather than shot "
+                                "it, a denser lining (container.wall_gap < 0) holds it where a "
+                                "smaller dt does not",
+                                limits.wall_top);
                 break;
             }
         }

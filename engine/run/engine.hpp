@@ -23,6 +23,9 @@ struct GuardLimits {
     /// For the diagnosis: the largest damping rate a grain sees (1/s, damping_rate in setup.hpp)
     /// and the integrator's damping limit on lambda dt; a step beyond limit / rate is unstable.
     double damping_rate = 0, damping_limit = 0;
+    /// Top of the particle-lined side walls (cm): a grain leaving the box below it went through
+    /// the lining.
+    double wall_top = 1e300;
 };
 
 class Engine {

@@ -250,6 +250,7 @@ Engine build_engine(const Scene& s) {
     e.limits.x_max = s.container.width;
     e.limits.y_min = 0.0;
     e.limits.y_max = s.guard.max_height;
+    e.limits.wall_top = s.container.wall_height;
     set_damping_guard(e, s, false);
     e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
                 s.output.ledger);

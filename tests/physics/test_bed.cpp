@@ -229,3 +229,32 @@ TEST_CASE("bed: no guard stop writes a non-finite value or a runaway ledger row"
     }
     fs::remove_all(dir);
 }
+
+TEST_CASE("bed: a grain pressed through the side-wall lining is diagnosed as such",
+          "[physics][guard]") {
+    // An 80 g shake (A = 20 cm at 10 Hz) of the stability scene at dt: auto, overlap limit 2 R:
+    // the bed presses a grain between two wall particles at a few hundred cm/s (a smaller step
+    // does not change that: README, "Numerical stability"). The guard must stop the run and say
+    // where the grain went and what holds it, besides the step.
+    Scene s = gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/stability.yaml");
+    s.integrator.kind = IntegratorKind::gear6;
+    s.drive.amplitude = 20;
+    s.guard.max_overlap_fraction = 2.0;
+    const fs::path dir = fs::path(GS_BINARY_DIR) / "physics-scratch" / "through-the-wall";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions o;
+    o.out_file = (dir / "run.h5").string();
+    std::string what;
+    try {
+        run_scene(s, o);
+    } catch (const gs::RunError& e) {
+        what = e.what();
+    }
+    INFO(what);
+    CHECK_THAT(what, Catch::Matchers::Contains("left the box: at x = -"));
+    CHECK_THAT(what, Catch::Matchers::Contains("went through the particle-lined side wall (below "
+                                               "its top at y = 40)"));
+    CHECK_THAT(what, Catch::Matchers::Contains("container.wall_gap < 0"));
+    fs::remove_all(dir);
+}
