@@ -47,7 +47,9 @@ fields_mean.csv, rolls.csv, transitions.json, eta.csv, report.md, and the figure
 fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside). Without gnuplot
 (or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
-Details: README, "Analysis".
+With `analysis: {kind: stability}` in sweep.yaml: stability.csv and report.md (guard stops,
+ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (README, "Numerical
+stability"). Details: README, "Analysis".
 )";
 
 } // namespace

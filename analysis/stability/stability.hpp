@@ -6,6 +6,7 @@
 // overlap) and §4 (the integrators' stability intervals).
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
