@@ -47,9 +47,9 @@ struct AnalysisOptions {
 /// cell, columns.{bulk_x, surface_x, width}, bottom, surface.{band, fraction}, significance,
 /// bootstrap.{count, seed}, kernel.{type, width, cutoff}, pattern.{threshold, min_cells,
 /// significance}, figures, particles.{colour, run}, fig1.{base, count}, kind (damping |
-/// accuracy | sensitivity | stability), collisions (a folder, relative to the working directory). Throws
-/// gs::InputError naming the file, line and key for unknown keys, wrong types and YAML syntax
-/// errors.
+/// accuracy | sensitivity | stability), collisions (a folder, relative to the working directory).
+/// Throws gs::InputError naming the file, line and key for unknown keys, wrong types and YAML
+/// syntax errors.
 void apply_analysis_block(AnalysisOptions& o, const std::string& yaml_text,
                           const std::string& source);
 
