@@ -17,6 +17,7 @@
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
+#include "analysis/stability/stability.hpp"
 #include "engine/core/errors.hpp"
 
 namespace gs::analysis {
@@ -46,7 +47,9 @@ fields_mean.csv, rolls.csv, transitions.json, eta.csv, report.md, and the figure
 fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside). Without gnuplot
 (or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
-Details: README, "Analysis".
+With `analysis: {kind: stability}` in sweep.yaml: stability.csv and report.md (guard stops,
+ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (README, "Numerical
+stability"). Details: README, "Analysis".
 )";
 
 } // namespace
@@ -171,6 +174,21 @@ int analyze_command(int argc, char** argv) {
         write_sensitivity(st);
         if (!quiet)
             std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        return 0;
+    }
+    if (o.kind == "stability") {
+        StabilityStudy st = analyse_stability(dir, o, log);
+        write_stability(st);
+        if (!quiet)
+            std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        if (st.violations > 0) {
+            std::fprintf(stderr,
+                         "study analyze: %d stability violation(s): a stable run failed the "
+                         "ledger check, an output holds a non-finite value or a runaway energy, "
+                         "or dt: auto failed (see %s)\n",
+                         st.violations, (fs::path(st.out_dir) / "report.md").string().c_str());
+            return 1;
+        }
         return 0;
     }
     const AnalysisResults r = run_analysis(dir, o, log);
