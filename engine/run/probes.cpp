@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "engine/core/errors.hpp"
@@ -70,6 +71,16 @@ CollideResult collide(const CollideSpec& c) {
     throw RunError("collide: the bodies did not separate within 1 s of simulated time");
 }
 
+namespace {
+
+double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+} // namespace
+
 BenchResult bench(const Scene& s, long steps, double warm_cycles) {
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
@@ -78,19 +89,24 @@ BenchResult bench(const Scene& s, long steps, double warm_cycles) {
     e.advance(std::lround(warm_cycles * tm.steps_per_cycle));
     BenchResult b;
     const long chunks = 10, per = std::max(1L, steps / chunks);
-    double secs = 0, contacts = 0;
+    double secs = 0, cpu = 0, contacts = 0, pairs = 0;
     const long builds0 = e.rebuilds();
     for (long k = 0; k < chunks; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_seconds();
         e.advance(per);
+        cpu += cpu_seconds() - c0;
         secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         contacts += static_cast<double>(e.count_contacts());
+        pairs += static_cast<double>(e.sys.nl.grain_pairs().size() + e.sys.nl.wall_pairs().size());
     }
     b.steps = chunks * per;
     b.particles = e.sys.p.n;
     b.us_per_step = 1e6 * secs / static_cast<double>(b.steps);
+    b.cpu_us_per_step = 1e6 * cpu / static_cast<double>(b.steps);
     b.ns_per_particle_step = 1e3 * b.us_per_step / static_cast<double>(b.particles);
     b.contacts_per_step = contacts / chunks;
+    b.pairs_per_step = pairs / chunks;
     b.rebuilds = e.rebuilds() - builds0;
     b.integrator = e.integrator_name();
     b.law = e.law_name();

@@ -32,10 +32,12 @@ struct CollideResult {
 CollideResult collide(const CollideSpec& c);
 
 struct BenchResult {
-    double us_per_step = 0;
+    double us_per_step = 0;     // wall clock
+    double cpu_us_per_step = 0; // process CPU time: less inflated by other jobs on the cores
     double ns_per_particle_step = 0;
     double contacts_per_step = 0;
-    long particles = 0; // grains + wall particles
+    double pairs_per_step = 0; // listed pairs (grain-grain and grain-wall particle)
+    long particles = 0;        // grains + wall particles
     long steps = 0;
     long rebuilds = 0; // neighbour-list rebuilds during the timed steps
     std::string integrator;

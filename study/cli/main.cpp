@@ -172,9 +172,12 @@ int cmd_bench(int argc, char** argv) {
     pos.add("scene", 1);
     const auto vm = parse(argc, argv, opts, pos);
     if (vm.count("help")) {
-        std::cout << opts
-                  << "\nSettles and shakes the scene, then times N steps (ledger as in the "
-                     "scene).\nparticles = grains + wall particles.\n";
+        std::cout
+            << opts
+            << "\nSettles and shakes the scene, then times N steps (ledger as in the "
+               "scene).\nparticles = grains + wall particles; us_per_step is wall-clock time, "
+               "cpu_us_per_step the process's CPU time\n(closer to the cost on a loaded "
+               "machine).\n";
         return kOk;
     }
     if (!vm.count("scene")) throw InputError("study bench: missing the scene file argument");
@@ -199,16 +202,18 @@ int cmd_bench(int argc, char** argv) {
     if (vm.count("json")) {
         std::printf("{\"us_per_step\": %.4f, \"ns_per_particle_step\": %.4f, "
                     "\"contacts_per_step\": %.2f, \"particles\": %ld, \"steps\": %ld, "
-                    "\"integrator\": \"%s\", \"dt\": %.6g, \"rebuilds\": %ld, \"law\": \"%s\"}\n",
+                    "\"integrator\": \"%s\", \"dt\": %.6g, \"rebuilds\": %ld, \"law\": \"%s\", "
+                    "\"cpu_us_per_step\": %.4f, \"pairs_per_step\": %.1f}\n",
                     b.us_per_step, b.ns_per_particle_step, b.contacts_per_step, b.particles,
-                    b.steps, b.integrator.c_str(), b.dt, b.rebuilds, b.law.c_str());
+                    b.steps, b.integrator.c_str(), b.dt, b.rebuilds, b.law.c_str(),
+                    b.cpu_us_per_step, b.pairs_per_step);
     } else {
         std::printf("%s: %ld particles, %s, dt = %g s, law %s\n", scene.source.c_str(), b.particles,
                     b.integrator.c_str(), b.dt, b.law.c_str());
-        std::printf("  %.3f us/step, %.3f ns per particle-step, %.1f contacts/step, "
-                    "%ld rebuilds in %ld steps\n",
-                    b.us_per_step, b.ns_per_particle_step, b.contacts_per_step, b.rebuilds,
-                    b.steps);
+        std::printf("  %.3f us/step (CPU %.3f), %.3f ns per particle-step, %.1f contacts/step, "
+                    "%.0f listed pairs, %ld rebuilds in %ld steps\n",
+                    b.us_per_step, b.cpu_us_per_step, b.ns_per_particle_step, b.contacts_per_step,
+                    b.pairs_per_step, b.rebuilds, b.steps);
     }
     return kOk;
 }
