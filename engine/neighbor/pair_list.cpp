@@ -50,7 +50,8 @@ void NeighborList::setup(const Geometry& g, double skin, const CoeffRecipe& reci
     if (g_.cell < g.cell) { // cannot happen with floor(), kept as a guard on the invariant
         g_.cell = g.cell;
     }
-    cell_start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
+    grains_.start.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
+    walls_.start.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
     builds_ = 0;
 }
 
@@ -81,90 +82,201 @@ void NeighborList::consider(const Particles& p, Index a, Index b) {
     const double rs = p.radius[ua] + p.radius[ub];
     const double cut = rs + skin_;
     if (dx * dx + dy * dy >= cut * cut) return;
-    if (wb || wa) {
-        gw_.push(a, b, rs, recipe_.pair(p.radius[ua], p.radius[ub], p.mass[ua], p.mass[ub], true));
-    } else {
-        if (a > b) std::swap(a, b);
-        const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-        gg_.push(a, b, rs, recipe_.pair(p.radius[i], p.radius[j], p.mass[i], p.mass[j], false));
+    PairList& L = wa || wb ? gw_ : gg_;
+    if (!(wa || wb) && a > b) std::swap(a, b);
+    L.i.push_back(a);
+    L.j.push_back(b);
+    L.rsum.push_back(rs);
+}
+
+void NeighborList::fill_coeffs(const Particles& p, PairList& L, bool wall) const {
+    const std::size_t n = L.size();
+    L.c.resize(n);
+    const Index* __restrict I = L.i.data();
+    const Index* __restrict J = L.j.data();
+    const double* __restrict R = p.radius.data();
+    const double* __restrict m = p.mass.data();
+    contact::PairCoeffs* __restrict c = L.c.data();
+    const bool meff_grain = wall && recipe_.wall_meff_grain;
+    // CoeffRecipe::pair in blocks: gather, then divisions and square roots in a loop the
+    // compiler vectorises, then scatter (the same operations, so the same values).
+    constexpr std::size_t kBlock = 64;
+    double ri[kBlock], rj[kBlock], mi[kBlock], mj[kBlock], sr[kBlock], me[kBlock];
+    for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
+        const std::size_t b = std::min(kBlock, n - k0);
+        for (std::size_t q = 0; q < b; ++q) {
+            ri[q] = R[I[k0 + q]];
+            rj[q] = R[J[k0 + q]];
+            mi[q] = m[I[k0 + q]];
+            mj[q] = m[J[k0 + q]];
+        }
+        for (std::size_t q = 0; q < b; ++q) {
+            sr[q] = std::sqrt(ri[q] * rj[q] / (ri[q] + rj[q]));
+            me[q] = meff_grain ? mi[q] : mi[q] * mj[q] / (mi[q] + mj[q]);
+        }
+        for (std::size_t q = 0; q < b; ++q)
+            c[k0 + q] = {recipe_.k * sr[q], recipe_.gamma_n * sr[q], recipe_.gamma_s * me[q],
+                         recipe_.overlap_fraction * std::min(ri[q], rj[q])};
     }
 }
 
-void NeighborList::build(const Particles& p, double x_box) {
-    ++builds_;
-    const auto n = static_cast<std::size_t>(p.n);
-    cell_of_.resize(n);
-    sorted_.resize(n);
-    over_.clear();
-    x0_.resize(static_cast<std::size_t>(p.ng));
-    y0_.resize(static_cast<std::size_t>(p.ng));
-    std::fill(cell_start_.begin(), cell_start_.end(), 0);
-
+void NeighborList::bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b) {
+    std::fill(b.start.begin(), b.start.end(), 0);
+    b.cell.resize(static_cast<std::size_t>(k1 - k0));
+    b.slot.resize(static_cast<std::size_t>(k1 - k0));
     const double inv = 1.0 / g_.cell;
-    for (std::size_t k = 0; k < n; ++k) {
-        const double xc = p.x[k] - x_box;
-        if (k < static_cast<std::size_t>(p.ng)) {
-            x0_[k] = xc;
-            y0_[k] = p.y[k];
+    for (Index k = k0; k < k1; ++k) {
+        const auto u = static_cast<std::size_t>(k);
+        const double xc = p.x[u] - x_box;
+        if (k < p.ng) {
+            x0_[u] = xc;
+            y0_[u] = p.y[u];
         }
-        if (p.y[k] >= g_.y_hi) {
-            cell_of_[k] = -1;
-            over_.push_back(static_cast<Index>(k));
+        int& c = b.cell[static_cast<std::size_t>(k - k0)];
+        if (p.y[u] >= g_.y_hi) {
+            c = -1;
+            over_.push_back(k);
             continue;
         }
         // Out-of-range (and NaN) coordinates go to the edge cells before the integer conversion,
         // which would be undefined for them; the guard reports escapes and NaN.
         const int cx = cell_coord((xc - g_.x_lo) * inv, nx_);
-        const int cy = cell_coord((p.y[k] - g_.y_lo) * inv, ny_);
-        const int c = cy * nx_ + cx;
-        cell_of_[k] = c;
-        ++cell_start_[static_cast<std::size_t>(c) + 1];
+        const int cy = cell_coord((p.y[u] - g_.y_lo) * inv, ny_);
+        c = cy * nx_ + cx;
+        ++b.start[static_cast<std::size_t>(c) + 1];
     }
-    for (std::size_t c = 1; c < cell_start_.size(); ++c)
-        cell_start_[c] += cell_start_[c - 1];
-    next_.assign(cell_start_.begin(), cell_start_.end() - 1); // counting-sort write positions
-    for (std::size_t k = 0; k < n; ++k) {
-        if (cell_of_[k] < 0) continue;
-        sorted_[static_cast<std::size_t>(next_[static_cast<std::size_t>(cell_of_[k])]++)] =
-            static_cast<Index>(k);
+    for (std::size_t c = 1; c < b.start.size(); ++c)
+        b.start[c] += b.start[c - 1];
+    next_.assign(b.start.begin(), b.start.end() - 1); // counting-sort write positions
+    for (Index k = k0; k < k1; ++k) {
+        const int c = b.cell[static_cast<std::size_t>(k - k0)];
+        if (c < 0) continue;
+        b.slot[static_cast<std::size_t>(next_[static_cast<std::size_t>(c)]++)] = k;
     }
+}
 
-    gg_.clear();
-    gw_.clear();
-    // Half stencil: same cell (later entries) and the E, NW, N, NE neighbours.
+void NeighborList::build(const Particles& p, double x_box) {
+    ++builds_;
+    over_.clear();
+    x0_.resize(static_cast<std::size_t>(p.ng));
+    y0_.resize(static_cast<std::size_t>(p.ng));
+    // Grains and wall particles are binned apart, so that the cell loops below never meet a
+    // wall-wall pair. Each cell holds its grains, then its wall particles, in index order.
+    bin(p, x_box, 0, p.ng, grains_);
+    bin(p, x_box, p.ng, p.n, walls_);
+
+    const double* __restrict x = p.x.data();
+    const double* __restrict y = p.y.data();
+    const double* __restrict R = p.radius.data();
+    const int* __restrict gs = grains_.start.data();
+    const Index* __restrict gk = grains_.slot.data();
+    const int* __restrict ws = walls_.start.data();
+    const Index* __restrict wk = walls_.slot.data();
+    const double skin = skin_;
+    // Half stencil: same cell (later entries) and the E, NW, N, NE neighbours. The lists come
+    // out in the order of a walk over the cells and their merged grain-then-wall entries, which
+    // fixes the order in which the kernel sums the forces. Every candidate is written and kept
+    // (n += near) without a branch, since about one in six is near.
     static constexpr int kOff[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    std::size_t ngg = 0, ngw = 0;
     for (int cy = 0; cy < ny_; ++cy) {
         for (int cx = 0; cx < nx_; ++cx) {
             const int c = cy * nx_ + cx;
-            const int b0 = cell_start_[static_cast<std::size_t>(c)];
-            const int b1 = cell_start_[static_cast<std::size_t>(c) + 1];
-            for (int s = b0; s < b1; ++s) {
-                const Index a = sorted_[static_cast<std::size_t>(s)];
-                for (int t = s + 1; t < b1; ++t)
-                    consider(p, a, sorted_[static_cast<std::size_t>(t)]);
-                for (const auto& o : kOff) {
-                    const int ex = cx + o[0], ey = cy + o[1];
-                    if (ex < 0 || ex >= nx_ || ey >= ny_) continue;
-                    const int e = ey * nx_ + ex;
-                    const int e0 = cell_start_[static_cast<std::size_t>(e)];
-                    const int e1 = cell_start_[static_cast<std::size_t>(e) + 1];
-                    for (int t = e0; t < e1; ++t)
-                        consider(p, a, sorted_[static_cast<std::size_t>(t)]);
+            int nb[4], ne = 0;
+            std::size_t gn = 0, wn = 0; // grains and wall particles in the neighbour cells
+            for (const auto& o : kOff) {
+                const int ex = cx + o[0], ey = cy + o[1];
+                if (ex < 0 || ex >= nx_ || ey >= ny_) continue;
+                const int e = ey * nx_ + ex;
+                nb[ne++] = e;
+                gn += static_cast<std::size_t>(gs[e + 1] - gs[e]);
+                wn += static_cast<std::size_t>(ws[e + 1] - ws[e]);
+            }
+            const auto gc = static_cast<std::size_t>(gs[c + 1] - gs[c]);
+            const auto wc = static_cast<std::size_t>(ws[c + 1] - ws[c]);
+            if (gc == 0 && (wc == 0 || gn == 0)) continue;
+            cand_gg_.fit(ngg + gc * (gc + 2 * gn) / 2 + gc);
+            cand_gw_.fit(ngw + gc * (wc + wn) + wc * gn);
+            Index* __restrict gi = cand_gg_.i.data();
+            Index* __restrict gj = cand_gg_.j.data();
+            double* __restrict grs = cand_gg_.rsum.data();
+            Index* __restrict wi = cand_gw_.i.data();
+            Index* __restrict wj = cand_gw_.j.data();
+            double* __restrict wrs = cand_gw_.rsum.data();
+            for (int s = gs[c]; s < gs[c + 1]; ++s) {
+                const Index a = gk[s];
+                const double xa = x[a], ya = y[a], ra = R[a];
+                // Pair (a, b) if closer than R_a + R_b + skin (lab frame, as the kernel
+                // measures; negated so that NaN positions are listed, as in consider()).
+                auto grain = [&](Index b) {
+                    const double dx = xa - x[b], dy = ya - y[b];
+                    const double rs = ra + R[b], cut = rs + skin;
+                    const Index sw = (b - a) & ((b - a) >> 31); // b - a if b < a, else 0
+                    gi[ngg] = a + sw;                           // min(a, b) without a branch
+                    gj[ngg] = b - sw;
+                    grs[ngg] = rs;
+                    ngg += !(dx * dx + dy * dy >= cut * cut);
+                };
+                auto wall = [&](Index b) {
+                    const double dx = xa - x[b], dy = ya - y[b];
+                    const double rs = ra + R[b], cut = rs + skin;
+                    wi[ngw] = a;
+                    wj[ngw] = b;
+                    wrs[ngw] = rs;
+                    ngw += !(dx * dx + dy * dy >= cut * cut);
+                };
+                // Grain-grain: later grains of this cell, then the neighbour cells' grains.
+                for (int t = s + 1; t < gs[c + 1]; ++t)
+                    grain(gk[t]);
+                for (int q = 0; q < ne; ++q)
+                    for (int t = gs[nb[q]]; t < gs[nb[q] + 1]; ++t)
+                        grain(gk[t]);
+                // Grain-wall: this cell's wall particles, then the neighbour cells'.
+                for (int t = ws[c]; t < ws[c + 1]; ++t)
+                    wall(wk[t]);
+                for (int q = 0; q < ne; ++q)
+                    for (int t = ws[nb[q]]; t < ws[nb[q] + 1]; ++t)
+                        wall(wk[t]);
+            }
+            // This cell's wall particles against the neighbour cells' grains (grain first).
+            for (int s = ws[c]; s < ws[c + 1]; ++s) {
+                const Index b = wk[s];
+                const double xb = x[b], yb = y[b], rb = R[b];
+                for (int q = 0; q < ne; ++q) {
+                    for (int t = gs[nb[q]]; t < gs[nb[q] + 1]; ++t) {
+                        const Index a = gk[t];
+                        const double dx = x[a] - xb, dy = y[a] - yb;
+                        const double rs = R[a] + rb, cut = rs + skin;
+                        wi[ngw] = a;
+                        wj[ngw] = b;
+                        wrs[ngw] = rs;
+                        ngw += !(dx * dx + dy * dy >= cut * cut);
+                    }
                 }
             }
         }
     }
-    // Overflow grains: among themselves and against the top row (cells are >= the cutoff).
+    cand_gg_.copy_to(gg_, ngg);
+    cand_gw_.copy_to(gw_, ngw);
+    // Overflow particles (index order, grains first): among themselves and against the top row,
+    // each cell's grains then its wall particles (cells are >= the cutoff).
     if (!over_.empty()) {
+        const int r0 = (ny_ - 1) * nx_, r1 = ny_ * nx_;
         for (std::size_t s = 0; s < over_.size(); ++s) {
             for (std::size_t t = s + 1; t < over_.size(); ++t)
                 consider(p, over_[s], over_[t]);
-            const int r0 = cell_start_[static_cast<std::size_t>((ny_ - 1) * nx_)];
-            const int r1 = cell_start_[static_cast<std::size_t>(ny_ * nx_)];
-            for (int t = r0; t < r1; ++t)
-                consider(p, over_[s], sorted_[static_cast<std::size_t>(t)]);
+            for (int c = r0; c < r1; ++c) {
+                for (int t = gs[c]; t < gs[c + 1]; ++t)
+                    consider(p, over_[s], gk[t]);
+                for (int t = ws[c]; t < ws[c + 1]; ++t)
+                    consider(p, over_[s], wk[t]);
+            }
         }
     }
+
+    // Per-pair constants in one pass over each list, away from the branchy scan above.
+    fill_coeffs(p, gg_, false);
+    fill_coeffs(p, gw_, true);
 
     left_.clear();
     right_.clear();

@@ -4,6 +4,8 @@
 // skips the writes and spin loads of the kinematic partner.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 #include "engine/contact/laws.hpp"
@@ -93,15 +95,45 @@ class NeighborList {
     double skin() const { return skin_; }
 
   private:
+    /// Counting sort of particles [k0, k1) by cell: slot[start[c] .. start[c + 1]) lists the
+    /// particles of cell c in index order.
+    struct CellBins {
+        std::vector<int> start, cell;
+        std::vector<Index> slot;
+    };
+    void bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b);
+    /// Any pair (overflow region): wall-wall skipped, grain-wall as (grain, wall).
     void consider(const Particles& p, Index a, Index b);
+    /// Candidate pairs of one build, written without branches: sized to an upper bound (never
+    /// shrunk), the first n entries valid.
+    struct Candidates {
+        std::vector<Index> i, j;
+        std::vector<double> rsum;
+        void fit(std::size_t n) {
+            if (i.size() >= n) return;
+            n = std::max(n, 2 * i.size());
+            i.resize(n);
+            j.resize(n);
+            rsum.resize(n);
+        }
+        void copy_to(PairList& L, std::size_t n) const {
+            L.i.assign(i.begin(), i.begin() + static_cast<std::ptrdiff_t>(n));
+            L.j.assign(j.begin(), j.begin() + static_cast<std::ptrdiff_t>(n));
+            L.rsum.assign(rsum.begin(), rsum.begin() + static_cast<std::ptrdiff_t>(n));
+        }
+    };
+    /// The cached constants of every pair in L (CoeffRecipe::pair).
+    void fill_coeffs(const Particles& p, PairList& L, bool wall) const;
 
     Geometry g_{};
     int nx_ = 0, ny_ = 0;
     double skin_ = 0;
     CoeffRecipe recipe_;
     FlatWalls flat_;
-    std::vector<int> cell_start_, cell_of_, next_;
-    std::vector<Index> sorted_, over_;
+    CellBins grains_, walls_;
+    Candidates cand_gg_, cand_gw_;
+    std::vector<int> next_;
+    std::vector<Index> over_;
     std::vector<double> x0_, y0_; // container-frame grain positions at the last build
     PairList gg_, gw_;
     PlaneList left_, right_;
