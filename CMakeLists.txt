@@ -57,6 +57,9 @@ target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_D
                                             ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gs_engine PUBLIC gs_theory Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
 target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
+# The engine never reads errno: without it, sqrt is one instruction (no call for negative
+# arguments) and loops with sqrt vectorise. Values are unchanged (sqrt is correctly rounded).
+target_compile_options(gs_engine PRIVATE -fno-math-errno)
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
 # Reads run files only (engine/io); knows nothing of sweeps or executors.
