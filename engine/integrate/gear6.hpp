@@ -59,9 +59,20 @@ class Gear6 {
         Particles& p = s.p;
         const Index ng = p.ng;
         const double dt = s.dt, inv_dt = 1.0 / dt, h2 = 0.5 * dt * dt;
-        predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt);
-        predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt);
-        if constexpr (Rot) predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt);
+        // The y passes of the predictor also run the neighbour list's rebuild test on the
+        // predicted positions (x is predicted first), at the time of the coming force call.
+        auto move_check = [&] {
+            return s.nl.move_check(s.drive.x(s.t_offset + static_cast<double>(s.step + 1) * dt));
+        };
+        NeighborList::MoveCheck mc = move_check();
+        predict<false>(ng, p.x.data(), p.vx.data(), dx_, inv_dt, nullptr, mc);
+        if (mc.valid)
+            s.nl.report_moved(
+                predict<true>(ng, p.y.data(), p.vy.data(), dy_, inv_dt, p.x.data(), mc));
+        else
+            predict<false>(ng, p.y.data(), p.vy.data(), dy_, inv_dt, nullptr, mc);
+        if constexpr (Rot)
+            predict<false>(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, nullptr, mc);
         for (long k = 0;; ++k) {
             ++s.step;
             const double t = s.time();
@@ -78,13 +89,19 @@ class Gear6 {
                             p.inv_inertia.data(), 0.0);
                 return k + 1;
             }
-            correct_predict(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(),
-                            p.inv_mass.data(), 0.0);
-            correct_predict(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(),
-                            p.inv_mass.data(), s.gravity);
+            mc = move_check();
+            correct_predict<false>(ng, p.x.data(), p.vx.data(), dx_, inv_dt, h2, p.fx.data(),
+                                   p.inv_mass.data(), 0.0, nullptr, mc);
+            if (mc.valid)
+                s.nl.report_moved(correct_predict<true>(ng, p.y.data(), p.vy.data(), dy_, inv_dt,
+                                                        h2, p.fy.data(), p.inv_mass.data(),
+                                                        s.gravity, p.x.data(), mc));
+            else
+                correct_predict<false>(ng, p.y.data(), p.vy.data(), dy_, inv_dt, h2, p.fy.data(),
+                                       p.inv_mass.data(), s.gravity, nullptr, mc);
             if constexpr (Rot)
-                correct_predict(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2, p.tau.data(),
-                                p.inv_inertia.data(), 0.0);
+                correct_predict<false>(ng, p.phi.data(), p.omega.data(), dp_, inv_dt, h2,
+                                       p.tau.data(), p.inv_inertia.data(), 0.0, nullptr, mc);
         }
     }
 
@@ -99,13 +116,23 @@ class Gear6 {
   private:
     using Cols = std::array<std::vector<double>, 5>; // r_1 .. r_5
 
-    static void predict(Index n, double* __restrict q, double* __restrict v, Cols& r,
-                        double inv_dt) {
-        double* __restrict r1 = r[0].data();
-        double* __restrict r2 = r[1].data();
-        double* __restrict r3 = r[2].data();
-        double* __restrict r4 = r[3].data();
-        double* __restrict r5 = r[4].data();
+    /// Predictor pass over one coordinate; with Check (q = y, xq = the predicted x), returns
+    /// whether some grain is MoveCheck::far at its predicted position.
+    template <bool Check>
+    static bool predict(Index n, double* q, double* v, Cols& r, double inv_dt, const double* xq,
+                        const NeighborList::MoveCheck& mc) {
+        return predict_cols<Check>(n, q, v, r[0].data(), r[1].data(), r[2].data(), r[3].data(),
+                                   r[4].data(), inv_dt, xq, mc.x0, mc.y0, mc.x_box, mc.lim);
+    }
+    // Restrict-qualified parameters (not locals), so that GCC vectorises without run-time
+    // aliasing checks, also with the rebuild test.
+    template <bool Check>
+    static bool predict_cols(Index n, double* __restrict q, double* __restrict v,
+                             double* __restrict r1, double* __restrict r2, double* __restrict r3,
+                             double* __restrict r4, double* __restrict r5, double inv_dt,
+                             const double* __restrict xq, const double* __restrict x0,
+                             const double* __restrict y0, double xb, double lim) {
+        double far = 0; // count of far grains: a double sum, so that the loop vectorises
         for (Index i = 0; i < n; ++i) {
             // Pascal-triangle Taylor step in scaled variables.
             q[i] += r1[i] + r2[i] + r3[i] + r4[i] + r5[i];
@@ -114,7 +141,10 @@ class Gear6 {
             r3[i] += 4 * r4[i] + 10 * r5[i];
             r4[i] += 5 * r5[i];
             v[i] = r1[i] * inv_dt;
+            if constexpr (Check)
+                far += NeighborList::MoveCheck::far(xq[i], q[i], x0[i], y0[i], xb, lim) ? 1.0 : 0.0;
         }
+        return far != 0;
     }
 
     static void correct(Index n, double* __restrict q, double* __restrict v, Cols& r, double inv_dt,
@@ -137,15 +167,25 @@ class Gear6 {
         }
     }
 
-    /// correct() of this step followed by predict() of the next, in one pass.
-    static void correct_predict(Index n, double* __restrict q, double* __restrict v, Cols& r,
-                                double inv_dt, double h2, const double* __restrict f,
-                                const double* __restrict inv_m, double g) {
-        double* __restrict r1 = r[0].data();
-        double* __restrict r2 = r[1].data();
-        double* __restrict r3 = r[2].data();
-        double* __restrict r4 = r[3].data();
-        double* __restrict r5 = r[4].data();
+    /// correct() of this step followed by predict() of the next, in one pass (Check: as in
+    /// predict()).
+    template <bool Check>
+    static bool correct_predict(Index n, double* q, double* v, Cols& r, double inv_dt, double h2,
+                                const double* f, const double* inv_m, double g, const double* xq,
+                                const NeighborList::MoveCheck& mc) {
+        return correct_predict_cols<Check>(n, q, v, r[0].data(), r[1].data(), r[2].data(),
+                                           r[3].data(), r[4].data(), inv_dt, h2, f, inv_m, g, xq,
+                                           mc.x0, mc.y0, mc.x_box, mc.lim);
+    }
+    template <bool Check>
+    static bool
+    correct_predict_cols(Index n, double* __restrict q, double* __restrict v, double* __restrict r1,
+                         double* __restrict r2, double* __restrict r3, double* __restrict r4,
+                         double* __restrict r5, double inv_dt, double h2,
+                         const double* __restrict f, const double* __restrict inv_m, double g,
+                         const double* __restrict xq, const double* __restrict x0,
+                         const double* __restrict y0, double xb, double lim) {
+        double far = 0; // count of far grains: a double sum, so that the loop vectorises
         for (Index i = 0; i < n; ++i) {
             const double delta = h2 * (f[i] * inv_m[i] - g) - r2[i];
             double a0 = q[i] + c[0] * delta, a1 = r1[i] + c[1] * delta, a2 = r2[i] + delta;
@@ -163,7 +203,10 @@ class Gear6 {
             r4[i] = a4;
             r5[i] = a5;
             v[i] = a1 * inv_dt;
+            if constexpr (Check)
+                far += NeighborList::MoveCheck::far(xq[i], a0, x0[i], y0[i], xb, lim) ? 1.0 : 0.0;
         }
+        return far != 0;
     }
 
     Cols dx_, dy_, dp_;

@@ -31,56 +31,20 @@ class Verlet {
         Particles& p = s.p;
         const double dt = s.dt, h = 0.5 * dt;
         const Index ng = p.ng;
-        double* __restrict x = p.x.data();
-        double* __restrict y = p.y.data();
-        double* __restrict vx = p.vx.data();
-        double* __restrict vy = p.vy.data();
-        const double* __restrict ax = ax_.data();
-        const double* __restrict ay = ay_.data();
-        for (Index i = 0; i < ng; ++i) {
-            vx[i] += h * ax[i]; // v(t + dt/2)
-            vy[i] += h * ay[i];
-            x[i] += dt * vx[i]; // = x + v dt + a dt^2/2
-            y[i] += dt * vy[i];
-        }
-        if constexpr (Rot) {
-            double* __restrict om = p.omega.data();
-            double* __restrict ph = p.phi.data();
-            const double* __restrict al = al_.data();
-            for (Index i = 0; i < ng; ++i) {
-                om[i] += h * al[i];
-                ph[i] += dt * om[i];
-            }
-        }
         ++s.step;
         const double t = s.time();
-        // Forces at t + dt with the velocity estimate v(t + dt/2) + a(t) dt/2.
-        for (Index i = 0; i < ng; ++i) {
-            vx[i] += h * ax[i];
-            vy[i] += h * ay[i];
-        }
-        if constexpr (Rot) {
-            double* __restrict om = p.omega.data();
-            const double* __restrict al = al_.data();
-            for (Index i = 0; i < ng; ++i)
-                om[i] += h * al[i];
-        }
+        // One pass: v(t + dt/2) = v + a dt/2, x(t + dt) = x + v(t + dt/2) dt, then the velocity
+        // estimate v(t + dt/2) + a(t) dt/2 at which the forces at t + dt are evaluated; and the
+        // neighbour list's rebuild test on the new positions.
+        const NeighborList::MoveCheck mc = s.nl.move_check(s.drive.x(t));
+        const bool far =
+            mc.valid ? kick_drift<Rot, true>(p, mc, dt, h) : kick_drift<Rot, false>(p, mc, dt, h);
+        if (mc.valid) s.nl.report_moved(far);
         s.place_walls(t);
         forces(t);
         // Undo the estimate and complete v(t + dt) = v(t + dt/2) + a(t + dt) dt/2.
-        double* __restrict axw = ax_.data();
-        double* __restrict ayw = ay_.data();
-        const double* __restrict fx = p.fx.data();
-        const double* __restrict fy = p.fy.data();
-        const double* __restrict im = p.inv_mass.data();
-        const double g = s.gravity;
-        for (Index i = 0; i < ng; ++i) {
-            const double nax = fx[i] * im[i], nay = fy[i] * im[i] - g;
-            vx[i] += h * (nax - axw[i]);
-            vy[i] += h * (nay - ayw[i]);
-            axw[i] = nax;
-            ayw[i] = nay;
-        }
+        complete(ng, p.vx.data(), p.vy.data(), ax_.data(), ay_.data(), p.fx.data(), p.fy.data(),
+                 p.inv_mass.data(), s.gravity, h);
         if constexpr (Rot) {
             double* __restrict om = p.omega.data();
             double* __restrict al = al_.data();
@@ -105,6 +69,60 @@ class Verlet {
     }
 
   private:
+    /// The kick-drift-estimate pass; with Check, returns whether some grain moved far enough
+    /// for a list rebuild (MoveCheck::far).
+    template <bool Rot, bool Check>
+    bool kick_drift(Particles& p, const NeighborList::MoveCheck& mc, double dt, double h) {
+        const bool far =
+            translate<Check>(p.ng, p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), ax_.data(),
+                             ay_.data(), mc.x0, mc.y0, mc.x_box, mc.lim, dt, h);
+        if constexpr (Rot) {
+            double* __restrict om = p.omega.data();
+            double* __restrict ph = p.phi.data();
+            const double* __restrict al = al_.data();
+            for (Index i = 0; i < p.ng; ++i) {
+                const double hw = om[i] + h * al[i];
+                ph[i] += dt * hw;
+                om[i] = hw + h * al[i];
+            }
+        }
+        return far;
+    }
+
+    // Restrict-qualified parameters (not locals), so that GCC vectorises the loop.
+    template <bool Check>
+    static bool translate(Index ng, double* __restrict x, double* __restrict y,
+                          double* __restrict vx, double* __restrict vy, const double* __restrict ax,
+                          const double* __restrict ay, const double* __restrict x0,
+                          const double* __restrict y0, double x_box, double lim, double dt,
+                          double h) {
+        double far = 0; // count of far grains: a double sum, so that the loop vectorises
+        for (Index i = 0; i < ng; ++i) {
+            const double hx = vx[i] + h * ax[i], hy = vy[i] + h * ay[i]; // v(t + dt/2)
+            x[i] += dt * hx;                                             // = x + v dt + a dt^2/2
+            y[i] += dt * hy;
+            vx[i] = hx + h * ax[i];
+            vy[i] = hy + h * ay[i];
+            if constexpr (Check)
+                far +=
+                    NeighborList::MoveCheck::far(x[i], y[i], x0[i], y0[i], x_box, lim) ? 1.0 : 0.0;
+        }
+        return far != 0;
+    }
+
+    static void complete(Index ng, double* __restrict vx, double* __restrict vy,
+                         double* __restrict ax, double* __restrict ay, const double* __restrict fx,
+                         const double* __restrict fy, const double* __restrict im, double g,
+                         double h) {
+        for (Index i = 0; i < ng; ++i) {
+            const double nax = fx[i] * im[i], nay = fy[i] * im[i] - g;
+            vx[i] += h * (nax - ax[i]);
+            vy[i] += h * (nay - ay[i]);
+            ax[i] = nax;
+            ay[i] = nay;
+        }
+    }
+
     template <bool Rot>
     void accelerations(System& s) {
         const Particles& p = s.p;

@@ -53,6 +53,7 @@ void NeighborList::setup(const Geometry& g, double skin, const CoeffRecipe& reci
     grains_.start.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
     walls_.start.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
     builds_ = 0;
+    verdict_ = -1;
 }
 
 bool NeighborList::needs_rebuild(const Particles& p, double x_box) const {
@@ -62,14 +63,14 @@ bool NeighborList::needs_rebuild(const Particles& p, double x_box) const {
     const double* __restrict y = p.y.data();
     const double* __restrict x0 = x0_.data();
     const double* __restrict y0 = y0_.data();
-    bool need = false;
+    double far = 0; // count of far grains: a double sum, so that the loop vectorises
     for (Index i = 0; i < p.ng; ++i) {
         const double dx = x[i] - x_box - x0[i];
         const double dy = y[i] - y0[i];
         // Negated test so that NaN positions also trigger a rebuild (and its checks).
-        need |= !(dx * dx + dy * dy <= lim);
+        far += !(dx * dx + dy * dy <= lim) ? 1.0 : 0.0;
     }
-    return need;
+    return far != 0;
 }
 
 void NeighborList::consider(const Particles& p, Index a, Index b) {
@@ -157,6 +158,7 @@ void NeighborList::bin(const Particles& p, double x_box, Index k0, Index k1, Cel
 
 void NeighborList::build(const Particles& p, double x_box) {
     ++builds_;
+    verdict_ = -1;
     over_.clear();
     x0_.resize(static_cast<std::size_t>(p.ng));
     y0_.resize(static_cast<std::size_t>(p.ng));

@@ -85,6 +85,37 @@ class NeighborList {
     /// coordinate is not finite (so that the build's checks see it at once).
     bool needs_rebuild(const Particles& p, double x_box) const;
 
+    /// needs_rebuild()'s test of one grain, for an integrator to run inside its own position
+    /// pass (saving a pass over the grains). Valid only if `valid`.
+    struct MoveCheck {
+        const double* x0;
+        const double* y0;
+        double x_box, lim;
+        bool valid;
+        /// A grain now at (x, y), lab frame, built at (x0, y0), container frame: moved more than
+        /// sqrt(lim) = skin/2, or not finite.
+        static bool far(double x, double y, double x0, double y0, double x_box, double lim) {
+            const double dx = x - x_box - x0;
+            const double dy = y - y0;
+            return !(dx * dx + dy * dy <= lim); // negated: NaN counts as far
+        }
+    };
+    MoveCheck move_check(double x_box) const {
+        const bool ok = builds_ > 0 && !x0_.empty();
+        return {x0_.data(), y0_.data(), x_box, 0.25 * skin_ * skin_, ok};
+    }
+    /// The verdict of an integrator's position pass (any MoveCheck::far true), for the next
+    /// rebuild_due().
+    void report_moved(bool far) { verdict_ = far ? 1 : 0; }
+    /// needs_rebuild(p, x_box), taken from the verdict reported since the last call if there is
+    /// one (the verdict is used once), else computed.
+    bool rebuild_due(const Particles& p, double x_box) {
+        const int v = verdict_;
+        verdict_ = -1;
+        if (builds_ == 0) return true;
+        return v >= 0 ? v == 1 : needs_rebuild(p, x_box);
+    }
+
     const PairList& grain_pairs() const { return gg_; }
     const PairList& wall_pairs() const { return gw_; }
     const PlaneList& left_plane() const { return left_; }
@@ -138,6 +169,7 @@ class NeighborList {
     PairList gg_, gw_;
     PlaneList left_, right_;
     long builds_ = 0;
+    int verdict_ = -1; // -1: none reported, 0: no grain far, 1: some grain far
 };
 
 /// O(N^2) reference: every non-wall-wall pair closer than R_i + R_j + skin, as (min, max)

@@ -63,7 +63,7 @@ void Engine::run(Integ& integ, long n) {
     bool lost = false;
     auto forces = [&](double t) {
         const double xb = s.drive.x(t);
-        if (s.nl.needs_rebuild(s.p, xb)) {
+        if (s.nl.rebuild_due(s.p, xb)) { // the integrators test it in their position pass
             // Guard, at every rebuild (at the latest after a skin/2 displacement): finite and
             // inside the box. The negated comparisons catch NaN.
             const Particles& p = s.p;

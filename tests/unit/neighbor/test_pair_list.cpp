@@ -280,6 +280,45 @@ TEST_CASE("neighbor: needs_rebuild follows the skin/2 rule in the container fram
     }
 }
 
+TEST_CASE("neighbor: the integrators' fused rebuild test (MoveCheck, rebuild_due) agrees with "
+          "needs_rebuild",
+          "[neighbor]") {
+    const double skin = 0.5, x_box = 1.75;
+    Particles p = random_particles(42, 60, 11, 0.0, 20.0, 0.0, 15.0, x_box);
+    NeighborList nl = make_list(20.0, 17.0, skin);
+    CHECK_FALSE(nl.move_check(x_box).valid); // never built: nothing to compare with
+    CHECK(nl.rebuild_due(p, x_box));
+    nl.build(p, x_box);
+    Rng rng(7);
+    for (int trial = 0; trial < 200; ++trial) {
+        Particles q = p;
+        const auto k = static_cast<std::size_t>(trial % p.ng);
+        const double xb = x_box + rng.uniform(-0.3, 0.3) * skin;
+        q.x[k] += rng.uniform(-0.6, 0.6) * skin;
+        q.y[k] += rng.uniform(-0.6, 0.6) * skin;
+        const NeighborList::MoveCheck mc = nl.move_check(xb);
+        REQUIRE(mc.valid);
+        bool far = false;
+        for (Index i = 0; i < q.ng; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            far |=
+                NeighborList::MoveCheck::far(q.x[u], q.y[u], mc.x0[u], mc.y0[u], mc.x_box, mc.lim);
+        }
+        CHECK(far == nl.needs_rebuild(q, xb));
+        nl.report_moved(far);
+        CHECK(nl.rebuild_due(q, xb) == far);
+    }
+    // A reported verdict is used once; without one, rebuild_due computes needs_rebuild.
+    Particles moved = p;
+    moved.y[3] += 0.6 * skin;
+    nl.report_moved(false);
+    CHECK_FALSE(nl.rebuild_due(moved, x_box)); // the (wrong) verdict is taken as given
+    CHECK(nl.rebuild_due(moved, x_box));       // then computed
+    nl.report_moved(true);
+    nl.build(p, x_box); // a build clears a pending verdict
+    CHECK_FALSE(nl.rebuild_due(p, x_box));
+}
+
 TEST_CASE("neighbor: flat-wall distance and plane candidate lists", "[neighbor][walls]") {
     FlatWalls flat;
     flat.enabled = true;
