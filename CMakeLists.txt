@@ -59,7 +59,9 @@ target_link_libraries(gs_engine PUBLIC gs_theory Eigen3::Eigen yaml-cpp ${HDF5_C
 target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 # The engine never reads errno: without it, sqrt is one instruction (no call for negative
 # arguments) and loops with sqrt vectorise. Values are unchanged (sqrt is correctly rounded).
-target_compile_options(gs_engine PRIVATE -fno-math-errno)
+# Without GS_NATIVE, no contraction into fused multiply-adds: the AVX2/AVX-512 clones of the
+# hot loops (engine/core/simd.hpp) then give the same bits as the baseline x86-64 code.
+target_compile_options(gs_engine PUBLIC -fno-math-errno $<$<NOT:$<BOOL:${GS_NATIVE}>>:-ffp-contract=off>)
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
 # Reads run files only (engine/io); knows nothing of sweeps or executors.

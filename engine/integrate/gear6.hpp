@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "engine/core/simd.hpp"
 #include "engine/run/system.hpp"
 
 namespace gs::engine {
@@ -127,11 +128,11 @@ class Gear6 {
     // Restrict-qualified parameters (not locals), so that GCC vectorises without run-time
     // aliasing checks, also with the rebuild test.
     template <bool Check>
-    static bool predict_cols(Index n, double* __restrict q, double* __restrict v,
-                             double* __restrict r1, double* __restrict r2, double* __restrict r3,
-                             double* __restrict r4, double* __restrict r5, double inv_dt,
-                             const double* __restrict xq, const double* __restrict x0,
-                             const double* __restrict y0, double xb, double lim) {
+    GS_SIMD_CLONES static bool
+    predict_cols(Index n, double* __restrict q, double* __restrict v, double* __restrict r1,
+                 double* __restrict r2, double* __restrict r3, double* __restrict r4,
+                 double* __restrict r5, double inv_dt, const double* __restrict xq,
+                 const double* __restrict x0, const double* __restrict y0, double xb, double lim) {
         double far = 0; // count of far grains: a double sum, so that the loop vectorises
         for (Index i = 0; i < n; ++i) {
             // Pascal-triangle Taylor step in scaled variables.
@@ -147,14 +148,18 @@ class Gear6 {
         return far != 0;
     }
 
-    static void correct(Index n, double* __restrict q, double* __restrict v, Cols& r, double inv_dt,
-                        double h2, const double* __restrict f, const double* __restrict inv_m,
-                        double g) {
-        double* __restrict r1 = r[0].data();
-        double* __restrict r2 = r[1].data();
-        double* __restrict r3 = r[2].data();
-        double* __restrict r4 = r[3].data();
-        double* __restrict r5 = r[4].data();
+    /// Corrector pass over one coordinate.
+    static void correct(Index n, double* q, double* v, Cols& r, double inv_dt, double h2,
+                        const double* f, const double* inv_m, double g) {
+        correct_cols(n, q, v, r[0].data(), r[1].data(), r[2].data(), r[3].data(), r[4].data(),
+                     inv_dt, h2, f, inv_m, g);
+    }
+    GS_SIMD_CLONES static void correct_cols(Index n, double* __restrict q, double* __restrict v,
+                                            double* __restrict r1, double* __restrict r2,
+                                            double* __restrict r3, double* __restrict r4,
+                                            double* __restrict r5, double inv_dt, double h2,
+                                            const double* __restrict f,
+                                            const double* __restrict inv_m, double g) {
         for (Index i = 0; i < n; ++i) {
             const double delta = h2 * (f[i] * inv_m[i] - g) - r2[i];
             q[i] += c[0] * delta;
@@ -178,7 +183,7 @@ class Gear6 {
                                            mc.x0, mc.y0, mc.x_box, mc.lim);
     }
     template <bool Check>
-    static bool
+    GS_SIMD_CLONES static bool
     correct_predict_cols(Index n, double* __restrict q, double* __restrict v, double* __restrict r1,
                          double* __restrict r2, double* __restrict r3, double* __restrict r4,
                          double* __restrict r5, double inv_dt, double h2,

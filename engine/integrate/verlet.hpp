@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "engine/core/simd.hpp"
 #include "engine/run/system.hpp"
 
 namespace gs::engine {
@@ -45,17 +46,8 @@ class Verlet {
         // Undo the estimate and complete v(t + dt) = v(t + dt/2) + a(t + dt) dt/2.
         complete(ng, p.vx.data(), p.vy.data(), ax_.data(), ay_.data(), p.fx.data(), p.fy.data(),
                  p.inv_mass.data(), s.gravity, h);
-        if constexpr (Rot) {
-            double* __restrict om = p.omega.data();
-            double* __restrict al = al_.data();
-            const double* __restrict tq = p.tau.data();
-            const double* __restrict ii = p.inv_inertia.data();
-            for (Index i = 0; i < ng; ++i) {
-                const double nal = tq[i] * ii[i];
-                om[i] += h * (nal - al[i]);
-                al[i] = nal;
-            }
-        }
+        if constexpr (Rot)
+            complete_spin(ng, p.omega.data(), al_.data(), p.tau.data(), p.inv_inertia.data(), h);
     }
 
     /// Run up to n steps; after_step() is called after each step and returns false to stop.
@@ -76,26 +68,17 @@ class Verlet {
         const bool far =
             translate<Check>(p.ng, p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), ax_.data(),
                              ay_.data(), mc.x0, mc.y0, mc.x_box, mc.lim, dt, h);
-        if constexpr (Rot) {
-            double* __restrict om = p.omega.data();
-            double* __restrict ph = p.phi.data();
-            const double* __restrict al = al_.data();
-            for (Index i = 0; i < p.ng; ++i) {
-                const double hw = om[i] + h * al[i];
-                ph[i] += dt * hw;
-                om[i] = hw + h * al[i];
-            }
-        }
+        if constexpr (Rot) rotate(p.ng, p.omega.data(), p.phi.data(), al_.data(), dt, h);
         return far;
     }
 
-    // Restrict-qualified parameters (not locals), so that GCC vectorises the loop.
+    // The passes take restrict-qualified parameters (not locals), so that GCC vectorises them.
     template <bool Check>
-    static bool translate(Index ng, double* __restrict x, double* __restrict y,
-                          double* __restrict vx, double* __restrict vy, const double* __restrict ax,
-                          const double* __restrict ay, const double* __restrict x0,
-                          const double* __restrict y0, double x_box, double lim, double dt,
-                          double h) {
+    GS_SIMD_CLONES static bool translate(Index ng, double* __restrict x, double* __restrict y,
+                                         double* __restrict vx, double* __restrict vy,
+                                         const double* __restrict ax, const double* __restrict ay,
+                                         const double* __restrict x0, const double* __restrict y0,
+                                         double x_box, double lim, double dt, double h) {
         double far = 0; // count of far grains: a double sum, so that the loop vectorises
         for (Index i = 0; i < ng; ++i) {
             const double hx = vx[i] + h * ax[i], hy = vy[i] + h * ay[i]; // v(t + dt/2)
@@ -110,16 +93,35 @@ class Verlet {
         return far != 0;
     }
 
-    static void complete(Index ng, double* __restrict vx, double* __restrict vy,
-                         double* __restrict ax, double* __restrict ay, const double* __restrict fx,
-                         const double* __restrict fy, const double* __restrict im, double g,
-                         double h) {
+    GS_SIMD_CLONES static void rotate(Index ng, double* __restrict om, double* __restrict ph,
+                                      const double* __restrict al, double dt, double h) {
+        for (Index i = 0; i < ng; ++i) {
+            const double hw = om[i] + h * al[i];
+            ph[i] += dt * hw;
+            om[i] = hw + h * al[i];
+        }
+    }
+
+    GS_SIMD_CLONES static void complete(Index ng, double* __restrict vx, double* __restrict vy,
+                                        double* __restrict ax, double* __restrict ay,
+                                        const double* __restrict fx, const double* __restrict fy,
+                                        const double* __restrict im, double g, double h) {
         for (Index i = 0; i < ng; ++i) {
             const double nax = fx[i] * im[i], nay = fy[i] * im[i] - g;
             vx[i] += h * (nax - ax[i]);
             vy[i] += h * (nay - ay[i]);
             ax[i] = nax;
             ay[i] = nay;
+        }
+    }
+
+    GS_SIMD_CLONES static void complete_spin(Index ng, double* __restrict om, double* __restrict al,
+                                             const double* __restrict tq,
+                                             const double* __restrict ii, double h) {
+        for (Index i = 0; i < ng; ++i) {
+            const double nal = tq[i] * ii[i];
+            om[i] += h * (nal - al[i]);
+            al[i] = nal;
         }
     }
 
