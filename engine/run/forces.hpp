@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
+#include "engine/core/simd.hpp"
 #include "engine/run/system.hpp"
 
 namespace gs::engine {
@@ -19,9 +22,28 @@ struct KernelSums {
     bool bad = false;
 };
 
+/// Columns of the touching pairs of one block of a pair list (pair_pass).
+template <std::size_t N>
+struct ContactBlock {
+    // gathered: separation, relative velocity, pair constants, radii, spin term, wall velocity
+    double d2[N], dx[N], dy[N], dvx[N], dvy[N], rs[N], k_r[N], g_r[N], gs_m[N], xi_lim[N];
+    double ri[N], rj[N], spin[N], vxj[N], vyj[N];
+    // computed: normal, normal force, force on i, torque terms, ledger terms, overlap flag
+    double nx[N], ny[N], fn[N], fx[N], fy[N], ti[N], tj[N], dt[N], dn[N], el[N], wp[N], bad[N];
+};
+
 /// Pairs (i, j); Wall = true: j is a kinematic wall particle (no write-back, no spin).
+///
+/// In steps per block of the list, so that the arithmetic of the contacts vectorises (2, 4 or
+/// 8 contacts per instruction in the SSE2, AVX2 and AVX-512 clones): find the touching pairs
+/// without a branch (about one listed pair in four touches, in no predictable order); gather
+/// their data into columns; compute each contact's force, torques and ledger terms in loops
+/// without branches; then add them to the particles and the ledger sums in list order. Each
+/// contact's arithmetic and the order of every sum are those of a plain scalar loop over the
+/// list, so the results are the same bits.
 template <class Law, bool Ledger, bool Wall>
-inline void pair_pass(const PairList& L, Particles& p, double mu, KernelSums& s) {
+GS_SIMD_CLONES inline void pair_pass(const PairList& L, Particles& p, double mu, KernelSums& s) {
+    constexpr bool kFriction = Law::tangential::enabled;
     const Index* __restrict I = L.i.data();
     const Index* __restrict J = L.j.data();
     const double* __restrict RS = L.rsum.data();
@@ -36,49 +58,109 @@ inline void pair_pass(const PairList& L, Particles& p, double mu, KernelSums& s)
     double* __restrict fy = p.fy.data();
     double* __restrict tau = p.tau.data();
     const std::size_t n = L.size();
-    bool bad = false;
-    for (std::size_t k = 0; k < n; ++k) {
-        const Index i = I[k], j = J[k];
-        const double dx = x[i] - x[j], dy = y[i] - y[j];
-        const double d2 = dx * dx + dy * dy;
-        const double rs = RS[k];
-        if (d2 >= rs * rs) continue;
-        const contact::PairCoeffs& c = C[k];
-        const double d = std::sqrt(d2);
-        const double inv_d = 1.0 / d;
-        const double nx = dx * inv_d, ny = dy * inv_d; // from j to i
-        const double xi = rs - d;
-        const double sxi = std::sqrt(xi);
-        const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-        const double xi_dot = -(dvx * nx + dvy * ny); // > 0 while approaching
-        const double fn = Law::normal(c, xi, sxi, xi_dot);
-        bad |= xi > c.xi_lim;
-        double fxk = fn * nx, fyk = fn * ny;
-        if constexpr (Law::tangential::enabled) {
-            // Slip of i relative to j along t = z x n = (-ny, nx) (§1.4).
-            const double spin = Wall ? om[i] * R[i] : om[i] * R[i] + om[j] * R[j];
-            const double g_t = -dvx * ny + dvy * nx - spin;
-            const double ft = Law::tangential::force(c.gs_m, mu, fn, g_t);
-            fxk -= ft * ny;
-            fyk += ft * nx;
-            tau[i] -= ft * R[i]; // tau_i = tau_j / R_j * R_i = -R ft (same sign, §1.4)
-            if constexpr (!Wall) tau[j] -= ft * R[j];
-            if constexpr (Ledger) s.diss_t -= ft * g_t;
+    constexpr std::size_t kBlock = 128; // listed pairs per block
+    std::uint32_t touch[kBlock];
+    ContactBlock<kBlock> b;
+    double wall_power = s.wall_power, diss_n = s.diss_n, diss_t = s.diss_t, elastic = s.elastic;
+    double bad = 0;
+    for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
+        const std::size_t kn = std::min(n - k0, kBlock);
+        std::size_t m = 0;
+        for (std::size_t q = 0; q < kn; ++q) {
+            const std::size_t k = k0 + q;
+            const double dx = x[I[k]] - x[J[k]], dy = y[I[k]] - y[J[k]];
+            const double d2 = dx * dx + dy * dy;
+            touch[m] = static_cast<std::uint32_t>(k);
+            b.d2[m] = d2;
+            m += !(d2 >= RS[k] * RS[k]); // negated: NaN positions count as touching
         }
-        fx[i] += fxk;
-        fy[i] += fyk;
-        if constexpr (!Wall) {
-            fx[j] -= fxk;
-            fy[j] -= fyk;
+        for (std::size_t q = 0; q < m; ++q) {
+            const std::size_t k = touch[q];
+            const Index i = I[k], j = J[k];
+            b.dx[q] = x[i] - x[j];
+            b.dy[q] = y[i] - y[j];
+            b.dvx[q] = vx[i] - vx[j];
+            b.dvy[q] = vy[i] - vy[j];
+            b.rs[q] = RS[k];
+            b.k_r[q] = C[k].k_r;
+            b.g_r[q] = C[k].g_r;
+            b.gs_m[q] = C[k].gs_m;
+            b.xi_lim[q] = C[k].xi_lim;
+            if constexpr (kFriction) {
+                b.ri[q] = R[i];
+                if constexpr (!Wall) b.rj[q] = R[j];
+                b.spin[q] = Wall ? om[i] * R[i] : om[i] * R[i] + om[j] * R[j];
+            }
+            if constexpr (Ledger && Wall) {
+                b.vxj[q] = vx[j];
+                b.vyj[q] = vy[j];
+            }
         }
-        if constexpr (Ledger) {
-            const double fel = contact::HertzElastic::force(c.k_r, xi, sxi);
-            s.diss_n += (fn - fel) * xi_dot;
-            s.elastic += contact::HertzElastic::energy(c.k_r, xi, sxi);
-            if constexpr (Wall) s.wall_power += fxk * vx[j] + fyk * vy[j];
+        // Normal force (and its ledger terms), then, in a loop of its own (so that GCC does not
+        // merge the two clamps into branches), the tangential force.
+        for (std::size_t q = 0; q < m; ++q) {
+            const contact::PairCoeffs c{b.k_r[q], b.g_r[q], b.gs_m[q], b.xi_lim[q]};
+            const double d = std::sqrt(b.d2[q]);
+            const double inv_d = 1.0 / d;
+            const double nx = b.dx[q] * inv_d, ny = b.dy[q] * inv_d; // from j to i
+            const double xi = b.rs[q] - d;
+            const double sxi = std::sqrt(xi);
+            const double xi_dot = -(b.dvx[q] * nx + b.dvy[q] * ny); // > 0 while approaching
+            const double fn = Law::normal(c, xi, sxi, xi_dot);
+            b.bad[q] = xi > c.xi_lim ? 1.0 : 0.0;
+            b.nx[q] = nx;
+            b.ny[q] = ny;
+            b.fn[q] = fn;
+            if constexpr (Ledger) {
+                const double fel = contact::HertzElastic::force(c.k_r, xi, sxi);
+                b.dn[q] = (fn - fel) * xi_dot;
+                b.el[q] = contact::HertzElastic::energy(c.k_r, xi, sxi);
+            }
+        }
+        for (std::size_t q = 0; q < m; ++q) {
+            const double nx = b.nx[q], ny = b.ny[q], fn = b.fn[q];
+            double fxk = fn * nx, fyk = fn * ny;
+            if constexpr (kFriction) {
+                // Slip of i relative to j along t = z x n = (-ny, nx) (§1.4).
+                const double g_t = -b.dvx[q] * ny + b.dvy[q] * nx - b.spin[q];
+                const double ft = Law::tangential::force(b.gs_m[q], mu, fn, g_t);
+                fxk -= ft * ny;
+                fyk += ft * nx;
+                b.ti[q] = ft * b.ri[q]; // tau_i = tau_j / R_j * R_i = -R ft (same sign, §1.4)
+                if constexpr (!Wall) b.tj[q] = ft * b.rj[q];
+                if constexpr (Ledger) b.dt[q] = ft * g_t;
+            }
+            b.fx[q] = fxk;
+            b.fy[q] = fyk;
+            if constexpr (Ledger && Wall) b.wp[q] = fxk * b.vxj[q] + fyk * b.vyj[q];
+        }
+        for (std::size_t q = 0; q < m; ++q) {
+            const std::size_t k = touch[q];
+            const Index i = I[k], j = J[k];
+            if constexpr (kFriction) {
+                tau[i] -= b.ti[q];
+                if constexpr (!Wall) tau[j] -= b.tj[q];
+                if constexpr (Ledger) diss_t -= b.dt[q];
+            }
+            fx[i] += b.fx[q];
+            fy[i] += b.fy[q];
+            if constexpr (!Wall) {
+                fx[j] -= b.fx[q];
+                fy[j] -= b.fy[q];
+            }
+            if constexpr (Ledger) {
+                diss_n += b.dn[q];
+                elastic += b.el[q];
+                if constexpr (Wall) wall_power += b.wp[q];
+            }
+            bad += b.bad[q];
         }
     }
-    s.bad |= bad;
+    s.wall_power = wall_power;
+    s.diss_n = diss_n;
+    s.diss_t = diss_t;
+    s.elastic = elastic;
+    s.bad |= bad != 0;
 }
 
 /// Grains against a flat wall: the half-line {x = x_plane, y >= y_start} (container frame)
