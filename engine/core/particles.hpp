@@ -9,6 +9,12 @@
 
 namespace gs::engine {
 
+/// Bytes held by vectors (their capacity), for memory accounting.
+template <class... V>
+std::size_t capacity_bytes(const V&... v) {
+    return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
+}
+
 using Real = double;
 using Index = std::int32_t;
 
@@ -41,6 +47,10 @@ struct Particles {
             id[static_cast<std::size_t>(i)] = i;
     }
     Index walls() const { return n - ng; }
+    std::size_t bytes() const {
+        return capacity_bytes(x, y, vx, vy, omega, phi, fx, fy, tau, radius, mass, inv_mass,
+                              inv_inertia, wall_x0, id);
+    }
 };
 
 } // namespace gs::engine

@@ -106,6 +106,15 @@ class Gear6 {
         }
     }
 
+    /// Bytes held by the derivative columns.
+    std::size_t bytes() const {
+        std::size_t b = 0;
+        for (const Cols* d : {&dx_, &dy_, &dp_})
+            for (const auto& col : *d)
+                b += capacity_bytes(col);
+        return b;
+    }
+
     /// Overwrite the scaled derivative r_k (k = 2..5) of coordinate q (0 = x, 1 = y, 2 = phi)
     /// of grain i after init(): an exact start on a known smooth trajectory (tests of the
     /// scheme's order).

@@ -60,6 +60,9 @@ class Verlet {
         return n;
     }
 
+    /// Bytes held by the acceleration columns.
+    std::size_t bytes() const { return capacity_bytes(ax_, ay_, al_); }
+
   private:
     /// The kick-drift-estimate pass; with Check, returns whether some grain moved far enough
     /// for a list rebuild (MoveCheck::far).

@@ -38,6 +38,7 @@ struct PairList {
         c.clear();
     }
     std::size_t size() const { return i.size(); }
+    std::size_t bytes() const { return capacity_bytes(i, j, rsum, c); }
     void push(Index a, Index b, double rs, const contact::PairCoeffs& k) {
         i.push_back(a);
         j.push_back(b);
@@ -124,6 +125,14 @@ class NeighborList {
     long builds() const { return builds_; }
     std::size_t overflow_count() const { return over_.size(); }
     double skin() const { return skin_; }
+    /// Bytes held: grid, lists, scratch.
+    std::size_t bytes() const {
+        return gg_.bytes() + gw_.bytes() + capacity_bytes(left_.i, left_.c, right_.i, right_.c) +
+               capacity_bytes(grains_.start, grains_.cell, grains_.slot, walls_.start, walls_.cell,
+                              walls_.slot, next_, over_, x0_, y0_) +
+               capacity_bytes(cand_gg_.i, cand_gg_.j, cand_gg_.rsum, cand_gw_.i, cand_gw_.j,
+                              cand_gw_.rsum);
+    }
 
   private:
     /// Counting sort of particles [k0, k1) by cell: slot[start[c] .. start[c + 1]) lists the

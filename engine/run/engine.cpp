@@ -132,6 +132,11 @@ double Engine::ledger_residual() const {
     return mechanical_energy() - (l.e0 + l.wall_work - l.diss_normal - l.diss_tangential);
 }
 
+std::size_t Engine::state_bytes() const {
+    return sys.p.bytes() + sys.nl.bytes() +
+           std::visit([](const auto& g) { return g.bytes(); }, integ_);
+}
+
 long Engine::count_contacts() const {
     long c = 0;
     const Particles& p = sys.p;

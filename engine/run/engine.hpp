@@ -49,6 +49,9 @@ class Engine {
 
     /// Number of touching pairs (xi > 0) in the current lists (not used in the time loop).
     long count_contacts() const;
+    /// Bytes held by the state the time loop works on: particle columns, neighbour grid and
+    /// lists, the integrator's columns.
+    std::size_t state_bytes() const;
 
   private:
     template <class Law, class Integ, bool Ledger>

@@ -108,6 +108,7 @@ BenchResult bench(const Scene& s, long steps, double warm_cycles) {
     b.contacts_per_step = contacts / chunks;
     b.pairs_per_step = pairs / chunks;
     b.rebuilds = e.rebuilds() - builds0;
+    b.state_bytes = e.state_bytes();
     b.integrator = e.integrator_name();
     b.law = e.law_name();
     b.dt = e.sys.dt;

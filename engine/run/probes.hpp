@@ -39,7 +39,8 @@ struct BenchResult {
     double pairs_per_step = 0; // listed pairs (grain-grain and grain-wall particle)
     long particles = 0;        // grains + wall particles
     long steps = 0;
-    long rebuilds = 0; // neighbour-list rebuilds during the timed steps
+    long rebuilds = 0;           // neighbour-list rebuilds during the timed steps
+    std::size_t state_bytes = 0; // Engine::state_bytes() after the timed steps
     std::string integrator;
     std::string law;
     double dt = 0;

@@ -203,17 +203,18 @@ int cmd_bench(int argc, char** argv) {
         std::printf("{\"us_per_step\": %.4f, \"ns_per_particle_step\": %.4f, "
                     "\"contacts_per_step\": %.2f, \"particles\": %ld, \"steps\": %ld, "
                     "\"integrator\": \"%s\", \"dt\": %.6g, \"rebuilds\": %ld, \"law\": \"%s\", "
-                    "\"cpu_us_per_step\": %.4f, \"pairs_per_step\": %.1f}\n",
+                    "\"cpu_us_per_step\": %.4f, \"pairs_per_step\": %.1f, \"state_bytes\": %zu}\n",
                     b.us_per_step, b.ns_per_particle_step, b.contacts_per_step, b.particles,
                     b.steps, b.integrator.c_str(), b.dt, b.rebuilds, b.law.c_str(),
-                    b.cpu_us_per_step, b.pairs_per_step);
+                    b.cpu_us_per_step, b.pairs_per_step, b.state_bytes);
     } else {
         std::printf("%s: %ld particles, %s, dt = %g s, law %s\n", scene.source.c_str(), b.particles,
                     b.integrator.c_str(), b.dt, b.law.c_str());
         std::printf("  %.3f us/step (CPU %.3f), %.3f ns per particle-step, %.1f contacts/step, "
-                    "%.0f listed pairs, %ld rebuilds in %ld steps\n",
+                    "%.0f listed pairs, %ld rebuilds in %ld steps, state %.1f kB\n",
                     b.us_per_step, b.cpu_us_per_step, b.ns_per_particle_step, b.contacts_per_step,
-                    b.pairs_per_step, b.rebuilds, b.steps);
+                    b.pairs_per_step, b.rebuilds, b.steps,
+                    1e-3 * static_cast<double>(b.state_bytes));
     }
     return kOk;
 }
