@@ -98,27 +98,8 @@ void NeighborList::fill_coeffs(const Particles& p, PairList& L, bool wall) const
     const double* __restrict R = p.radius.data();
     const double* __restrict m = p.mass.data();
     contact::PairCoeffs* __restrict c = L.c.data();
-    const bool meff_grain = wall && recipe_.wall_meff_grain;
-    // CoeffRecipe::pair in blocks: gather, then divisions and square roots in a loop the
-    // compiler vectorises, then scatter (the same operations, so the same values).
-    constexpr std::size_t kBlock = 64;
-    double ri[kBlock], rj[kBlock], mi[kBlock], mj[kBlock], sr[kBlock], me[kBlock];
-    for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
-        const std::size_t b = std::min(kBlock, n - k0);
-        for (std::size_t q = 0; q < b; ++q) {
-            ri[q] = R[I[k0 + q]];
-            rj[q] = R[J[k0 + q]];
-            mi[q] = m[I[k0 + q]];
-            mj[q] = m[J[k0 + q]];
-        }
-        for (std::size_t q = 0; q < b; ++q) {
-            sr[q] = std::sqrt(ri[q] * rj[q] / (ri[q] + rj[q]));
-            me[q] = meff_grain ? mi[q] : mi[q] * mj[q] / (mi[q] + mj[q]);
-        }
-        for (std::size_t q = 0; q < b; ++q)
-            c[k0 + q] = {recipe_.k * sr[q], recipe_.gamma_n * sr[q], recipe_.gamma_s * me[q],
-                         recipe_.overlap_fraction * std::min(ri[q], rj[q])};
-    }
+    for (std::size_t k = 0; k < n; ++k)
+        c[k] = recipe_.pair(R[I[k]], R[J[k]], m[I[k]], m[J[k]], wall);
 }
 
 void NeighborList::bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b) {

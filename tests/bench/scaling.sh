@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Scaling of the time loop with the number of grains: the paper scene with N grains in a box
 # widened in proportion (width = 100 cm * N / 1000, so the bed depth and the wall height stay
-# the paper's), `study bench` for Verlet and Gear-6 at dt = 2e-5. Prints cost per step, per
-# particle-step and per contact, and memory per particle: the engine's own count of the bytes
-# its state holds (state_bytes: particle columns, grid and lists, integrator columns) and the
-# process's peak RSS (GNU time) minus the same for a run of N = 250. Not part of ctest.
+# the paper's), settled to 10 cm/s instead of 1 cm/s (a few rattling grains keep a large bed
+# above 1 cm/s for seconds), `study bench` for Verlet and Gear-6 at dt = 2e-5. Prints cost per
+# step, per particle-step and per contact, and memory per particle: the engine's own count of
+# the bytes its state holds (state_bytes: particle columns, grid and lists, integrator columns)
+# and the process's peak RSS (GNU time) minus the same for a run of N = 250. Not in ctest.
 #
 # usage: tests/bench/scaling.sh [-b STUDY] [-o DIR] [N ...]   (default N: 1000 4000 16000 64000)
 #   timed steps: 20000 at N = 1000, scaled as 20000 * 1000 / N (at least 500).
@@ -41,6 +42,8 @@ s = open(src).read()
 s = re.sub(r"(?m)^name: .*$", f"name: paper_N{n}", s)
 s = re.sub(r"(?m)^(  width: ).*$", lambda m: m.group(1) + repr(100.0 * n / 1000), s)
 s = re.sub(r"(?m)^(  count: ).*$", lambda m: m.group(1) + str(n), s)
+s, k = re.subn(r"v_rest: [0-9.eE+-]+", "v_rest: 10.0", s)
+assert k == 1, "paper.yaml: schedule.settle.v_rest not found"
 open(dst, "w").write(s)
 EOF
     echo "$f"
