@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <limits>
 
@@ -13,6 +14,7 @@
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/observe/field.hpp"
+#include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
@@ -35,7 +37,7 @@ struct LedgerSeries {
         kin_t.push_back(p.kin_trans);
         kin_r.push_back(p.kin_rot);
         pot.push_back(p.potential);
-        el.push_back(e.sys.rates.elastic);
+        el.push_back(e.sys.rates.elastic + e.sys.rates.spring);
         work.push_back(e.sys.ledger.wall_work);
         dn.push_back(e.sys.ledger.diss_normal);
         dt_.push_back(e.sys.ledger.diss_tangential);
@@ -64,10 +66,10 @@ struct Frames {
     std::size_t count() const { return time.size(); }
 };
 
-void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timing& tm,
-               const DisplacementField& field, const LedgerSeries& led, const Frames& frames,
-               const SettleInfo& settle, const RunOptions& opts, const std::string& start,
-               double wall, long steps, const std::string& status, const std::string& error) {
+} // namespace
+
+void write_run_header(io::RunFileWriter& w, const Scene& s, const RunOptions& opts,
+                      const RunHeader& h) {
     w.create_group("/h5md");
     const double h5md_version[2] = {1, 1};
     w.attr("/h5md", "version", std::span<const double>(h5md_version, 2));
@@ -84,9 +86,9 @@ void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timi
     w.attr("/parameters", "frequency", s.drive.frequency);
     w.attr("/parameters", "width", s.container.width);
     w.attr("/parameters", "grains", static_cast<std::int64_t>(s.grains.count));
-    w.attr("/parameters", "dt", tm.dt);
-    w.attr("/parameters", "integrator", std::string(e.integrator_name()));
-    w.attr("/parameters", "contact_law", e.law_name());
+    w.attr("/parameters", "dt", h.dt);
+    w.attr("/parameters", "integrator", h.integrator);
+    w.attr("/parameters", "contact_law", h.law);
     w.attr("/parameters", "seed", static_cast<std::int64_t>(s.seed));
 
     w.create_group("/provenance");
@@ -98,14 +100,24 @@ void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timi
     w.attr("/provenance", "host", host_name());
     w.attr("/provenance", "scene_file", s.source);
     w.attr("/provenance", "seed", static_cast<std::int64_t>(s.seed));
-    w.attr("/provenance", "start_time", start);
+    w.attr("/provenance", "start_time", h.start);
     w.attr("/provenance", "end_time", utc_now());
-    w.attr("/provenance", "wall_seconds", wall);
-    w.attr("/provenance", "steps", static_cast<std::int64_t>(steps));
-    w.attr("/provenance", "status", status);
-    w.attr("/provenance", "error", error);
+    w.attr("/provenance", "wall_seconds", h.wall);
+    w.attr("/provenance", "steps", static_cast<std::int64_t>(h.steps));
+    w.attr("/provenance", "status", h.status);
+    w.attr("/provenance", "error", h.error);
     for (const auto& [k, v] : opts.provenance)
         w.attr("/provenance", k, v);
+}
+
+namespace {
+
+void write_run(io::RunFileWriter& w, const Scene& s, const Engine& e, const Timing& tm,
+               const DisplacementField& field, const LedgerSeries& led, const Frames& frames,
+               const SettleInfo& settle, const RunOptions& opts, const std::string& start,
+               double wall, long steps, const std::string& status, const std::string& error) {
+    write_run_header(w, s, opts,
+                     {start, wall, steps, status, error, tm.dt, e.integrator_name(), e.law_name()});
 
     const DisplacementField::Result f = field.result();
     const std::vector<std::size_t> dims = {static_cast<std::size_t>(field.ny()),
@@ -209,7 +221,35 @@ std::string failed_path(const std::string& out_file) {
     return out_file + ".failed";
 }
 
+namespace {
+
+/// Energy guard (scene guard.max_ledger_residual): the ledger's residual against the wall work
+/// at a cycle end. Throws RunError with a diagnosis naming the integrator's damping limit.
+void check_energy(const Engine& e, const Scene& s, long cycle) {
+    const double work = std::abs(e.sys.ledger.wall_work);
+    const double rel = std::abs(e.ledger_residual()) / work;
+    if (work > 0 && !(rel <= s.guard.max_ledger_residual)) {
+        const bool gear = s.integrator.kind == IntegratorKind::gear6;
+        const double limit = gear ? kGearDampingLimit : kVerletDampingLimit;
+        const double lam = damping_rate(s);
+        char buf[640];
+        std::snprintf(buf, sizeof buf,
+                      "energy guard stopped the run after cycle %ld (t = %.6f s, dt = %.3g s): "
+                      "the energy ledger's residual is %.3g of the wall work, above "
+                      "guard.max_ledger_residual = %.3g: the integration does not conserve "
+                      "energy. %s damping-stability limit is lambda dt < %.3g; this scene's "
+                      "largest damping rate lambda = %.3g /s gives lambda dt = %.3g; lower dt or "
+                      "use dt: auto",
+                      cycle, e.sys.time(), e.sys.dt, rel, s.guard.max_ledger_residual,
+                      gear ? "Gear-6's" : "Verlet's", limit, lam, lam * e.sys.dt);
+        throw RunError(buf);
+    }
+}
+
+} // namespace
+
 RunSummary run_scene(const Scene& s, const RunOptions& opts) {
+    if (s.probe.kind == ProbeKind::collision) return run_collision_probe(s, opts);
     const auto t_wall0 = std::chrono::steady_clock::now();
     auto wall = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
@@ -252,7 +292,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
                 e.advance(target(c, k) - (e.sys.step - s0));
                 if (averaging) field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
             }
-            if (s.output.ledger) led.add(e);
+            if (s.output.ledger) {
+                led.add(e);
+                check_energy(e, s, c + 1);
+            }
             if (s.output.snapshot_every > 0 && (c + 1) % s.output.snapshot_every == 0)
                 frames.add(e);
             report("shake", c + 1);

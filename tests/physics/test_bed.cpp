@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
@@ -20,16 +21,20 @@ Scene small_scene() {
 }
 
 /// |residual| / wall work after `cycles` shaking cycles.
-double ledger_closure(IntegratorKind k, double dt, int cycles) {
+double ledger_closure(IntegratorKind k, double dt, int cycles,
+                      TangentialLaw law = TangentialLaw::haff_werner, Engine* out = nullptr) {
     Scene s = small_scene();
     s.integrator.kind = k;
     s.integrator.dt = dt;
+    s.material.tangential = law;
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
     e.reset_ledger();
     e.advance(std::lround(cycles / s.drive.frequency / dt));
     REQUIRE(e.sys.ledger.wall_work > 0);
-    return std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+    const double r = std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+    if (out) *out = std::move(e);
+    return r;
 }
 
 } // namespace
@@ -53,6 +58,32 @@ TEST_CASE("bed: the energy ledger closes and converges with dt", "[physics][ledg
     // steadily with dt, so only the acceptance bound is asserted for both steps.
     CHECK(g1 < 1e-5);
     CHECK(g05 < 1e-5);
+}
+
+TEST_CASE("bed: the ledger closes with Cundall-Strack springs",
+          "[physics][ledger][cundall_strack]") {
+    // The springs' stored energy (1/2) k_t zeta^2 is part of E_el, and D_t is the work done
+    // against the tangential forces less the change of that stored energy, so the residual
+    // measures the same trajectory error as with Haff-Werner: the same acceptance bounds. The
+    // springs must hold energy (the bed is loaded) and the tangential dissipation is positive.
+    Engine e;
+    const double v2 =
+        ledger_closure(IntegratorKind::verlet, 2e-5, 3, TangentialLaw::cundall_strack, &e);
+    INFO("verlet residual/W: dt 2e-5 " << v2 << ", spring energy " << e.sys.rates.spring
+                                       << " erg, D_t " << e.sys.ledger.diss_tangential);
+    CHECK(v2 < 1e-3);
+    CHECK(e.sys.rates.spring > 0);
+    CHECK(e.sys.ledger.diss_tangential > 0);
+    const double g1 =
+        ledger_closure(IntegratorKind::gear6, 1e-5, 3, TangentialLaw::cundall_strack, &e);
+    INFO("gear6 residual/W: dt 1e-5 " << g1);
+    CHECK(g1 < 1e-5);
+    CHECK(e.sys.rates.spring > 0);
+    CHECK(e.sys.ledger.diss_tangential > 0);
+    const double v1 =
+        ledger_closure(IntegratorKind::verlet, 1e-5, 3, TangentialLaw::cundall_strack);
+    INFO("verlet residual/W: dt 1e-5 " << v1);
+    CHECK(v1 < v2 / 2.5);
 }
 
 TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger; dt: auto stays inside",
@@ -110,5 +141,41 @@ TEST_CASE("bed: the same seed gives bit-identical run files", "[physics][regress
     const auto x = ra.read_doubles("/particles/grains/final/position");
     const auto z = rc.read_doubles("/particles/grains/final/position");
     CHECK(std::memcmp(x.data(), z.data(), x.size() * sizeof(double)) != 0);
+    fs::remove_all(dir);
+}
+
+// The energy guard (guard.max_ledger_residual, run_scene): Gear-6 at dt = 2e-5 on the small
+// scene is past its damping-stability limit (lambda dt = 0.29 > 0.163) and its ledger residual
+// exceeds half the wall work within a cycle (see the ledger test above: > 1e-2 after 3 cycles),
+// so the run stops after its first cycle with a diagnosis naming the limit, keeping the data in
+// run.failed.h5 and leaving no run.h5; Verlet at the same dt (residual ~2e-4) runs to the end.
+TEST_CASE("bed: the energy guard stops an integration that does not conserve energy",
+          "[physics][guard]") {
+    Scene s = small_scene();
+    s.schedule.transient_cycles = 1;
+    s.schedule.averaged_cycles = 1;
+    s.output.block_cycles = 1;
+    s.integrator.kind = IntegratorKind::gear6;
+    s.integrator.dt = 2e-5;
+    const fs::path dir = fs::path(GS_BINARY_DIR) / "physics-scratch" / "energy-guard";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions o;
+    o.out_file = (dir / "run.h5").string();
+    try {
+        run_scene(s, o);
+        FAIL("the energy guard did not stop Gear-6 at dt = 2e-5");
+    } catch (const gs::RunError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK_THAT(what, Catch::Matchers::Contains("energy guard stopped the run after cycle 1"));
+        CHECK_THAT(what, Catch::Matchers::Contains("lambda dt < 0.163"));
+    }
+    CHECK(fs::exists(dir / "run.failed.h5"));
+    CHECK_FALSE(fs::exists(dir / "run.h5"));
+    s.integrator.kind = IntegratorKind::verlet;
+    const RunSummary sum = run_scene(s, o);
+    CHECK(sum.ledger_relative_residual < 1e-3);
+    CHECK(fs::exists(dir / "run.h5"));
     fs::remove_all(dir);
 }
