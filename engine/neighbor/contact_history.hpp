@@ -37,6 +37,8 @@ struct HistoryColumn {
     std::vector<std::int32_t> start, cursor;
 
     std::size_t size() const { return zeta.size(); }
+    /// Bytes held, scratch included.
+    std::size_t bytes() const { return capacity_bytes(zeta, c, key, old, start, cursor); }
     void clear() {
         zeta.clear();
         c.clear();
@@ -53,6 +55,7 @@ struct ContactHistory {
     bool enabled = false;
     bool stale_coeffs = true; // recompute every slot's spring constants at the next remap
     HistoryColumn gg, gw, left, right;
+    std::size_t bytes() const { return gg.bytes() + gw.bytes() + left.bytes() + right.bytes(); }
     void clear() {
         for (HistoryColumn* h : {&gg, &gw, &left, &right})
             h->clear();

@@ -145,9 +145,10 @@ class NeighborList {
     const ContactHistory& history() const { return hist_; }
     std::size_t overflow_count() const { return over_.size(); }
     double skin() const { return skin_; }
-    /// Bytes held: grid, lists, scratch.
+    /// Bytes held: grid, lists, scratch, contact history.
     std::size_t bytes() const {
-        return gg_.bytes() + gw_.bytes() + capacity_bytes(left_.i, left_.c, right_.i, right_.c) +
+        return gg_.bytes() + gw_.bytes() + hist_.bytes() +
+               capacity_bytes(left_.i, left_.c, right_.i, right_.c) +
                capacity_bytes(grains_.start, grains_.cell, grains_.slot, walls_.start, walls_.cell,
                               walls_.slot, next_, over_, x0_, y0_) +
                capacity_bytes(cand_gg_.i, cand_gg_.j, cand_gg_.rsum, cand_gw_.i, cand_gw_.j,
