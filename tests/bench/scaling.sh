@@ -5,7 +5,8 @@
 # above 1 cm/s for seconds), `study bench` for Verlet and Gear-6 at dt = 2e-5. Prints cost per
 # step, per particle-step and per contact, and memory per particle: the engine's own count of
 # the bytes its state holds (state_bytes: particle columns, grid and lists, integrator columns)
-# and the process's peak RSS (GNU time) minus the same for a run of N = 250. Not in ctest.
+# and the process's peak RSS (GNU time) minus the same for a run of N = 250. With gnuplot, also
+# DIR/scaling.png: ns per particle-step and per contact against N. Not in ctest.
 #
 # usage: tests/bench/scaling.sh [-b STUDY] [-o DIR] [N ...]   (default N: 1000 4000 16000 64000)
 #   timed steps: 20000 at N = 1000, scaled as 20000 * 1000 / N (at least 500).
@@ -91,5 +92,36 @@ for r in rows:
           f"| {1e3 * cpu / d['contacts_per_step']:.1f} | {d.get('pairs_per_step', float('nan')):.0f} "
           f"| {every:.0f} | {d.get('state_bytes', 0) / d['particles']:.0f} | {rss / 2**20:.1f} "
           f"| {drss:.0f} |")
+with open(sys.argv[1].rsplit("/", 1)[0] + "/scaling.dat", "w") as f:
+    f.write("# N integrator ns_per_particle_step ns_per_contact\n")
+    for integ in ("verlet", "gear6"):
+        for r in rows:
+            d = json.loads(r["json"])
+            if r is base or d["integrator"] != integ:
+                continue
+            cpu = d.get("cpu_us_per_step", d["us_per_step"])
+            f.write(f"{r['N']} {integ} {1e3 * cpu / d['particles']:.4f} "
+                    f"{1e3 * cpu / d['contacts_per_step']:.4f}\n")
+        f.write("\n\n")
 EOF
+if command -v gnuplot >/dev/null; then
+    gnuplot <<EOF
+set terminal pngcairo size 900,420 font ",10"
+set output "$out/scaling.png"
+set multiplot layout 1,2 title "grainshake study bench: paper scene widened with N, dt = 2e-5 s, one core, CPU time"
+set logscale x
+set xlabel "grains N"
+set key bottom right
+set grid
+set yrange [0:*]
+set ylabel "ns per particle-step"
+plot "$out/scaling.dat" index 0 using 1:3 with linespoints title "velocity Verlet", \\
+     "" index 1 using 1:3 with linespoints title "Gear-6"
+set ylabel "ns per contact"
+plot "$out/scaling.dat" index 0 using 1:4 with linespoints title "velocity Verlet", \\
+     "" index 1 using 1:4 with linespoints title "Gear-6"
+unset multiplot
+EOF
+    echo "figure: $out/scaling.png"
+fi
 echo "rows: $rows"
