@@ -208,6 +208,7 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
             nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
             if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1.5, in (0, 2]
             if (key == "container.wall_gap") nv = "0.25";        // default 0, below R_min
+            if (key == "schedule.snapshot_phase") nv = "0.25";   // default 0, in [0, 1)
             if (key == "seed") nv = "12345";
         }
         YAML::Node root = YAML::Load(base.canonical);
