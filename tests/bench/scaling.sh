@@ -20,7 +20,7 @@ while [[ $# -gt 0 ]]; do
     case "$1" in
     -b) study="$2"; shift 2 ;;
     -o) out="$2"; shift 2 ;;
-    -h | --help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,13p' "$0"; exit 0 ;;
     *) ns+=("$1"); shift ;;
     esac
 done

@@ -4,7 +4,8 @@
 # scene from ../shared/peers/lammps (its README's command), round after round, so that the load
 # of a shared machine hits every contender alike. Prints medians (min-max) of wall-clock and CPU
 # microseconds per step, of the per-round ratio LAMMPS / contender, and of each contender's CPU
-# time over the first contender's (same integrator). Not part of ctest.
+# and wall time over the first contender's (same integrator; CPU n/a for a binary whose
+# `study bench` does not report it). Not part of ctest.
 #
 # usage: tests/bench/vs_lammps.sh [-r ROUNDS] [-n STEPS] [-o DIR] [--no-lammps] [LABEL=STUDY ...]
 #   default contender: this=build/study; run from the repository root.
@@ -52,7 +53,7 @@ for ((r = 1; r <= rounds; ++r)); do
             python3 - "$r" "$label/$integ" "$j" >>"$rows" <<'EOF'
 import json, sys
 d = json.loads(sys.argv[3])
-print(f"{sys.argv[1]}\t{sys.argv[2]}\t{d['us_per_step']}\t{d.get('cpu_us_per_step', d['us_per_step'])}"
+print(f"{sys.argv[1]}\t{sys.argv[2]}\t{d['us_per_step']}\t{d.get('cpu_us_per_step', 'nan')}"
       f"\t{d['rebuilds']}\t{d['contacts_per_step']}")
 EOF
         done
@@ -84,6 +85,8 @@ names = list(dict.fromkeys(r["contender"] for r in rows))
 by = {(r["round"], r["contender"]): r for r in rows}
 rounds = sorted({r["round"] for r in rows}, key=int)
 def fmt(v):
+    if not v or any(x != x for x in v):  # a binary without cpu_us_per_step
+        return "n/a"
     return f"{st.median(v):.2f} ({min(v):.2f}-{max(v):.2f})"
 print(f"\n{len(rounds)} rounds; medians (min-max); ratio = LAMMPS / contender, per round")
 print(f"{'contender':<24} {'wall us/step':>22} {'CPU us/step':>22} {'ratio (wall)':>20} {'ratio (CPU)':>20}")
@@ -99,9 +102,10 @@ for n in names:
         line += f" {fmt(rw):>20} {fmt(rc):>20}"
     base = names[0].split("/")[0] + "/" + n.split("/")[-1]
     if n != "lammps" and base != n and base in names:
-        rb = [float(by[(r, n)]["cpu_us"]) / float(by[(r, base)]["cpu_us"])
-              for r in rounds if (r, n) in by and (r, base) in by]
-        line += f"   CPU / {base}: {fmt(rb)}"
+        for col, what in (("cpu_us", "CPU"), ("wall_us", "wall")):
+            rb = [float(by[(r, n)][col]) / float(by[(r, base)][col])
+                  for r in rounds if (r, n) in by and (r, base) in by]
+            line += f"   {what} / {base}: {fmt(rb)}"
     print(line)
 EOF
 echo "rows: $rows"
