@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -795,4 +796,77 @@ TEST_CASE("contact: kernel: wall contacts use the wall's mu, gamma_s and gamma_n
             CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, -ft, kernel_tol, fn + ft));
         }
     }
+}
+
+namespace {
+
+// A jittered lattice of 600 grains (spacing 1.9 cm, radii 0.8-1.2: most neighbours overlap)
+// above a row of 40 wall particles, random velocities and spins; lists built once.
+System crowd() {
+    const Index ng = 600, nw = 40;
+    System s;
+    s.p.resize(ng + nw, ng);
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (Index k = 0; k < ng; ++k) {
+        const auto q = static_cast<std::size_t>(k);
+        set_grain(s.p, k, 0.8 + 0.4 * u(rng));
+        s.p.x[q] = 2.0 + 1.9 * static_cast<double>(k % 30) + 0.3 * (u(rng) - 0.5);
+        s.p.y[q] = 2.6 + 1.9 * static_cast<double>(k / 30) + 0.3 * (u(rng) - 0.5);
+        s.p.vx[q] = 100.0 * (u(rng) - 0.5);
+        s.p.vy[q] = 100.0 * (u(rng) - 0.5);
+        s.p.omega[q] = 50.0 * (u(rng) - 0.5);
+    }
+    for (Index k = ng; k < ng + nw; ++k) {
+        const auto q = static_cast<std::size_t>(k);
+        set_wall(s.p, k, 1.0);
+        s.p.x[q] = 1.45 * static_cast<double>(k - ng);
+        s.p.y[q] = 1.0;
+        s.p.vx[q] = 20.0; // a moving wall: its velocity enters the ledger's wall power
+    }
+    s.recipe = recipe();
+    s.mu = mu;
+    s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, s.recipe, FlatWalls{});
+    s.nl.build(s.p, 0.0);
+    return s;
+}
+
+template <class Law, bool Ledger, bool Wall>
+void blocked_vs_scalar(const System& s0) {
+    System a = s0, b = s0;
+    const PairList& L = Wall ? s0.nl.wall_pairs() : s0.nl.grain_pairs();
+    HistoryColumn none;
+    detail::KernelSums sa, sb;
+    detail::pair_pass_blocked<Law, Ledger, Wall>(L, a.p, 0.7 * mu, sa);
+    detail::pair_pass_scalar<Law, Ledger, Wall, false>(L, none, b.p, 0.7 * mu, 0.0, sb);
+    long differ = 0;
+    for (std::size_t k = 0; k < a.p.fx.size(); ++k)
+        differ += a.p.fx[k] != b.p.fx[k] || a.p.fy[k] != b.p.fy[k] || a.p.tau[k] != b.p.tau[k];
+    CHECK(differ == 0);
+    CHECK(sa.wall_power == sb.wall_power);
+    CHECK(sa.diss_n == sb.diss_n);
+    CHECK(sa.diss_t == sb.diss_t);
+    CHECK(sa.elastic == sb.elastic);
+    CHECK(sa.bad == sb.bad);
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("contact: kernel: the blocked pair pass gives the scalar pass's bits",
+                   "[contact][kernel]", ViscoHW, ViscoHWNoClamp, Visco, ViscoNoClamp, ElasticHW,
+                   Elastic) {
+    const System s = crowd();
+    // Several blocks of 128 listed pairs, and contacts in most of them.
+    REQUIRE(s.nl.grain_pairs().size() > 4 * 128);
+    REQUIRE(s.nl.wall_pairs().size() > 20);
+    System probe = s;
+    compute_forces<TestType, false>(probe, 0.0);
+    long touching = 0;
+    for (std::size_t k = 0; k < probe.p.fx.size(); ++k)
+        touching += probe.p.fx[k] != 0.0;
+    REQUIRE(touching > 300);
+    blocked_vs_scalar<TestType, true, false>(s);
+    blocked_vs_scalar<TestType, false, false>(s);
+    blocked_vs_scalar<TestType, true, true>(s);
+    blocked_vs_scalar<TestType, false, true>(s);
 }
