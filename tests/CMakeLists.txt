@@ -23,6 +23,10 @@ target_link_libraries(gs_physics_tests PRIVATE gs_study Catch2::Catch2)
 target_compile_definitions(gs_physics_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(gs_physics_tests PROPERTIES LABELS physics)
+# Test names that would break the discovered list above (';', unbalanced '[').
+add_test(NAME unit.test_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh
+                                      ${CMAKE_SOURCE_DIR})
+set_tests_properties(unit.test_names PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
 # The study runner's tests (sweeps, executors, MPI) live in their own folder.

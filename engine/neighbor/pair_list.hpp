@@ -4,6 +4,8 @@
 // skips the writes and spin loads of the kinematic partner.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -48,6 +50,7 @@ struct PairList {
         c.clear();
     }
     std::size_t size() const { return i.size(); }
+    std::size_t bytes() const { return capacity_bytes(i, j, rsum, c); }
     void push(Index a, Index b, double rs, const contact::PairCoeffs& k) {
         i.push_back(a);
         j.push_back(b);
@@ -95,6 +98,37 @@ class NeighborList {
     /// coordinate is not finite (so that the build's checks see it at once).
     bool needs_rebuild(const Particles& p, double x_box) const;
 
+    /// needs_rebuild()'s test of one grain, for an integrator to run inside its own position
+    /// pass (saving a pass over the grains). Valid only if `valid`.
+    struct MoveCheck {
+        const double* x0;
+        const double* y0;
+        double x_box, lim;
+        bool valid;
+        /// A grain now at (x, y), lab frame, built at (x0, y0), container frame: moved more than
+        /// sqrt(lim) = skin/2, or not finite.
+        static bool far(double x, double y, double x0, double y0, double x_box, double lim) {
+            const double dx = x - x_box - x0;
+            const double dy = y - y0;
+            return !(dx * dx + dy * dy <= lim); // negated: NaN counts as far
+        }
+    };
+    MoveCheck move_check(double x_box) const {
+        const bool ok = builds_ > 0 && !x0_.empty();
+        return {x0_.data(), y0_.data(), x_box, 0.25 * skin_ * skin_, ok};
+    }
+    /// The verdict of an integrator's position pass (any MoveCheck::far true), for the next
+    /// rebuild_due().
+    void report_moved(bool far) { verdict_ = far ? 1 : 0; }
+    /// needs_rebuild(p, x_box), taken from the verdict reported since the last call if there is
+    /// one (the verdict is used once), else computed.
+    bool rebuild_due(const Particles& p, double x_box) {
+        const int v = verdict_;
+        verdict_ = -1;
+        if (builds_ == 0) return true;
+        return v >= 0 ? v == 1 : needs_rebuild(p, x_box);
+    }
+
     const PairList& grain_pairs() const { return gg_; }
     const PairList& wall_pairs() const { return gw_; }
     const PlaneList& left_plane() const { return left_; }
@@ -111,22 +145,62 @@ class NeighborList {
     const ContactHistory& history() const { return hist_; }
     std::size_t overflow_count() const { return over_.size(); }
     double skin() const { return skin_; }
+    /// Bytes held: grid, lists, scratch, contact history.
+    std::size_t bytes() const {
+        return gg_.bytes() + gw_.bytes() + hist_.bytes() +
+               capacity_bytes(left_.i, left_.c, right_.i, right_.c) +
+               capacity_bytes(grains_.start, grains_.cell, grains_.slot, walls_.start, walls_.cell,
+                              walls_.slot, next_, over_, x0_, y0_) +
+               capacity_bytes(cand_gg_.i, cand_gg_.j, cand_gg_.rsum, cand_gw_.i, cand_gw_.j,
+                              cand_gw_.rsum);
+    }
 
   private:
+    /// Counting sort of particles [k0, k1) by cell: slot[start[c] .. start[c + 1]) lists the
+    /// particles of cell c in index order.
+    struct CellBins {
+        std::vector<int> start, cell;
+        std::vector<Index> slot;
+    };
+    void bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b);
+    /// Any pair (overflow region): wall-wall skipped, grain-wall as (grain, wall).
     void consider(const Particles& p, Index a, Index b);
+    /// Candidate pairs of one build, written without branches: sized to an upper bound (never
+    /// shrunk), the first n entries valid.
+    struct Candidates {
+        std::vector<Index> i, j;
+        std::vector<double> rsum;
+        void fit(std::size_t n) {
+            if (i.size() >= n) return;
+            n = std::max(n, 2 * i.size());
+            i.resize(n);
+            j.resize(n);
+            rsum.resize(n);
+        }
+        void copy_to(PairList& L, std::size_t n) const {
+            L.i.assign(i.begin(), i.begin() + static_cast<std::ptrdiff_t>(n));
+            L.j.assign(j.begin(), j.begin() + static_cast<std::ptrdiff_t>(n));
+            L.rsum.assign(rsum.begin(), rsum.begin() + static_cast<std::ptrdiff_t>(n));
+        }
+    };
+    /// The cached constants of every pair in L (CoeffRecipe::pair).
+    void fill_coeffs(const Particles& p, PairList& L, bool wall) const;
 
     Geometry g_{};
     int nx_ = 0, ny_ = 0;
     double skin_ = 0;
     CoeffRecipe recipe_;
     FlatWalls flat_;
-    std::vector<int> cell_start_, cell_of_, next_;
-    std::vector<Index> sorted_, over_;
+    CellBins grains_, walls_;
+    Candidates cand_gg_, cand_gw_;
+    std::vector<int> next_;
+    std::vector<Index> over_;
     std::vector<double> x0_, y0_; // container-frame grain positions at the last build
     PairList gg_, gw_;
     PlaneList left_, right_;
     ContactHistory hist_;
     long builds_ = 0;
+    int verdict_ = -1; // -1: none reported, 0: no grain far, 1: some grain far
 };
 
 /// O(N^2) reference: every non-wall-wall pair closer than R_i + R_j + skin, as (min, max)

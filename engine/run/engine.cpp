@@ -65,7 +65,7 @@ void Engine::run(Integ& integ, long n) {
     bool lost = false;
     auto forces = [&](double t) {
         const double xb = s.drive.x(t);
-        if (s.nl.needs_rebuild(s.p, xb)) {
+        if (s.nl.rebuild_due(s.p, xb)) { // the integrators test it in their position pass
             // Guard, at every rebuild (at the latest after a skin/2 displacement): finite and
             // inside the box. The negated comparisons catch NaN.
             const Particles& p = s.p;
@@ -136,6 +136,11 @@ void Engine::reset_ledger() {
 double Engine::ledger_residual() const {
     const LedgerTotals& l = sys.ledger;
     return mechanical_energy() - (l.e0 + l.wall_work - l.diss_normal - l.diss_tangential);
+}
+
+std::size_t Engine::state_bytes() const {
+    return sys.p.bytes() + sys.nl.bytes() +
+           std::visit([](const auto& g) { return g.bytes(); }, integ_);
 }
 
 long Engine::count_contacts() const {

@@ -41,12 +41,15 @@ CollideResult collide(const CollideSpec& c);
 RunSummary run_collision_probe(const Scene& s, const RunOptions& opts);
 
 struct BenchResult {
-    double us_per_step = 0;
+    double us_per_step = 0;     // wall clock
+    double cpu_us_per_step = 0; // process CPU time: less inflated by other jobs on the cores
     double ns_per_particle_step = 0;
     double contacts_per_step = 0;
-    long particles = 0; // grains + wall particles
+    double pairs_per_step = 0; // listed pairs (grain-grain and grain-wall particle)
+    long particles = 0;        // grains + wall particles
     long steps = 0;
-    long rebuilds = 0; // neighbour-list rebuilds during the timed steps
+    long rebuilds = 0;           // neighbour-list rebuilds during the timed steps
+    std::size_t state_bytes = 0; // Engine::state_bytes() after the timed steps
     std::string integrator;
     std::string law;
     double dt = 0;

@@ -86,7 +86,7 @@ TEST_CASE("bed: the ledger closes with Cundall-Strack springs",
     CHECK(v1 < v2 / 2.5);
 }
 
-TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger; dt: auto stays inside",
+TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger, dt: auto stays inside",
           "[physics][ledger][stability]") {
     // At dt = 2e-5 sticking Haff-Werner contacts (rate 3.5 gamma_s each) push lambda dt past
     // Gear-6's 0.163: the friction forces oscillate at the Coulomb cap and dissipate spurious

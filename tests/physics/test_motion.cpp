@@ -133,7 +133,7 @@ TEST_CASE("motion: a sliding contact transfers tangential impulse mu times the n
     }
 }
 
-TEST_CASE("motion: spheres rolling like gears feel no friction; co-rotating ones slip",
+TEST_CASE("motion: spheres rolling like gears feel no friction, co-rotating ones slip",
           "[physics][motion][spin]") {
     // Equal spheres in a head-on collision. omega_1 R = -omega_2 R: g_t = 0 throughout, so the
     // spins are untouched and the energy loss is the normal one alone. omega_1 = omega_2:

@@ -43,7 +43,7 @@ double normal_force_squeeze(double xi0) {
 
 } // namespace
 
-TEST_CASE("tangential: Cundall-Strack holds a loaded contact still; Haff-Werner creeps",
+TEST_CASE("tangential: Cundall-Strack holds a loaded contact still, Haff-Werner creeps",
           "[physics][tangential][cundall_strack]") {
     // xi0 = 1/64: F_N = 1.30e5 dyn per wall, so the Coulomb limit 2 mu F_N = 1.3e5 dyn is 16x the
     // weight m g = 8.2e3 dyn. Cundall-Strack: m y'' = -m g - 2 k_t zeta - 2 gamma_t m y' with

@@ -148,7 +148,7 @@ TEST_CASE("history: zeta follows its pair through rebuilds in another order and 
     }
 }
 
-TEST_CASE("history: a pair that left the lists loses its zeta; new pairs start at zero",
+TEST_CASE("history: a pair that left the lists loses its zeta, new pairs start at zero",
           "[neighbor][history]") {
     Particles p = cloud(8);
     NeighborList nl = make_list();
@@ -178,7 +178,7 @@ TEST_CASE("history: a pair that left the lists loses its zeta; new pairs start a
         CHECK(z == ((key >> 32) == 0 ? 0.0 : before.at(key)));
 }
 
-TEST_CASE("history: flat-wall contacts per grain and wall; off clears everything",
+TEST_CASE("history: flat-wall contacts per grain and wall, off clears everything",
           "[neighbor][history][walls]") {
     FlatWalls flat;
     flat.enabled = true;

@@ -648,7 +648,8 @@ TEST_CASE("scene_yaml: without all of its keys a map leaves no header") {
           std::string::npos);
 }
 
-TEST_CASE("scene_yaml: grains.start_overlap is in [0, 1) and left out of the canonical text at 0") {
+TEST_CASE("scene_yaml: grains.start_overlap is at least 0 and below 1, left out of the canonical "
+          "text at 0") {
     const Scene d = parse_scene(base, "base.yaml");
     CHECK(d.grains.start_overlap == 0.0);
     CHECK(to_canonical_yaml(d).find("start_overlap") == std::string::npos); // ids unchanged

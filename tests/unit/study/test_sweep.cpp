@@ -89,7 +89,7 @@ TEST_CASE("study: a product expands with the first axis slowest and replicas inn
     CHECK(seeds.size() == 12);
 }
 
-TEST_CASE("study: a zip group pairs values; a product of zips and axes mixes both", "[study]") {
+TEST_CASE("study: a zip group pairs values, a product of zips and axes mixes both", "[study]") {
     const auto zipped = runs_of("zip:\n  - material.gamma_n: [100, 200, 300]\n"
                                 "    material.mu: [0.1, 0.2, 0.3]\n");
     REQUIRE(zipped.size() == 3);
@@ -208,6 +208,8 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
             nv = std::to_string(x == std::floor(x) && x < 1e6 ? x + 1 : x * 0.75);
             if (key == "guard.max_overlap_fraction") nv = "0.5"; // default 1.5, in (0, 2]
             if (key == "container.wall_gap") nv = "0.25";        // default 0, below R_min
+            if (key == "schedule.snapshot_phase") nv = "0.25";   // default 0, in [0, 1)
+            if (key == "grains.start_overlap") nv = "0.5";       // default 0, in [0, 1)
             if (key == "seed") nv = "12345";
         }
         YAML::Node root = YAML::Load(base.canonical);
@@ -351,7 +353,7 @@ TEST_CASE("study: bad sweep files name the file, line, key and what was expected
     CHECK_THAT(parse_error("- 1\n"), Contains(f + ":1: expected a map of sweep keys"));
 }
 
-TEST_CASE("study: `set` fixes values for every run; values display in short form", "[study]") {
+TEST_CASE("study: `set` fixes values for every run, values display in short form", "[study]") {
     const auto runs = runs_of("set:\n  integrator.dt: 4.0e-4\n  guard.max_overlap_fraction: 1\n"
                               "vary:\n  material.gamma_n: [1.0e2, 0.5e4]\n");
     REQUIRE(runs.size() == 2);
