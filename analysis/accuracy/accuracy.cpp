@@ -14,6 +14,7 @@
 #include "analysis/fields/surface.hpp"
 #include "analysis/plot/gnuplot.hpp"
 #include "analysis/profiles/profiles.hpp"
+#include "analysis/report/files.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
@@ -82,15 +83,6 @@ std::vector<fs::path> run_folders(const std::string& dir) {
         if (e.is_directory()) out.push_back(e.path());
     std::sort(out.begin(), out.end());
     return out;
-}
-
-void write_text(std::vector<std::string>& files, const std::string& out_dir,
-                const std::string& name, const std::string& text) {
-    const fs::path p = fs::path(out_dir) / name;
-    std::ofstream out(p);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + p.string());
-    if (std::find(files.begin(), files.end(), name) == files.end()) files.push_back(name);
 }
 
 /// Least-squares slope of ln y against ln x (points with y > floor only); NaN if < 3 points.

@@ -14,6 +14,7 @@
 
 #include "analysis/fields/surface.hpp"
 #include "analysis/profiles/profiles.hpp"
+#include "analysis/report/files.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
@@ -245,14 +246,9 @@ SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, 
 void write_sensitivity(SensitivityStudy& st) {
     fs::create_directories(st.out_dir);
     auto put = [&](const std::string& name, const std::string& text) {
-        std::ofstream out(fs::path(st.out_dir) / name);
-        out << text;
-        if (!out)
-            throw std::runtime_error("cannot write " + (fs::path(st.out_dir) / name).string());
-        st.files.push_back(name);
+        write_text(st.files, st.out_dir, name, text);
     };
-    const std::string head = "grainshake " + std::string(engine::build::version) + " (" +
-                             std::string(engine::build::git_revision) + "), " + utc_now();
+    const std::string head = analysis_stamp();
     std::ostringstream c;
     c << "# " << head << ", study " << st.dir << "\n"
       << "# per (variant, gamma_n): seed means and standard errors; uy_wall: mean u_y of the "

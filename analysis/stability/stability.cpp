@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "analysis/eta/restitution.hpp"
+#include "analysis/report/files.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
@@ -350,14 +351,9 @@ StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& 
 void write_stability(StabilityStudy& st) {
     fs::create_directories(st.out_dir);
     auto put = [&](const std::string& name, const std::string& text) {
-        std::ofstream out(fs::path(st.out_dir) / name);
-        out << text;
-        if (!out)
-            throw std::runtime_error("cannot write " + (fs::path(st.out_dir) / name).string());
-        st.files.push_back(name);
+        write_text(st.files, st.out_dir, name, text);
     };
-    const std::string head = "grainshake " + std::string(engine::build::version) + " (" +
-                             std::string(engine::build::git_revision) + "), " + utc_now();
+    const std::string head = analysis_stamp();
     auto problems = [](const StabilityCase& c) {
         std::string s;
         for (const std::string& p : c.problems)

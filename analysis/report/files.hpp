@@ -1,0 +1,18 @@
+// Output files of the analysis kinds that write their own folders (accuracy, sensitivity,
+// stability): one text file written whole, and the stamp their reports and CSVs open with.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gs::analysis {
+
+/// Writes `text` to out_dir/name, replacing the file; throws std::runtime_error naming the path
+/// if it cannot. Appends name to `files` (once).
+void write_text(std::vector<std::string>& files, const std::string& out_dir,
+                const std::string& name, const std::string& text);
+
+/// "grainshake VERSION (REVISION), UTC time": who wrote an analysis file, and when.
+std::string analysis_stamp();
+
+} // namespace gs::analysis
