@@ -32,10 +32,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
-    if (!std::isfinite(v)) return "nan";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
+    return format_g(v, 6);
 }
 
 std::string sci(double v) {

@@ -12,6 +12,7 @@
 
 #include "analysis/fields/surface.hpp"
 #include "analysis/plot/gnuplot.hpp"
+#include "analysis/report/files.hpp"
 
 namespace gs::analysis {
 
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string num(double v) {
-    if (!std::isfinite(v)) return "NaN";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.7g", v);
-    return b;
+    return format_g(v, 7, "NaN");
 }
 
 /// text for an enhanced-text gnuplot label in single quotes: literal underscores and carets.

@@ -2,6 +2,8 @@
 #include "analysis/report/files.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -18,6 +20,13 @@ void write_text(std::vector<std::string>& files, const std::string& out_dir,
     out << text;
     if (!out) throw std::runtime_error("cannot write " + p.string());
     if (std::find(files.begin(), files.end(), name) == files.end()) files.push_back(name);
+}
+
+std::string format_g(double v, int digits, std::string_view non_finite) {
+    if (!std::isfinite(v)) return std::string(non_finite);
+    char b[40];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
 }
 
 std::string analysis_stamp() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gs::analysis {
@@ -11,6 +12,9 @@ namespace gs::analysis {
 /// if it cannot. Appends name to `files` (once).
 void write_text(std::vector<std::string>& files, const std::string& out_dir,
                 const std::string& name, const std::string& text);
+
+/// v in printf's %g with `digits` significant digits; `non_finite` for NaN and infinities.
+std::string format_g(double v, int digits, std::string_view non_finite = "nan");
 
 /// "grainshake VERSION (REVISION), UTC time": who wrote an analysis file, and when.
 std::string analysis_stamp();

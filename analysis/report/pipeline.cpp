@@ -14,6 +14,7 @@
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
 #include "analysis/plot/figures.hpp"
+#include "analysis/report/files.hpp"
 #include "analysis/report/json.hpp"
 #include "analysis/report/report.hpp"
 #include "engine/core/clock.hpp"
@@ -29,10 +30,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
-    if (!std::isfinite(v)) return "nan";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.8g", v);
-    return b;
+    return format_g(v, 8);
 }
 
 /// The field a run is analysed with, per the options.

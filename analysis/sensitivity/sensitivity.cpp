@@ -31,10 +31,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
-    if (!std::isfinite(v)) return "nan";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.4g", v);
-    return b;
+    return format_g(v, 4);
 }
 
 /// A canonical scalar as a table shows it: numbers to 6 significant digits, text as it is.

@@ -17,25 +17,39 @@ namespace fs = std::filesystem;
 using namespace gs::analysis;
 using namespace gs::analysis::test;
 
+namespace {
+
+/// The small scene, shortened, as run n of a study folder (runs/r<n>/run.h5 of sweep "sens").
+gs::engine::Scene small_scene(int transient, int averaged, int block) {
+    gs::engine::Scene s =
+        gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+    s.schedule.transient_cycles = transient;
+    s.schedule.averaged_cycles = averaged;
+    s.output.block_cycles = block;
+    return s;
+}
+
+void run_into(const ScratchDir& dir, int n, const gs::engine::Scene& s) {
+    std::string id = "r";
+    id += std::to_string(n);
+    fs::create_directories(dir.path() / "runs" / id);
+    gs::engine::RunOptions o;
+    o.out_file = (dir.path() / "runs" / id / "run.h5").string();
+    o.provenance = {{"sweep", "sens"}, {"run_id", id}};
+    gs::engine::run_scene(s, o);
+}
+
+} // namespace
+
 TEST_CASE("sensitivity: variants, their labels and per-point rows", "[sensitivity]") {
     ScratchDir dir("gs_sens");
     int n = 0;
     for (const auto law : {gs::engine::TangentialLaw::haff_werner, gs::engine::TangentialLaw::none})
         for (const std::uint64_t seed : {1, 2}) {
-            gs::engine::Scene s =
-                gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+            gs::engine::Scene s = small_scene(1, 4, 2);
             s.material.tangential = law;
             s.seed = seed;
-            s.schedule.transient_cycles = 1;
-            s.schedule.averaged_cycles = 4;
-            s.output.block_cycles = 2;
-            std::string id = "r";
-            id += std::to_string(n++);
-            fs::create_directories(dir.path() / "runs" / id);
-            gs::engine::RunOptions o;
-            o.out_file = (dir.path() / "runs" / id / "run.h5").string();
-            o.provenance = {{"sweep", "sens"}, {"run_id", id}};
-            gs::engine::run_scene(s, o);
+            run_into(dir, n++, s);
         }
     AnalysisOptions o;
     SensitivityStudy st = analyse_sensitivity(dir.str(), o, nullptr);
@@ -82,20 +96,10 @@ TEST_CASE("sensitivity: labels name the departures from the most common values",
     for (const V v :
          {V{gs::engine::TangentialLaw::none, 0.5}, V{gs::engine::TangentialLaw::haff_werner, 0.3},
           V{gs::engine::TangentialLaw::haff_werner, 0.5}}) {
-        gs::engine::Scene s =
-            gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+        gs::engine::Scene s = small_scene(0, 2, 1);
         s.material.tangential = v.law;
         s.material.mu = v.mu;
-        s.schedule.transient_cycles = 0;
-        s.schedule.averaged_cycles = 2;
-        s.output.block_cycles = 1;
-        std::string id = "r";
-        id += std::to_string(n++);
-        fs::create_directories(dir.path() / "runs" / id);
-        gs::engine::RunOptions o;
-        o.out_file = (dir.path() / "runs" / id / "run.h5").string();
-        o.provenance = {{"sweep", "sens"}, {"run_id", id}};
-        gs::engine::run_scene(s, o);
+        run_into(dir, n++, s);
     }
     AnalysisOptions o;
     const SensitivityStudy st = analyse_sensitivity(dir.str(), o, nullptr);
