@@ -1,6 +1,6 @@
 # The paper's system (Saluena & Poeschel): 1000 polydisperse spheres in a box shaken sideways,
 # Y/(1-nu^2) = 1e8, gamma_n = 1e3 (bulk-roll side of the transition). cgs units throughout.
-# Schema: README, "Scene file". Physics: ../shared/reference/physics.md (from the repository root).
+# Schema: docs/scene-file.md. Model: docs/model.md.
 name: paper
 seed: 1
 

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Interleaved speed comparison on the paper scene: `study bench` (Verlet and Gear-6 at dt = 2e-5,
 # for one or more study binaries, e.g. before/after a change) against LAMMPS running the same
-# scene from ../shared/peers/lammps (its README's command), round after round, so that the load
-# of a shared machine hits every contender alike. Prints medians (min-max) of wall-clock and CPU
-# microseconds per step, of the per-round ratio LAMMPS / contender, and of each contender's CPU
-# and wall time over the first contender's (same integrator; CPU n/a for a binary whose
-# `study bench` does not report it). Not part of ctest.
+# scene from the deck in tests/bench/lammps/ (make_bed.sh writes the bed, shaker.in settles it
+# once, untimed, then times 10000 warm-up + STEPS shaken steps per round on one core), round
+# after round, so that the load of a shared machine hits every contender alike. Prints medians
+# (min-max) of wall-clock and CPU microseconds per step, of the per-round ratio LAMMPS /
+# contender, and of each contender's CPU and wall time over the first contender's (same
+# integrator; CPU n/a for a binary whose `study bench` does not report it). Not part of ctest.
 #
 # usage: tests/bench/vs_lammps.sh [-r ROUNDS] [-n STEPS] [-o DIR] [--no-lammps] [LABEL=STUDY ...]
 #   default contender: this=build/study; run from the repository root.
-#   LAMMPS_DIR (default ../shared/peers/lammps) and LMP (default lmp) override the peer.
+#   LAMMPS_DIR (default tests/bench/lammps: a folder with make_bed.sh and shaker.in of the same
+#   interface) and LMP (default lmp) override the LAMMPS deck and binary.
 set -euo pipefail
 
 rounds=7
@@ -23,7 +25,7 @@ while [[ $# -gt 0 ]]; do
     -n) steps="$2"; shift 2 ;;
     -o) out="$2"; shift 2 ;;
     --no-lammps) lammps=0; shift ;;
-    -h | --help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,14p' "$0"; exit 0 ;;
     *=*) bins+=("$1"); shift ;;
     *) echo "vs_lammps.sh: unexpected argument '$1' (see --help)" >&2; exit 2 ;;
     esac
@@ -31,18 +33,26 @@ done
 [[ ${#bins[@]} -gt 0 ]] || bins=("this=build/study")
 scene=studies/scenes/paper.yaml
 [[ -f $scene ]] || { echo "vs_lammps.sh: run from the repository root ($scene not found)" >&2; exit 2; }
-ldir="${LAMMPS_DIR:-../shared/peers/lammps}"
+ldir="${LAMMPS_DIR:-tests/bench/lammps}"
 lmp="${LMP:-lmp}"
 if [[ $lammps == 1 ]]; then
-    [[ -f $ldir/shaker.in ]] || { echo "vs_lammps.sh: no $ldir/shaker.in (set LAMMPS_DIR)" >&2; exit 2; }
+    [[ -f $ldir/shaker.in && -x $ldir/make_bed.sh ]] ||
+        { echo "vs_lammps.sh: no $ldir/shaker.in and make_bed.sh (set LAMMPS_DIR)" >&2; exit 2; }
     command -v "$lmp" >/dev/null || { echo "vs_lammps.sh: '$lmp' not found (set LMP)" >&2; exit 2; }
     ldir="$(cd "$ldir" && pwd)"
 fi
 [[ -n $out ]] || out="$(mktemp -d /tmp/vs_lammps.XXXXXX)"
 mkdir -p "$out"
+out="$(cd "$out" && pwd)"
 rows="$out/rounds.tsv"
 printf 'round\tcontender\twall_us\tcpu_us\trebuilds\tcontacts\n' >"$rows"
 echo "load at start: $(uptime)" | tee "$out/load.txt"
+if [[ $lammps == 1 ]]; then
+    echo "settling the LAMMPS bed (once, not timed)"
+    "$ldir/make_bed.sh" >"$out/bed.data"
+    (cd "$out" && "$lmp" -in "$ldir/shaker.in" -var stage settle -var bed bed.data \
+        -var settled settled.data -log settle.log -screen none)
+fi
 
 for ((r = 1; r <= rounds; ++r)); do
     for b in "${bins[@]}"; do
@@ -60,19 +70,19 @@ EOF
     done
     if [[ $lammps == 1 ]]; then
         log="$out/lammps_$r.log"
-        (cd "$out" && "$lmp" -in "$ldir/shaker.in" -var datafile "$ldir/bed_N1000.data" \
-            -var gamman 1e3 -var nsettle 0 -var nwarm 10000 -var nshake "$steps" \
-            -log "$log" -screen none)
-        python3 - "$r" "$log" >>"$rows" <<'EOF'
-import re, sys
-t = open(sys.argv[2]).read().split("TIMED_RUN_BEGIN")[-1]
-m = re.search(r"Loop time of ([\d.eE+-]+) on \d+ procs for (\d+) steps", t)
-us = float(m.group(1)) / int(m.group(2)) * 1e6
-c = re.search(r"([\d.]+)% CPU use", t)
-cpu = us * float(c.group(1)) / 100 if c else us
-b = re.search(r"Neighbor list builds = (\d+)", t)
-print(f"{sys.argv[1]}\tlammps\t{us}\t{cpu}\t{b.group(1) if b else 0}\tnan")
-EOF
+        (cd "$out" && "$lmp" -in "$ldir/shaker.in" -var stage time -var settled settled.data \
+            -var gamma_n 1e3 -var nwarm 10000 -var ntimed "$steps" -log "$log" -screen none)
+        # The timed run's "Loop time" (wall seconds), its CPU share and its list builds.
+        awk -v round="$r" '
+            /^TIMED_BEGIN/ { timed = 1 }
+            timed && /^Loop time of/ { loop = $4; n = $9 }
+            timed && /% CPU use/ { cpu = $1; sub(/%/, "", cpu) }
+            timed && /^Neighbor list builds/ { builds = $5 }
+            END {
+                if (!n) { print "vs_lammps.sh: no timed run in the LAMMPS log" > "/dev/stderr"; exit 1 }
+                us = loop / n * 1e6
+                printf "%s\tlammps\t%.6g\t%.6g\t%d\tnan\n", round, us, cpu ? us * cpu / 100 : us, builds
+            }' "$log" >>"$rows"
     fi
     echo "round $r/$rounds done ($(uptime | sed 's/.*load/load/'))"
 done
