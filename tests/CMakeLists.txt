@@ -28,6 +28,13 @@ add_test(NAME unit.test_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tes
                                       ${CMAKE_SOURCE_DIR})
 set_tests_properties(unit.test_names PROPERTIES LABELS unit)
 
+# The scene-key table of docs/scene-file.md is the schema's (study scene-keys --markdown).
+add_test(NAME unit.scene_keys_doc
+         COMMAND ${CMAKE_COMMAND} -DSTUDY=$<TARGET_FILE:study>
+                 -DDOC=${CMAKE_SOURCE_DIR}/docs/scene-file.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/scene/scene_keys_doc.cmake)
+set_tests_properties(unit.scene_keys_doc PROPERTIES LABELS unit)
+
 add_subdirectory(cli)
 # The study runner's tests (sweeps, executors, MPI) live in their own folder.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/study/CMakeLists.txt)

@@ -1,13 +1,20 @@
-// Analysis options: sweep-file block, resolution and listing (see options.hpp).
+// Analysis options: sweep-file block, resolution and listing (see options.hpp). The block is read
+// with the scene parser's lexer and messages (engine/text/).
 #include "analysis/cli/options.hpp"
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <optional>
+#include <string_view>
 
 #include "engine/core/errors.hpp"
+#include "engine/text/key_path.hpp"
+#include "engine/text/number.hpp"
+#include "engine/text/source_error.hpp"
+#include "engine/text/yaml.hpp"
 
 namespace gs::analysis {
 
@@ -20,37 +27,40 @@ std::string fmt(double v) {
 }
 
 std::string where(const std::string& source, const YAML::Node& n) {
-    const YAML::Mark m = n.Mark();
-    return m.line >= 0 ? source + ":" + std::to_string(m.line + 1) : source;
+    return text::location(source, text::line_of(n));
+}
+
+[[noreturn]] void refuse(const YAML::Node& n, const std::string& key, const std::string& src,
+                         const std::string& expected) {
+    throw text::SourceError(src, text::line_of(n), key,
+                            text::expected_got(key, expected, text::describe(n)));
 }
 
 double as_number(const YAML::Node& n, const std::string& key, const std::string& src) {
-    try {
-        if (n.IsScalar() && n.Tag() != "!") return n.as<double>();
-    } catch (const YAML::Exception&) {
-    }
-    throw InputError(where(src, n) + ": key '" + key + "': expected a number, got '" +
-                     (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+    const std::optional<double> v =
+        text::is_plain_scalar(n) ? text::parse_number(n.Scalar()) : std::nullopt;
+    if (!v) refuse(n, key, src, "a number");
+    return *v;
 }
 
 long as_integer(const YAML::Node& n, const std::string& key, const std::string& src) {
-    const double v = as_number(n, key, src);
-    if (v != std::floor(v) || std::abs(v) > 9e15)
-        throw InputError(where(src, n) + ": key '" + key + "': expected an integer, got '" +
-                         n.Scalar() + "'");
-    return static_cast<long>(v);
+    as_number(n, key, src);
+    const std::optional<text::Integer> v = text::parse_integer(n.Scalar());
+    constexpr std::uint64_t max = std::uint64_t{1} << 53;
+    if (!v || v->magnitude > max) refuse(n, key, src, "an integer");
+    const long m = static_cast<long>(v->magnitude);
+    return v->negative ? -m : m;
 }
 
 bool as_bool(const YAML::Node& n, const std::string& key, const std::string& src) {
-    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false"))
+    if (text::is_plain_scalar(n) && (n.Scalar() == "true" || n.Scalar() == "false"))
         return n.Scalar() == "true";
-    throw InputError(where(src, n) + ": key '" + key + "': expected true or false, got '" +
-                     (n.IsScalar() ? n.Scalar() : std::string("(not a scalar)")) + "'");
+    refuse(n, key, src, "true or false");
 }
 
 std::string as_string(const YAML::Node& n, const std::string& key, const std::string& src) {
     if (n.IsScalar()) return n.Scalar();
-    throw InputError(where(src, n) + ": key '" + key + "': expected a string");
+    refuse(n, key, src, "a string");
 }
 
 using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std::string& key,
@@ -99,9 +109,7 @@ const std::map<std::string, Setter>& setters() {
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          const long v = as_integer(n, k, s);
                                                          if (v < 0)
-                                                             throw InputError(
-                                                                 where(s, n) + ": key '" + k +
-                                                                 "': expected an integer >= 0");
+                                                             refuse(n, k, s, "an integer >= 0");
                                                          o.bootstrap_seed =
                                                              static_cast<std::uint64_t>(v);
                                                      }},
@@ -111,9 +119,9 @@ const std::map<std::string, Setter>& setters() {
                                                              o.kernel.type = parse_kernel_type(
                                                                  as_string(n, k, s));
                                                          } catch (const InputError& e) {
-                                                             throw InputError(where(s, n) +
-                                                                              ": key '" + k +
-                                                                              "': " + e.what());
+                                                             throw text::SourceError(
+                                                                 s, text::line_of(n), k,
+                                                                 "key '" + k + "': " + e.what());
                                                          }
                                                      }},
                                                     {"kernel.width",
@@ -160,12 +168,10 @@ const std::map<std::string, Setter>& setters() {
                                                              o.kind != "accuracy" &&
                                                              o.kind != "sensitivity" &&
                                                              o.kind != "stability")
-                                                             throw InputError(
-                                                                 where(s, n) + ": key '" + k +
-                                                                 "': expected 'damping', "
-                                                                 "'accuracy', 'sensitivity' or "
-                                                                 "'stability', got '" +
-                                                                 o.kind + "'");
+                                                             refuse(n, k, s,
+                                                                    "'damping', 'accuracy', "
+                                                                    "'sensitivity' or "
+                                                                    "'stability'");
                                                      }},
                                                     {"collisions",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
@@ -179,25 +185,44 @@ const std::map<std::string, Setter>& setters() {
     return t;
 }
 
+/// The dotted keys of the block and the maps above them, "analysis."-prefixed: the did-you-mean
+/// candidates for an unknown key.
+const std::vector<std::string>& known_keys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> out;
+        for (const auto& [k, f] : setters()) {
+            for (std::string_view p = text::parent_key(k); !p.empty(); p = text::parent_key(p))
+                out.push_back(text::join_key("analysis", p));
+            out.push_back(text::join_key("analysis", k));
+        }
+        return out;
+    }();
+    return keys;
+}
+
+[[noreturn]] void unknown(const YAML::Node& key_node, const std::string& key,
+                          const std::string& src) {
+    const std::string dotted = text::join_key("analysis", key);
+    throw text::SourceError(src, text::line_of(key_node), dotted,
+                            "key '" + dotted + "': unknown key" +
+                                text::did_you_mean(dotted, known_keys()));
+}
+
 void walk(AnalysisOptions& o, const YAML::Node& node, const std::string& prefix,
           const std::string& src) {
     for (const auto& kv : node) {
-        const std::string name = kv.first.as<std::string>();
-        const std::string key = prefix.empty() ? name : prefix + "." + name;
+        const std::string key = text::join_key(prefix, kv.first.as<std::string>());
         const YAML::Node& v = kv.second;
         if (v.IsMap()) {
-            bool known_prefix = false;
-            for (const auto& [k, f] : setters())
-                if (k.rfind(key + ".", 0) == 0) known_prefix = true;
-            if (!known_prefix)
-                throw InputError(where(src, kv.first) + ": key 'analysis." + key +
-                                 "': unknown key");
+            const bool known_prefix =
+                std::any_of(setters().begin(), setters().end(),
+                            [&](const auto& entry) { return text::is_below(entry.first, key); });
+            if (!known_prefix) unknown(kv.first, key, src);
             walk(o, v, key, src);
             continue;
         }
         const auto it = setters().find(key);
-        if (it == setters().end())
-            throw InputError(where(src, kv.first) + ": key 'analysis." + key + "': unknown key");
+        if (it == setters().end()) unknown(kv.first, key, src);
         it->second(o, v, "analysis." + key, src);
         o.source[key] = where(src, v);
     }
@@ -209,17 +234,12 @@ void check(bool ok, const std::string& what) {
 
 } // namespace
 
-void apply_analysis_block(AnalysisOptions& o, const std::string& text, const std::string& src) {
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(src + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+void apply_analysis_block(AnalysisOptions& o, const std::string& content, const std::string& src) {
+    const YAML::Node root = text::load_yaml(content, src);
     if (!root.IsMap() || !root["analysis"]) return;
     const YAML::Node a = root["analysis"];
     if (a.IsNull()) return;
-    if (!a.IsMap()) throw InputError(where(src, a) + ": key 'analysis': expected a map");
+    if (!a.IsMap()) refuse(a, "analysis", src, "a map");
     walk(o, a, "", src);
 }
 

@@ -1,6 +1,6 @@
 // Scene: the plain, validated description of one run (physics.md §1). Parsing lives in
-// scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in resolve.hpp.
-// All quantities are cgs: cm, g, s.
+// scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in
+// engine/run/setup.hpp. All quantities are cgs: cm, g, s.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Scene files: YAML text -> validated Scene, and the canonical YAML form of a resolved Scene
 // (provenance, run-id hashing). The schema (keys, types, units, defaults, ranges) is one table in
-// scene_yaml.cpp and is documented in README, "Scene file". Every error is a gs::InputError of the
-// form "<file>:<line>: key '<dotted.key>': expected ..., got '...'".
+// scene_schema.cpp, printed into docs/scene-file.md by `study scene-keys --markdown`. Every error
+// is a text::SourceError (engine/text/source_error.hpp) of the form
+// "<file>:<line>: key '<dotted.key>': expected ..., got '...'", carrying file, line and key.
 #pragma once
 
 #include "engine/scene/scene.hpp"
@@ -16,8 +17,9 @@ class Node;
 namespace gs::engine {
 
 /// Parse a scene from YAML text; `source` names the file in error messages and is stored in
-/// Scene::source. Throws gs::InputError on a syntax error, an unknown, duplicate or missing key,
-/// a value of the wrong type or out of range, or a failed cross-key check.
+/// Scene::source. Throws text::SourceError (a gs::InputError) on a syntax error, an unknown,
+/// duplicate or missing key, a value of the wrong type or out of range, or a failed cross-key
+/// check.
 Scene parse_scene(const std::string& yaml_text, const std::string& source);
 
 /// Read and parse a scene file; an unreadable file is a gs::InputError naming the path.

@@ -1,7 +1,7 @@
 // study: the command-line front end. Subcommands: run (one scene, or a sweep: README, "Study
 // runner"), status (a sweep's results folder), bench (time loop speed), collide (one head-on
-// collision in the engine). Exit status: 0 success, 1 run failure, 2 usage or input error (sweeps:
-// 128 + signal when interrupted).
+// collision in the engine), scene-keys (the scene schema's key table). Exit status: 0 success, 1
+// run failure, 2 usage or input error (sweeps: 128 + signal when interrupted).
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -17,6 +17,7 @@
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
+#include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
 #include "study/cli/progress.hpp"
 #include "study/exec/mpi.hpp"
@@ -43,6 +44,7 @@ commands:
   eta [--gamma-n G ...]           restitution and energy loss: paper formula, exact ODE, engine
   bench <scene.yaml> [--steps N]  time the shaken scene's time loop
   collide --r1 R --r2 R ...       one head-on collision in the engine
+  scene-keys [--markdown]         list every scene-file key: type, unit, default, accepted values
   version                         print version and build information
 
 'study <command> --help' describes each command's options.
@@ -290,6 +292,23 @@ int cmd_collide(int argc, char** argv) {
     return kOk;
 }
 
+int cmd_scene_keys(int argc, char** argv) {
+    po::options_description opts("study scene-keys [--markdown]");
+    opts.add_options()("help,h", "show this help")(
+        "markdown", "print a Markdown table (the block of docs/scene-file.md)");
+    const po::variables_map vm = parse(argc, argv, opts, {});
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nEvery scalar key of the scene schema in canonical order, with its type, "
+                     "unit, default,\naccepted values and meaning. The table in "
+                     "docs/scene-file.md is this command's\n--markdown output, between its "
+                     "scene-keys marker lines (a unit test compares them).\n";
+        return kOk;
+    }
+    std::fputs(engine::scene_keys_table(vm.count("markdown") > 0).c_str(), stdout);
+    return kOk;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -306,6 +325,7 @@ int main(int argc, char** argv) {
         if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);
+        if (cmd == "scene-keys") return cmd_scene_keys(argc - 1, argv + 1);
         if (cmd == "version") {
             std::printf("grainshake %s (model %d, git %s, %s, %s)\n", engine::build::version,
                         engine::build::model_version, engine::build::git_revision,

@@ -5,11 +5,14 @@
 #include "engine/scene/scene_yaml.hpp"
 
 #include "engine/core/errors.hpp"
+#include "engine/scene/scene_schema.hpp"
+#include "engine/text/source_error.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -378,6 +381,75 @@ TEST_CASE("scene_yaml: unknown keys are named and the accepted keys listed") {
     // Keys are checked in document order, before missing keys are reported.
     CHECK_THAT(error_of("seed: 1\nmaterial:\n  gamma: 1\n"),
                Contains("bad.yaml:3: unknown key 'material.gamma'"));
+}
+
+TEST_CASE("scene_yaml: an unknown key close to a known one gets a suggestion") {
+    CHECK_THAT(
+        error_of(with(base, "  gamma_n: 1.0e3", "  gama_n: 1.0e3")),
+        Contains("bad.yaml:12: unknown key 'material.gama_n'; accepted keys of 'material'") &&
+            Contains("(did you mean 'material.gamma_n'?)"));
+    CHECK_THAT(error_of(base + "gravty: 981\n"), Contains("(did you mean 'gravity'?)"));
+    // A leaf key at the wrong level: its full path.
+    CHECK_THAT(error_of(base + "y_eff: 1\n"), Contains("(did you mean 'material.y_eff'?)"));
+    CHECK_THAT(error_of(base + "colour: red\n"), !Contains("did you mean"));
+}
+
+TEST_CASE("scene_yaml: errors are SourceErrors carrying file, line and key") {
+    try {
+        parse_scene(with(base, "gamma_n: 1.0e3", "gamma_n: -3"), "bad.yaml");
+        FAIL("no error");
+    } catch (const gs::text::SourceError& e) {
+        CHECK(e.file() == "bad.yaml");
+        CHECK(e.line() == 12);
+        CHECK(e.key() == "material.gamma_n");
+        CHECK(e.message() == "key 'material.gamma_n': expected a number >= 0, got '-3'");
+    }
+    // A cross-key check names the key to change, which the message only mentions beside others.
+    try {
+        parse_scene(with(base, "{min: 0.6, max: 1.4}", "{min: 1.6, max: 1.4}"), "bad.yaml");
+        FAIL("no error");
+    } catch (const gs::text::SourceError& e) {
+        CHECK(e.key() == "grains.radii.min");
+        CHECK(e.line() == 8);
+        CHECK_THAT(e.message(), Contains("grains.radii.max"));
+    }
+}
+
+TEST_CASE("scene_yaml: numbers take one sign at most") {
+    CHECK_THAT(error_of(with(base, "amplitude: 4", "amplitude: +-4")),
+               Contains("bad.yaml:15: key 'drive.amplitude': expected a number >= 0, got '+-4'"));
+    CHECK_THAT(error_of(with(base, "count: 150", "count: +-150")),
+               Contains("key 'grains.count'") && Contains("got '+-150'"));
+    CHECK(parse_scene(with(base, "amplitude: 4", "amplitude: +4"), "ok.yaml").drive.amplitude ==
+          4.0);
+}
+
+TEST_CASE("scene_yaml: the key table lists every scalar key of the schema in order") {
+    const std::vector<std::string> keys = scene_key_list();
+    const std::string md = scene_keys_table(true);
+    std::istringstream lines(md);
+    std::string line;
+    std::getline(lines, line);
+    CHECK(line == "| key | type | unit | default | accepted | meaning |");
+    std::getline(lines, line);
+    std::size_t i = 0;
+    while (std::getline(lines, line)) {
+        REQUIRE(i < keys.size());
+        CHECK_THAT(line, Catch::StartsWith("| `" + keys[i] + "` | "));
+        ++i;
+    }
+    CHECK(i == keys.size());
+    CHECK_THAT(md, Contains("| `material.gamma_n` | number | g/(cm s) | required | >= 0 | "));
+    CHECK_THAT(md, Contains("| `integrator.dt` | number or `auto` | s | required | (0, 0.01] or "
+                            "`auto` | "));
+    CHECK_THAT(md, Contains("| `container.wall_radii.min` | number | cm | 0.6; required if "
+                            "`container.wall_radii` is given | > 0 | "));
+    CHECK_THAT(md, Contains("| `material.clamp` | enum |  | `zero` | `zero`, `none` | "));
+    // The plain form: the same rows, aligned, without Markdown.
+    const std::string plain = scene_keys_table(false);
+    CHECK(plain.find('`') == std::string::npos);
+    CHECK(plain.find('|') == std::string::npos);
+    CHECK(std::count(plain.begin(), plain.end(), '\n') == static_cast<long>(keys.size()) + 1);
 }
 
 TEST_CASE("scene_yaml: duplicate keys") {

@@ -8,6 +8,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/source_error.hpp"
 #include "study/sweep/hash.hpp"
 
 #include <catch2/catch.hpp>
@@ -351,6 +352,41 @@ TEST_CASE("study: bad sweep files name the file, line, key and what was expected
                Contains(f + ":3: key 'seed': expected a non-negative integer, got '-1'"));
     CHECK_THAT(parse_error(""), Contains(f + ":1: expected a map of sweep keys"));
     CHECK_THAT(parse_error("- 1\n"), Contains(f + ":1: expected a map of sweep keys"));
+}
+
+TEST_CASE("study: sweep numbers are lexed as the scene's: one sign at most", "[study]") {
+    // "+-1" was once taken for -1 by the sweep reader and refused by the scene reader.
+    CHECK_THAT(error_of("vary:\n  material.gamma_n: {linspace: [+-1, 10, 3]}\n"),
+               Contains("axis 'material.gamma_n' linspace first: expected a number, got '+-1'"));
+    CHECK_THAT(error_of("vary:\n  material.gamma_n: {linspace: [1, 10, +-3]}\n"),
+               Contains("linspace count: expected an integer in [1, 1000000], got '+-3'"));
+    CHECK_THAT(error_of("replicas: +-2\n"), Contains("key 'replicas'") && Contains("got '+-2'"));
+    CHECK_THAT(error_of("vary:\n  material.gamma_n: [+-1]\n"),
+               Contains("axis 'material.gamma_n' value '+-1': ") &&
+                   Contains("key 'material.gamma_n': expected a number >= 0, got '+-1'"));
+    const auto runs = runs_of("vary:\n  material.gamma_n: {linspace: [+10, +30, 3]}\n");
+    REQUIRE(runs.size() == 3);
+    CHECK(param(runs[0], "material.gamma_n") == "10");
+    CHECK(param(runs[2], "material.gamma_n") == "30");
+}
+
+TEST_CASE("study: a scene error is attributed by its key, not by its message", "[study]") {
+    const std::string f = data + "mem.yaml";
+    try {
+        runs_of("set:\n  material.mu: 0.2\nvary:\n  material.gamma_n: [100, -3]\n");
+        FAIL("no error");
+    } catch (const gs::text::SourceError& e) {
+        CHECK(e.file() == f);
+        CHECK(e.line() == 7);
+        CHECK(e.key() == "material.gamma_n");
+        CHECK_THAT(e.message(), Catch::StartsWith("axis 'material.gamma_n' value '-3': " + data +
+                                                  "tiny_scene.yaml:21: key 'material.gamma_n'"));
+    }
+    // grains.radii.max below the scene's min: the error is about grains.radii.min (and mentions
+    // grains.radii.max in its expectation), so it names the run rather than the axis's value.
+    CHECK_THAT(error_of("vary:\n  grains.radii.max: [0.1]\n"),
+               Contains(f + ":5: the run grains.radii.max=0.1: ") &&
+                   Contains("key 'grains.radii.min': expected a number <= grains.radii.max"));
 }
 
 TEST_CASE("study: `set` fixes values for every run, values display in short form", "[study]") {
