@@ -86,6 +86,9 @@ if(MPI_C_FOUND)
   target_link_libraries(gs_study PUBLIC MPI::MPI_C)
   # Only study/exec/mpi.cpp looks at it (tests/study links the no-MPI variant of that file).
   target_compile_definitions(gs_study PRIVATE GS_HAVE_MPI=1)
+  # The MPI executor's protocol, master and worker (study/exec/mpi/): built only with MPI.
+  file(GLOB GS_STUDY_MPI_SOURCES CONFIGURE_DEPENDS study/exec/mpi/*.cpp)
+  target_sources(gs_study PRIVATE ${GS_STUDY_MPI_SOURCES})
 endif()
 
 add_executable(study study/cli/main.cpp)

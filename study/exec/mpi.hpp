@@ -5,22 +5,10 @@
 // a worker silent for --mpi-timeout seconds as dead, records its run as lost and goes on.
 #pragma once
 
+#include "study/exec/launcher.hpp" // the launcher environment run_mpi is chosen by
 #include "study/exec/session.hpp"
 
 namespace gs::study {
-
-/// World size and rank announced by an MPI launcher (OMPI_COMM_WORLD_SIZE/_RANK, PMI_SIZE/_RANK);
-/// 1 and 0 when the process was not started by one.
-int launcher_size();
-int launcher_rank();
-
-/// True when the launcher is OpenMPI's (OMPI_COMM_WORLD_SIZE is set).
-bool launcher_is_openmpi();
-
-/// True when OpenMPI's mpirun keeps the job going after a rank dies: started with
-/// --enable-recovery (or --mca orte_enable_recovery 1), which it passes to the ranks as
-/// OMPI_MCA_orte_enable_recovery (1, true, yes, on or enabled; any case).
-bool launcher_recovery();
 
 /// True when built with MPI support (GS_HAVE_MPI).
 bool have_mpi();

@@ -1,8 +1,8 @@
-// MPI launcher detection (study/exec/mpi.hpp): world size and rank from OpenMPI's and PMI's
+// MPI launcher detection (study/exec/launcher.hpp): world size and rank from OpenMPI's and PMI's
 // variables, and whether OpenMPI's mpirun runs with --enable-recovery. `study run` uses these to
 // take the MPI executor, and a build without MPI to refuse (tests/study/nompi.sh runs that).
 
-#include "study/exec/mpi.hpp"
+#include "study/exec/launcher.hpp"
 
 #include <catch2/catch.hpp>
 
