@@ -1,8 +1,7 @@
 // Scene files: YAML text -> validated Scene, and the canonical YAML form of a resolved Scene
-// (provenance, run-id hashing). The schema (keys, types, units, defaults, ranges) is one table in
-// scene_schema.cpp, printed into docs/scene-file.md by `study scene-keys --markdown`. Every error
-// is a text::SourceError (engine/text/source_error.hpp) of the form
-// "<file>:<line>: key '<dotted.key>': expected ..., got '...'", carrying file, line and key.
+// (provenance, run-id hashing). The schema is one table in scene_schema.cpp (docs/scene-file.md).
+// Every error is a text::SourceError (engine/text/source_error.hpp) carrying file, line and key:
+// "<file>:<line>: key '<dotted.key>': expected ..., got '...'".
 #pragma once
 
 #include "engine/scene/scene.hpp"

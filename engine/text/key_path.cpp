@@ -1,4 +1,5 @@
-// Dotted key paths and did-you-mean (key_path.hpp).
+// Dotted key paths and did-you-mean (key_path.hpp): Levenshtein distance over the candidates,
+// with a leaf key given without its map matching at distance 0.
 #include "engine/text/key_path.hpp"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// Number lexing and formatting (number.hpp).
+// Number lexing and formatting (number.hpp): a hand-written grammar check before from_chars, so
+// that what counts as a number does not depend on the C library or the locale.
 #include "engine/text/number.hpp"
 
 #include <algorithm>

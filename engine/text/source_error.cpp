@@ -1,4 +1,5 @@
-// Structured input errors (source_error.hpp).
+// Structured input errors (source_error.hpp): the location prefix of what(), and the
+// "key '<key>': expected ..., got ..." message shared by the readers.
 #include "engine/text/source_error.hpp"
 
 #include <utility>

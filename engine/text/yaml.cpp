@@ -1,4 +1,5 @@
-// YAML loading, node lines and descriptions, dotted-path edits (yaml.hpp).
+// YAML loading, node lines and descriptions, dotted-path edits (yaml.hpp), on top of yaml-cpp;
+// its parser exceptions become SourceErrors.
 #include "engine/text/yaml.hpp"
 
 #include "engine/text/source_error.hpp"

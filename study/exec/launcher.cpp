@@ -1,4 +1,5 @@
-// The MPI launcher's environment (launcher.hpp).
+// The MPI launcher's environment (launcher.hpp): OpenMPI's variables first, then the PMI ones
+// (PMI_SIZE, PMI_RANK) other launchers set.
 #include "study/exec/launcher.hpp"
 
 #include <cctype>

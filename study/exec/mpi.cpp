@@ -1,8 +1,7 @@
-// MPI executor (mpi.hpp): every rank expands the sweep itself, then rank 0 takes the master's role
-// and the others the worker's (mpi/roles.hpp; the wire protocol is mpi/protocol.hpp). The only
-// source that GS_HAVE_MPI changes: a build without MPI (and tests/study's study_nompi, which links
-// this file compiled without it) refuses to run under a launcher. study/exec/mpi/ is built only
-// with MPI.
+// MPI executor (mpi.hpp): every rank expands the sweep, then rank 0 is the master and the others
+// workers (mpi/roles.hpp, mpi/protocol.hpp; built only with MPI). The only source GS_HAVE_MPI
+// changes: without it (a build without MPI, tests/study's study_nompi) it refuses to run under a
+// launcher.
 #include "study/exec/mpi.hpp"
 
 #include <cstdio>

@@ -1,8 +1,7 @@
 // Distributed executor (README, "Study runner", "Executors"): under mpirun, rank 0 hands out runs
-// one at a time to ranks 1..N-1 as they finish (dynamic balance) and writes index.csv and the
-// summary; every worker forks one child per run (a crashing run loses only itself) into the shared
-// folder. Under `mpirun --enable-recovery` a worker rank that dies loses only its run: rank 0 takes
-// a worker silent for --mpi-timeout seconds as dead, records its run as lost and goes on.
+// one at a time to ranks 1..N-1 and writes index.csv and the summary; every worker forks one child
+// per run into the shared folder. Under `mpirun --enable-recovery` a worker rank that dies (silent
+// for --mpi-timeout seconds) loses only its run.
 #pragma once
 
 #include "study/exec/launcher.hpp" // the launcher environment run_mpi is chosen by

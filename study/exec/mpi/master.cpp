@@ -1,8 +1,7 @@
-// MPI rank 0 (roles.hpp, run_master): the start-up exchange (every worker's expansion must match
-// its own), then dispatch: runs go one at a time to idle workers (dynamic balance), and a worker
-// silent for --mpi-timeout seconds is taken as dead, its run recorded as lost. Rank 0 only
-// dispatches (it polls with MPI_Iprobe and sleeps, so it costs no core). After a death no rank
-// calls MPI_Finalize, which may then never return.
+// MPI rank 0 (roles.hpp, run_master): the start-up check that every worker expanded the same runs,
+// then dispatch, one run at a time to idle workers; a worker silent for --mpi-timeout s is dead.
+// Rank 0 polls with MPI_Iprobe and sleeps, so it costs no core. After a death no rank calls
+// MPI_Finalize, which may then never return.
 #include "study/exec/mpi/protocol.hpp"
 #include "study/exec/mpi/roles.hpp"
 

@@ -1,4 +1,5 @@
-// The MPI executor's wire protocol (protocol.hpp).
+// The MPI executor's wire protocol (protocol.hpp): polling receives, non-blocking sends and
+// heartbeats, and the exits (MPI_Finalize under an alarm, or _exit after a death).
 #include "study/exec/mpi/protocol.hpp"
 
 #include <signal.h>

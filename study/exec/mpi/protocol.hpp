@@ -1,10 +1,7 @@
 // The MPI executor's wire protocol (study/exec/mpi.cpp): message tags, non-blocking sends, the
 // worker's heartbeat, the encoding of results and the two ways a rank ends. Messages are short
 // strings sent with MPI_Isend: a blocking send to a rank that died can hang for ever over TCP, so
-// no rank ever waits on a send to a peer that may be dead.
-// Start-up: each worker sends kHello (its expansion's digest, or its input error); rank 0 answers
-// kGo or kQuit. Then workers send kReady, kStarted, kProgress and kResult for each run they are
-// given, a kBeat heartbeat about every second, and kBye after kStop. Built only with MPI.
+// no rank ever waits on a send to a peer that may be dead. Built only with MPI.
 #pragma once
 
 // C API only: the deprecated C++ bindings would need libmpi_cxx.
@@ -23,6 +20,9 @@
 
 namespace gs::study::mpi {
 
+/// Start-up: each worker sends kHello (its expansion's digest, or its input error); rank 0 answers
+/// kGo or kQuit. Then workers send kReady, kStarted, kProgress and kResult for each run they are
+/// given (kRun), a kBeat heartbeat about every second, and kBye after kStop.
 enum Tag : int {
     kHello = 1,
     kGo,
