@@ -18,6 +18,7 @@
 #include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "study/cli/gsa_command.hpp"
 #include "study/cli/progress.hpp"
 #include "study/exec/mpi.hpp"
 #include "study/exec/runner.hpp"
@@ -40,6 +41,8 @@ commands:
   status [DIR]                    summarise a sweep's results folder (default: results)
   analyze [DIR]                   profiles, transitions, eta, figures, report.md into DIR/analysis
                                   (default DIR: results/damping)
+  gsa --design D.csv --responses R.csv
+                                  global sensitivity indices (Morris, Sobol, rank) from CSV files
   eta [--gamma-n G ...]           restitution and energy loss: paper formula, exact ODE, engine
   bench <scene.yaml> [--steps N]  time the shaken scene's time loop
   collide --r1 R --r2 R ...       one head-on collision in the engine
@@ -303,6 +306,7 @@ int main(int argc, char** argv) {
         if (cmd == "run") return cmd_run(argc - 1, argv + 1);
         if (cmd == "status") return cmd_status(argc - 1, argv + 1);
         if (cmd == "analyze") return analysis::analyze_command(argc - 1, argv + 1);
+        if (cmd == "gsa") return study::gsa_command(argc - 1, argv + 1);
         if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);

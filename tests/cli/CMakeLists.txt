@@ -46,3 +46,9 @@ gs_cli_test(run_escape EXPECT_EXIT 1 MATCH "left the box"
 add_test(NAME cli.unstable_leaves_no_result
          COMMAND ${CMAKE_COMMAND} -DDIR=${SCRATCH}/unstable -P ${CMAKE_CURRENT_SOURCE_DIR}/no_result.cmake)
 set_tests_properties(cli.unstable_leaves_no_result PROPERTIES DEPENDS cli.run_unstable LABELS cli)
+# Global sensitivity from CSV files: a rank design crossed with a gamma_n grid.
+gs_cli_test(gsa_rank EXPECT_EXIT 0 MATCH "rank, 2 factors, 1 responses, 2 grid points"
+            COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|material.mu,material.gamma_s|-o|${SCRATCH}/gsa)
+gs_cli_test(gsa_missing_args EXPECT_EXIT 2 MATCH "needs --design and --responses" COMMAND ${STUDY}|gsa)
+gs_cli_test(gsa_bad_factor EXPECT_EXIT 2 MATCH "rank_design.csv.*'nope' is not a column"
+            COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|nope)
