@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -21,6 +22,7 @@
 #include "engine/scene/scene_yaml.hpp"
 #include "study/cli/gsa_command.hpp"
 #include "study/cli/progress.hpp"
+#include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
 #include "study/exec/runner.hpp"
 #include "study/sweep/sweep.hpp"
@@ -39,6 +41,7 @@ commands:
   run <scene.yaml> [--out DIR]    run one scene, write DIR/run.h5
   run <sweep.yaml> [options]      run a sweep: DIR/runs/<id>/run.h5, cached and resumable
                                   (--jobs N, --shard K/N, --retry-failed, --dry-run)
+  design <sweep.yaml> [--csv F]   list a sweep's design rows (id, seed, replica, block, values)
   status [DIR]                    summarise a sweep's results folder (default: results)
   analyze [DIR]                   profiles, transitions, eta, figures, report.md into DIR/analysis
                                   (default DIR: results/damping)
@@ -160,6 +163,44 @@ int cmd_run(int argc, char** argv) {
                      scene.source.c_str(), e.what(), engine::failed_path(out).c_str());
         return kRunFailed;
     }
+    return kOk;
+}
+
+int cmd_design(int argc, char** argv) {
+    po::options_description opts("study design <sweep.yaml> [--csv FILE]");
+    opts.add_options()("help,h", "show this help")(
+        "sweep", po::value<std::string>(), "sweep file (YAML); looked up under studies/ too")(
+        "csv", po::value<std::string>(), "write the design to FILE instead of standard output");
+    po::positional_options_description pos;
+    pos.add("sweep", 1);
+    const auto vm = parse(argc, argv, opts, pos);
+    if (vm.count("help")) {
+        std::cout << opts
+                  << "\nThe expanded design of a sweep, without running anything: one row per "
+                     "design row with\nthe columns id,seed,replica,block, then every varied key "
+                     "(\"variant\" with variants,\nthe grid axes, the sampled factors). block: A, "
+                     "B, AB<i>, BA<i> for saltelli samples,\nT<t>S<s> for morris trajectory t "
+                     "step s, empty otherwise. A scene that several sample\npoints share is one "
+                     "run: its id appears in each of their rows.\n";
+        return kOk;
+    }
+    if (!vm.count("sweep")) throw InputError("study design: no sweep file given (see --help)");
+    const std::string path = find_input(vm["sweep"].as<std::string>());
+    if (!study::is_sweep_file(path))
+        throw InputError(path + ": not a sweep file (a sweep has a top-level 'scene' key)");
+    const study::Sweep sw = study::load_sweep(path);
+    const study::Expansion e = study::expand_design(sw);
+    const std::string text = study::design_csv(sw, e);
+    if (!vm.count("csv")) {
+        std::cout << text;
+        return kOk;
+    }
+    const std::string out = vm["csv"].as<std::string>();
+    std::ofstream f(out, std::ios::binary);
+    if (!(f << text) || !f.flush()) throw InputError(out + ": cannot write the design");
+    std::printf("%s: %zu design rows (%zu points x %d replicas), %zu distinct runs -> %s\n",
+                sw.name.c_str(), e.rows.size(), sw.points(), sw.replicas, e.runs.size(),
+                out.c_str());
     return kOk;
 }
 
@@ -329,6 +370,7 @@ int main(int argc, char** argv) {
         if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);
+        if (cmd == "design") return cmd_design(argc - 1, argv + 1);
         if (cmd == "scene-keys") return cmd_scene_keys(argc - 1, argv + 1);
         if (cmd == "version") {
             std::printf("grainshake %s (model %d, git %s, %s, %s)\n", engine::build::version,

@@ -21,6 +21,17 @@
 namespace gs::study::design {
 namespace {
 
+/// v rounded to 12 significant digits, so that the last bits of exp(), the quantile function
+/// and the arithmetic of the unit cube never reach a run's scene (and so its id).
+double round12(double v) {
+    if (!std::isfinite(v) || v == 0) return v;
+    char buf[40];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, 11);
+    double out = v;
+    std::from_chars(buf, r.ptr, out);
+    return out;
+}
+
 std::string number_text(double v) {
     char buf[64];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -149,15 +160,15 @@ Value map_unit(const Distribution& d, double u) {
     u = std::clamp(u, 0.0, 1.0);
     return std::visit(
         Overload{[&](const Uniform& x) {
-                     const double v = u >= 1.0 ? x.hi : x.lo + (x.hi - x.lo) * u;
+                     const double v = u >= 1.0 ? x.hi : round12(x.lo + (x.hi - x.lo) * u);
                      return Value{number_text(v), v};
                  },
                  [&](const LogUniform& x) {
                      const double v =
-                         u >= 1.0 ? x.hi
-                         : u <= 0.0
-                             ? x.lo
-                             : std::exp(std::log(x.lo) + (std::log(x.hi) - std::log(x.lo)) * u);
+                         u >= 1.0   ? x.hi
+                         : u <= 0.0 ? x.lo
+                                    : round12(std::exp(std::log(x.lo) +
+                                                       (std::log(x.hi) - std::log(x.lo)) * u));
                      return Value{number_text(v), v};
                  },
                  [&](const Normal& x) {
@@ -171,7 +182,7 @@ Value map_unit(const Distribution& d, double u) {
                      else {
                          constexpr double tiny = std::numeric_limits<double>::min();
                          p = std::clamp(p, tiny, 1.0 - std::numeric_limits<double>::epsilon());
-                         v = x.mean + x.sd * gsl_cdf_ugaussian_Pinv(p);
+                         v = round12(x.mean + x.sd * gsl_cdf_ugaussian_Pinv(p));
                          if (x.min) v = std::max(v, *x.min);
                          if (x.max) v = std::min(v, *x.max);
                      }

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "engine/core/errors.hpp"
+#include "study/exec/design_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,7 +44,9 @@ double epoch_now() {
 Prepared prepare(const RunRequest& req) {
     Prepared p;
     p.sweep = load_sweep(req.input);
-    p.runs = expand(p.sweep);
+    Expansion e = expand_design(p.sweep);
+    p.runs = std::move(e.runs);
+    p.design = std::move(e.rows);
     for (std::size_t i = 0; i < p.runs.size(); ++i)
         if (static_cast<int>(i % static_cast<std::size_t>(req.shard_n)) == req.shard_k)
             p.scope.push_back(i);
@@ -123,6 +126,13 @@ Session::Session(Prepared& p, const RunRequest& req, std::string executor, int w
 
 std::vector<std::size_t> Session::begin() {
     p_.dir.adopt(p_.sweep, p_.where);
+    // A sampled design or variants: the design table beside index.csv, for the analysis and
+    // `study gsa` (the same text as `study design --csv`).
+    if (p_.sweep.sample || !p_.sweep.variants.empty()) {
+        Expansion e{p_.runs, p_.design};
+        write_file_atomic((std::filesystem::path(p_.dir.root()) / "design.csv").string(),
+                          design_csv(p_.sweep, e));
+    }
     const int removed = p_.dir.remove_stale(p_.runs);
     const std::size_t n = p_.runs.size();
     records_.resize(n);

@@ -37,6 +37,7 @@ int available_cores();
 struct Prepared {
     Sweep sweep;
     std::vector<RunSpec> runs;      // the whole expansion
+    std::vector<DesignRow> design;  // its design rows (runs that sample points share: once)
     std::vector<std::size_t> scope; // indices of this shard's runs
     ResultsDir dir{""};
     std::string where; // names the output setting in messages ("--out", "sweep.yaml:5: key ...")

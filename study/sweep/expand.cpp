@@ -20,17 +20,27 @@ namespace gs::study {
 
 std::vector<std::string> Sweep::keys() const {
     std::vector<std::string> out;
+    if (!variants.empty()) out.emplace_back("variant");
     for (const AxisGroup& g : groups)
         for (const Axis& a : g.axes)
             out.push_back(a.key);
+    if (sample)
+        for (const design::Factor& f : sample->design.factors)
+            out.push_back(f.key);
     return out;
 }
 
+std::size_t Sweep::sample_points() const {
+    if (!sample) return 1;
+    return static_cast<std::size_t>(sample->design.count) *
+           static_cast<std::size_t>(design::group_size(sample->design));
+}
+
 std::size_t Sweep::points() const {
-    std::size_t n = 1;
+    std::size_t n = variants.empty() ? 1 : variants.size();
     for (const AxisGroup& g : groups)
         n *= g.size();
-    return n;
+    return n * sample_points();
 }
 
 std::string RunSpec::display(const std::string& canonical_value) {
@@ -56,22 +66,44 @@ std::string run_id(const std::string& canonical_scene, int model_version) {
                              "\n" + canonical_scene));
 }
 
-std::vector<RunSpec> expand(const Sweep& sw) {
-    std::vector<RunSpec> runs;
+Expansion expand_design(const Sweep& sw) {
+    Expansion out;
+    std::vector<RunSpec>& runs = out.runs;
     const std::vector<std::string> keys = sw.keys();
-    const std::size_t points = sw.points();
+    const std::size_t nvar = sw.variants.empty() ? 1 : sw.variants.size();
+    const std::size_t nsample = sw.sample_points();
+    std::size_t grid_points = 1;
+    for (const AxisGroup& g : sw.groups)
+        grid_points *= g.size();
+    const std::size_t points = nvar * grid_points * nsample;
     runs.reserve(points * static_cast<std::size_t>(sw.replicas));
-    std::map<std::string, std::size_t> ids;
-    std::vector<std::vector<const AxisValue*>> raw;   // per point: the values as written
+    out.rows.reserve(points * static_cast<std::size_t>(sw.replicas));
+    // The sample's points and their values (the same at every grid point and variant).
+    std::vector<design::Point> spts;
+    std::vector<std::vector<design::Value>> svals;
+    if (sw.sample) {
+        spts = design::generate(sw.sample->design, sw.seed);
+        for (const design::Point& p : spts) {
+            svals.emplace_back();
+            for (std::size_t j = 0; j < p.u.size(); ++j)
+                svals.back().push_back(design::map_unit(sw.sample->design.factors[j].dist, p.u[j]));
+        }
+    }
+    std::map<std::string, std::size_t> ids;           // run id -> index in runs
+    std::map<std::string, std::size_t> point_of_id;   // run id -> parameter point (grid/variant)
+    std::vector<std::vector<const AxisValue*>> raw;   // per grid point: the values as written
     std::vector<std::size_t> at(sw.groups.size(), 0); // odometer, last group fastest
     for (std::size_t p = 0; p < points; ++p) {
-        std::size_t rest = p;
+        const std::size_t s_at = p % nsample;
+        const std::size_t grid = (p / nsample) % grid_points;
+        const std::size_t var = p / nsample / grid_points;
+        std::size_t rest = grid;
         for (std::size_t g = sw.groups.size(); g-- > 0;) {
             at[g] = rest % sw.groups[g].size();
             rest /= sw.groups[g].size();
         }
         // The scene of this point: the base text loaded afresh (so errors keep their lines), with
-        // each axis's value set.
+        // the `set` values, the variant's, each axis's and each sampled factor's value set.
         YAML::Node root = text::load_yaml(sw.scene_text, sw.scene_file);
         root["seed"] = "0";
         std::vector<std::pair<const Axis*, const AxisValue*>> fixed, set;
@@ -79,21 +111,45 @@ std::vector<RunSpec> expand(const Sweep& sw) {
             text::set_at_path(root, a.key, a.values.front().text, a.values.front().quoted);
             fixed.emplace_back(&a, &a.values.front());
         }
+        const Variant* variant = sw.variants.empty() ? nullptr : &sw.variants[var];
+        if (variant)
+            for (const Axis& a : variant->set)
+                text::set_at_path(root, a.key, a.values.front().text, a.values.front().quoted);
         for (std::size_t g = 0; g < sw.groups.size(); ++g)
             for (const Axis& a : sw.groups[g].axes) {
                 const AxisValue& v = a.values[at[g]];
                 text::set_at_path(root, a.key, v.text, v.quoted);
                 set.emplace_back(&a, &a.values[at[g]]);
             }
-        raw.emplace_back();
-        for (const auto& [axis, value] : set)
-            raw.back().push_back(value);
+        if (sw.sample)
+            for (std::size_t j = 0; j < svals[s_at].size(); ++j)
+                text::set_at_path(root, sw.sample->design.factors[j].key, svals[s_at][j].text,
+                                  false);
+        if (s_at == 0 && var == 0) {
+            raw.emplace_back();
+            for (const auto& [axis, value] : set)
+                raw.back().push_back(value);
+        }
         engine::Scene scene;
         try {
             scene = engine::scene_from_node(root, sw.scene_file);
         } catch (const text::SourceError& e) {
-            // The axis or `set` value that put the refused key there, if one did.
+            // The axis, variant, factor or `set` value that put the refused key there, if one did.
             const std::string msg = e.what();
+            if (sw.sample)
+                for (std::size_t j = 0; j < svals[s_at].size(); ++j)
+                    if (e.key() == sw.sample->design.factors[j].key)
+                        throw text::SourceError(sw.file, sw.sample->factor_lines[j], e.key(),
+                                                "sample factor '" + e.key() + "' value '" +
+                                                    svals[s_at][j].text + "' (sample point " +
+                                                    std::to_string(s_at) + "): " + msg);
+            if (variant)
+                for (const Axis& a : variant->set)
+                    if (e.key() == a.key)
+                        throw text::SourceError(sw.file, a.line, a.key,
+                                                "variant '" + variant->name + "' set '" + a.key +
+                                                    "' value '" + a.values.front().text +
+                                                    "': " + msg);
             for (const auto& [axis, value] : fixed)
                 if (e.key() == axis->key)
                     throw text::SourceError(sw.file, axis->line, axis->key,
@@ -104,21 +160,35 @@ std::vector<RunSpec> expand(const Sweep& sw) {
                     throw text::SourceError(sw.file, axis->line, axis->key,
                                             "axis '" + axis->key + "' value '" + value->text +
                                                 "': " + msg);
-            if (set.empty() && fixed.empty()) throw;
-            if (set.empty())
-                throw InputError(sw.file + ":" + std::to_string(fixed.front().first->line) +
-                                 ": the values in 'set': " + msg);
+            if (set.empty() && fixed.empty() && !variant && !sw.sample) throw;
             std::string point;
+            if (variant) point = "variant '" + variant->name + "'";
             for (const auto& [axis, value] : set)
                 point += (point.empty() ? "" : ", ") + axis->key + "=" + value->text;
-            throw InputError(sw.file + ":" + std::to_string(set.front().first->line) +
-                             ": the run " + point + ": " + msg);
+            if (sw.sample) {
+                for (std::size_t j = 0; j < svals[s_at].size(); ++j)
+                    point += (point.empty() ? "" : ", ") + sw.sample->design.factors[j].key + "=" +
+                             svals[s_at][j].text;
+                point += " (sample point " + std::to_string(s_at) + ")";
+            }
+            if (point.empty())
+                throw InputError(sw.file + ":" + std::to_string(fixed.front().first->line) +
+                                 ": the values in 'set': " + msg);
+            const int line = !set.empty() ? set.front().first->line
+                             : variant    ? variant->line
+                             : sw.sample  ? sw.sample->line
+                                          : fixed.front().first->line;
+            throw InputError(sw.file + ":" + std::to_string(line) + ": the run " + point + ": " +
+                             msg);
         }
         scene.seed = 0;
         const std::string canonical0 = engine::to_canonical_yaml(scene);
         std::vector<std::pair<std::string, std::string>> params;
         for (const std::string& k : keys)
-            params.emplace_back(k, engine::canonical_value_of(scene, k));
+            params.emplace_back(k, k == "variant" && variant
+                                       ? variant->name
+                                       : engine::canonical_value_of(scene, k));
+        const std::size_t param_point = var * grid_points + grid;
         for (int r = 0; r < sw.replicas; ++r) {
             RunSpec run;
             run.index = runs.size();
@@ -129,24 +199,47 @@ std::vector<RunSpec> expand(const Sweep& sw) {
             run.scene.seed = run.seed;
             run.canonical = engine::to_canonical_yaml(run.scene);
             run.id = run_id(run.canonical, engine::build::model_version);
+            DesignRow row;
+            row.block = sw.sample ? spts[s_at].block : "";
+            row.point = p;
             if (const auto [it, fresh] = ids.emplace(run.id, run.index); !fresh) {
-                // Same resolved scene twice: name the axis whose written values differ.
+                const std::size_t other = point_of_id[run.id];
+                if (sw.sample && other == param_point) {
+                    // Sample points of one grid point and variant that share a scene: one run.
+                    row.run = it->second;
+                    out.rows.push_back(row);
+                    continue;
+                }
+                // Same resolved scene at two grid points or variants: name what differs.
+                if (variant && other / grid_points != var)
+                    throw InputError(sw.file + ":" + std::to_string(variant->line) +
+                                     ": variants '" + sw.variants[other / grid_points].name +
+                                     "' and '" + variant->name +
+                                     "' give the same run (equal resolved scenes, id " + run.id +
+                                     "); remove one of them");
                 if (set.empty())
                     throw InputError(sw.file + ": two runs have the same id " + run.id);
-                const std::size_t q = it->second / static_cast<std::size_t>(sw.replicas);
+                const std::size_t q = other % grid_points;
                 std::size_t k = 0;
-                while (k + 1 < set.size() && raw[q][k]->text == raw[p][k]->text)
+                while (k + 1 < set.size() && raw[q][k]->text == raw[grid][k]->text)
                     ++k;
                 throw InputError(sw.file + ":" + std::to_string(set[k].first->line) + ": axis '" +
                                  set[k].first->key + "': the values '" + raw[q][k]->text +
-                                 "' and '" + raw[p][k]->text +
+                                 "' and '" + raw[grid][k]->text +
                                  "' give the same run (equal resolved scenes, id " + run.id +
                                  "); remove one of them");
             }
+            point_of_id[run.id] = param_point;
+            row.run = run.index;
+            out.rows.push_back(row);
             runs.push_back(std::move(run));
         }
     }
-    return runs;
+    return out;
+}
+
+std::vector<RunSpec> expand(const Sweep& sw) {
+    return expand_design(sw).runs;
 }
 
 } // namespace gs::study

@@ -35,9 +35,16 @@ using text::describe;
 using text::format_display;
 using text::line_of;
 
-constexpr const char* kTopKeys = "name, scene, seed, replicas, output, set, vary, zip, analysis";
-const std::string kTopKeyList[] = {"name", "scene", "seed", "replicas", "output",
-                                   "set",  "vary",  "zip",  "analysis"};
+constexpr const char* kTopKeys =
+    "name, scene, seed, replicas, output, set, vary, zip, variants, sample, analysis";
+const std::string kTopKeyList[] = {"name", "scene", "seed",     "replicas", "output",  "set",
+                                   "vary", "zip",   "variants", "sample",   "analysis"};
+constexpr const char* kSampleKeys = "method, count, levels, second_order, shift_seed, factors";
+const std::string kSampleKeyList[] = {"method",       "count",      "levels",
+                                      "second_order", "shift_seed", "factors"};
+constexpr const char* kDistForms =
+    "{uniform: [lo, hi]}, {loguniform: [lo, hi]}, {normal: {mean: m, sd: s, min: a, max: b}} "
+    "(min and max optional), {integer: [lo, hi]} or {choice: [value, ...]}";
 constexpr const char* kAxisForms =
     "values: [v, ...], linspace: [first, last, count] or logspace: [first, last, count]";
 
@@ -254,10 +261,328 @@ class SweepReader {
                 sw.groups.push_back(std::move(g));
             }
         }
+        if (top.contains("variants"))
+            read_variants(sw, top["variants"], key_line["variants"], axis_lines);
+        if (top.contains("sample")) read_sample(sw, top["sample"], key_line["sample"], axis_lines);
         return sw;
     }
 
   private:
+    void read_variants(Sweep& sw, const YAML::Node& v, int key_line,
+                       const std::map<std::string, int>& axis_lines) const {
+        const int line = line_of(v, key_line);
+        sw.variants_line = line;
+        if (!v.IsSequence() || v.size() == 0)
+            fail(line,
+                 "key 'variants': expected a sequence of {name: <name>, set: {<scene key>: "
+                 "<value>, ...}}, got " +
+                     describe(v),
+                 "variants");
+        std::map<std::string, int> names;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const YAML::Node& n = v[i];
+            const int vline = line_of(n, line);
+            const std::string where = "variant " + std::to_string(i + 1);
+            if (!n.IsMap())
+                fail(vline,
+                     where + ": expected a map {name: <name>, set: {...}}, got " + describe(n),
+                     "variants");
+            Variant var;
+            var.line = vline;
+            for (const auto& kv : n) {
+                const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+                if (k != "name" && k != "set")
+                    fail(line_of(kv.first, vline),
+                         where + ": unknown key '" + k + "'; accepted keys: name, set", "variants");
+            }
+            const YAML::Node name = n["name"];
+            if (!name.IsDefined() || !name.IsScalar() || name.Scalar().empty() ||
+                name.Scalar().find_first_of(",\"\n") != std::string::npos)
+                fail(vline,
+                     where +
+                         ": key 'name': expected a name (text without commas or quotes), "
+                         "got " +
+                         (name.IsDefined() ? describe(name) : std::string("nothing")),
+                     "variants");
+            var.name = name.Scalar();
+            if (const auto it = names.find(var.name); it != names.end())
+                fail(vline,
+                     where + ": name '" + var.name + "' given twice (first on line " +
+                         std::to_string(it->second) + ")",
+                     "variants");
+            names[var.name] = vline;
+            const YAML::Node set = n["set"];
+            if (set.IsDefined() && !set.IsNull()) {
+                if (!set.IsMap())
+                    fail(line_of(set, vline),
+                         where + " '" + var.name +
+                             "': key 'set': expected a map of dotted scene keys to values, got " +
+                             describe(set),
+                         "variants");
+                for (const auto& kv : set) {
+                    Axis a;
+                    a.line = line_of(kv.first, vline);
+                    if (!kv.first.IsScalar())
+                        fail(a.line, "expected a dotted scene key, got " + describe(kv.first));
+                    a.key = kv.first.Scalar();
+                    check_key(a.key, a.line, "variant '" + var.name + "' set");
+                    if (const auto it = axis_lines.find(a.key); it != axis_lines.end())
+                        fail(a.line,
+                             "variant '" + var.name + "' sets '" + a.key +
+                                 "', which an axis or the sweep's 'set' also gives (line " +
+                                 std::to_string(it->second) + ")",
+                             a.key);
+                    if (!kv.second.IsScalar())
+                        fail(line_of(kv.second, a.line),
+                             "variant '" + var.name + "' set '" + a.key +
+                                 "': expected a scalar value, got " + describe(kv.second),
+                             a.key);
+                    a.values.push_back({kv.second.Scalar(), kv.second.Tag() == "!"});
+                    var.set.push_back(std::move(a));
+                }
+            }
+            sw.variants.push_back(std::move(var));
+        }
+    }
+
+    double dist_number(const YAML::Node& n, const std::string& what, const std::string& key,
+                       int line) const {
+        return endpoint(n, key, what, line_of(n, line));
+    }
+
+    design::Distribution read_distribution(const std::string& key, const YAML::Node& spec,
+                                           int line) const {
+        const std::string where = "sample factor '" + key + "'";
+        if (!spec.IsMap() || spec.size() != 1 || !spec.begin()->first.IsScalar())
+            fail(line_of(spec, line),
+                 where + ": expected " + std::string(kDistForms) + ", got " + describe(spec), key);
+        const std::string form = spec.begin()->first.Scalar();
+        const YAML::Node& a = spec.begin()->second;
+        const int aline = line_of(a, line);
+        auto pair = [&](const char* what) {
+            if (!a.IsSequence() || a.size() != 2)
+                fail(aline, where + " " + form + ": expected [" + what + "], got " + describe(a),
+                     key);
+        };
+        if (form == "uniform" || form == "loguniform") {
+            pair("lo, hi");
+            const double lo = dist_number(a[0], where + " " + form + " lo", key, aline);
+            const double hi = dist_number(a[1], where + " " + form + " hi", key, aline);
+            if (!(lo < hi))
+                fail(aline,
+                     where + " " + form + ": expected lo < hi, got [" + format_display(lo) + ", " +
+                         format_display(hi) + "]",
+                     key);
+            if (form == "loguniform" && !(lo > 0))
+                fail(aline, where + " loguniform: expected lo > 0, got " + format_display(lo), key);
+            if (form == "uniform") return design::Uniform{lo, hi};
+            return design::LogUniform{lo, hi};
+        }
+        if (form == "integer") {
+            pair("lo, hi");
+            std::optional<long> b[2];
+            for (int k = 0; k < 2; ++k) {
+                const auto v =
+                    text::is_plain_scalar(a[k]) ? text::parse_integer(a[k].Scalar()) : std::nullopt;
+                if (!v || v->magnitude > (1ULL << 53))
+                    fail(aline,
+                         where + " integer " + (k ? "hi" : "lo") +
+                             ": expected an integer of magnitude up to 2^53, got " +
+                             describe(a[k]),
+                         key);
+                const long m = static_cast<long>(v->magnitude);
+                b[k] = v->negative ? -m : m;
+            }
+            if (!(*b[0] < *b[1]))
+                fail(aline,
+                     where + " integer: expected lo < hi, got [" + std::to_string(*b[0]) + ", " +
+                         std::to_string(*b[1]) + "]",
+                     key);
+            return design::Integer{*b[0], *b[1]};
+        }
+        if (form == "normal") {
+            if (!a.IsMap())
+                fail(aline,
+                     where + " normal: expected {mean: m, sd: s} with optional min and max, got " +
+                         describe(a),
+                     key);
+            design::Normal d;
+            bool mean = false, sd = false;
+            for (const auto& kv : a) {
+                const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+                const double v = dist_number(kv.second, where + " normal " + k, key, aline);
+                if (k == "mean") {
+                    d.mean = v;
+                    mean = true;
+                } else if (k == "sd") {
+                    d.sd = v;
+                    sd = true;
+                } else if (k == "min") {
+                    d.min = v;
+                } else if (k == "max") {
+                    d.max = v;
+                } else {
+                    fail(line_of(kv.first, aline),
+                         where + " normal: unknown key '" + k + "'; accepted: mean, sd, min, max",
+                         key);
+                }
+            }
+            if (!mean || !sd) fail(aline, where + " normal: expected both mean and sd", key);
+            if (!(d.sd > 0))
+                fail(aline, where + " normal: expected sd > 0, got " + format_display(d.sd), key);
+            if (d.min && d.max && !(*d.min < *d.max))
+                fail(aline,
+                     where + " normal: expected min < max, got " + format_display(*d.min) +
+                         " and " + format_display(*d.max),
+                     key);
+            return d;
+        }
+        if (form == "choice") {
+            if (!a.IsSequence() || a.size() < 2)
+                fail(aline,
+                     where + " choice: expected a sequence of at least two values, got " +
+                         describe(a),
+                     key);
+            design::Choice c;
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                if (!a[i].IsScalar())
+                    fail(line_of(a[i], aline),
+                         where + " choice value " + std::to_string(i + 1) +
+                             ": expected a scalar, got " + describe(a[i]),
+                         key);
+                if (std::find(c.values.begin(), c.values.end(), a[i].Scalar()) != c.values.end())
+                    fail(aline, where + " choice: value '" + a[i].Scalar() + "' listed twice", key);
+                c.values.push_back(a[i].Scalar());
+            }
+            return c;
+        }
+        fail(line_of(spec.begin()->first, line),
+             where + ": unknown distribution '" + form + "'; expected " + kDistForms, key);
+    }
+
+    void read_sample(Sweep& sw, const YAML::Node& v, int key_line,
+                     const std::map<std::string, int>& axis_lines) const {
+        const int line = line_of(v, key_line);
+        if (!v.IsMap() || v.size() == 0)
+            fail(line,
+                 "key 'sample': expected a map with the keys " + std::string(kSampleKeys) +
+                     ", got " + describe(v),
+                 "sample");
+        Sample smp;
+        smp.line = line;
+        std::map<std::string, YAML::Node> keys;
+        std::map<std::string, int> lines;
+        for (const auto& kv : v) {
+            const int kl = line_of(kv.first, line);
+            const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+            if (std::find(std::begin(kSampleKeyList), std::end(kSampleKeyList), k) ==
+                std::end(kSampleKeyList))
+                fail(kl,
+                     "sample: unknown key '" + k + "'; accepted keys: " + kSampleKeys +
+                         text::did_you_mean(k, kSampleKeyList),
+                     "sample." + k);
+            keys[k] = kv.second;
+            lines[k] = kl;
+        }
+        for (const char* k : {"method", "count", "factors"})
+            if (!keys.contains(k))
+                fail(line, std::string("sample: missing required key '") + k + "'",
+                     std::string("sample.") + k);
+        design::Design& d = smp.design;
+        {
+            const YAML::Node& n = keys["method"];
+            const auto m = n.IsScalar() ? design::method_of(n.Scalar()) : std::nullopt;
+            if (!m)
+                fail(lines["method"],
+                     "sample key 'method': expected random, lhs, sobol, halton, niederreiter, "
+                     "morris or saltelli, got " +
+                         describe(n),
+                     "sample.method");
+            d.method = *m;
+        }
+        auto count_of = [&](const char* k, std::uint64_t max) {
+            const YAML::Node& n = keys[k];
+            const auto c = text::is_plain_scalar(n) ? text::parse_count(n.Scalar()) : std::nullopt;
+            if (!c || *c > max)
+                fail(lines[k],
+                     std::string("sample key '") + k + "': expected an integer in [0, " +
+                         std::to_string(max) + "], got " + describe(n),
+                     std::string("sample.") + k);
+            return static_cast<int>(*c);
+        };
+        d.count = count_of("count", 1000000);
+        if (keys.contains("levels")) {
+            if (d.method != design::Method::morris)
+                fail(lines["levels"], "sample key 'levels': only morris takes levels",
+                     "sample.levels");
+            d.levels = count_of("levels", 1000);
+        }
+        if (keys.contains("second_order")) {
+            const YAML::Node& n = keys["second_order"];
+            if (d.method != design::Method::saltelli)
+                fail(lines["second_order"], "sample key 'second_order': only saltelli takes it",
+                     "sample.second_order");
+            if (!text::is_plain_scalar(n) || (n.Scalar() != "true" && n.Scalar() != "false"))
+                fail(lines["second_order"],
+                     "sample key 'second_order': expected true or false, got " + describe(n),
+                     "sample.second_order");
+            d.second_order = n.Scalar() == "true";
+        }
+        if (keys.contains("shift_seed")) {
+            const YAML::Node& n = keys["shift_seed"];
+            const auto c = text::is_plain_scalar(n) ? text::parse_count(n.Scalar()) : std::nullopt;
+            if (!c)
+                fail(lines["shift_seed"],
+                     "sample key 'shift_seed': expected a non-negative integer, got " + describe(n),
+                     "sample.shift_seed");
+            d.shift_seed = *c;
+        }
+        const YAML::Node& f = keys["factors"];
+        if (!f.IsMap() || f.size() == 0)
+            fail(lines["factors"],
+                 "sample key 'factors': expected a map of dotted scene keys to distributions (" +
+                     std::string(kDistForms) + "), got " + describe(f),
+                 "sample.factors");
+        std::map<std::string, int> seen;
+        for (const auto& kv : f) {
+            const int fl = line_of(kv.first, lines["factors"]);
+            if (!kv.first.IsScalar())
+                fail(fl, "expected a dotted scene key, got " + describe(kv.first));
+            const std::string key = kv.first.Scalar();
+            check_key(key, fl, "sample factor");
+            if (const auto it = axis_lines.find(key); it != axis_lines.end())
+                fail(fl,
+                     "sample factor '" + key + "' is also an axis or a 'set' value (line " +
+                         std::to_string(it->second) + ")",
+                     key);
+            for (const Variant& var : sw.variants)
+                for (const Axis& a : var.set)
+                    if (a.key == key)
+                        fail(fl,
+                             "sample factor '" + key + "' is also set by variant '" + var.name +
+                                 "' (line " + std::to_string(a.line) + ")",
+                             key);
+            if (const auto it = seen.find(key); it != seen.end())
+                fail(fl,
+                     "sample factor '" + key + "' given twice (first on line " +
+                         std::to_string(it->second) + ")",
+                     key);
+            seen[key] = fl;
+            d.factors.push_back({key, read_distribution(key, kv.second, fl)});
+            smp.factor_lines.push_back(fl);
+        }
+        if (const auto e = design::check(d)) {
+            int el = line;
+            if (e->key == "count" || e->key == "levels" || e->key == "shift_seed")
+                el = lines[e->key];
+            else if (e->key.starts_with("factors."))
+                for (std::size_t i = 0; i < d.factors.size(); ++i)
+                    if ("factors." + d.factors[i].key == e->key) el = smp.factor_lines[i];
+            fail(el, "sample: " + e->key + ": " + e->message, "sample." + e->key);
+        }
+        sw.sample = std::move(smp);
+    }
+
     /// `key`: the sweep key or the dotted scene key the error is about ("" for none).
     [[noreturn]] void fail(int line, const std::string& what, const std::string& key = "") const {
         throw text::SourceError(file_, line, key, what);
@@ -418,6 +743,35 @@ Sweep parse_sweep(const std::string& content, const std::string& path) {
     YAML::Node root = text::load_yaml(sw.scene_text, sw.scene_file);
     if (root.IsMap()) root["seed"] = "0";
     engine::scene_from_node(root, sw.scene_file);
+    // Each sample factor's bounds (numbers) or values (choice) must be values its key accepts.
+    if (sw.sample) {
+        const design::Design& d = sw.sample->design;
+        for (std::size_t i = 0; i < d.factors.size(); ++i) {
+            const design::Factor& f = d.factors[i];
+            std::vector<std::string> probes;
+            if (const auto* c = std::get_if<design::Choice>(&f.dist))
+                probes = c->values;
+            else if (const auto* n = std::get_if<design::Normal>(&f.dist))
+                // An unbounded tail is probed at 4 sd (beyond it: about 3e-5 of the points).
+                probes = {text::format_display(n->min ? *n->min : n->mean - 4 * n->sd),
+                          text::format_display(n->max ? *n->max : n->mean + 4 * n->sd)};
+            else
+                probes = {design::map_unit(f.dist, 0.0).text, design::map_unit(f.dist, 1.0).text};
+            for (const std::string& v : probes) {
+                YAML::Node r = text::load_yaml(sw.scene_text, sw.scene_file);
+                r["seed"] = "0";
+                text::set_at_path(r, f.key, v, false);
+                try {
+                    engine::scene_from_node(r, sw.scene_file);
+                } catch (const text::SourceError& e) {
+                    if (e.key() != f.key) continue; // another key's condition: left to expand()
+                    throw text::SourceError(sw.file, sw.sample->factor_lines[i], f.key,
+                                            "sample factor '" + f.key + "' value '" + v +
+                                                "': " + e.what());
+                }
+            }
+        }
+    }
     return sw;
 }
 

@@ -6,11 +6,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/scene/scene.hpp"
+#include "study/design/design.hpp"
 
 namespace gs::study {
 
@@ -36,6 +38,21 @@ struct AxisGroup {
     std::size_t size() const { return axes.empty() ? 0 : axes.front().values.size(); }
 };
 
+/// A named set of scene overrides (`variants:`), expanded as one more axis (the outermost).
+struct Variant {
+    std::string name;
+    std::vector<Axis> set; // one value each
+    int line = 0;
+};
+
+/// A sampled design (`sample:`) over scene keys, crossed with the grid axes; its master seed is
+/// the sweep's.
+struct Sample {
+    design::Design design;
+    std::vector<int> factor_lines; // line of each factor's key
+    int line = 0;
+};
+
 struct Sweep {
     std::string file;       // the sweep file, as read
     std::string text;       // its text (copied to <output>/sweep.yaml)
@@ -49,11 +66,17 @@ struct Sweep {
     int output_line = 0;           // line of `output` in the sweep file; 0 for the default
     std::vector<Axis> set;         // `set`: fixed values (one each) applied to every run
     std::vector<AxisGroup> groups; // `vary` axes in file order, then `zip` groups in file order
+    std::vector<Variant> variants; // `variants`, in file order (empty: none)
+    int variants_line = 0;
+    std::optional<Sample> sample; // `sample`
 
-    /// Varied keys in column order (the order of groups and of axes within them).
+    /// Varied keys in column order: "variant" (with variants), the grid axes (the order of
+    /// groups and of axes within them), then the sampled factors.
     std::vector<std::string> keys() const;
-    /// Number of parameter points (product of the group sizes; 1 without axes).
+    /// Number of parameter points: variants x grid points x sample points (1 without any).
     std::size_t points() const;
+    /// Sample points per grid point and variant (1 without a sample block).
+    std::size_t sample_points() const;
 };
 
 /// One run of a sweep.
@@ -84,9 +107,29 @@ Sweep parse_sweep(const std::string& text, const std::string& path);
 /// Read and parse a sweep file.
 Sweep load_sweep(const std::string& path);
 
-/// All runs in order: the product over groups (first group slowest, last fastest), replicas
-/// innermost. Builds and validates each run's scene; an invalid value is an InputError naming the
-/// sweep file, the axis line and the scene's message; two runs with the same id are an error.
+/// One row of a sweep's design: a run (index into Expansion::runs) at a parameter point, with
+/// its sample block label ("A", "AB2", "T3S1", ...; "" for grids and plain samples).
+struct DesignRow {
+    std::size_t run = 0;
+    std::string block;
+    std::size_t point = 0; // parameter point (variant, grid point, sample point)
+};
+
+/// A sweep's runs and its design rows. Sampled designs may visit one scene at several points
+/// (a Morris grid point two trajectories share, an AB_i row equal to A for a categorical
+/// factor): such a scene is one run, which several design rows name.
+struct Expansion {
+    std::vector<RunSpec> runs;
+    std::vector<DesignRow> rows; // points x replicas, in order
+};
+
+/// All runs in order: variants (slowest), then the product over groups (first group slowest,
+/// last fastest), then the sample points, replicas innermost. Builds and validates each run's
+/// scene; an invalid value is an InputError naming the sweep file, the line of the axis,
+/// variant or factor and the scene's message; two grid points or variants with the same id are
+/// an error, while a scene that sample points share is one run.
+Expansion expand_design(const Sweep& sweep);
+/// expand_design(sweep).runs.
 std::vector<RunSpec> expand(const Sweep& sweep);
 
 /// Seed of a run: stable_hash("grainshake seed v1\nmaster: <m>\nreplica: <r>\n" + the canonical
