@@ -46,11 +46,14 @@ endif()
 configure_file(engine/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/core/version.hpp @ONLY)
 
 # --- theory: exact two-body collision (GSL), Pade, the paper's eta formula -------------------
-add_library(gs_theory STATIC analysis/eta/restitution.cpp)
+# The lowest layer: includes nothing of the project's other folders.
+file(GLOB GS_THEORY_SOURCES CONFIGURE_DEPENDS theory/*.cpp)
+add_library(gs_theory STATIC ${GS_THEORY_SOURCES})
 target_include_directories(gs_theory PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gs_theory PUBLIC GSL::gsl)
 
 # --- engine: one run of one scene ------------------------------------------------------------
+# Includes theory/ (dt: auto, the stability guard); never analysis/ or study/.
 file(GLOB GS_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*/*.cpp)
 add_library(gs_engine STATIC ${GS_ENGINE_SOURCES})
 target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
@@ -64,16 +67,13 @@ target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 target_compile_options(gs_engine PUBLIC -fno-math-errno $<$<NOT:$<BOOL:${GS_NATIVE}>>:-ffp-contract=off>)
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
-# Reads run files only (engine/io); knows nothing of sweeps or executors.
+# Reads run files and scenes (engine/io, engine/scene) and asks the engine for facts of a
+# scene: the resolved time step and damping rate (engine/run/setup.hpp) and the one-collision
+# probe (engine/run/probes.hpp); compares them with theory/. Never includes study/.
 file(GLOB GS_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*/*.cpp)
-list(FILTER GS_ANALYSIS_SOURCES EXCLUDE REGEX ".*/analysis/eta/restitution\\.cpp$")
-if(GS_ANALYSIS_SOURCES)
-  add_library(gs_analysis STATIC ${GS_ANALYSIS_SOURCES})
-  target_include_directories(gs_analysis PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_options)
-else()
-  add_library(gs_analysis INTERFACE)
-endif()
+add_library(gs_analysis STATIC ${GS_ANALYSIS_SOURCES})
+target_include_directories(gs_analysis PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_options)
 
 # --- study: sweeps, executors and the command-line front end (bin: build/study) --------------
 find_package(MPI COMPONENTS C)
@@ -81,7 +81,8 @@ file(GLOB GS_STUDY_SOURCES CONFIGURE_DEPENDS study/*/*.cpp)
 list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
 add_library(gs_study STATIC ${GS_STUDY_SOURCES})
 target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(gs_study PUBLIC gs_engine gs_theory gs_analysis Boost::program_options)
+# The library runs scenes and sweeps (engine only); the front end adds the analysis commands.
+target_link_libraries(gs_study PUBLIC gs_engine gs_theory Boost::program_options)
 if(MPI_C_FOUND)
   target_link_libraries(gs_study PUBLIC MPI::MPI_C)
   # Only study/exec/mpi.cpp looks at it (tests/study links the no-MPI variant of that file).
@@ -89,7 +90,7 @@ if(MPI_C_FOUND)
 endif()
 
 add_executable(study study/cli/main.cpp)
-target_link_libraries(study PRIVATE gs_study)
+target_link_libraries(study PRIVATE gs_study gs_analysis)
 set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(GS_BUILD_TESTS)

@@ -11,7 +11,7 @@ endif()
 # Unit tests: parts against hand values, YAML errors, neighbour lists against brute force, I/O.
 file(GLOB_RECURSE GS_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(gs_unit_tests main.cpp ${GS_UNIT_TESTS})
-target_link_libraries(gs_unit_tests PRIVATE gs_study Catch2::Catch2)
+target_link_libraries(gs_unit_tests PRIVATE gs_study gs_analysis Catch2::Catch2)
 target_compile_definitions(gs_unit_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                  GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(gs_unit_tests PROPERTIES LABELS unit)
@@ -19,7 +19,7 @@ catch_discover_tests(gs_unit_tests PROPERTIES LABELS unit)
 # Physics tests: the engine against theory (restitution, contact time, balances, convergence).
 file(GLOB_RECURSE GS_PHYSICS_TESTS CONFIGURE_DEPENDS physics/*.cpp)
 add_executable(gs_physics_tests main.cpp ${GS_PHYSICS_TESTS})
-target_link_libraries(gs_physics_tests PRIVATE gs_study Catch2::Catch2)
+target_link_libraries(gs_physics_tests PRIVATE gs_study gs_analysis Catch2::Catch2)
 target_compile_definitions(gs_physics_tests PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     GS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 catch_discover_tests(gs_physics_tests PROPERTIES LABELS physics)
@@ -27,6 +27,9 @@ catch_discover_tests(gs_physics_tests PROPERTIES LABELS physics)
 add_test(NAME unit.test_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh
                                       ${CMAKE_SOURCE_DIR})
 set_tests_properties(unit.test_names PROPERTIES LABELS unit)
+# The import graph from the #include lines: theory/, engine/, analysis/ never include upward.
+add_test(NAME unit.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(unit.layers PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
 # The study runner's tests (sweeps, executors, MPI) live in their own folder.

@@ -20,9 +20,12 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace fs = std::filesystem;
 using engine::io::RunFileReader;
@@ -66,13 +69,14 @@ std::string attr_string_or(const RunFileReader& r, const std::string& obj, const
 }
 
 bool complete(const RunFileReader& r) {
-    return r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1 &&
-           attr_string_or(r, "/provenance", "status") == "complete";
+    return r.has_attr(layout::kProvenance, layout::kComplete) &&
+           r.attr_int(layout::kProvenance, layout::kComplete) == 1 &&
+           attr_string_or(r, layout::kProvenance, layout::kStatus) == "complete";
 }
 
 /// The run folders of dir/runs, sorted.
 std::vector<fs::path> run_folders(const std::string& dir) {
-    const fs::path runs = fs::path(dir) / "runs";
+    const fs::path runs = fs::path(dir) / layout::kRunsDir;
     if (!fs::is_directory(runs))
         throw InputError(dir + ": no runs/ folder (expected " + runs.string() + "/*/run.h5)");
     std::vector<fs::path> out;
@@ -132,14 +136,14 @@ std::string png_header(const std::string& name, int w, int h) {
 // Collision level
 
 bool is_collision_study(const std::string& dir) {
-    const fs::path runs = fs::path(dir) / "runs";
+    const fs::path runs = fs::path(dir) / layout::kRunsDir;
     if (!fs::is_directory(runs)) return false;
     for (const fs::path& f : run_folders(dir)) {
-        const fs::path rp = f / "run.h5";
+        const fs::path rp = f / layout::kRunFile;
         if (!fs::exists(rp)) continue;
         try {
             RunFileReader r(rp.string());
-            if (complete(r)) return r.has("/observables/collision");
+            if (complete(r)) return r.has(layout::kCollision);
         } catch (const std::exception&) {
         }
     }
@@ -150,9 +154,9 @@ CollisionStudy analyse_collisions(const std::string& dir) {
     CollisionStudy c;
     c.dir = dir;
     for (const fs::path& f : run_folders(dir)) {
-        const fs::path rp = f / "run.h5";
+        const fs::path rp = f / layout::kRunFile;
         if (!fs::exists(rp)) {
-            c.left_out.push_back({f.string(), fs::exists(f / "run.failed.h5")
+            c.left_out.push_back({f.string(), fs::exists(f / layout::kFailedRunFile)
                                                   ? "failed run (run.failed.h5)"
                                                   : "no run.h5 in the run folder"});
             continue;
@@ -163,15 +167,15 @@ CollisionStudy analyse_collisions(const std::string& dir) {
                 c.left_out.push_back({rp.string(), "not a result: /provenance complete != 1"});
                 continue;
             }
-            const std::string g = "/observables/collision";
+            const std::string g = layout::kCollision;
             if (!r.has(g)) {
                 c.left_out.push_back({rp.string(), "not a collision probe (no " + g + ")"});
                 continue;
             }
             CollisionRow row;
-            row.id = attr_string_or(r, "/provenance", "run_id", f.filename().string());
-            row.integrator = attr_string_or(r, "/parameters", "integrator");
-            row.gamma_n = r.attr_double("/parameters", "gamma_n");
+            row.id = attr_string_or(r, layout::kProvenance, layout::kRunId, f.filename().string());
+            row.integrator = attr_string_or(r, layout::kParameters, layout::kIntegrator);
+            row.gamma_n = r.attr_double(layout::kParameters, layout::kGammaN);
             row.dt = r.attr_double(g, "dt");
             row.r1 = r.attr_double(g, "r1");
             row.r2 = r.attr_double(g, "r2");
@@ -247,7 +251,7 @@ CollisionStudy analyse_collisions(const std::string& dir) {
 
 void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool figures,
                            std::ostream* log) {
-    c.out_dir = out_dir.empty() ? (fs::path(c.dir) / "analysis").string() : out_dir;
+    c.out_dir = out_dir.empty() ? (fs::path(c.dir) / layout::kAnalysisDir).string() : out_dir;
     fs::create_directories(c.out_dir);
     const std::string head = "# grainshake " + std::string(engine::build::version) + " (" +
                              std::string(engine::build::git_revision) + "), " + utc_now() +
@@ -381,9 +385,11 @@ struct RunData {
 
 /// max_t |residual| / |final wall work| from /observables/energy (NaN without a ledger).
 double ledger_residual(const RunFileReader& r) {
-    if (!r.has("/observables/energy/residual")) return nan;
-    const std::vector<double> res = r.read_doubles("/observables/energy/residual");
-    const std::vector<double> work = r.read_doubles("/observables/energy/wall_work");
+    if (!r.has(layout::member(layout::kEnergy, layout::kEnergyResidual))) return nan;
+    const std::vector<double> res =
+        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyResidual));
+    const std::vector<double> work =
+        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyWallWork));
     if (res.empty() || work.empty() || work.back() == 0) return nan;
     double m = 0;
     for (double v : res)
@@ -398,7 +404,7 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
     BedStudy b;
     b.dir = dir;
     b.collisions_dir = collisions_dir;
-    b.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
+    b.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
     const Discovery d = discover_runs(dir, o.sweep, {"integrator.scheme", "integrator.dt"});
     b.left_out = d.left_out;
     if (d.used.empty()) throw InputError(dir + ": no complete run to analyse");
@@ -422,28 +428,28 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
         rd.D = ind.D;
         RunFileReader r(rec.path);
         rd.residual = ledger_residual(r);
-        const double wall = r.attr_double("/provenance", "wall_seconds");
-        const double settle = r.attr_double("/observables/settle", "time");
+        const double wall = r.attr_double(layout::kProvenance, layout::kWallSeconds);
+        const double settle = r.attr_double(layout::kSettle, layout::kSettleTime);
         const double period = 1.0 / rec.scene.drive.frequency;
         const double cycles =
             rec.scene.schedule.transient_cycles + rec.scene.schedule.averaged_cycles;
         rd.seconds_per_cycle = wall * period / (settle + cycles * period);
-        const double dt = r.attr_double("/parameters", "dt");
+        const double dt = r.attr_double(layout::kParameters, layout::kDt);
         groups[{static_cast<int>(rec.scene.integrator.kind), dt}].push_back(std::move(rd));
     }
     // Failed runs, by (scheme, dt).
     std::map<std::pair<int, double>, std::pair<int, std::string>> failures;
     for (const fs::path& f : run_folders(dir)) {
-        const fs::path fp = f / "run.failed.h5";
-        if (!fs::exists(fp) || fs::exists(f / "run.h5")) continue;
+        const fs::path fp = f / layout::kFailedRunFile;
+        if (!fs::exists(fp) || fs::exists(f / layout::kRunFile)) continue;
         try {
             RunFileReader r(fp.string());
             const engine::Scene s =
-                engine::parse_scene(r.read_string("/parameters/scene"), fp.string());
+                engine::parse_scene(r.read_string(layout::kSceneDataset), fp.string());
             const auto key = std::make_pair(static_cast<int>(s.integrator.kind),
-                                            r.attr_double("/parameters", "dt"));
+                                            r.attr_double(layout::kParameters, layout::kDt));
             auto& [n, msg] = failures[key];
-            if (n++ == 0) msg = attr_string_or(r, "/provenance", "error");
+            if (n++ == 0) msg = attr_string_or(r, layout::kProvenance, layout::kError);
             groups.try_emplace(key);
         } catch (const std::exception&) {
         }

@@ -6,9 +6,9 @@
 #include <limits>
 #include <numbers>
 
-#include "analysis/eta/restitution.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
+#include "theory/restitution.hpp"
 
 namespace gs::analysis {
 

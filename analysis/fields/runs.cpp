@@ -14,9 +14,12 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace fs = std::filesystem;
 using engine::io::RunFileReader;
@@ -95,7 +98,7 @@ struct Candidate {
 Discovery discover_runs(const std::string& dir, const std::string& expected_sweep,
                         const std::vector<std::string>& free_keys) {
     if (!fs::is_directory(dir)) throw InputError(dir + ": no such study folder");
-    const fs::path runs = fs::path(dir) / "runs";
+    const fs::path runs = fs::path(dir) / layout::kRunsDir;
     if (!fs::is_directory(runs))
         throw InputError(dir + ": no runs/ folder (expected " + runs.string() + "/*/run.h5)");
     Discovery d;
@@ -131,25 +134,25 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         std::sort(files.begin(), files.end());
         for (const fs::path& p : files) {
             const std::string name = p.filename().string();
-            if (name.ends_with(".tmp"))
+            if (name.ends_with(layout::kTmpSuffix))
                 d.left_out.push_back({p.string(), "partial: temporary file (run incomplete or "
                                                   "still being written)"});
-            else if (name == "run.failed.h5") {
+            else if (name == layout::kFailedRunFile) {
                 std::string why = "failed run";
                 try {
                     RunFileReader r(p.string());
-                    const std::string err = attr_or(r, "/provenance", "error");
+                    const std::string err = attr_or(r, layout::kProvenance, layout::kError);
                     if (!err.empty()) why += ": " + err;
                 } catch (const std::exception&) {
                 }
                 d.left_out.push_back({p.string(), why});
             }
         }
-        const fs::path rp = f / "run.h5";
+        const fs::path rp = f / layout::kRunFile;
         if (!fs::exists(rp)) {
             const bool other = std::any_of(files.begin(), files.end(), [](const fs::path& p) {
                 const std::string n = p.filename().string();
-                return n.ends_with(".tmp") || n == "run.failed.h5";
+                return n.ends_with(layout::kTmpSuffix) || n == layout::kFailedRunFile;
             });
             if (!other) d.left_out.push_back({f.string(), "no run.h5 in the run folder"});
             continue;
@@ -159,34 +162,35 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         rec.path = rp.string();
         try {
             RunFileReader r(rec.path);
-            const std::string status = attr_or(r, "/provenance", "status", "(none)");
-            const bool complete =
-                r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1;
+            const std::string status = attr_or(r, layout::kProvenance, layout::kStatus, "(none)");
+            const bool complete = r.has_attr(layout::kProvenance, layout::kComplete) &&
+                                  r.attr_int(layout::kProvenance, layout::kComplete) == 1;
             if (!complete || status != "complete") {
                 d.left_out.push_back(
                     {rec.path,
                      "not a result: /provenance complete != 1 (status '" + status + "')"});
                 continue;
             }
-            if (!r.has("/fields/displacement/ux")) {
+            if (!r.has(layout::member(layout::kDisplacement, layout::kFieldUx))) {
                 d.left_out.push_back({rec.path, "no /fields/displacement"});
                 continue;
             }
-            rec.scene = engine::parse_scene(r.read_string("/parameters/scene"), rec.path);
-            rec.gamma_n = r.attr_double("/parameters", "gamma_n");
-            rec.seed = static_cast<std::uint64_t>(r.attr_int("/parameters", "seed"));
+            rec.scene = engine::parse_scene(r.read_string(layout::kSceneDataset), rec.path);
+            rec.gamma_n = r.attr_double(layout::kParameters, layout::kGammaN);
+            rec.seed = static_cast<std::uint64_t>(r.attr_int(layout::kParameters, layout::kSeed));
             for (const char* k : {"sweep", "run_id", "replica", "git_revision", "engine_version",
                                   "start_time", "end_time", "host", "scene_file"})
-                if (r.has_attr("/provenance", k)) rec.provenance[k] = attr_or(r, "/provenance", k);
+                if (r.has_attr(layout::kProvenance, k))
+                    rec.provenance[k] = attr_or(r, layout::kProvenance, k);
             rec.sweep = rec.provenance.count("sweep") ? rec.provenance["sweep"] : "";
             rec.replica = rec.provenance.count("replica") ? rec.provenance["replica"] : "";
             rec.id = rec.provenance.count("run_id") && !rec.provenance["run_id"].empty()
                          ? rec.provenance["run_id"]
                          : f.filename().string();
-            const std::vector<double> m = r.read_doubles("/particles/grains/mass");
+            const std::vector<double> m = r.read_doubles(layout::kGrainMass);
             rec.mean_grain_mass =
                 m.empty() ? 0.0 : std::accumulate(m.begin(), m.end(), 0.0) / m.size();
-            rec.has_frames = r.has("/particles/grains/position/value");
+            rec.has_frames = r.has(layout::kFramePositions);
         } catch (const std::exception& e) {
             d.left_out.push_back({rec.path, std::string("unreadable: ") + e.what()});
             continue;
@@ -267,11 +271,11 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
 
 Field load_binned_field(const RunRecord& run) {
     RunFileReader r(run.path);
-    const std::string g = "/fields/displacement";
+    const std::string g = layout::kDisplacement;
     Grid grid;
-    grid.nx = static_cast<int>(r.attr_int(g, "nx"));
-    grid.ny = static_cast<int>(r.attr_int(g, "ny"));
-    grid.cell = r.attr_double(g, "cell_size");
+    grid.nx = static_cast<int>(r.attr_int(g, layout::kFieldNx));
+    grid.ny = static_cast<int>(r.attr_int(g, layout::kFieldNy));
+    grid.cell = r.attr_double(g, layout::kFieldCellSize);
     Field f;
     f.allocate(grid);
     auto get = [&](const char* name, std::vector<double>& v) {
@@ -281,16 +285,16 @@ Field load_binned_field(const RunRecord& run) {
             throw InputError(run.path + ": " + g + "/" + name + " has " + std::to_string(v.size()) +
                              " values, expected ny x nx = " + std::to_string(grid.size()));
     };
-    get("ux", f.ux);
-    get("uy", f.uy);
-    get("ux_se", f.ux_se);
-    get("uy_se", f.uy_se);
-    get("samples", f.samples);
-    get("blocks", f.blocks);
-    get("area_fraction", f.phi);
-    get("jx", f.jx);
-    get("jy", f.jy);
-    const double intervals = static_cast<double>(r.attr_int(g, "intervals"));
+    get(layout::kFieldUx, f.ux);
+    get(layout::kFieldUy, f.uy);
+    get(layout::kFieldUxSe, f.ux_se);
+    get(layout::kFieldUySe, f.uy_se);
+    get(layout::kFieldSamples, f.samples);
+    get(layout::kFieldBlocks, f.blocks);
+    get(layout::kFieldAreaFraction, f.phi);
+    get(layout::kFieldJx, f.jx);
+    get(layout::kFieldJy, f.jy);
+    const double intervals = static_cast<double>(r.attr_int(g, layout::kFieldIntervals));
     const double area = grid.cell * grid.cell;
     for (std::size_t c = 0; c < grid.size(); ++c)
         f.jx_se[c] = intervals > 0 && std::isfinite(f.ux_se[c])
@@ -304,13 +308,13 @@ std::optional<Frames> load_frames(const RunRecord& run) {
     if (!run.has_frames) return std::nullopt;
     RunFileReader r(run.path);
     std::vector<std::size_t> dims;
-    const std::vector<double> xy = r.read_doubles("/particles/grains/position/value", &dims);
-    const std::vector<double> t = r.read_doubles("/particles/grains/position/time");
+    const std::vector<double> xy = r.read_doubles(layout::kFramePositions, &dims);
+    const std::vector<double> t = r.read_doubles(layout::kFrameTimes);
     if (dims.size() != 3 || dims[2] != 2 || dims[0] != t.size()) return std::nullopt;
     Frames f;
     f.grains = dims[1];
-    f.mass = r.read_doubles("/particles/grains/mass");
-    f.radius = r.read_doubles("/particles/grains/radius");
+    f.mass = r.read_doubles(layout::kGrainMass);
+    f.radius = r.read_doubles(layout::kGrainRadius);
     const engine::Scene& s = run.scene;
     const double period = 1.0 / s.drive.frequency;
     f.interval = period / s.schedule.snapshots_per_cycle;
@@ -331,18 +335,18 @@ std::optional<Frames> load_frames(const RunRecord& run) {
 ParticlePicture load_particles(const RunRecord& run) {
     RunFileReader r(run.path);
     ParticlePicture p;
-    const std::vector<double> pos = r.read_doubles("/particles/grains/final/position");
-    const std::vector<double> vel = r.read_doubles("/particles/grains/final/velocity");
-    p.r = r.read_doubles("/particles/grains/radius");
+    const std::vector<double> pos = r.read_doubles(layout::kFinalPosition);
+    const std::vector<double> vel = r.read_doubles(layout::kFinalVelocity);
+    p.r = r.read_doubles(layout::kGrainRadius);
     for (std::size_t i = 0; i < p.r.size(); ++i) {
         p.x.push_back(pos[2 * i]);
         p.y.push_back(pos[2 * i + 1]);
         p.speed.push_back(std::hypot(vel[2 * i], vel[2 * i + 1]));
     }
-    if (r.has("/particles/walls/x0")) {
-        p.wx = r.read_doubles("/particles/walls/x0");
-        p.wy = r.read_doubles("/particles/walls/y");
-        p.wr = r.read_doubles("/particles/walls/radius");
+    if (r.has(layout::kWallX0)) {
+        p.wx = r.read_doubles(layout::kWallX0);
+        p.wy = r.read_doubles(layout::kWallY);
+        p.wr = r.read_doubles(layout::kWallRadius);
     }
     return p;
 }

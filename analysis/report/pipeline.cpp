@@ -20,8 +20,11 @@
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
+#include "engine/io/layout.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace fs = std::filesystem;
 
@@ -147,7 +150,7 @@ Json transition_json(const Transition& t) {
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
     AnalysisResults r;
     r.dir = dir;
-    r.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
+    r.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
     r.git_revision = engine::build::git_revision;
     r.created = utc_now();
     r.discovery = discover_runs(dir, o.sweep);

@@ -20,9 +20,12 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace fs = std::filesystem;
 
@@ -75,7 +78,7 @@ const std::vector<std::string>& neutral_keys() {
 SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, std::ostream* log) {
     SensitivityStudy st;
     st.dir = dir;
-    st.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
+    st.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
     // Every scene key is free: the variants are found below.
     const Discovery d = discover_runs(dir, o.sweep, engine::scene_key_list());
     st.left_out = d.left_out;
@@ -112,16 +115,16 @@ SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, 
         groups[{variant(rec.scene), rec.gamma_n}].push_back(v);
     }
     std::map<std::pair<int, double>, std::pair<int, std::string>> failures;
-    for (const auto& e : fs::directory_iterator(fs::path(dir) / "runs")) {
-        const fs::path fp = e.path() / "run.failed.h5";
-        if (!fs::exists(fp) || fs::exists(e.path() / "run.h5")) continue;
+    for (const auto& e : fs::directory_iterator(fs::path(dir) / layout::kRunsDir)) {
+        const fs::path fp = e.path() / layout::kFailedRunFile;
+        if (!fs::exists(fp) || fs::exists(e.path() / layout::kRunFile)) continue;
         try {
             engine::io::RunFileReader r(fp.string());
             const engine::Scene s =
-                engine::parse_scene(r.read_string("/parameters/scene"), fp.string());
+                engine::parse_scene(r.read_string(layout::kSceneDataset), fp.string());
             auto& [n, msg] = failures[{variant(s), s.material.gamma_n}];
-            if (n++ == 0 && r.has_attr("/provenance", "error"))
-                msg = r.attr_string("/provenance", "error");
+            if (n++ == 0 && r.has_attr(layout::kProvenance, layout::kError))
+                msg = r.attr_string(layout::kProvenance, layout::kError);
         } catch (const std::exception&) {
         }
     }

@@ -12,15 +12,18 @@
 #include <ostream>
 #include <sstream>
 
-#include "analysis/eta/restitution.hpp"
 #include "analysis/report/files.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "theory/restitution.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace fs = std::filesystem;
 
@@ -63,7 +66,7 @@ std::string md_text(const std::string& s) {
 /// Where the field's datasets may hold NaN by design (no data): the mask of allowed cells.
 std::vector<bool> allowed_nan(const engine::io::RunFileReader& r, const std::string& name,
                               std::size_t n) {
-    const std::string g = "/fields/displacement/";
+    const std::string g = std::string(layout::kDisplacement) + "/";
     auto where = [&](const char* count, double below) {
         std::vector<bool> m(n, false);
         if (!r.has(g + count)) return m;
@@ -73,14 +76,17 @@ std::vector<bool> allowed_nan(const engine::io::RunFileReader& r, const std::str
         return m;
     };
     auto all_if = [&](const char* attr) {
-        const bool none = r.has_attr("/fields/displacement", attr) &&
-                          r.attr_double("/fields/displacement", attr) == 0;
+        const bool none = r.has_attr(layout::kDisplacement, attr) &&
+                          r.attr_double(layout::kDisplacement, attr) == 0;
         return std::vector<bool>(n, none);
     };
-    if (name == g + "ux" || name == g + "uy") return where("samples", 1);
-    if (name == g + "ux_se" || name == g + "uy_se") return where("blocks", 2);
-    if (name == g + "area_fraction") return all_if("snapshots");
-    if (name == g + "jx" || name == g + "jy") return all_if("intervals");
+    if (name == g + layout::kFieldUx || name == g + layout::kFieldUy)
+        return where(layout::kFieldSamples, 1);
+    if (name == g + layout::kFieldUxSe || name == g + layout::kFieldUySe)
+        return where(layout::kFieldBlocks, 2);
+    if (name == g + layout::kFieldAreaFraction) return all_if(layout::kFieldSnapshots);
+    if (name == g + layout::kFieldJx || name == g + layout::kFieldJy)
+        return all_if(layout::kFieldIntervals);
     return std::vector<bool>(n, false);
 }
 
@@ -160,16 +166,17 @@ FiniteCheck check_finite(const engine::io::RunFileReader& r) {
 
 LedgerCheck check_ledger(const engine::io::RunFileReader& r) {
     LedgerCheck c;
-    const std::string g = "/observables/energy/";
+    const std::string g = std::string(layout::kEnergy) + "/";
     if (!r.has(g + "residual")) return c;
     c.present = true;
     auto col = [&](const char* n) { return r.read_doubles(g + n); };
-    const std::vector<double> t = col("time"), kt = col("kinetic_translation"),
-                              kr = col("kinetic_rotation"), pot = col("potential"),
-                              el = col("elastic"), w = col("wall_work"),
-                              dn = col("dissipated_normal"), dt = col("dissipated_tangential"),
-                              res = col("residual");
-    const double e0 = r.attr_double("/observables/energy", "e0");
+    const std::vector<double> t = col(layout::kEnergyTime), kt = col(layout::kEnergyKinTrans),
+                              kr = col(layout::kEnergyKinRot), pot = col(layout::kEnergyPotential),
+                              el = col(layout::kEnergyElastic), w = col(layout::kEnergyWallWork),
+                              dn = col(layout::kEnergyDissNormal),
+                              dt = col(layout::kEnergyDissTangential),
+                              res = col(layout::kEnergyResidual);
+    const double e0 = r.attr_double(layout::kEnergy, layout::kE0);
     c.rows = static_cast<long>(res.size());
     for (std::size_t k = 0; k < res.size(); ++k) {
         const double e = kt[k] + kr[k] + pot[k] + el[k];
@@ -198,19 +205,25 @@ StabilityCase read_case(const std::string& path) {
     c.file = fs::path(path).filename().string();
     c.folder = fs::path(path).parent_path().filename().string();
     const engine::io::RunFileReader r(path);
-    c.scene = engine::parse_scene(r.read_string("/parameters/scene"), path + ":/parameters/scene");
+    c.scene =
+        engine::parse_scene(r.read_string(layout::kSceneDataset), path + ":/parameters/scene");
     c.dt_auto = c.scene.integrator.dt_auto;
-    c.dt = r.attr_double("/parameters", "dt");
+    c.dt = r.attr_double(layout::kParameters, layout::kDt);
     c.limits = step_limits(c.scene);
     c.ledger_bound = c.scene.guard.max_ledger_residual;
     c.ledger = check_ledger(r);
     c.finite = check_finite(r);
-    const std::string status =
-        r.has_attr("/provenance", "status") ? r.attr_string("/provenance", "status") : "";
-    const bool complete =
-        r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1;
-    c.message = r.has_attr("/provenance", "error") ? r.attr_string("/provenance", "error") : "";
-    c.stop_step = r.has_attr("/provenance", "steps") ? r.attr_int("/provenance", "steps") : 0;
+    const std::string status = r.has_attr(layout::kProvenance, layout::kStatus)
+                                   ? r.attr_string(layout::kProvenance, layout::kStatus)
+                                   : "";
+    const bool complete = r.has_attr(layout::kProvenance, layout::kComplete) &&
+                          r.attr_int(layout::kProvenance, layout::kComplete) == 1;
+    c.message = r.has_attr(layout::kProvenance, layout::kError)
+                    ? r.attr_string(layout::kProvenance, layout::kError)
+                    : "";
+    c.stop_step = r.has_attr(layout::kProvenance, layout::kSteps)
+                      ? r.attr_int(layout::kProvenance, layout::kSteps)
+                      : 0;
     if (complete && status == "complete") {
         c.outcome = "completed";
         c.ledger_closed = c.ledger.present && c.ledger.finite &&
@@ -224,10 +237,10 @@ StabilityCase read_case(const std::string& path) {
     const bool guard =
         c.message.rfind("stability guard", 0) == 0 || c.message.rfind("energy guard", 0) == 0;
     c.outcome = guard ? "stopped by guard" : "failed (not the guard)";
-    if (r.has_attr("/provenance", "stop_time"))
-        c.stop_time = r.attr_double("/provenance", "stop_time");
-    if (r.has_attr("/provenance", "stop_phase"))
-        c.phase = r.attr_string("/provenance", "stop_phase");
+    if (r.has_attr(layout::kProvenance, layout::kStopTime))
+        c.stop_time = r.attr_double(layout::kProvenance, layout::kStopTime);
+    if (r.has_attr(layout::kProvenance, layout::kStopPhase))
+        c.phase = r.attr_string(layout::kProvenance, layout::kStopPhase);
     return c;
 }
 
@@ -263,15 +276,15 @@ StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& 
                                  std::ostream* log) {
     StabilityStudy st;
     st.dir = dir;
-    st.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
-    const fs::path runs = fs::path(dir) / "runs";
+    st.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
+    const fs::path runs = fs::path(dir) / layout::kRunsDir;
     if (!fs::is_directory(runs)) throw InputError(dir + ": no runs/ folder (run the sweep first)");
     std::vector<fs::path> folders;
     for (const auto& e : fs::directory_iterator(runs))
         if (e.is_directory()) folders.push_back(e.path());
     std::sort(folders.begin(), folders.end());
     for (const fs::path& f : folders) {
-        const fs::path done = f / "run.h5", failed = f / "run.failed.h5";
+        const fs::path done = f / layout::kRunFile, failed = f / layout::kFailedRunFile;
         const fs::path file = fs::exists(done) ? done : failed;
         if (!fs::exists(file)) {
             st.left_out.push_back({f.string(), fs::exists(f / "run.h5.tmp")

@@ -1,7 +1,7 @@
 // Engine: a System plus its contact law, integrator and ledger switch, each fixed at set-up;
 // advance() visits them once and runs a time loop with no virtual calls or allocation. Guard
 // trips (NaN, excessive overlap, lost grain) end the loop and are turned into a RunError with a
-// diagnosis and a suggested time step.
+// diagnosis and a suggested time step (engine/observe/guard.hpp).
 #pragma once
 
 #include <functional>
@@ -11,22 +11,12 @@
 #include "engine/contact/registry.hpp"
 #include "engine/integrate/gear6.hpp"
 #include "engine/integrate/verlet.hpp"
+#include "engine/observe/guard.hpp"
 #include "engine/run/system.hpp"
 
 namespace gs::engine {
 
 using AnyIntegrator = std::variant<Verlet, Gear6>;
-
-/// Region a grain centre must stay in (container frame); outside means the grain is lost.
-struct GuardLimits {
-    double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
-    /// For the diagnosis: the largest damping rate a grain sees (1/s, damping_rate in setup.hpp)
-    /// and the integrator's damping limit on lambda dt; a step beyond limit / rate is unstable.
-    double damping_rate = 0, damping_limit = 0;
-    /// Top of the particle-lined side walls (cm): a grain leaving the box below it went through
-    /// the lining.
-    double wall_top = 1e300;
-};
 
 class Engine {
   public:
@@ -62,7 +52,6 @@ class Engine {
   private:
     template <class Law, class Integ, bool Ledger>
     void run(Integ& integ, long n);
-    [[noreturn]] void diagnose(const std::string& cause) const;
 
     contact::AnyLaw law_;
     AnyIntegrator integ_;

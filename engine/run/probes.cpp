@@ -9,11 +9,12 @@
 #include <numbers>
 #include <vector>
 
-#include "analysis/eta/restitution.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/run/setup.hpp"
+#include "theory/restitution.hpp"
 
 namespace gs::engine {
 
@@ -127,11 +128,11 @@ RunSummary run_collision_probe(const Scene& s, const RunOptions& opts) {
     sum.steps = r.steps;
     sum.wall_seconds = wall;
     sum.ledger_relative_residual = std::numeric_limits<double>::quiet_NaN();
-    write_run_header(w, s, opts,
+    write_run_header(w, s, opts.provenance,
                      {start, wall, r.steps, "complete", "", c.dt,
                       c.integrator == IntegratorKind::gear6 ? "gear6" : "verlet",
                       contact::law_name(contact::select_law(c.gamma_n > 0, c.clamp, false))});
-    const char* g = "/observables/collision";
+    const char* g = layout::kCollision;
     w.create_group(g);
     auto put = [&](const char* name, double v, const char* unit) {
         w.attr(g, name, v);
@@ -160,7 +161,7 @@ RunSummary run_collision_probe(const Scene& s, const RunOptions& opts) {
            std::string("head-on collision in the engine vs the exact ODE (rk8pd); eps_error = "
                        "eps - eps_exact, contact_time_error relative; cost: median of repeat "
                        "timed collisions"));
-    w.attr("/provenance", "complete", static_cast<std::int64_t>(1));
+    w.attr(layout::kProvenance, layout::kComplete, static_cast<std::int64_t>(1));
     w.commit();
     return sum;
 }

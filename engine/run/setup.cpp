@@ -7,9 +7,9 @@
 #include <numbers>
 #include <optional>
 
-#include "analysis/eta/restitution.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/walls/container.hpp"
+#include "theory/restitution.hpp"
 
 namespace gs::engine {
 

@@ -1,6 +1,6 @@
 // One run of one scene, end to end: build, settle, shake through the schedule with the
-// observers (displacement field, energy ledger, particle snapshots) and write the run file
-// (layout in README "Run file"). A guard stop writes what was computed to run.failed.h5 beside
+// observers (engine/observe: displacement field, energy ledger, particle frames) and write the
+// run file (engine/io/run_file.hpp). A guard stop writes what was computed to run.failed.h5 beside
 // the target and rethrows, so nothing computed is lost and nothing looks complete.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/io/run_file.hpp"
 #include "engine/scene/scene.hpp"
 
 namespace gs::engine {
@@ -23,9 +24,8 @@ struct RunProgress {
 };
 
 struct RunOptions {
-    std::string out_file; // e.g. DIR/run.h5
-    /// Extra provenance (sweep name and file, replica, run id, ...), written as attributes.
-    std::vector<std::pair<std::string, std::string>> provenance;
+    std::string out_file;  // e.g. DIR/run.h5
+    Provenance provenance; // extra /provenance attributes (sweep, replica, run id, ...)
     std::function<void(const RunProgress&)> progress; // called at cycle ends (never in the loop)
 };
 
@@ -40,28 +40,5 @@ struct RunSummary {
 /// Run a scene and write opts.out_file. Throws RunError (after writing <out>.failed.h5 next to
 /// it, containing the data up to the stop and the diagnosis) or InputError.
 RunSummary run_scene(const Scene& scene, const RunOptions& opts);
-
-namespace io {
-class RunFileWriter;
-}
-
-/// What every run file records besides its data (README, "Run file": /h5md, /parameters,
-/// /provenance).
-struct RunHeader {
-    std::string start; // UTC start time
-    double wall = 0;   // s
-    long steps = 0;
-    std::string status; // "complete" or "failed"
-    std::string error;
-    double dt = 0; // s, as resolved
-    std::string integrator, law;
-};
-
-/// Writes /h5md, /parameters (the canonical scene and its main numbers) and /provenance.
-void write_run_header(io::RunFileWriter& w, const Scene& s, const RunOptions& opts,
-                      const RunHeader& h);
-
-/// Path of the file a failed run leaves: "<dir>/run.failed.h5" for "<dir>/run.h5".
-std::string failed_path(const std::string& out_file);
 
 } // namespace gs::engine

@@ -8,12 +8,15 @@
 #include <set>
 
 #include "engine/core/errors.hpp"
+#include "engine/io/layout.hpp"
 #include "study/exec/local.hpp"
 #include "study/exec/mpi.hpp"
 
 namespace fs = std::filesystem;
 
 namespace gs::study {
+
+namespace layout = engine::layout;
 
 namespace {
 
@@ -47,7 +50,7 @@ std::string seconds_text(double s) {
 /// One results folder: nullopt if it has no index.csv, else whether every run is done.
 std::optional<bool> summarize(const std::string& root) {
     std::error_code ec;
-    if (!fs::exists(fs::path(root) / "index.csv", ec)) return std::nullopt;
+    if (!fs::exists(fs::path(root) / layout::kIndexCsv, ec)) return std::nullopt;
     const Index idx = read_index(root);
     const ResultsDir dir(root);
     std::size_t count[4] = {0, 0, 0, 0};
@@ -91,7 +94,7 @@ std::optional<bool> summarize(const std::string& root) {
     list("failed runs", failed);
     list("lost runs (pending: the next `study run` computes them)", lost);
     std::size_t others = 0;
-    for (const auto& e : fs::directory_iterator(fs::path(root) / "runs", ec))
+    for (const auto& e : fs::directory_iterator(fs::path(root) / layout::kRunsDir, ec))
         if (e.is_directory() && !listed.contains(e.path().filename().string())) ++others;
     if (others > 0)
         std::printf("  %zu other run folder%s in runs/ (not in the current sweep: an earlier "
@@ -156,7 +159,7 @@ int show_status(const std::string& dir, bool check) {
     if (const std::optional<bool> all_done = summarize(dir)) return check && !*all_done ? 1 : 0;
     std::vector<std::string> subs;
     for (const auto& e : fs::directory_iterator(dir, ec))
-        if (e.is_directory() && fs::exists(e.path() / "index.csv", ec))
+        if (e.is_directory() && fs::exists(e.path() / layout::kIndexCsv, ec))
             subs.push_back(e.path().string());
     std::sort(subs.begin(), subs.end());
     if (subs.empty())

@@ -10,10 +10,13 @@
 #include <thread>
 
 #include "engine/core/errors.hpp"
+#include "engine/io/layout.hpp"
 
 namespace fs = std::filesystem;
 
 namespace gs::study {
+
+namespace layout = engine::layout;
 
 void parse_shard(const std::string& text, int& k, int& n) {
     const std::size_t slash = text.find('/');
@@ -267,7 +270,7 @@ int Session::end(bool interrupted) {
     if (found_done_ + found_failed_ > 0)
         std::printf(", %zu by another runner", found_done_ + found_failed_);
     std::printf(") in %.1f s -> %s\n", wall,
-                (fs::path(p_.dir.root()) / "index.csv").string().c_str());
+                (fs::path(p_.dir.root()) / layout::kIndexCsv).string().c_str());
     if (!failures.empty()) {
         std::printf("failed runs (reasons also in index.csv and runs/<id>/failure.yaml):\n");
         std::size_t shown = 0;

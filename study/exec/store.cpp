@@ -19,11 +19,14 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "study/exec/csv.hpp"
 
 namespace fs = std::filesystem;
 
 namespace gs::study {
+
+namespace layout = engine::layout;
 
 namespace {
 
@@ -124,11 +127,11 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 }
 
 std::string ResultsDir::run_dir(const std::string& id) const {
-    return (fs::path(root_) / "runs" / id).string();
+    return (fs::path(root_) / layout::kRunsDir / id).string();
 }
 
 std::string ResultsDir::run_file(const std::string& id) const {
-    return (fs::path(root_) / "runs" / id / "run.h5").string();
+    return (fs::path(root_) / layout::kRunsDir / id / layout::kRunFile).string();
 }
 
 std::string owner_name(const std::string& root) {
@@ -173,7 +176,7 @@ void ResultsDir::adopt(const Sweep& sweep, const std::string& where) const {
     const FileLock lock = FileLock::lock((fs::path(root_) / ".lock").string());
     check_owner(sweep, where); // another runner may have adopted it meanwhile
     write_file_atomic((fs::path(root_) / "sweep.yaml").string(), sweep.text);
-    fs::create_directories(fs::path(root_) / "runs");
+    fs::create_directories(fs::path(root_) / layout::kRunsDir);
 }
 
 int ResultsDir::remove_stale(const std::vector<RunSpec>& runs) const {
@@ -196,10 +199,10 @@ RunRecord ResultsDir::probe(const std::string& id, bool check_lock) const {
     if (fs::exists(file, ec)) {
         try {
             const engine::io::RunFileReader rd(file);
-            if (rd.has_attr("/provenance", "complete")) {
+            if (rd.has_attr(layout::kProvenance, layout::kComplete)) {
                 rec.state = RunState::done;
-                if (rd.has_attr("/provenance", "wall_seconds"))
-                    rec.wall_seconds = rd.attr_double("/provenance", "wall_seconds");
+                if (rd.has_attr(layout::kProvenance, layout::kWallSeconds))
+                    rec.wall_seconds = rd.attr_double(layout::kProvenance, layout::kWallSeconds);
                 return rec;
             }
         } catch (const std::exception&) {
@@ -211,22 +214,23 @@ RunRecord ResultsDir::probe(const std::string& id, bool check_lock) const {
         rec.state = RunState::running;
         return rec;
     }
-    if (!fs::exists(dir / "failure.yaml", ec) && fs::exists(dir / "run.failed.h5", ec)) {
+    if (!fs::exists(dir / layout::kFailureYaml, ec) &&
+        fs::exists(dir / layout::kFailedRunFile, ec)) {
         // The runner died before recording the failure: the engine's file says why.
         rec.state = RunState::failed;
         try {
-            const engine::io::RunFileReader rd((dir / "run.failed.h5").string());
-            rec.error = rd.attr_string("/provenance", "error");
-            rec.wall_seconds = rd.attr_double("/provenance", "wall_seconds");
+            const engine::io::RunFileReader rd((dir / layout::kFailedRunFile).string());
+            rec.error = rd.attr_string(layout::kProvenance, layout::kError);
+            rec.wall_seconds = rd.attr_double(layout::kProvenance, layout::kWallSeconds);
         } catch (const std::exception& e) {
             rec.error = std::string("(unreadable run.failed.h5: ") + e.what() + ")";
         }
         return rec;
     }
-    if (fs::exists(dir / "failure.yaml", ec)) {
+    if (fs::exists(dir / layout::kFailureYaml, ec)) {
         rec.state = RunState::failed;
         try {
-            const YAML::Node n = YAML::Load(read_text((dir / "failure.yaml").string()));
+            const YAML::Node n = YAML::Load(read_text((dir / layout::kFailureYaml).string()));
             if (n["error"].IsScalar()) rec.error = n["error"].Scalar();
             if (n["wall_seconds"].IsScalar()) rec.wall_seconds = n["wall_seconds"].as<double>();
         } catch (const std::exception& e) {
@@ -252,18 +256,18 @@ void ResultsDir::write_failure(const std::string& id, const std::string& error, 
     e << YAML::BeginMap << YAML::Key << "wall_seconds" << YAML::Value
       << (std::isfinite(wall) ? wall : 0.0) << YAML::Key << "error" << YAML::Value
       << YAML::DoubleQuoted << error << YAML::EndMap;
-    write_file_atomic((fs::path(run_dir(id)) / "failure.yaml").string(),
+    write_file_atomic((fs::path(run_dir(id)) / layout::kFailureYaml).string(),
                       std::string("# run ") + id + " failed (study run)\n" + e.c_str() + "\n");
 }
 
 void ResultsDir::clear_failure(const std::string& id) const {
     std::error_code ec;
-    fs::remove(fs::path(run_dir(id)) / "failure.yaml", ec);
+    fs::remove(fs::path(run_dir(id)) / layout::kFailureYaml, ec);
 }
 
 double ResultsDir::failure_time(const std::string& id) const {
     double t = -1;
-    for (const char* name : {"failure.yaml", "run.failed.h5"}) {
+    for (const char* name : {layout::kFailureYaml, layout::kFailedRunFile}) {
         struct stat st {};
         const std::string p = (fs::path(run_dir(id)) / name).string();
         if (::stat(p.c_str(), &st) != 0) continue;
@@ -293,11 +297,11 @@ void ResultsDir::write_index(const Sweep& sweep, const std::vector<RunSpec>& run
         text += csv_row(row);
     }
     const FileLock lock = FileLock::lock((fs::path(root_) / ".lock").string());
-    write_file_atomic((fs::path(root_) / "index.csv").string(), text);
+    write_file_atomic((fs::path(root_) / layout::kIndexCsv).string(), text);
 }
 
 Index read_index(const std::string& root) {
-    const std::string path = (fs::path(root) / "index.csv").string();
+    const std::string path = (fs::path(root) / layout::kIndexCsv).string();
     std::vector<std::vector<std::string>> rows;
     try {
         rows = parse_csv(read_text(path));

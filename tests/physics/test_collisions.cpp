@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "analysis/eta/restitution.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/run/probes.hpp"
+#include "theory/restitution.hpp"
 
 using namespace gs;
 using engine::IntegratorKind;

@@ -101,7 +101,7 @@ if(MPI_C_FOUND)
   # check_runs, which every study test needs.
   add_executable(study_nompi ${CMAKE_SOURCE_DIR}/study/cli/main.cpp
                              ${CMAKE_SOURCE_DIR}/study/exec/mpi.cpp)
-  target_link_libraries(study_nompi PRIVATE gs_study)
+  target_link_libraries(study_nompi PRIVATE gs_study gs_analysis)
   add_dependencies(check_runs study_nompi)
   find_program(GS_MPIRUN NAMES mpirun mpiexec)
   if(GS_MPIRUN)

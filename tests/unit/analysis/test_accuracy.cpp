@@ -9,12 +9,12 @@
 
 #include "analysis/accuracy/accuracy.hpp"
 #include "analysis/cli/commands.hpp"
-#include "analysis/eta/restitution.hpp"
 #include "capture.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "theory/restitution.hpp"
 
 namespace fs = std::filesystem;
 using namespace gs::analysis;

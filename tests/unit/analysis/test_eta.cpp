@@ -10,10 +10,10 @@
 
 #include "analysis/cli/commands.hpp"
 #include "analysis/eta/eta_table.hpp"
-#include "analysis/eta/restitution.hpp"
 #include "capture.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "theory/restitution.hpp"
 
 using namespace gs::analysis;
 using gs::analysis::test::Args;

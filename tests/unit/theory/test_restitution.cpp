@@ -1,7 +1,7 @@
 // Restitution theory against physics.md: elastic Hertz closed forms and the §3 table, the exact
 // clamped/unclamped collision vs the [MP11] Pade (§2.2) and the series, the §2.4 worked table, the
 // paper's eta formula (§2.3). Reference tolerances follow the precision each value is printed to.
-#include "analysis/eta/restitution.hpp"
+#include "theory/restitution.hpp"
 
 #include <catch2/catch.hpp>
 

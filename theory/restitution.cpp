@@ -1,7 +1,7 @@
 // Exact two-body viscoelastic Hertz collision (physics.md §2.1, §2.5: GSL rk8pd with events
 // bisected on the step), the [MP11] Pade and the series in v* (§2.2), the paper's eta (§2.3),
 // and the elastic Hertz contact time and maximum overlap (§3).
-#include "analysis/eta/restitution.hpp"
+#include "theory/restitution.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
