@@ -1,6 +1,6 @@
 // System: the mutable state of one simulation (particles, neighbour lists, drive, clock) and the
 // scene-wide constants the force kernel needs. Built from a Scene by setup.hpp or by hand (the
-// two-body collisions of `study collide`, tests). Plain data; the time loop is in stepper.hpp.
+// two-body collisions of `study collide`, tests). Plain data; the time loop is in engine.hpp.
 #pragma once
 
 #include <cmath>

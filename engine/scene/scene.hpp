@@ -1,5 +1,5 @@
 // Scene: the plain, validated description of one run (physics.md §1). Parsing lives in
-// scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in resolve.hpp.
+// scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in run/setup.hpp.
 // All quantities are cgs: cm, g, s.
 #pragma once
 
