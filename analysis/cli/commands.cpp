@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/accuracy/accuracy.hpp"
+#include "analysis/accuracy/bed.hpp"
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"

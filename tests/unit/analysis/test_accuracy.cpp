@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/accuracy/accuracy.hpp"
+#include "analysis/accuracy/bed.hpp"
 #include "analysis/cli/commands.hpp"
 #include "capture.hpp"
 #include "engine/io/h5file.hpp"
