@@ -17,14 +17,6 @@ namespace gs::analysis {
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions options,
                               std::ostream* log = nullptr);
 
-/// Writes runs.csv, left_out.csv, surface.csv, profiles.csv, profiles_mean.csv, fields_mean.csv,
-/// rolls.csv, transitions.json and eta.csv into r.out_dir (created if needed).
-void write_tables(AnalysisResults& r);
-
-/// The comment lines (each starting with "# ") that open every CSV: what the file is, the study,
-/// the method and the options.
-std::string csv_preamble(const AnalysisResults& r, const std::string& what);
-
 /// Runs everything and writes every output (tables, figures, report.md). Returns the results.
 AnalysisResults run_analysis(const std::string& dir, const AnalysisOptions& options,
                              std::ostream* log = nullptr);

@@ -1,0 +1,434 @@
+// The study analysis's tables (see tables.hpp; file formats in README, "Analysis"): each CSV is
+// a preamble and a CsvTable whose columns give both the header and the cells.
+#include "analysis/report/tables.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/report/csv_table.hpp"
+#include "analysis/report/files.hpp"
+#include "analysis/report/json.hpp"
+#include "engine/scene/scene.hpp"
+
+namespace gs::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+    return format_g(v, 8);
+}
+
+template <class T>
+std::string str(T v) {
+    return std::to_string(v);
+}
+
+/// In double quotes.
+std::string in_quotes(const std::string& s) {
+    return "\"" + s + "\"";
+}
+
+void write_file(AnalysisResults& r, const std::string& name, const std::string& text) {
+    const fs::path p = fs::path(r.out_dir) / name;
+    std::ofstream out(p);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + p.string());
+    if (std::find(r.files.begin(), r.files.end(), name) == r.files.end()) r.files.push_back(name);
+}
+
+Json transition_json(const Transition& t) {
+    Json j;
+    j.set("key", t.key);
+    j.set("name", t.name);
+    j.set("indicator", t.indicator);
+    j.set("method", t.method);
+    j.set("status", t.status);
+    j.set("paper_value", t.paper);
+    j.set("range", Json::numbers({t.range_min, t.range_max}));
+    if (t.status == "absent")
+        j.set("result", "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]");
+    j.set("estimate", t.estimate);
+    j.set("present", t.status == "located"
+                         ? (t.present_below ? "below the estimate" : "above the estimate")
+                         : "");
+    j.set("bootstrap_median", t.median);
+    j.set("interval_16_84", Json::numbers({t.q16, t.q84}));
+    j.set("grid_half_spacing_ln", t.half_spacing_log);
+    j.set("interval_total", Json::numbers({t.total_lo, t.total_hi}));
+    j.set("bracket", Json::numbers({t.bracket_lo, t.bracket_hi}));
+    j.set("sign_changes", t.sign_changes);
+    Json b;
+    b.set("count", t.bootstrap_count);
+    b.set("seed", t.bootstrap_seed);
+    b.set("located_fraction", t.located_fraction);
+    j.set("bootstrap", std::move(b));
+    j.set("note", t.note);
+    j.set("runs_used", Json::strings(t.runs));
+    return j;
+}
+
+/// runs.csv: one row per run used.
+std::string runs_csv(const AnalysisResults& r) {
+    using A = RunAnalysis;
+    auto rolls = [](const A& a, int sign) {
+        int n = 0;
+        for (const Roll& x : a.pattern.rolls)
+            n += (x.sign > 0) == (sign > 0);
+        return str(n);
+    };
+    CsvTable<A> t{
+        {"run_id", [](const A& a) { return a.run.id; }},
+        {"gamma_n", [](const A& a) { return num(a.run.gamma_n); }},
+        {"seed", [](const A& a) { return str(a.run.seed); }},
+        {"replica", [](const A& a) { return a.run.replica; }},
+        {"path", [](const A& a) { return a.run.path; }},
+        {"method", [](const A& a) { return a.field.method; }},
+        {"surface_h", [](const A& a) { return num(a.h); }},
+        {"h_surface_col", [](const A& a) { return num(a.ind.h_surface_col); }},
+        {"h_bulk_col", [](const A& a) { return num(a.ind.h_bulk_col); }},
+        {"S", [](const A& a) { return num(a.ind.S); }},
+        {"S_se", [](const A& a) { return num(a.ind.S_se); }},
+        {"R", [](const A& a) { return num(a.ind.R); }},
+        {"R_se", [](const A& a) { return num(a.ind.R_se); }},
+        {"R_lo", [](const A& a) { return num(a.ind.R_lo); }},
+        {"R_hi", [](const A& a) { return num(a.ind.R_hi); }},
+        {"D_raw", [](const A& a) { return num(a.ind.D_raw); }},
+        {"D", [](const A& a) { return num(a.ind.D); }},
+        {"D_se", [](const A& a) { return num(a.ind.D_se); }},
+        {"surface_rolls", [](const A& a) { return std::string(presence_name(a.ind.surface)); }},
+        {"bulk_rolls", [](const A& a) { return std::string(presence_name(a.ind.bulk)); }},
+        {"regime_columns", [](const A& a) { return a.ind.regime; }},
+        {"psi_ccw_max", [](const A& a) { return num(a.pattern.ccw_max); }},
+        {"psi_cw_max", [](const A& a) { return num(a.pattern.cw_max); }},
+        {"psi_threshold", [](const A& a) { return num(a.pattern.threshold); }},
+        {"n_ccw", [&](const A& a) { return rolls(a, +1); }},
+        {"n_cw", [&](const A& a) { return rolls(a, -1); }},
+        {"regime_pattern", [](const A& a) { return a.pattern.regime; }},
+        {"agree", [](const A& a) { return std::string(a.agree ? "yes" : "no"); }},
+        {"note", [](const A& a) { return in_quotes(a.method_note); }},
+    };
+    for (const A& a : r.runs)
+        t.add(a);
+    return csv_preamble(r, "runs.csv: one row per run used; indicators in cm per snapshot "
+                           "interval, heights in cm, psi in g per interval") +
+           t.text();
+}
+
+/// left_out.csv: the files not analysed and why.
+std::string left_out_csv(const AnalysisResults& r) {
+    CsvTable<LeftOut> t{
+        {"path", [](const LeftOut& l) { return l.path; }},
+        {"reason",
+         [](const LeftOut& l) {
+             std::string why = l.reason;
+             std::replace(why.begin(), why.end(), '"', '\'');
+             return in_quotes(why);
+         }},
+    };
+    for (const LeftOut& l : r.discovery.left_out)
+        t.add(l);
+    return csv_preamble(r, "left_out.csv: files under runs/ that were not analysed, and why") +
+           t.text();
+}
+
+/// surface.csv: the free surface per run and column.
+std::string surface_csv(const AnalysisResults& r) {
+    const AnalysisOptions& o = r.options;
+    struct Row {
+        const RunAnalysis& a;
+        int ix;
+    };
+    CsvTable<Row> t{
+        {"run_id", [](const Row& w) { return w.a.run.id; }},
+        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"seed", [](const Row& w) { return str(w.a.run.seed); }},
+        {"ix", [](const Row& w) { return str(w.ix); }},
+        {"x", [](const Row& w) { return num(w.a.field.grid.x(w.ix)); }},
+        {"h", [](const Row& w) { return num(w.a.surface[static_cast<std::size_t>(w.ix)]); }},
+    };
+    for (const RunAnalysis& a : r.runs)
+        for (int ix = 0; ix < a.field.grid.nx; ++ix)
+            t.add({a, ix});
+    return csv_preamble(r, "surface.csv: free surface per column: highest y where the area "
+                           "fraction exceeds " +
+                               num(o.surface_fraction) +
+                               " x its bulk value (max 3-cell mean above y = " + num(o.bottom) +
+                               " cm)") +
+           t.text();
+}
+
+/// profiles.csv: the folded columns per run and height.
+std::string profiles_csv(const AnalysisResults& r) {
+    const AnalysisOptions& o = r.options;
+    struct Row {
+        const RunAnalysis& a;
+        std::size_t k;
+        const FoldedColumn& sc() const { return a.surface_col; }
+        const FoldedColumn& bc() const { return a.bulk_col; }
+    };
+    CsvTable<Row> t{
+        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"seed", [](const Row& w) { return str(w.a.run.seed); }},
+        {"replica", [](const Row& w) { return w.a.run.replica; }},
+        {"run_id", [](const Row& w) { return w.a.run.id; }},
+        {"iy", [](const Row& w) { return str(w.k); }},
+        {"y", [](const Row& w) { return num(w.sc().folded.y[w.k]); }},
+        {"depth", [](const Row& w) { return num(w.sc().h - w.sc().folded.y[w.k]); }},
+        {"ux_surface_col", [](const Row& w) { return num(w.sc().folded.u[w.k]); }},
+        {"ux_surface_col_se", [](const Row& w) { return num(w.sc().folded.se[w.k]); }},
+        {"ux_left", [](const Row& w) { return num(w.sc().left.u[w.k]); }},
+        {"ux_left_se", [](const Row& w) { return num(w.sc().left.se[w.k]); }},
+        {"ux_right_mirrored", [](const Row& w) { return num(w.sc().right.u[w.k]); }},
+        {"ux_right_se", [](const Row& w) { return num(w.sc().right.se[w.k]); }},
+        {"uy_bulk_col", [](const Row& w) { return num(w.bc().folded.u[w.k]); }},
+        {"uy_bulk_col_se", [](const Row& w) { return num(w.bc().folded.se[w.k]); }},
+        {"uy_left", [](const Row& w) { return num(w.bc().left.u[w.k]); }},
+        {"uy_left_se", [](const Row& w) { return num(w.bc().left.se[w.k]); }},
+        {"uy_right", [](const Row& w) { return num(w.bc().right.u[w.k]); }},
+        {"uy_right_se", [](const Row& w) { return num(w.bc().right.se[w.k]); }},
+        {"phi_surface_col", [](const Row& w) { return num(w.sc().folded.phi[w.k]); }},
+        {"phi_bulk_col", [](const Row& w) { return num(w.bc().folded.phi[w.k]); }},
+        {"samples_surface_col", [](const Row& w) { return num(w.sc().folded.samples[w.k]); }},
+        {"samples_bulk_col", [](const Row& w) { return num(w.bc().folded.samples[w.k]); }},
+    };
+    for (const RunAnalysis& a : r.runs)
+        for (std::size_t k = 0; k < a.surface_col.folded.y.size(); ++k)
+            t.add({a, k});
+    return csv_preamble(
+               r, "profiles.csv: one row per (gamma_n, seed, height): u_x of the column x = " +
+                      num(o.surface_x) + " folded with its mirror (sign flipped) and u_y of x = " +
+                      num(o.bulk_x) + " folded with its mirror; column width " +
+                      num(o.column_width) + " cm; cm per snapshot interval") +
+           t.text();
+}
+
+/// profiles_mean.csv: seed averages of the folded columns per gamma_n and height.
+std::string profiles_mean_csv(const AnalysisResults& r) {
+    struct Row {
+        const GammaGroup& g;
+        std::size_t k;
+    };
+    CsvTable<Row> t{
+        {"gamma_n", [](const Row& w) { return num(w.g.gamma_n); }},
+        {"n_seeds", [](const Row& w) { return str(w.g.runs.size()); }},
+        {"iy", [](const Row& w) { return str(w.k); }},
+        {"y", [](const Row& w) { return num(w.g.ux_surface.y[w.k]); }},
+        {"ux_surface_col", [](const Row& w) { return num(w.g.ux_surface.mean[w.k]); }},
+        {"ux_se_seeds", [](const Row& w) { return num(w.g.ux_surface.se_seeds[w.k]); }},
+        {"ux_se_within", [](const Row& w) { return num(w.g.ux_surface.se_within[w.k]); }},
+        {"uy_bulk_col", [](const Row& w) { return num(w.g.uy_bulk.mean[w.k]); }},
+        {"uy_se_seeds", [](const Row& w) { return num(w.g.uy_bulk.se_seeds[w.k]); }},
+        {"uy_se_within", [](const Row& w) { return num(w.g.uy_bulk.se_within[w.k]); }},
+        {"h_surface_col", [](const Row& w) { return num(w.g.h_surface_col); }},
+        {"h_bulk_col", [](const Row& w) { return num(w.g.h_bulk_col); }},
+    };
+    for (const GammaGroup& g : r.groups)
+        for (std::size_t k = 0; k < g.ux_surface.y.size(); ++k)
+            t.add({g, k});
+    return csv_preamble(r, "profiles_mean.csv: seed averages per (gamma_n, height) of the "
+                           "folded columns (equal weight per seed); se_seeds = sd / sqrt(n), "
+                           "se_within = sqrt(sum se^2) / n") +
+           t.text();
+}
+
+/// fields_mean.csv: the seed-pooled field per gamma_n and cell, with its stream function.
+std::string fields_mean_csv(const AnalysisResults& r) {
+    const AnalysisOptions& o = r.options;
+    struct Row {
+        const GammaGroup& g;
+        const std::vector<double>& psi;
+        const Pattern& pat;
+        int ix, iy;
+        const Field& f() const { return g.pooled; }
+        std::size_t c() const { return f().grid.at(ix, iy); }
+    };
+    CsvTable<Row> t{
+        {"gamma_n", [](const Row& w) { return num(w.g.gamma_n); }},
+        {"n_seeds", [](const Row& w) { return str(w.g.runs.size()); }},
+        {"ix", [](const Row& w) { return str(w.ix); }},
+        {"iy", [](const Row& w) { return str(w.iy); }},
+        {"x", [](const Row& w) { return num(w.f().grid.x(w.ix)); }},
+        {"y", [](const Row& w) { return num(w.f().grid.y(w.iy)); }},
+        {"ux", [](const Row& w) { return num(w.f().ux[w.c()]); }},
+        {"uy", [](const Row& w) { return num(w.f().uy[w.c()]); }},
+        {"ux_se", [](const Row& w) { return num(w.f().ux_se[w.c()]); }},
+        {"uy_se", [](const Row& w) { return num(w.f().uy_se[w.c()]); }},
+        {"samples", [](const Row& w) { return num(w.f().samples[w.c()]); }},
+        {"phi", [](const Row& w) { return num(w.f().phi[w.c()]); }},
+        {"jx", [](const Row& w) { return num(w.f().jx[w.c()]); }},
+        {"jy", [](const Row& w) { return num(w.f().jy[w.c()]); }},
+        {"psi", [](const Row& w) { return num(w.psi[w.c()]); }},
+        {"psi_fold",
+         [](const Row& w) {
+             return w.ix < w.pat.half.nx ? num(w.pat.psi_fold[w.pat.half.at(w.ix, w.iy)]) : "";
+         }},
+    };
+    for (const GammaGroup& g : r.groups) {
+        const Field& f = g.pooled;
+        const std::vector<double> psi = stream_function(f);
+        const Pattern pat = stream_pattern(
+            f, g.h,
+            PatternSpec{o.bottom, o.psi_significance, o.psi_threshold, o.psi_min_cells, true});
+        for (int iy = 0; iy < f.grid.ny; ++iy)
+            for (int ix = 0; ix < f.grid.nx; ++ix)
+                t.add({g, psi, pat, ix, iy});
+    }
+    return csv_preamble(r, "fields_mean.csv: seed-pooled field per gamma_n and cell "
+                           "(container frame; u in cm per snapshot interval, j in g/cm per "
+                           "interval, psi = int j_x dy in g per interval; psi_fold on the "
+                           "left half only)") +
+           t.text();
+}
+
+/// rolls.csv: the significant circulation cells of each run.
+std::string rolls_csv(const AnalysisResults& r) {
+    struct Row {
+        const RunAnalysis& a;
+        const Roll& x;
+    };
+    CsvTable<Row> t{
+        {"run_id", [](const Row& w) { return w.a.run.id; }},
+        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"seed", [](const Row& w) { return str(w.a.run.seed); }},
+        {"sign", [](const Row& w) { return str(w.x.sign); }},
+        {"psi", [](const Row& w) { return num(w.x.psi); }},
+        {"x", [](const Row& w) { return num(w.x.x); }},
+        {"y", [](const Row& w) { return num(w.x.y); }},
+        {"cells", [](const Row& w) { return str(w.x.cells); }},
+        {"regime_pattern", [](const Row& w) { return w.a.pattern.regime; }},
+    };
+    for (const RunAnalysis& a : r.runs)
+        for (const Roll& x : a.pattern.rolls)
+            t.add({a, x});
+    return csv_preamble(r, "rolls.csv: significant circulation cells of each run's folded "
+                           "stream function (left half); sign +1 counter-clockwise (bulk "
+                           "roll), -1 clockwise (surface-type roll)") +
+           t.text();
+}
+
+} // namespace
+
+std::string csv_preamble(const AnalysisResults& r, const std::string& what) {
+    std::ostringstream s;
+    s << "# " << what << "\n";
+    s << "# grainshake analysis (git " << r.git_revision << ", " << r.created << ") of " << r.dir
+      << ": sweep '" << r.discovery.sweep << "', scene '" << r.discovery.scene_name << "', "
+      << r.runs.size() << " runs used, " << r.discovery.left_out.size() << " left out\n";
+    s << "# method: " << r.method << "\n";
+    s << "# options: " << option_line(r.options) << "\n";
+    return s.str();
+}
+
+void write_tables(AnalysisResults& r) {
+    fs::create_directories(r.out_dir);
+    const AnalysisOptions& o = r.options;
+    write_file(r, "runs.csv", runs_csv(r));
+    write_file(r, "left_out.csv", left_out_csv(r));
+    write_file(r, "surface.csv", surface_csv(r));
+    write_file(r, "profiles.csv", profiles_csv(r));
+    write_file(r, "profiles_mean.csv", profiles_mean_csv(r));
+    write_file(r, "fields_mean.csv", fields_mean_csv(r));
+    write_file(r, "rolls.csv", rolls_csv(r));
+    // eta.csv
+    {
+        std::ostringstream s;
+        s << csv_preamble(
+            r, "eta.csv: relative energy loss eta = 1 - eps^2 of head-on collisions at v = " +
+                   num(r.eta_setup.v) +
+                   " cm/s (2 pi f A): paper formula (physics.md §2.3), "
+                   "Pade (§2.2), exact ODE (GSL odeiv2), engine collision (" +
+                   std::string(r.eta_setup.integrator == engine::IntegratorKind::gear6 ? "gear6"
+                                                                                       : "verlet") +
+                   ", dt " + num(r.eta_setup.dt) +
+                   " s); pair = two free spheres, wall = "
+                   "sphere vs immovable wall particle of equal radius; point = grid or a "
+                   "located transition");
+        s << eta_csv_header() << "\n";
+        for (const EtaRow& e : r.eta)
+            s << eta_csv_row(e) << "\n";
+        write_file(r, "eta.csv", s.str());
+    }
+    // transitions.json
+    {
+        Json j;
+        j.set("study", r.dir);
+        j.set("sweep", r.discovery.sweep);
+        j.set("scene", r.discovery.scene_name);
+        if (!r.discovery.note.empty()) j.set("sweep_note", r.discovery.note);
+        j.set("created", r.created);
+        j.set("git_revision", r.git_revision);
+        j.set("method", r.method);
+        Json opts;
+        for (const auto& [k, v] : option_list(o))
+            opts.set(k, v);
+        j.set("options", std::move(opts));
+        std::vector<double> gs_;
+        std::vector<double> ns;
+        for (const GammaGroup& g : r.groups) {
+            gs_.push_back(g.gamma_n);
+            ns.push_back(static_cast<double>(g.runs.size()));
+        }
+        Json grid;
+        grid.set("gamma_n", Json::numbers(gs_));
+        grid.set("seeds", Json::numbers(ns));
+        j.set("grid", std::move(grid));
+        Json ts = Json(Json::Array{});
+        for (const Transition& t : r.transitions) {
+            Json tj = transition_json(t);
+            Json eta;
+            for (const EtaRow& e : r.eta) {
+                if (e.point.rfind(t.key + " ", 0) != 0) continue;
+                const std::string at = e.point.substr(t.key.size() + 1);
+                eta.set(at + " " + e.kind, Json(Json::Object{{"gamma_n", e.gamma_n},
+                                                             {"r", e.r1},
+                                                             {"eta_exact", e.eta_exact},
+                                                             {"eta_paper", e.eta_paper},
+                                                             {"eta_engine", e.eta_engine}}));
+            }
+            tj.set("eta", std::move(eta));
+            ts.push(std::move(tj));
+        }
+        j.set("transitions", std::move(ts));
+        Json cc = Json(Json::Array{});
+        for (const CrossCheck& c : r.cross_checks) {
+            Json x;
+            x.set("transition", c.transition);
+            x.set("agree", c.agree);
+            x.set("note", c.note);
+            cc.push(std::move(x));
+        }
+        j.set("cross_check", std::move(cc));
+        Json runs = Json(Json::Array{});
+        int disagree = 0;
+        for (const RunAnalysis& a : r.runs) {
+            Json x;
+            x.set("run_id", a.run.id);
+            x.set("gamma_n", a.run.gamma_n);
+            x.set("seed", a.run.seed);
+            x.set("regime_columns", a.ind.regime);
+            x.set("regime_pattern", a.pattern.regime);
+            x.set("agree", a.agree);
+            if (!a.agree) ++disagree;
+            runs.push(std::move(x));
+        }
+        j.set("runs", std::move(runs));
+        j.set("runs_disagreeing", disagree);
+        Json lo = Json(Json::Array{});
+        for (const LeftOut& l : r.discovery.left_out) {
+            Json x;
+            x.set("path", l.path);
+            x.set("reason", l.reason);
+            lo.push(std::move(x));
+        }
+        j.set("left_out", std::move(lo));
+        write_file(r, "transitions.json", j.dump() + "\n");
+    }
+}
+
+} // namespace gs::analysis
