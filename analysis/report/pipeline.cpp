@@ -1,21 +1,16 @@
-// Study analysis pipeline and its tables (see pipeline.hpp; file formats in README, "Analysis").
+// Study analysis pipeline (see pipeline.hpp): discovery, then four stages (per run, seed groups,
+// transitions, eta); the tables are written by tables.cpp, the figures and report.md after them.
 #include "analysis/report/pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <ostream>
-#include <sstream>
 
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
 #include "analysis/plot/figures.hpp"
 #include "analysis/report/files.hpp"
-#include "analysis/report/json.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/report/tables.hpp"
 #include "engine/core/clock.hpp"
@@ -30,8 +25,6 @@ namespace layout = engine::layout;
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
     return format_g(v, 8);
@@ -107,33 +100,10 @@ CrossCheck cross_check(const std::string& name, const Transition& col, const Tra
     return c;
 }
 
-} // namespace
-
-AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
-    AnalysisResults r;
-    r.dir = dir;
-    r.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
-    r.git_revision = engine::build::git_revision;
-    r.created = utc_now();
-    r.discovery = discover_runs(dir, o.sweep);
+/// Stage 1: each run's field, surface, columns, indicators and stream pattern; the method.
+void analyse_runs(AnalysisResults& r) {
+    const AnalysisOptions& o = r.options;
     const Discovery& d = r.discovery;
-    if (d.used.empty()) {
-        std::string why = dir + ": no complete run to analyse";
-        if (!d.left_out.empty()) {
-            why += " (left out:";
-            for (std::size_t i = 0; i < d.left_out.size() && i < 5; ++i)
-                why += " " + d.left_out[i].path + ": " + d.left_out[i].reason + ";";
-            why += d.left_out.size() > 5 ? " ...)" : ")";
-        }
-        throw InputError(why);
-    }
-    const engine::Scene& scene = d.used.front().scene;
-    resolve_options(o, scene);
-    r.options = o;
-    if (log)
-        *log << "analysing " << d.used.size() << " runs of " << dir << " (" << d.left_out.size()
-             << " left out)\n";
-
     const SurfaceSpec ss{o.surface_fraction, o.bottom};
     const IndicatorSpec is{o.bottom, o.surface_band, o.significance};
     const PatternSpec ps{o.bottom, o.psi_significance, o.psi_threshold, o.psi_min_cells, true};
@@ -161,8 +131,13 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
         r.method = "kernel " + o.kernel.describe() + " for " + std::to_string(kernel_runs) +
                    " of " + std::to_string(r.runs.size()) +
                    " runs (the others have no particle frames: binning)";
+}
 
-    // Groups of equal gamma_n (descending, as discovery sorted them).
+/// Stage 2: the runs grouped by gamma_n (descending, as discovery sorted them), each group's
+/// pooled field and seed-mean profiles.
+void group_seeds(AnalysisResults& r) {
+    const AnalysisOptions& o = r.options;
+    const SurfaceSpec ss{o.surface_fraction, o.bottom};
     for (std::size_t i = 0; i < r.runs.size(); ++i) {
         const double g = r.runs[i].run.gamma_n;
         if (r.groups.empty() ||
@@ -194,8 +169,12 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
         g.h_surface_col = hs / static_cast<double>(g.runs.size());
         g.h_bulk_col = hb / static_cast<double>(g.runs.size());
     }
+}
 
-    // Transitions.
+/// Stage 3: the four transitions (columns and pattern, gamma_1 and gamma_2) with bootstrap
+/// intervals, and the cross-checks of the two methods.
+void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
+    const AnalysisOptions& o = r.options;
     const BootstrapSpec bs{o.bootstrap, o.bootstrap_seed};
     const std::string band = num(o.surface_band);
     {
@@ -249,8 +228,10 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
     }
     r.cross_checks.push_back(cross_check("gamma_1", r.transitions[0], r.transitions[2]));
     r.cross_checks.push_back(cross_check("gamma_2", r.transitions[1], r.transitions[3]));
+}
 
-    // eta on the grid and at the located transitions.
+/// Stage 4: eta on the grid of gamma_n and radii and at the located transitions.
+void tabulate_eta(AnalysisResults& r, const engine::Scene& scene, std::ostream* log) {
     r.eta_setup = eta_setup(scene);
     const double rmin = scene.grains.radii.min, rmax = scene.grains.radii.max;
     r.radii = {rmin};
@@ -279,6 +260,39 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
             }
         }
     }
+}
+
+} // namespace
+
+AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
+    AnalysisResults r;
+    r.dir = dir;
+    r.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
+    r.git_revision = engine::build::git_revision;
+    r.created = utc_now();
+    r.discovery = discover_runs(dir, o.sweep);
+    const Discovery& d = r.discovery;
+    if (d.used.empty()) {
+        std::string why = dir + ": no complete run to analyse";
+        if (!d.left_out.empty()) {
+            why += " (left out:";
+            for (std::size_t i = 0; i < d.left_out.size() && i < 5; ++i)
+                why += " " + d.left_out[i].path + ": " + d.left_out[i].reason + ";";
+            why += d.left_out.size() > 5 ? " ...)" : ")";
+        }
+        throw InputError(why);
+    }
+    const engine::Scene& scene = d.used.front().scene;
+    resolve_options(o, scene);
+    r.options = o;
+    if (log)
+        *log << "analysing " << d.used.size() << " runs of " << dir << " (" << d.left_out.size()
+             << " left out)\n";
+
+    analyse_runs(r);
+    group_seeds(r);
+    locate_transitions(r, scene);
+    tabulate_eta(r, scene, log);
     return r;
 }
 
