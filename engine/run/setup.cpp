@@ -257,8 +257,8 @@ Engine build_engine(const Scene& s) {
     return e;
 }
 
-SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
-    SettleInfo info;
+void settle_and_start_drive(Engine& e, const Scene& s, SettleInfo& info) {
+    info = SettleInfo{};
     const SettleSpec& st = s.schedule.settle;
     const FlatWalls flat = e.sys.nl.flat();
     const bool ledger = s.output.ledger;
@@ -305,6 +305,11 @@ SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
     e.sys.drive.t0 = e.sys.time();
     e.sys.drive.on = true;
     e.init();
+}
+
+SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {
+    SettleInfo info;
+    settle_and_start_drive(e, s, info);
     return info;
 }
 

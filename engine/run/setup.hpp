@@ -72,5 +72,8 @@ struct SettleInfo {
 /// highest grain has passed. Throws RunError if not at rest by max_time. Afterwards the
 /// scene's own law is configured, the integrator restarted, and the drive starts at phase 0.
 SettleInfo settle_and_start_drive(Engine& e, const Scene& s);
+/// As above, with the settling figures in info as they stand at every check, so that a run
+/// stopped while settling (RunError) still reports how far it got.
+void settle_and_start_drive(Engine& e, const Scene& s, SettleInfo& info);
 
 } // namespace gs::engine

@@ -53,7 +53,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     };
 
     try {
-        settle = settle_and_start_drive(e, s);
+        settle_and_start_drive(e, s, settle); // filled as it goes: a failed settle is recorded
         report("settle", 0);
         const long s0 = e.sys.step;
         if (s.output.ledger) {
