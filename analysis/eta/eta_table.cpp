@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "analysis/report/csv_table.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "theory/restitution.hpp"
@@ -72,19 +73,49 @@ std::vector<EtaRow> eta_table(const EtaSetup& st, const std::vector<double>& gam
     return rows;
 }
 
+namespace {
+
+/// One number with a printf format.
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+/// A column of one number of the row, printed with format f.
+CsvTable<EtaRow>::Column number(const char* name, double EtaRow::*field, const char* f) {
+    return {name, [field, f](const EtaRow& r) { return fmt(f, r.*field); }};
+}
+
+const CsvTable<EtaRow>& eta_columns() {
+    static const CsvTable<EtaRow> t{
+        {"point", [](const EtaRow& r) { return r.point; }},
+        number("gamma_n", &EtaRow::gamma_n, "%.8g"),
+        {"kind", [](const EtaRow& r) { return r.kind; }},
+        number("r1", &EtaRow::r1, "%.6g"),
+        number("r2", &EtaRow::r2, "%.6g"),
+        number("v", &EtaRow::v, "%.8g"),
+        number("vstar", &EtaRow::vstar, "%.8g"),
+        number("eta_paper", &EtaRow::eta_paper, "%.8g"),
+        number("eta_pade", &EtaRow::eta_pade, "%.8g"),
+        number("eta_exact", &EtaRow::eta_exact, "%.8g"),
+        number("eta_engine", &EtaRow::eta_engine, "%.8g"),
+        number("eps_exact", &EtaRow::eps_exact, "%.10g"),
+        number("eps_engine", &EtaRow::eps_engine, "%.10g"),
+        number("contact_time_exact", &EtaRow::contact_time_exact, "%.8g"),
+        number("contact_time_engine", &EtaRow::contact_time_engine, "%.8g"),
+    };
+    return t;
+}
+
+} // namespace
+
 std::string eta_csv_header() {
-    return "point,gamma_n,kind,r1,r2,v,vstar,eta_paper,eta_pade,eta_exact,eta_engine,eps_exact,"
-           "eps_engine,contact_time_exact,contact_time_engine";
+    return eta_columns().header();
 }
 
 std::string eta_csv_row(const EtaRow& r) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s,%.8g,%s,%.6g,%.6g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.10g,%.10g,%.8g,%.8g",
-                  r.point.c_str(), r.gamma_n, r.kind.c_str(), r.r1, r.r2, r.v, r.vstar, r.eta_paper,
-                  r.eta_pade, r.eta_exact, r.eta_engine, r.eps_exact, r.eps_engine,
-                  r.contact_time_exact, r.contact_time_engine);
-    return buf;
+    return eta_columns().row(r);
 }
 
 } // namespace gs::analysis

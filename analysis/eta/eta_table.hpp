@@ -43,7 +43,7 @@ EtaRow eta_row(const EtaSetup& setup, double gamma_n, double r1, double r2, bool
 std::vector<EtaRow> eta_table(const EtaSetup& setup, const std::vector<double>& gammas,
                               const std::vector<double>& radii);
 
-/// Column names, in the order write_eta_row emits them (comma-separated).
+/// The eta.csv header line and one row (comma-separated, no newline), from one column list.
 std::string eta_csv_header();
 std::string eta_csv_row(const EtaRow& r);
 
