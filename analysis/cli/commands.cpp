@@ -12,15 +12,18 @@
 #include <string>
 #include <vector>
 
-#include "analysis/accuracy/accuracy.hpp"
+#include "analysis/accuracy/bed.hpp"
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/report/pipeline.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
 #include "analysis/stability/stability.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/io/layout.hpp"
 
 namespace gs::analysis {
+
+namespace layout = engine::layout;
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -101,7 +104,7 @@ int analyze_command(int argc, char** argv) {
     }
 
     AnalysisOptions o;
-    const fs::path sweep_file = fs::path(dir) / "sweep.yaml";
+    const fs::path sweep_file = fs::path(dir) / layout::kSweepCopy;
     if (fs::exists(sweep_file)) {
         std::ifstream in(sweep_file);
         std::ostringstream text;

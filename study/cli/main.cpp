@@ -20,7 +20,7 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
-#include "study/cli/gsa_command.hpp"
+#include "analysis/cli/gsa_command.hpp"
 #include "study/cli/progress.hpp"
 #include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
         if (cmd == "run") return cmd_run(argc - 1, argv + 1);
         if (cmd == "status") return cmd_status(argc - 1, argv + 1);
         if (cmd == "analyze") return analysis::analyze_command(argc - 1, argv + 1);
-        if (cmd == "gsa") return study::gsa_command(argc - 1, argv + 1);
+        if (cmd == "gsa") return analysis::gsa_command(argc - 1, argv + 1);
         if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);

@@ -10,11 +10,14 @@
 #include <thread>
 
 #include "engine/core/errors.hpp"
+#include "engine/io/layout.hpp"
 #include "study/exec/design_table.hpp"
 
 namespace fs = std::filesystem;
 
 namespace gs::study {
+
+namespace layout = engine::layout;
 
 void parse_shard(const std::string& text, int& k, int& n) {
     const std::size_t slash = text.find('/');
@@ -130,7 +133,7 @@ std::vector<std::size_t> Session::begin() {
     // `study gsa` (the same text as `study design --csv`).
     if (p_.sweep.sample || !p_.sweep.variants.empty()) {
         Expansion e{p_.runs, p_.design};
-        write_file_atomic((std::filesystem::path(p_.dir.root()) / "design.csv").string(),
+        write_file_atomic((fs::path(p_.dir.root()) / layout::kDesignCsv).string(),
                           design_csv(p_.sweep, e));
     }
     const int removed = p_.dir.remove_stale(p_.runs);
@@ -277,7 +280,7 @@ int Session::end(bool interrupted) {
     if (found_done_ + found_failed_ > 0)
         std::printf(", %zu by another runner", found_done_ + found_failed_);
     std::printf(") in %.1f s -> %s\n", wall,
-                (fs::path(p_.dir.root()) / "index.csv").string().c_str());
+                (fs::path(p_.dir.root()) / layout::kIndexCsv).string().c_str());
     if (!failures.empty()) {
         std::printf("failed runs (reasons also in index.csv and runs/<id>/failure.yaml):\n");
         std::size_t shown = 0;

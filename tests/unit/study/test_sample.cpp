@@ -58,7 +58,7 @@ TEST_CASE("sample: a Sobol sample crossed with a grid axis and replicas", "[stud
     CHECK(e.runs[2].params[1] == e.runs[12].params[1]);
 }
 
-TEST_CASE("sample: a larger sobol count keeps every earlier run; lhs does not", "[study][sample]") {
+TEST_CASE("sample: a larger sobol count keeps every earlier run, lhs does not", "[study][sample]") {
     auto ids = [](const std::string& method, int count) {
         std::vector<std::string> out;
         for (const auto& r :
@@ -76,7 +76,7 @@ TEST_CASE("sample: a larger sobol count keeps every earlier run; lhs does not", 
     }
 }
 
-TEST_CASE("sample: Morris and Saltelli blocks; shared scenes are one run", "[study][sample]") {
+TEST_CASE("sample: Morris and Saltelli blocks, shared scenes are one run", "[study][sample]") {
     const Sweep m = sweep("sample:\n  method: morris\n  count: 6\n  levels: 4\n  factors:\n"
                           "    material.mu: {uniform: [0.2, 0.8]}\n"
                           "    material.tangential: {choice: [haff_werner, cundall_strack]}\n");

@@ -5,7 +5,7 @@
 #include "study/exec/store.hpp"
 
 #include "engine/core/errors.hpp"
-#include "study/exec/csv.hpp"
+#include "engine/text/csv.hpp"
 #include "study/exec/session.hpp"
 
 #include <catch2/catch.hpp>
@@ -36,12 +36,13 @@ std::string scratch(const std::string& name) {
 
 TEST_CASE("study: CSV fields are quoted when needed and read back", "[study]") {
     const std::vector<std::string> row = {"plain", "a,b", "say \"hi\"", "two\nlines", ""};
-    CHECK(csv_row(row) == "plain,\"a,b\",\"say \"\"hi\"\"\",\"two\nlines\",\n");
-    const auto rows = parse_csv("h1,h2\r\n" + csv_row(row) + csv_row({"x", "y"}));
+    CHECK(gs::text::csv_row(row) == "plain,\"a,b\",\"say \"\"hi\"\"\",\"two\nlines\",\n");
+    const auto rows =
+        gs::text::parse_csv("h1,h2\r\n" + gs::text::csv_row(row) + gs::text::csv_row({"x", "y"}));
     REQUIRE(rows.size() == 3);
     CHECK(rows[1] == row);
     CHECK(rows[2] == std::vector<std::string>{"x", "y"});
-    CHECK_THROWS(parse_csv("\"open"));
+    CHECK_THROWS(gs::text::parse_csv("\"open"));
 }
 
 TEST_CASE("study: run states come from the files, claims exclude each other", "[study]") {

@@ -1,9 +1,9 @@
 // CSV writing and reading (csv.hpp).
-#include "study/exec/csv.hpp"
+#include "engine/text/csv.hpp"
 
 #include <stdexcept>
 
-namespace gs::study {
+namespace gs::text {
 
 std::string csv_field(const std::string& value) {
     if (value.find_first_of(",\"\r\n") == std::string::npos) return value;
@@ -73,4 +73,4 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
     return rows;
 }
 
-} // namespace gs::study
+} // namespace gs::text

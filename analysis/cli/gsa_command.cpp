@@ -1,6 +1,6 @@
 // `study gsa` (gsa_command.hpp): reads the two CSV files, runs analysis/gsa/tables and writes
 // DIR/gsa.csv and DIR/report.md.
-#include "study/cli/gsa_command.hpp"
+#include "analysis/cli/gsa_command.hpp"
 
 #include <boost/program_options.hpp>
 #include <fstream>
@@ -10,26 +10,26 @@
 
 #include "analysis/gsa/tables.hpp"
 #include "engine/core/errors.hpp"
-#include "study/exec/csv.hpp"
+#include "engine/text/csv.hpp"
 
 namespace po = boost::program_options;
 
-namespace gs::study {
+namespace gs::analysis {
 namespace {
 
-analysis::gsa::Table read_table(const std::string& path, const std::string& what) {
+gsa::Table read_table(const std::string& path, const std::string& what) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the " + what + " file");
     std::ostringstream text;
     text << in.rdbuf();
     std::vector<std::vector<std::string>> rows;
     try {
-        rows = parse_csv(text.str());
+        rows = text::parse_csv(text.str());
     } catch (const std::exception& e) {
         throw InputError(path + ": " + e.what());
     }
     if (rows.empty()) throw InputError(path + ": the " + what + " file is empty (no header)");
-    analysis::gsa::Table t;
+    gsa::Table t;
     t.header = rows.front();
     t.rows.assign(rows.begin() + 1, rows.end());
     return t;
@@ -86,7 +86,7 @@ int gsa_command(int argc, char** argv) {
     try {
         if (!vm.count("design") || !vm.count("responses"))
             throw InputError("study gsa needs --design and --responses (see study gsa --help)");
-        analysis::gsa::TableOptions o;
+        gsa::TableOptions o;
         o.method = vm["method"].as<std::string>();
         if (vm.count("factors")) o.factors = split_list(vm["factors"].as<std::string>());
         o.levels = vm["levels"].as<int>();
@@ -103,9 +103,9 @@ int gsa_command(int argc, char** argv) {
         const std::string rpath = vm["responses"].as<std::string>();
         const auto design = read_table(dpath, "design");
         const auto resp = read_table(rpath, "responses");
-        analysis::gsa::TableResult r;
+        gsa::TableResult r;
         try {
-            r = analysis::gsa::gsa_tables(design, resp, o);
+            r = gsa::gsa_tables(design, resp, o);
         } catch (const InputError& e) {
             throw InputError(dpath + ", " + rpath + ": " + e.what());
         }
@@ -113,7 +113,7 @@ int gsa_command(int argc, char** argv) {
         for (int a = 0; a < argc; ++a)
             cmdline += std::string(" ") + argv[a];
         const std::string out = vm["out"].as<std::string>();
-        analysis::gsa::write_gsa(r, out, cmdline);
+        gsa::write_gsa(r, out, cmdline);
         std::cout << "study gsa: " << r.method << ", " << r.factors.size() << " factors, "
                   << r.responses.size() << " responses, " << r.grid_points.size()
                   << " grid points -> " << out << "/gsa.csv, " << out << "/report.md\n";
@@ -126,4 +126,4 @@ int gsa_command(int argc, char** argv) {
     }
 }
 
-} // namespace gs::study
+} // namespace gs::analysis

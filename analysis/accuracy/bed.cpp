@@ -1,374 +1,31 @@
-// Accuracy and cost studies (see accuracy.hpp; README, "Accuracy and cost").
-#include "analysis/accuracy/accuracy.hpp"
+// Bed-level accuracy study (see bed.hpp; README, "Accuracy and cost").
+#include "analysis/accuracy/bed.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <ostream>
 #include <sstream>
 
+#include "analysis/accuracy/common.hpp"
 #include "analysis/fields/surface.hpp"
-#include "analysis/plot/gnuplot.hpp"
-#include "analysis/profiles/profiles.hpp"
 #include "analysis/report/files.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 namespace gs::analysis {
 
+namespace layout = engine::layout;
 namespace fs = std::filesystem;
 using engine::io::RunFileReader;
-
-namespace {
-
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v) {
-    return format_g(v, 6);
-}
-
-std::string sci(double v) {
-    if (!std::isfinite(v)) return "nan";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.2e", v);
-    return b;
-}
-
-double median(std::vector<double> v) {
-    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
-            v.end());
-    if (v.empty()) return nan;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-bool same_dt(double a, double b) {
-    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
-}
-
-std::string attr_string_or(const RunFileReader& r, const std::string& obj, const std::string& name,
-                           const std::string& fallback = "") {
-    if (!r.has_attr(obj, name)) return fallback;
-    try {
-        return r.attr_string(obj, name);
-    } catch (const std::exception&) {
-        return fallback;
-    }
-}
-
-bool complete(const RunFileReader& r) {
-    return r.has_attr("/provenance", "complete") && r.attr_int("/provenance", "complete") == 1 &&
-           attr_string_or(r, "/provenance", "status") == "complete";
-}
-
-/// The run folders of dir/runs, sorted.
-std::vector<fs::path> run_folders(const std::string& dir) {
-    const fs::path runs = fs::path(dir) / "runs";
-    if (!fs::is_directory(runs))
-        throw InputError(dir + ": no runs/ folder (expected " + runs.string() + "/*/run.h5)");
-    std::vector<fs::path> out;
-    for (const auto& e : fs::directory_iterator(runs))
-        if (e.is_directory()) out.push_back(e.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-/// Least-squares slope of ln y against ln x (points with y > floor only); NaN if < 3 points.
-double loglog_slope(const std::vector<double>& x, const std::vector<double>& y, int& used) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    used = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-        if (!(y[k] > 1e-12) || !(x[k] > 0)) continue;
-        const double lx = std::log(x[k]), ly = std::log(y[k]);
-        sx += lx;
-        sy += ly;
-        sxx += lx * lx;
-        sxy += lx * ly;
-        ++used;
-    }
-    if (used < 3) return nan;
-    const double n = used;
-    const double den = n * sxx - sx * sx;
-    return den > 0 ? (n * sxy - sx * sy) / den : nan;
-}
-
-/// Renders the figures (script + data already written) if gnuplot is usable.
-std::string render(const std::string& out_dir, const std::vector<std::string>& scripts,
-                   bool figures, std::vector<std::string>& files, std::ostream* log) {
-    if (!figures) return "figures skipped (--no-figures or figures: false)";
-    const GnuplotCheck g = gnuplot_check();
-    if (!g.ok) return "figures skipped: " + g.reason;
-    std::string errors;
-    for (const std::string& s : scripts) {
-        const std::string err = run_gnuplot(out_dir, s + ".gp");
-        const std::string png = s + ".png";
-        if (err.empty() && is_png((fs::path(out_dir) / png).string())) {
-            files.push_back(png);
-            if (log) *log << "figure " << (fs::path(out_dir) / png).string() << "\n";
-        } else {
-            errors += s + ": " + (err.empty() ? "no PNG written" : err) + "; ";
-        }
-    }
-    return errors;
-}
-
-std::string png_header(const std::string& name, int w, int h) {
-    return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
-           " font 'Sans,10'\nset output '" + name + ".png'\n";
-}
-
-} // namespace
-
-// ---------------------------------------------------------------------------------------------
-// Collision level
-
-bool is_collision_study(const std::string& dir) {
-    const fs::path runs = fs::path(dir) / "runs";
-    if (!fs::is_directory(runs)) return false;
-    for (const fs::path& f : run_folders(dir)) {
-        const fs::path rp = f / "run.h5";
-        if (!fs::exists(rp)) continue;
-        try {
-            RunFileReader r(rp.string());
-            if (complete(r)) return r.has("/observables/collision");
-        } catch (const std::exception&) {
-        }
-    }
-    return false;
-}
-
-CollisionStudy analyse_collisions(const std::string& dir) {
-    CollisionStudy c;
-    c.dir = dir;
-    for (const fs::path& f : run_folders(dir)) {
-        const fs::path rp = f / "run.h5";
-        if (!fs::exists(rp)) {
-            c.left_out.push_back({f.string(), fs::exists(f / "run.failed.h5")
-                                                  ? "failed run (run.failed.h5)"
-                                                  : "no run.h5 in the run folder"});
-            continue;
-        }
-        try {
-            RunFileReader r(rp.string());
-            if (!complete(r)) {
-                c.left_out.push_back({rp.string(), "not a result: /provenance complete != 1"});
-                continue;
-            }
-            const std::string g = "/observables/collision";
-            if (!r.has(g)) {
-                c.left_out.push_back({rp.string(), "not a collision probe (no " + g + ")"});
-                continue;
-            }
-            CollisionRow row;
-            row.id = attr_string_or(r, "/provenance", "run_id", f.filename().string());
-            row.integrator = attr_string_or(r, "/parameters", "integrator");
-            row.gamma_n = r.attr_double("/parameters", "gamma_n");
-            row.dt = r.attr_double(g, "dt");
-            row.r1 = r.attr_double(g, "r1");
-            row.r2 = r.attr_double(g, "r2");
-            row.wall = r.attr_int(g, "wall") != 0;
-            row.eps = r.attr_double(g, "eps");
-            row.eps_exact = r.attr_double(g, "eps_exact");
-            row.eps_error = r.attr_double(g, "eps_error");
-            row.contact_time = r.attr_double(g, "contact_time");
-            row.contact_time_exact = r.attr_double(g, "contact_time_exact");
-            row.contact_time_error = r.attr_double(g, "contact_time_error");
-            row.steps = r.attr_double(g, "steps");
-            row.seconds_per_collision = r.attr_double(g, "seconds_per_collision");
-            c.rows.push_back(row);
-        } catch (const std::exception& e) {
-            c.left_out.push_back({rp.string(), std::string("unreadable: ") + e.what()});
-        }
-    }
-    if (c.rows.empty()) throw InputError(dir + ": no complete collision-probe run to analyse");
-    std::sort(c.rows.begin(), c.rows.end(), [](const CollisionRow& a, const CollisionRow& b) {
-        return std::tie(a.integrator, a.gamma_n, a.r1, a.r2, a.wall, a.dt) <
-               std::tie(b.integrator, b.gamma_n, b.r1, b.r2, b.wall, b.dt);
-    });
-
-    // Orders per case.
-    std::map<std::tuple<std::string, double, double, double, bool>,
-             std::vector<const CollisionRow*>>
-        cases;
-    for (const CollisionRow& r : c.rows)
-        cases[{r.integrator, r.gamma_n, r.r1, r.r2, r.wall}].push_back(&r);
-    for (const auto& [key, rows] : cases) {
-        std::vector<double> x, ye, yt;
-        for (const CollisionRow* r : rows) {
-            if (r->dt > c.fit_dt_max * (1 + 1e-9)) continue;
-            x.push_back(r->dt);
-            ye.push_back(std::abs(r->eps_error));
-            yt.push_back(std::abs(r->contact_time_error));
-        }
-        OrderFit o;
-        std::tie(o.integrator, o.gamma_n, o.r1, o.r2, o.wall) = key;
-        int used_t = 0;
-        o.order_eps = loglog_slope(x, ye, o.points);
-        o.order_contact_time = loglog_slope(x, yt, used_t);
-        c.fits.push_back(o);
-    }
-
-    // Worst case per (integrator, dt).
-    std::map<std::pair<std::string, double>, std::vector<const CollisionRow*>> by_step;
-    for (const CollisionRow& r : c.rows)
-        by_step[{r.integrator, r.dt}].push_back(&r);
-    for (const auto& [key, rows] : by_step) {
-        StepSummary s;
-        s.integrator = key.first;
-        s.dt = key.second;
-        s.cases = static_cast<int>(rows.size());
-        std::vector<double> st, sec;
-        for (const CollisionRow* r : rows) {
-            if (std::abs(r->eps_error) > s.max_eps_error) {
-                s.max_eps_error = std::abs(r->eps_error);
-                s.worst = std::string(r->wall ? "wall" : "pair") + " R = " + num(r->r1) + "/" +
-                          num(r->r2) + ", gamma_n = " + num(r->gamma_n);
-            }
-            s.max_contact_time_error =
-                std::max(s.max_contact_time_error, std::abs(r->contact_time_error));
-            st.push_back(r->steps);
-            sec.push_back(r->seconds_per_collision);
-        }
-        s.median_steps = median(st);
-        s.median_seconds = median(sec);
-        c.steps.push_back(s);
-    }
-    return c;
-}
-
-void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool figures,
-                           std::ostream* log) {
-    c.out_dir = out_dir.empty() ? (fs::path(c.dir) / "analysis").string() : out_dir;
-    fs::create_directories(c.out_dir);
-    const std::string head = "# grainshake " + std::string(engine::build::version) + " (" +
-                             std::string(engine::build::git_revision) + "), " + utc_now() +
-                             ", study " + c.dir + "\n";
-    {
-        std::ostringstream o;
-        o << head
-          << "# one head-on collision per run vs the exact ODE; eps_error = eps - eps_exact, "
-             "contact_time_error relative; seconds: median of the timed repetitions\n"
-          << "id,integrator,dt,gamma_n,r1,r2,wall,eps,eps_exact,eps_error,contact_time,"
-             "contact_time_exact,contact_time_error,steps,seconds_per_collision\n";
-        for (const CollisionRow& r : c.rows)
-            o << r.id << "," << r.integrator << "," << num(r.dt) << "," << num(r.gamma_n) << ","
-              << num(r.r1) << "," << num(r.r2) << "," << (r.wall ? 1 : 0) << "," << num(r.eps)
-              << "," << num(r.eps_exact) << "," << sci(r.eps_error) << "," << num(r.contact_time)
-              << "," << num(r.contact_time_exact) << "," << sci(r.contact_time_error) << ","
-              << num(r.steps) << "," << sci(r.seconds_per_collision) << "\n";
-        write_text(c.files, c.out_dir, "collisions.csv", o.str());
-    }
-    {
-        std::ostringstream o;
-        o << head << "# observed order: least-squares slope of ln|error| vs ln dt over dt <= "
-          << num(c.fit_dt_max) << " s (points with |error| > 1e-12)\n"
-          << "integrator,gamma_n,r1,r2,wall,order_eps,order_contact_time,points\n";
-        for (const OrderFit& f : c.fits)
-            o << f.integrator << "," << num(f.gamma_n) << "," << num(f.r1) << "," << num(f.r2)
-              << "," << (f.wall ? 1 : 0) << "," << num(f.order_eps) << ","
-              << num(f.order_contact_time) << "," << f.points << "\n";
-        write_text(c.files, c.out_dir, "orders.csv", o.str());
-    }
-    {
-        std::ostringstream o;
-        o << head << "# worst case over all collision cases at each (integrator, dt)\n"
-          << "integrator,dt,cases,max_abs_eps_error,max_abs_contact_time_error,worst_case,"
-             "median_steps,median_seconds_per_collision\n";
-        for (const StepSummary& s : c.steps)
-            o << s.integrator << "," << num(s.dt) << "," << s.cases << "," << sci(s.max_eps_error)
-              << "," << sci(s.max_contact_time_error) << ",\"" << s.worst << "\","
-              << num(s.median_steps) << "," << sci(s.median_seconds) << "\n";
-        write_text(c.files, c.out_dir, "steps.csv", o.str());
-    }
-    // Figure: worst-case errors against dt.
-    {
-        std::ostringstream d;
-        d << "# per integrator block: dt max|eps error| max|contact time error| median steps\n";
-        const char* integ[] = {"gear6", "verlet"};
-        for (const char* name : integ) {
-            d << "# " << name << "\n";
-            for (const StepSummary& s : c.steps)
-                if (s.integrator == name)
-                    d << num(s.dt) << " " << sci(s.max_eps_error) << " "
-                      << sci(s.max_contact_time_error) << " " << num(s.median_steps) << "\n";
-            d << "\n\n";
-        }
-        write_text(c.files, c.out_dir, "fig_convergence.dat", d.str());
-        std::ostringstream g;
-        g << png_header("fig_convergence", 900, 650)
-          << "set logscale xy\nset autoscale xfix\nset grid\nset key top left\n"
-             "set format y '10^{%L}'\n"
-             "set format x '10^{%L}'\nset xlabel 'dt (s)'\nset ylabel 'worst-case error'\n"
-             "set title 'Head-on collisions vs the exact ODE (all gamma_n, radius pairs, "
-             "pair/wall)'\n"
-             "set arrow from graph 0, first 1e-3 to graph 1, first 1e-3 nohead dt 3 lc rgb "
-             "'gray40'\n"
-             "set label 'eps bound 1e-3' at graph 0.02, first 1.4e-3 tc rgb 'gray40'\n"
-             "plot 'fig_convergence.dat' index 0 using 1:2 with linespoints lw 2 pt 7 lc 1 "
-             "title 'Gear-6 |eps error|', '' index 1 using 1:2 with linespoints lw 2 pt 5 lc 2 "
-             "title 'Verlet |eps error|', '' index 0 using 1:3 with linespoints dt 2 pt 6 lc 1 "
-             "title 'Gear-6 |t_c error| (rel.)', '' index 1 using 1:3 with linespoints dt 2 pt 4 "
-             "lc 2 title 'Verlet |t_c error| (rel.)', 1e4*x**1.5 with lines dt 4 lc rgb 'gray60' "
-             "title 'dt^{1.5}'\n";
-        write_text(c.files, c.out_dir, "fig_convergence.gp", g.str());
-    }
-    c.figures_note = render(c.out_dir, {"fig_convergence"}, figures, c.files, log);
-
-    // Report.
-    std::ostringstream r;
-    r << "# Collision-level accuracy: " << c.dir << "\n\n"
-      << "grainshake " << engine::build::version << " (" << engine::build::git_revision << "), "
-      << utc_now() << ". " << c.rows.size() << " collision runs";
-    if (!c.left_out.empty()) r << " (" << c.left_out.size() << " folders left out)";
-    r << ". Each run is one head-on collision in the engine (no gravity, no friction) compared "
-         "with the exact collision ODE (GSL rk8pd, 1e-12); cost is the median wall time of the "
-         "timed repetitions.\n\n"
-      << "## Worst case per (integrator, dt)\n\n"
-      << "| integrator | dt (s) | cases | max abs eps error | max rel. contact-time error | "
-         "worst case | steps/collision | us/collision |\n|---|---|---|---|---|---|---|---|\n";
-    for (const StepSummary& s : c.steps)
-        r << "| " << s.integrator << " | " << num(s.dt) << " | " << s.cases << " | "
-          << sci(s.max_eps_error) << " | " << sci(s.max_contact_time_error) << " | " << s.worst
-          << " | " << num(s.median_steps) << " | " << num(1e6 * s.median_seconds) << " |\n";
-    r << "\n## Observed convergence order (dt <= " << num(c.fit_dt_max) << " s)\n\n"
-      << "| integrator | cases | median order (eps) | range | median order (contact time) | "
-         "range |\n|---|---|---|---|---|---|\n";
-    for (const char* name : {"gear6", "verlet"}) {
-        std::vector<double> oe, ot;
-        for (const OrderFit& f : c.fits)
-            if (f.integrator == name) {
-                oe.push_back(f.order_eps);
-                ot.push_back(f.order_contact_time);
-            }
-        if (oe.empty()) continue;
-        auto range = [](std::vector<double> v) {
-            v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
-                    v.end());
-            if (v.empty()) return std::string("-");
-            const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-            return num(*lo) + " .. " + num(*hi);
-        };
-        r << "| " << name << " | " << oe.size() << " | " << num(median(oe)) << " | " << range(oe)
-          << " | " << num(median(ot)) << " | " << range(ot) << " |\n";
-    }
-    r << "\nPer-case orders: `orders.csv`; every collision: `collisions.csv`; worst cases: "
-         "`steps.csv`.\n\n"
-      << "![convergence](fig_convergence.png)\n\n";
-    if (!c.figures_note.empty()) r << "Figures: " << c.figures_note << "\n";
-    write_text(c.files, c.out_dir, "report.md", r.str());
-}
-
-// ---------------------------------------------------------------------------------------------
-// Bed level
+using namespace accuracy;
 
 namespace {
 
@@ -381,9 +38,11 @@ struct RunData {
 
 /// max_t |residual| / |final wall work| from /observables/energy (NaN without a ledger).
 double ledger_residual(const RunFileReader& r) {
-    if (!r.has("/observables/energy/residual")) return nan;
-    const std::vector<double> res = r.read_doubles("/observables/energy/residual");
-    const std::vector<double> work = r.read_doubles("/observables/energy/wall_work");
+    if (!r.has(layout::member(layout::kEnergy, layout::kEnergyResidual))) return nan;
+    const std::vector<double> res =
+        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyResidual));
+    const std::vector<double> work =
+        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyWallWork));
     if (res.empty() || work.empty() || work.back() == 0) return nan;
     double m = 0;
     for (double v : res)
@@ -398,7 +57,7 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
     BedStudy b;
     b.dir = dir;
     b.collisions_dir = collisions_dir;
-    b.out_dir = o.out.empty() ? (fs::path(dir) / "analysis").string() : o.out;
+    b.out_dir = o.out.empty() ? (fs::path(dir) / layout::kAnalysisDir).string() : o.out;
     const Discovery d = discover_runs(dir, o.sweep, {"integrator.scheme", "integrator.dt"});
     b.left_out = d.left_out;
     if (d.used.empty()) throw InputError(dir + ": no complete run to analyse");
@@ -422,28 +81,28 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
         rd.D = ind.D;
         RunFileReader r(rec.path);
         rd.residual = ledger_residual(r);
-        const double wall = r.attr_double("/provenance", "wall_seconds");
-        const double settle = r.attr_double("/observables/settle", "time");
+        const double wall = r.attr_double(layout::kProvenance, layout::kWallSeconds);
+        const double settle = r.attr_double(layout::kSettle, layout::kSettleTime);
         const double period = 1.0 / rec.scene.drive.frequency;
         const double cycles =
             rec.scene.schedule.transient_cycles + rec.scene.schedule.averaged_cycles;
         rd.seconds_per_cycle = wall * period / (settle + cycles * period);
-        const double dt = r.attr_double("/parameters", "dt");
+        const double dt = r.attr_double(layout::kParameters, layout::kDt);
         groups[{static_cast<int>(rec.scene.integrator.kind), dt}].push_back(std::move(rd));
     }
     // Failed runs, by (scheme, dt).
     std::map<std::pair<int, double>, std::pair<int, std::string>> failures;
     for (const fs::path& f : run_folders(dir)) {
-        const fs::path fp = f / "run.failed.h5";
-        if (!fs::exists(fp) || fs::exists(f / "run.h5")) continue;
+        const fs::path fp = f / layout::kFailedRunFile;
+        if (!fs::exists(fp) || fs::exists(f / layout::kRunFile)) continue;
         try {
             RunFileReader r(fp.string());
             const engine::Scene s =
-                engine::parse_scene(r.read_string("/parameters/scene"), fp.string());
+                engine::parse_scene(r.read_string(layout::kSceneDataset), fp.string());
             const auto key = std::make_pair(static_cast<int>(s.integrator.kind),
-                                            r.attr_double("/parameters", "dt"));
+                                            r.attr_double(layout::kParameters, layout::kDt));
             auto& [n, msg] = failures[key];
-            if (n++ == 0) msg = attr_string_or(r, "/provenance", "error");
+            if (n++ == 0) msg = attr_string_or(r, layout::kProvenance, layout::kError);
             groups.try_emplace(key);
         } catch (const std::exception&) {
         }

@@ -1,11 +1,12 @@
 // CSV as RFC 4180 writes it: fields with a comma, a quote, CR or LF are quoted, quotes doubled;
-// rows end in "\n". Used for <output>/index.csv (README, "Study runner", "index.csv").
+// rows end in "\n". Used for index.csv and design.csv of a results folder and for the
+// tables `study gsa` reads.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace gs::study {
+namespace gs::text {
 
 /// One field, quoted when needed.
 std::string csv_field(const std::string& value);
@@ -17,4 +18,4 @@ std::string csv_row(const std::vector<std::string>& fields);
 /// std::runtime_error on an unterminated quote.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 
-} // namespace gs::study
+} // namespace gs::text

@@ -3,9 +3,9 @@
 // code and compared with other tools (docs/analysis.md, "Global sensitivity").
 #pragma once
 
-namespace gs::study {
+namespace gs::analysis {
 
 /// argv[0] is "gsa". Exit status 0, or 2 on a usage or input error.
 int gsa_command(int argc, char** argv);
 
-} // namespace gs::study
+} // namespace gs::analysis
