@@ -1,76 +1,237 @@
-// The closed list of contact-law instantiations and the one place that maps scene choices to
-// them (style.md "registry"). The law is chosen once at set-up and visited outside the time loop.
+// The registry: one type list of parts per slot, and the closed set of laws generated from them
+// (their cartesian product, less the combinations that differ in nothing: a clamp without
+// damping), with the scene choices and law names derived from the parts' names. The law is
+// chosen once at set-up (select_law) and visited outside the time loop. To add a part: put it
+// in its slot's list below (docs/contact-laws.md, "To add a contact-law part").
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <variant>
 
-#include "engine/contact/laws.hpp"
+#include "engine/contact/law.hpp"
+#include "engine/contact/parts/constant_torque.hpp"
 
 namespace gs::engine::contact {
 
-using ViscoHW = ContactLaw<Viscoelastic, ClampZero, HaffWerner>;
-using ViscoHWNoClamp = ContactLaw<Viscoelastic, NoClamp, HaffWerner>;
-using Visco = ContactLaw<Viscoelastic, ClampZero, NoTangential>;
-using ViscoNoClamp = ContactLaw<Viscoelastic, NoClamp, NoTangential>;
-using ElasticHW = ContactLaw<NoDamping, ClampZero, HaffWerner>;
-using Elastic = ContactLaw<NoDamping, ClampZero, NoTangential>;
-using ViscoCS = ContactLaw<Viscoelastic, ClampZero, CundallStrack>;
-using ViscoCSNoClamp = ContactLaw<Viscoelastic, NoClamp, CundallStrack>;
-using ElasticCS = ContactLaw<NoDamping, ClampZero, CundallStrack>;
-using ViscoHWPaper = ContactLaw<Viscoelastic, ClampZero, HaffWernerPaper>;
-using ViscoHWPaperNoClamp = ContactLaw<Viscoelastic, NoClamp, HaffWernerPaper>;
-using ElasticHWPaper = ContactLaw<NoDamping, ClampZero, HaffWernerPaper>;
+using NormalParts = TypeList<Hertz>;
+using DampingParts = TypeList<NoDamping, Viscoelastic>;
+using ClampParts = TypeList<ClampZero, NoClamp>;
+/// In the order of TangentialLaw.
+using TangentialChoices =
+    TypeList<TangentialChoice<NoTangential>, TangentialChoice<HaffWerner>,
+             TangentialChoice<HaffWerner, PaperTorques>, TangentialChoice<CundallStrack>>;
+/// The first is the default (no rolling resistance).
+using RollingParts = TypeList<NoRolling, ConstantTorque>;
 
-using AnyLaw =
-    std::variant<ViscoHW, ViscoHWNoClamp, Visco, ViscoNoClamp, ElasticHW, Elastic, ViscoCS,
-                 ViscoCSNoClamp, ElasticCS, ViscoHWPaper, ViscoHWPaperNoClamp, ElasticHWPaper>;
+/// The scene's material.tangential (physics.md §1.4, §1.4b): none; Haff-Werner with the
+/// consistent torque signs; Haff-Werner with the paper's printed torque signs; Cundall-Strack.
+enum class TangentialLaw { none, haff_werner, haff_werner_paper, cundall_strack };
 
-/// The tangential part a scene asks for (after the "does it have friction at all" decision).
-enum class Friction { none, haff_werner, haff_werner_paper, cundall_strack };
+namespace lists {
+
+template <class List>
+struct Size;
+template <class... T>
+struct Size<TypeList<T...>> : std::integral_constant<std::size_t, sizeof...(T)> {};
+
+template <class T, class List>
+struct IndexOf;
+template <class T, class... U>
+struct IndexOf<T, TypeList<T, U...>> : std::integral_constant<std::size_t, 0> {};
+template <class T, class V, class... U>
+struct IndexOf<T, TypeList<V, U...>>
+    : std::integral_constant<std::size_t, 1 + IndexOf<T, TypeList<U...>>::value> {};
+
+template <class List>
+struct Front;
+template <class T, class... U>
+struct Front<TypeList<T, U...>> {
+    using type = T;
+};
+
+/// A combination differs from another in nothing when it names a clamp without damping.
+template <class Law>
+constexpr bool distinct() {
+    return Law::damping::enabled ||
+           std::is_same_v<typename Law::clamp, typename Front<ClampParts>::type>;
+}
+
+template <class Law>
+using Keep = std::conditional_t<distinct<Law>(), std::tuple<Law>, std::tuple<>>;
+
+/// std::tuple of the distinct ContactLaw<chosen..., one of each remaining list...>.
+template <class Chosen, class... Lists>
+struct Product;
+template <class... P>
+struct Product<TypeList<P...>> {
+    using type = Keep<ContactLaw<P...>>;
+};
+template <class... P, class... X, class... Rest>
+struct Product<TypeList<P...>, TypeList<X...>, Rest...> {
+    using type = decltype(std::tuple_cat(
+        std::declval<typename Product<TypeList<P..., X>, Rest...>::type>()...));
+};
+
+template <class Tuple>
+struct ToVariant;
+template <class... L>
+struct ToVariant<std::tuple<L...>> {
+    using type = std::variant<L...>;
+};
+
+template <class List>
+struct TangentialParts;
+template <class... C>
+struct TangentialParts<TypeList<C...>> {
+    using type = TypeList<typename C::tangential...>;
+};
+
+/// Every part of every slot, in one list (a tangential part once per torque convention).
+template <class... Lists>
+struct Flatten;
+template <class... P>
+struct Flatten<TypeList<P...>> {
+    using type = TypeList<P...>;
+};
+template <class... P, class... Q, class... Rest>
+struct Flatten<TypeList<P...>, TypeList<Q...>, Rest...> {
+    using type = typename Flatten<TypeList<P..., Q...>, Rest...>::type;
+};
+using AllParts =
+    typename Flatten<NormalParts, DampingParts, ClampParts,
+                     typename TangentialParts<TangentialChoices>::type, RollingParts>::type;
+
+template <class P>
+concept DeclaresKeys = requires {
+    P::keys;
+};
+template <class P>
+struct ParamsOf {
+    using type = std::tuple<>;
+};
+template <DeclaresKeys P>
+struct ParamsOf<P> {
+    using type = std::tuple<typename P::Params>;
+};
+template <class List>
+struct Keyed;
+template <class... P>
+struct Keyed<TypeList<P...>> {
+    using params = decltype(std::tuple_cat(std::declval<typename ParamsOf<P>::type>()...));
+    using parts = decltype(std::tuple_cat(
+        std::declval<std::conditional_t<DeclaresKeys<P>, std::tuple<P>, std::tuple<>>>()...));
+};
+
+template <class List>
+struct Names;
+template <class... P>
+struct Names<TypeList<P...>> {
+    /// A part's scene name; the empty part of a slot is "none".
+    template <class Q>
+    static constexpr const char* one() {
+        return std::string_view(Q::name).empty() ? "none" : Q::name;
+    }
+    static constexpr std::array<const char*, sizeof...(P)> value{one<P>()...};
+};
+
+} // namespace lists
+
+/// Every law: the product of the slot lists.
+using AnyLaw = typename lists::ToVariant<
+    typename lists::Product<TypeList<>, NormalParts, DampingParts, ClampParts, TangentialChoices,
+                            RollingParts>::type>::type;
+
+/// The scene-wide parameters of every part that declares scene keys (Part::keys), one
+/// Part::Params each (a part with keys must appear in one slot list once); held by the scene
+/// (MaterialSpec::parts) and by the recipe.
+using PartParams = typename lists::Keyed<lists::AllParts>::params;
+/// std::tuple of the parts that declare scene keys (the scene schema adds their keys).
+using KeyedParts = typename lists::Keyed<lists::AllParts>::parts;
+
+/// Scene names of material.rolling, in the order of RollingParts ("none" first).
+inline constexpr auto rolling_names = lists::Names<RollingParts>::value;
+/// Index of a rolling part in RollingParts (its material.rolling value).
+template <class Part>
+inline constexpr int rolling_index = static_cast<int>(lists::IndexOf<Part, RollingParts>::value);
+
+namespace lists {
+template <class List>
+struct TangentialNames;
+template <class... C>
+struct TangentialNames<TypeList<C...>> {
+    template <class Q>
+    static constexpr std::string_view one() {
+        return Q::tangential::enabled ? std::string_view(Q::tangential::name) : "none";
+    }
+    static constexpr std::array<std::string_view, sizeof...(C)> base{one<C>()...};
+    static constexpr std::array<std::string_view, sizeof...(C)> suffix{
+        std::string_view(C::torques::suffix)...};
+};
+} // namespace lists
+
+/// Scene name of a tangential choice (material.tangential): the part's name and the torque
+/// convention's suffix ("haff_werner_paper"), "none" for no tangential part.
+inline std::string tangential_name(TangentialLaw t) {
+    using N = lists::TangentialNames<TangentialChoices>;
+    const auto k = static_cast<std::size_t>(t);
+    return std::string(N::base[k]) + std::string(N::suffix[k]);
+}
+inline constexpr std::size_t tangential_count = lists::Size<TangentialChoices>::value;
+
+/// Whether the rolling part at `index` of RollingParts asks for a torque with these
+/// parameters (mu_roll > 0 somewhere); false for index 0 (none) and out-of-range indices.
+inline bool rolling_active(int index, const PartParams& parts) {
+    bool on = false;
+    [&]<class... R>(TypeList<R...>) {
+        std::size_t k = 0;
+        ((on |= (static_cast<int>(k++) == index && R::active(parts))), ...);
+    }(RollingParts{});
+    return on;
+}
 
 /// The law for a scene: damping iff some contact has gamma_n > 0; the tangential part as asked
 /// (the caller passes `none` when no contact has friction); the clamp policy only matters with
-/// damping (the elastic force is never attractive).
-inline AnyLaw select_law(bool damping, bool clamp_zero, Friction f) {
-    switch (f) {
-    case Friction::none:
-        if (!damping) return Elastic{};
-        return clamp_zero ? AnyLaw{Visco{}} : AnyLaw{ViscoNoClamp{}};
-    case Friction::haff_werner:
-        if (!damping) return ElasticHW{};
-        return clamp_zero ? AnyLaw{ViscoHW{}} : AnyLaw{ViscoHWNoClamp{}};
-    case Friction::haff_werner_paper:
-        if (!damping) return ElasticHWPaper{};
-        return clamp_zero ? AnyLaw{ViscoHWPaper{}} : AnyLaw{ViscoHWPaperNoClamp{}};
-    case Friction::cundall_strack:
-        if (!damping) return ElasticCS{};
-        return clamp_zero ? AnyLaw{ViscoCS{}} : AnyLaw{ViscoCSNoClamp{}};
+/// damping (the elastic force is never attractive); the rolling part at `rolling` of
+/// RollingParts (0: none; the caller passes 0 when rolling_active is false).
+inline AnyLaw select_law(bool damping, bool clamp_zero, TangentialLaw t, int rolling = 0) {
+    AnyLaw out;
+    bool found = false;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        auto try_one = [&]<class Law>(Law law) {
+            const bool clamp_ok =
+                !Law::damping::enabled ||
+                std::is_same_v<typename Law::clamp, typename lists::Front<ClampParts>::type> ==
+                    clamp_zero;
+            const auto ti =
+                lists::IndexOf<typename Law::tangential_choice, TangentialChoices>::value;
+            const auto ri = lists::IndexOf<typename Law::rolling, RollingParts>::value;
+            if (!found && Law::damping::enabled == damping && clamp_ok &&
+                ti == static_cast<std::size_t>(t) && static_cast<int>(ri) == rolling) {
+                out = law;
+                found = true;
+            }
+        };
+        (try_one(std::variant_alternative_t<I, AnyLaw>{}), ...);
     }
-    return Elastic{};
+    (std::make_index_sequence<std::variant_size_v<AnyLaw>>{});
+    return out;
 }
 
 /// Haff-Werner friction or none (the laws of two-body probes and tests).
 inline AnyLaw select_law(bool damping, bool clamp_zero, bool friction) {
-    return select_law(damping, clamp_zero, friction ? Friction::haff_werner : Friction::none);
+    return select_law(damping, clamp_zero,
+                      friction ? TangentialLaw::haff_werner : TangentialLaw::none);
 }
 
-/// Human-readable name of the chosen law, recorded in the run file.
+/// Name of the chosen law, recorded in the run file ("hertz+viscoelastic+clamp0+haff_werner").
 inline std::string law_name(const AnyLaw& law) {
-    static constexpr const char* names[] = {"hertz+viscoelastic+clamp0+haff_werner",
-                                            "hertz+viscoelastic+haff_werner",
-                                            "hertz+viscoelastic+clamp0",
-                                            "hertz+viscoelastic",
-                                            "hertz+haff_werner",
-                                            "hertz",
-                                            "hertz+viscoelastic+clamp0+cundall_strack",
-                                            "hertz+viscoelastic+cundall_strack",
-                                            "hertz+cundall_strack",
-                                            "hertz+viscoelastic+clamp0+haff_werner_paper",
-                                            "hertz+viscoelastic+haff_werner_paper",
-                                            "hertz+haff_werner_paper"};
-    static_assert(std::size(names) == std::variant_size_v<AnyLaw>);
-    return names[law.index()];
+    return std::visit([](const auto& l) { return std::decay_t<decltype(l)>::name(); }, law);
 }
 
 } // namespace gs::engine::contact

@@ -8,17 +8,15 @@
 #include <utility>
 #include <vector>
 
+#include "engine/contact/parts/tangential.hpp"
 #include "engine/core/particles.hpp"
 
 namespace gs::engine {
 
 class NeighborList;
 
-/// Spring constants of one contact (cached with the slot at each rebuild).
-struct SpringCoeffs {
-    double k_t;  // dyn/cm
-    double gt_m; // gamma_t m_eff, g/s
-};
+/// Spring constants of one contact (the Cundall-Strack part's per-pair recipe).
+using SpringCoeffs = contact::CundallStrack::Coeffs;
 
 /// History of one candidate list, slot k belonging to the list's pair k.
 struct HistoryColumn {

@@ -8,36 +8,6 @@
 
 namespace gs::engine {
 
-contact::PairCoeffs CoeffRecipe::pair(double ri, double rj, double mi, double mj, bool wall) const {
-    const double reff = ri * rj / (ri + rj);
-    const double meff = (wall && wall_meff_grain) ? mi : mi * mj / (mi + mj);
-    const double sr = std::sqrt(reff);
-    const double gn = wall ? gamma_n_wall.value_or(gamma_n) : gamma_n;
-    const double gs = wall ? gamma_s_wall.value_or(gamma_s) : gamma_s;
-    return {k * sr, gn * sr, gs * meff, overlap_fraction * std::min(ri, rj)};
-}
-
-contact::PairCoeffs CoeffRecipe::plane(double ri, double mi) const {
-    const double sr = std::sqrt(ri);
-    return {k * sr, gamma_n_wall.value_or(gamma_n) * sr, gamma_s_wall.value_or(gamma_s) * mi,
-            overlap_fraction * ri};
-}
-
-SpringCoeffs CoeffRecipe::spring(double ri, double rj, double mi, double mj, bool wall) const {
-    const double k_r = k * std::sqrt(ri * rj / (ri + rj));
-    const double m_pair = mi * mj / (mi + mj);
-    const double m_dyn = wall ? mi : m_pair; // a wall particle does not move
-    const double meff = (wall && wall_meff_grain) ? mi : m_pair;
-    const double gt = wall ? gamma_t_wall.value_or(gamma_t) : gamma_t;
-    return {k_t_ratio * contact::linear_normal_stiffness(k_r, m_dyn, v_ref), gt * meff};
-}
-
-SpringCoeffs CoeffRecipe::spring_plane(double ri, double mi) const {
-    const double k_r = k * std::sqrt(ri);
-    return {k_t_ratio * contact::linear_normal_stiffness(k_r, mi, v_ref),
-            gamma_t_wall.value_or(gamma_t) * mi};
-}
-
 void NeighborList::set_history(bool on) {
     if (on && !hist_.enabled) builds_ = 0; // the next check rebuilds, which sizes the history
     hist_.enabled = on;

@@ -6,37 +6,16 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <optional>
 #include <vector>
 
-#include "engine/contact/laws.hpp"
+#include "engine/contact/recipe.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/contact_history.hpp"
 
 namespace gs::engine {
 
-/// What the pair coefficients are made of (scene-wide constants, see PairCoeffs).
-struct CoeffRecipe {
-    double k = 0;                 // (2/3) Y/(1-nu^2)
-    double gamma_n = 0;           // g/(cm s)
-    double gamma_s = 0;           // 1/s
-    bool wall_meff_grain = false; // HW m_eff at wall contacts: m_i instead of nominal m_eff
-    double overlap_fraction = 0.5;
-    // Values at grain-wall contacts (wall particles and flat walls); empty: the ones above.
-    std::optional<double> gamma_n_wall, gamma_s_wall, gamma_t_wall;
-    // Cundall-Strack spring, read only by laws with a contact history.
-    double k_t_ratio = 2.0 / 7.0; // k_t / linear_normal_stiffness
-    double gamma_t = 0;           // 1/s
-    double v_ref = 10;            // cm/s, impact speed of linear_normal_stiffness
-
-    contact::PairCoeffs pair(double ri, double rj, double mi, double mj, bool wall) const;
-    /// Grain against a flat wall: R_eff = R_i, m_eff = m_i (an immovable plane).
-    contact::PairCoeffs plane(double ri, double mi) const;
-    /// Spring constants of a pair: k_t from the pair's normal dynamics (m_eff = m_i against a
-    /// kinematic wall particle), gamma_t m_eff with the m_eff of the friction term (wall_meff).
-    SpringCoeffs spring(double ri, double rj, double mi, double mj, bool wall) const;
-    SpringCoeffs spring_plane(double ri, double mi) const;
-};
+/// The recipe of the cached constants (the parts' own recipes, engine/contact/recipe.hpp).
+using contact::CoeffRecipe;
 
 /// Candidate pairs (i, j) with i a grain; per-pair constants cached at build time.
 struct PairList {

@@ -26,8 +26,8 @@ EnergyParts energy_parts(const System& s) {
 
 void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
     law_ = law;
-    sys.nl.set_history(std::visit(
-        [](const auto& l) { return std::decay_t<decltype(l)>::tangential::history; }, law_));
+    sys.nl.set_history(
+        std::visit([](const auto& l) { return std::decay_t<decltype(l)>::has_history; }, law_));
     if (gear6)
         integ_.emplace<Gear6>();
     else
@@ -88,7 +88,7 @@ void Engine::run(Integ& integ, long n) {
             s.ledger.diss_tangential += h * (prev.diss_tangential + s.rates.diss_tangential);
             // Tangential springs: of the work done against the tangential forces, the part now
             // stored in the springs is not dissipated (D_t = W_t - (E_s - E_s0)).
-            if constexpr (Law::tangential::history)
+            if constexpr (Law::stores_energy)
                 s.ledger.diss_tangential -= s.rates.spring - prev.spring;
             prev = s.rates;
         }

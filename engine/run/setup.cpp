@@ -33,7 +33,7 @@ double drive_speed(const Scene& s) {
 
 /// The tangential part of a scene: none unless some contact type (grain-grain or grain-wall)
 /// has friction: mu > 0, and for Haff-Werner also gamma_s > 0.
-contact::Friction friction_of(const Scene& s) {
+TangentialLaw friction_of(const Scene& s) {
     const MaterialSpec& m = s.material;
     const WallMaterial& w = s.container.material;
     const double mu_w = w.mu.value_or(m.mu), gs_w = w.gamma_s.value_or(m.gamma_s);
@@ -42,16 +42,14 @@ contact::Friction friction_of(const Scene& s) {
     case TangentialLaw::none:
         break;
     case TangentialLaw::haff_werner:
-        if (hw) return contact::Friction::haff_werner;
-        break;
     case TangentialLaw::haff_werner_paper:
-        if (hw) return contact::Friction::haff_werner_paper;
+        if (hw) return m.tangential;
         break;
     case TangentialLaw::cundall_strack:
-        if (m.mu > 0 || mu_w > 0) return contact::Friction::cundall_strack;
+        if (m.mu > 0 || mu_w > 0) return m.tangential;
         break;
     }
-    return contact::Friction::none;
+    return TangentialLaw::none;
 }
 
 /// While settling (gamma_n = schedule.settle.gamma_n) every contact uses that damping; afterwards
@@ -62,7 +60,10 @@ std::optional<double> wall_gamma_n(const Scene& s, bool settling) {
 
 contact::AnyLaw law_for(const Scene& s, double gamma_n, bool settling) {
     const bool damping = gamma_n > 0 || wall_gamma_n(s, settling).value_or(gamma_n) > 0;
-    return contact::select_law(damping, s.material.clamp == ClampPolicy::zero, friction_of(s));
+    const int rolling =
+        contact::rolling_active(s.material.rolling, s.material.parts) ? s.material.rolling : 0;
+    return contact::select_law(damping, s.material.clamp == ClampPolicy::zero, friction_of(s),
+                               rolling);
 }
 
 CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
@@ -78,6 +79,7 @@ CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
     r.k_t_ratio = s.material.k_t_ratio;
     r.gamma_t = s.material.gamma_t;
     r.v_ref = drive_speed(s);
+    r.parts = s.material.parts;
     return r;
 }
 
@@ -112,7 +114,7 @@ double shortest_contact_time(const Scene& s) {
 }
 
 double shortest_tangential_half_period(const Scene& s) {
-    if (friction_of(s) != contact::Friction::cundall_strack) return HUGE_VAL;
+    if (friction_of(s) != TangentialLaw::cundall_strack) return HUGE_VAL;
     const CoeffRecipe rec = recipe_for(s, s.material.gamma_n, false);
     const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
     const double m = grain_mass(s.grains, r), mw = grain_mass(s.grains, rw);
@@ -128,11 +130,11 @@ double damping_rate(const Scene& s) {
     const MaterialSpec& m = s.material;
     const WallMaterial& w = s.container.material;
     // Slip relaxation of the viscous part (Haff-Werner: gamma_s, Cundall-Strack: gamma_t).
-    const contact::Friction f = friction_of(s);
+    const TangentialLaw f = friction_of(s);
     double gamma_tan = 0.0;
-    if (f == contact::Friction::cundall_strack)
+    if (f == TangentialLaw::cundall_strack)
         gamma_tan = std::max(m.gamma_t, w.gamma_t.value_or(m.gamma_t));
-    else if (f != contact::Friction::none)
+    else if (f != TangentialLaw::none)
         gamma_tan = std::max(m.gamma_s, w.gamma_s.value_or(m.gamma_s));
     const double tangential = (1.0 + 1.0 / s.grains.inertia_factor) * gamma_tan;
     const double v = drive_speed(s);

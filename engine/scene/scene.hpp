@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/contact/registry.hpp"
+
 namespace gs::engine {
 
 /// Uniform radius distribution [min, max] (cm). min == max gives a monodisperse set.
@@ -53,9 +55,10 @@ struct GrainSpec {
 };
 
 enum class ClampPolicy { zero, none }; // attractive normal force: clamp at 0 or keep (§1.3)
-/// Tangential force law: none; Haff-Werner with the consistent signs (§1.4); Haff-Werner with
-/// the paper's printed torque signs (§1.4, §7.1); Cundall-Strack spring with Coulomb limit (§1.4b).
-enum class TangentialLaw { none, haff_werner, haff_werner_paper, cundall_strack };
+/// Tangential force law (engine/contact/registry.hpp): none; Haff-Werner with the consistent
+/// signs (§1.4); Haff-Werner with the paper's printed torque signs (§1.4, §7.1); Cundall-Strack
+/// spring with Coulomb limit (§1.4b).
+using contact::TangentialLaw;
 enum class WallMeff { pair, grain }; // m_eff of the HW term at wall contacts (§1.4, §7.4)
 
 struct MaterialSpec {
@@ -72,6 +75,10 @@ struct MaterialSpec {
     double gamma_t =
         1.0e3; // Cundall-Strack tangential damping, 1/s: F = -k_t zeta - gamma_t m_eff g_t
     WallMeff wall_meff = WallMeff::pair;
+    /// Rolling resistance: an index into contact::RollingParts (registry.hpp), 0 = none.
+    int rolling = 0;
+    /// Parameters of the parts that declare their own scene keys (docs/contact-laws.md).
+    contact::PartParams parts;
 };
 
 /// Container motion x_box(t) = amplitude sin(2 pi frequency t), horizontal.

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <climits>
@@ -24,6 +25,8 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace gs::engine {
@@ -160,6 +163,49 @@ Entry choice_key(std::string_view path, bool req, std::span<const Choice> choice
             .set_choice = set};
 }
 
+/// material.rolling: the names of contact::RollingParts, valued by their index.
+constexpr auto rolling_choices = [] {
+    std::array<Choice, contact::rolling_names.size()> c{};
+    for (std::size_t k = 0; k < c.size(); ++k)
+        c[k] = {contact::rolling_names[k], int(k)};
+    return c;
+}();
+
+template <class Part, std::size_t K>
+double& part_value(Scene& s) {
+    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].grain);
+}
+
+template <class Part, std::size_t K>
+std::optional<double>& part_wall_value(Scene& s) {
+    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].wall);
+}
+
+/// The keys a part declares (Part::keys, engine/contact/part.hpp), left out at their defaults.
+template <class Part, std::size_t... K>
+void add_part_keys(std::vector<Entry>& e, std::index_sequence<K...>) {
+    auto add = [&]<std::size_t k>(std::integral_constant<std::size_t, k>) {
+        constexpr auto key = Part::keys[k];
+        const Range r{key.lo, key.lo_open, inf, false};
+        e.push_back(omitted_at_default(real_key(key.key, optional, r, part_value<Part, k>)));
+        if constexpr (key.wall_key != nullptr)
+            e.push_back(
+                omitted_at_default(same_or_real_key(key.wall_key, r, part_wall_value<Part, k>)));
+    };
+    (add(std::integral_constant<std::size_t, K>{}), ...);
+}
+
+/// material.rolling and the keys of every part that declares keys (contact::KeyedParts).
+void add_part_keys(std::vector<Entry>& e) {
+    e.push_back(omitted_at_default(choice_key(
+        "material.rolling", optional, rolling_choices,
+        [](const Scene& s) { return s.material.rolling; },
+        [](Scene& s, int v) { s.material.rolling = v; })));
+    [&]<class... Part>(std::tuple<Part...>*) {
+        (add_part_keys<Part>(e, std::make_index_sequence<std::size(Part::keys)>{}), ...);
+    }(static_cast<contact::KeyedParts*>(nullptr));
+}
+
 /// The schema in its canonical order; a map precedes its keys.
 std::vector<Entry> make_entries() {
     std::vector<Entry> e;
@@ -241,6 +287,7 @@ std::vector<Entry> make_entries() {
         "material.wall_meff", optional, wall_meff_choices,
         [](const Scene& s) { return int(s.material.wall_meff); },
         [](Scene& s, int v) { s.material.wall_meff = WallMeff(v); }));
+    add_part_keys(e);
 
     e.push_back(
         real_key("gravity", optional, at_least(0), [](Scene& s) -> double& { return s.gravity; }));

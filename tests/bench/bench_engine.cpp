@@ -26,6 +26,12 @@ using namespace gs;
 using namespace gs::engine;
 
 namespace {
+template <class Damping, class Tangential>
+using Law = contact::ContactLaw<contact::Hertz, Damping, contact::ClampZero,
+                                contact::TangentialChoice<Tangential>, contact::NoRolling>;
+using ViscoHW = Law<contact::Viscoelastic, contact::HaffWerner>;
+using ViscoCS = Law<contact::Viscoelastic, contact::CundallStrack>;
+using Visco = Law<contact::Viscoelastic, contact::NoTangential>;
 
 /// The scene: $GS_SCENE, else studies/scenes/paper.yaml in the working directory or above it,
 /// else the copy in the source tree this file was compiled from.
@@ -110,7 +116,7 @@ void BM_ForceKernelHistory(benchmark::State& st) {
     e.sys.nl.set_history(true);
     e.sys.nl.build(e.sys.p, e.sys.drive.x(t));
     for (auto _ : st) {
-        compute_forces<contact::ViscoCS, false>(e.sys, t);
+        compute_forces<ViscoCS, false>(e.sys, t);
         benchmark::DoNotOptimize(e.sys.p.fx.data());
         benchmark::ClobberMemory();
     }
@@ -123,7 +129,7 @@ void BM_NeighborRebuild(benchmark::State& st, bool history) {
     e.sys.nl.set_history(history);
     if (history) { // touching pairs get a non-zero zeta, which every rebuild then carries
         e.sys.nl.build(e.sys.p, xb);
-        compute_forces<contact::ViscoCS, false>(e.sys, e.sys.time());
+        compute_forces<ViscoCS, false>(e.sys, e.sys.time());
     }
     for (auto _ : st) {
         e.sys.nl.build(e.sys.p, xb);
@@ -183,8 +189,8 @@ void add(const std::string& name, const std::string& baseline, auto fn, auto... 
 [[maybe_unused]] const bool registered = [] {
     const std::string force = "BM_ForceKernel/paper_ViscoHW";
     const std::string step = "BM_Step/gear6/ledger";
-    add(force, force, BM_ForceKernel<contact::ViscoHW>);
-    add("BM_ForceKernel/frictionless_Visco", force, BM_ForceKernel<contact::Visco>);
+    add(force, force, BM_ForceKernel<ViscoHW>);
+    add("BM_ForceKernel/frictionless_Visco", force, BM_ForceKernel<Visco>);
     add("BM_ForceKernel/cundall_strack_ViscoCS", force, BM_ForceKernelHistory);
     add("BM_NeighborRebuild", force, BM_NeighborRebuild, false);
     add("BM_NeighborRebuild/history", "BM_NeighborRebuild", BM_NeighborRebuild, true);

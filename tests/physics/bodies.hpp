@@ -20,7 +20,8 @@ struct World {
     double y_eff = 1e8, gamma_n = 1e3, gamma_s = 1e3, mu = 0.5, gravity = 0, density = 2;
     double dt = 1e-5, skin = 0.5;
     bool gear6 = true, ledger = false, clamp = true, friction = true;
-    engine::contact::Friction tangential = engine::contact::Friction::haff_werner;
+    engine::contact::TangentialLaw tangential = engine::contact::TangentialLaw::haff_werner;
+    engine::contact::ConstantTorque::Params rolling;       // mu_roll > 0: the constant_torque part
     double k_t_ratio = 2.0 / 7.0, gamma_t = 0, v_ref = 10; // Cundall-Strack
     std::optional<double> mu_wall, gamma_n_wall, gamma_s_wall, gamma_t_wall;
     engine::FlatWalls flat; // disabled unless enabled here (container frame = lab frame)
@@ -66,6 +67,7 @@ inline engine::Engine make_engine(const std::vector<Body>& bodies, const World& 
     rec.gamma_n_wall = w.gamma_n_wall;
     rec.gamma_s_wall = w.gamma_s_wall;
     rec.gamma_t_wall = w.gamma_t_wall;
+    std::get<engine::contact::ConstantTorque::Params>(rec.parts) = w.rolling;
     const double pad = 50 * rmax;
     engine::NeighborList::Geometry g{lo - pad, hi + pad, lo - pad, hi + pad, 2 * rmax + w.skin};
     e.sys.recipe = rec;
@@ -76,8 +78,11 @@ inline engine::Engine make_engine(const std::vector<Body>& bodies, const World& 
     e.sys.dt = w.dt;
     const bool damping = w.gamma_n > 0 || w.gamma_n_wall.value_or(0) > 0;
     const bool friction = w.friction && (w.mu > 0 || w.mu_wall.value_or(0) > 0);
+    constexpr int ct = engine::contact::rolling_index<engine::contact::ConstantTorque>;
+    const int rolling = engine::contact::rolling_active(ct, rec.parts) ? ct : 0;
     e.configure(engine::contact::select_law(
-                    damping, w.clamp, friction ? w.tangential : engine::contact::Friction::none),
+                    damping, w.clamp,
+                    friction ? w.tangential : engine::contact::TangentialLaw::none, rolling),
                 w.gear6, w.ledger);
     e.init();
     return e;

@@ -11,7 +11,7 @@
 #include "bodies.hpp"
 
 using namespace gs;
-using engine::contact::Friction;
+using engine::contact::TangentialLaw;
 using test::Body;
 using test::World;
 
@@ -24,7 +24,7 @@ constexpr double kHertz = 2.0 / 3.0 * 1e8; // (2/3) Y/(1-nu^2)
 /// gravity: the walls' normal forces k_r xi0^{3/2} (k_r = (2/3) Y sqrt(R), R_eff = R) are
 /// horizontal and cancel exactly (mirror-symmetric geometry, exactly representable numbers),
 /// the two friction forces point up, and their torques cancel exactly, so omega stays 0.
-World squeeze(double xi0, bool gear, Friction f) {
+World squeeze(double xi0, bool gear, TangentialLaw f) {
     World w;
     w.gravity = kg;
     w.gear6 = gear;
@@ -60,7 +60,7 @@ TEST_CASE("tangential: Cundall-Strack holds a loaded contact still, Haff-Werner 
         INFO((gear ? "gear6" : "verlet"));
         {
             auto e = test::make_engine({{1 - xi0, 0, 0, 0, 0, 1}},
-                                       squeeze(xi0, gear, Friction::cundall_strack));
+                                       squeeze(xi0, gear, TangentialLaw::cundall_strack));
             e.advance(5000);
             const auto& h = e.sys.nl.history();
             REQUIRE(h.left.size() == 1);
@@ -79,7 +79,7 @@ TEST_CASE("tangential: Cundall-Strack holds a loaded contact still, Haff-Werner 
             CHECK(e.sys.p.omega[0] == 0.0);
         }
         {
-            World w = squeeze(xi0, gear, Friction::haff_werner);
+            World w = squeeze(xi0, gear, TangentialLaw::haff_werner);
             auto e = test::make_engine({{1 - xi0, 0, 0, 0, 0, 1}}, w);
             e.advance(5000);
             const double v = -kg / (2 * w.gamma_s), y1 = e.sys.p.y[0];
@@ -104,7 +104,7 @@ TEST_CASE("tangential: a sliding Cundall-Strack contact carries exactly mu F_N",
     for (const bool gear : {true, false}) {
         INFO((gear ? "gear6" : "verlet"));
         auto e = test::make_engine({{1 - xi0, 0, 0, 0, 0, 1}},
-                                   squeeze(xi0, gear, Friction::cundall_strack));
+                                   squeeze(xi0, gear, TangentialLaw::cundall_strack));
         e.advance(2000);
         const double v1 = e.sys.p.vy[0], t1 = e.sys.time();
         double worst = 0;
@@ -146,7 +146,7 @@ TEST_CASE("tangential: a stuck Cundall-Strack contact oscillates with the period
         w.gravity = kg;
         w.gear6 = gear;
         w.gamma_n = 1e5; // damps any normal ringing
-        w.tangential = Friction::cundall_strack;
+        w.tangential = TangentialLaw::cundall_strack;
         w.gamma_t = 0;
         auto e =
             test::make_engine({{0, rw + r - xi_eq, 0.2, 0, 0, r}, {0, 0, 0, 0, 0, rw, true}}, w);
@@ -193,7 +193,7 @@ TEST_CASE("tangential: the spring history survives list rebuilds bit for bit",
         World w;
         w.gravity = kg;
         w.gear6 = gear;
-        w.tangential = Friction::cundall_strack;
+        w.tangential = TangentialLaw::cundall_strack;
         w.gamma_t = 100;
         const std::vector<Body> b = {
             {0, yb, -0.2, 0, 0, r}, {0, ya, 0.3, 0, 0.1, r}, {0, 0, 0, 0, 0, rw, true}};
@@ -241,8 +241,9 @@ TEST_CASE("tangential: the paper's printed torque signs let a contact gain energ
     // equally (test_motion.cpp).
     const double m = test::sphere_mass(2, 1), v0 = 100, w0 = 1000, mu = 0.5;
     for (const bool gear : {true, false}) {
-        for (const Friction f : {Friction::haff_werner, Friction::haff_werner_paper}) {
-            const bool paper = f == Friction::haff_werner_paper;
+        for (const TangentialLaw f :
+             {TangentialLaw::haff_werner, TangentialLaw::haff_werner_paper}) {
+            const bool paper = f == TangentialLaw::haff_werner_paper;
             INFO((gear ? "gear6 " : "verlet ") << (paper ? "paper" : "consistent"));
             World w;
             w.gear6 = gear;
@@ -271,7 +272,7 @@ TEST_CASE("tangential: the paper's printed torque signs let a contact gain energ
         // Co-rotating pair, paper signs.
         World w;
         w.gear6 = gear;
-        w.tangential = Friction::haff_werner_paper;
+        w.tangential = TangentialLaw::haff_werner_paper;
         auto e = test::make_engine({{0, 0, 100, 0, 50, 1}, {2.01, 0, -100, 0, 50, 1}}, w);
         e.advance(1000);
         const auto& p = e.sys.p;
@@ -297,8 +298,8 @@ TEST_CASE("tangential: a grain sliding on a wall decelerates with the wall's mu"
     const double r = 1.0, rw = 1e6, m = test::sphere_mass(2, r);
     const double xi_eq = std::pow(m * kg / (kHertz * std::sqrt(r * rw / (r + rw))), 2.0 / 3.0);
     for (const bool gear : {true, false}) {
-        for (const Friction f : {Friction::haff_werner, Friction::cundall_strack}) {
-            INFO((gear ? "gear6 " : "verlet ") << (f == Friction::haff_werner ? "HW" : "CS"));
+        for (const TangentialLaw f : {TangentialLaw::haff_werner, TangentialLaw::cundall_strack}) {
+            INFO((gear ? "gear6 " : "verlet ") << (f == TangentialLaw::haff_werner ? "HW" : "CS"));
             World w;
             w.gravity = kg;
             w.gear6 = gear;

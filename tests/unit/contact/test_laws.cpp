@@ -1,8 +1,8 @@
-// Contact-law parts (engine/contact/laws.hpp) against hand values, the registry's law choice
-// (registry.hpp), and the force kernel (engine/run/forces.hpp) on hand-made two-body systems:
+// Contact-law parts (engine/contact/parts/) against hand values, the registry's law choice and
+// names (registry.hpp), and the force kernel (engine/run/forces.hpp) on hand-made two-body systems:
 // Newton's third law, normal and tangential components, the torque convention of physics.md
 // §1.4, gear rolling and co-rotation, wall particles, the flat walls, and the ledger rates.
-#include "engine/contact/laws.hpp"
+#include "engine/contact/law.hpp"
 
 #include "engine/contact/registry.hpp"
 #include "engine/run/forces.hpp"
@@ -13,15 +13,37 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
 #include <string>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 using namespace gs::engine;
 using namespace gs::engine::contact;
 
 namespace {
+
+// The laws of the registry under test-local names.
+template <class D, class C, class T, class R = NoRolling>
+using Law5 = ContactLaw<Hertz, D, C, T, R>;
+using HW = TangentialChoice<HaffWerner>;
+using HWPaper = TangentialChoice<HaffWerner, PaperTorques>;
+using CS = TangentialChoice<CundallStrack>;
+using NoTan = TangentialChoice<NoTangential>;
+using ViscoHW = Law5<Viscoelastic, ClampZero, HW>;
+using ViscoHWNoClamp = Law5<Viscoelastic, NoClamp, HW>;
+using Visco = Law5<Viscoelastic, ClampZero, NoTan>;
+using ViscoNoClamp = Law5<Viscoelastic, NoClamp, NoTan>;
+using ElasticHW = Law5<NoDamping, ClampZero, HW>;
+using Elastic = Law5<NoDamping, ClampZero, NoTan>;
+using ViscoCS = Law5<Viscoelastic, ClampZero, CS>;
+using ViscoCSNoClamp = Law5<Viscoelastic, NoClamp, CS>;
+using ElasticCS = Law5<NoDamping, ClampZero, CS>;
+using ViscoHWPaper = Law5<Viscoelastic, ClampZero, HWPaper>;
+using ViscoHWPaperNoClamp = Law5<Viscoelastic, NoClamp, HWPaper>;
+using ElasticHWPaper = Law5<NoDamping, ClampZero, HWPaper>;
 
 constexpr double eps = 0x1p-52; // double machine epsilon
 constexpr double y_eff = 1e8;   // Y/(1-nu^2), dyn/cm^2 [P]
@@ -142,18 +164,18 @@ double sign(double v) {
 
 } // namespace
 
-TEST_CASE("contact: HertzElastic force is k sqrt(R_eff) xi^{3/2}", "[contact][laws]") {
+TEST_CASE("contact: Hertz force is k sqrt(R_eff) xi^{3/2}", "[contact][laws]") {
     // xi sqrt(xi) k: three roundings; pow: < 1 ulp. Relative difference < 2.5 eps < 1e-15.
     const double k_r = k_hertz * std::sqrt(0.5);
     for (const double xi : {1e-6, 1e-3, 0.05, 0.138, 0.3}) {
-        const double f = HertzElastic::force(k_r, xi, std::sqrt(xi));
+        const double f = Hertz::force(k_r, xi, std::sqrt(xi));
         CHECK(close(f, k_r * std::pow(xi, 1.5), 1e-15, f));
     }
     // Hand value: xi = 0.04 -> xi^{3/2} = 0.008 (exact decimal), F = 0.008 k_r.
-    CHECK(close(HertzElastic::force(k_r, 0.04, 0.2), 0.008 * k_r, 1e-15, 0.008 * k_r));
+    CHECK(close(Hertz::force(k_r, 0.04, 0.2), 0.008 * k_r, 1e-15, 0.008 * k_r));
 }
 
-TEST_CASE("contact: HertzElastic energy is the integral of the force", "[contact][laws]") {
+TEST_CASE("contact: Hertz energy is the integral of the force", "[contact][laws]") {
     // E(xi) = int_0^xi F(s) ds; with s = u^2, ds = 2u du the integrand 2u F(u^2) = 2 k_r u^4 is
     // smooth, and Simpson's rule with N intervals has the exact error (b - a) h^4 f''''/180 =
     // U (U/N)^4 48 k_r / 180, i.e. a relative error (2/3)/N^4 = 6.7e-13 for N = 1000, plus
@@ -164,13 +186,13 @@ TEST_CASE("contact: HertzElastic energy is the integral of the force", "[contact
         const double U = std::sqrt(xi), h = U / n;
         auto f = [&](double u) {
             const double s = u * u;
-            return 2.0 * u * HertzElastic::force(k_r, s, std::sqrt(s));
+            return 2.0 * u * Hertz::force(k_r, s, std::sqrt(s));
         };
         double sum = f(0.0) + f(U);
         for (int m = 1; m < n; ++m)
             sum += (m % 2 ? 4.0 : 2.0) * f(m * h);
         const double integral = sum * h / 3.0;
-        const double e = HertzElastic::energy(k_r, xi, std::sqrt(xi));
+        const double e = Hertz::energy(k_r, xi, std::sqrt(xi));
         INFO("xi " << xi);
         CHECK(close(e, integral, 2e-12, integral));
         CHECK(close(e, 0.4 * k_r * std::pow(xi, 2.5), 2e-15, e)); // <= 7 roundings + pow
@@ -196,14 +218,14 @@ TEST_CASE("contact: damping parts and clamp policies", "[contact][laws]") {
     // The composed normal force: elastic + damping, then the clamp.
     const PairCoeffs c{k_hertz * std::sqrt(0.5), g_r, 1.0, 1.0};
     const double xi = 0.04, sxi = 0.2;
-    const double fel = HertzElastic::force(c.k_r, xi, sxi);
+    const double fel = Hertz::force(c.k_r, xi, sxi);
     const double v_attr = -2.0 * fel / (g_r * sxi); // damping = -2 F_el: net -F_el
     const double fd = Viscoelastic::force(g_r, sxi, 10.0);
-    CHECK(close(Visco::normal(c, xi, sxi, 10.0), fel + fd, 4 * eps, fel + fd));
-    CHECK(Visco::normal(c, xi, sxi, v_attr) == 0.0);
+    CHECK(close(Visco::normal_force(c, xi, sxi, 10.0), fel + fd, 4 * eps, fel + fd));
+    CHECK(Visco::normal_force(c, xi, sxi, v_attr) == 0.0);
     // -F_el as the difference of F_el and ~2 F_el, each with a few roundings: ~5 eps of F_el.
-    CHECK(close(ViscoNoClamp::normal(c, xi, sxi, v_attr), -fel, 16 * eps, fel));
-    CHECK(Elastic::normal(c, xi, sxi, v_attr) == fel); // no damping: xi_dot unused
+    CHECK(close(ViscoNoClamp::normal_force(c, xi, sxi, v_attr), -fel, 16 * eps, fel));
+    CHECK(Elastic::normal_force(c, xi, sxi, v_attr) == fel); // no damping: xi_dot unused
 }
 
 TEST_CASE("contact: HaffWerner viscous branch, Coulomb cap, sign and F_N <= 0", "[contact][laws]") {
@@ -221,12 +243,13 @@ TEST_CASE("contact: HaffWerner viscous branch, Coulomb cap, sign and F_N <= 0", 
     CHECK(HaffWerner::force(gs_m, mu, 0.0, 3.0) == 0.0);
     CHECK(HaffWerner::force(gs_m, mu, -50.0, 3.0) == 0.0);
     CHECK(HaffWerner::force(gs_m, mu, -50.0, -3.0) == 0.0);
-    CHECK(NoTangential::force(gs_m, mu, fn, 3.0) == 0.0);
 
+    NoTangential::State empty;
+    CHECK(NoTangential::force(gs_m, mu, fn, 3.0, 1e-5, empty) == 0.0);
+    HaffWerner::State none;
+    CHECK(HaffWerner::force(gs_m, mu, fn, 1.5, 1e-5, none) == -3000.0); // h and State unused
     STATIC_REQUIRE(HaffWerner::enabled);
-    STATIC_REQUIRE(HaffWerner::needs_rotation);
     STATIC_REQUIRE_FALSE(NoTangential::enabled);
-    STATIC_REQUIRE_FALSE(NoTangential::needs_rotation);
     STATIC_REQUIRE(ViscoHW::needs_rotation);
     STATIC_REQUIRE(ElasticHW::needs_rotation);
     STATIC_REQUIRE_FALSE(Visco::needs_rotation);
@@ -563,12 +586,21 @@ TEST_CASE("contact: CundallStrack stick, Coulomb cut and spring energy", "[conta
         CHECK(zeta == -gt_m * 0.5 / k_t);
     }
     CHECK(CundallStrack::energy(k_t, 0.001953125) == 0.5 * k_t * 0.001953125 * 0.001953125);
-    STATIC_REQUIRE(CundallStrack::history);
-    STATIC_REQUIRE(CundallStrack::needs_rotation);
-    STATIC_REQUIRE_FALSE(HaffWerner::history);
-    STATIC_REQUIRE(HaffWernerPaper::paper_torques);
-    STATIC_REQUIRE_FALSE(HaffWerner::paper_torques);
-    STATIC_REQUIRE(ViscoCS::tangential::history);
+    // The State interface: a history for Cundall-Strack only, its energy the spring's.
+    CundallStrack::State st{0.001953125, {k_t, gt_m}};
+    CHECK(CundallStrack::energy(st) == CundallStrack::energy(k_t, 0.001953125));
+    CHECK(CundallStrack::force(0.0, mu, fn, 0.5, h, st) ==
+          -k_t * (0.001953125 + 0.5 / 1024) - gt_m * 0.5);
+    STATIC_REQUIRE(ViscoCS::has_history);
+    STATIC_REQUIRE(ViscoCS::stores_energy);
+    STATIC_REQUIRE(ViscoCS::needs_rotation);
+    STATIC_REQUIRE_FALSE(ViscoHW::has_history);
+    STATIC_REQUIRE_FALSE(ViscoHWPaper::has_history);
+    STATIC_REQUIRE_FALSE(ViscoHW::stores_energy);
+    STATIC_REQUIRE(std::is_empty_v<HaffWerner::State>);
+    // Torque conventions: the term subtracted from tau_i.
+    CHECK(ConsistentTorques::on_i(2.5) == 2.5);
+    CHECK(PaperTorques::on_i(2.5) == -2.5);
 }
 
 TEST_CASE("contact: linear_normal_stiffness is dF/dxi at the Hertz maximum overlap",
@@ -583,22 +615,56 @@ TEST_CASE("contact: linear_normal_stiffness is dF/dxi at the Hertz maximum overl
 }
 
 TEST_CASE("contact: select_law with the tangential kinds", "[contact][registry]") {
-    CHECK(std::holds_alternative<ViscoCS>(select_law(true, true, Friction::cundall_strack)));
+    CHECK(std::holds_alternative<ViscoCS>(select_law(true, true, TangentialLaw::cundall_strack)));
+    CHECK(std::holds_alternative<ViscoCSNoClamp>(
+        select_law(true, false, TangentialLaw::cundall_strack)));
     CHECK(
-        std::holds_alternative<ViscoCSNoClamp>(select_law(true, false, Friction::cundall_strack)));
-    CHECK(std::holds_alternative<ElasticCS>(select_law(false, false, Friction::cundall_strack)));
-    CHECK(
-        std::holds_alternative<ViscoHWPaper>(select_law(true, true, Friction::haff_werner_paper)));
+        std::holds_alternative<ElasticCS>(select_law(false, false, TangentialLaw::cundall_strack)));
+    CHECK(std::holds_alternative<ViscoHWPaper>(
+        select_law(true, true, TangentialLaw::haff_werner_paper)));
     CHECK(std::holds_alternative<ViscoHWPaperNoClamp>(
-        select_law(true, false, Friction::haff_werner_paper)));
+        select_law(true, false, TangentialLaw::haff_werner_paper)));
     CHECK(std::holds_alternative<ElasticHWPaper>(
-        select_law(false, true, Friction::haff_werner_paper)));
-    CHECK(std::holds_alternative<ViscoHW>(select_law(true, true, Friction::haff_werner)));
-    CHECK(std::holds_alternative<Elastic>(select_law(false, true, Friction::none)));
+        select_law(false, true, TangentialLaw::haff_werner_paper)));
+    CHECK(std::holds_alternative<ViscoHW>(select_law(true, true, TangentialLaw::haff_werner)));
+    CHECK(std::holds_alternative<Elastic>(select_law(false, true, TangentialLaw::none)));
     CHECK(law_name(AnyLaw{ViscoCS{}}) == "hertz+viscoelastic+clamp0+cundall_strack");
     CHECK(law_name(AnyLaw{ElasticCS{}}) == "hertz+cundall_strack");
     CHECK(law_name(AnyLaw{ViscoHWPaper{}}) == "hertz+viscoelastic+clamp0+haff_werner_paper");
     CHECK(law_name(AnyLaw{ElasticHWPaper{}}) == "hertz+haff_werner_paper");
+}
+
+TEST_CASE("contact: the registry is the product of the slot lists, named by the parts",
+          "[contact][registry]") {
+    // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 4 tangential choices
+    // x 2 rolling parts; every law has its own name, and select_law finds each one again.
+    STATIC_REQUIRE(std::variant_size_v<AnyLaw> == 24);
+    std::set<std::string> names;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        auto one = [&]<class Law>(Law) { names.insert(Law::name()); };
+        (one(std::variant_alternative_t<I, AnyLaw>{}), ...);
+    }
+    (std::make_index_sequence<std::variant_size_v<AnyLaw>>{});
+    CHECK(names.size() == 24);
+    for (const bool damping : {false, true})
+        for (const bool clamp : {false, true})
+            for (std::size_t t = 0; t < tangential_count; ++t)
+                for (const int rolling : {0, 1}) {
+                    const AnyLaw law =
+                        select_law(damping, clamp, static_cast<TangentialLaw>(t), rolling);
+                    std::string want = "hertz";
+                    if (damping) want += clamp ? "+viscoelastic+clamp0" : "+viscoelastic";
+                    if (t != 0) {
+                        want += '+';
+                        want += tangential_name(static_cast<TangentialLaw>(t));
+                    }
+                    if (rolling) want += "+constant_torque";
+                    CHECK(law_name(law) == want);
+                }
+    CHECK(tangential_name(TangentialLaw::none) == "none");
+    CHECK(tangential_name(TangentialLaw::haff_werner) == "haff_werner");
+    CHECK(tangential_name(TangentialLaw::haff_werner_paper) == "haff_werner_paper");
+    CHECK(tangential_name(TangentialLaw::cundall_strack) == "cundall_strack");
 }
 
 namespace {
@@ -831,22 +897,26 @@ System crowd() {
     return s;
 }
 
-template <class Law, bool Ledger, bool Wall>
+template <class Law, bool Ledger, bool Wall, bool Commit>
 void blocked_vs_scalar(const System& s0) {
     System a = s0, b = s0;
     const PairList& L = Wall ? s0.nl.wall_pairs() : s0.nl.grain_pairs();
-    HistoryColumn none;
+    HistoryColumn ha = Wall ? s0.nl.history().gw : s0.nl.history().gg, hb = ha;
+    const auto k = Law::consts(0.7 * mu, s0.recipe.parts, Wall);
+    const double h = Commit ? 1e-5 : 0.0;
     detail::KernelSums sa, sb;
-    detail::pair_pass_blocked<Law, Ledger, Wall>(L, a.p, 0.7 * mu, sa);
-    detail::pair_pass_scalar<Law, Ledger, Wall, false>(L, none, b.p, 0.7 * mu, 0.0, sb);
+    detail::pair_pass<Law, Ledger, Wall, Commit>(L, ha, a.p, k, h, sa);
+    detail::pair_pass_scalar<Law, Ledger, Wall, Commit>(L, hb, b.p, k, h, sb);
     long differ = 0;
-    for (std::size_t k = 0; k < a.p.fx.size(); ++k)
-        differ += a.p.fx[k] != b.p.fx[k] || a.p.fy[k] != b.p.fy[k] || a.p.tau[k] != b.p.tau[k];
+    for (std::size_t q = 0; q < a.p.fx.size(); ++q)
+        differ += a.p.fx[q] != b.p.fx[q] || a.p.fy[q] != b.p.fy[q] || a.p.tau[q] != b.p.tau[q];
     CHECK(differ == 0);
+    CHECK(ha.zeta == hb.zeta);
     CHECK(sa.wall_power == sb.wall_power);
     CHECK(sa.diss_n == sb.diss_n);
     CHECK(sa.diss_t == sb.diss_t);
     CHECK(sa.elastic == sb.elastic);
+    CHECK(sa.spring == sb.spring);
     CHECK(sa.bad == sb.bad);
 }
 
@@ -854,19 +924,38 @@ void blocked_vs_scalar(const System& s0) {
 
 TEMPLATE_TEST_CASE("contact: kernel: the blocked pair pass gives the scalar pass's bits",
                    "[contact][kernel]", ViscoHW, ViscoHWNoClamp, Visco, ViscoNoClamp, ElasticHW,
-                   Elastic) {
-    const System s = crowd();
+                   Elastic, ViscoCS, ElasticCS, ViscoHWPaper,
+                   (Law5<Viscoelastic, ClampZero, HW, ConstantTorque>),
+                   (Law5<Viscoelastic, ClampZero, NoTan, ConstantTorque>),
+                   (Law5<Viscoelastic, ClampZero, CS, ConstantTorque>)) {
+    System s = crowd();
+    std::get<ConstantTorque::Params>(s.recipe.parts).mu_roll = 0.1;
+    std::get<ConstantTorque::Params>(s.recipe.parts).mu_roll_wall = 0.2;
+    if constexpr (TestType::has_history) { // springs of random length, some pairs apart
+        CoeffRecipe r = s.recipe;
+        r.gamma_t = 500.0;
+        s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, r, FlatWalls{});
+        s.nl.set_history(true);
+        s.nl.build(s.p, 0.0);
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> u(-0.01, 0.01);
+        for (HistoryColumn* h : {&s.nl.history().gg, &s.nl.history().gw})
+            for (double& z : h->zeta)
+                z = u(rng);
+    }
     // Several blocks of 128 listed pairs, and contacts in most of them.
     REQUIRE(s.nl.grain_pairs().size() > 4 * 128);
     REQUIRE(s.nl.wall_pairs().size() > 20);
     System probe = s;
-    compute_forces<TestType, false>(probe, 0.0);
+    compute_forces<TestType, false, false>(probe, 0.0);
     long touching = 0;
     for (std::size_t k = 0; k < probe.p.fx.size(); ++k)
         touching += probe.p.fx[k] != 0.0;
     REQUIRE(touching > 300);
-    blocked_vs_scalar<TestType, true, false>(s);
-    blocked_vs_scalar<TestType, false, false>(s);
-    blocked_vs_scalar<TestType, true, true>(s);
-    blocked_vs_scalar<TestType, false, true>(s);
+    blocked_vs_scalar<TestType, true, false, false>(s);
+    blocked_vs_scalar<TestType, false, false, false>(s);
+    blocked_vs_scalar<TestType, true, true, false>(s);
+    blocked_vs_scalar<TestType, false, true, false>(s);
+    blocked_vs_scalar<TestType, true, false, true>(s);
+    blocked_vs_scalar<TestType, true, true, true>(s);
 }

@@ -201,7 +201,9 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
         // canonical text leaves out at their defaults are covered too).
         const std::string v = gs::engine::canonical_value_of(base.scene, key);
         std::string nv;
-        if (flip.contains(v)) {
+        if (key == "material.rolling") {
+            nv = "constant_torque"; // default none (the flip table's none is probe.kind's)
+        } else if (flip.contains(v)) {
             nv = flip.at(v);
         } else {
             const double x = std::stod(v);

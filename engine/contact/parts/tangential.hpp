@@ -1,0 +1,153 @@
+// Tangential slot (physics.md §1.4, §1.4b). Every part has the same interface: a per-contact
+// State (empty for history-free parts; the contact history carries a non-empty one across list
+// rebuilds), load/store/reset of that state in a history column, and force(), the signed force
+// on i along t = z x n. A part whose State stores energy says so (`stores_energy`, the ledger's
+// spring term).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "engine/contact/part.hpp"
+#include "engine/contact/parts/normal.hpp"
+
+namespace gs::engine::contact {
+
+struct NoTangential {
+    static constexpr const char* name = "";
+    static constexpr bool enabled = false;
+    static constexpr bool stores_energy = false;
+    struct State {};
+    template <class H>
+    static State load(const H&, std::size_t) {
+        return {};
+    }
+    template <class H>
+    static void store(H&, std::size_t, const State&) {}
+    template <class H>
+    static void reset(H&, std::size_t) {}
+    static double force(double, double, double, double, double, State&) { return 0.0; }
+};
+
+/// Haff-Werner viscous friction with Coulomb cap (§1.4). The signed tangential force on i along
+/// t = z x n: -sign(g_t) min(gamma_s m_eff |g_t|, mu F_N) = -clamp(gamma_s m_eff g_t, -mu F_N,
+/// mu F_N). F_N is the clamped normal force, >= 0 under ClampZero; with NoClamp a negative F_N
+/// gives no friction. No history.
+struct HaffWerner : NoTangential {
+    static constexpr const char* name = "haff_werner";
+    static constexpr bool enabled = true;
+    struct Params {
+        double gamma_s = 0;                 // 1/s
+        std::optional<double> gamma_s_wall; // at grain-wall contacts; empty: gamma_s
+    };
+    /// Recipe: gs_m = gamma_s m_eff.
+    static void coeffs(const Params& p, const PairShape& s, PairCoeffs& c) {
+        c.gs_m = (s.wall ? p.gamma_s_wall.value_or(p.gamma_s) : p.gamma_s) * s.m_tan;
+    }
+    static double force(double gs_m, double mu, double fn, double g_t) {
+        const double cap = mu * std::max(fn, 0.0);
+        return -std::clamp(gs_m * g_t, -cap, cap);
+    }
+    static double force(double gs_m, double mu, double fn, double g_t, double, State&) {
+        return force(gs_m, mu, fn, g_t);
+    }
+};
+
+/// Cundall-Strack tangential spring with Coulomb limit (physics.md §1.4b, Luding's truncation).
+/// State: zeta (cm), the contact's accumulated tangential displacement, and the contact's spring
+/// constants (cached with it in the history). force() takes zeta before this evaluation and
+/// leaves the value after it; h is the time it advances (the step dt in the time loop, 0 when
+/// forces are only probed). Trial force F* = -k_t (zeta + g_t h) - gamma_t m_eff g_t; beyond
+/// mu F_N it is cut to mu F_N sign(F*) (the trial's direction; physics.md's "-mu F_N sign(F*)"
+/// has a sign slip: the cut force must keep the trial's direction) and the spring shortened to
+/// zeta = -(F_t + gamma_t m_eff g_t)/k_t, so a sliding contact does not keep storing energy.
+struct CundallStrack {
+    static constexpr const char* name = "cundall_strack";
+    static constexpr bool enabled = true;
+    static constexpr bool stores_energy = true;
+    struct Params {
+        double k_t_ratio = 2.0 / 7.0;       // k_t / linear_normal_stiffness
+        double gamma_t = 0;                 // 1/s
+        std::optional<double> gamma_t_wall; // at grain-wall contacts; empty: gamma_t
+        double v_ref = 10;                  // cm/s, impact speed of linear_normal_stiffness
+    };
+    /// Spring constants of one contact (cached with the history slot at each rebuild).
+    struct Coeffs {
+        double k_t;  // dyn/cm
+        double gt_m; // gamma_t m_eff, g/s
+    };
+    /// Recipe: k_t from the pair's normal dynamics (k = (2/3) Y/(1-nu^2); m_dyn), gamma_t m_eff
+    /// with the m_eff of the tangential terms.
+    static Coeffs coeffs(const Params& p, double k, const PairShape& s) {
+        const double k_r = k * std::sqrt(s.reff);
+        const double gt = s.wall ? p.gamma_t_wall.value_or(p.gamma_t) : p.gamma_t;
+        return {p.k_t_ratio * linear_normal_stiffness(k_r, s.m_dyn, p.v_ref), gt * s.m_tan};
+    }
+    struct State {
+        double zeta;
+        Coeffs c;
+    };
+    template <class H>
+    static State load(const H& h, std::size_t k) {
+        return {h.zeta[k], h.c[k]};
+    }
+    template <class H>
+    static void store(H& h, std::size_t k, const State& s) {
+        h.zeta[k] = s.zeta;
+    }
+    /// The contact ended (or never was).
+    template <class H>
+    static void reset(H& h, std::size_t k) {
+        h.zeta[k] = 0.0;
+    }
+    static double force(double k_t, double gt_m, double mu, double fn, double g_t, double h,
+                        double& zeta) {
+        double z = zeta + g_t * h;
+        const double damp = gt_m * g_t;
+        double f = -k_t * z - damp;
+        const double cap = mu * std::max(fn, 0.0);
+        if (std::abs(f) > cap) {
+            f = std::copysign(cap, f);
+            z = -(f + damp) / k_t;
+        }
+        zeta = z;
+        return f;
+    }
+    static double force(double, double mu, double fn, double g_t, double h, State& s) {
+        return force(s.c.k_t, s.c.gt_m, mu, fn, g_t, h, s.zeta);
+    }
+    /// Energy stored in the spring, (1/2) k_t zeta^2 (the ledger's spring term).
+    static double energy(double k_t, double zeta) { return 0.5 * k_t * zeta * zeta; }
+    static double energy(const State& s) { return energy(s.c.k_t, s.zeta); }
+};
+
+/// Torque convention (a part of the tangential choice): the torque term ti that the kernel
+/// subtracts from tau_i, given ft R_i (tau_j always gets -ft R_j).
+struct ConsistentTorques {
+    static constexpr const char* suffix = "";
+    /// tau_i = tau_j / R_j * R_i = -R_i ft (same sign, §1.4).
+    static double on_i(double ft_ri) { return ft_ri; }
+};
+
+/// The torque signs printed in the paper (physics.md §1.4, §7.1), for sensitivity studies only.
+/// Reading: n_S = -t, so the paper's v_rel = -g_t and its F_S = sign(v_rel) min(gamma_s m_eff
+/// |v_rel|, mu F_N) is the force on i along t, the same force as HaffWerner; the torques are
+/// taken as printed, M_i = +F_S R_i, M_j = -F_S R_j. So j (the wall particle at wall contacts,
+/// the higher index in a grain pair) gets the consistent torque and i the opposite one:
+/// friction then spins i up instead of down, |g_t| of a grain on a wall grows and the contact
+/// can gain energy. (tau_i - (-x) is tau_i + x, bit for bit.)
+struct PaperTorques {
+    static constexpr const char* suffix = "_paper";
+    static double on_i(double ft_ri) { return -ft_ri; }
+};
+
+/// One choice of the scene's material.tangential: a tangential part with a torque convention.
+template <class Tangential, class Torques = ConsistentTorques>
+struct TangentialChoice {
+    using tangential = Tangential;
+    using torques = Torques;
+};
+
+} // namespace gs::engine::contact
