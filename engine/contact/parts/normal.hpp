@@ -1,7 +1,6 @@
 // Normal slot: the elastic normal force (physics.md §1.3). One part today, Hertz.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
 #include "engine/contact/part.hpp"
