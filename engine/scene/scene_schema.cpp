@@ -10,8 +10,11 @@
 #include "engine/text/number.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace gs::engine {
 namespace schema {
@@ -103,6 +106,49 @@ Entry choice_key(std::string_view path, bool req, std::span<const Choice> choice
             .set_choice = set};
 }
 
+/// material.rolling: the names of contact::RollingParts, valued by their index.
+constexpr auto rolling_choices = [] {
+    std::array<Choice, contact::rolling_names.size()> c{};
+    for (std::size_t k = 0; k < c.size(); ++k)
+        c[k] = {contact::rolling_names[k], int(k)};
+    return c;
+}();
+
+template <class Part, std::size_t K>
+double& part_value(Scene& s) {
+    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].grain);
+}
+
+template <class Part, std::size_t K>
+std::optional<double>& part_wall_value(Scene& s) {
+    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].wall);
+}
+
+/// The keys a part declares (Part::keys, engine/contact/part.hpp), left out at their defaults.
+template <class Part, std::size_t... K>
+void add_part_keys(std::vector<Entry>& e, std::index_sequence<K...>) {
+    auto add = [&]<std::size_t k>(std::integral_constant<std::size_t, k>) {
+        constexpr auto key = Part::keys[k];
+        const Range r{key.lo, key.lo_open, inf, false};
+        e.push_back(omitted_at_default(real_key(key.key, optional, r, part_value<Part, k>)));
+        if constexpr (key.wall_key != nullptr)
+            e.push_back(
+                omitted_at_default(same_or_real_key(key.wall_key, r, part_wall_value<Part, k>)));
+    };
+    (add(std::integral_constant<std::size_t, K>{}), ...);
+}
+
+/// material.rolling and the keys of every part that declares keys (contact::KeyedParts).
+void add_part_keys(std::vector<Entry>& e) {
+    e.push_back(omitted_at_default(choice_key(
+        "material.rolling", optional, rolling_choices,
+        [](const Scene& s) { return s.material.rolling; },
+        [](Scene& s, int v) { s.material.rolling = v; })));
+    [&]<class... Part>(std::tuple<Part...>*) {
+        (add_part_keys<Part>(e, std::make_index_sequence<std::size(Part::keys)>{}), ...);
+    }(static_cast<contact::KeyedParts*>(nullptr));
+}
+
 /// The schema in its canonical order; a map precedes its keys.
 std::vector<Entry> make_entries() {
     std::vector<Entry> e;
@@ -184,6 +230,7 @@ std::vector<Entry> make_entries() {
         "material.wall_meff", optional, wall_meff_choices,
         [](const Scene& s) { return int(s.material.wall_meff); },
         [](Scene& s, int v) { s.material.wall_meff = WallMeff(v); }));
+    add_part_keys(e);
 
     e.push_back(
         real_key("gravity", optional, at_least(0), [](Scene& s) -> double& { return s.gravity; }));
@@ -318,6 +365,13 @@ constexpr KeyDoc key_docs[] = {
     {"material.gamma_t", "1/s", "Cundall-Strack: dashpot -gamma_t m_eff g_t in the trial force"},
     {"material.wall_meff", "",
      "m_eff of the tangential term at wall contacts: the pair's, or the grain's mass"},
+    {"material.rolling", "",
+     "rolling-resistance part (docs/contact-laws.md): none, or a constant torque -mu_roll R_r "
+     "F_n against the relative rolling (Ai et al. 2011, model A)"},
+    {"material.mu_roll", "", "rolling-resistance coefficient mu_r of `constant_torque`"},
+    {"container.material.mu_roll", "", "mu_r at grain-wall contacts; `same`: `material.mu_roll`"},
+    {"material.omega_roll", "rad/s",
+     "`constant_torque`: relative rolling rate below which the torque falls linearly to 0"},
     {"gravity", "cm/s^2", "acceleration of gravity, along -y"},
     {"drive.amplitude", "cm", "A in x_box(t) = A sin(2 pi f t)"},
     {"drive.frequency", "Hz", "f in x_box(t) = A sin(2 pi f t)"},
