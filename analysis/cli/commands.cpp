@@ -15,6 +15,7 @@
 #include "analysis/accuracy/bed.hpp"
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
+#include "analysis/gsa/global_study.hpp"
 #include "analysis/report/pipeline.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
 #include "analysis/stability/stability.hpp"
@@ -52,7 +53,9 @@ fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside)
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
 With `analysis: {kind: stability}` in sweep.yaml: stability.csv and report.md (guard stops,
 ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (README, "Numerical
-stability"). Details: README, "Analysis".
+stability"). With `analysis: {kind: sensitivity-global}` (or --kind sensitivity-global): a
+sampled design's responses.csv, gsa.csv, classes.csv, scatter figures and report.md from
+DIR/design.csv (docs/analysis.md, "Global sensitivity of a study"). Details: README, "Analysis".
 )";
 
 } // namespace
@@ -60,9 +63,10 @@ stability"). Details: README, "Analysis".
 int analyze_command(int argc, char** argv) {
     double cell = 0, bulk_x = 0, surface_x = 0, col_w = 0, bottom = 0, band = 0, frac = 0, sig = 0,
            kw = 0, kc = 0, psi_t = 0, psi_k = 0;
-    int boot = 0, min_cells = 0;
+    int boot = 0, min_cells = 0, levels = 0, bins = 0;
+    double confidence = 0;
     std::uint64_t boot_seed = 0;
-    std::string kernel, colour, prun, sweep, out, dir;
+    std::string kernel, colour, prun, sweep, out, dir, kind, responses, method, rank_by;
     po::options_description opts("study analyze [DIR] [options]");
     opts.add_options()("help,h", "show this help")(
         "dir", po::value<std::string>(&dir)->default_value("results/damping"), "study folder")(
@@ -94,6 +98,20 @@ int analyze_command(int argc, char** argv) {
         "particles-run", po::value<std::string>(&prun), "run id for the particle picture")(
         "sweep", po::value<std::string>(&sweep),
         "expected sweep name (default: sweep.yaml's name, else the most common)")(
+        "kind", po::value<std::string>(&kind),
+        "damping | accuracy | sensitivity | stability | sensitivity-global")(
+        "responses", po::value<std::string>(&responses),
+        "sensitivity-global: comma-separated responses (default S,D,uy_wall,surface,regime)")(
+        "gsa-method", po::value<std::string>(&method),
+        "sensitivity-global: morris | saltelli | rank (default: from the design's blocks)")(
+        "confidence", po::value<double>(&confidence),
+        "sensitivity-global: level of the intervals (default 0.95)")(
+        "levels", po::value<int>(&levels),
+        "sensitivity-global: Morris levels (default: the sweep's sample.levels)")(
+        "class-bins", po::value<int>(&bins),
+        "sensitivity-global: quantile bins per factor for class fractions (default 4)")(
+        "rank-by", po::value<std::string>(&rank_by),
+        "sensitivity-global: response ranking the factors of the class map (default uy_wall)")(
         "quiet,q", "no progress output");
     po::positional_options_description pos;
     pos.add("dir", 1);
@@ -141,6 +159,32 @@ int analyze_command(int argc, char** argv) {
     }
     flag("particles-colour", "particles.colour", o.particles_colour, colour);
     flag("particles-run", "particles.run", o.particles_run, prun);
+    if (vm.count("kind")) {
+        if (!known_kind(kind))
+            throw InputError("--kind: expected damping, accuracy, sensitivity, stability or "
+                             "sensitivity-global, got '" +
+                             kind + "'");
+        o.kind = kind;
+        o.source["kind"] = "flag";
+    }
+    if (vm.count("responses")) {
+        o.responses = split_names(responses);
+        if (o.responses.empty()) throw InputError("--responses: expected a list of names");
+        for (const std::string& r : o.responses)
+            gsa::parse_response(r);
+        o.source["responses"] = "flag";
+    }
+    if (vm.count("gsa-method")) {
+        if (method != "morris" && method != "saltelli" && method != "rank")
+            throw InputError("--gsa-method: expected morris, saltelli or rank, got '" + method +
+                             "'");
+        o.gsa_method = method;
+        o.source["gsa.method"] = "flag";
+    }
+    flag("confidence", "gsa.confidence", o.gsa_confidence, confidence);
+    flag("levels", "gsa.levels", o.gsa_levels, levels);
+    flag("class-bins", "classes.bins", o.class_bins, bins);
+    flag("rank-by", "classes.rank_by", o.rank_by, rank_by);
     if (vm.count("sweep")) o.sweep = sweep;
     if (vm.count("out")) o.out = out;
 
@@ -160,6 +204,17 @@ int analyze_command(int argc, char** argv) {
                        c.figures_note.rfind("figures skipped", 0) != 0
                    ? 1
                    : 0;
+    }
+    if (o.kind == "sensitivity-global") {
+        gsa::GlobalStudy st = gsa::analyse_global(dir, o, log);
+        gsa::write_global(st, log);
+        if (!quiet)
+            std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        if (!st.figures_note.empty() && st.figures_note.rfind("figures skipped", 0) != 0) {
+            std::fprintf(stderr, "study analyze: figures failed: %s\n", st.figures_note.c_str());
+            return 1;
+        }
+        return 0;
     }
     if (o.kind == "accuracy") {
         BedStudy b = analyse_bed_accuracy(dir, o.collisions, o, log);

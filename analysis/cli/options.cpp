@@ -10,6 +10,7 @@
 #include <optional>
 #include <string_view>
 
+#include "analysis/gsa/global_study.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/key_path.hpp"
 #include "engine/text/number.hpp"
@@ -61,6 +62,24 @@ bool as_bool(const YAML::Node& n, const std::string& key, const std::string& src
 std::string as_string(const YAML::Node& n, const std::string& key, const std::string& src) {
     if (n.IsScalar()) return n.Scalar();
     refuse(n, key, src, "a string");
+}
+
+/// A sequence of scalars or one comma-separated scalar.
+std::vector<std::string> as_list(const YAML::Node& n, const std::string& key,
+                                 const std::string& src) {
+    std::vector<std::string> out;
+    if (n.IsSequence()) {
+        for (const YAML::Node& e : n) {
+            if (!e.IsScalar()) refuse(e, key, src, "a list of names");
+            out.push_back(e.Scalar());
+        }
+    } else if (n.IsScalar()) {
+        out = split_names(n.Scalar());
+    } else {
+        refuse(n, key, src, "a list of names");
+    }
+    if (out.empty()) refuse(n, key, src, "a non-empty list of names");
+    return out;
 }
 
 using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std::string& key,
@@ -164,14 +183,52 @@ const std::map<std::string, Setter>& setters() {
                                                     {"kind",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.kind = as_string(n, k, s);
-                                                         if (o.kind != "damping" &&
-                                                             o.kind != "accuracy" &&
-                                                             o.kind != "sensitivity" &&
-                                                             o.kind != "stability")
+                                                         if (!known_kind(o.kind))
                                                              refuse(n, k, s,
                                                                     "'damping', 'accuracy', "
-                                                                    "'sensitivity' or "
-                                                                    "'stability'");
+                                                                    "'sensitivity', 'stability' "
+                                                                    "or 'sensitivity-global'");
+                                                     }},
+                                                    {"responses",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.responses = as_list(n, k, s);
+                                                         for (const std::string& r : o.responses)
+                                                             try {
+                                                                 gsa::parse_response(r);
+                                                             } catch (const InputError& e) {
+                                                                 throw text::SourceError(
+                                                                     s, text::line_of(n), k,
+                                                                     "key '" + k +
+                                                                         "': " + e.what());
+                                                             }
+                                                     }},
+                                                    {"gsa.method",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.gsa_method = as_string(n, k, s);
+                                                         if (o.gsa_method != "morris" &&
+                                                             o.gsa_method != "saltelli" &&
+                                                             o.gsa_method != "rank")
+                                                             refuse(n, k, s,
+                                                                    "'morris', 'saltelli' or "
+                                                                    "'rank'");
+                                                     }},
+                                                    {"gsa.confidence",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.gsa_confidence = as_number(n, k, s);
+                                                     }},
+                                                    {"gsa.levels",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.gsa_levels =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"classes.bins",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.class_bins =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"classes.rank_by",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.rank_by = as_string(n, k, s);
                                                      }},
                                                     {"collisions",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
@@ -267,6 +324,10 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
           "particles.colour: expected radius or speed, got '" + o.particles_colour + "'");
     check(o.fig1_base > 0, "fig1.base: expected > 0");
     check(o.fig1_count >= 0 && o.fig1_count <= 30, "fig1.count: expected 0 .. 30");
+    check(o.gsa_confidence > 0 && o.gsa_confidence < 1, "gsa.confidence: expected in (0, 1)");
+    check(o.gsa_levels == 0 || (o.gsa_levels >= 2 && o.gsa_levels % 2 == 0),
+          "gsa.levels: expected an even number >= 2");
+    check(o.class_bins >= 1 && o.class_bins <= 100, "classes.bins: expected 1 .. 100");
 }
 
 std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptions& o) {
@@ -292,7 +353,19 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
             {"fig1.base", fmt(o.fig1_base)},
             {"fig1.count", std::to_string(o.fig1_count)},
             {"kind", o.kind},
-            {"collisions", o.collisions.empty() ? "(none)" : o.collisions}};
+            {"collisions", o.collisions.empty() ? "(none)" : o.collisions},
+            {"responses",
+             [&] {
+                 std::string r;
+                 for (const std::string& n : o.responses)
+                     r += (r.empty() ? "" : ",") + n;
+                 return r.empty() ? std::string("default") : r;
+             }()},
+            {"gsa.method", o.gsa_method.empty() ? "from the blocks" : o.gsa_method},
+            {"gsa.confidence", fmt(o.gsa_confidence)},
+            {"gsa.levels", o.gsa_levels > 0 ? std::to_string(o.gsa_levels) : "sweep"},
+            {"classes.bins", std::to_string(o.class_bins)},
+            {"classes.rank_by", o.rank_by.empty() ? "auto" : o.rank_by}};
 }
 
 std::string option_line(const AnalysisOptions& o) {
@@ -303,6 +376,26 @@ std::string option_line(const AnalysisOptions& o) {
              (it != o.source.end() ? " (" + it->second + ")" : "");
     }
     return s;
+}
+
+bool known_kind(const std::string& kind) {
+    return kind == "damping" || kind == "accuracy" || kind == "sensitivity" ||
+           kind == "stability" || kind == "sensitivity-global";
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+    std::vector<std::string> out;
+    std::string cur;
+    for (const char c : text + ",") {
+        if (c == ',') {
+            const auto a = cur.find_first_not_of(' '), b = cur.find_last_not_of(' ');
+            if (a != std::string::npos) out.push_back(cur.substr(a, b - a + 1));
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    return out;
 }
 
 } // namespace gs::analysis

@@ -34,10 +34,17 @@ struct AnalysisOptions {
     std::string particles_run;               // run id for the particle picture ("" = auto)
     double fig1_base = 1e4;                  // Fig. 1 frames gamma_n = base / 2^k
     int fig1_count = 9;                      // k = 0 .. count - 1
-    std::string kind = "damping"; // the gamma_n study; "accuracy": integrator x dt; "sensitivity"
-    std::string collisions;       // accuracy: the collision study's folder ("" = none)
-    std::string sweep;            // expected sweep name ("" = sweep.yaml / majority)
-    std::string out;              // output folder ("" = DIR/analysis)
+    std::string kind = "damping"; // the gamma_n study; "accuracy": integrator x dt; "sensitivity";
+                                  // "stability"; "sensitivity-global": a sampled design
+    std::vector<std::string> responses; // sensitivity-global: response names (empty: defaults)
+    std::string gsa_method;             // sensitivity-global: morris | saltelli | rank | ""
+    double gsa_confidence = 0.95;       // sensitivity-global: level of the intervals
+    int gsa_levels = 0;                 // Morris levels; 0: the sweep's sample.levels, else 4
+    int class_bins = 4;                 // categorical responses: quantile bins per factor
+    std::string rank_by;                // class map: the response ranking the factors
+    std::string collisions;             // accuracy: the collision study's folder ("" = none)
+    std::string sweep;                  // expected sweep name ("" = sweep.yaml / majority)
+    std::string out;                    // output folder ("" = DIR/analysis)
 
     /// Where each option's value came from: "default", "<sweep file>:<line>", "flag".
     std::map<std::string, std::string> source;
@@ -47,7 +54,9 @@ struct AnalysisOptions {
 /// cell, columns.{bulk_x, surface_x, width}, bottom, surface.{band, fraction}, significance,
 /// bootstrap.{count, seed}, kernel.{type, width, cutoff}, pattern.{threshold, min_cells,
 /// significance}, figures, particles.{colour, run}, fig1.{base, count}, kind (damping |
-/// accuracy | sensitivity | stability), collisions (a folder, relative to the working directory).
+/// accuracy | sensitivity | stability | sensitivity-global), collisions (a folder, relative to
+/// the working directory), responses (a list or comma-separated), gsa.{method, confidence,
+/// levels}, classes.{bins, rank_by}.
 /// Throws gs::InputError naming the file, line and key for unknown keys, wrong types and YAML
 /// syntax errors.
 void apply_analysis_block(AnalysisOptions& o, const std::string& yaml_text,
@@ -62,5 +71,11 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
 
 /// "name=value (source); ..." on one line.
 std::string option_line(const AnalysisOptions& o);
+
+/// True for the analysis kinds: damping, accuracy, sensitivity, stability, sensitivity-global.
+bool known_kind(const std::string& kind);
+
+/// "a, b,c" -> {"a", "b", "c"} (spaces around names trimmed, empty names dropped).
+std::vector<std::string> split_names(const std::string& text);
 
 } // namespace gs::analysis

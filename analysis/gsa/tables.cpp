@@ -444,9 +444,7 @@ TableResult gsa_tables(const Table& design, const Table& responses, const TableO
     return res;
 }
 
-void write_gsa(const TableResult& r, const std::string& dir, const std::string& command) {
-    std::vector<std::string> files;
-    std::filesystem::create_directories(dir);
+std::string gsa_csv(const TableResult& r) {
     const bool grid = !r.grid_keys.empty();
     std::ostringstream csv;
     csv << "response,factor,index,estimate,lo,hi" << (grid ? ",grid" : "") << "\n";
@@ -456,8 +454,11 @@ void write_gsa(const TableResult& r, const std::string& dir, const std::string& 
         if (grid) csv << "," << quote(x.grid);
         csv << "\n";
     }
-    write_text(files, dir, "gsa.csv", csv.str());
+    return csv.str();
+}
 
+std::string gsa_report(const TableResult& r, const std::string& command) {
+    const bool grid = !r.grid_keys.empty();
     // Ranking key per method: ST (saltelli), mu_star (morris), |prcc| (rank).
     const std::string key = r.method == "saltelli" ? "ST"
                             : r.method == "morris" ? "mu_star"
@@ -533,7 +534,14 @@ void write_gsa(const TableResult& r, const std::string& dir, const std::string& 
         for (const std::string& n : r.notes)
             md << "- " << n << "\n";
     }
-    write_text(files, dir, "report.md", md.str());
+    return md.str();
+}
+
+void write_gsa(const TableResult& r, const std::string& dir, const std::string& command) {
+    std::vector<std::string> files;
+    std::filesystem::create_directories(dir);
+    write_text(files, dir, "gsa.csv", gsa_csv(r));
+    write_text(files, dir, "report.md", gsa_report(r, command));
 }
 
 } // namespace gs::analysis::gsa

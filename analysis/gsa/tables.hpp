@@ -51,6 +51,13 @@ struct TableResult {
 /// tables: unknown ids, incomplete Saltelli groups or Morris trajectories, missing columns.
 TableResult gsa_tables(const Table& design, const Table& responses, const TableOptions& o);
 
+/// The text of gsa.csv: response,factor,index,estimate,lo,hi, then grid when there are grid axes.
+std::string gsa_csv(const TableResult& r);
+
+/// The text of report.md: factors ranked per response and grid point, with intervals and notes;
+/// `command` is recorded.
+std::string gsa_report(const TableResult& r, const std::string& command);
+
 /// Writes dir/gsa.csv (response,factor,index,estimate,lo,hi, then grid when there are grid
 /// axes) and dir/report.md (factors ranked per response and grid point, with intervals).
 /// `command` is recorded in the report.
