@@ -1,0 +1,84 @@
+# The study analysis kind sensitivity-global end to end (docs/analysis.md, "Global sensitivity
+# of a study"): a Morris screening on the tiny scene at two gamma_n, `study analyze` from the
+# sweep's analysis block, every file it writes, `study gsa` on the exported CSVs reproducing
+# gsa.csv byte for byte, the flags, and a run missing from the folder.
+source "$(dirname "$0")/lib.sh" "$@"
+R=$OUT/morris
+expect_rc 0 "$OUT/run.log" "$STUDY" run "$SWEEPS/gsa_morris.yaml" --out "$R" --jobs 2 --quiet
+[ -f "$R/design.csv" ] || fail "no design.csv"
+expect_rc 0 "$OUT/analyze.log" "$STUDY" analyze "$R"
+A=$R/analysis
+for f in responses.csv gsa.csv classes.csv report.md scatter.dat; do
+    [ -s "$A/$f" ] || fail "no $A/$f"
+done
+ids=$(tail -n +2 "$R/design.csv" | cut -d, -f1 | sort -u | wc -l)
+[ "$(tail -n +2 "$A/responses.csv" | wc -l)" = "$ids" ] || fail "responses.csv: not one row per design id ($ids)"
+[ "$(head -1 "$A/responses.csv")" = 'id,S,D,uy_wall,surface,regime,diss_normal,/provenance@wall_seconds,/observables/energy/residual[-1]' ] ||
+    fail "responses.csv header: $(head -1 "$A/responses.csv")"
+# Every response of every run has a value (the tiny scene has the ledger on).
+if tail -n +2 "$A/responses.csv" | grep -q ',,\|,$'; then fail "an empty response cell"; fi
+[ "$(head -1 "$A/gsa.csv")" = "response,factor,index,estimate,lo,hi,grid" ] || fail "gsa.csv header"
+for resp in S D uy_wall surface diss_normal /provenance@wall_seconds '/observables/energy/residual\[-1\]'; do
+    for f in material.mu material.gamma_s material.tangential; do
+        for i in mu mu_star sigma spearman prcc; do
+            for g in 1000 100; do
+                grep -q "^$resp,$f,$i,.*,material.gamma_n=$g\$" "$A/gsa.csv" ||
+                    fail "gsa.csv lacks $resp $f $i at gamma_n = $g"
+            done
+        done
+    done
+done
+grep -q '^regime,' "$A/gsa.csv" && fail "the categorical regime has indices in gsa.csv"
+grep -q '^regime,material.tangential,cundall_strack,,,[0-9]*,[a-z ]*,[0-9]*,[0-9.]*,material.gamma_n=1000$' "$A/classes.csv" ||
+    fail "classes.csv lacks the class fractions of the regime per tangential law"
+n=$(grep -c '^regime,material.mu,' "$A/classes.csv")
+[ "$n" -ge 2 ] || fail "classes.csv: $n regime rows for material.mu"
+expect_in "$A/report.md" "## Categorical responses: class fractions"
+expect_in "$A/report.md" "### regime at material.gamma_n=1000"
+expect_in "$A/report.md" "Factors ranked by mu_star of uy_wall"
+expect_in "$A/report.md" "### uy_wall at material.gamma_n=100"
+expect_in "$A/report.md" "bootstrap.count=200 (${R}/sweep.yaml:"
+expect_in "$A/report.md" "responses=S,D,uy_wall,surface,regime,diss_normal,/provenance@wall_seconds,/observables/energy/residual[-1] ("
+expect_in "$A/report.md" "26 distinct runs: 26 complete, 0 failed, 0 missing"
+if command -v gnuplot >/dev/null && [ -z "${GS_NO_GNUPLOT:-}" ]; then
+    for r in S D uy_wall surface diss_normal provenance_wall_seconds observables_energy_residual_1; do
+        [ -s "$A/fig_scatter_$r.png" ] || fail "no fig_scatter_$r.png"
+        [ -s "$A/fig_scatter_$r.gp" ] || fail "no fig_scatter_$r.gp"
+    done
+fi
+
+# `study gsa` on the exported CSVs: the command the report records, byte for byte.
+cmd=$(grep '^study gsa ' "$A/report.md") || fail "no study gsa command in report.md"
+G=$OUT/gsa
+args=${cmd#study gsa }
+args=${args% -o DIR}
+# shellcheck disable=SC2086
+expect_rc 0 "$OUT/gsa.log" "$STUDY" gsa $args -o "$G"
+cmp "$G/gsa.csv" "$A/gsa.csv" || fail "study gsa does not reproduce gsa.csv"
+
+# Flags over the block, --no-figures, and a run missing from the folder.
+victim=$(sed -n 2p "$R/design.csv" | cut -d, -f1)
+mv "$R/runs/$victim" "$OUT/moved"
+B=$OUT/flags
+expect_rc 0 "$OUT/analyze2.log" "$STUDY" analyze "$R" --kind sensitivity-global \
+    --responses uy_wall,regime --bootstrap 100 --no-figures --out "$B" --quiet
+grep -q "^$victim,,\$" "$B/responses.csv" || fail "the missing run $victim has cells in responses.csv"
+[ "$(head -1 "$B/responses.csv")" = "id,uy_wall,regime" ] || fail "--responses not applied"
+expect_in "$B/report.md" "26 distinct runs: 25 complete, 0 failed, 1 missing"
+expect_in "$B/report.md" "Morris trajectories left out"
+ls "$B"/*.png >/dev/null 2>&1 && fail "--no-figures wrote PNGs"
+args2=$(grep '^study gsa ' "$B/report.md")
+args2=${args2#study gsa }
+args2=${args2% -o DIR}
+# shellcheck disable=SC2086
+expect_rc 0 "$OUT/gsa2.log" "$STUDY" gsa $args2 -o "$OUT/gsa2"
+cmp "$OUT/gsa2/gsa.csv" "$B/gsa.csv" || fail "study gsa does not reproduce the second gsa.csv"
+mv "$OUT/moved" "$R/runs/$victim"
+
+# Bad input: an unknown response, a folder without design.csv.
+expect_rc 2 "$OUT/bad.log" "$STUDY" analyze "$R" --kind sensitivity-global --responses S,speed
+expect_in "$OUT/bad.log" "response 'speed': expected one of S, R, D"
+rm "$R/design.csv"
+expect_rc 2 "$OUT/nodesign.log" "$STUDY" analyze "$R" --out "$OUT/never"
+expect_in "$OUT/nodesign.log" "no design.csv"
+echo "gsa_study: ok"
