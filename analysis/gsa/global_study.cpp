@@ -16,6 +16,7 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "analysis/accuracy/common.hpp"
 #include "analysis/fields/surface.hpp"
@@ -585,6 +586,22 @@ GlobalStudy analyse_global(const std::string& dir, AnalysisOptions o, std::ostre
                 }
                 m.cells.push_back(line);
             }
+            for (const std::size_t r : rows) {
+                for (const auto& [fi, out, ticks] :
+                     {std::tuple{f1, &m.x, &m.row_ticks}, std::tuple{f2, &m.y, &m.col_ticks}}) {
+                    const std::string& v = st.design.rows[r][fcol[fi]];
+                    double x = 0;
+                    if (parse_number(v, x)) {
+                        out->push_back(x);
+                    } else {
+                        *ticks = labels[fi];
+                        out->push_back(
+                            static_cast<double>(std::find(labels[fi].begin(), labels[fi].end(), v) -
+                                                labels[fi].begin()));
+                    }
+                }
+                m.cls.push_back(cls(r));
+            }
             st.maps.push_back(std::move(m));
         }
     }
@@ -727,6 +744,78 @@ void write_global(GlobalStudy& st, std::ostream* log) {
             scripts.push_back(name);
         }
     }
+    // Class maps: per categorical response one figure, a panel per grid point, the runs over
+    // the two top factors coloured by class.
+    {
+        std::vector<std::string> cat;
+        for (const ClassMap& cm : st.maps)
+            if (std::find(cat.begin(), cat.end(), cm.response) == cat.end())
+                cat.push_back(cm.response);
+        for (const std::string& resp : cat) {
+            std::vector<const ClassMap*> maps;
+            std::set<std::string> classes;
+            for (const ClassMap& cm : st.maps)
+                if (cm.response == resp) {
+                    maps.push_back(&cm);
+                    classes.insert(cm.cls.begin(), cm.cls.end());
+                }
+            const std::vector<std::string> cl(classes.begin(), classes.end());
+            const std::string name = "fig_classes_" + stem(resp);
+            std::ostringstream d;
+            d << "# " << resp << ": runs over the two top factors of each grid point; one index "
+              << "per (grid point, class), classes ";
+            for (const std::string& c : cl)
+                d << "'" << c << "' ";
+            d << "\n";
+            for (const ClassMap* cm : maps)
+                for (const std::string& c : cl) {
+                    d << "# " << (cm->grid.empty() ? "(no grid)" : cm->grid) << ", " << c << "\n";
+                    for (std::size_t i = 0; i < cm->cls.size(); ++i)
+                        if (cm->cls[i] == c)
+                            d << format_g(cm->x[i], 10, "NaN") << " "
+                              << format_g(cm->y[i], 10, "NaN") << "\n";
+                    d << "NaN NaN\n\n\n"; // every index non-empty, so the numbering holds
+                }
+            put(name + ".dat", d.str());
+            const std::size_t n = maps.size(), cols = std::min<std::size_t>(3, n),
+                              rows = (n + 2) / 3;
+            std::ostringstream g;
+            g << "# " << resp << " over the two top factors per grid point; re-run in this "
+              << "folder with: gnuplot " << name << ".gp\n"
+              << "set terminal pngcairo size " << 440 * cols << "," << 360 * rows
+              << " noenhanced font 'Sans,9'\nset output '" << name << ".png'\n"
+              << "set multiplot layout " << rows << "," << cols << " title "
+              << gp_quote(resp + " (" + st.dir + ")") << "\nset grid\nset key below\n";
+            for (std::size_t p = 0; p < n; ++p) {
+                const ClassMap& cm = *maps[p];
+                g << "unset logscale\nset autoscale\nset xtics autofreq\nset ytics autofreq\n";
+                for (const auto& [axis, ticks, vals] : {std::tuple{"x", &cm.row_ticks, &cm.x},
+                                                        std::tuple{"y", &cm.col_ticks, &cm.y}}) {
+                    if (!ticks->empty()) {
+                        g << "set " << axis << "range [-0.5:" << ticks->size() - 0.5 << "]\nset "
+                          << axis << "tics (";
+                        for (std::size_t c = 0; c < ticks->size(); ++c)
+                            g << (c ? ", " : "") << gp_quote((*ticks)[c]) << " " << c;
+                        g << ")\n";
+                    } else if (!vals->empty()) {
+                        const auto [lo, hi] = std::minmax_element(vals->begin(), vals->end());
+                        if (*lo > 0 && *hi >= 10 * *lo) g << "set logscale " << axis << "\n";
+                    }
+                }
+                g << "set title " << gp_quote(cm.grid.empty() ? "runs" : cm.grid) << "\nset xlabel "
+                  << gp_quote(cm.row_factor) << "\nset ylabel " << gp_quote(cm.col_factor)
+                  << "\nplot ";
+                for (std::size_t c = 0; c < cl.size(); ++c)
+                    g << (c ? ", " : "") << "'" << name << ".dat' index " << p * cl.size() + c
+                      << " using 1:2 with points pt 7 ps 1.2 lc " << c + 1 << " title "
+                      << gp_quote(cl[c]);
+                g << "\n";
+            }
+            g << "unset multiplot\n";
+            put(name + ".gp", g.str());
+            scripts.push_back(name);
+        }
+    }
     st.figures_note = accuracy::render(st.out_dir, scripts, st.options.figures, st.files, log);
 
     // report.md
@@ -799,7 +888,9 @@ void write_global(GlobalStudy& st, std::ostream* log) {
         if (f.ends_with(".png")) m << "![" << f << "](" << f << ")\n\n";
     m << "Per numeric response `fig_scatter_<response>.png`: the response against each factor "
          "(text factors at the codes of their sorted values), one colour per grid point; data "
-         "`scatter.dat`, scripts `fig_scatter_*.gp`.";
+         "`scatter.dat`, scripts `fig_scatter_*.gp`. Per categorical response "
+         "`fig_classes_<response>.png`: the runs over the two factors of its class map, one "
+         "panel per grid point, one colour per class.";
     if (!st.figures_note.empty()) m << " Figures: " << st.figures_note;
     m << "\n\n";
     if (!st.notes.empty() || !st.failures.empty() || !st.left_out.empty()) {

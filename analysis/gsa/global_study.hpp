@@ -59,6 +59,11 @@ struct ClassMap {
     std::string row_factor, col_factor;
     std::vector<std::string> row_bins, col_bins;
     std::vector<std::vector<std::string>> cells; // "class n/m" of the majority class, "" empty
+    // The runs for the figure: factor values (text factors as the codes of their sorted
+    // values, `row_ticks` / `col_ticks` then name them) and classes.
+    std::vector<double> x, y; // row factor, column factor
+    std::vector<std::string> cls;
+    std::vector<std::string> row_ticks, col_ticks;
 };
 
 struct GlobalStudy {

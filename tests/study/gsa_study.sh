@@ -45,7 +45,9 @@ if command -v gnuplot >/dev/null && [ -z "${GS_NO_GNUPLOT:-}" ]; then
         [ -s "$A/fig_scatter_$r.png" ] || fail "no fig_scatter_$r.png"
         [ -s "$A/fig_scatter_$r.gp" ] || fail "no fig_scatter_$r.gp"
     done
+    [ -s "$A/fig_classes_regime.png" ] || fail "no fig_classes_regime.png"
 fi
+[ -s "$A/fig_classes_regime.dat" ] || fail "no fig_classes_regime.dat"
 
 # `study gsa` on the exported CSVs: the command the report records, byte for byte.
 cmd=$(grep '^study gsa ' "$A/report.md") || fail "no study gsa command in report.md"
