@@ -349,8 +349,11 @@ GlobalStudy analyse_global(const std::string& dir, AnalysisOptions o, std::ostre
     st.design = read_table(design_path, "design");
     if (st.design.header.empty() || st.design.header[0] != "id")
         throw InputError(design_path.string() + ": expected the column id first");
-    for (const std::string& n : o.responses.empty() ? default_responses() : o.responses)
+    for (const std::string& n : o.responses.empty() ? default_responses() : o.responses) {
+        for (const ResponseSpec& r : st.responses)
+            if (r.name == n) throw InputError("response '" + n + "' is named twice");
         st.responses.push_back(parse_response(n));
+    }
 
     const Discovery d = discover_runs(dir, o.sweep, engine::scene_key_list());
     st.left_out = d.left_out;

@@ -243,6 +243,11 @@ TEST_CASE("sensitivity-global: a rank study with a failed and a missing run", "[
         CHECK(analyze_command(args.argc(), args.argv()) == 0);
     }
     CHECK(table_of(a / "responses.csv").header == std::vector<std::string>{"id", "D", "surface"});
+    // A response named twice is refused.
+    AnalysisOptions twice = o;
+    twice.responses = {"S", "D", "S"};
+    CHECK_THROWS_WITH(gsa::analyse_global(dir.str(), twice, nullptr),
+                      Contains("response 'S' is named twice"));
     // Without design.csv: an input error naming it.
     fs::remove(dir.path() / "design.csv");
     CHECK_THROWS_AS(gsa::analyse_global(dir.str(), o, nullptr), gs::InputError);
