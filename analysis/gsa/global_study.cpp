@@ -409,6 +409,8 @@ GlobalStudy analyse_global(const std::string& dir, AnalysisOptions o, std::ostre
                 st.failures.push_back(row[0] + ": " + f->second);
             } else {
                 ++st.missing;
+                st.failures.push_back(row[0] + ": missing (no run file in " +
+                                      (fs::path(dir) / layout::kRunsDir / row[0]).string() + ")");
             }
             cells.resize(st.responses.size() + 1);
         }
@@ -843,20 +845,22 @@ void write_global(GlobalStudy& st, std::ostream* log) {
     m << ". The indices in `gsa.csv` are computed from `design.csv` and `responses.csv` as "
          "`study gsa` computes them; this command reproduces `gsa.csv` byte for byte:\n\n"
          "```sh\n"
-      << st.gsa_command << "\n```\n\n";
+      << st.gsa_command << "\n```\n\n## Indices\n";
     // The tables of study gsa's report, one heading level down.
     std::istringstream gr(gsa_report(res, st.gsa_command));
     std::string line;
-    bool first = true;
+    bool first = true, blank = true;
     while (std::getline(gr, line)) {
         if (first) { // its title and stamp are replaced by the lines above
             first = false;
             continue;
         }
         if (line.rfind("Written by", 0) == 0) continue;
+        if (line.empty() && blank) continue;
+        blank = line.empty();
         m << (line.rfind('#', 0) == 0 ? "#" : "") << line << "\n";
     }
-    m << "## Categorical responses: class fractions\n\n";
+    m << (blank ? "" : "\n") << "## Categorical responses: class fractions\n\n";
     if (st.classes.empty()) {
         m << "No categorical response with a value.\n\n";
     } else {
@@ -901,7 +905,8 @@ void write_global(GlobalStudy& st, std::ostream* log) {
         for (const std::string& n : st.notes)
             m << "- " << n << "\n";
         for (const std::string& f : st.failures)
-            m << "- failed run " << f << "\n";
+            m << "- " << (f.find(": missing (") != std::string::npos ? "" : "failed ") << "run "
+              << f << "\n";
         for (const LeftOut& l : st.left_out)
             m << "- " << l.path << ": " << l.reason << "\n";
         m << "\n";

@@ -74,7 +74,7 @@ struct GlobalStudy {
     TableResult result;
     std::string gsa_command; // the `study gsa` command reproducing gsa.csv
     int runs = 0, failed = 0, missing = 0;
-    std::vector<std::string> failures; // "id: message"
+    std::vector<std::string> failures; // "id: message" of failed and missing runs
     std::vector<LeftOut> left_out;
     std::vector<ClassRow> classes;
     std::vector<ClassMap> maps;

@@ -68,6 +68,7 @@ grep -q "^$victim,,\$" "$B/responses.csv" || fail "the missing run $victim has c
 [ "$(head -1 "$B/responses.csv")" = "id,uy_wall,regime" ] || fail "--responses not applied"
 expect_in "$B/report.md" "26 distinct runs: 25 complete, 0 failed, 1 missing"
 expect_in "$B/report.md" "Morris trajectories left out"
+expect_in "$B/report.md" "- run $victim: missing (no run file in $R/runs/$victim)"
 ls "$B"/*.png >/dev/null 2>&1 && fail "--no-figures wrote PNGs"
 args2=$(grep '^study gsa ' "$B/report.md")
 args2=${args2#study gsa }

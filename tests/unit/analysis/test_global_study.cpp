@@ -182,8 +182,9 @@ TEST_CASE("sensitivity-global: a rank study with a failed and a missing run", "[
     CHECK(st.runs == 6);
     CHECK(st.failed == 1);
     CHECK(st.missing == 1);
-    REQUIRE(st.failures.size() == 1);
+    REQUIRE(st.failures.size() == 2);
     CHECK_THAT(st.failures[0], Contains("rf: "));
+    CHECK_THAT(st.failures[1], Contains("rm: missing"));
     gsa::write_global(st, nullptr);
     const fs::path a = dir.path() / "analysis";
     const gsa::Table resp = table_of(a / "responses.csv");
