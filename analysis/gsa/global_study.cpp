@@ -845,7 +845,7 @@ void write_global(GlobalStudy& st, std::ostream* log) {
     m << ". The indices in `gsa.csv` are computed from `design.csv` and `responses.csv` as "
          "`study gsa` computes them; this command reproduces `gsa.csv` byte for byte:\n\n"
          "```sh\n"
-      << st.gsa_command << "\n```\n\n## Indices\n";
+      << st.gsa_command << "\n```\n\n## Indices\n\n";
     // The tables of study gsa's report, one heading level down.
     std::istringstream gr(gsa_report(res, st.gsa_command));
     std::string line;
