@@ -1,4 +1,4 @@
-// Exact two-body viscoelastic Hertz collision (physics.md §2.1, §2.5: GSL rk8pd with events
+// Exact two-body viscoelastic Hertz collision (docs/model.md §2.1, §2.5: GSL rk8pd with events
 // bisected on the step), the [MP11] Pade and the series in v* (§2.2), the paper's eta (§2.3),
 // and the elastic Hertz contact time and maximum overlap (§3).
 #include "theory/restitution.hpp"

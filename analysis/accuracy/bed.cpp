@@ -1,4 +1,4 @@
-// Bed-level accuracy study (see bed.hpp; README, "Accuracy and cost").
+// Bed-level accuracy study (see bed.hpp; docs/validation.md, "Accuracy and cost").
 #include "analysis/accuracy/bed.hpp"
 
 #include <algorithm>

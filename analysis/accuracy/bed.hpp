@@ -1,5 +1,5 @@
-// Bed-level accuracy and cost study (README, "Accuracy and cost"): the shaken scene at several
-// integrators and time steps, seeds per point, joined with the collision study into the
+// Bed-level accuracy and cost study (docs/validation.md, "Accuracy and cost"): the shaken scene at
+// several integrators and time steps, seeds per point, joined with the collision study into the
 // run-time-against-error (Pareto) picture and the choice of the default integrator and dt.
 #pragma once
 
@@ -37,7 +37,8 @@ struct BedStudy {
     std::vector<BedPoint> points; // gear6 first, then verlet; dt ascending
     std::vector<LeftOut> left_out;
     int reference = -1;
-    double q_threshold = 2.0; // field_ok: q_field below this (see README)
+    double q_threshold =
+        2.0; // field_ok: q_field below this (docs/validation.md, "Accuracy and cost")
     double z_threshold = 3.0; // and both indicators within this many combined se
     double eps_threshold = 1e-3;
     double residual_threshold = 1e-3;

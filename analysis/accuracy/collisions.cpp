@@ -1,4 +1,4 @@
-// Collision-level accuracy study (see collisions.hpp; README, "Accuracy and cost").
+// Collision-level accuracy study (see collisions.hpp; docs/validation.md, "Accuracy and cost").
 #include "analysis/accuracy/collisions.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
-// Collision-level accuracy study (README, "Accuracy and cost"): one head-on collision per run
-// (scene probe.kind = collision) against the exact ODE; worst cases per (integrator, dt) and the
-// observed convergence orders.
+// Collision-level accuracy study (docs/validation.md, "Accuracy and cost"): one head-on collision
+// per run (scene probe.kind = collision) against the exact ODE; worst cases per (integrator, dt)
+// and the observed convergence orders.
 #pragma once
 
 #include <iosfwd>

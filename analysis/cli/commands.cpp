@@ -1,4 +1,4 @@
-// `study analyze` and `study eta` (see commands.hpp; README, "Analysis").
+// `study analyze` and `study eta` (see commands.hpp; docs/analysis.md).
 #include "analysis/cli/commands.hpp"
 
 #include <boost/program_options.hpp>
@@ -52,10 +52,11 @@ fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside)
 (or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
 With `analysis: {kind: stability}` in sweep.yaml: stability.csv and report.md (guard stops,
-ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (README, "Numerical
-stability"). With `analysis: {kind: sensitivity-global}` (or --kind sensitivity-global): a
-sampled design's responses.csv, gsa.csv, classes.csv, scatter figures and report.md from
-DIR/design.csv (docs/analysis.md, "Global sensitivity of a study"). Details: README, "Analysis".
+ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (docs/validation.md,
+"Numerical stability"). With `analysis: {kind: sensitivity-global}` (or --kind
+sensitivity-global): a sampled design's responses.csv, gsa.csv, classes.csv, scatter figures and
+report.md from DIR/design.csv (docs/analysis.md, "Global sensitivity of a study"). Details:
+docs/analysis.md.
 )";
 
 } // namespace
@@ -296,7 +297,7 @@ int eta_command(int argc, char** argv) {
     if (vm.count("help")) {
         std::cout << opts
                   << "\nRelative energy loss eta = 1 - eps^2 of a head-on collision of spheres "
-                     "(m = rho 4/3 pi R^3):\nthe paper's formula (physics.md §2.3), the Pade "
+                     "(m = rho 4/3 pi R^3):\nthe paper's formula (docs/model.md §2.3), the Pade "
                      "(§2.2), the exact ODE (GSL odeiv2, §2.5)\nand the engine's own collision "
                      "(as `study collide`).\n";
         return 0;

@@ -1,4 +1,4 @@
-// Analysis options (README, "Analysis", "Options"): defaults, the `analysis:` block of a study's
+// Analysis options (docs/analysis.md, "Options"): defaults, the `analysis:` block of a study's
 // sweep.yaml, and command-line flags, applied in that order; each option remembers where its
 // value came from, and the resolved list is written into every output.
 #pragma once
@@ -18,8 +18,8 @@ struct AnalysisOptions {
     double cell = 0;               // cm; 0: as stored (binning) or the stored cell (kernel)
     double bulk_x = -1;            // cm, bulk-roll column; < 0: 0.1 x width (x = 10 for L = 100)
     double surface_x = -1;         // cm, surface-roll column; < 0: 0.3 x width (x = 30)
-    double column_width = 2.0;     // cm (about one grain diameter, physics.md §5.3)
-    double bottom = 6.0;           // cm, boundary layer excluded (physics.md §5.1)
+    double column_width = 2.0;     // cm (about one grain diameter, docs/model.md §5.3)
+    double bottom = 6.0;           // cm, boundary layer excluded (docs/model.md §5.1)
     double surface_band = 4.0;     // cm, top band of S; D stops this far below the surface
     double surface_fraction = 0.5; // surface: phi falls below this fraction of its bulk value
     double significance = 2.0;     // k standard errors for presence

@@ -1,5 +1,5 @@
 // Relative energy loss eta = 1 - eps^2 of a head-on collision, three ways side by side
-// (physics.md §2): the paper's lowest-order formula (§2.3), the exact two-body ODE integrated
+// (docs/model.md §2): the paper's lowest-order formula (§2.3), the exact two-body ODE integrated
 // with GSL odeiv2 (§2.1, §2.5) with the [MP11] Pade for reference (§2.2), and the engine's own
 // collision (engine::collide, what `study collide` runs, §2.5(c)).
 #pragma once

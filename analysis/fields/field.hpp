@@ -1,4 +1,4 @@
-// Cycle-averaged fields in the container frame (physics.md §5.1): the run file's binned
+// Cycle-averaged fields in the container frame (docs/model.md §5.1): the run file's binned
 // /fields/displacement, or a kernel coarse-graining of particle frames (kernel.hpp), on one
 // square-cell grid. Re-binning merges k x k cells; seed averages pool runs at one gamma_n.
 #pragma once

@@ -1,4 +1,4 @@
-// Free surface from the time-averaged area fraction (physics.md §5.3, "Preliminaries"): per
+// Free surface from the time-averaged area fraction (docs/model.md §5.3, "Preliminaries"): per
 // column, the highest height where the area fraction exceeds `fraction` times the column's bulk
 // value, interpolated linearly between cell centres. The bulk value is the largest 3-cell running
 // mean of the column's area fraction above the bottom boundary layer (y > bottom).

@@ -1,4 +1,4 @@
-// The analysis figures (README, "Analysis", "Figures"), each a gnuplot script with its data files
+// The analysis figures (docs/analysis.md, "Figures"), each a gnuplot script with its data files
 // beside the PNG in the output folder so that it can be restyled and re-run:
 //   fig1_fields     Fig. 1-like arrow plots of the seed-pooled field, gamma_n = base / 2^k
 //   fig2_map        Fig. 2-like grey-scale maps (height x decreasing gamma_n) of u_x at the

@@ -1,4 +1,4 @@
-// gnuplot as the figure back end (design.md, "Plots through gnuplot (pngcairo)"): a run-time
+// gnuplot as the figure back end (ARCHITECTURE.md, "Folders"): a run-time
 // check that it is there and has the pngcairo terminal, running one script in its folder, and
 // checking that a PNG came out.
 #pragma once

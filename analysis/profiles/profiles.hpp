@@ -1,4 +1,4 @@
-// Depth profiles (physics.md §5.1-5.3): the field's column through x (vertical displacement at
+// Depth profiles (docs/model.md §5.1-5.3): the field's column through x (vertical displacement at
 // x = 10, horizontal at x = 30 in the paper's box) as a function of height, with the mirrored
 // column x' = width - x folded in (horizontal sign flipped), per-cell standard errors, and the
 // average over seeds at one gamma_n.

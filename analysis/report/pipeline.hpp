@@ -1,7 +1,7 @@
-// The analysis of one study folder, end to end (design.md, "analysis/"): discover the complete
-// runs, build each run's field (binning or kernel), surface, columns, indicators and stream
-// pattern, average seeds per gamma_n, locate the transitions with bootstrap intervals, tabulate
-// eta; then write the CSV/JSON files, the figures and report.md into the output folder.
+// The analysis of one study folder, end to end (ARCHITECTURE.md, "One study"): discover the
+// complete runs, build each run's field (binning or kernel), surface, columns, indicators and
+// stream pattern, average seeds per gamma_n, locate the transitions with bootstrap intervals,
+// tabulate eta; then write the CSV/JSON files, the figures and report.md into the output folder.
 #pragma once
 
 #include <iosfwd>

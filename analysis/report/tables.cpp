@@ -1,4 +1,4 @@
-// The study analysis's tables (see tables.hpp; file formats in README, "Analysis"): each CSV is
+// The study analysis's tables (see tables.hpp; file formats in docs/analysis.md): each CSV is
 // a preamble and a CsvTable whose columns give both the header and the cells.
 #include "analysis/report/tables.hpp"
 
@@ -341,7 +341,7 @@ void write_tables(AnalysisResults& r) {
         s << csv_preamble(
             r, "eta.csv: relative energy loss eta = 1 - eps^2 of head-on collisions at v = " +
                    num(r.eta_setup.v) +
-                   " cm/s (2 pi f A): paper formula (physics.md §2.3), "
+                   " cm/s (2 pi f A): paper formula (docs/model.md §2.3), "
                    "Pade (§2.2), exact ODE (GSL odeiv2), engine collision (" +
                    std::string(r.eta_setup.integrator == engine::IntegratorKind::gear6 ? "gear6"
                                                                                        : "verlet") +

@@ -1,6 +1,6 @@
 // The study analysis's tables: runs.csv, left_out.csv, surface.csv, profiles.csv,
 // profiles_mean.csv, fields_mean.csv, rolls.csv, eta.csv and transitions.json (formats in
-// README, "Analysis").
+// docs/analysis.md).
 #pragma once
 
 #include <string>

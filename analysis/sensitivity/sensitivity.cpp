@@ -292,7 +292,7 @@ void write_sensitivity(SensitivityStudy& st) {
           << num(r.uy_wall) << " ± " << num(r.uy_wall_se) << " | " << r.wall_flow << " | "
           << r.regime << " |\n";
     m << "\nS > 0: flow away from the wall along the surface (surface roll); D < 0: downward "
-         "flow at the wall column (bulk roll; debiased, README \"Analysis\"); u_y at the wall "
+         "flow at the wall column (bulk roll; debiased, docs/analysis.md); u_y at the wall "
          "column averaged from the bottom layer to the top band, 'up'/'down' beyond 2 standard "
          "errors of the seed mean. Per-point data: `sensitivity.csv`.\n";
     bool any = false;

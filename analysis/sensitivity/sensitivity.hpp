@@ -1,4 +1,4 @@
-// Sensitivity studies (README, "Analysis", kind: sensitivity): runs that differ in model details
+// Sensitivity studies (docs/analysis.md, kind: sensitivity): runs that differ in model details
 // (any scene keys) besides gamma_n and the seed. Runs are grouped into variants (equal scenes up
 // to gamma_n and seed), each variant labelled by the keys in which the variants differ, and per
 // (variant, gamma_n) the roll indicators, the mean vertical flow at the wall column, the surface

@@ -383,7 +383,8 @@ void write_stability(StabilityStudy& st) {
     std::ostringstream csv;
     csv << "# " << head << ", study " << st.dir << "\n"
         << "# dt_stable: min(oscillation limit / omega of the stiffest contact, damping limit / "
-           "lambda) (README, \"Numerical stability\"); stop_time: s since the run's start\n"
+           "lambda) (docs/validation.md, \"Numerical stability\"); stop_time: s since the run's "
+           "start\n"
         << "run,label,scheme,dt_auto,dt,dt_stable,dt_ratio,dt_oscillation,dt_damping,omega,"
            "lambda,outcome,phase,stop_time,stop_step,ledger_rows,max_residual,ledger_bound,"
            "ledger_closed,nonfinite_values,violation,message,problems\n";

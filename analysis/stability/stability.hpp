@@ -1,8 +1,8 @@
-// Numerical-stability studies (README, "Numerical stability"; analysis kind: stability): runs
-// pushed past the stable time step, to stiff damping, violent drives, small grains and
-// overlapping starts. Per run: whether the stability guard stopped it (when, where, why) or it
+// Numerical-stability studies (docs/validation.md, "Numerical stability"; analysis kind:
+// stability): runs pushed past the stable time step, to stiff damping, violent drives, small grains
+// and overlapping starts. Per run: whether the stability guard stopped it (when, where, why) or it
 // completed with a closed energy ledger, and whether any output holds a non-finite value or a
-// runaway energy. The stable-step estimate is physics.md §3 (Hertz stiffness at the impact
+// runaway energy. The stable-step estimate is docs/model.md §3 (Hertz stiffness at the impact
 // overlap) and §4 (the integrators' stability intervals).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Transition location in log gamma_n (physics.md §5.3): the seed-mean indicator curve over the
+// Transition location in log gamma_n (docs/model.md §5.3): the seed-mean indicator curve over the
 // gamma_n grid, the change of sign between neighbouring grid values located by linear
 // interpolation in log gamma_n, and a bootstrap over seeds (seeds resampled with replacement at
 // every gamma_n, the crossing located again) for the median and the 16-84 % interval; the grid

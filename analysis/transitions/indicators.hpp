@@ -1,5 +1,5 @@
-// Per-run roll indicators from the two folded columns (physics.md §5.2-5.3, with the changes
-// documented in README, "Analysis"):
+// Per-run roll indicators from the two folded columns (docs/model.md §5.2-5.3, with the changes
+// documented in docs/analysis.md):
 //   S  surface-roll indicator: mean u_x at the surface column over the top band (h - band, h);
 //      > 0 is flow away from the wall along the surface (surface roll), < 0 the return flow of a
 //      bulk roll. Surface rolls are present iff S > k se(S) and the return flow R < -k se(R),
@@ -18,7 +18,7 @@
 namespace gs::analysis {
 
 struct IndicatorSpec {
-    double bottom = 6.0;       // cm: boundary layer excluded below (physics.md §5.1)
+    double bottom = 6.0;       // cm: boundary layer excluded below (docs/model.md §5.1)
     double surface_band = 4.0; // cm: depth of the top band
     double significance = 2.0; // k: presence needs k standard errors
 };
@@ -34,7 +34,7 @@ struct ColumnIndicators {
     double h_surface_col = 0, h_bulk_col = 0;   // cm, column surfaces (folded)
     double S = 0, S_se = 0;                     // cm per interval
     double R = 0, R_se = 0, R_lo = 0, R_hi = 0; // return flow and its band (cm); NaN if none
-    double D_raw = 0;                           // (1/H) int min(u_y, 0) dy, physics.md's D
+    double D_raw = 0;                           // (1/H) int min(u_y, 0) dy, docs/model.md's D
     double D = 0, D_se = 0;                     // debiased D and its standard error
     double D_lo = 0, D_hi = 0;                  // band of D (cm)
     Presence surface = Presence::unclear, bulk = Presence::unclear;

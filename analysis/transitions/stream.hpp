@@ -1,4 +1,4 @@
-// Pattern cross-check independent of the two columns (physics.md §5.3): the stream function of
+// Pattern cross-check independent of the two columns (docs/model.md §5.3): the stream function of
 // the averaged mass flux, psi(x, y) = integral_0^y j_x dy' (j_x = d psi/dy, j_y ~ -d psi/dx), is
 // folded onto the left half (psi_f(x) = (psi(x) - psi(width - x)) / 2, the mirror image of a
 // counter-rotating right half), and its significant cells are counted: connected regions inside
@@ -17,7 +17,7 @@ namespace gs::analysis {
 struct PatternSpec {
     double bottom = 6.0;        // cm: cells below are not searched
     double significance = 3.0;  // k: |psi_f| > k se(psi_f) (a field-wide search: stricter
-                                // than the 2 s.e. of one pre-chosen band, README, "Analysis")
+                                // than the 2 s.e. of one pre-chosen band, docs/analysis.md)
     double rel_threshold = 0.2; // and |psi_f| > rel_threshold max |psi_f|
     int min_cells = 3;          // smaller regions are ignored
     bool smooth = true;         // 3 x 3 binomial smoothing of psi_f before the search

@@ -1,4 +1,4 @@
-// A contact law composed at compile time from one part per slot (physics.md §1.3-1.4b):
+// A contact law composed at compile time from one part per slot (docs/model.md §1.3-1.4b):
 // Normal -> Damping -> Clamp -> Tangential (with its torque convention) -> Rolling. The law is
 // the one per-contact evaluation every kernel pass calls (engine/run/forces.hpp): normal() for
 // the normal force and its ledger terms, then tangential() for the friction and rolling loads

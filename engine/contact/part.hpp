@@ -7,8 +7,8 @@
 
 namespace gs::engine::contact {
 
-/// Per-pair constants cached when the pair list is built (style.md: cache R_eff, m_eff). Each
-/// field is computed by the recipe of the part that reads it (CoeffRecipe::pair).
+/// Per-pair constants cached when the pair list is built (cached R_eff and m_eff, ARCHITECTURE.md).
+/// Each field is computed by the recipe of the part that reads it (CoeffRecipe::pair).
 struct PairCoeffs {
     double k_r;    // Hertz: (2/3) Y/(1-nu^2) sqrt(R_eff)    [dyn/cm^{3/2}]
     double g_r;    // Viscoelastic: gamma_n sqrt(R_eff)      [g/(cm^{1/2} s)]

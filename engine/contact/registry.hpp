@@ -29,7 +29,7 @@ using TangentialChoices =
 /// The first is the default (no rolling resistance).
 using RollingParts = TypeList<NoRolling, ConstantTorque>;
 
-/// The scene's material.tangential (physics.md §1.4, §1.4b): none; Haff-Werner with the
+/// The scene's material.tangential (docs/model.md §1.4, §1.4b): none; Haff-Werner with the
 /// consistent torque signs; Haff-Werner with the paper's printed torque signs; Cundall-Strack.
 enum class TangentialLaw { none, haff_werner, haff_werner_paper, cundall_strack };
 

@@ -1,6 +1,6 @@
 // Particles: structure-of-arrays store of grains [0, ng) followed by kinematic wall particles
 // [ng, n). Each field is its own contiguous column so integrators stream whole columns and the
-// force kernel loads only what the contact law uses (physics.md §1.2, §1.5).
+// force kernel loads only what the contact law uses (docs/model.md §1.2, §1.5).
 #pragma once
 
 #include <cstddef>

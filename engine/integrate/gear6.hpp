@@ -1,4 +1,4 @@
-// Gear predictor-corrector with 6 values for second-order equations (physics.md §4.1, [AT]),
+// Gear predictor-corrector with 6 values for second-order equations (docs/model.md §4.1, [AT]),
 // applied to x, y and, when the law needs rotation, the spin angle phi. State: scaled
 // derivatives r_k = dt^k/k! d^k q/dt^k, k = 1..5 (r_0 is the particle column itself). Forces
 // are evaluated at the predicted positions and velocities v = r_1/dt.

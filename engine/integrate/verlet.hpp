@@ -1,4 +1,4 @@
-// Velocity Verlet (physics.md §4.2) for translation and, when the law needs it, rotation.
+// Velocity Verlet (docs/model.md §4.2) for translation and, when the law needs it, rotation.
 // Velocity-dependent forces at t+dt are evaluated with the half-step velocity v + a dt/2
 // (LAMMPS/LIGGGHTS practice): one force evaluation per step, O(dt) error in the damping term.
 #pragma once

@@ -1,6 +1,6 @@
 // RAII layer over the HDF5 C API: handles closed on every path, HDF5's error stack silenced and
 // turned into exceptions naming the file and the object, run files written under a tmp name and
-// renamed at commit (design.md, "Run output").
+// renamed at commit (docs/run-file.md).
 #include "engine/io/h5file.hpp"
 
 #include "engine/core/errors.hpp"

@@ -1,4 +1,4 @@
-// RAII layer over the HDF5 C API for run files (design.md, "Run output"): RunFileWriter writes one
+// RAII layer over the HDF5 C API for run files (docs/run-file.md): RunFileWriter writes one
 // run file under "<final>.tmp" and renames it at commit(), so an incomplete file never carries the
 // final name; RunFileReader gives read access to tests, the runner and the analysis.
 #pragma once

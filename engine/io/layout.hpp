@@ -1,5 +1,5 @@
 // The on-disk layout, in one place for writers and readers alike: the HDF5 groups, datasets and
-// attribute names of a run file (README, "Run file") and the names in a results folder
+// attribute names of a run file (docs/run-file.md) and the names in a results folder
 // (<out>/index.csv, <out>/runs/<id>/run.h5, <out>/analysis/).
 #pragma once
 

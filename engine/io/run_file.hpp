@@ -1,6 +1,6 @@
 // Run-file writer: the header every run file carries (/h5md, /parameters, /provenance) and the
 // data of one shaken run (/fields/displacement, /observables, /particles), at the paths of
-// layout.hpp (README, "Run file").
+// layout.hpp (docs/run-file.md).
 #pragma once
 
 #include <string>

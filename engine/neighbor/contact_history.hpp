@@ -1,4 +1,4 @@
-// Per-contact history for tangential laws with a spring (Cundall-Strack, physics.md §1.4b): the
+// Per-contact history for tangential laws with a spring (Cundall-Strack, docs/model.md §1.4b): the
 // accumulated tangential displacement zeta of every slot of the candidate lists, kept parallel to
 // the lists and carried across list rebuilds by pair identity (stable particle ids), plus the
 // slot's spring constants. Laws without history never enable it.

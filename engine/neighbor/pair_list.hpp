@@ -1,7 +1,7 @@
 // Neighbour search: a bounded cell grid in the container frame plus an overflow list for grains
-// above it, feeding Verlet pair lists with a skin (design.md "Neighbour search"). Wall-wall pairs
-// are never listed. Grain-grain and grain-wall pairs are kept apart so the kernel for wall pairs
-// skips the writes and spin loads of the kinematic partner.
+// above it, feeding Verlet pair lists with a skin (ARCHITECTURE.md, "One time step"). Wall-wall
+// pairs are never listed. Grain-grain and grain-wall pairs are kept apart so the kernel for wall
+// pairs skips the writes and spin loads of the kinematic partner.
 #pragma once
 
 #include <algorithm>

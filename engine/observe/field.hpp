@@ -1,4 +1,4 @@
-// Cycle-averaged displacement field (physics.md §5.1): container-frame displacements of every
+// Cycle-averaged displacement field (docs/model.md §5.1): container-frame displacements of every
 // grain between consecutive snapshots at fixed drive phases, binned into the cell that held the
 // grain at the first of the two snapshots. Per cell: sample count, mean, and a standard error
 // from the scatter of block means (blocks of whole cycles, which absorbs the correlation between

@@ -9,7 +9,7 @@
 
 namespace gs::engine {
 
-/// Ledger rows, time from the drive start (erg; README "Run file", /observables/energy).
+/// Ledger rows, time from the drive start (erg; docs/run-file.md, /observables/energy).
 struct EnergySeries {
     std::vector<double> time, kin_t, kin_r, pot, el, work, dn, dt_, res;
     void add(const Engine& e);

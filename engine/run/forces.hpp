@@ -1,6 +1,6 @@
 // The force kernel: passes over grain-grain pairs, grain-wall-particle pairs and grains at the
 // flat backing walls, for a contact law fixed at compile time (engine/contact/law.hpp,
-// physics.md §1.3-1.5). The passes differ in geometry and in how they walk the lists; every
+// docs/model.md §1.3-1.5). The passes differ in geometry and in how they walk the lists; every
 // contact's forces, torques and ledger terms come from the law's one evaluation
 // (ContactLaw::normal, ContactLaw::tangential_loads). With Ledger = false no energy bookkeeping
 // is compiled in; a law without rotation has no spin loads and no torques; a law whose

@@ -1,5 +1,5 @@
 // Two engine probes used by the CLI and the tests: a head-on two-body collision measured in the
-// engine itself (`study collide`, physics.md §2.5(c)), and the time-loop benchmark on a shaken
+// engine itself (`study collide`, docs/model.md §2.5(c)), and the time-loop benchmark on a shaken
 // scene (`study bench`).
 #pragma once
 
@@ -33,7 +33,7 @@ struct CollideResult {
 /// One head-on collision, no gravity, no friction; runs until the bodies separate.
 CollideResult collide(const CollideSpec& c);
 
-/// The scene's collision probe (scene `probe.kind: collision`, README "Scene file"): one
+/// The scene's collision probe (scene `probe.kind: collision`, docs/scene-file.md): one
 /// collision as collide() with the scene's material, density, integrator and dt, compared with
 /// the exact collision ODE (gs::theory::exact_collision), then probe.repeat timed repetitions.
 /// Writes opts.out_file (group /observables/collision) like a run; throws InputError for a scene

@@ -1,4 +1,4 @@
-// From a Scene to a ready Engine (physics.md §1): time step (fixed or `auto`), wall particles,
+// From a Scene to a ready Engine (docs/model.md §1): time step (fixed or `auto`), wall particles,
 // grains on a loose lattice with seeded radii, neighbour geometry, guard limits; and settling
 // under gravity until the grains are at rest.
 #pragma once

@@ -12,7 +12,7 @@
 
 namespace gs::engine {
 
-/// Container motion x_box(t) = A sin(omega (t - t0)) for t >= t0 (physics.md §1.1); at rest
+/// Container motion x_box(t) = A sin(omega (t - t0)) for t >= t0 (docs/model.md §1.1); at rest
 /// before t0 (settling).
 struct Drive {
     double amplitude = 0; // cm

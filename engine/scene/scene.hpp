@@ -1,4 +1,4 @@
-// Scene: the plain, validated description of one run (physics.md §1). Parsing lives in
+// Scene: the plain, validated description of one run (docs/model.md §1). Parsing lives in
 // scene_yaml.hpp; derived constants (masses, kernel parameters, dt for `auto`) in
 // engine/run/setup.hpp. All quantities are cgs: cm, g, s.
 #pragma once
@@ -38,7 +38,7 @@ struct ContainerSpec {
     WallMaterial material; // overrides at grain-wall contacts
 };
 
-/// Mass of a grain of radius R: a sphere, rho 4/3 pi R^3 (physics.md §1.2), or a disc of a
+/// Mass of a grain of radius R: a sphere, rho 4/3 pi R^3 (docs/model.md §1.2), or a disc of a
 /// fixed thickness h, rho pi R^2 h, with h = (4/3) <R^3>/<R^2> over the radius distribution so
 /// that the mean grain mass is the sphere model's (grain_mass() in engine/run/setup.hpp).
 enum class MassModel { sphere, disc };
@@ -141,7 +141,7 @@ struct GuardSpec {
 /// What a scene runs: the shaken bed (default), or a probe of the contact law alone.
 enum class ProbeKind { none, collision };
 
-/// A head-on two-body collision without gravity or friction (physics.md §2.5(c)), run with the
+/// A head-on two-body collision without gravity or friction (docs/model.md §2.5(c)), run with the
 /// scene's material (y_eff, gamma_n, clamp), grain density and integrator, and compared with the
 /// exact collision ODE; `repeat` timed repetitions give the cost per collision. The container,
 /// grains, drive and schedule keys are then unused.

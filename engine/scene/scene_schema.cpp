@@ -1,6 +1,6 @@
 // The scene schema table (scene_schema.hpp): every key in canonical order with its accessor, the
 // unit and meaning of each key, and the key table printed from them. The meaning of each key is in
-// scene.hpp and physics.md (§1 model, §3 time step, §4 integrators).
+// scene.hpp and docs/model.md (§1 model, §3 time step, §4 integrators).
 
 #include "engine/scene/scene_schema.hpp"
 

@@ -238,7 +238,7 @@ class SceneReader {
         // Overlapping by a wall radius or more would put a neighbour's centre inside a wall
         // particle. A grain whose centre passes between two wall particles a gap g apart overlaps
         // each by R - g/2; g < R_min/2 keeps that above 0.75 R_min, beyond the deepest wall
-        // overlaps of the paper scene at 16 g (README, "Scene file").
+        // overlaps of the paper scene at 16 g (docs/scene-file.md).
         if (!(s.container.wall_gap > -s.container.wall_radii.min &&
               s.container.wall_gap < 0.5 * s.grains.radii.min)) {
             fail_cross(

@@ -1,4 +1,4 @@
-// The rough container (physics.md §1.1): rows of touching wall particles along the bottom and
+// The rough container (docs/model.md §1.1): rows of touching wall particles along the bottom and
 // both side walls, drawn from the wall radius distribution, plus the geometry of the flat walls
 // that continue the side walls upward. Container frame: side-wall centre lines at x = 0 and
 // x = width, bottom row centred on y = 0.

@@ -6,11 +6,11 @@
 # the paper's (the grains, 1.2-2.8 cm, are not: d / L is 2.5x the paper's). The bed is deep
 # (surface ~ 45 cm = 1.1 L): at the paper's fill (surface 0.44 L) the wall flow is upward at every
 # gamma_n; in a bed this deep the model shows the paper's bulk rolls (down at the walls) at high
-# damping and loses them as gamma_n falls (README, "Results"). About 5 s a run at 20 + 100 cycles.
+# damping and loses them as gamma_n falls (docs/results.md). About 5 s a run at 20 + 100 cycles.
 name: ci
 seed: 1
 
-# Box, physics.md §1.1: side walls lined with glued particles (same distribution as the grains)
+# Box, docs/model.md §1.1: side walls lined with glued particles (same distribution as the grains)
 # up to wall_height, continued upward by a flat wall. cm.
 container:
   width: 40
@@ -45,7 +45,7 @@ drive:
   amplitude: 1.6
   frequency: 15.7603
 
-# Time stepping, chosen from the accuracy studies (README, "Accuracy and cost";
+# Time stepping, chosen from the accuracy studies (docs/validation.md, "Accuracy and cost";
 # results/accuracy-bed): velocity Verlet at dt = 3e-5 s is the cheapest (integrator, dt) whose
 # worst head-on restitution error is < 1e-3 (4.7e-4), whose averaged field and roll indicators
 # at gamma_n = 1e3 are within seed noise of Gear-6 at 2.5e-6 s, and whose energy ledger closes to

@@ -4,7 +4,7 @@
 name: paper
 seed: 1
 
-# Box, physics.md §1.1: side walls lined with glued particles (same distribution as the grains)
+# Box, docs/model.md §1.1: side walls lined with glued particles (same distribution as the grains)
 # up to wall_height, continued upward by a flat wall. cm.
 container:
   width: 100
@@ -39,7 +39,7 @@ drive:
   amplitude: 4
   frequency: 10
 
-# Time stepping, chosen from the accuracy studies (README, "Accuracy and cost";
+# Time stepping, chosen from the accuracy studies (docs/validation.md, "Accuracy and cost";
 # results/accuracy-bed): velocity Verlet at dt = 3e-5 s is the cheapest (integrator, dt) whose
 # worst head-on restitution error is < 1e-3 (4.7e-4), whose averaged field and roll indicators
 # at gamma_n = 1e3 are within seed noise of Gear-6 at 2.5e-6 s, and whose energy ledger closes to

@@ -1,7 +1,6 @@
-# The numerical-stability study's base scene (studies/sweeps/stability.yaml; README, "Numerical
-# stability"): studies/scenes/small.yaml (150 grains in a 30 x 40 cm box, the paper's material and
+# The numerical-stability study's base scene (studies/sweeps/stability.yaml; docs/validation.md, "Numerical stability"): studies/scenes/small.yaml (150 grains in a 30 x 40 cm box, the paper's material and
 # radii, drive scaled to the paper's A 2 pi f / sqrt(L g)) shortened to 1 + 2 cycles, so that one
-# run takes seconds. cgs units. Schema: README, "Scene file".
+# run takes seconds. cgs units. Schema: docs/scene-file.md.
 name: stability
 seed: 5
 

@@ -2,7 +2,7 @@
 # 3 seeds each, 30 transient + 120 averaged cycles. `study analyze results/accuracy-bed` compares
 # each point's averaged displacement field and transition indicators with the finest Gear-6 step,
 # set against the seed-to-seed scatter, and reports the ledger residual and the wall time per
-# cycle (README, "Accuracy and cost"). Gear-6 at 4e-5 is expected to fail: it is past the
+# cycle (docs/validation.md, "Accuracy and cost"). Gear-6 at 4e-5 is expected to fail: it is past the
 # damping-stability limit of sticking Haff-Werner contacts (lambda dt > 0.163).
 name: accuracy-bed
 scene: ../scenes/paper.yaml

@@ -2,8 +2,7 @@
 # no gravity, no friction, approach speed 2 pi A f = 251 cm/s) against the exact collision ODE, for
 # both integrators x 9 time steps from 1e-6 to 1e-4 s x 5 gamma_n x 4 radius pairs x pair/wall:
 # 720 runs, about a minute. `study analyze results/accuracy-collisions` tabulates the restitution
-# and contact-time errors, fits the observed convergence orders and plots them (README,
-# "Accuracy and cost"). The material (y_eff = 1e8, density 2) and clamping are the paper scene's.
+# and contact-time errors, fits the observed convergence orders and plots them (docs/validation.md, "Accuracy and cost"). The material (y_eff = 1e8, density 2) and clamping are the paper scene's.
 name: accuracy-collisions
 scene: ../scenes/paper.yaml
 seed: 5002

@@ -3,7 +3,7 @@
 # 0.80) at 12 gamma_n log-spaced over [100, 1e4], 3 seeds, 20 + 100 cycles: 36 runs, about 3 min
 # on two cores. `study analyze results/ci-transitions` must find the bulk rolls vanishing inside
 # the band of tests/study/ci_transitions.yaml and no surface-roll transition (the model's own
-# regimes; README, "Results").
+# regimes; docs/results.md).
 name: ci-transitions
 scene: ../scenes/ci.yaml
 seed: 2027

@@ -4,7 +4,7 @@
 # diagnosis before a non-finite value or a runaway energy reaches its output; every completed run
 # must close its energy ledger; every `dt: auto` run must complete at a step at or below the
 # stable limit. `study analyze results/stability` checks all three and exits 1 on a violation
-# (README, "Numerical stability"). 38 runs, ~2 min on 2 cores.
+# (docs/validation.md, "Numerical stability"). 38 runs, ~2 min on 2 cores.
 #
 # Stable limit (analysis/stability/stability.hpp step_limits, recomputed per run in the report):
 # dt_stable = min(c_osc / omega, c_damp / lambda), omega = sqrt(k_lin / m_eff) of the stiffest

@@ -1,7 +1,7 @@
-// study: the command-line front end. Subcommands: run (one scene, or a sweep: README, "Study
-// runner"), status (a sweep's results folder), bench (time loop speed), collide (one head-on
-// collision in the engine), scene-keys (the scene schema's key table). Exit status: 0 success, 1
-// run failure, 2 usage or input error (sweeps: 128 + signal when interrupted).
+// study: the command-line front end. Subcommands: run (one scene, or a sweep: docs/studies.md),
+// status (a sweep's results folder), bench (time loop speed), collide (one head-on collision in the
+// engine), scene-keys (the scene schema's key table). Exit status: 0 success, 1 run failure, 2
+// usage or input error (sweeps: 128 + signal when interrupted).
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -13,6 +13,7 @@
 #include <string>
 
 #include "analysis/cli/commands.hpp"
+#include "analysis/cli/gsa_command.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/run/probes.hpp"
@@ -20,7 +21,6 @@
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
-#include "analysis/cli/gsa_command.hpp"
 #include "study/cli/progress.hpp"
 #include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
@@ -95,11 +95,11 @@ int cmd_run(int argc, char** argv) {
     if (vm.count("help")) {
         std::cout
             << opts
-            << "\nA scene writes DIR/run.h5 (see README, 'Run file'). A sweep writes "
+            << "\nA scene writes DIR/run.h5 (see docs/run-file.md). A sweep writes "
                "DIR/runs/<id>/run.h5,\nDIR/index.csv and DIR/sweep.yaml; finished runs "
-               "are skipped (README, 'Study runner').\nUnder mpirun, rank 0 hands the runs to the "
+               "are skipped (docs/studies.md).\nUnder mpirun, rank 0 hands the runs to the "
                "other ranks; start it with `mpirun --enable-recovery`\nso that a rank that dies "
-               "loses only its run (README, 'Executors').\n";
+               "loses only its run (docs/studies.md, 'Executors').\n";
         return kOk;
     }
     if (!vm.count("scene")) throw InputError("missing the scene or sweep file argument");

@@ -1,5 +1,5 @@
 // Local executor: a pool of forked run processes on this machine (--jobs N at a time), taking the
-// runs in expansion order; a run held by another runner is retried later (README, "Study runner",
+// runs in expansion order; a run held by another runner is retried later (docs/studies.md,
 // "Executors"). SIGINT/SIGTERM/SIGHUP kill the runs in flight and stop.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Distributed executor (README, "Study runner", "Executors"): under mpirun, rank 0 hands out runs
+// Distributed executor (docs/studies.md, "Executors"): under mpirun, rank 0 hands out runs
 // one at a time to ranks 1..N-1 and writes index.csv and the summary; every worker forks one child
 // per run into the shared folder. Under `mpirun --enable-recovery` a worker rank that dies (silent
 // for --mpi-timeout seconds) loses only its run.

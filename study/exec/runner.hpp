@@ -1,5 +1,5 @@
 // Entry points of the study runner behind the command line: `study run <sweep>` (local or MPI
-// executor), `study run <sweep> --dry-run` and `study status [DIR]`. README, "Study runner"
+// executor), `study run <sweep> --dry-run` and `study status [DIR]`. docs/studies.md
 // describes them.
 #pragma once
 

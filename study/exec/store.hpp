@@ -1,4 +1,4 @@
-// A sweep's results folder (README, "Study runner", "Results folder"): sweep.yaml, index.csv, .lock
+// A sweep's results folder (docs/studies.md, "Results folder"): sweep.yaml, index.csv, .lock
 // and runs/<id>/{run.h5, run.failed.h5, failure.yaml, scene.yaml, run.log, .lock}. The state of a
 // run is read from disk, so several runners (shards, a second `study run`, MPI ranks) can share one
 // folder: a run is claimed by an flock on its own .lock, and index.csv and sweep.yaml are written

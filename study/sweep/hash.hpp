@@ -1,4 +1,4 @@
-// Stable hashes behind run seeds and run ids (README, "Study runner", "Seeds and run ids"): FNV-1a
+// Stable hashes behind run seeds and run ids (docs/studies.md, "Seeds and run ids"): FNV-1a
 // 64 over bytes, finished with the SplitMix64 mixer. These are part of the results' identity:
 // changing them changes every seed and id, so they are fixed forever.
 #pragma once

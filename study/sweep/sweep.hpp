@@ -1,4 +1,4 @@
-// Sweep files (README, "Study runner", "Sweep file"): a base scene, fixed values and axes over
+// Sweep files (docs/studies.md, "Sweep file"): a base scene, fixed values and axes over
 // dotted scene keys (values, linspace, logspace; a product, with zipped groups), replicas and a
 // master seed. expand() turns a sweep into its runs in a fixed order, each with a derived seed and
 // a content-addressed id.

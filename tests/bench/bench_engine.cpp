@@ -2,7 +2,7 @@
 // force kernel for the paper law, the frictionless law and the Cundall-Strack law (same state,
 // springs started at zero), a neighbour-list rebuild without and with the contact history, the
 // rebuild test, and one time step for gear6 and verlet with and without the energy ledger
-// (physics.md §1.3-1.5, §4). 5 interleaved repetitions each; a closing table gives medians and
+// (docs/model.md §1.3-1.5, §4). 5 interleaved repetitions each; a closing table gives medians and
 // ratios against an in-run baseline.
 #include <benchmark/benchmark.h>
 

@@ -1,10 +1,10 @@
 # A small version of the paper's system for CI and quick looks (runs in seconds): same material,
 # drive and radii as paper.yaml, 150 grains in a 30 x 40 cm box, 3 + 6 cycles, velocity Verlet.
-# cgs units. Schema: README, "Scene file"; omitted keys take the defaults listed there.
+# cgs units. Schema: docs/scene-file.md; omitted keys take the defaults listed there.
 name: unstable
 seed: 1
 
-# Box, physics.md §1.1 (cm).
+# Box, docs/model.md §1.1 (cm).
 container:
   width: 30
   wall_height: 40

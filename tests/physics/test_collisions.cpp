@@ -1,5 +1,5 @@
 // Head-on collisions in the engine (`study collide`) against the exact two-body ODE
-// (physics.md §2.5(c), §3): restitution, contact time and maximum overlap, for both integrators
+// (docs/model.md §2.5(c), §3): restitution, contact time and maximum overlap, for both integrators
 // at the production time step, free pairs and grains against a kinematic wall particle.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,7 +14,7 @@ using engine::IntegratorKind;
 namespace {
 
 constexpr double kYeff = 1.0e8, kRho = 2.0, kV0 = 2.0 * M_PI * 10.0 * 4.0; // drive peak speed
-// Production time steps: Gear-6 as in studies/scenes/paper.yaml (physics.md §3's 1e-5),
+// Production time steps: Gear-6 as in studies/scenes/paper.yaml (docs/model.md §3's 1e-5),
 // Verlet at 2e-5. Gear-6 at 2e-5 misses the 1e-3 bound for the hardest contact (R = 0.6 pair,
 // gamma_n = 1e4: error 1.008e-3), because the sqrt(xi) damping makes the contact onset
 // non-smooth and limits every scheme to order ~1.5 there (see the convergence test).
@@ -86,7 +86,7 @@ TEST_CASE("restitution: unequal radii and the unclamped law", "[physics][restitu
     }
 }
 
-TEST_CASE("restitution: elastic Hertz contact time and overlap (physics.md §3)",
+TEST_CASE("restitution: elastic Hertz contact time and overlap (docs/model.md §3)",
           "[physics][hertz]") {
     // B = 0: eps = 1 up to the integrator's energy error, t_c and xi_max from the closed forms.
     for (const IntegratorKind k : {IntegratorKind::gear6, IntegratorKind::verlet}) {
@@ -109,7 +109,7 @@ TEST_CASE("restitution: elastic Hertz contact time and overlap (physics.md §3)"
 TEST_CASE("restitution: observed convergence order of the collision", "[physics][restitution]") {
     // Near the onset the damping force gamma_n sqrt(R xi) xi_dot grows like t^{1/2}: a
     // polynomial-based step over it has a local error O(dt^{3/2}) per contact, so no scheme
-    // exceeds order 1.5 in eps (cf. physics.md §4.3), while any consistent scheme reaches at
+    // exceeds order 1.5 in eps (cf. docs/model.md §4.3), while any consistent scheme reaches at
     // least order 1. Require the error to shrink monotonically and the observed order over a
     // factor 4 in dt to be >= 0.9 (order 1 less the pre-asymptotic slack). Measured when this
     // was written: Gear-6 1.6, Verlet 1.15.

@@ -1,7 +1,7 @@
-// The stability guard's outputs on unstable runs of the stability study's scene (README,
-// "Numerical stability"): no non-finite value or runaway ledger row in a stopped run's file, a
-// diagnosis that blames a damping instability rather than the impact, and a grain pressed
-// through the side-wall lining named as such.
+// The stability guard's outputs on unstable runs of the stability study's scene
+// (docs/validation.md, "Numerical stability"): no non-finite value or runaway ledger row in a
+// stopped run's file, a diagnosis that blames a damping instability rather than the impact, and a
+// grain pressed through the side-wall lining named as such.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
@@ -68,8 +68,8 @@ TEST_CASE("guard: a grain pressed through the side-wall lining is diagnosed as s
           "[physics][guard]") {
     // An 80 g shake (A = 20 cm at 10 Hz) of the stability scene at dt: auto, overlap limit 2 R:
     // the bed presses a grain between two wall particles at a few hundred cm/s (a smaller step
-    // does not change that: README, "Numerical stability"). The guard must stop the run and say
-    // where the grain went and what holds it, besides the step.
+    // does not change that: docs/validation.md, "Numerical stability"). The guard must stop the run
+    // and say where the grain went and what holds it, besides the step.
     Scene s = gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/stability.yaml");
     s.integrator.kind = IntegratorKind::gear6;
     s.drive.amplitude = 20;

@@ -1,4 +1,4 @@
-// Integrator convergence order on a smooth test problem (physics.md §4): a damped harmonic
+// Integrator convergence order on a smooth test problem (docs/model.md §4): a damped harmonic
 // oscillator x'' = -w^2 x - 2 z w x', integrated by Gear-6 and velocity Verlet through their
 // common interface (init/step with a force callable), against the closed-form solution.
 #include <catch2/catch.hpp>
@@ -64,7 +64,7 @@ double observed_order(bool exact_start = false, double dt = 1e-3) {
 TEST_CASE("integrators: velocity Verlet is second order on a smooth problem",
           "[physics][integrator]") {
     // The half-step velocity estimate v + a dt/2 errs by O(dt^2) in the damping force, which
-    // keeps the global order at 2 (physics.md §4.2). Require 1.9 < order < 2.1 (asymptotic
+    // keeps the global order at 2 (docs/model.md §4.2). Require 1.9 < order < 2.1 (asymptotic
     // range: the next term is O(dt) smaller, ~1 % at w dt = 0.006).
     const double order = observed_order<Verlet>();
     INFO("order " << order);
@@ -74,8 +74,8 @@ TEST_CASE("integrators: velocity Verlet is second order on a smooth problem",
 
 TEST_CASE("integrators: Gear-6 with the customary start-up converges at second order",
           "[physics][integrator]") {
-    // With r_3..r_5 = 0 at start-up (physics.md §4.1) the first steps carry an O(dt^3) error in
-    // r_3 that the corrector damps only partly: the global error is second order (physics.md
+    // With r_3..r_5 = 0 at start-up (docs/model.md §4.1) the first steps carry an O(dt^3) error in
+    // r_3 that the corrector damps only partly: the global error is second order (docs/model.md
     // [NUM]), and far smaller than Verlet's at equal dt. Require order in (1.8, 2.2) and a
     // Gear error at least 10x below Verlet's.
     const double order = observed_order<Gear6>();
@@ -88,7 +88,7 @@ TEST_CASE("integrators: Gear-6 with the customary start-up converges at second o
 TEST_CASE("integrators: Gear-6 started on the exact derivatives is fifth order",
           "[physics][integrator]") {
     // With r_2..r_5 from the exact solution the start-up error vanishes and the scheme shows
-    // its nominal order q - 1 = 5 ([AT]; physics.md §4.1 [NUM]: ~5th order on a damped
+    // its nominal order q - 1 = 5 ([AT]; docs/model.md §4.1 [NUM]: ~5th order on a damped
     // oscillator). Measured at w dt = 0.025-0.05, where the error (~1e-9) is far above
     // rounding; require order in (4.5, 5.5).
     const double order = observed_order<Gear6>(true, 4e-3);

@@ -1,4 +1,4 @@
-// Motion under gravity and in free collisions (physics.md §1.4-1.5): free fall, a resting
+// Motion under gravity and in free collisions (docs/model.md §1.4-1.5): free fall, a resting
 // column, momentum conservation, the Coulomb limit in a sliding contact, and the spin
 // conventions (gear-like rolling feels no friction, co-rotating spheres slip and lose energy).
 #include <catch2/catch.hpp>
@@ -137,7 +137,7 @@ TEST_CASE("motion: spheres rolling like gears feel no friction, co-rotating ones
           "[physics][motion][spin]") {
     // Equal spheres in a head-on collision. omega_1 R = -omega_2 R: g_t = 0 throughout, so the
     // spins are untouched and the energy loss is the normal one alone. omega_1 = omega_2:
-    // g_t = -2 omega R, friction reduces |g_t| and dissipates extra energy (physics.md §1.4).
+    // g_t = -2 omega R, friction reduces |g_t| and dissipates extra energy (docs/model.md §1.4).
     for (const bool gear : {true, false}) {
         World w;
         w.gear6 = gear;

@@ -1,4 +1,4 @@
-// Tangential laws against theory (physics.md §1.4, §1.4b): the Cundall-Strack spring holds a
+// Tangential laws against theory (docs/model.md §1.4, §1.4b): the Cundall-Strack spring holds a
 // loaded contact (Haff-Werner creeps), is cut to mu F_N while sliding, oscillates when stuck with
 // the period of k_t and the contact's translational and rotational inertia, and keeps its
 // history across list rebuilds; the paper's printed torque signs let a contact gain energy;

@@ -1,8 +1,7 @@
 # The transition check (issue 6, part 4; ctest label `transitions`): the CI sweep
 # studies/sweeps/ci-transitions.yaml (36 runs of the CI system, scenes/ci.yaml) through
 # `study run` and `study analyze`, then check_transitions against the bands of
-# tests/study/ci_transitions.yaml (derived from sweeps/ci-transitions-reference.yaml; README,
-# "Results"). Usage: ci_transitions.sh STUDY CHECK_TRANSITIONS SRC OUT.
+# tests/study/ci_transitions.yaml (derived from sweeps/ci-transitions-reference.yaml; docs/results.md). Usage: ci_transitions.sh STUDY CHECK_TRANSITIONS SRC OUT.
 source "$(dirname "$0")/lib.sh" "$@"
 R=$OUT/r
 expect_rc 0 "$OUT/run.log" "$STUDY" run sweeps/ci-transitions.yaml --out "$R" --quiet

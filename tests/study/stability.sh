@@ -1,4 +1,4 @@
-# The stability study end to end (README, "Numerical stability"): a reduced sweep through
+# The stability study end to end (docs/validation.md, "Numerical stability"): a reduced sweep through
 # `study run` and `study analyze`: the dt: auto run completes with a closed ledger, the two
 # unstable runs are stopped by the guard with no non-finite value or runaway energy in their
 # files, and the analysis exits 0; a study whose dt: auto run is stopped is a violation (exit 1).

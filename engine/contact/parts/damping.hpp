@@ -1,4 +1,4 @@
-// Damping slot (normal dissipation, physics.md §1.3) and Clamp slot (the attractive-force
+// Damping slot (normal dissipation, docs/model.md §1.3) and Clamp slot (the attractive-force
 // policy). A part with `enabled = false` adds no code to the kernel.
 #pragma once
 

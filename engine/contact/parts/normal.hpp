@@ -1,4 +1,4 @@
-// Normal slot: the elastic normal force (physics.md §1.3). One part today, Hertz.
+// Normal slot: the elastic normal force (docs/model.md §1.3). One part today, Hertz.
 #pragma once
 
 #include <cmath>
@@ -28,7 +28,7 @@ struct Hertz {
 };
 
 /// Linearised Hertz stiffness dF_el/dxi = (3/2) k_r sqrt(xi_ref) at the maximum overlap of an
-/// elastic head-on impact at speed v, xi_ref = (5 m_eff v^2 / (4 k_r))^{2/5} (physics.md §3);
+/// elastic head-on impact at speed v, xi_ref = (5 m_eff v^2 / (4 k_r))^{2/5} (docs/model.md §3);
 /// k_r = (2/3) Y/(1-nu^2) sqrt(R_eff) [dyn/cm^{3/2}], m_eff [g], v [cm/s] -> [dyn/cm]. The
 /// reference of the Cundall-Strack spring stiffness k_t = k_t_ratio * this.
 inline double linear_normal_stiffness(double k_r, double m_eff, double v) {

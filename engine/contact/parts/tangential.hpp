@@ -1,4 +1,4 @@
-// Tangential slot (physics.md §1.4, §1.4b). Every part has the same interface: a per-contact
+// Tangential slot (docs/model.md §1.4, §1.4b). Every part has the same interface: a per-contact
 // State (empty for history-free parts; the contact history carries a non-empty one across list
 // rebuilds), load/store/reset of that state in a history column, and force(), the signed force
 // on i along t = z x n. A part whose State stores energy says so (`stores_energy`, the ledger's
@@ -55,12 +55,12 @@ struct HaffWerner : NoTangential {
     }
 };
 
-/// Cundall-Strack tangential spring with Coulomb limit (physics.md §1.4b, Luding's truncation).
+/// Cundall-Strack tangential spring with Coulomb limit (docs/model.md §1.4b, Luding's truncation).
 /// State: zeta (cm), the contact's accumulated tangential displacement, and the contact's spring
 /// constants (cached with it in the history). force() takes zeta before this evaluation and
 /// leaves the value after it; h is the time it advances (the step dt in the time loop, 0 when
 /// forces are only probed). Trial force F* = -k_t (zeta + g_t h) - gamma_t m_eff g_t; beyond
-/// mu F_N it is cut to mu F_N sign(F*) (the trial's direction; physics.md's "-mu F_N sign(F*)"
+/// mu F_N it is cut to mu F_N sign(F*) (the trial's direction; docs/model.md's "-mu F_N sign(F*)"
 /// has a sign slip: the cut force must keep the trial's direction) and the spring shortened to
 /// zeta = -(F_t + gamma_t m_eff g_t)/k_t, so a sliding contact does not keep storing energy.
 struct CundallStrack {
@@ -131,7 +131,7 @@ struct ConsistentTorques {
     static double on_i(double ft_ri) { return ft_ri; }
 };
 
-/// The torque signs printed in the paper (physics.md §1.4, §7.1), for sensitivity studies only.
+/// The torque signs printed in the paper (docs/model.md §1.4, §7.1), for sensitivity studies only.
 /// Reading: n_S = -t, so the paper's v_rel = -g_t and its F_S = sign(v_rel) min(gamma_s m_eff
 /// |v_rel|, mu F_N) is the force on i along t, the same force as HaffWerner; the torques are
 /// taken as printed, M_i = +F_S R_i, M_j = -F_S R_j. So j (the wall particle at wall contacts,

@@ -12,8 +12,8 @@
 namespace gs::study::mpi {
 
 /// Rank 0: collects the workers' kHello, checks that every rank expanded the same runs, prepares
-/// the folder, dispatches and writes the summary. Liveness (README, "Executors"): a worker it has
-/// heard nothing from for the timeout is taken as dead and its run recorded as lost.
+/// the folder, dispatches and writes the summary. Liveness (docs/studies.md, "Executors"): a worker
+/// it has heard nothing from for the timeout is taken as dead and its run recorded as lost.
 int run_master(std::optional<Prepared>& p, const std::string& error, unsigned long long digest,
                const RunRequest& req, int size);
 

@@ -1,9 +1,9 @@
 # A tiny scene for the study runner tests: studies/scenes/small.yaml with 1 + 2 cycles.
-# cgs units. Schema: README, "Scene file"; omitted keys take the defaults listed there.
+# cgs units. Schema: docs/scene-file.md; omitted keys take the defaults listed there.
 name: tiny
 seed: 1
 
-# Box, physics.md §1.1 (cm).
+# Box, docs/model.md §1.1 (cm).
 container:
   width: 30
   wall_height: 40

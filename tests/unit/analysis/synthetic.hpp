@@ -2,7 +2,7 @@
 // surface, with the displacement field of an analytic stream function (u_x = d psi/dy, u_y =
 // -d psi/dx, mirror-antisymmetric psi so the right half is the mirror image of the left), the
 // mass flux j = rho u, and optional Gaussian noise of known standard error. The roll patterns of
-// physics.md §5.2 as stream functions of a 100 x 100 box with the surface at y = 60.
+// docs/model.md §5.2 as stream functions of a 100 x 100 box with the surface at y = 60.
 #pragma once
 
 #include <cmath>

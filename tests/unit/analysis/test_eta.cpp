@@ -1,6 +1,6 @@
 // The eta table (analysis/eta/eta_table.hpp): its columns against the theory library it is built
-// on (tests/unit/theory checks that library against physics.md §2.2-2.4), a few §2.4 table values
-// through the table, the engine collision against the exact ODE at the production step, the
+// on (tests/unit/theory checks that library against docs/model.md §2.2-2.4), a few §2.4 table
+// values through the table, the engine collision against the exact ODE at the production step, the
 // study's setup from a scene, and the `study eta` command.
 #include <catch2/catch.hpp>
 
@@ -42,12 +42,12 @@ TEST_CASE("analysis: eta table columns are the theory values, side by side with 
             CHECK(r.eta_exact == Approx(1 - eps * eps).epsilon(1e-12));
             CHECK(r.eta_paper == Approx(gs::theory::paper_eta(c, st.v)).epsilon(1e-12));
             CHECK(std::abs(r.eta_pade - r.eta_exact) < 2e-4); // Pade vs exact, v* <= 0.55
-            // physics.md §2.5(c): the engine at the production dt within 1e-3 of the exact eps.
+            // docs/model.md §2.5(c): the engine at the production dt within 1e-3 of the exact eps.
             CHECK(std::abs(r.eps_engine - r.eps_exact) < 1e-3);
             CHECK(r.eta_engine == Approx(1 - r.eps_engine * r.eps_engine));
         }
     }
-    // Through the table: physics.md §2.4, gamma_n = 1e4, R = 1 against a wall: eta_c 0.394,
+    // Through the table: docs/model.md §2.4, gamma_n = 1e4, R = 1 against a wall: eta_c 0.394,
     // eta_P 0.533; gamma_n = 1e3, R = 1 pair: 0.067, 0.070.
     const EtaRow w = eta_row(st, 1e4, 1.0, 1.0, true);
     CHECK(w.eta_exact == Approx(0.394).margin(0.0005));
@@ -59,7 +59,7 @@ TEST_CASE("analysis: eta table columns are the theory values, side by side with 
     const std::vector<EtaRow> t = eta_table(st, {1e4, 1e3}, {0.6, 1.0, 1.4});
     REQUIRE(t.size() == 12);
     CHECK(t[0].point == "grid");
-    // eta falls with gamma_n and with R (physics.md §2.4).
+    // eta falls with gamma_n and with R (docs/model.md §2.4).
     CHECK(t[0].eta_exact > t[6].eta_exact);
     CHECK(t[0].eta_exact > t[4].eta_exact);
     const std::string row = eta_csv_row(t[0]), head = eta_csv_header();

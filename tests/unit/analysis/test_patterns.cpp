@@ -1,4 +1,4 @@
-// Analysis of synthetic fields with known roll patterns (physics.md §5.2): surface location from
+// Analysis of synthetic fields with known roll patterns (docs/model.md §5.2): surface location from
 // the area fraction, column folding, the column indicators S, R, D and the stream-function
 // pattern count, and the regime each gives for one bulk roll per half, stacked counter-rotating
 // rolls and surface rolls only, exact and with noise; re-binning and seed pooling.

@@ -90,7 +90,8 @@ TEST_CASE("stability: stable step of the study's scene against a hand calculatio
         CHECK(L.lambda == gs::engine::damping_rate(s));
         CHECK(L.dt_damping ==
               (gear ? gs::engine::kGearDampingLimit : gs::engine::kVerletDampingLimit) / L.lambda);
-        // The damping limit is the smaller on this scene (README, "Numerical stability").
+        // The damping limit is the smaller on this scene (docs/validation.md, "Numerical
+        // stability").
         CHECK(L.dt_stable == L.dt_damping);
         // dt: auto never exceeds it.
         s.integrator.dt_auto = true;

@@ -1,7 +1,7 @@
-// Transition location (physics.md §5.3): crossings of hand-made curves, a synthetic gamma_n family
-// whose surface roll appears at gamma_n = 2000 and whose bulk roll vanishes at 200 (exact and with
-// noisy seeds), an indicator that never changes sign (absent, never forced), and the bootstrap's
-// reproducibility for a fixed seed.
+// Transition location (docs/model.md §5.3): crossings of hand-made curves, a synthetic gamma_n
+// family whose surface roll appears at gamma_n = 2000 and whose bulk roll vanishes at 200 (exact
+// and with noisy seeds), an indicator that never changes sign (absent, never forced), and the
+// bootstrap's reproducibility for a fixed seed.
 #include <catch2/catch.hpp>
 
 #include <cmath>

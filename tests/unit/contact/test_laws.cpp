@@ -1,6 +1,6 @@
 // Contact-law parts (engine/contact/parts/) against hand values, the registry's law choice and
 // names (registry.hpp), and the force kernel (engine/run/forces.hpp) on hand-made two-body systems:
-// Newton's third law, normal and tangential components, the torque convention of physics.md
+// Newton's third law, normal and tangential components, the torque convention of docs/model.md
 // §1.4, gear rolling and co-rotation, wall particles, the flat walls, and the ledger rates.
 #include "engine/contact/law.hpp"
 
@@ -113,7 +113,7 @@ System two_body(double r0, double r1, double theta, double xi0, bool wall = fals
     return s;
 }
 
-// Contact quantities from physics.md §1.3-1.4 written out directly (pow, hypot, min).
+// Contact quantities from docs/model.md §1.3-1.4 written out directly (pow, hypot, min).
 struct Hand {
     double nx, ny, tx, ty; // n from 1 to 0, t = z x n
     double xi, xi_dot, g_t;
@@ -605,7 +605,7 @@ TEST_CASE("contact: CundallStrack stick, Coulomb cut and spring energy", "[conta
 
 TEST_CASE("contact: linear_normal_stiffness is dF/dxi at the Hertz maximum overlap",
           "[contact][laws]") {
-    // xi_max = (5 m v^2 / (4 k_r))^{2/5} (physics.md §3), k_lin = (3/2) k_r sqrt(xi_max); the
+    // xi_max = (5 m v^2 / (4 k_r))^{2/5} (docs/model.md §3), k_lin = (3/2) k_r sqrt(xi_max); the
     // pair R = 1 at 251.33 cm/s has xi_max = 0.138 cm (§3 table: m_eff = m/2 = 4.19 g).
     const double k_r = k_hertz * std::sqrt(0.5), meff = 0.5 * sphere_mass(1.0), v = 251.33;
     const double xi = std::pow(5.0 * meff * v * v / (4.0 * k_r), 0.4);

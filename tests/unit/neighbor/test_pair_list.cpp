@@ -1,7 +1,7 @@
 // Neighbour lists (engine/neighbor/pair_list.hpp) against the O(N^2) reference brute_force_pairs:
 // random unsettled configurations, a settled and shaken scene, grains in the overflow region
 // above the grid, the wall-wall exclusion, the rebuild criterion (skin/2 in the container frame)
-// and the flat-wall candidate lists (style.md "Tests": cell and Verlet lists vs brute force).
+// and the flat-wall candidate lists (cell and Verlet lists against a brute-force list).
 #include "engine/neighbor/pair_list.hpp"
 
 #include "engine/core/rng.hpp"

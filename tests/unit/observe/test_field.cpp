@@ -1,4 +1,4 @@
-// Displacement field (engine/observe/field.hpp, physics.md §5.1) on synthetic snapshots with
+// Displacement field (engine/observe/field.hpp, docs/model.md §5.1) on synthetic snapshots with
 // known container-frame displacements: cell geometry, per-cell means and sample counts, binning
 // at the start of each interval, samples outside the grid, block standard errors against a hand
 // computation, area fraction and mass flux, and the mirror symmetry of the grid.

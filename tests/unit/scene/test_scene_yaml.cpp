@@ -97,7 +97,8 @@ TEST_CASE("scene_yaml: paper.yaml is the paper's system") {
     CHECK(s.drive.frequency == 10.0);
     CHECK(s.integrator.kind == IntegratorKind::verlet);
     CHECK_FALSE(s.integrator.dt_auto);
-    CHECK(s.integrator.dt == 3.0e-5); // the accuracy study's choice (README "Accuracy and cost")
+    CHECK(s.integrator.dt ==
+          3.0e-5); // the accuracy study's choice (docs/validation.md, "Accuracy and cost")
     CHECK(s.schedule.settle.gamma_n == 1.0e4);
     CHECK(s.schedule.settle.v_rest == 1.0);
     CHECK(s.schedule.settle.check_interval == 0.01);

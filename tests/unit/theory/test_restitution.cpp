@@ -1,4 +1,4 @@
-// Restitution theory against physics.md: elastic Hertz closed forms and the §3 table, the exact
+// Restitution theory against docs/model.md: elastic Hertz closed forms and the §3 table, the exact
 // clamped/unclamped collision vs the [MP11] Pade (§2.2) and the series, the §2.4 worked table, the
 // paper's eta formula (§2.3). Reference tolerances follow the precision each value is printed to.
 #include "theory/restitution.hpp"
@@ -22,7 +22,7 @@ constexpr double v_drive =
     2.0 * std::numbers::pi * 10.0 * 4.0; // 251.33 cm/s, peak box velocity (§1.1)
 constexpr double quiet_nan = std::numeric_limits<double>::quiet_NaN();
 
-// A value printed in physics.md with its tolerance: half a unit in the last printed digit. A
+// A value printed in docs/model.md with its tolerance: half a unit in the last printed digit. A
 // trailing '~' marks an entry that disagrees with the exact value beyond that (reported to the
 // lead); it is checked to one full unit in the last digit instead.
 struct Printed {
@@ -41,7 +41,7 @@ Printed printed(const std::string& text) {
 
 void check_printed(double actual, const std::string& text) {
     const Printed p = printed(text);
-    INFO("physics.md value " << text << ", computed " << actual);
+    INFO("docs/model.md value " << text << ", computed " << actual);
     CHECK(std::abs(actual - p.value) <= p.tol);
 }
 
@@ -105,12 +105,12 @@ TEST_CASE("theory: elastic collision (gamma_n = 0) matches the Hertz closed form
     }
 }
 
-TEST_CASE("theory: elastic Hertz constants 2.9432 and 3.2181 (physics.md §3)") {
+TEST_CASE("theory: elastic Hertz constants 2.9432 and 3.2181 (docs/model.md §3)") {
     const Contact c = sphere_pair(y_eff, 0.0, density, 1.0, 1.0, false);
     const double rho_h = 2.0 / 3.0 * c.y_eff * std::sqrt(c.reff);
     const double tc = hertz_contact_time(c.y_eff, c.reff, c.meff, v_drive);
     const double xi_max = hertz_max_overlap(c.y_eff, c.reff, c.meff, v_drive);
-    // (4/5) B(2/5,1/2) = 2.943275: physics.md's 2.9432 is truncated, not rounded (reported), so
+    // (4/5) B(2/5,1/2) = 2.943275: docs/model.md's 2.9432 is truncated, not rounded (reported), so
     // it is checked to one unit in the last digit ('~').
     check_printed(tc * v_drive / xi_max, "2.9432~");
     check_printed(tc / (std::pow(c.meff / rho_h, 0.4) * std::pow(v_drive, -0.2)), "3.2181");
@@ -119,7 +119,7 @@ TEST_CASE("theory: elastic Hertz constants 2.9432 and 3.2181 (physics.md §3)") 
           Approx(0.5 * c.meff * v_drive * v_drive).epsilon(1e-13));
 }
 
-TEST_CASE("theory: elastic contact times and overlaps match the physics.md §3 table") {
+TEST_CASE("theory: elastic contact times and overlaps match the docs/model.md §3 table") {
     struct Row {
         bool wall;
         double r;
@@ -159,7 +159,7 @@ TEST_CASE("theory: elastic contact times and overlaps match the physics.md §3 t
 
 TEST_CASE("theory: clamped exact restitution matches the MP11 Pade") {
     const Contact base = sphere_pair(y_eff, 1e3, density, 1.0, 1.0, false);
-    // physics.md §2.2 states agreement to 1e-6 for v* <= 0.7; it holds (2e-6) only up to
+    // docs/model.md §2.2 states agreement to 1e-6 for v* <= 0.7; it holds (2e-6) only up to
     // v* ~ 0.54: the exact values (confirmed by an independent fixed-step RK4) lie below the
     // Pade by 1.9e-6 at 0.54, 5.5e-6 at 0.615 and 1.4e-5 at 0.7 (reported to the lead). Beyond
     // 0.5 the grid is checked against the v* = 1 statement (1e-4, tested at 2e-4) instead.
@@ -190,7 +190,7 @@ TEST_CASE("theory: clamped exact restitution matches the series through h_4 at s
 
 TEST_CASE("theory: series coefficients are the Taylor expansion of the Pade") {
     // h_k recovered from series_restitution at v* = 1, against the Taylor coefficients of the
-    // §2.2 Pade (long division); physics.md prints them to 4 decimals.
+    // §2.2 Pade (long division); docs/model.md prints them to 4 decimals.
     const std::vector<double> num = {1.0, 1.07232, 0.574198, 0.141552};
     const std::vector<double> den = {1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585};
     std::vector<double> taylor;
@@ -215,7 +215,7 @@ TEST_CASE("theory: series coefficients are the Taylor expansion of the Pade") {
     CHECK(series_restitution(0.3, 0) == 1.0);
 }
 
-TEST_CASE("theory: physics.md §2.4 worked table") {
+TEST_CASE("theory: docs/model.md §2.4 worked table") {
     struct Row {
         double gamma_n;
         double r;

@@ -1,4 +1,4 @@
-// Wall-particle layout of the rough container (engine/walls/container.hpp, physics.md §1.1):
+// Wall-particle layout of the rough container (engine/walls/container.hpp, docs/model.md §1.1):
 // radii in range, bottom row gaps bounded by the construction, touching side columns on the
 // centre lines x = 0 and x = width, column tops, flat-wall positions, and seed determinism.
 #include "engine/walls/container.hpp"
