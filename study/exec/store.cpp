@@ -158,8 +158,13 @@ void ResultsDir::check_owner(const Sweep& sweep, const std::string& where) const
                          "' (" + (fs::path(root_) / layout::kSweepCopy).string() + "), not to '" +
                          sweep.name +
                          "'; choose another output folder (the sweep's 'output' or --out)");
+    // The lock file, and the temporary sweep.yaml of another runner adopting the folder right
+    // now (write_file_atomic: "sweep.yaml.tmp.<pid>"), are not foreign content: that runner's
+    // adopt() holds the lock, and this runner's check under the lock decides.
+    const std::string adopting = std::string(layout::kSweepCopy) + ".tmp.";
     for (const auto& e : fs::directory_iterator(root_, ec)) {
-        if (e.path().filename() == ".lock") continue;
+        const std::string name = e.path().filename().string();
+        if (name == ".lock" || name.starts_with(adopting)) continue;
         throw InputError(where + ": output folder '" + root_ +
                          "' is not empty and has no sweep.yaml, so it is not a sweep's results "
                          "folder; choose another output folder (the sweep's 'output' or --out)");
