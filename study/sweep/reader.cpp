@@ -387,8 +387,7 @@ class SweepReader {
                 if (!v || v->magnitude > (1ULL << 53))
                     fail(aline,
                          where + " integer " + (k ? "hi" : "lo") +
-                             ": expected an integer of magnitude up to 2^53, got " +
-                             describe(a[k]),
+                             ": expected an integer of magnitude up to 2^53, got " + describe(a[k]),
                          key);
                 const long m = static_cast<long>(v->magnitude);
                 b[k] = v->negative ? -m : m;
