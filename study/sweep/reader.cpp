@@ -357,7 +357,7 @@ class SweepReader {
             fail(line_of(spec, line),
                  where + ": expected " + std::string(kDistForms) + ", got " + describe(spec), key);
         const std::string form = spec.begin()->first.Scalar();
-        const YAML::Node& a = spec.begin()->second;
+        const YAML::Node a = spec.begin()->second; // a copy: the iterator's pair is a temporary
         const int aline = line_of(a, line);
         auto pair = [&](const char* what) {
             if (!a.IsSequence() || a.size() != 2)

@@ -186,7 +186,7 @@ TEST_CASE("gsa tables: inconsistent tables are refused with the row and column",
     sd::Design d;
     d.method = sd::Method::saltelli;
     d.count = 4;
-    d.factors = {{"a", sd::Uniform{0, 1}}, {"b", sd::Uniform{0, 1}}};
+    d.factors = {{"a", sd::Uniform{0, 1}}, {"b", sd::Uniform{0, 1}}, {"c", sd::Uniform{0, 1}}};
     Table design, resp;
     tables(d, design, resp, 0.0);
     TableOptions o;
