@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/cli/options.hpp"
 #include "analysis/gsa/tables.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/csv.hpp"
@@ -33,21 +34,6 @@ gsa::Table read_table(const std::string& path, const std::string& what) {
     t.header = rows.front();
     t.rows.assign(rows.begin() + 1, rows.end());
     return t;
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-    std::vector<std::string> out;
-    std::string cur;
-    for (const char c : s) {
-        if (c == ',') {
-            if (!cur.empty()) out.push_back(cur);
-            cur.clear();
-        } else if (c != ' ') {
-            cur += c;
-        }
-    }
-    if (!cur.empty()) out.push_back(cur);
-    return out;
 }
 
 } // namespace
@@ -88,7 +74,7 @@ int gsa_command(int argc, char** argv) {
             throw InputError("study gsa needs --design and --responses (see study gsa --help)");
         gsa::TableOptions o;
         o.method = vm["method"].as<std::string>();
-        if (vm.count("factors")) o.factors = split_list(vm["factors"].as<std::string>());
+        if (vm.count("factors")) o.factors = split_names(vm["factors"].as<std::string>());
         o.levels = vm["levels"].as<int>();
         o.bootstrap = vm["bootstrap"].as<int>();
         o.confidence = vm["confidence"].as<double>();

@@ -16,6 +16,7 @@
 #include "analysis/gsa/estimators.hpp"
 #include "analysis/report/files.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/text/csv.hpp"
 
 namespace gs::analysis::gsa {
 namespace {
@@ -27,14 +28,6 @@ bool parse_number(const std::string& s, double& v) {
     char* end = nullptr;
     v = std::strtod(s.c_str(), &end);
     return end == s.c_str() + s.size() && std::isfinite(v);
-}
-
-std::string quote(const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-    std::string o = "\"";
-    for (const char c : s)
-        o += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return o + "\"";
 }
 
 [[noreturn]] void fail(const std::string& what) {
@@ -265,22 +258,24 @@ TableResult gsa_tables(const Table& design, const Table& responses, const TableO
         }
         // Replicas must list the same design points; average their responses.
         std::vector<PointY> pts = per_rep.front();
+        for (const auto& rep : per_rep) {
+            if (rep.size() != pts.size())
+                fail("grid point '" + grid +
+                     "': the replicas list different numbers of design points");
+            for (std::size_t q = 0; q < pts.size(); ++q)
+                for (std::size_t f = 0; f < k; ++f)
+                    if (design.rows[rep[q].row][fcol[f]] != design.rows[pts[q].row][fcol[f]] ||
+                        rep[q].block != pts[q].block)
+                        fail("design rows " + std::to_string(pts[q].row + 2) + " and " +
+                             std::to_string(rep[q].row + 2) +
+                             ": replicas of one design point differ in their factors");
+        }
         for (std::size_t q = 0; q < pts.size(); ++q) {
             for (std::size_t rc = 0; rc < rcols.size(); ++rc) {
                 double s = 0;
                 int n = 0;
                 for (const auto& rep : per_rep) {
-                    if (rep.size() != pts.size())
-                        fail("grid point '" + grid +
-                             "': the replicas list different numbers of "
-                             "design points");
                     const PointY& p = rep[q];
-                    for (std::size_t f = 0; f < k; ++f)
-                        if (design.rows[p.row][fcol[f]] != design.rows[pts[q].row][fcol[f]] ||
-                            p.block != pts[q].block)
-                            fail("design rows " + std::to_string(pts[q].row + 2) + " and " +
-                                 std::to_string(p.row + 2) +
-                                 ": replicas of one design point differ in their factors");
                     if (std::isfinite(p.y[rc])) {
                         s += p.y[rc];
                         ++n;
@@ -449,9 +444,10 @@ std::string gsa_csv(const TableResult& r) {
     std::ostringstream csv;
     csv << "response,factor,index,estimate,lo,hi" << (grid ? ",grid" : "") << "\n";
     for (const IndexRow& x : r.rows) {
-        csv << quote(x.response) << "," << quote(x.factor) << "," << quote(x.index) << ","
-            << format_g(x.estimate, 8) << "," << format_g(x.lo, 8) << "," << format_g(x.hi, 8);
-        if (grid) csv << "," << quote(x.grid);
+        csv << text::csv_field(x.response) << "," << text::csv_field(x.factor) << ","
+            << text::csv_field(x.index) << "," << format_g(x.estimate, 8) << ","
+            << format_g(x.lo, 8) << "," << format_g(x.hi, 8);
+        if (grid) csv << "," << text::csv_field(x.grid);
         csv << "\n";
     }
     return csv.str();
