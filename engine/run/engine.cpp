@@ -1,10 +1,6 @@
-// Engine time loop: the single place where law, integrator and ledger are visited (all
-// instantiations of the kernel live in this translation unit); the guard's checks in the loop.
+// Engine: the single place where the law is visited; the time loop of each law (with the
+// guard's checks) is LawLoop<Law> (engine/run/law_loop.hpp), instantiated in the law units.
 #include "engine/run/engine.hpp"
-
-#include <cmath>
-
-#include "engine/run/forces.hpp"
 
 namespace gs::engine {
 
@@ -41,71 +37,16 @@ const char* Engine::integrator_name() const {
 }
 
 void Engine::init() {
-    std::visit(
-        [&](auto& integ, const auto& law) {
-            using Law = std::decay_t<decltype(law)>;
-            auto forces = [&](double t) {
-                const double xb = sys.drive.x(t);
-                sys.nl.build(sys.p, xb);
-                compute_forces<Law, true, false>(sys, t); // start-up: the springs stay put
-            };
-            integ.template init<Law::needs_rotation>(sys, forces);
-        },
-        integ_, law_);
-}
-
-template <class Law, class Integ, bool Ledger>
-void Engine::run(Integ& integ, long n) {
-    System& s = sys;
-    const GuardLimits lim = limits;
-    bool lost = false;
-    auto forces = [&](double t) {
-        const double xb = s.drive.x(t);
-        if (s.nl.rebuild_due(s.p, xb)) { // the integrators test it in their position pass
-            // Guard, at every rebuild (at the latest after a skin/2 displacement): finite and
-            // inside the box. The negated comparisons catch NaN.
-            const Particles& p = s.p;
-            for (Index i = 0; i < p.ng; ++i) {
-                const auto u = static_cast<std::size_t>(i);
-                const double xc = p.x[u] - xb;
-                lost |= !(xc >= lim.x_min && xc <= lim.x_max && p.y[u] >= lim.y_min &&
-                          p.y[u] <= lim.y_max && std::isfinite(p.vx[u]) && std::isfinite(p.vy[u]));
-            }
-            s.nl.build(s.p, xb);
-        }
-        compute_forces<Law, Ledger>(s, t);
-    };
-    LedgerRates prev = s.rates;
-    auto after_step = [&] {
-        if constexpr (Ledger) {
-            const double h = 0.5 * s.dt;
-            s.ledger.wall_work += h * (prev.wall_power + s.rates.wall_power);
-            s.ledger.diss_normal += h * (prev.diss_normal + s.rates.diss_normal);
-            s.ledger.diss_tangential += h * (prev.diss_tangential + s.rates.diss_tangential);
-            // Tangential springs: of the work done against the tangential forces, the part now
-            // stored in the springs is not dissipated (D_t = W_t - (E_s - E_s0)).
-            if constexpr (Law::stores_energy)
-                s.ledger.diss_tangential -= s.rates.spring - prev.spring;
-            prev = s.rates;
-        }
-        return !(lost || s.overlap_flag);
-    };
-    integ.template run<Law::needs_rotation>(s, forces, n, after_step);
-    tripped_ = lost || s.overlap_flag;
+    std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::init(sys, integ_); },
+               law_);
 }
 
 void Engine::advance(long n) {
-    tripped_ = false;
-    std::visit(
-        [&](auto& integ, const auto& law) {
-            using Law = std::decay_t<decltype(law)>;
-            using Integ = std::decay_t<decltype(integ)>;
-            if (ledger_)
-                run<Law, Integ, true>(integ, n);
-            else
-                run<Law, Integ, false>(integ, n);
+    tripped_ = std::visit(
+        [&](const auto& law) {
+            return LawLoop<std::decay_t<decltype(law)>>::advance(sys, limits, integ_, ledger_, n);
         },
-        integ_, law_);
+        law_);
     if (tripped_)
         diagnose_trip(sys, limits, integrator_name(),
                       sys.overlap_flag ? GuardCause::overlap : GuardCause::lost);
@@ -118,15 +59,7 @@ double Engine::mechanical_energy() const {
 
 void Engine::reset_ledger() {
     // Probe the rates at the current state (forces are recomputed by the next step anyway).
-    std::visit(
-        [&](const auto& law) {
-            using Law = std::decay_t<decltype(law)>;
-            const double t = sys.time();
-            sys.place_walls(t);
-            sys.nl.build(sys.p, sys.drive.x(t));
-            compute_forces<Law, true, false>(sys, t);
-        },
-        law_);
+    std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::probe(sys); }, law_);
     sys.ledger = LedgerTotals{};
     sys.ledger.e0 = mechanical_energy();
 }

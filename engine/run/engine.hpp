@@ -9,14 +9,11 @@
 #include <variant>
 
 #include "engine/contact/registry.hpp"
-#include "engine/integrate/gear6.hpp"
-#include "engine/integrate/verlet.hpp"
 #include "engine/observe/guard.hpp"
+#include "engine/run/law_loop.hpp"
 #include "engine/run/system.hpp"
 
 namespace gs::engine {
-
-using AnyIntegrator = std::variant<Verlet, Gear6>;
 
 class Engine {
   public:
@@ -50,9 +47,6 @@ class Engine {
     std::size_t state_bytes() const;
 
   private:
-    template <class Law, class Integ, bool Ledger>
-    void run(Integ& integ, long n);
-
     contact::AnyLaw law_;
     AnyIntegrator integ_;
     bool ledger_ = false;
