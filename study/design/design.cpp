@@ -156,6 +156,12 @@ std::optional<DesignError> check_dist(const Factor& f, Method m) {
 
 } // namespace
 
+std::optional<Value> coupled_value(const Coupling& c, double x) {
+    const double v = round12(c.times * std::pow(x, c.power));
+    if (!std::isfinite(v)) return std::nullopt;
+    return Value{number_text(v), v};
+}
+
 Value map_unit(const Distribution& d, double u) {
     u = std::clamp(u, 0.0, 1.0);
     return std::visit(

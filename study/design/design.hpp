@@ -54,9 +54,22 @@ double variance(const Distribution& d);
 /// Short text of a distribution for reports, e.g. "loguniform [100, 10000]".
 std::string describe(const Distribution& d);
 
+/// A scene key that a coupled factor sets from its value x: times * x^power. Several couplings
+/// move keys together, e.g. a drive-speed ratio s at fixed peak acceleration sets
+/// drive.amplitude = A0 s^2 and drive.frequency = f0 / s; a size ratio sets both radius bounds.
+struct Coupling {
+    std::string key; // scene key path
+    double times = 1, power = 1;
+};
+
+/// The scene value of a coupling at factor value x, rounded to 12 significant digits (as the
+/// factors' own values); nullopt unless finite (e.g. x <= 0 with a fractional power).
+std::optional<Value> coupled_value(const Coupling& c, double x);
+
 struct Factor {
-    std::string key; // scene key path, e.g. "material.mu"
+    std::string key; // scene key path, e.g. "material.mu"; for a coupled factor, its name
     Distribution dist;
+    std::vector<Coupling> set{}; // empty: the factor is the scene key `key` itself
 };
 
 enum class Method { random, lhs, sobol, halton, niederreiter, morris, saltelli };

@@ -121,10 +121,28 @@ Expansion expand_design(const Sweep& sw) {
                 text::set_at_path(root, a.key, v.text, v.quoted);
                 set.emplace_back(&a, &a.values[at[g]]);
             }
+        // Each scene key a sampled factor sets, with the factor (index) that sets it.
+        std::vector<std::pair<std::string, std::size_t>> sampled;
         if (sw.sample)
-            for (std::size_t j = 0; j < svals[s_at].size(); ++j)
-                text::set_at_path(root, sw.sample->design.factors[j].key, svals[s_at][j].text,
-                                  false);
+            for (std::size_t j = 0; j < svals[s_at].size(); ++j) {
+                const design::Factor& f = sw.sample->design.factors[j];
+                if (f.set.empty()) {
+                    text::set_at_path(root, f.key, svals[s_at][j].text, false);
+                    sampled.emplace_back(f.key, j);
+                }
+                for (const design::Coupling& c : f.set) {
+                    const auto cv = design::coupled_value(c, svals[s_at][j].number);
+                    if (!cv)
+                        throw text::SourceError(
+                            sw.file, sw.sample->factor_lines[j], f.key,
+                            "sample factor '" + f.key + "' value " + svals[s_at][j].text +
+                                " (sample point " + std::to_string(s_at) + "): '" + c.key +
+                                "' = " + text::format_display(c.times) + " * x^" +
+                                text::format_display(c.power) + " is not a finite number");
+                    text::set_at_path(root, c.key, cv->text, false);
+                    sampled.emplace_back(c.key, j);
+                }
+            }
         if (s_at == 0 && var == 0) {
             raw.emplace_back();
             for (const auto& [axis, value] : set)
@@ -136,13 +154,16 @@ Expansion expand_design(const Sweep& sw) {
         } catch (const text::SourceError& e) {
             // The axis, variant, factor or `set` value that put the refused key there, if one did.
             const std::string msg = e.what();
-            if (sw.sample)
-                for (std::size_t j = 0; j < svals[s_at].size(); ++j)
-                    if (e.key() == sw.sample->design.factors[j].key)
-                        throw text::SourceError(sw.file, sw.sample->factor_lines[j], e.key(),
-                                                "sample factor '" + e.key() + "' value '" +
-                                                    svals[s_at][j].text + "' (sample point " +
-                                                    std::to_string(s_at) + "): " + msg);
+            for (const auto& [k, j] : sampled)
+                if (e.key() == k) {
+                    const std::string& name = sw.sample->design.factors[j].key;
+                    throw text::SourceError(sw.file, sw.sample->factor_lines[j], e.key(),
+                                            "sample factor '" + name + "' value '" +
+                                                svals[s_at][j].text + "' (sample point " +
+                                                std::to_string(s_at) +
+                                                (k == name ? "" : ", setting '" + k + "'") +
+                                                "): " + msg);
+                }
             if (variant)
                 for (const Axis& a : variant->set)
                     if (e.key() == a.key)
@@ -184,10 +205,20 @@ Expansion expand_design(const Sweep& sw) {
         scene.seed = 0;
         const std::string canonical0 = engine::to_canonical_yaml(scene);
         std::vector<std::pair<std::string, std::string>> params;
-        for (const std::string& k : keys)
-            params.emplace_back(k, k == "variant" && variant
-                                       ? variant->name
-                                       : engine::canonical_value_of(scene, k));
+        for (const std::string& k : keys) {
+            const design::Factor* coupled = nullptr;
+            std::size_t cj = 0;
+            if (sw.sample)
+                for (std::size_t j = 0; j < sw.sample->design.factors.size(); ++j)
+                    if (sw.sample->design.factors[j].key == k &&
+                        !sw.sample->design.factors[j].set.empty()) {
+                        coupled = &sw.sample->design.factors[j];
+                        cj = j;
+                    }
+            params.emplace_back(k, k == "variant" && variant ? variant->name
+                                   : coupled                 ? svals[s_at][cj].text
+                                                             : engine::canonical_value_of(scene, k));
+        }
         const std::size_t param_point = var * grid_points + grid;
         for (int r = 0; r < sw.replicas; ++r) {
             RunSpec run;

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <system_error>
 
@@ -350,14 +351,24 @@ class SweepReader {
         return endpoint(n, key, what, line_of(n, line));
     }
 
+    /// The distribution of a factor: the one entry of `spec` (besides `set`, where coupled).
     design::Distribution read_distribution(const std::string& key, const YAML::Node& spec,
-                                           int line) const {
+                                           int line, bool coupled = false) const {
         const std::string where = "sample factor '" + key + "'";
-        if (!spec.IsMap() || spec.size() != 1 || !spec.begin()->first.IsScalar())
+        // Copies: the iterator's pairs are temporaries.
+        std::vector<std::pair<YAML::Node, YAML::Node>> forms;
+        if (spec.IsMap())
+            for (const auto& kv : spec)
+                if (!(coupled && kv.first.IsScalar() && kv.first.Scalar() == "set"))
+                    forms.emplace_back(kv.first, kv.second);
+        if (!spec.IsMap() || forms.size() != 1 || !forms.front().first.IsScalar())
             fail(line_of(spec, line),
-                 where + ": expected " + std::string(kDistForms) + ", got " + describe(spec), key);
-        const std::string form = spec.begin()->first.Scalar();
-        const YAML::Node a = spec.begin()->second; // a copy: the iterator's pair is a temporary
+                 where + ": expected " + std::string(kDistForms) +
+                     (coupled ? " (and 'set')" : "") + ", got " + describe(spec),
+                 key);
+        const YAML::Node form_node = forms.front().first;
+        const std::string form = form_node.Scalar();
+        const YAML::Node a = forms.front().second;
         const int aline = line_of(a, line);
         auto pair = [&](const char* what) {
             if (!a.IsSequence() || a.size() != 2)
@@ -455,7 +466,7 @@ class SweepReader {
             }
             return c;
         }
-        fail(line_of(spec.begin()->first, line),
+        fail(line_of(form_node, line),
              where + ": unknown distribution '" + form + "'; expected " + kDistForms, key);
     }
 
@@ -542,32 +553,44 @@ class SweepReader {
                  "sample key 'factors': expected a map of dotted scene keys to distributions (" +
                      std::string(kDistForms) + "), got " + describe(f),
                  "sample.factors");
-        std::map<std::string, int> seen;
-        for (const auto& kv : f) {
-            const int fl = line_of(kv.first, lines["factors"]);
-            if (!kv.first.IsScalar())
-                fail(fl, "expected a dotted scene key, got " + describe(kv.first));
-            const std::string key = kv.first.Scalar();
-            check_key(key, fl, "sample factor");
+        std::map<std::string, int> seen; // factor names and the scene keys the factors set
+        // A scene key that a factor (or one of its couplings) sets: not also given elsewhere.
+        auto claim = [&](const std::string& key, int kl, const std::string& what) {
+            check_key(key, kl, what);
             if (const auto it = axis_lines.find(key); it != axis_lines.end())
-                fail(fl,
-                     "sample factor '" + key + "' is also an axis or a 'set' value (line " +
+                fail(kl,
+                     what + " '" + key + "' is also an axis or a 'set' value (line " +
                          std::to_string(it->second) + ")",
                      key);
             for (const Variant& var : sw.variants)
                 for (const Axis& a : var.set)
                     if (a.key == key)
-                        fail(fl,
-                             "sample factor '" + key + "' is also set by variant '" + var.name +
+                        fail(kl,
+                             what + " '" + key + "' is also set by variant '" + var.name +
                                  "' (line " + std::to_string(a.line) + ")",
                              key);
             if (const auto it = seen.find(key); it != seen.end())
-                fail(fl,
-                     "sample factor '" + key + "' given twice (first on line " +
+                fail(kl,
+                     what + " '" + key + "' given twice (first on line " +
                          std::to_string(it->second) + ")",
                      key);
-            seen[key] = fl;
-            d.factors.push_back({key, read_distribution(key, kv.second, fl)});
+            seen[key] = kl;
+        };
+        for (const auto& kv : f) {
+            const int fl = line_of(kv.first, lines["factors"]);
+            if (!kv.first.IsScalar())
+                fail(fl, "expected a dotted scene key, got " + describe(kv.first));
+            const std::string key = kv.first.Scalar();
+            const bool coupled = kv.second.IsMap() && kv.second["set"].IsDefined();
+            design::Factor factor;
+            factor.key = key;
+            if (!coupled) {
+                claim(key, fl, "sample factor");
+                factor.dist = read_distribution(key, kv.second, fl);
+            } else {
+                factor = read_coupled(key, kv.second, fl, seen, claim);
+            }
+            d.factors.push_back(std::move(factor));
             smp.factor_lines.push_back(fl);
         }
         if (const auto e = design::check(d)) {
@@ -580,6 +603,72 @@ class SweepReader {
             fail(el, "sample: " + e->key + ": " + e->message, "sample." + e->key);
         }
         sw.sample = std::move(smp);
+    }
+
+    /// A coupled factor (docs/studies.md, "Coupled factors"): a name that is not a scene key, a
+    /// numeric distribution and `set: {scene.key: {times: c, power: p}, ...}`.
+    template <class Claim>
+    design::Factor read_coupled(const std::string& name, const YAML::Node& spec, int line,
+                                std::map<std::string, int>& seen, Claim& claim) const {
+        const std::string where = "sample factor '" + name + "'";
+        static const std::regex name_re("[A-Za-z][A-Za-z0-9_]*");
+        if (!std::regex_match(name, name_re))
+            fail(line,
+                 where + ": a coupled factor (one with 'set') is named by a word of letters, "
+                         "digits and '_' (it sets the scene keys under 'set')",
+                 name);
+        const std::vector<std::string>& all = scene_keys();
+        if (std::find(all.begin(), all.end(), name) != all.end() || name == "variant")
+            fail(line, where + ": a coupled factor's name must not be a scene key", name);
+        if (const auto it = seen.find(name); it != seen.end())
+            fail(line,
+                 where + " given twice (first on line " + std::to_string(it->second) + ")", name);
+        seen[name] = line;
+        design::Factor out;
+        out.key = name;
+        out.dist = read_distribution(name, spec, line, true);
+        if (std::holds_alternative<design::Choice>(out.dist))
+            fail(line,
+                 where + ": a coupled factor needs a numeric distribution (uniform, loguniform, "
+                         "normal, integer), not choice",
+                 name);
+        const YAML::Node set = spec["set"];
+        const int sl = line_of(set, line);
+        if (!set.IsMap() || set.size() == 0)
+            fail(sl,
+                 where + " set: expected a map of dotted scene keys to {times: c, power: p} "
+                         "(the key's value is c x^p), got " +
+                     describe(set),
+                 name);
+        for (const auto& kv : set) {
+            const int kl = line_of(kv.first, sl);
+            if (!kv.first.IsScalar())
+                fail(kl, where + " set: expected a dotted scene key, got " + describe(kv.first),
+                     name);
+            design::Coupling c;
+            c.key = kv.first.Scalar();
+            claim(c.key, kl, where + " sets");
+            const YAML::Node m = kv.second;
+            const int ml = line_of(m, kl);
+            if (!m.IsMap())
+                fail(ml,
+                     where + " set '" + c.key + "': expected {times: c, power: p}, got " +
+                         describe(m),
+                     c.key);
+            for (const auto& e : m) {
+                const std::string k = e.first.IsScalar() ? e.first.Scalar() : "";
+                if (k != "times" && k != "power")
+                    fail(line_of(e.first, ml),
+                         where + " set '" + c.key + "': unknown key '" + k +
+                             "'; accepted: times, power",
+                         c.key);
+                const double v = endpoint(e.second, c.key, where + " set '" + c.key + "' " + k,
+                                          line_of(e.second, ml));
+                (k == "times" ? c.times : c.power) = v;
+            }
+            out.set.push_back(std::move(c));
+        }
+        return out;
     }
 
     /// `key`: the sweep key or the dotted scene key the error is about ("" for none).
@@ -759,14 +848,36 @@ Sweep parse_sweep(const std::string& content, const std::string& path) {
             for (const std::string& v : probes) {
                 YAML::Node r = text::load_yaml(sw.scene_text, sw.scene_file);
                 r["seed"] = "0";
-                text::set_at_path(r, f.key, v, false);
+                // The scene keys the factor sets at this value, with their values.
+                std::vector<std::pair<std::string, std::string>> sets;
+                if (f.set.empty()) {
+                    sets.emplace_back(f.key, v);
+                } else {
+                    const double x = text::parse_number(v).value_or(0.0);
+                    for (const design::Coupling& c : f.set) {
+                        const auto cv = design::coupled_value(c, x);
+                        if (!cv)
+                            throw text::SourceError(
+                                sw.file, sw.sample->factor_lines[i], f.key,
+                                "sample factor '" + f.key + "' value " + v + ": '" + c.key +
+                                    "' = " + text::format_display(c.times) + " * " + v + "^" +
+                                    text::format_display(c.power) + " is not a finite number");
+                        sets.emplace_back(c.key, cv->text);
+                    }
+                }
+                for (const auto& [k, kv] : sets)
+                    text::set_at_path(r, k, kv, false);
                 try {
                     engine::scene_from_node(r, sw.scene_file);
                 } catch (const text::SourceError& e) {
-                    if (e.key() != f.key) continue; // another key's condition: left to expand()
-                    throw text::SourceError(sw.file, sw.sample->factor_lines[i], f.key,
-                                            "sample factor '" + f.key + "' value '" + v +
-                                                "': " + e.what());
+                    for (const auto& [k, kv] : sets)
+                        if (e.key() == k)
+                            throw text::SourceError(
+                                sw.file, sw.sample->factor_lines[i], f.key,
+                                "sample factor '" + f.key + "' value '" + v + "'" +
+                                    (k == f.key ? "" : " (" + k + " = " + kv + ")") + ": " +
+                                    e.what());
+                    // another key's condition: left to expand()
                 }
             }
         }

@@ -85,7 +85,8 @@ struct RunSpec {
     std::string id;        // 16 hex digits: hash of the canonical scene and model version
     std::uint64_t seed = 0;
     int replica = 0;
-    /// Varied key and its value in canonical text ("%.17g" for numbers), in Sweep::keys() order.
+    /// Varied key and its value in canonical text ("%.17g" for numbers), in Sweep::keys() order
+    /// (a coupled factor: its own sampled value, under its name).
     std::vector<std::pair<std::string, std::string>> params;
     engine::Scene scene;   // fully resolved, seed set
     std::string canonical; // engine::to_canonical_yaml(scene)

@@ -3,6 +3,7 @@
 // grows, the design table, and the file:line:key errors of bad designs.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <set>
 
 #include "engine/core/errors.hpp"
@@ -164,4 +165,81 @@ TEST_CASE("sample: bad designs get file:line:key errors", "[study][sample]") {
                Catch::Contains("mem.yaml:6: variant 2: name 'a' given twice"));
     CHECK_THAT(error_of("variants:\n  - {name: a}\n  - {name: b, set: {material.mu: -1}}\n"),
                Catch::Contains("mem.yaml:6: variant 'b' set 'material.mu' value '-1'"));
+}
+
+TEST_CASE("sample: a coupled factor sets its scene keys to times x^power", "[study][sample]") {
+    // Drive speed ratio s at fixed peak acceleration: A = 2.18 s^2, f = 10 / s, so that
+    // A (2 pi f)^2 is the base scene's at every point while A 2 pi f scales with s.
+    const Sweep sw = sweep("sample:\n  method: morris\n  count: 3\n  factors:\n"
+                           "    material.mu: {uniform: [0.2, 0.8]}\n"
+                           "    drive_speed:\n      loguniform: [0.5, 2]\n      set:\n"
+                           "        drive.amplitude: {times: 2.18, power: 2}\n"
+                           "        drive.frequency: {times: 10, power: -1}\n");
+    CHECK(sw.keys() == std::vector<std::string>{"material.mu", "drive_speed"});
+    const Expansion e = expand_design(sw);
+    REQUIRE(e.rows.size() == 9);
+    std::set<std::string> speeds;
+    for (const RunSpec& r : e.runs) {
+        REQUIRE(r.params.size() == 2);
+        CHECK(r.params[1].first == "drive_speed");
+        const double s = std::stod(r.params[1].second);
+        speeds.insert(RunSpec::display(r.params[1].second));
+        // Each value rounded to 12 significant digits: relative 5e-12 at most.
+        CHECK(r.scene.drive.amplitude == Approx(2.18 * s * s).epsilon(1e-11));
+        CHECK(r.scene.drive.frequency == Approx(10.0 / s).epsilon(1e-11));
+        const double acc = r.scene.drive.amplitude * std::pow(r.scene.drive.frequency, 2);
+        CHECK(acc == Approx(2.18 * 100.0).epsilon(3e-11));
+    }
+    // Morris levels of a log-uniform [0.5, 2] at p = 4: 0.5 * 4^(i/3).
+    for (const std::string& v : speeds)
+        CHECK((v == "0.5" || v == "0.793700525984" || v == "1.25992104989" || v == "2"));
+    // The design table has the factor's own value under its name.
+    const std::string csv = design_csv(sw, e);
+    CHECK_THAT(csv, Catch::StartsWith("id,seed,replica,block,material.mu,drive_speed\n"));
+    // Sizes: both radius bounds scaled.
+    const Sweep sz = sweep("sample:\n  method: random\n  count: 4\n  factors:\n"
+                           "    wall_size:\n      uniform: [0.5, 1.5]\n      set:\n"
+                           "        container.wall_radii.min: {times: 0.6}\n"
+                           "        container.wall_radii.max: {times: 1.4}\n");
+    for (const RunSpec& r : expand(sz)) {
+        const double s = std::stod(r.params[0].second);
+        CHECK(r.scene.container.wall_radii.min == Approx(0.6 * s).epsilon(1e-11));
+        CHECK(r.scene.container.wall_radii.max == Approx(1.4 * s).epsilon(1e-11));
+    }
+}
+
+TEST_CASE("sample: bad coupled factors get file:line:key errors", "[study][sample]") {
+    const std::string head = "sample:\n  method: morris\n  count: 3\n  factors:\n";
+    auto coupled = [&](const std::string& name, const std::string& dist, const std::string& set) {
+        return error_of(head + "    " + name + ":\n      " + dist + "\n      set:\n" + set);
+    };
+    const std::string amp = "        drive.amplitude: {times: 2, power: 2}\n";
+    // The name of a coupled factor is not a scene key.
+    CHECK_THAT(coupled("material.mu", "uniform: [0.5, 2]", amp),
+               Catch::Contains("mem.yaml:8: sample factor 'material.mu'") &&
+                   Catch::Contains("named by a word"));
+    CHECK_THAT(coupled("s", "choice: [1, 2]", amp),
+               Catch::Contains("mem.yaml:8: ") && Catch::Contains("numeric distribution"));
+    // A coupled key that is not a scene key, with its line.
+    CHECK_THAT(coupled("s", "uniform: [0.5, 2]", "        drive.amplitud: {times: 2}\n"),
+               Catch::Contains("mem.yaml:11: sample factor 's' sets 'drive.amplitud': not a scene "
+                               "key") &&
+                   Catch::Contains("did you mean 'drive.amplitude'"));
+    CHECK_THAT(coupled("s", "uniform: [0.5, 2]", "        drive.amplitude: {time: 2}\n"),
+               Catch::Contains("mem.yaml:11: ") && Catch::Contains("unknown key 'time'"));
+    // A coupled key that an axis varies, or another factor sets.
+    CHECK_THAT(error_of("vary:\n  drive.amplitude: [1, 2]\n" + head +
+                        "    s:\n      uniform: [0.5, 2]\n      set:\n" + amp),
+               Catch::Contains("mem.yaml:13: sample factor 's' sets 'drive.amplitude' is also an "
+                               "axis"));
+    CHECK_THAT(error_of(head + "    drive.amplitude: {uniform: [1, 2]}\n" +
+                        "    s:\n      uniform: [0.5, 2]\n      set:\n" + amp),
+               Catch::Contains("mem.yaml:12: ") && Catch::Contains("given twice (first on line 8)"));
+    // Values the key refuses at a bound, and values that are not finite.
+    CHECK_THAT(coupled("s", "uniform: [0.5, 2]", "        material.mu: {times: -1}\n"),
+               Catch::Contains("mem.yaml:8: sample factor 's' value '0.5' (material.mu = -0.5)"));
+    CHECK_THAT(coupled("s", "uniform: [-1, 2]", "        material.mu: {power: 0.5}\n"),
+               Catch::Contains("mem.yaml:8: ") && Catch::Contains("is not a finite number"));
+    CHECK_THAT(coupled("s", "uniform: [0.5, 2]", "        {}\n"),
+               Catch::Contains("expected a map of dotted scene keys"));
 }
