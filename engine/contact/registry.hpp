@@ -25,13 +25,21 @@ using ClampParts = TypeList<ClampZero, NoClamp>;
 /// In the order of TangentialLaw.
 using TangentialChoices =
     TypeList<TangentialChoice<NoTangential>, TangentialChoice<HaffWerner>,
-             TangentialChoice<HaffWerner, PaperTorques>, TangentialChoice<CundallStrack>>;
+             TangentialChoice<HaffWerner, PaperTorques>, TangentialChoice<CundallStrack>,
+             TangentialChoice<HaffWerner, PaperSlip>>;
 /// The first is the default (no rolling resistance).
 using RollingParts = TypeList<NoRolling, ConstantTorque>;
 
-/// The scene's material.tangential (docs/model.md §1.4, §1.4b): none; Haff-Werner with the
-/// consistent torque signs; Haff-Werner with the paper's printed torque signs; Cundall-Strack.
-enum class TangentialLaw { none, haff_werner, haff_werner_paper, cundall_strack };
+/// The scene's material.tangential (docs/model.md §1.4, §1.4b, §1.4c): none; Haff-Werner with
+/// the consistent torque signs; Haff-Werner with the paper's printed torque signs; Cundall-Strack;
+/// Haff-Werner with the printed torque signs and the slip that makes them dissipative.
+enum class TangentialLaw {
+    none,
+    haff_werner,
+    haff_werner_paper,
+    cundall_strack,
+    haff_werner_paper_slip
+};
 
 namespace lists {
 

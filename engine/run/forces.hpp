@@ -98,7 +98,8 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
             if constexpr (kRot) {
                 b.ri[q] = R[i];
                 if constexpr (!Wall) b.rj[q] = R[j];
-                b.spin[q] = Wall ? om[i] * R[i] : om[i] * R[i] + om[j] * R[j];
+                b.spin[q] = Wall ? Law::torques::spin_wall(om[i] * R[i])
+                                 : Law::torques::spin(om[i] * R[i], om[j] * R[j]);
             }
             if constexpr (Law::rolls) {
                 b.wrel[q] = Wall ? om[i] : om[i] - om[j];
@@ -203,7 +204,8 @@ inline void pair_pass_scalar(const PairList& L, HistoryColumn& H, Particles& p,
         const contact::NormalForce f = Law::template normal<Ledger>(c, xi, xi_dot);
         s.bad |= xi > c.xi_lim;
         const double ri = p.radius[i], rj = p.radius[j];
-        const double spin = Wall ? p.omega[i] * ri : p.omega[i] * ri + p.omega[j] * rj;
+        const double spin = Wall ? Law::torques::spin_wall(p.omega[i] * ri)
+                                 : Law::torques::spin(p.omega[i] * ri, p.omega[j] * rj);
         const double w_rel = Wall ? p.omega[i] : p.omega[i] - p.omega[j];
         typename Law::State st = Tan::load(H, k);
         const contact::Loads l = Law::template tangential_loads<Ledger>(
@@ -261,7 +263,8 @@ inline void plane_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
         const double ri = p.radius[i];
         typename Law::State st = Tan::load(H, k);
         const contact::Loads l = Law::template tangential_loads<Ledger>(
-            kc, c.gs_m, nx, ny, f.fn, dvx, dvy, p.omega[i] * ri, ri, 0.0, p.omega[i], ri, h, st);
+            kc, c.gs_m, nx, ny, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri, 0.0,
+            p.omega[i], ri, h, st);
         if constexpr (Commit) Tan::store(H, k, st);
         if constexpr (Law::needs_rotation) p.tau[i] -= l.ti;
         p.fx[i] += l.fx;

@@ -43,6 +43,7 @@ TangentialLaw friction_of(const Scene& s) {
         break;
     case TangentialLaw::haff_werner:
     case TangentialLaw::haff_werner_paper:
+    case TangentialLaw::haff_werner_paper_slip:
         if (hw) return m.tangential;
         break;
     case TangentialLaw::cundall_strack:

@@ -43,6 +43,7 @@ constexpr Choice clamp_choices[] = {{"zero", int(ClampPolicy::zero)},
 constexpr Choice tangential_choices[] = {
     {"haff_werner", int(TangentialLaw::haff_werner)},
     {"haff_werner_paper", int(TangentialLaw::haff_werner_paper)},
+    {"haff_werner_paper_slip", int(TangentialLaw::haff_werner_paper_slip)},
     {"cundall_strack", int(TangentialLaw::cundall_strack)},
     {"none", int(TangentialLaw::none)}};
 constexpr Choice mass_choices[] = {{"sphere", int(MassModel::sphere)},
@@ -358,7 +359,8 @@ constexpr KeyDoc key_docs[] = {
     {"material.clamp", "", "attractive normal force clamped at 0 (`zero`) or kept (`none`)"},
     {"material.tangential", "",
      "tangential force law: Haff-Werner, Haff-Werner with the paper's printed torque signs, "
-     "Cundall-Strack spring with a Coulomb limit, or none"},
+     "Haff-Werner with the printed torque signs and the slip that makes them dissipative "
+     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, or none"},
     {"material.k_t_ratio", "",
      "Cundall-Strack: k_t / k_n,lin, k_n,lin the pair's linearised Hertz stiffness at its "
      "drive-speed impact overlap"},

@@ -20,18 +20,23 @@ sample:
   count: 10 # trajectories
   levels: 4
   factors:
-    material.tangential: {choice: [haff_werner, cundall_strack]}
+    # Haff-Werner, the Cundall-Strack spring, and the printed torques with the dissipative slip
+    # (docs/model.md §1.4, §1.4b, §1.4c).
+    material.tangential: {choice: [haff_werner, cundall_strack, haff_werner_paper_slip]}
     material.mu: {uniform: [0.2, 0.8]}
     container.material.mu: {uniform: [0.0, 1.0]} # the wall particles' Coulomb coefficient
-    material.gamma_s: {loguniform: [100, 10000]}
+    # Up to 1500 /s: the largest damping rate is about 15 gamma_s here, and velocity Verlet at
+    # the paper scene's dt = 3e-5 s needs rate x dt < 1 (gamma_s < 2200; at 1e4 the runs stop
+    # on the energy guard).
+    material.gamma_s: {loguniform: [100, 1500]}
     # Wall-particle radii [0.6, 1.4] cm scaled by s: fine (s = 0.5) to coarse (s = 1.6).
     wall_size:
       loguniform: [0.5, 1.6]
       set:
         container.wall_radii.min: {times: 0.6}
         container.wall_radii.max: {times: 1.4}
-    # Bed depth through the number of grains (1000: 0.45 of the paper's wall height).
-    grains.count: {integer: [700, 1500]}
+    # Bed depth through the number of grains (the paper's 1000: a bed about 40 cm deep).
+    grains.count: {integer: [700, 1300]}
     # Drive speed A 2 pi f = 251 s cm/s at the paper's peak acceleration A (2 pi f)^2 = 16.1 g:
     # amplitude 4 s^2 cm, frequency 10 / s Hz.
     drive_speed:

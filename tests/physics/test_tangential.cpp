@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 #include <vector>
 
 #include "bodies.hpp"
@@ -314,6 +315,89 @@ TEST_CASE("tangential: a grain sliding on a wall decelerates with the wall's mu"
             const double t = 3000 * w.dt;
             CHECK(e.sys.p.vx[0] == Approx(50 - 0.2 * kg * t).epsilon(1e-5));
             CHECK(e.sys.p.omega[0] * r == Approx(-0.2 * kg * t / 0.4).epsilon(1e-5));
+        }
+    }
+}
+
+TEST_CASE("tangential: the printed torques with the dissipative slip (docs/model.md §1.4c)",
+          "[physics][tangential][haff_werner_paper_slip]") {
+    const double v0 = 100, w0 = 1000;
+    for (const bool gear : {true, false}) {
+        INFO((gear ? "gear6" : "verlet"));
+        // 1. At a wall contact (omega_wall = 0) the law is the default with omega -> -omega:
+        // slip v_t + omega R against the default's v_t - (-omega) R, the same bits; torque
+        // +F_t R against -F_t R, and both integrators are linear in the torque, so the spin
+        // is the default's negated bit for bit (negation is exact under rounding to nearest),
+        // and the translation is identical.
+        auto wall_run = [&](TangentialLaw f, double spin) {
+            World w;
+            w.gear6 = gear;
+            w.gamma_n = 0;
+            w.tangential = f;
+            w.flat.enabled = true;
+            w.flat.x_left = 0;
+            w.flat.x_right = 1e3;
+            w.flat.y_start_left = w.flat.y_start_right = -1e4;
+            auto e = test::make_engine({{1.0 + 3 * v0 * w.dt, 0, -v0, 0, spin, 1}}, w);
+            const double e0 = test::total_energy(e);
+            e.advance(1000); // 10 ms: the contact lasts ~2.2 ms
+            return std::make_tuple(e.sys.p.vx[0], e.sys.p.vy[0], e.sys.p.omega[0],
+                                   test::total_energy(e) - e0);
+        };
+        const auto [vx1, vy1, om1, de1] = wall_run(TangentialLaw::haff_werner_paper_slip, w0);
+        const auto [vx0, vy0, om0, de0] = wall_run(TangentialLaw::haff_werner, -w0);
+        CHECK(vx1 == vx0);
+        CHECK(vy1 == vy0);
+        CHECK(om1 == -om0);
+        CHECK(vy1 != 0.0); // friction acted
+        CHECK(de1 < 0);    // and dissipated (the first reading gains energy here)
+
+        // 2. A grain pair, head-on, elastic normal force. Co-rotating equal grains
+        // (omega_i R = omega_j R): the slip (1.4c) is 0 from the spins and the velocities give
+        // none, so no friction at all: the transverse velocities stay exactly 0 and the spins
+        // at 50 /s up to rounding (Gear-6 keeps omega dt, not omega: 1e-15 relative; a friction
+        // force from the spins would change them by O(1), as in the gears below).
+        World w;
+        w.gear6 = gear;
+        w.gamma_n = 0;
+        w.ledger = true;
+        w.tangential = TangentialLaw::haff_werner_paper_slip;
+        {
+            auto e = test::make_engine({{0, 0, v0, 0, 50, 1}, {2.01, 0, -v0, 0, 50, 1}}, w);
+            e.advance(1000);
+            const auto& p = e.sys.p;
+            CHECK(std::abs(p.omega[0] - 50) < 1e-13 * 50);
+            CHECK(std::abs(p.omega[1] - 50) < 1e-13 * 50);
+            CHECK(p.vy[0] == 0);
+            CHECK(p.vy[1] == 0);
+            CHECK(p.vx[0] < 0); // they did collide
+        }
+        // Counter-rotating ("gears", omega_i R = -omega_j R): slip 2 omega R = 100 cm/s, the
+        // most. Friction must then dissipate: d g_t/dt = F_t (2/m + 2 R^2/I) opposes g_t, so
+        // the kinetic energy falls; forces are pairwise opposite, so the linear momentum
+        // (0, 0) is kept to rounding (|p| ~ 1e-12 of m v0); and the energy ledger, whose
+        // tangential term is F_t g_t with this slip, closes: its trapezoidal sums are second
+        // order in dt, (dt / t_c)^2 = (1e-5 / 2.2e-3)^2 = 2e-5 of the dissipated energy per
+        // smooth stretch; 1e-3 leaves a factor 50 for the kinks where the Coulomb cap switches
+        // on and off. A power term of the wrong slip (the first reading's) would leave a
+        // residual of the order of the dissipation itself.
+        {
+            auto e = test::make_engine({{0, 0, v0, 0, 50, 1}, {2.01, 0, -v0, 0, -50, 1}}, w);
+            e.reset_ledger();
+            const double e0 = e.mechanical_energy();
+            e.advance(1000);
+            const auto& p = e.sys.p;
+            const double m = test::sphere_mass(2, 1);
+            const double lost = e0 - e.mechanical_energy();
+            INFO("dissipated " << lost << " erg, ledger residual " << e.ledger_residual());
+            CHECK(lost > 0.01 * e0);
+            CHECK(std::abs(m * (p.vx[0] + p.vx[1])) < 1e-12 * m * v0);
+            CHECK(std::abs(m * (p.vy[0] + p.vy[1])) < 1e-12 * m * v0);
+            CHECK(e.sys.ledger.diss_tangential == Approx(lost).epsilon(1e-3));
+            CHECK(std::abs(e.ledger_residual()) < 1e-3 * lost);
+            // The spins slow down (both towards omega_i R = omega_j R).
+            CHECK(std::abs(p.omega[0]) < 50);
+            CHECK(std::abs(p.omega[1]) < 50);
         }
     }
 }

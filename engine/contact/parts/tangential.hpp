@@ -129,6 +129,11 @@ struct ConsistentTorques {
     static constexpr const char* suffix = "";
     /// tau_i = tau_j / R_j * R_i = -R_i ft (same sign, §1.4).
     static double on_i(double ft_ri) { return ft_ri; }
+    /// The spin term of the slip g_t = (v_i - v_j).t - spin, from wri = omega_i R_i and
+    /// wrj = omega_j R_j: the surfaces' velocities at the contact point, wri + wrj (§1.4).
+    static double spin(double wri, double wrj) { return wri + wrj; }
+    /// At a wall contact (the wall particle does not spin).
+    static double spin_wall(double wri) { return wri; }
 };
 
 /// The torque signs printed in the paper (docs/model.md §1.4, §7.1), for sensitivity studies only.
@@ -141,6 +146,22 @@ struct ConsistentTorques {
 struct PaperTorques {
     static constexpr const char* suffix = "_paper";
     static double on_i(double ft_ri) { return -ft_ri; }
+    static double spin(double wri, double wrj) { return wri + wrj; }
+    static double spin_wall(double wri) { return wri; }
+};
+
+/// The second dissipative reading of the paper's shear law (docs/model.md §1.4c): the torques
+/// as printed (M_i = +F_S R_i, M_j = -F_S R_j, as PaperTorques) with the slip that makes the
+/// force oppose the motion these torques couple to, g_t = (v_i - v_j).t + omega_i R_i -
+/// omega_j R_j (spin = wrj - wri). The power of the contact's tangential loads is then
+/// F_t g_t <= 0 (the ledger's term), so no contact gains energy; co-rotating equal neighbours
+/// (omega_i R_i = omega_j R_j) feel no friction from the spins. At a wall contact the slip is
+/// (v_i - v_wall).t + omega_i R_i and the torque +F_t R_i: the default's with omega_i -> -omega_i.
+struct PaperSlip {
+    static constexpr const char* suffix = "_paper_slip";
+    static double on_i(double ft_ri) { return -ft_ri; }
+    static double spin(double wri, double wrj) { return wrj - wri; }
+    static double spin_wall(double wri) { return -wri; }
 };
 
 /// One choice of the scene's material.tangential: a tangential part with a torque convention.

@@ -636,16 +636,16 @@ TEST_CASE("contact: select_law with the tangential kinds", "[contact][registry]"
 
 TEST_CASE("contact: the registry is the product of the slot lists, named by the parts",
           "[contact][registry]") {
-    // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 4 tangential choices
+    // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 5 tangential choices
     // x 2 rolling parts; every law has its own name, and select_law finds each one again.
-    STATIC_REQUIRE(std::variant_size_v<AnyLaw> == 24);
+    STATIC_REQUIRE(std::variant_size_v<AnyLaw> == 30);
     std::set<std::string> names;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
         auto one = [&]<class Law>(Law) { names.insert(Law::name()); };
         (one(std::variant_alternative_t<I, AnyLaw>{}), ...);
     }
     (std::make_index_sequence<std::variant_size_v<AnyLaw>>{});
-    CHECK(names.size() == 24);
+    CHECK(names.size() == 30);
     for (const bool damping : {false, true})
         for (const bool clamp : {false, true})
             for (std::size_t t = 0; t < tangential_count; ++t)
@@ -665,6 +665,7 @@ TEST_CASE("contact: the registry is the product of the slot lists, named by the 
     CHECK(tangential_name(TangentialLaw::haff_werner) == "haff_werner");
     CHECK(tangential_name(TangentialLaw::haff_werner_paper) == "haff_werner_paper");
     CHECK(tangential_name(TangentialLaw::cundall_strack) == "cundall_strack");
+    CHECK(tangential_name(TangentialLaw::haff_werner_paper_slip) == "haff_werner_paper_slip");
 }
 
 namespace {

@@ -671,9 +671,11 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
                  "got '1'"));
 
     // Bad values name the key, the line and what is accepted.
-    CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
-               Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
-                        "'haff_werner_paper', 'cundall_strack', 'none', got 'spring'"));
+    CHECK_THAT(
+        error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
+        Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
+                 "'haff_werner_paper', 'haff_werner_paper_slip', 'cundall_strack', 'none', got "
+                 "'spring'"));
     CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  k_t_ratio: 0")),
                Contains("bad.yaml:14: key 'material.k_t_ratio': expected a number > 0, got '0'"));
     CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  gamma_t: -1")),

@@ -234,7 +234,8 @@ TEST_CASE("sample: bad coupled factors get file:line:key errors", "[study][sampl
                                "axis"));
     CHECK_THAT(error_of(head + "    drive.amplitude: {uniform: [1, 2]}\n" +
                         "    s:\n      uniform: [0.5, 2]\n      set:\n" + amp),
-               Catch::Contains("mem.yaml:12: ") && Catch::Contains("given twice (first on line 8)"));
+               Catch::Contains("mem.yaml:12: ") &&
+                   Catch::Contains("given twice (first on line 8)"));
     // Values the key refuses at a bound, and values that are not finite.
     CHECK_THAT(coupled("s", "uniform: [0.5, 2]", "        material.mu: {times: -1}\n"),
                Catch::Contains("mem.yaml:8: sample factor 's' value '0.5' (material.mu = -0.5)"));
