@@ -17,6 +17,7 @@ option(GS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(GS_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(GS_BUILD_BENCH "Build the Google Benchmark target (never part of ctest)" ON)
 option(GS_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(GS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; .ci/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(GS_SANITIZE)
@@ -25,6 +26,13 @@ if(GS_SANITIZE)
 endif()
 if(GS_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(GS_FUZZ)
+  # Every object instrumented for libFuzzer's coverage and the sanitizers; only the fuzz
+  # targets link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -54,17 +62,25 @@ target_link_libraries(gs_theory PUBLIC GSL::gsl)
 
 # --- engine: one run of one scene ------------------------------------------------------------
 # Includes theory/ (dt: auto, the stability guard); never analysis/ or study/.
+# The scene reader (engine/scene, engine/text: YAML, schema, canonical text) is a library of its
+# own, gs_scene, which gs_engine links: the sweep reader and the fuzz targets (tests/fuzz) use it
+# without the contact-law units. Both carry the same compile options.
+file(GLOB GS_SCENE_SOURCES CONFIGURE_DEPENDS engine/scene/*.cpp engine/text/*.cpp)
+add_library(gs_scene STATIC ${GS_SCENE_SOURCES})
+target_include_directories(gs_scene PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(gs_scene PUBLIC yaml-cpp)
 file(GLOB GS_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*/*.cpp)
+list(FILTER GS_ENGINE_SOURCES EXCLUDE REGEX ".*/engine/(scene|text)/[^/]*\\.cpp$")
 add_library(gs_engine STATIC ${GS_ENGINE_SOURCES})
 target_include_directories(gs_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
                                             ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gs_engine PUBLIC gs_theory Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
+target_link_libraries(gs_engine PUBLIC gs_scene gs_theory Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
 target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 # The engine never reads errno: without it, sqrt is one instruction (no call for negative
 # arguments) and loops with sqrt vectorise. Values are unchanged (sqrt is correctly rounded).
 # Without GS_NATIVE, no contraction into fused multiply-adds: the AVX2/AVX-512 clones of the
 # hot loops (engine/core/simd.hpp) then give the same bits as the baseline x86-64 code.
-target_compile_options(gs_engine PUBLIC -fno-math-errno $<$<NOT:$<BOOL:${GS_NATIVE}>>:-ffp-contract=off>)
+target_compile_options(gs_scene PUBLIC -fno-math-errno $<$<NOT:$<BOOL:${GS_NATIVE}>>:-ffp-contract=off>)
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
 # Reads run files and scenes (engine/io, engine/scene) and asks the engine for facts of a
@@ -99,6 +115,9 @@ set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 if(GS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(GS_BUILD_BENCH)
   find_package(benchmark QUIET)

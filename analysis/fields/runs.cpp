@@ -269,13 +269,35 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
     return d;
 }
 
-Field load_binned_field(const RunRecord& run) {
+namespace {
+
+/// Runs a loader, turning the reader's own failures (a dataset of another type, an unreadable
+/// object: the file's fault) into the InputError every other bad input gives.
+template <class F>
+auto as_input_error(F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        throw InputError(e.what());
+    }
+}
+
+Field binned_field(const RunRecord& run) {
     RunFileReader r(run.path);
     const std::string g = layout::kDisplacement;
     Grid grid;
-    grid.nx = static_cast<int>(r.attr_int(g, layout::kFieldNx));
-    grid.ny = static_cast<int>(r.attr_int(g, layout::kFieldNy));
+    const std::int64_t nx = r.attr_int(g, layout::kFieldNx), ny = r.attr_int(g, layout::kFieldNy);
+    // A grid of more than 1e8 cells is no field of a run (the paper's has 50 x 60).
+    if (nx < 1 || ny < 1 || nx > 100000 || ny > 100000 || nx * ny > 100000000)
+        throw InputError(run.path + ": " + g + "@nx, ny = " + std::to_string(nx) + ", " +
+                         std::to_string(ny) + ": expected a grid of 1 to 1e8 cells");
+    grid.nx = static_cast<int>(nx);
+    grid.ny = static_cast<int>(ny);
     grid.cell = r.attr_double(g, layout::kFieldCellSize);
+    if (!(grid.cell > 0) || !std::isfinite(grid.cell))
+        throw InputError(run.path + ": " + g + "@cell_size: expected a positive number");
     Field f;
     f.allocate(grid);
     auto get = [&](const char* name, std::vector<double>& v) {
@@ -304,7 +326,7 @@ Field load_binned_field(const RunRecord& run) {
     return f;
 }
 
-std::optional<Frames> load_frames(const RunRecord& run) {
+std::optional<Frames> frames_of(const RunRecord& run) {
     if (!run.has_frames) return std::nullopt;
     RunFileReader r(run.path);
     std::vector<std::size_t> dims;
@@ -315,6 +337,11 @@ std::optional<Frames> load_frames(const RunRecord& run) {
     f.grains = dims[1];
     f.mass = r.read_doubles(layout::kGrainMass);
     f.radius = r.read_doubles(layout::kGrainRadius);
+    if (f.mass.size() != f.grains || f.radius.size() != f.grains)
+        throw InputError(run.path + ": " + layout::kFramePositions + " has " +
+                         std::to_string(f.grains) + " grains, but " + layout::kGrainMass + " and " +
+                         layout::kGrainRadius + " have " + std::to_string(f.mass.size()) + " and " +
+                         std::to_string(f.radius.size()));
     const engine::Scene& s = run.scene;
     const double period = 1.0 / s.drive.frequency;
     f.interval = period / s.schedule.snapshots_per_cycle;
@@ -332,12 +359,17 @@ std::optional<Frames> load_frames(const RunRecord& run) {
     return f;
 }
 
-ParticlePicture load_particles(const RunRecord& run) {
+ParticlePicture particles(const RunRecord& run) {
     RunFileReader r(run.path);
     ParticlePicture p;
     const std::vector<double> pos = r.read_doubles(layout::kFinalPosition);
     const std::vector<double> vel = r.read_doubles(layout::kFinalVelocity);
     p.r = r.read_doubles(layout::kGrainRadius);
+    if (pos.size() != 2 * p.r.size() || vel.size() != 2 * p.r.size())
+        throw InputError(run.path + ": " + layout::kFinalPosition + " and " +
+                         layout::kFinalVelocity + " hold " + std::to_string(pos.size()) + " and " +
+                         std::to_string(vel.size()) + " values, expected 2 x " +
+                         std::to_string(p.r.size()) + " grains");
     for (std::size_t i = 0; i < p.r.size(); ++i) {
         p.x.push_back(pos[2 * i]);
         p.y.push_back(pos[2 * i + 1]);
@@ -347,8 +379,25 @@ ParticlePicture load_particles(const RunRecord& run) {
         p.wx = r.read_doubles(layout::kWallX0);
         p.wy = r.read_doubles(layout::kWallY);
         p.wr = r.read_doubles(layout::kWallRadius);
+        if (p.wy.size() != p.wx.size() || p.wr.size() != p.wx.size())
+            throw InputError(run.path + ": the wall datasets under " + layout::kWalls +
+                             " differ in length");
     }
     return p;
+}
+
+} // namespace
+
+Field load_binned_field(const RunRecord& run) {
+    return as_input_error([&] { return binned_field(run); });
+}
+
+std::optional<Frames> load_frames(const RunRecord& run) {
+    return as_input_error([&] { return frames_of(run); });
+}
+
+ParticlePicture load_particles(const RunRecord& run) {
+    return as_input_error([&] { return particles(run); });
 }
 
 } // namespace gs::analysis

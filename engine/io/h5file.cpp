@@ -548,6 +548,24 @@ std::string RunFileReader::read_string(const std::string& path) const {
     return read_text({dset.get(), false, path_, "dataset '" + name + "'"});
 }
 
+DatasetInfo RunFileReader::info(const std::string& path) const {
+    const std::string name = normalize(path);
+    const H5Handle dset = open_dataset(name);
+    const Source src{dset.get(), false, path_, "dataset '" + name + "'"};
+    DatasetInfo d;
+    d.dims = src.shape().first;
+    const H5Handle type = src.type();
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls == H5T_FLOAT)
+        d.kind = 'f';
+    else if (cls == H5T_INTEGER)
+        d.kind = H5Tget_sign(type.get()) == H5T_SGN_NONE ? 'u' : 'i';
+    else if (cls == H5T_STRING)
+        d.kind = 's';
+    d.bytes = H5Tget_size(type.get());
+    return d;
+}
+
 bool RunFileReader::has_attr(const std::string& obj, const std::string& name) const {
     const auto parts = split_path(obj);
     if (!object_exists(file_.get(), parts)) return false;

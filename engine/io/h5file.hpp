@@ -113,6 +113,14 @@ class RunFileWriter {
     bool committed_ = false;
 };
 
+/// Shape and element type of a dataset (DatasetInfo::kind: 'f' floating point, 'i' signed
+/// integer, 'u' unsigned integer, 's' string, '?' anything else; bytes: the element size).
+struct DatasetInfo {
+    std::vector<std::size_t> dims; // empty: scalar
+    char kind = '?';
+    std::size_t bytes = 0;
+};
+
 /// Read-only access to a run file. Paths are absolute or relative to the root. Failures throw
 /// std::runtime_error naming the file and the object path.
 class RunFileReader {
@@ -135,6 +143,8 @@ class RunFileReader {
                                          std::vector<std::size_t>* dims = nullptr) const;
     /// Reads a scalar string dataset (variable or fixed length).
     std::string read_string(const std::string& path) const;
+    /// The shape and element type of a dataset, without reading its data.
+    DatasetInfo info(const std::string& path) const;
 
     /// True if the group or dataset obj exists and has an attribute called name.
     bool has_attr(const std::string& obj, const std::string& name) const;

@@ -17,6 +17,7 @@ inline constexpr char kFailedRunFile[] = "run.failed.h5"; // what a failed run c
 inline constexpr char kFailureYaml[] = "failure.yaml";    // the runner's record of a failure
 inline constexpr char kAnalysisDir[] = "analysis";        // `study analyze` output by default
 inline constexpr char kTmpSuffix[] = ".tmp";              // a file being written (engine/io)
+inline constexpr char kXdmfSuffix[] = ".xdmf"; // the XDMF sidecar of a run file (engine/io/xdmf)
 
 // --- run file: groups -----------------------------------------------------------------------
 inline constexpr char kH5md[] = "/h5md";
@@ -44,6 +45,7 @@ inline constexpr char kFramePositions[] = "/particles/grains/position/value";
 inline constexpr char kFrameTimes[] = "/particles/grains/position/time";
 inline constexpr char kFrameSteps[] = "/particles/grains/position/step";
 inline constexpr char kFrameVelocities[] = "/particles/grains/velocity/value";
+inline constexpr char kFrameOmegas[] = "/particles/grains/omega/value"; // [frames][N], rad/s
 inline constexpr char kWallX0[] = "/particles/walls/x0";
 inline constexpr char kWallY[] = "/particles/walls/y";
 inline constexpr char kWallRadius[] = "/particles/walls/radius";

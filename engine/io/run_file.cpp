@@ -107,6 +107,7 @@ void write_particles(io::RunFileWriter& w, const System& sys, const Frames& fram
         w.write(L::kFrameTimes, frames.time, {frames.count()});
         w.write(L::kFrameSteps, frames.step, {frames.count()});
         w.write(L::kFrameVelocities, frames.v, {frames.count(), ng, 2});
+        w.write(L::kFrameOmegas, frames.omega, {frames.count(), ng});
     }
     const std::size_t nw = static_cast<std::size_t>(p.walls());
     w.create_group(L::kWalls);

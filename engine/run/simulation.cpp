@@ -9,6 +9,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
+#include "engine/io/xdmf.hpp"
 #include "engine/observe/field.hpp"
 #include "engine/observe/frames.hpp"
 #include "engine/observe/ledger.hpp"
@@ -16,6 +17,21 @@
 #include "engine/run/setup.hpp"
 
 namespace gs::engine {
+
+namespace {
+
+/// Writes the XDMF sidecar of a committed run file; "" on success, else why not (the run file
+/// itself is complete either way, so a failure here never fails the run).
+std::string sidecar(const std::string& run_file) {
+    try {
+        io::write_xdmf(run_file);
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+} // namespace
 
 RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     if (s.probe.kind == ProbeKind::collision) return run_collision_probe(s, opts);
@@ -93,6 +109,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
         writer.attr(layout::kProvenance, layout::kStopPhase,
                     std::string(e.sys.drive.on ? "shake" : "settle"));
         writer.commit(failed_path(opts.out_file));
+        sidecar(failed_path(opts.out_file));
         throw;
     }
     sum.steps = e.sys.step;
@@ -106,6 +123,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     write_run_file(writer, record(sum.wall_seconds, sum.steps, "complete", ""));
     writer.attr(layout::kProvenance, layout::kComplete, static_cast<std::int64_t>(1));
     writer.commit();
+    sum.xdmf_error = sidecar(opts.out_file);
     return sum;
 }
 

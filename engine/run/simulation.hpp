@@ -35,6 +35,7 @@ struct RunSummary {
     double settle_time = 0;
     long rebuilds = 0;
     double ledger_relative_residual = 0; // |residual| / wall work at the end (NaN without ledger)
+    std::string xdmf_error; // why the XDMF sidecar (engine/io/xdmf.hpp) was not written, or ""
 };
 
 /// Run a scene and write opts.out_file. Throws RunError (after writing <out>.failed.h5 next to

@@ -14,6 +14,7 @@
 
 #include "analysis/cli/commands.hpp"
 #include "analysis/cli/gsa_command.hpp"
+#include "analysis/cli/view_commands.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/run/probes.hpp"
@@ -47,6 +48,8 @@ commands:
                                   (default DIR: results/damping)
   gsa --design D.csv --responses R.csv
                                   global sensitivity indices (Morris, Sobol, rank) from CSV files
+  show RUN.h5 | DIR [options]     a picture (PNG) or movie (GIF) of a run, a sheet of a study
+  export RUN.h5 --format F        a run's frames as a LAMMPS dump or extended XYZ (OVITO)
   eta [--gamma-n G ...]           restitution and energy loss: paper formula, exact ODE, engine
   bench <scene.yaml> [--steps N]  time the shaken scene's time loop
   collide --r1 R --r2 R ...       one head-on collision in the engine
@@ -368,6 +371,8 @@ int main(int argc, char** argv) {
         if (cmd == "analyze") return analysis::analyze_command(argc - 1, argv + 1);
         if (cmd == "gsa") return analysis::gsa_command(argc - 1, argv + 1);
         if (cmd == "eta") return analysis::eta_command(argc - 1, argv + 1);
+        if (cmd == "show") return analysis::show_command(argc - 1, argv + 1);
+        if (cmd == "export") return analysis::export_command(argc - 1, argv + 1);
         if (cmd == "bench") return cmd_bench(argc - 1, argv + 1);
         if (cmd == "collide") return cmd_collide(argc - 1, argv + 1);
         if (cmd == "design") return cmd_design(argc - 1, argv + 1);

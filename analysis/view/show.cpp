@@ -1,0 +1,330 @@
+// Run and study pictures through gnuplot (see show.hpp).
+#include "analysis/view/show.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "analysis/plot/gnuplot.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/io/layout.hpp"
+#include "engine/text/csv.hpp"
+
+namespace gs::analysis {
+
+namespace fs = std::filesystem;
+namespace L = engine::layout;
+
+namespace {
+
+/// A gnuplot single-quoted string ('' stands for ').
+std::string quoted(const std::string& s) {
+    std::string o = "'";
+    for (const char c : s)
+        o += c == '\'' ? std::string("''") : std::string(1, c);
+    return o + "'";
+}
+
+std::string num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+/// The colour value of grain i in frame f.
+double colour_value(const RunView& v, const ViewFrame& f, std::size_t i, Colour c) {
+    switch (c) {
+    case Colour::radius:
+        return v.radius[i];
+    case Colour::speed:
+        return std::hypot(f.v[2 * i], f.v[2 * i + 1]);
+    case Colour::spin:
+        return f.omega[i];
+    }
+    return 0;
+}
+
+/// The q-quantile of the finite values (0 if there are none).
+double quantile(std::vector<double> x, double q) {
+    x.erase(std::remove_if(x.begin(), x.end(), [](double a) { return !std::isfinite(a); }),
+            x.end());
+    if (x.empty()) return 0;
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(x.size() - 1));
+    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
+    return x[k];
+}
+
+struct Bounds {
+    double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+};
+
+/// The extent of every disc shown (grains of the frames, wall particles), and the box width.
+Bounds bounds(const RunView& v) {
+    Bounds b{0, v.width, 0, 0};
+    bool any = false;
+    auto take = [&](double x, double y, double r) {
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r)) return;
+        b.xlo = std::min(b.xlo, x - r);
+        b.xhi = std::max(b.xhi, x + r);
+        b.ylo = std::min(b.ylo, y - r);
+        b.yhi = std::max(b.yhi, y + r);
+        any = true;
+    };
+    for (const ViewFrame& f : v.frames)
+        for (std::size_t i = 0; i < v.grains; ++i)
+            take(f.xy[2 * i], f.xy[2 * i + 1], v.radius[i]);
+    for (std::size_t j = 0; j < v.wx.size(); ++j)
+        take(v.wx[j], v.wy[j], v.wr[j]);
+    if (!any || !(b.xhi > b.xlo)) b.xhi = b.xlo + 1;
+    if (!(b.yhi > b.ylo)) b.yhi = b.ylo + 1;
+    return b;
+}
+
+const char* colour_label(Colour c) {
+    switch (c) {
+    case Colour::radius:
+        return "radius (cm)";
+    case Colour::speed:
+        return "speed (cm/s)";
+    case Colour::spin:
+        return "spin (rad/s)";
+    }
+    return "";
+}
+
+void write_or_throw(const fs::path& p, const std::string& text) {
+    std::ofstream f(p, std::ios::binary);
+    if (!(f << text) || !f.flush()) throw InputError(p.string() + ": cannot write");
+}
+
+} // namespace
+
+Colour colour_of(const std::string& name) {
+    if (name == "radius") return Colour::radius;
+    if (name == "speed") return Colour::speed;
+    if (name == "spin") return Colour::spin;
+    throw InputError("--colour: expected radius, speed or spin, got '" + name + "'");
+}
+
+bool is_gif(const std::string& path, std::size_t min_bytes) {
+    std::ifstream in(path, std::ios::binary);
+    char sig[6] = {};
+    in.read(sig, 6);
+    if (in.gcount() != 6) return false;
+    const std::string s(sig, 6);
+    std::error_code ec;
+    return (s == "GIF87a" || s == "GIF89a") && fs::file_size(path, ec) >= min_bytes;
+}
+
+std::string write_show_script(const std::vector<RunView>& runs,
+                              const std::vector<std::string>& titles, const ShowOptions& o,
+                              const std::string& work_dir, const std::string& out) {
+    if (runs.empty()) throw InputError("study show: nothing to draw");
+    const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
+    // One colour scale for everything drawn: radius from its range, speed from 0 to the 99th
+    // percentile (a few fast grains would wash out the rest), spin symmetric about 0.
+    std::vector<double> values;
+    for (const RunView& v : runs) {
+        for (const ViewFrame& f : v.frames) {
+            if (o.colour == Colour::spin && f.omega.empty())
+                throw InputError(v.path + ": the file has no spin frames (" +
+                                 std::string(L::kFrameOmegas) +
+                                 "; run files written before it was recorded); use --colour "
+                                 "radius or speed, or --final");
+            for (std::size_t i = 0; i < v.grains; ++i)
+                values.push_back(colour_value(v, f, i, o.colour));
+        }
+    }
+    double cmin = 0, cmax = 1;
+    if (o.colour == Colour::radius) {
+        cmin = quantile(values, 0.0);
+        cmax = quantile(values, 1.0);
+    } else if (o.colour == Colour::speed) {
+        cmax = quantile(values, 0.99);
+    } else {
+        for (double& x : values)
+            x = std::abs(x);
+        cmax = quantile(values, 0.99);
+        cmin = -cmax;
+    }
+    if (!(cmax > cmin)) cmax = cmin + 1;
+
+    const fs::path dir(work_dir);
+    std::ostringstream s;
+    // Panel geometry: every panel the size of the first run's box at o.width pixels wide.
+    const Bounds b0 = bounds(runs[0]);
+    const double aspect = (b0.yhi - b0.ylo) / (b0.xhi - b0.xlo);
+    const int panel_h = std::clamp(static_cast<int>(std::lround(o.width * aspect)) + 80, 200, 4000);
+    const std::size_t n = runs.size();
+    const std::size_t cols = n == 1 ? 1 : static_cast<std::size_t>(std::ceil(std::sqrt(n)));
+    const std::size_t rows = (n + cols - 1) / cols;
+    const int w = o.width * static_cast<int>(cols), h = panel_h * static_cast<int>(rows);
+    if (movie)
+        s << "set terminal gif animate delay " << o.delay << " optimize size " << w << "," << h
+          << " noenhanced font 'sans,10'\n";
+    else
+        s << "set terminal pngcairo size " << w << "," << h << " noenhanced font 'sans,10'\n";
+    s << "set output " << quoted(out) << "\n"
+      << "set size ratio -1\nunset key\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n"
+      << "set cblabel " << quoted(colour_label(o.colour)) << "\nset cbrange [" << num(cmin) << ":"
+      << num(cmax) << "]\n";
+    if (o.colour == Colour::spin)
+        s << "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\n";
+    else
+        s << "set palette rgb 33,13,10\n";
+    s << "set style fill solid 1.0 border lc rgb 'grey40'\n";
+    if (n > 1) s << "set multiplot layout " << rows << "," << cols << "\n";
+
+    for (std::size_t p = 0; p < n; ++p) {
+        const RunView& v = runs[p];
+        const Bounds b = bounds(v);
+        const std::string walls = "walls_" + std::to_string(p) + ".dat";
+        const std::string grains = "grains_" + std::to_string(p) + ".dat";
+        const std::string field = "field_" + std::to_string(p) + ".dat";
+        {
+            std::ostringstream d;
+            for (std::size_t j = 0; j < v.wx.size(); ++j)
+                d << num(v.wx[j]) << ' ' << num(v.wy[j]) << ' ' << num(v.wr[j]) << '\n';
+            if (v.wx.empty()) d << "nan nan nan\n"; // gnuplot refuses an empty file
+            write_or_throw(dir / walls, d.str());
+        }
+        {
+            std::ostringstream d;
+            for (std::size_t k = 0; k < v.frames.size(); ++k) {
+                const ViewFrame& f = v.frames[k];
+                if (k > 0) d << "\n\n";
+                for (std::size_t i = 0; i < v.grains; ++i)
+                    d << num(f.xy[2 * i]) << ' ' << num(f.xy[2 * i + 1]) << ' ' << num(v.radius[i])
+                      << ' ' << num(colour_value(v, f, i, o.colour)) << '\n';
+            }
+            write_or_throw(dir / grains, d.str());
+        }
+        std::string arrows;
+        if (o.field && v.nx > 0) {
+            // Arrows from the cell centres: the mean displacement per snapshot interval, scaled
+            // so that the longest is 0.9 of a cell.
+            double umax = 0;
+            for (std::size_t c = 0; c < v.ux.size(); ++c)
+                if (std::isfinite(v.ux[c]) && std::isfinite(v.uy[c]))
+                    umax = std::max(umax, std::hypot(v.ux[c], v.uy[c]));
+            const double scale = umax > 0 ? 0.9 * v.cell / umax : 0;
+            std::ostringstream d;
+            for (std::size_t iy = 0; iy < v.ny; ++iy)
+                for (std::size_t ix = 0; ix < v.nx; ++ix) {
+                    const std::size_t c = iy * v.nx + ix;
+                    if (!std::isfinite(v.ux[c]) || !std::isfinite(v.uy[c])) continue;
+                    d << num((static_cast<double>(ix) + 0.5) * v.cell) << ' '
+                      << num((static_cast<double>(iy) + 0.5) * v.cell) << ' '
+                      << num(scale * v.ux[c]) << ' ' << num(scale * v.uy[c]) << '\n';
+                }
+            if (d.str().empty()) d << "nan nan nan nan\n";
+            write_or_throw(dir / field, d.str());
+            arrows = ", " + quoted(field) +
+                     " using 1:2:3:4 with vectors head filled size screen 0.006,20 lw 1.2 "
+                     "lc rgb 'black'";
+        }
+        s << "set xrange [" << num(b.xlo) << ":" << num(b.xhi) << "]\nset yrange [" << num(b.ylo)
+          << ":" << num(b.yhi) << "]\n";
+        const std::string base = "plot " + quoted(walls) +
+                                 " using 1:2:3 with circles lc rgb 'grey60' fs solid 1.0 "
+                                 "noborder, " +
+                                 quoted(grains);
+        const std::string tail = " using 1:2:3:4 with circles lc palette" + arrows + "\n";
+        for (std::size_t k = 0; k < v.frames.size(); ++k) {
+            const ViewFrame& f = v.frames[k];
+            std::string t = titles.at(p);
+            if (!v.final_state) {
+                char buf[120];
+                std::snprintf(buf, sizeof buf, "  frame %ld of 0..%zu, t = %.3f s", f.index,
+                              v.recorded_frames - 1, f.time);
+                t += buf;
+            } else if (v.final_state) {
+                t += "  final state";
+            }
+            if (o.field && v.nx > 0) t += "  (arrows: mean displacement, longest 0.9 cell)";
+            s << "set title " << quoted(t) << "\n" << base << " index " << k << tail;
+        }
+    }
+    if (n > 1) s << "unset multiplot\n";
+    s << "set output\n";
+    const std::string script = "show.gp";
+    write_or_throw(dir / script, s.str());
+    return script;
+}
+
+std::vector<StudyPanel> study_panels(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such folder");
+    std::vector<StudyPanel> panels;
+    const fs::path root(dir);
+    const fs::path index = root / L::kIndexCsv;
+    if (fs::exists(index, ec)) {
+        std::ifstream in(index, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::vector<std::vector<std::string>> rows = text::parse_csv(text.str());
+        if (rows.empty()) throw InputError(index.string() + ": empty");
+        const std::vector<std::string>& head = rows[0];
+        // id, <keys...>, replica, seed, state, ... (docs/studies.md, "Results folder").
+        const auto rep = std::find(head.begin(), head.end(), "replica");
+        if (head.empty() || head[0] != "id" || rep == head.end())
+            throw InputError(index.string() + ":1: expected the header 'id,<keys...>,replica,...'");
+        const auto nkeys = static_cast<std::size_t>(rep - head.begin()) - 1;
+        std::map<std::vector<std::string>, bool> seen;
+        for (std::size_t r = 1; r < rows.size(); ++r) {
+            const std::vector<std::string>& row = rows[r];
+            if (row.size() < nkeys + 1) continue;
+            const std::vector<std::string> key(
+                row.begin() + 1, row.begin() + 1 + static_cast<std::ptrdiff_t>(nkeys));
+            if (seen[key]) continue;
+            const fs::path run = root / L::kRunsDir / row[0] / L::kRunFile;
+            if (!fs::exists(run, ec)) continue;
+            seen[key] = true;
+            std::string title;
+            for (std::size_t k = 0; k < nkeys; ++k)
+                title.append(k ? "  " : "").append(head[k + 1]).append("=").append(key[k]);
+            panels.push_back({run.string(), title.empty() ? row[0] : title});
+        }
+    } else if (fs::is_directory(root / L::kRunsDir, ec)) {
+        std::vector<fs::path> runs;
+        for (const auto& e : fs::directory_iterator(root / L::kRunsDir, ec))
+            if (fs::exists(e.path() / L::kRunFile, ec)) runs.push_back(e.path());
+        std::sort(runs.begin(), runs.end());
+        for (const fs::path& p : runs)
+            panels.push_back({(p / L::kRunFile).string(), p.filename().string()});
+    }
+    if (panels.empty())
+        throw InputError(dir + ": no complete run (" + std::string(L::kRunsDir) + "/<id>/" +
+                         L::kRunFile + ") to show");
+    return panels;
+}
+
+void draw(const std::vector<RunView>& runs, const std::vector<std::string>& titles,
+          const ShowOptions& o, const std::string& out) {
+    const GnuplotCheck g = gnuplot_check();
+    if (!g.ok) throw InputError("study show needs gnuplot with pngcairo: " + g.reason);
+    std::string tmpl = (fs::temp_directory_path() / "gs_show_XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw InputError("cannot make a temporary folder");
+    const fs::path work(tmpl);
+    struct Cleanup {
+        fs::path p;
+        ~Cleanup() {
+            std::error_code ec;
+            fs::remove_all(p, ec);
+        }
+    } cleanup{work};
+    const std::string abs_out = fs::absolute(out).string();
+    const std::string script = write_show_script(runs, titles, o, work.string(), abs_out);
+    if (const std::string err = run_gnuplot(work.string(), script); !err.empty())
+        throw InputError("study show: " + err);
+    const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
+    if (movie ? !is_gif(abs_out) : !is_png(abs_out))
+        throw InputError("study show: gnuplot did not write " + out);
+}
+
+} // namespace gs::analysis

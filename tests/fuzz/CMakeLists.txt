@@ -1,0 +1,29 @@
+# libFuzzer targets (docs/validation.md#fuzzing), built only with -DGS_FUZZ=ON and clang by
+# .ci/fuzz, which builds these targets alone. Each compiles just the sources its reader needs:
+# the scene reader is the library gs_scene; the others list their few sources here instead of
+# linking gs_engine or gs_analysis, whose contact-law units take minutes to build with the
+# sanitizers.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GS_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
+set(SRC ${CMAKE_SOURCE_DIR})
+
+function(gs_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(fuzz_${name} fuzz_${name}.cpp ${F_SOURCES})
+  target_include_directories(fuzz_${name} PRIVATE ${SRC} ${CMAKE_BINARY_DIR}/generated
+                                                  ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(fuzz_${name} PRIVATE GS_SOURCE_DIR="${SRC}" ${HDF5_DEFINITIONS})
+  target_link_libraries(fuzz_${name} PRIVATE gs_scene ${F_LIBS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+gs_fuzz_target(scene)
+file(GLOB GS_FUZZ_SWEEP_SOURCES CONFIGURE_DEPENDS ${SRC}/study/sweep/*.cpp ${SRC}/study/design/*.cpp)
+gs_fuzz_target(sweep SOURCES ${GS_FUZZ_SWEEP_SOURCES} LIBS GSL::gsl)
+gs_fuzz_target(options SOURCES ${SRC}/analysis/cli/options.cpp LIBS Boost::program_options)
+file(GLOB GS_FUZZ_VIEW_SOURCES CONFIGURE_DEPENDS ${SRC}/analysis/view/*.cpp)
+gs_fuzz_target(runfile
+  SOURCES ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp ${GS_FUZZ_VIEW_SOURCES}
+          ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/fields/runs.cpp
+  LIBS ${HDF5_C_LIBRARIES})

@@ -1,0 +1,3 @@
+analysis:
+  columns: {bulk_x: 40, width: -1}
+  kernel: {type: lucy, width: 0}

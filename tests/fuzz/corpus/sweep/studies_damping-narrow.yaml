@@ -1,0 +1,17 @@
+# The paper's Fig. 2 study on the variant that comes closest to the paper (issue 6, part 2): the
+# stated model in a 75 cm wide box instead of 100 cm, the same 1000 grains, so the bed surface is
+# near the paper's y ~ 60 (65 cm) instead of 44. In the sensitivity study (sweeps/sensitivity.yaml)
+# it is the one variant with the paper's high-damping pattern, grains moving down along the
+# walls at gamma_n = 1e4 ("bulk rolls"). Same grid as sweeps/damping.yaml: 30 gamma_n log-spaced
+# over [50, 1e4], 3 seeds, 50 + 200 cycles, 90 runs. `study analyze results/damping-narrow`
+# locates the transitions (docs/results.md).
+name: damping-narrow
+scene: ../scenes/paper.yaml
+seed: 2005
+replicas: 3
+output: results/damping-narrow
+set:
+  container.width: 75
+  guard.max_overlap_fraction: 2.0 # as sweeps/damping.yaml
+vary:
+  material.gamma_n: {logspace: [50, 10000, 30]}

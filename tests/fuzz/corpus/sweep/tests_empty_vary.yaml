@@ -1,0 +1,5 @@
+# bad: an empty vary map (line 5)
+name: bad
+scene: ../scenes/small.yaml
+seed: 1
+vary: {}

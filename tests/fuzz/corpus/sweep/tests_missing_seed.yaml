@@ -1,0 +1,3 @@
+# bad: no master seed
+name: bad
+scene: ../scenes/small.yaml
