@@ -52,3 +52,21 @@ gs_cli_test(gsa_rank EXPECT_EXIT 0 MATCH "rank, 2 factors, 1 responses, 2 grid p
 gs_cli_test(gsa_missing_args EXPECT_EXIT 2 MATCH "needs --design and --responses" COMMAND ${STUDY}|gsa)
 gs_cli_test(gsa_bad_factor EXPECT_EXIT 2 MATCH "rank_design.csv.*'nope' is not a column"
             COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|nope)
+# Viewing (docs/viewing.md, docs/run-file.md): the sidecar beside run_small's run file; a run
+# without frames refused naming the scene key that records them; the final state exported.
+gs_cli_test(xdmf_beside_run EXPECT_EXIT 0 MATCH "<Xdmf Version=\"3.0\">.*Name=\"field\""
+            COMMAND ${CMAKE_COMMAND}|-E|cat|${SCRATCH}/small/run.xdmf)
+gs_cli_test(show_no_frames EXPECT_EXIT 2 MATCH "no particle frames \\(the scene key output\\.snapshot_every"
+            COMMAND ${STUDY}|show|${SCRATCH}/small/run.h5|-o|${SCRATCH}/small/x.png)
+gs_cli_test(export_no_frames EXPECT_EXIT 2 MATCH "output\\.snapshot_every"
+            COMMAND ${STUDY}|export|${SCRATCH}/small/run.h5|--format|xyz)
+gs_cli_test(export_final EXPECT_EXIT 0 MATCH "wrote .*final\\.dump: 1 frame of 150 grains and [0-9]+ wall particles \\(LAMMPS dump\\)"
+            COMMAND ${STUDY}|export|${SCRATCH}/small/run.h5|--format|lammps-dump|--final|-o|${SCRATCH}/small/final.dump)
+gs_cli_test(export_bad_format EXPECT_EXIT 2 MATCH "expected lammps-dump or xyz, got 'pdb'"
+            COMMAND ${STUDY}|export|${SCRATCH}/small/run.h5|--format|pdb)
+gs_cli_test(show_bad_colour EXPECT_EXIT 2 MATCH "expected radius, speed or spin"
+            COMMAND ${STUDY}|show|${SCRATCH}/small/run.h5|--colour|mass)
+gs_cli_test(show_missing_file EXPECT_EXIT 2 MATCH "nope\\.h5"
+            COMMAND ${STUDY}|show|nope.h5)
+set_tests_properties(cli.xdmf_beside_run cli.show_no_frames cli.export_no_frames cli.export_final
+                     cli.export_bad_format cli.show_bad_colour PROPERTIES DEPENDS cli.run_small)

@@ -21,9 +21,18 @@ endfunction()
 gs_fuzz_target(scene)
 file(GLOB GS_FUZZ_SWEEP_SOURCES CONFIGURE_DEPENDS ${SRC}/study/sweep/*.cpp ${SRC}/study/design/*.cpp)
 gs_fuzz_target(sweep SOURCES ${GS_FUZZ_SWEEP_SOURCES} LIBS GSL::gsl)
-gs_fuzz_target(options SOURCES ${SRC}/analysis/cli/options.cpp LIBS Boost::program_options)
-file(GLOB GS_FUZZ_VIEW_SOURCES CONFIGURE_DEPENDS ${SRC}/analysis/view/*.cpp)
-gs_fuzz_target(runfile
-  SOURCES ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp ${GS_FUZZ_VIEW_SOURCES}
-          ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/fields/runs.cpp
-  LIBS ${HDF5_C_LIBRARIES})
+# The run-file readers and the analysis front end they share with the options (the response
+# names of analysis/gsa), as one static library: each target links only the objects it uses.
+file(GLOB GS_FUZZ_ANALYSIS_SOURCES CONFIGURE_DEPENDS
+     ${SRC}/analysis/view/*.cpp ${SRC}/analysis/fields/*.cpp ${SRC}/analysis/gsa/*.cpp
+     ${SRC}/analysis/profiles/*.cpp ${SRC}/analysis/transitions/*.cpp)
+add_library(gs_fuzz_analysis STATIC ${GS_FUZZ_ANALYSIS_SOURCES}
+            ${SRC}/analysis/accuracy/common.cpp ${SRC}/analysis/report/files.cpp
+            ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/cli/options.cpp
+            ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp)
+target_include_directories(gs_fuzz_analysis PUBLIC ${SRC} ${CMAKE_BINARY_DIR}/generated
+                                                   ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene gs_theory Eigen3::Eigen ${HDF5_C_LIBRARIES})
+gs_fuzz_target(options LIBS gs_fuzz_analysis)
+gs_fuzz_target(runfile LIBS gs_fuzz_analysis)

@@ -352,16 +352,14 @@ inline void runfile_input(const std::uint8_t* data, std::size_t size) {
                 std::ostringstream out;
                 analysis::write_export(out, v, analysis::ExportFormat::lammps_dump);
                 analysis::write_export(out, v, analysis::ExportFormat::xyz);
-                for (const analysis::Colour col :
-                     {analysis::Colour::radius, analysis::Colour::speed, analysis::Colour::spin}) {
-                    analysis::ShowOptions o;
-                    o.colour = col;
-                    o.field = field;
-                    try {
-                        (void)analysis::write_show_script({v}, {"t"}, o, dir.path().string(),
-                                                          "out.png");
-                    } catch (const InputError&) {
-                    }
+                // One colour per input (the first byte picks it): the script is the slow part.
+                analysis::ShowOptions o;
+                o.colour = static_cast<analysis::Colour>(size > 0 ? data[0] % 3 : 0);
+                o.field = field;
+                try {
+                    (void)analysis::write_show_script({v}, {"t"}, o, dir.path().string(),
+                                                      "out.png");
+                } catch (const InputError&) {
                 }
             } catch (const InputError&) {
             }
