@@ -26,8 +26,21 @@ namespace {
 std::string quoted(const std::string& s) {
     std::string o = "'";
     for (const char c : s)
-        o += c == '\'' ? std::string("''") : std::string(1, c);
+        o += c == '\'' ? std::string("''") : std::string(1, c > 0 && c < ' ' ? ' ' : c);
     return o + "'";
+}
+
+/// A gnuplot double-quoted string: lines joined by "\n", backslashes and quotes escaped.
+std::string lines(const std::vector<std::string>& parts) {
+    std::string o = "\"";
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (k > 0) o += "\\n";
+        for (const char c : parts[k]) {
+            if (c == '"' || c == '\\') o += '\\';
+            o += c > 0 && c < ' ' ? ' ' : c; // a line break would end the command
+        }
+    }
+    return o + "\"";
 }
 
 std::string num(double v) {
@@ -159,7 +172,10 @@ std::string write_show_script(const std::vector<RunView>& runs,
     // Panel geometry: every panel the size of the first run's box at o.width pixels wide.
     const Bounds b0 = bounds(runs[0]);
     const double aspect = (b0.yhi - b0.ylo) / (b0.xhi - b0.xlo);
-    const int panel_h = std::clamp(static_cast<int>(std::lround(o.width * aspect)) + 80, 200, 4000);
+    // The plot area is about 0.65 of the canvas width (the axis labels and the colour box take
+    // the rest); the title's two lines and the x label about 120 pixels of height.
+    const int panel_h =
+        std::clamp(static_cast<int>(std::lround(0.65 * o.width * aspect)) + 120, 200, 6000);
     const std::size_t n = runs.size();
     const std::size_t cols = n == 1 ? 1 : static_cast<std::size_t>(std::ceil(std::sqrt(n)));
     const std::size_t rows = (n + cols - 1) / cols;
@@ -237,17 +253,17 @@ std::string write_show_script(const std::vector<RunView>& runs,
         const std::string tail = " using 1:2:3:4 with circles lc palette" + arrows + "\n";
         for (std::size_t k = 0; k < v.frames.size(); ++k) {
             const ViewFrame& f = v.frames[k];
-            std::string t = titles.at(p);
+            std::string t;
             if (!v.final_state) {
                 char buf[120];
-                std::snprintf(buf, sizeof buf, "  frame %ld of 0..%zu, t = %.3f s", f.index,
+                std::snprintf(buf, sizeof buf, "frame %ld (0 to %zu), t = %.3f s", f.index,
                               v.recorded_frames - 1, f.time);
-                t += buf;
-            } else if (v.final_state) {
-                t += "  final state";
+                t = buf;
+            } else {
+                t = "final state";
             }
-            if (o.field && v.nx > 0) t += "  (arrows: mean displacement, longest 0.9 cell)";
-            s << "set title " << quoted(t) << "\n" << base << " index " << k << tail;
+            if (o.field && v.nx > 0) t += ", arrows: mean displacement";
+            s << "set title " << lines({titles.at(p), t}) << "\n" << base << " index " << k << tail;
         }
     }
     if (n > 1) s << "unset multiplot\n";
