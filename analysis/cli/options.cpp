@@ -268,7 +268,14 @@ const std::vector<std::string>& known_keys() {
 void walk(AnalysisOptions& o, const YAML::Node& node, const std::string& prefix,
           const std::string& src) {
     for (const auto& kv : node) {
-        const std::string key = text::join_key(prefix, kv.first.as<std::string>());
+        if (!kv.first.IsScalar()) {
+            // A complex key ("? {a: 1}: x"): yaml-cpp would throw a conversion error.
+            const std::string dotted = text::join_key("analysis", prefix);
+            throw text::SourceError(src, text::line_of(kv.first), dotted,
+                                    "key '" + dotted + "': expected a key name, got " +
+                                        text::describe(kv.first));
+        }
+        const std::string key = text::join_key(prefix, kv.first.Scalar());
         const YAML::Node& v = kv.second;
         if (v.IsMap()) {
             const bool known_prefix =

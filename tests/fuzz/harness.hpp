@@ -134,6 +134,7 @@ class RunFileBuilder {
                     w.create_group(obj);
                     done.push_back(obj);
                 }
+                done.push_back(obj + "@" + tg.name); // the consistent file's value is not set
                 if (shape % 3 == 0)
                     w.attr(obj, tg.name, value());
                 else if (shape % 3 == 1)
@@ -179,6 +180,11 @@ class RunFileBuilder {
             w.write(p, v, dims);
             done.push_back(p);
         };
+        // The consistent file's attributes, unless a record set them.
+        auto attr = [&](const std::string& obj, const std::string& name, auto v) {
+            if (std::find(done.begin(), done.end(), obj + "@" + name) == done.end())
+                w.attr(obj, name, v);
+        };
         put(0, L::kGrainRadius, {ng}, 0.6);
         put(1, L::kGrainMass, {ng}, 1.0);
         if (nf > 0) {
@@ -200,24 +206,24 @@ class RunFileBuilder {
             put(8, L::member(L::kDisplacement, f), {ny, nx}, 0.25);
         if (parts & (1u << 8)) {
             w.create_group(L::kDisplacement);
-            w.attr(L::kDisplacement, L::kFieldCellSize, 2.0);
-            w.attr(L::kDisplacement, L::kFieldIntervals, static_cast<std::int64_t>(4));
-            w.attr(L::kDisplacement, L::kFieldNx, static_cast<std::int64_t>(nx));
-            w.attr(L::kDisplacement, L::kFieldNy, static_cast<std::int64_t>(ny));
+            attr(L::kDisplacement, L::kFieldCellSize, 2.0);
+            attr(L::kDisplacement, L::kFieldIntervals, static_cast<std::int64_t>(4));
+            attr(L::kDisplacement, L::kFieldNx, static_cast<std::int64_t>(nx));
+            attr(L::kDisplacement, L::kFieldNy, static_cast<std::int64_t>(ny));
         }
         if ((parts & (1u << 9)) &&
             std::find(done.begin(), done.end(), L::kSceneDataset) == done.end())
             w.write_string(L::kSceneDataset, small_scene());
         if (parts & (1u << 10)) {
             w.create_group(L::kParameters);
-            w.attr(L::kParameters, "width", 30.0);
-            w.attr(L::kParameters, L::kGammaN, 1000.0);
-            w.attr(L::kParameters, L::kSeed, static_cast<std::int64_t>(1));
+            attr(L::kParameters, "width", 30.0);
+            attr(L::kParameters, L::kGammaN, 1000.0);
+            attr(L::kParameters, L::kSeed, static_cast<std::int64_t>(1));
         }
         if (parts & (1u << 11)) {
             w.create_group(L::kProvenance);
-            w.attr(L::kProvenance, L::kComplete, static_cast<std::int64_t>(1));
-            w.attr(L::kProvenance, L::kStatus, std::string("complete"));
+            attr(L::kProvenance, L::kComplete, static_cast<std::int64_t>(1));
+            attr(L::kProvenance, L::kStatus, std::string("complete"));
         }
         w.commit();
     }
@@ -251,6 +257,8 @@ class RunFileBuilder {
             v.push_back({L::kProvenance, true, L::kStatus});
             v.push_back({L::kProvenance, true, L::kSteps});
             v.push_back({L::kGrainsFinal, true, "time"});
+            v.push_back({L::kDisplacement, true, L::kFieldNx});
+            v.push_back({L::kDisplacement, true, L::kFieldNy});
             return v;
         }();
         return t;

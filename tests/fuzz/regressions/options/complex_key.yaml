@@ -1,0 +1,3 @@
+analysis:
+  ?  k:=en e{ltanalysis:
+  co: lu}
