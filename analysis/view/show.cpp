@@ -170,7 +170,13 @@ std::string write_show_script(const std::vector<RunView>& runs,
     const fs::path dir(work_dir);
     std::ostringstream s;
     // Panel geometry: every panel the size of the first run's box at o.width pixels wide.
-    const Bounds b0 = bounds(runs[0]);
+    // On a sheet every panel gets the union of the runs' extents, so that the panels compare.
+    Bounds b0 = bounds(runs[0]);
+    for (const RunView& v : runs) {
+        const Bounds b = bounds(v);
+        b0 = {std::min(b0.xlo, b.xlo), std::max(b0.xhi, b.xhi), std::min(b0.ylo, b.ylo),
+              std::max(b0.yhi, b.yhi)};
+    }
     const double aspect = (b0.yhi - b0.ylo) / (b0.xhi - b0.xlo);
     // The plot area is about 0.65 of the canvas width (the axis labels and the colour box take
     // the rest); the title's two lines and the x label about 120 pixels of height.
@@ -198,7 +204,7 @@ std::string write_show_script(const std::vector<RunView>& runs,
 
     for (std::size_t p = 0; p < n; ++p) {
         const RunView& v = runs[p];
-        const Bounds b = bounds(v);
+        const Bounds& b = b0;
         const std::string walls = "walls_" + std::to_string(p) + ".dat";
         const std::string grains = "grains_" + std::to_string(p) + ".dat";
         const std::string field = "field_" + std::to_string(p) + ".dat";
