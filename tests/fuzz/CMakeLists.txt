@@ -23,16 +23,18 @@ file(GLOB GS_FUZZ_SWEEP_SOURCES CONFIGURE_DEPENDS ${SRC}/study/sweep/*.cpp ${SRC
 gs_fuzz_target(sweep SOURCES ${GS_FUZZ_SWEEP_SOURCES} LIBS GSL::gsl)
 # The run-file readers and the analysis front end they share with the options (the response
 # names of analysis/gsa), as one static library: each target links only the objects it uses.
+# The list is what the two targets' link maps pull in (no theory, no contact laws).
 file(GLOB GS_FUZZ_ANALYSIS_SOURCES CONFIGURE_DEPENDS
      ${SRC}/analysis/view/*.cpp ${SRC}/analysis/fields/*.cpp ${SRC}/analysis/gsa/*.cpp
-     ${SRC}/analysis/profiles/*.cpp ${SRC}/analysis/transitions/*.cpp)
+     ${SRC}/analysis/profiles/*.cpp)
 add_library(gs_fuzz_analysis STATIC ${GS_FUZZ_ANALYSIS_SOURCES}
+            ${SRC}/analysis/transitions/indicators.cpp ${SRC}/analysis/transitions/stream.cpp
             ${SRC}/analysis/accuracy/common.cpp ${SRC}/analysis/report/files.cpp
             ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/cli/options.cpp
             ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp)
 target_include_directories(gs_fuzz_analysis PUBLIC ${SRC} ${CMAKE_BINARY_DIR}/generated
                                                    ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene gs_theory Eigen3::Eigen ${HDF5_C_LIBRARIES})
+target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene Eigen3::Eigen GSL::gsl ${HDF5_C_LIBRARIES})
 gs_fuzz_target(options LIBS gs_fuzz_analysis)
 gs_fuzz_target(runfile LIBS gs_fuzz_analysis)
