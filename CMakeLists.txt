@@ -94,6 +94,8 @@ endif()
 
 add_executable(study study/cli/main.cpp)
 target_link_libraries(study PRIVATE gs_study gs_analysis)
+# The repository root, for scene and sweep paths given relative to studies/ from any folder.
+target_compile_definitions(study PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(GS_BUILD_TESTS)

@@ -21,6 +21,7 @@
 #include "analysis/stability/stability.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
+#include "engine/scene/scene_yaml.hpp"
 
 namespace gs::analysis {
 
@@ -44,10 +45,13 @@ po::variables_map parse(int argc, char** argv, const po::options_description& op
 }
 
 const char* kAnalyzeMore = R"(
-Reads DIR/runs/*/run.h5 (complete runs only; failed, partial and foreign files are listed as
-left out) and DIR/sweep.yaml's optional `analysis:` block; flags override that block. Writes
+Reads DIR/runs/*/run.h5 (a sweep), DIR/run.h5 (one `study run --out DIR`) or DIR/*/run.h5 (a
+folder of such runs); complete runs only (failed, partial and foreign files are listed as left
+out), and DIR/sweep.yaml's optional `analysis:` block; flags override that block. Writes
 DIR/analysis/ (or --out): runs.csv, left_out.csv, surface.csv, profiles.csv, profiles_mean.csv,
-fields_mean.csv, rolls.csv, transitions.json, eta.csv, report.md, and the figures fig1_fields,
+fields_mean.csv, rolls.csv, wall_flow.csv (the direction of the flow along the walls, W, per
+gamma_n with its seed standard error), transitions.json (with the gamma_n where W changes sign,
+and warnings), eta.csv, report.md, and the figures fig1_fields,
 fig2_map, fig_indicators, fig_eta, fig_particles (.png with .gp and .dat beside). Without gnuplot
 (or with --no-figures, or GS_NO_GNUPLOT=1) the figures are skipped and the report says so.
 Columns default to x = 0.1 and 0.3 of the box width (10 and 30 in the paper's L = 100).
@@ -67,7 +71,7 @@ int analyze_command(int argc, char** argv) {
     int boot = 0, min_cells = 0, levels = 0, bins = 0;
     double confidence = 0;
     std::uint64_t boot_seed = 0;
-    std::string kernel, colour, prun, sweep, out, dir, kind, responses, method, rank_by;
+    std::string kernel, colour, prun, sweep, out, dir, kind, responses, method, rank_by, units;
     po::options_description opts("study analyze [DIR] [options]");
     opts.add_options()("help,h", "show this help")(
         "dir", po::value<std::string>(&dir)->default_value("results/damping"), "study folder")(
@@ -95,6 +99,8 @@ int analyze_command(int argc, char** argv) {
         "psi-significance", po::value<double>(&psi_k),
         "pattern cells: standard errors of the extremum (default 3)")(
         "no-figures", "write data and scripts only, no PNGs")(
+        "units", po::value<std::string>(&units),
+        "figures: interval (cm per snapshot interval, default) | cm/s")(
         "particles-colour", po::value<std::string>(&colour), "radius (default) | speed")(
         "particles-run", po::value<std::string>(&prun), "run id for the particle picture")(
         "sweep", po::value<std::string>(&sweep),
@@ -158,6 +164,7 @@ int analyze_command(int argc, char** argv) {
         o.figures = false;
         o.source["figures"] = "flag";
     }
+    flag("units", "units", o.units, units);
     flag("particles-colour", "particles.colour", o.particles_colour, colour);
     flag("particles-run", "particles.run", o.particles_run, prun);
     if (vm.count("kind")) {
@@ -262,8 +269,19 @@ int analyze_command(int argc, char** argv) {
             else
                 std::printf("%s\n", t.status.c_str());
         }
+        for (const GammaGroup& g : r.groups)
+            std::printf("wall flow at gamma_n %-8.4g W = %.3g ± %.2g cm/interval (%zu seed%s): "
+                        "%s\n",
+                        g.gamma_n, g.W, g.W_se, g.runs.size(), g.runs.size() == 1 ? "" : "s",
+                        g.wall_flow.c_str());
         std::printf("report: %s\n", (fs::path(r.out_dir) / "report.md").string().c_str());
     }
+    // Warnings go to the terminal as well as to report.md and transitions.json, quiet or not.
+    for (const std::string& w : r.warnings)
+        std::fprintf(stderr, "study analyze: warning: %s\n", w.c_str());
+    for (const Transition& t : r.transitions)
+        for (const std::string& w : t.warnings)
+            std::fprintf(stderr, "study analyze: warning: %s: %s\n", t.key.c_str(), w.c_str());
     if (r.figure_errors > 0) {
         std::fprintf(stderr, "study analyze: %d figure(s) failed: %s\n", r.figure_errors,
                      r.figures_note.c_str());
@@ -276,21 +294,25 @@ int eta_command(int argc, char** argv) {
     std::vector<double> gammas;
     double r1 = 1.0, r2 = -1, v = 2.0 * std::numbers::pi * 10.0 * 4.0;
     EtaSetup st;
-    std::string integ;
+    std::string integ, scene_file;
     po::options_description opts("study eta [options]");
     opts.add_options()("help,h", "show this help")(
+        "scene", po::value<std::string>(&scene_file),
+        "take the radii (grains.radii min, mean, max), material, density, drive speed 2 pi f A, "
+        "integrator and dt from this scene file; flags override")(
         "gamma-n", po::value<std::vector<double>>(&gammas)->multitoken(),
-        "normal damping values, g/(cm s) (default 10000 2000 1000 200 50)")(
-        "r1", po::value<double>(&r1)->default_value(1.0), "radius of sphere 1, cm")(
+        "normal damping values, g/(cm s) (default 10000 2000 1000 200 50, or the scene's)")(
+        "r1", po::value<double>(&r1)->default_value(1.0, "1"), "radius of sphere 1, cm")(
         "r2", po::value<double>(&r2), "radius of sphere 2 (or the wall particle), cm; default r1")(
         "v", po::value<double>(&v)->default_value(v, "251.327 (2 pi f A of the paper)"),
         "approach speed, cm/s")("wall", "sphere 2 is an immovable wall particle")(
-        "y-eff", po::value<double>(&st.y_eff)->default_value(1e8), "Y/(1-nu^2), dyn/cm^2")(
-        "density", po::value<double>(&st.density)->default_value(2.0),
+        "y-eff", po::value<double>(&st.y_eff)->default_value(1e8, "1e8"), "Y/(1-nu^2), dyn/cm^2")(
+        "density", po::value<double>(&st.density)->default_value(2.0, "2"),
         "g/cm^3")("integrator", po::value<std::string>(&integ)->default_value("gear6"),
                   "engine integrator: gear6 | verlet")(
-        "dt", po::value<double>(&st.dt)->default_value(2e-5),
-        "engine time step, s")("no-clamp", "keep the attractive normal force")(
+        "dt", po::value<double>(&st.dt),
+        "engine time step, s (default: the integrator's production step, gear6 1e-05, verlet "
+        "3e-05; with --scene the scene's)")("no-clamp", "keep the attractive normal force")(
         "no-engine", "skip the engine collision")("csv", "print CSV (the columns of eta.csv)");
     po::positional_options_description pos;
     const po::variables_map vm = parse(argc, argv, opts, pos, "eta");
@@ -299,11 +321,40 @@ int eta_command(int argc, char** argv) {
                   << "\nRelative energy loss eta = 1 - eps^2 of a head-on collision of spheres "
                      "(m = rho 4/3 pi R^3):\nthe paper's formula (docs/model.md §2.3), the Pade "
                      "(§2.2), the exact ODE (GSL odeiv2, §2.5)\nand the engine's own collision "
-                     "(as `study collide`).\n";
+                     "(as `study collide`).\nv* is the dimensionless damping of the collision, "
+                     "v* = beta^(1/2) v^(1/10) with\nbeta = (3/2) B (rho_H/m_eff)^(2/5), B = "
+                     "gamma_n/y_eff, rho_H = (2/3) y_eff sqrt(R_eff)\n(docs/model.md §2.2): eps "
+                     "depends on v* alone, eps = 1 - 1.1534 v*^2 + ... for small v*.\n";
         return 0;
+    }
+    std::vector<double> radii;
+    if (vm.count("scene")) {
+        std::string path = scene_file;
+        if (!fs::exists(path) && fs::exists(fs::path("studies") / path))
+            path = (fs::path("studies") / path).string();
+        const engine::Scene s = engine::load_scene(path);
+        const EtaSetup from = eta_setup(s);
+        if (!vm["y-eff"].defaulted())
+            st.y_eff = vm["y-eff"].as<double>();
+        else
+            st.y_eff = from.y_eff;
+        if (!vm["density"].defaulted())
+            st.density = vm["density"].as<double>();
+        else
+            st.density = from.density;
+        if (vm["v"].defaulted()) v = from.v;
+        if (vm["integrator"].defaulted())
+            integ = from.integrator == engine::IntegratorKind::gear6 ? "gear6" : "verlet";
+        if (!vm.count("dt")) st.dt = from.dt;
+        if (vm.count("no-clamp") == 0) st.clamp = from.clamp;
+        if (gammas.empty()) gammas = {s.material.gamma_n};
+        if (vm["r1"].defaulted())
+            radii = {s.grains.radii.min, 0.5 * (s.grains.radii.min + s.grains.radii.max),
+                     s.grains.radii.max};
     }
     if (gammas.empty()) gammas = {1e4, 2e3, 1e3, 2e2, 50};
     if (!vm.count("r2")) r2 = r1;
+    if (!vm.count("dt") && !vm.count("scene")) st.dt = integ == "gear6" ? 1e-5 : 3e-5;
     for (const auto& [name, x] : {std::pair{"r1", r1},
                                   {"r2", r2},
                                   {"v", v},
@@ -311,36 +362,49 @@ int eta_command(int argc, char** argv) {
                                   {"y-eff", st.y_eff},
                                   {"density", st.density}})
         if (!(x > 0) || !std::isfinite(x))
-            throw InputError(std::string("study eta: --") + name + " must be > 0");
+            throw InputError(std::string("--") + name + " must be > 0");
     for (double g : gammas)
-        if (!(g >= 0) || !std::isfinite(g))
-            throw InputError("study eta: --gamma-n values must be >= 0");
+        if (!(g >= 0) || !std::isfinite(g)) throw InputError("--gamma-n values must be >= 0");
     if (integ != "gear6" && integ != "verlet")
-        throw InputError("study eta: --integrator: expected gear6 or verlet, got '" + integ + "'");
+        throw InputError("--integrator: expected gear6 or verlet, got '" + integ + "'");
     st.integrator =
         integ == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
     st.v = v;
-    st.clamp = vm.count("no-clamp") == 0;
+    if (vm.count("no-clamp")) st.clamp = false;
     st.engine = vm.count("no-engine") == 0;
     const bool wall = vm.count("wall") > 0;
     std::vector<EtaRow> rows;
-    for (double g : gammas)
-        rows.push_back(eta_row(st, g, r1, r2, wall));
+    if (!radii.empty()) {
+        // From a scene: every radius, pair and wall rows (as the analysis's eta.csv).
+        rows = eta_table(st, gammas, radii);
+    } else {
+        for (double g : gammas)
+            rows.push_back(eta_row(st, g, r1, r2, wall));
+    }
     if (vm.count("csv")) {
         std::printf("%s\n", eta_csv_header().c_str());
         for (const EtaRow& e : rows)
             std::printf("%s\n", eta_csv_row(e).c_str());
         return 0;
     }
-    std::printf("head-on %s, R1 = %g cm, R2 = %g cm, v = %g cm/s, Y/(1-nu^2) = %g, rho = %g, "
-                "%s; engine %s dt = %g s\n",
-                wall ? "sphere vs wall particle" : "pair of spheres", r1, r2, v, st.y_eff,
-                st.density, st.clamp ? "clamped" : "unclamped", integ.c_str(), st.dt);
-    std::printf("%10s %8s %10s %10s %10s %10s %10s %10s\n", "gamma_n", "v*", "eta_paper",
-                "eta_pade", "eta_exact", "eta_engine", "eps_exact", "eps_engine");
+    if (radii.empty())
+        std::printf("head-on %s, R1 = %g cm, R2 = %g cm, v = %g cm/s, Y/(1-nu^2) = %g, rho = %g, "
+                    "%s; engine %s dt = %g s\n",
+                    wall ? "sphere vs wall particle" : "pair of spheres", r1, r2, v, st.y_eff,
+                    st.density, st.clamp ? "clamped" : "unclamped", integ.c_str(), st.dt);
+    else
+        std::printf("%s: head-on pairs and sphere vs wall particle, R = %g, %g, %g cm, v = %g cm/s "
+                    "(2 pi f A), Y/(1-nu^2) = %g, rho = %g, %s; engine %s dt = %g s\n",
+                    scene_file.c_str(), radii[0], radii[1], radii[2], v, st.y_eff, st.density,
+                    st.clamp ? "clamped" : "unclamped", integ.c_str(), st.dt);
+    std::printf("(v*: dimensionless damping of the collision, eps depends on it alone; "
+                "see --help)\n");
+    std::printf("%10s %5s %6s %8s %10s %10s %10s %10s %10s %10s\n", "gamma_n", "kind", "R", "v*",
+                "eta_paper", "eta_pade", "eta_exact", "eta_engine", "eps_exact", "eps_engine");
     for (const EtaRow& e : rows)
-        std::printf("%10.5g %8.4f %10.5f %10.5f %10.5f %10.5f %10.6f %10.6f\n", e.gamma_n, e.vstar,
-                    e.eta_paper, e.eta_pade, e.eta_exact, e.eta_engine, e.eps_exact, e.eps_engine);
+        std::printf("%10.5g %5s %6.3g %8.4f %10.5f %10.5f %10.5f %10.5f %10.6f %10.6f\n", e.gamma_n,
+                    e.kind.c_str(), e.r1, e.vstar, e.eta_paper, e.eta_pade, e.eta_exact,
+                    e.eta_engine, e.eps_exact, e.eps_engine);
     return 0;
 }
 

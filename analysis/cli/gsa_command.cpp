@@ -54,7 +54,7 @@ int gsa_command(int argc, char** argv) {
         "comma-separated factor columns (default: the last k columns, k from the blocks)")(
         "levels", po::value<int>()->default_value(4), "morris: the design's grid levels p")(
         "bootstrap", po::value<int>()->default_value(1000), "bootstrap resamples")(
-        "confidence", po::value<double>()->default_value(0.95), "level of the intervals")(
+        "confidence", po::value<double>()->default_value(0.95, "0.95"), "level of the intervals")(
         "seed", po::value<unsigned long long>()->default_value(1),
         "bootstrap seed")("out,o", po::value<std::string>()->default_value("gsa"), "output folder");
     po::variables_map vm;

@@ -234,6 +234,18 @@ const std::map<std::string, Setter>& setters() {
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.collisions = as_string(n, k, s);
                                                      }},
+                                                    {"fig1.min_phi",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.fig1_min_phi = as_number(n, k, s);
+                                                     }},
+                                                    {"units",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.units = as_string(n, k, s);
+                                                         if (o.units != "interval" &&
+                                                             o.units != "cm/s")
+                                                             refuse(n, k, s,
+                                                                    "'interval' or 'cm/s'");
+                                                     }},
                                                     {"fig1.count",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.fig1_count =
@@ -324,6 +336,9 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
           "particles.colour: expected radius or speed, got '" + o.particles_colour + "'");
     check(o.fig1_base > 0, "fig1.base: expected > 0");
     check(o.fig1_count >= 0 && o.fig1_count <= 30, "fig1.count: expected 0 .. 30");
+    check(o.fig1_min_phi >= 0 && o.fig1_min_phi < 1, "fig1.min_phi: expected in [0, 1)");
+    check(o.units == "interval" || o.units == "cm/s",
+          "units: expected interval or cm/s, got '" + o.units + "'");
     check(o.gsa_confidence > 0 && o.gsa_confidence < 1, "gsa.confidence: expected in (0, 1)");
     check(o.gsa_levels == 0 || (o.gsa_levels >= 2 && o.gsa_levels % 2 == 0),
           "gsa.levels: expected an even number >= 2");
@@ -352,6 +367,8 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
             {"particles.run", o.particles_run.empty() ? "auto" : o.particles_run},
             {"fig1.base", fmt(o.fig1_base)},
             {"fig1.count", std::to_string(o.fig1_count)},
+            {"fig1.min_phi", fmt(o.fig1_min_phi)},
+            {"units", o.units},
             {"kind", o.kind},
             {"collisions", o.collisions.empty() ? "(none)" : o.collisions},
             {"responses",

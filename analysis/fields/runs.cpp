@@ -99,8 +99,25 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
                         const std::vector<std::string>& free_keys) {
     if (!fs::is_directory(dir)) throw InputError(dir + ": no such study folder");
     const fs::path runs = fs::path(dir) / layout::kRunsDir;
-    if (!fs::is_directory(runs))
-        throw InputError(dir + ": no runs/ folder (expected " + runs.string() + "/*/run.h5)");
+    // A sweep's folder (DIR/runs/*/run.h5), one run's folder (DIR/run.h5, as `study run --out DIR`
+    // writes it) or a folder of such run folders (DIR/*/run.h5, e.g. several `study run --set`).
+    auto is_run_folder = [](const fs::path& f) {
+        return fs::exists(f / layout::kRunFile) || fs::exists(f / layout::kFailedRunFile);
+    };
+    std::vector<fs::path> folders;
+    if (fs::is_directory(runs)) {
+        for (const auto& e : fs::directory_iterator(runs))
+            folders.push_back(e.path());
+    } else if (is_run_folder(dir)) {
+        folders.push_back(fs::path(dir));
+    } else {
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_directory() && is_run_folder(e.path())) folders.push_back(e.path());
+        if (folders.empty())
+            throw InputError(dir + ": no runs to analyse (expected a sweep's " + runs.string() +
+                             "/*/run.h5, a run folder " + (fs::path(dir) / "run.h5").string() +
+                             " or run folders " + (fs::path(dir) / "*" / "run.h5").string() + ")");
+    }
     Discovery d;
     const fs::path sweep_file = fs::path(dir) / layout::kSweepCopy;
     std::string sweep_name = expected_sweep;
@@ -117,9 +134,6 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         }
     }
 
-    std::vector<fs::path> folders;
-    for (const auto& e : fs::directory_iterator(runs))
-        folders.push_back(e.path());
     std::sort(folders.begin(), folders.end());
 
     std::vector<Candidate> cands;

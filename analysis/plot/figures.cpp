@@ -107,6 +107,40 @@ std::pair<double, double> gamma_range(const AnalysisResults& r) {
     return {hi * 1.25, lo / 1.25};
 }
 
+/// Displacements are stored per snapshot interval 1/(f m); with `units: cm/s` the figures show
+/// velocities, u f m (m = snapshots per cycle).
+double unit_factor(const AnalysisResults& r) {
+    if (r.options.units != "cm/s" || r.runs.empty()) return 1.0;
+    const engine::Scene& sc = r.runs.front().run.scene;
+    return sc.drive.frequency * sc.schedule.snapshots_per_cycle;
+}
+std::string unit_label(const AnalysisResults& r) {
+    return r.options.units == "cm/s" ? "cm/s" : "cm per snapshot interval";
+}
+
+/// A label for a grid value: 1e4 -> "10000", 316.2278 -> "316".
+std::string tic_label(double g) {
+    char b[32];
+    std::snprintf(b, sizeof b, g >= 100 ? "%.0f" : "%.3g", g);
+    return b;
+}
+
+/// gnuplot commands for a log gamma_n axis labelled at every grid value (gnuplot's own log tics
+/// label only the decades: a 5-value study between 100 and 1000 showed two labels), rotated when
+/// there are many, with margins wide enough that no label is cut at the frame.
+std::string gamma_tics(const AnalysisResults& r) {
+    std::ostringstream s;
+    s << "set xtics (";
+    for (std::size_t i = 0; i < r.groups.size(); ++i)
+        s << (i ? ", " : "") << "'" << tic_label(r.groups[i].gamma_n) << "' "
+          << num(r.groups[i].gamma_n);
+    s << ")";
+    if (r.groups.size() > 6) s << " rotate by 45 right";
+    s << "\nset mxtics 1\nset bmargin " << (r.groups.size() > 6 ? 5 : 4)
+      << "\nset lmargin 11\nset rmargin 5\n";
+    return s.str();
+}
+
 Figure fig1(const AnalysisResults& r) {
     Figure f;
     f.name = "fig1_fields";
@@ -142,11 +176,15 @@ Figure fig1(const AnalysisResults& r) {
     const int ph = static_cast<int>(pw * ymax / g0.width()) + 70;
     std::ostringstream s;
     s << header(r, f.name,
-                "Fig. 1-like: seed-pooled displacement field per snapshot interval (container "
-                "frame); arrows scaled by S_k (edit to restyle); dashed: surface",
+                "Fig. 1-like: seed-pooled displacement field (" + unit_label(r) +
+                    ", container frame); arrows scaled by S_k (edit to restyle), red arrow: "
+                    "scale key; dashed: surface; grey +: cells below solid fraction " +
+                    num(o.fig1_min_phi) + " (masked)",
                 cols * pw, rows * ph + 40);
     s << "set multiplot layout " << rows << "," << cols << " title '"
-      << esc("cycle-averaged displacement field (" + r.method + ")") << "'\n";
+      << esc("cycle-averaged displacement field (" + r.method + "; " + unit_label(r) +
+             "; red: arrow-scale key; grey +: masked dilute cells)")
+      << "'\n";
     s << "unset key\nset size ratio -1\nset xrange [0:" << num(g0.width())
       << "]\nset yrange [0:" << num(ymax) << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
     for (std::size_t pi = 0; pi < panels.size(); ++pi) {
@@ -155,17 +193,30 @@ Figure fig1(const AnalysisResults& r) {
         const std::string dat = "fig1_panel" + std::to_string(pi + 1) + ".dat";
         const std::string sdat = "fig1_panel" + std::to_string(pi + 1) + "_surface.dat";
         std::ostringstream d, sd;
-        d << "# x y ux uy (cm, cm per snapshot interval); gamma_n = " << num(p.g->gamma_n) << ", "
-          << p.g->runs.size() << " seeds\n";
+        const double uf = unit_factor(r);
+        d << "# x y ux uy (cm, " << unit_label(r) << "); gamma_n = " << num(p.g->gamma_n) << ", "
+          << p.g->runs.size() << " seeds; cells with solid fraction < " << num(o.fig1_min_phi)
+          << " are in "
+          << "fig1_panel" << pi + 1 << "_masked.dat\n";
+        std::ostringstream md;
+        md << "# x y phi: cells with solid fraction below fig1.min_phi (no arrow drawn)\n";
         std::vector<double> mag;
         for (int iy = 0; iy < fl.grid.ny; ++iy)
             for (int ix = 0; ix < fl.grid.nx; ++ix) {
                 const std::size_t c = fl.grid.at(ix, iy);
                 if (fl.grid.y(iy) > ymax || !(fl.samples[c] > 0) || !std::isfinite(fl.ux[c]))
                     continue;
-                d << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(fl.ux[c]) << " "
-                  << num(fl.uy[c]) << "\n";
-                mag.push_back(std::hypot(fl.ux[c], fl.uy[c]));
+                // A nearly empty cell (the gap beside the wall particles, the dilute top) holds a
+                // few fast grains: its mean displacement is large and noisy, and would dominate
+                // the arrows and their scale.
+                if (c < fl.phi.size() && fl.phi[c] < o.fig1_min_phi) {
+                    md << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(fl.phi[c])
+                       << "\n";
+                    continue;
+                }
+                d << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(uf * fl.ux[c])
+                  << " " << num(uf * fl.uy[c]) << "\n";
+                mag.push_back(uf * std::hypot(fl.ux[c], fl.uy[c]));
             }
         const std::vector<double> h = surface_heights(fl, {o.surface_fraction, o.bottom});
         sd << "# x h (cm)\n";
@@ -173,8 +224,21 @@ Figure fig1(const AnalysisResults& r) {
             sd << num(fl.grid.x(ix)) << " " << num(h[static_cast<std::size_t>(ix)]) << "\n";
         const double q = quantile_abs(mag, 0.95);
         const double scale = q > 0 ? 1.5 * fl.grid.cell / q : 1.0;
+        // The arrow-scale key: an arrow of a round length near the 95 % quantile, top left.
+        const double ref = q > 0 ? std::pow(10.0, std::floor(std::log10(q))) *
+                                       (q / std::pow(10.0, std::floor(std::log10(q))) >= 5   ? 5
+                                        : q / std::pow(10.0, std::floor(std::log10(q))) >= 2 ? 2
+                                                                                             : 1)
+                                 : 0.0;
+        const std::string kdat = "fig1_panel" + std::to_string(pi + 1) + "_key.dat";
+        std::ostringstream kd;
+        kd << "# x y dx dy label: the arrow-scale key (" << unit_label(r) << ")\n"
+           << num(0.04 * g0.width()) << " " << num(ymax - 1.5 * g0.cell) << " " << num(ref) << " 0 "
+           << "\"" << format_g(ref, 3) << " " << (uf == 1.0 ? "cm/interval" : "cm/s") << "\"\n";
         f.data.emplace_back(dat, d.str());
         f.data.emplace_back(sdat, sd.str());
+        f.data.emplace_back(kdat, kd.str());
+        f.data.emplace_back("fig1_panel" + std::to_string(pi + 1) + "_masked.dat", md.str());
         const std::string sk = std::string("S_").append(std::to_string(pi + 1));
         std::string ks;
         for (int k : p.ks) {
@@ -187,7 +251,14 @@ Figure fig1(const AnalysisResults& r) {
         s << ", %d seeds', " << num(p.g->gamma_n) << ", " << p.g->runs.size() << ")\n";
         s << "plot '" << dat << "' using 1:2:($3*" << sk << "):($4*" << sk
           << ") with vectors head size 0.6,20 filled lc rgb 'black', '" << sdat
-          << "' using 1:2 with lines dt 2 lc rgb 'grey40'\n";
+          << "' using 1:2 with lines dt 2 lc rgb 'grey40', '"
+          << "fig1_panel" << pi + 1
+          << "_masked.dat' using 1:2 with points pt 1 ps 0.4 lc rgb 'grey70', '" << kdat
+          << "' using 1:2:($3*" << sk
+          << "):4 with vectors head size 0.6,20 filled lw 2 lc rgb "
+             "'red', '"
+          << kdat << "' using ($1+$3*" << sk
+          << "):2:5 with labels left offset 0.5,0 tc rgb 'red'\n";
     }
     s << "unset multiplot\n";
     f.script = s.str();
@@ -215,8 +286,8 @@ Figure fig2(const AnalysisResults& r) {
     const Grid& g0 = r.groups.front().pooled.grid;
     const double ymax = std::min(g0.height(), (hmax > 0 ? hmax : g0.height()) + 2 * g0.cell);
     std::ostringstream du, dv, ds;
-    const std::string cols = "# gamma_lo gamma_hi y_lo y_hi value gamma_n y (value: seed mean, "
-                             "cm per snapshot interval)\n";
+    const std::string cols =
+        "# gamma_lo gamma_hi y_lo y_hi value gamma_n y (value: seed mean, " + unit_label(r) + ")\n";
     du << "# u_x at x = " << num(r.options.surface_x)
        << " (folded with x = " << num(g0.width() - r.options.surface_x) << ")\n"
        << cols;
@@ -234,11 +305,13 @@ Figure fig2(const AnalysisResults& r) {
             if (y > ymax) continue;
             const std::string row = num(std::exp(down)) + " " + num(std::exp(up)) + " " +
                                     num(y - 0.5 * cell) + " " + num(y + 0.5 * cell) + " ";
-            du << row << num(g.ux_surface.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
+            const double uf = unit_factor(r);
+            du << row << num(uf * g.ux_surface.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
                << "\n";
-            dv << row << num(g.uy_bulk.mean[k]) << " " << num(g.gamma_n) << " " << num(y) << "\n";
-            vu.push_back(g.ux_surface.mean[k]);
-            vv.push_back(g.uy_bulk.mean[k]);
+            dv << row << num(uf * g.uy_bulk.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
+               << "\n";
+            vu.push_back(uf * g.ux_surface.mean[k]);
+            vv.push_back(uf * g.uy_bulk.mean[k]);
         }
         ds << num(g.gamma_n) << " " << num(g.h_surface_col) << " " << num(g.h_bulk_col) << "\n";
     }
@@ -250,13 +323,15 @@ Figure fig2(const AnalysisResults& r) {
     const auto [xa, xb] = gamma_range(r);
     std::ostringstream s;
     s << header(r, f.name,
-                "Fig. 2-like: seed-mean displacement per snapshot interval vs height and "
-                "decreasing gamma_n; white = positive (right/up), black = negative; lines: "
-                "transitions (dashed: columns, dotted: pattern; shaded: total interval)",
+                "Fig. 2-like: seed-mean displacement (" + unit_label(r) +
+                    ") vs height and decreasing gamma_n; white = positive (right/up), black = "
+                    "negative; orange: column surface; lines: transitions (red dashed: columns, "
+                    "blue dotted: pattern; shaded: total interval)",
                 1200, 560);
     s << "set multiplot layout 1,2\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
       << "]\nset yrange [0:" << num(ymax) << "]\n";
     s << "set palette defined (0 'black', 0.5 'grey50', 1 'white')\nunset key\n";
+    s << gamma_tics(r) << "set cblabel '" << esc(unit_label(r)) << "'\n";
     s << "set xlabel '{/Symbol g}_n (decreasing)'\nset ylabel 'y (cm)'\n";
     int obj = 0;
     s << "set title 'u_x at x = " << num(r.options.surface_x) << " (and mirrored)'\n";
@@ -283,17 +358,21 @@ Figure fig_indicators(const AnalysisResults& r) {
     Figure f;
     f.name = "fig_indicators";
     std::ostringstream dr, dm;
-    dr << "# gamma_n S S_se D D_se seed run_id (cm per snapshot interval)\n";
-    dm << "# gamma_n S_mean S_err D_mean D_err n (err: sd/sqrt(n) over seeds for n >= 2, else "
-          "the run's own standard error)\n";
+    const double uf = unit_factor(r);
+    dr << "# gamma_n S S_se D D_se seed run_id W W_se (" << unit_label(r) << ")\n";
+    dm << "# gamma_n S_mean S_err D_mean D_err n W_mean W_err (err: sd/sqrt(n) over seeds for n "
+          ">= 2, else the run's own standard error; "
+       << unit_label(r) << ")\n";
     for (const GammaGroup& g : r.groups) {
         double ss = 0, ss2 = 0, sd = 0, sd2 = 0;
         int ns = 0, nd = 0;
         double se_s = 0, se_d = 0;
         for (std::size_t i : g.runs) {
             const ColumnIndicators& c = r.runs[i].ind;
-            dr << num(g.gamma_n) << " " << num(c.S) << " " << num(c.S_se) << " " << num(c.D) << " "
-               << num(c.D_se) << " " << r.runs[i].run.seed << " " << r.runs[i].run.id << "\n";
+            dr << num(g.gamma_n) << " " << num(uf * c.S) << " " << num(uf * c.S_se) << " "
+               << num(uf * c.D) << " " << num(uf * c.D_se) << " " << r.runs[i].run.seed << " "
+               << r.runs[i].run.id << " " << num(uf * r.runs[i].W) << " "
+               << num(uf * r.runs[i].W_se) << "\n";
             if (std::isfinite(c.S)) {
                 ss += c.S;
                 ss2 += c.S * c.S;
@@ -311,23 +390,26 @@ Figure fig_indicators(const AnalysisResults& r) {
             if (n >= 2) return std::sqrt(std::max(0.0, (s2 - s * s / n) / (n - 1)) / n);
             return single;
         };
-        dm << num(g.gamma_n) << " " << num(ns ? ss / ns : NAN) << " " << num(err(ss, ss2, ns, se_s))
-           << " " << num(nd ? sd / nd : NAN) << " " << num(err(sd, sd2, nd, se_d)) << " "
-           << g.runs.size() << "\n";
+        dm << num(g.gamma_n) << " " << num(uf * (ns ? ss / ns : NAN)) << " "
+           << num(uf * err(ss, ss2, ns, se_s)) << " " << num(uf * (nd ? sd / nd : NAN)) << " "
+           << num(uf * err(sd, sd2, nd, se_d)) << " " << g.runs.size() << " " << num(uf * g.W)
+           << " " << num(uf * g.W_se) << "\n";
     }
     f.data.emplace_back("indicators_runs.dat", dr.str());
     f.data.emplace_back("indicators_mean.dat", dm.str());
     const auto [xa, xb] = gamma_range(r);
     std::ostringstream s;
     s << header(r, f.name,
-                "roll indicators against gamma_n: grey = seeds (own standard errors), black = "
-                "seed means (errors over seeds); lines: located transitions",
-                900, 800);
-    s << "set multiplot layout 2,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
-      << "]\nset xzeroaxis lt -1\nset key top right\nset grid\n";
+                "roll indicators and wall flow against gamma_n: grey = seeds (own standard "
+                "errors), black = seed means (errors over seeds); lines: located transitions",
+                900, 1150);
+    s << "set multiplot layout 3,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+      << "]\nset xzeroaxis lt -1\nset key top right opaque box\nset grid\n"
+      << gamma_tics(r);
+    const std::string ul = esc(unit_label(r));
     s << "set xlabel '{/Symbol g}_n (decreasing)'\n";
     int obj = 0;
-    s << "set ylabel 'S (cm per interval)'\nset title 'surface-roll indicator S (top "
+    s << "set ylabel 'S (" << ul << ")'\nset title 'surface-roll indicator S (top "
       << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
       << "): > 0 surface rolls'\n";
     s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.12)
@@ -336,13 +418,22 @@ Figure fig_indicators(const AnalysisResults& r) {
          "title 'seeds', 'indicators_mean.dat' using 1:2:3 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
     s << "unset arrow\nunset label\nunset object\n";
-    s << "set ylabel 'D (cm per interval)'\nset title 'bulk-roll indicator D (downward flow at x "
+    s << "set ylabel 'D (" << ul
+      << ")'\nset title 'bulk-roll indicator D (downward flow at x "
          "= "
       << num(r.options.bulk_x) << ", debiased): < 0 bulk rolls'\n";
     s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.12)
       << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.05);
     s << "plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb "
+         "'black' title 'seed mean'\n";
+    s << "unset arrow\nunset label\nunset object\n";
+    s << "set ylabel 'W (" << ul
+      << ")'\nset title 'wall flow W (mean u_y over the bed at x = " << num(r.options.bulk_x)
+      << "): > 0 up along the walls, < 0 down'\n";
+    s << mark(find(r, "wall_flow"), "dark-green", "2", obj, 0.12);
+    s << "plot 'indicators_runs.dat' using 1:8:9 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
+         "title 'seeds', 'indicators_mean.dat' using 1:7:8 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
     s << "unset multiplot\n";
     f.script = s.str();
@@ -379,8 +470,9 @@ Figure fig_eta(const AnalysisResults& r) {
                 "engine collision; red/blue lines: located transitions",
                 900, 650);
     s << "set logscale xy\nset xrange [" << num(xb) << ":" << num(xa)
-      << "]\nset grid\nset key top left\nset xlabel '{/Symbol g}_n'\nset ylabel "
-         "'{/Symbol h} = 1 - {/Symbol e}^2'\n";
+      << "]\nset grid\nset key top left opaque box\nset xlabel '{/Symbol g}_n'\nset ylabel "
+         "'{/Symbol h} = 1 - {/Symbol e}^2'\n"
+      << gamma_tics(r);
     s << "set title sprintf('relative energy loss at v = %.1f cm/s', " << num(r.eta_setup.v)
       << ")\n";
     int obj = 0;
@@ -395,6 +487,10 @@ Figure fig_eta(const AnalysisResults& r) {
           << " notitle, '' index " << i << " using 1:5 with points pt 7 ps 0.6 lc " << lc
           << " notitle";
     }
+    // What the line styles mean (the colours name the case, as titled above).
+    s << ", \\\n     NaN with lines lw 2 lc rgb 'black' title 'solid: exact ODE', NaN with "
+         "lines dt 2 lc rgb 'black' title 'dashed: paper formula', NaN with points pt 7 lc rgb "
+         "'black' title 'points: engine collision'";
     s << "\n";
     f.script = s.str();
     return f;

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <ostream>
+#include <utility>
 
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
@@ -75,6 +77,22 @@ std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const 
     return pts;
 }
 
+/// Mean and standard error (sd / sqrt(n), NaN for n < 2) of finite values.
+std::pair<double, double> seed_mean_se(const std::vector<double>& v) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (v.empty()) return {nan, nan};
+    double m = 0;
+    for (double x : v)
+        m += x;
+    m /= static_cast<double>(v.size());
+    if (v.size() < 2) return {m, nan};
+    double ss = 0;
+    for (double x : v)
+        ss += (x - m) * (x - m);
+    const double n = static_cast<double>(v.size());
+    return {m, std::sqrt(ss / (n - 1) / n)};
+}
+
 bool overlaps(const Transition& a, const Transition& b) {
     return a.total_lo <= b.total_hi && b.total_lo <= a.total_hi;
 }
@@ -121,6 +139,10 @@ void analyse_runs(AnalysisResults& r) {
         a.ind = column_indicators(a.surface_col, a.bulk_col, a.field.grid.cell, is);
         a.pattern = stream_pattern(a.field, a.h, ps);
         a.agree = a.ind.regime == a.pattern.regime;
+        const BandMean w =
+            band_mean(a.bulk_col.folded, a.field.grid.cell, o.bottom, a.ind.h_bulk_col);
+        a.W = w.mean;
+        a.W_se = w.se;
         r.runs.push_back(std::move(a));
     }
     if (o.kernel.type == KernelType::none)
@@ -168,6 +190,67 @@ void group_seeds(AnalysisResults& r) {
         g.uy_bulk = mean_profile(pb_);
         g.h_surface_col = hs / static_cast<double>(g.runs.size());
         g.h_bulk_col = hb / static_cast<double>(g.runs.size());
+        std::vector<double> ws;
+        for (std::size_t i : g.runs)
+            if (std::isfinite(r.runs[i].W)) ws.push_back(r.runs[i].W);
+        const auto [m, se] = seed_mean_se(ws);
+        g.W = m;
+        g.W_se = se;
+        g.W_se_from = "seeds";
+        if (ws.size() == 1 && g.runs.size() == 1) {
+            g.W_se = r.runs[g.runs.front()].W_se;
+            g.W_se_from = "blocks (one seed)";
+        }
+        g.wall_flow = wall_flow_direction(g.W, g.W_se, o.significance);
+    }
+    // Seeds per grid point: standard errors from fewer than three are themselves too uncertain to
+    // support a "within / beyond k se" statement (the t quantile for 1 degree of freedom is 12.7
+    // at 95 %, 4.3 for 2).
+    std::string few;
+    for (const GammaGroup& g : r.groups)
+        if (g.runs.size() < 3)
+            few += (few.empty() ? "" : ", ") + num(g.gamma_n) + " (" +
+                   std::to_string(g.runs.size()) + ")";
+    if (!few.empty())
+        r.warnings.push_back("fewer than three seeds at gamma_n " + few +
+                             ": standard errors (and bootstrap intervals) from so few seeds are "
+                             "unreliable; add seeds (sweep `replicas`)");
+}
+
+/// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
+/// on seed means within their standard error at the bracketing grid points.
+void warn_transition(Transition& t, const std::vector<SeriesPoint>& pts) {
+    if (t.status != "located") return;
+    // pts are in descending gamma_n (as the groups); the bracket names ascending-grid neighbours.
+    const std::size_t n = pts.size();
+    const double lo = std::min(t.bracket_lo, t.bracket_hi),
+                 hi = std::max(t.bracket_lo, t.bracket_hi);
+    if (n >= 2 && (lo <= t.range_min * (1 + 1e-9) || hi >= t.range_max * (1 - 1e-9)))
+        t.warnings.push_back("located between the two " +
+                             std::string(lo <= t.range_min * (1 + 1e-9) ? "lowest" : "highest") +
+                             " grid values (" + num(lo) + ", " + num(hi) +
+                             "): at the edge of the grid, so the other side is seen at one point "
+                             "only; extend the grid past it");
+    if (t.total_lo < t.range_min || t.total_hi > t.range_max)
+        t.warnings.push_back("the total interval [" + num(t.total_lo) + ", " + num(t.total_hi) +
+                             "] reaches beyond the grid [" + num(t.range_min) + ", " +
+                             num(t.range_max) + "]");
+    for (const SeriesPoint& p : pts) {
+        const bool at_bracket =
+            std::abs(p.gamma_n - lo) <= 1e-9 * lo || std::abs(p.gamma_n - hi) <= 1e-9 * hi;
+        if (!at_bracket) continue;
+        std::vector<double> v;
+        for (double x : p.values)
+            if (std::isfinite(x)) v.push_back(x);
+        if (v.size() < 3)
+            t.warnings.push_back("from " + std::to_string(v.size()) + " seed(s) at gamma_n " +
+                                 num(p.gamma_n) + " (fewer than three)");
+        const auto [m, se] = seed_mean_se(v);
+        if (v.size() >= 2 && std::isfinite(se) && std::abs(m) <= se)
+            t.warnings.push_back("rests on " + t.indicator + " = " + num(m) + " ± " + num(se) +
+                                 " at gamma_n " + num(p.gamma_n) +
+                                 ": the seed mean is within one standard error of zero, so its "
+                                 "sign is not resolved");
     }
 }
 
@@ -228,6 +311,26 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     }
     r.cross_checks.push_back(cross_check("gamma_1", r.transitions[0], r.transitions[2]));
     r.cross_checks.push_back(cross_check("gamma_2", r.transitions[1], r.transitions[3]));
+    {
+        Transition t = find_transition(series(r, [](const RunAnalysis& a) { return a.W; }),
+                                       PresentWhen::positive, bs);
+        t.key = "wall_flow";
+        t.name = "wall flow changes direction";
+        t.indicator = "W";
+        t.method = "columns: W = mean u_y over (" + num(o.bottom) + ", h) at x = " + num(o.bulk_x) +
+                   " (and mirrored x = " + num(scene.container.width - o.bulk_x) +
+                   "); sign change of the seed mean (present: W > 0, grains rise along the "
+                   "wall), linear in ln gamma_n";
+        t.paper = 0; // the paper does not report it
+        r.transitions.push_back(std::move(t));
+    }
+    static constexpr double (*kIndicator[])(const RunAnalysis&) = {
+        [](const RunAnalysis& a) { return a.ind.S; }, [](const RunAnalysis& a) { return a.ind.D; },
+        [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; },
+        [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
+        [](const RunAnalysis& a) { return a.W; }};
+    for (std::size_t i = 0; i < r.transitions.size(); ++i)
+        warn_transition(r.transitions[i], series(r, kIndicator[i]));
 }
 
 /// Stage 4: eta on the grid of gamma_n and radii and at the located transitions.
@@ -264,6 +367,13 @@ void tabulate_eta(AnalysisResults& r, const engine::Scene& scene, std::ostream* 
 
 } // namespace
 
+std::string wall_flow_direction(double w, double se, double k) {
+    if (!std::isfinite(w) || !std::isfinite(se)) return "unclear";
+    if (w > k * se) return "up";
+    if (w < -k * se) return "down";
+    return "unclear";
+}
+
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
     AnalysisResults r;
     r.dir = dir;
@@ -290,6 +400,11 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
              << " left out)\n";
 
     analyse_runs(r);
+    for (const RunAnalysis& a : r.runs)
+        if (!a.method_note.empty()) {
+            r.warnings.push_back("run " + a.run.id + ": " + a.method_note);
+            break; // the same reason for every such run; the count is in the method line
+        }
     group_seeds(r);
     locate_transitions(r, scene);
     tabulate_eta(r, scene, log);

@@ -45,14 +45,66 @@ void write_report(AnalysisResults& r) {
       << ". Sweep '" << r.discovery.sweep << "', scene '" << r.discovery.scene_name
       << "'. Field method: " << r.method << ". Criteria and file formats: docs/analysis.md.\n\n";
 
+    // Warnings first: what may make a result below misleading.
+    {
+        std::vector<std::string> w = r.warnings;
+        for (const Transition& t : r.transitions)
+            for (const std::string& x : t.warnings)
+                w.push_back(t.key + ": " + x);
+        if (!w.empty()) {
+            s << "## Warnings\n\n";
+            for (const std::string& x : w)
+                s << "- **" << x << "**\n";
+            s << "\n";
+        }
+    }
+
+    // Wall flow: the direction of the flow along the side walls, per gamma_n.
+    {
+        s << "## Wall flow\n\n";
+        s << "W = mean vertical displacement u_y of the wall column (x = " << num(o.bulk_x)
+          << " cm and its mirror, " << num(o.column_width) << " cm wide) over the bed, from "
+          << num(o.bottom)
+          << " cm to the column's surface, in cm per snapshot interval (> 0: the grains rise "
+             "along the walls, < 0: they sink). Per gamma_n: seed mean ± standard error (sd / "
+             "sqrt(n) over seeds; one seed: its block standard error); direction at "
+          << num(o.significance)
+          << " standard errors. Profiles: profiles_mean.csv (uy_bulk); "
+             "table: wall_flow.csv.\n\n";
+        s << "| gamma_n | seeds | W ± se (cm/interval) | W (cm/s) | direction |\n"
+             "|---|---|---|---|---|\n";
+        const double per_s = r.runs.empty()
+                                 ? 0.0
+                                 : r.runs.front().run.scene.drive.frequency *
+                                       r.runs.front().run.scene.schedule.snapshots_per_cycle;
+        for (const GammaGroup& g : r.groups)
+            s << "| " << num(g.gamma_n) << " | " << g.runs.size() << " | " << num(g.W, "%.3g")
+              << " ± " << num(g.W_se, "%.2g") << (g.runs.size() == 1 ? " (blocks)" : "") << " | "
+              << num(g.W * per_s, "%.3g") << " | " << g.wall_flow << " |\n";
+        for (const Transition& t : r.transitions)
+            if (t.key == "wall_flow") {
+                s << "\nWhere it changes sign: ";
+                if (t.status == "located")
+                    s << "gamma_n ≈ " << num(t.estimate) << " (total interval "
+                      << interval(t.total_lo, t.total_hi) << "; upward flow "
+                      << (t.present_below ? "below" : "above") << " it)";
+                else if (t.status == "absent")
+                    s << "no sign change in [" << num(t.range_min) << ", " << num(t.range_max)
+                      << "]";
+                else
+                    s << t.status;
+                s << ".\n\n";
+            }
+    }
+
     // Runs.
     s << "## Runs\n\n";
     std::map<double, int> per_gamma;
     for (const RunAnalysis& a : r.runs)
         ++per_gamma[a.run.gamma_n];
-    s << r.runs.size() << " complete runs used at " << r.groups.size() << " values of gamma_n in ["
-      << num(r.groups.back().gamma_n) << ", " << num(r.groups.front().gamma_n)
-      << "] g/(cm s); seeds per value:";
+    s << r.runs.size() << " complete run(s) used at " << r.groups.size()
+      << " value(s) of gamma_n in [" << num(r.groups.back().gamma_n) << ", "
+      << num(r.groups.front().gamma_n) << "] g/(cm s); seeds per value:";
     for (const GammaGroup& g : r.groups)
         s << " " << num(g.gamma_n) << ": " << g.runs.size() << (&g == &r.groups.back() ? "." : ",");
     s << "\n\n";
@@ -91,9 +143,10 @@ void write_report(AnalysisResults& r) {
         s << "| " << t.name << " | " << (t.key.ends_with("pattern") ? "pattern" : "columns") << " ("
           << t.indicator << ") | " << result << " | "
           << (std::isfinite(t.median) ? num(t.median) + " " + interval(t.q16, t.q84) : "–") << " | "
-          << num(t.half_spacing_log, "%.3f") << " | " << interval(t.total_lo, t.total_hi) << " | ≈ "
-          << num(t.paper) << " | "
-          << (t.status == "located" ? num(t.estimate / t.paper, "%.2f") : "–") << " | "
+          << num(t.half_spacing_log, "%.3f") << " | " << interval(t.total_lo, t.total_hi) << " | "
+          << (t.paper > 0 ? "≈ " + num(t.paper) : "–") << " | "
+          << (t.status == "located" && t.paper > 0 ? num(t.estimate / t.paper, "%.2f") : "–")
+          << " | "
           << (ep && ew ? num(ep->eta_exact, "%.3f") + " / " + num(ew->eta_exact, "%.3f") : "–")
           << " | " << (ew ? num(ew->eta_paper, "%.3f") : "–") << " |\n";
     }

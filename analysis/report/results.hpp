@@ -28,7 +28,14 @@ struct RunAnalysis {
     ColumnIndicators ind;
     Pattern pattern;
     bool agree = false; // column and pattern regimes are the same
+    // Wall flow: mean u_y of the wall (bulk) column over the bed, (bottom, h of the column); > 0
+    // the grains rise along the wall, < 0 they sink. Its standard error from the field's blocks.
+    double W = 0, W_se = 0; // cm per snapshot interval
 };
+
+/// Direction of the wall flow from a mean and its standard error: "up" (W > k se), "down"
+/// (W < -k se) or "unclear".
+std::string wall_flow_direction(double w, double se, double k);
 
 /// The seeds at one gamma_n.
 struct GammaGroup {
@@ -39,6 +46,11 @@ struct GammaGroup {
     MeanProfile ux_surface;        // seed mean of the folded u_x column at surface_x
     MeanProfile uy_bulk;           // seed mean of the folded u_y column at bulk_x
     double h_surface_col = 0, h_bulk_col = 0; // mean column surfaces, cm
+    // Wall flow W: seed mean and standard error (sd / sqrt(n) over seeds; one seed: its own
+    // block standard error), and its direction at `significance` standard errors.
+    double W = 0, W_se = 0;
+    std::string W_se_from; // "seeds" or "blocks (one seed)"
+    std::string wall_flow;
 };
 
 /// Column and pattern estimates of one transition compared.
@@ -59,10 +71,11 @@ struct AnalysisResults {
     std::vector<CrossCheck> cross_checks;
     std::vector<EtaRow> eta; // grid rows, then rows at the located transitions
     EtaSetup eta_setup;
-    std::vector<double> radii; // radii of the eta table (rmin, mean, rmax)
-    std::string method;        // "binning", "kernel ..." (with exceptions in method_note)
-    std::string git_revision;  // of this binary
-    std::string created;       // UTC time of the analysis
+    std::vector<double> radii;         // radii of the eta table (rmin, mean, rmax)
+    std::string method;                // "binning", "kernel ..." (with exceptions in method_note)
+    std::string git_revision;          // of this binary
+    std::string created;               // UTC time of the analysis
+    std::vector<std::string> warnings; // study-wide: few seeds, options that fell back
     // Figures (filled by the figure writer).
     bool figures_made = false;
     std::string figures_note;         // why figures were skipped, or rendering errors

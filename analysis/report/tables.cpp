@@ -69,6 +69,7 @@ Json transition_json(const Transition& t) {
     b.set("located_fraction", t.located_fraction);
     j.set("bootstrap", std::move(b));
     j.set("note", t.note);
+    j.set("warnings", Json::strings(t.warnings));
     j.set("runs_used", Json::strings(t.runs));
     return j;
 }
@@ -112,6 +113,8 @@ std::string runs_csv(const AnalysisResults& r) {
         {"regime_pattern", [](const A& a) { return a.pattern.regime; }},
         {"agree", [](const A& a) { return std::string(a.agree ? "yes" : "no"); }},
         {"note", [](const A& a) { return in_quotes(a.method_note); }},
+        {"W", [](const A& a) { return num(a.W); }},
+        {"W_se", [](const A& a) { return num(a.W_se); }},
     };
     for (const A& a : r.runs)
         t.add(a);
@@ -354,6 +357,25 @@ void write_tables(AnalysisResults& r) {
             s << eta_csv_row(e) << "\n";
         write_file(r, "eta.csv", s.str());
     }
+    // wall_flow.csv
+    {
+        CsvTable<GammaGroup> t{
+            {"gamma_n", [](const GammaGroup& g) { return num(g.gamma_n); }},
+            {"seeds", [](const GammaGroup& g) { return str(g.runs.size()); }},
+            {"W", [](const GammaGroup& g) { return num(g.W); }},
+            {"W_se", [](const GammaGroup& g) { return num(g.W_se); }},
+            {"W_se_from", [](const GammaGroup& g) { return in_quotes(g.W_se_from); }},
+            {"direction", [](const GammaGroup& g) { return g.wall_flow; }},
+        };
+        for (const GammaGroup& g : r.groups)
+            t.add(g);
+        write_file(r, "wall_flow.csv",
+                   csv_preamble(r, "wall_flow.csv: per gamma_n, W = seed mean of the mean u_y of "
+                                   "the wall column over (bottom, h), cm per snapshot interval, "
+                                   "its standard error and direction (up: W > k se, down: W < "
+                                   "-k se)") +
+                       t.text());
+    }
     // transitions.json
     {
         Json j;
@@ -378,6 +400,16 @@ void write_tables(AnalysisResults& r) {
         grid.set("gamma_n", Json::numbers(gs_));
         grid.set("seeds", Json::numbers(ns));
         j.set("grid", std::move(grid));
+        j.set("warnings", Json::strings(r.warnings));
+        Json wf = Json(Json::Array{});
+        for (const GammaGroup& g : r.groups)
+            wf.push(Json(Json::Object{{"gamma_n", g.gamma_n},
+                                      {"seeds", static_cast<double>(g.runs.size())},
+                                      {"W", g.W},
+                                      {"W_se", g.W_se},
+                                      {"W_se_from", g.W_se_from},
+                                      {"direction", g.wall_flow}}));
+        j.set("wall_flow", std::move(wf));
         Json ts = Json(Json::Array{});
         for (const Transition& t : r.transitions) {
             Json tj = transition_json(t);

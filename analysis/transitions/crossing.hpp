@@ -63,6 +63,7 @@ struct Transition {
     std::uint64_t bootstrap_seed = 0;
     std::vector<std::string> runs; // runs used
     std::string note;
+    std::vector<std::string> warnings; // what may make the result misleading (report, json)
 };
 
 /// Locates the transition of the seed-mean curve and bootstraps it. Fewer than two grid values

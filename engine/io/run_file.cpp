@@ -91,28 +91,42 @@ void write_ledger(io::RunFileWriter& w, const EnergySeries& led, double e0) {
 void write_particles(io::RunFileWriter& w, const System& sys, const Frames& frames) {
     const Particles& p = sys.p;
     const auto ng = static_cast<std::size_t>(p.ng);
+    // Every dataset with a unit carries it as a "unit" attribute (docs/run-file.md).
+    auto unit = [&](const char* path, const char* u) { w.attr(path, "unit", std::string(u)); };
     w.create_group(L::kGrains);
     w.write(L::kGrainRadius, std::span<const double>(p.radius.data(), ng), {ng});
+    unit(L::kGrainRadius, "cm");
     w.write(L::kGrainMass, std::span<const double>(p.mass.data(), ng), {ng});
+    unit(L::kGrainMass, "g");
     Frames last;
     last.add(sys);
     w.create_group(L::kGrainsFinal);
     w.write(L::kFinalPosition, last.xy, {ng, 2});
+    unit(L::kFinalPosition, "cm");
     w.write(L::kFinalVelocity, last.v, {ng, 2});
+    unit(L::kFinalVelocity, "cm/s");
     w.write(L::kFinalOmega, last.omega, {ng});
+    unit(L::kFinalOmega, "rad/s");
     w.attr(L::kGrainsFinal, "time", last.time[0]);
+    w.attr(L::kGrainsFinal, "time_unit", std::string("s"));
     if (frames.count() > 0) {
         w.create_group(L::kGrainPositions);
         w.write(L::kFramePositions, frames.xy, {frames.count(), ng, 2});
+        unit(L::kFramePositions, "cm");
         w.write(L::kFrameTimes, frames.time, {frames.count()});
+        unit(L::kFrameTimes, "s");
         w.write(L::kFrameSteps, frames.step, {frames.count()});
         w.write(L::kFrameVelocities, frames.v, {frames.count(), ng, 2});
+        unit(L::kFrameVelocities, "cm/s");
     }
     const std::size_t nw = static_cast<std::size_t>(p.walls());
     w.create_group(L::kWalls);
     w.write(L::kWallX0, std::span<const double>(p.wall_x0.data(), nw), {nw});
+    unit(L::kWallX0, "cm");
     w.write(L::kWallY, std::span<const double>(p.y.data() + ng, nw), {nw});
+    unit(L::kWallY, "cm");
     w.write(L::kWallRadius, std::span<const double>(p.radius.data() + ng, nw), {nw});
+    unit(L::kWallRadius, "cm");
 }
 
 } // namespace
@@ -127,7 +141,7 @@ void write_run_header(io::RunFileWriter& w, const Scene& s, const Provenance& ex
 
     const char* par = L::kParameters;
     w.create_group(par);
-    w.write_string(L::kSceneDataset, to_canonical_yaml(s));
+    w.write_string(L::kSceneDataset, to_scene_text(s));
     w.attr(par, L::kGammaN, s.material.gamma_n);
     w.attr(par, "gamma_s", s.material.gamma_s);
     w.attr(par, "mu", s.material.mu);

@@ -37,16 +37,42 @@ struct Diagnosis {
     std::string what;
     double suggest = 0;    // s, the dt to suggest
     bool resolved = false; // the offending contact is resolved in time: no dt advice
+    bool above = false;    // the offending grain is far above the side walls: no dt advice
 };
+
+/// A grain this far (cm, in units of its radius) above the top of the particle-lined walls is
+/// not in the bed: it was thrown out of it and is flying among the few fast grains above the
+/// walls (docs/validation.md, "A hot gas above the bed").
+constexpr double kAboveWallsRadii = 4;
+
+/// The advice for an overlap of grain i far above the side walls: its impact is a physical one at
+/// the speed it brought along (thrown up, or accelerated further between the two shaken flat
+/// walls, and falling back), so the overlap limit is what fits, not a smaller step.
+std::string above_walls(const System& sys, const GuardLimits& limits, std::size_t i, double v0,
+                        bool damping_unstable, Diagnosis& d) {
+    const Particles& p = sys.p;
+    if (damping_unstable || !(p.y[i] > limits.wall_top + kAboveWallsRadii * p.radius[i])) return "";
+    d.above = true;
+    const double peak = sys.drive.amplitude * sys.drive.omega;
+    return fmt("; the grain is %.4g cm above the top of the side walls (y = %.4g): it was thrown "
+               "far out of the bed and hit at ~%.3g cm/s (%.2g times the drive's peak speed %.4g "
+               "cm/s), a physical impact of the few fast grains above the walls, not an "
+               "instability (docs/validation.md, \"A hot gas above the bed\"); a smaller dt does "
+               "not make it shallower: raise guard.max_overlap_fraction (at most 2), or keep "
+               "grains below the wall top (a taller container.wall_height, or a gentler "
+               "drive.amplitude)",
+               p.y[i] - limits.wall_top, limits.wall_top, v0, peak > 0 ? v0 / peak : 0.0, peak);
+}
 
 /// Whether the offending contact is resolved: its Hertz contact time at the impact speed that
 /// the stored elastic energy implies, in steps. A resolved contact this deep is a physical
 /// impact, not an instability: a smaller dt would not help.
 std::string resolution(const System& sys, bool damping_unstable, double reff, double meff,
-                       double xi, double vn, Diagnosis& d) {
+                       double xi, double vn, Diagnosis& d, double* impact = nullptr) {
     const double k_r = sys.recipe.k * std::sqrt(reff);
     const double v0 =
         std::sqrt(vn * vn + 2.0 * kHertzEnergyFactor * k_r * std::pow(xi, 2.5) / meff);
+    if (impact) *impact = v0;
     const double tc = theory::hertz_contact_time(kYeffPerK * sys.recipe.k, reff, meff,
                                                  std::max(v0, kMinImpactSpeed));
     d.suggest = std::min(d.suggest, tc / kResolvedSteps);
@@ -61,7 +87,8 @@ std::string resolution(const System& sys, bool damping_unstable, double reff, do
 }
 
 /// The deepest overlap relative to its limit, among the listed pairs and the flat walls.
-void diagnose_overlap(const System& sys, bool damping_unstable, Diagnosis& d) {
+void diagnose_overlap(const System& sys, const GuardLimits& limits, bool damping_unstable,
+                      Diagnosis& d) {
     const Particles& p = sys.p;
     const double t = sys.time();
     const double xb = sys.drive.x(t);
@@ -118,8 +145,10 @@ void diagnose_overlap(const System& sys, bool damping_unstable, Diagnosis& d) {
                      "wall",
                      plane_xi, verb, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
                      p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]));
-        d.what +=
-            resolution(sys, damping_unstable, p.radius[plane_i], p.mass[plane_i], plane_xi, vn, d);
+        double v0 = 0;
+        d.what += resolution(sys, damping_unstable, p.radius[plane_i], p.mass[plane_i], plane_xi,
+                             vn, d, &v0);
+        d.what += above_walls(sys, limits, plane_i, v0, damping_unstable, d);
     } else if (worst > 0) {
         d.what = fmt("overlap xi = %.4g cm %s %.4g cm between grain %zu "
                      "(R = %.3g, at x = %.4g, y = %.4g in the box) and %s %zu (R = %.3g); "
@@ -134,7 +163,9 @@ void diagnose_overlap(const System& sys, bool damping_unstable, Diagnosis& d) {
                                       (p.vy[wi] - p.vy[wj]) * (p.y[wi] - p.y[wj])) /
                                          dist
                                    : wv;
-        d.what += resolution(sys, damping_unstable, reff, meff, wxi, vn, d);
+        double v0 = 0;
+        d.what += resolution(sys, damping_unstable, reff, meff, wxi, vn, d, &v0);
+        d.what += above_walls(sys, limits, wi, v0, damping_unstable, d);
     } else {
         d.what = "overlap beyond the guard limit (contact not found after the step)";
     }
@@ -195,16 +226,17 @@ void diagnose_trip(const System& sys, const GuardLimits& limits, const char* int
         d.suggest = std::min(d.suggest, limits.damping_limit / limits.damping_rate);
     switch (cause) {
     case GuardCause::overlap:
-        diagnose_overlap(sys, damping_unstable, d);
+        diagnose_overlap(sys, limits, damping_unstable, d);
         break;
     case GuardCause::lost:
         diagnose_lost(sys, limits, damping_unstable, d);
         break;
     }
-    throw RunError(fmt("stability guard stopped the run at t = %.6f s (step %ld, dt = %.3g s): ",
-                       sys.time(), sys.step, sys.dt) +
-                   d.what + damping_note +
-                   (d.resolved ? std::string() : fmt("; suggested dt <= %.3g s", d.suggest)));
+    throw RunError(
+        fmt("stability guard stopped the run at t = %.6f s (step %ld, dt = %.3g s): ", sys.time(),
+            sys.step, sys.dt) +
+        d.what + damping_note +
+        (d.resolved || d.above ? std::string() : fmt("; suggested dt <= %.3g s", d.suggest)));
 }
 
 } // namespace gs::engine

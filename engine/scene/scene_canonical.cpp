@@ -1,6 +1,8 @@
 // The canonical text of a scene (scene_yaml.hpp, to_canonical_yaml): every schema key in schema
-// order, two-space block indentation, doubles as "%.17g". It enters run ids and the /parameters of
-// run files, so its bytes must never change for a scene that does not use a newer key.
+// order, two-space block indentation, doubles as "%.17g". It enters run ids and seeds, so its bytes
+// must never change for a scene that does not use a newer key. to_scene_text is the same text with
+// the shortest decimal that reads back as each double (0.6, not 0.59999999999999998): the form run
+// files and the run folders' scene.yaml hold; it parses to the same scene, hence the same id.
 
 #include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
@@ -20,6 +22,13 @@ using schema::Kind;
 using schema::schema;
 using schema::SchemaNode;
 using text::format_canonical;
+
+/// Doubles as "%.17g" (the id form) or as the shortest round-trip decimal (the readable form).
+enum class Numbers { id, shortest };
+
+std::string number(double v, Numbers n) {
+    return n == Numbers::id ? format_canonical(v) : text::format_short(v);
+}
 
 /// YAML double-quoted scalar: reads back as exactly `s`.
 std::string quote(const std::string& s) {
@@ -41,7 +50,7 @@ std::string quote(const std::string& s) {
     return out + "\"";
 }
 
-std::string canonical_value(const Entry& e, Scene& s) {
+std::string canonical_value(const Entry& e, Scene& s, Numbers n = Numbers::id) {
     switch (e.kind) {
     case Kind::map:
         break;
@@ -54,9 +63,9 @@ std::string canonical_value(const Entry& e, Scene& s) {
     case Kind::seed:
         return std::to_string(e.seed(s));
     case Kind::real:
-        return format_canonical(e.real(s));
+        return number(e.real(s), n);
     case Kind::step:
-        return s.integrator.dt_auto ? "auto" : format_canonical(e.real(s));
+        return s.integrator.dt_auto ? "auto" : number(e.real(s), n);
     case Kind::choice: {
         const int v = e.get_choice(s);
         for (const Choice& c : e.choices) {
@@ -66,7 +75,7 @@ std::string canonical_value(const Entry& e, Scene& s) {
     }
     case Kind::same_or_real: {
         const std::optional<double>& v = e.maybe(s);
-        return v ? format_canonical(*v) : std::string(schema::same_word);
+        return v ? number(*v, n) : std::string(schema::same_word);
     }
     }
     return {};
@@ -86,7 +95,7 @@ bool omitted(const SchemaNode& node, Scene& s) {
 }
 
 void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
-              const std::vector<std::string>& skip = {}) {
+              const std::vector<std::string>& skip = {}, Numbers numbers = Numbers::id) {
     for (const std::size_t c : node.children) {
         const SchemaNode& child = schema().nodes[c];
         if (omitted(child, s)) continue;
@@ -96,7 +105,7 @@ void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
         out += ':';
         if (child.entry->kind == Kind::map) {
             std::string inner;
-            emit_map(child, depth + 1, s, inner, skip);
+            emit_map(child, depth + 1, s, inner, skip, numbers);
             if (inner.empty() && !skip.empty()) { // every key skipped: no empty map header
                 out.resize(out.size() - child.name.size() - 1 -
                            2 * static_cast<std::size_t>(depth));
@@ -105,7 +114,7 @@ void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
             out += '\n';
             out += inner;
         } else {
-            out += ' ' + canonical_value(*child.entry, s) + '\n';
+            out += ' ' + canonical_value(*child.entry, s, numbers) + '\n';
         }
     }
 }
@@ -116,6 +125,13 @@ std::string to_canonical_yaml(const Scene& s) {
     Scene copy = s; // the accessors take a mutable Scene
     std::string out;
     emit_map(schema::schema().nodes[0], 0, copy, out);
+    return out;
+}
+
+std::string to_scene_text(const Scene& s) {
+    Scene copy = s;
+    std::string out;
+    emit_map(schema::schema().nodes[0], 0, copy, out, {}, Numbers::shortest);
     return out;
 }
 

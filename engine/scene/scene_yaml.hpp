@@ -35,6 +35,12 @@ Scene scene_from_node(const YAML::Node& root, const std::string& source);
 /// is a fixed point, and scenes equal in every schema field give the same text. Excludes `source`.
 std::string to_canonical_yaml(const Scene& s);
 
+/// The canonical text with every double as the shortest decimal that reads back as it (0.6, not
+/// 0.59999999999999998), as run files (/parameters/scene) and run folders' scene.yaml store it.
+/// It parses to the same Scene, so to_canonical_yaml (the form run ids hash) of what it parses to
+/// is to_canonical_yaml(s): ids computed from a stored scene do not depend on the form.
+std::string to_scene_text(const Scene& s);
+
 /// The canonical text without the given dotted leaf keys (e.g. {"material.gamma_n", "seed"}):
 /// scenes that differ only in those keys give equal texts. Unknown keys are ignored.
 std::string canonical_yaml_without(const Scene& s, const std::vector<std::string>& keys);

@@ -4,23 +4,36 @@
 // usage or input error (sweeps: 128 + signal when interrupted).
 #include <unistd.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "analysis/cli/commands.hpp"
 #include "analysis/cli/gsa_command.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
+#include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
+#include "engine/io/run_file.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/key_path.hpp"
+#include "engine/text/source_error.hpp"
+#include "engine/text/yaml.hpp"
 #include "study/cli/progress.hpp"
 #include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
@@ -57,12 +70,37 @@ commands:
 Exit status: 0 success, 1 run failure, 2 usage or input error.
 )";
 
-/// A path as given, or under studies/ if it does not exist relative to the working directory.
+/// The repository's root: the source folder compiled in (GS_SOURCE_DIR, where the build was
+/// configured), else the first folder above the binary that holds studies/scenes (a moved tree).
+fs::path repository_root() {
+    std::error_code ec;
+#ifdef GS_SOURCE_DIR
+    if (fs::is_directory(fs::path(GS_SOURCE_DIR) / "studies", ec)) return GS_SOURCE_DIR;
+#endif
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return {};
+    for (fs::path d = exe.parent_path(); !d.empty() && d != d.root_path(); d = d.parent_path())
+        if (fs::is_directory(d / "studies" / "scenes", ec)) return d;
+    return {};
+}
+
+/// A scene or sweep path: as given (relative to the working directory), else under the working
+/// directory's studies/, else under the repository's studies/. A missing file is an InputError
+/// listing every path tried.
 std::string find_input(const std::string& path) {
-    if (fs::exists(path)) return path;
-    const fs::path alt = fs::path("studies") / path;
-    if (fs::exists(alt)) return alt.string();
-    return path; // load_scene reports the missing file by the name the user gave
+    std::vector<fs::path> tried{fs::path(path)};
+    if (fs::path(path).is_relative()) {
+        tried.push_back(fs::path("studies") / path);
+        if (const fs::path root = repository_root(); !root.empty())
+            tried.push_back(root / "studies" / path);
+    }
+    std::error_code ec;
+    for (const fs::path& t : tried)
+        if (fs::is_regular_file(t, ec)) return t.string();
+    std::string list;
+    for (const fs::path& t : tried)
+        list += (list.empty() ? "" : ", ") + t.string();
+    throw InputError(path + ": no such file (tried " + list + ")");
 }
 
 po::variables_map parse(int argc, char** argv, const po::options_description& opts,
@@ -73,6 +111,89 @@ po::variables_map parse(int argc, char** argv, const po::options_description& op
     return vm;
 }
 
+/// The scene of `path` with the --set KEY=VALUE overrides applied at their dotted keys before
+/// validation (so a value is checked exactly as in the file, and enters the canonical scene and
+/// the run id). A malformed override or an unknown key is an InputError naming it.
+engine::Scene scene_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot read the scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    YAML::Node root = text::load_yaml(text.str(), path);
+    const std::vector<std::string> keys = engine::scene_key_list();
+    std::vector<std::string> seen;
+    for (const std::string& kv : sets) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError("--set '" + kv +
+                             "': expected KEY=VALUE, e.g. --set container.width=60");
+        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+        if (!engine::is_scene_key(key))
+            throw InputError("--set '" + kv + "': '" + key + "' is not a scene key" +
+                             text::did_you_mean(key, keys) + " (study scene-keys lists them)");
+        if (std::find(seen.begin(), seen.end(), key) != seen.end())
+            throw InputError("--set: key '" + key + "' given twice");
+        seen.push_back(key);
+        text::set_at_path(root, key, value, false);
+    }
+    try {
+        return engine::scene_from_node(root, path);
+    } catch (const text::SourceError& e) {
+        for (const std::string& kv : sets)
+            if (kv.compare(0, e.key().size() + 1, e.key() + "=") == 0)
+                throw InputError("--set '" + kv + "' (" + path + "): " + e.message());
+        throw;
+    }
+}
+
+/// Refuses an --out folder that holds another scene's run.h5 or run.failed.h5 (the folder would
+/// mix two scenes: a stale failure beside a new result, or a result that is not this scene's).
+void check_out_folder(const engine::Scene& scene, const std::string& out,
+                      const std::string& failed) {
+    const std::string mine = engine::to_canonical_yaml(scene);
+    for (const std::string& f : {out, failed}) {
+        if (!fs::exists(f)) continue;
+        std::string theirs;
+        try {
+            const engine::io::RunFileReader r(f);
+            theirs = engine::to_canonical_yaml(
+                engine::parse_scene(r.read_string(engine::layout::kSceneDataset), f));
+        } catch (const std::exception&) {
+            theirs.clear(); // unreadable, or written by another program: not this scene's
+        }
+        if (theirs != mine)
+            throw InputError(f + " holds " +
+                             (theirs.empty() ? std::string("a file that is not a readable run of "
+                                                           "this scene")
+                                             : std::string("a run of another scene")) +
+                             ": choose another --out, or remove the file to replace it");
+    }
+}
+
+/// SIGINT/SIGTERM/SIGHUP during a single run: recorded, so the run stops at its next progress
+/// report with its data in run.failed.h5 and says so; a second signal kills the process.
+class InterruptGuard {
+  public:
+    InterruptGuard() {
+        for (int s : {SIGINT, SIGTERM, SIGHUP})
+            std::signal(s, on_signal);
+    }
+    ~InterruptGuard() {
+        for (int s : {SIGINT, SIGTERM, SIGHUP})
+            std::signal(s, SIG_DFL);
+    }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+    static int signal() { return caught_; }
+
+  private:
+    static void on_signal(int sig) {
+        caught_ = sig;
+        std::signal(sig, SIG_DFL);
+    }
+    static inline volatile std::sig_atomic_t caught_ = 0;
+};
+
 int cmd_run(int argc, char** argv) {
     po::options_description opts("study run <scene.yaml | sweep.yaml> [options]");
     opts.add_options()("help,h", "show this help")(
@@ -80,8 +201,11 @@ int cmd_run(int argc, char** argv) {
         "scene or sweep file (YAML); looked up under studies/ too")(
         "out,o", po::value<std::string>(),
         "output folder (default: results/<scene name>, or the sweep's output)")(
-        "quiet,q", "no progress output")("jobs,j", po::value<int>(),
-                                         "sweeps: runs at a time (default: one per core)")(
+        "set,s", po::value<std::vector<std::string>>()->composing(),
+        "KEY=VALUE: set one scene key (repeatable; validated like the file, enters the "
+        "canonical scene and the run id); scenes only")("quiet,q", "no progress output")(
+        "jobs,j", po::value<int>(),
+        "sweeps: runs at a time (default: one per core); a single scene is a pool of one")(
         "shard", po::value<std::string>(),
         "sweeps: only runs with index % N == K (K/N, for job arrays)")(
         "retry-failed", "sweeps: rerun runs that failed earlier")(
@@ -104,14 +228,16 @@ int cmd_run(int argc, char** argv) {
     }
     if (!vm.count("scene")) throw InputError("missing the scene or sweep file argument");
     const std::string input = find_input(vm["scene"].as<std::string>());
+    if (vm.count("jobs") && vm["jobs"].as<int>() < 1)
+        throw InputError("--jobs: expected an integer >= 1");
     if (study::is_sweep_file(input)) {
+        if (vm.count("set"))
+            throw InputError("--set applies to a single scene; " + input +
+                             " is a sweep (put the value in its `set:` block)");
         study::RunRequest req;
         req.input = input;
         if (vm.count("out")) req.out = vm["out"].as<std::string>();
-        if (vm.count("jobs")) {
-            req.jobs = vm["jobs"].as<int>();
-            if (req.jobs < 1) throw InputError("--jobs: expected an integer >= 1");
-        }
+        if (vm.count("jobs")) req.jobs = vm["jobs"].as<int>();
         if (vm.count("shard"))
             study::parse_shard(vm["shard"].as<std::string>(), req.shard_k, req.shard_n);
         if (vm.count("mpi-timeout")) {
@@ -123,7 +249,8 @@ int cmd_run(int argc, char** argv) {
         req.quiet = vm.count("quiet") > 0;
         return vm.count("dry-run") ? study::dry_run(req) : study::run_sweep(req);
     }
-    for (const char* o : {"jobs", "shard", "retry-failed", "dry-run", "mpi-timeout"})
+    // --jobs is accepted on a scene (one run is a pool of one); the sweep-only options are not.
+    for (const char* o : {"shard", "retry-failed", "dry-run", "mpi-timeout"})
         if (vm.count(o))
             throw InputError(std::string("--") + o + " applies to sweeps; " + input +
                              " is a scene (a sweep file has a top-level 'scene' key)");
@@ -134,19 +261,43 @@ int cmd_run(int argc, char** argv) {
         throw InputError(input + " is a single scene: under mpirun every rank would write the "
                                  "same run file; run it without mpirun");
     }
-    const engine::Scene scene = engine::load_scene(input);
+    const engine::Scene scene =
+        vm.count("set") ? scene_with_overrides(input, vm["set"].as<std::vector<std::string>>())
+                        : engine::load_scene(input);
     const std::string dir =
         vm.count("out") ? vm["out"].as<std::string>() : (fs::path("results") / scene.name).string();
     fs::create_directories(dir);
     const std::string out = (fs::path(dir) / "run.h5").string();
+    const std::string failed = engine::failed_path(out);
+    check_out_folder(scene, out, failed);
 
     engine::RunOptions ro;
     ro.out_file = out;
     Progress bar(!vm.count("quiet"));
-    ro.progress = [&](const engine::RunProgress& p) { bar.update(p); };
+    InterruptGuard interrupt;
+    ro.progress = [&](const engine::RunProgress& p) {
+        bar.update(p);
+        if (const int sig = InterruptGuard::signal())
+            throw RunError(std::string("interrupted by signal ")
+                               .append(std::to_string(sig))
+                               .append(" at t = ")
+                               .append(std::to_string(p.sim_time))
+                               .append(" s (")
+                               .append(p.phase)
+                               .append(", cycle ")
+                               .append(std::to_string(p.cycle))
+                               .append(" of ")
+                               .append(std::to_string(p.cycles))
+                               .append(")"));
+    };
     try {
         const engine::RunSummary s = engine::run_scene(scene, ro);
         bar.finish();
+        // The new result replaces whatever failed before in this folder (the same scene: the
+        // check above refused another scene's files).
+        std::error_code ec;
+        if (fs::remove(failed, ec))
+            std::printf("removed %s (an earlier failed attempt of this scene)\n", failed.c_str());
         if (scene.probe.kind == engine::ProbeKind::collision) {
             std::printf("wrote %s: collision probe, %ld steps per collision, %.1f s with %d timed "
                         "repetitions (h5dump -g /observables/collision %s)\n",
@@ -159,8 +310,15 @@ int cmd_run(int argc, char** argv) {
                     s.rebuilds, s.ledger_relative_residual);
     } catch (const RunError& e) {
         bar.finish();
+        if (const int sig = InterruptGuard::signal()) {
+            std::fprintf(stderr,
+                         "study run: %s: %s\n(partial results kept in %s; run the "
+                         "command again to start over)\n",
+                         scene.source.c_str(), e.what(), failed.c_str());
+            return 128 + sig;
+        }
         std::fprintf(stderr, "study run: %s: %s\n(partial results kept in %s)\n",
-                     scene.source.c_str(), e.what(), engine::failed_path(out).c_str());
+                     scene.source.c_str(), e.what(), failed.c_str());
         return kRunFailed;
     }
     return kOk;
@@ -184,7 +342,7 @@ int cmd_design(int argc, char** argv) {
                      "run: its id appears in each of their rows.\n";
         return kOk;
     }
-    if (!vm.count("sweep")) throw InputError("study design: no sweep file given (see --help)");
+    if (!vm.count("sweep")) throw InputError("no sweep file given (see --help)");
     const std::string path = find_input(vm["sweep"].as<std::string>());
     if (!study::is_sweep_file(path))
         throw InputError(path + ": not a sweep file (a sweep has a top-level 'scene' key)");
@@ -230,7 +388,7 @@ int cmd_bench(int argc, char** argv) {
     opts.add_options()("help,h", "show this help")("scene", po::value<std::string>(),
                                                    "scene file (YAML)")(
         "steps,n", po::value<long>()->default_value(20000), "timed steps")(
-        "warm", po::value<double>()->default_value(1.0), "shaking cycles before timing")(
+        "warm", po::value<double>()->default_value(1.0, "1"), "shaking cycles before timing")(
         "integrator", po::value<std::string>(), "override the scene's integrator: gear6 | verlet")(
         "dt", po::value<double>(), "override the scene's time step, s")("json",
                                                                         "print one JSON object");
@@ -246,21 +404,20 @@ int cmd_bench(int argc, char** argv) {
                "machine).\n";
         return kOk;
     }
-    if (!vm.count("scene")) throw InputError("study bench: missing the scene file argument");
+    if (!vm.count("scene")) throw InputError("missing the scene file argument");
     const long steps = vm["steps"].as<long>();
-    if (steps < 10) throw InputError("study bench: --steps must be >= 10");
+    if (steps < 10) throw InputError("--steps must be >= 10");
     engine::Scene scene = engine::load_scene(find_input(vm["scene"].as<std::string>()));
     if (vm.count("integrator")) {
         const std::string k = vm["integrator"].as<std::string>();
         if (k != "gear6" && k != "verlet")
-            throw InputError("study bench: --integrator: expected gear6 or verlet, got '" + k +
-                             "'");
+            throw InputError("--integrator: expected gear6 or verlet, got '" + k + "'");
         scene.integrator.kind =
             k == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
     }
     if (vm.count("dt")) {
         const double dt = vm["dt"].as<double>();
-        if (!(dt > 0 && dt <= 1e-2)) throw InputError("study bench: --dt must be in (0, 1e-2]");
+        if (!(dt > 0 && dt <= 1e-2)) throw InputError("--dt must be in (0, 1e-2]");
         scene.integrator.dt = dt;
         scene.integrator.dt_auto = false;
     }
@@ -285,20 +442,44 @@ int cmd_bench(int argc, char** argv) {
     return kOk;
 }
 
+/// Production time step of each integrator (as studies/scenes/paper.yaml and docs/model.md §3
+/// choose them): velocity Verlet 3e-5 s, Gear-6 1e-5 s (at 2e-5 s Gear-6 misses the 1e-3
+/// restitution bound: docs/validation.md, "Numerical findings that shaped the defaults").
+constexpr double kVerletDt = 3e-5, kGear6Dt = 1e-5;
+/// The usual DEM rule wants >= 20-50 steps per contact (docs/model.md §3); below 20 a collision
+/// is reported as under-resolved.
+constexpr double kMinContactSteps = 20;
+
+/// Every option of `required` that the command line lacks, as one message ("" when none).
+std::string missing_options(const po::variables_map& vm,
+                            std::initializer_list<const char*> required) {
+    std::string miss;
+    int n = 0;
+    for (const char* o : required)
+        if (!vm.count(o)) {
+            miss += (miss.empty() ? "--" : ", --") + std::string(o);
+            ++n;
+        }
+    if (n == 0) return miss;
+    return std::string(n > 1 ? "missing the required options " : "missing the required option ")
+        .append(miss);
+}
+
 int cmd_collide(int argc, char** argv) {
     engine::CollideSpec c;
     std::string integ = "gear6";
     po::options_description opts("study collide [options]");
-    opts.add_options()("help,h", "show this help")("r1", po::value<double>(&c.r1)->required(),
-                                                   "radius of body 1, cm")(
-        "r2", po::value<double>(&c.r2)->required(), "radius of body 2, cm")(
-        "gamma-n", po::value<double>(&c.gamma_n)->required(), "normal damping, g/(cm s)")(
-        "v", po::value<double>(&c.v)->required(), "relative approach speed, cm/s")(
-        "y-eff", po::value<double>(&c.y_eff)->default_value(1e8), "Y/(1-nu^2), dyn/cm^2")(
-        "density", po::value<double>(&c.density)->default_value(2.0), "g/cm^3")(
-        "integrator", po::value<std::string>(&integ)->default_value("gear6"),
-        "gear6 | verlet")("dt", po::value<double>(&c.dt)->default_value(2e-5),
-                          "time step, s")("wall", "body 2 is a kinematic wall particle at rest")(
+    opts.add_options()("help,h", "show this help")("r1", po::value<double>(&c.r1),
+                                                   "radius of body 1, cm (required)")(
+        "r2", po::value<double>(&c.r2), "radius of body 2, cm (default: r1)")(
+        "gamma-n", po::value<double>(&c.gamma_n), "normal damping, g/(cm s) (required)")(
+        "v", po::value<double>(&c.v), "relative approach speed, cm/s (required)")(
+        "y-eff", po::value<double>(&c.y_eff)->default_value(1e8, "1e8"), "Y/(1-nu^2), dyn/cm^2")(
+        "density", po::value<double>(&c.density)->default_value(2.0, "2"), "g/cm^3")(
+        "integrator", po::value<std::string>(&integ)->default_value("gear6"), "gear6 | verlet")(
+        "dt", po::value<double>(&c.dt),
+        "time step, s (default: the integrator's production step, gear6 1e-05, verlet 3e-05)")(
+        "wall", "body 2 is a kinematic wall particle at rest")(
         "no-clamp", "keep the attractive normal force")("json", "print one JSON object");
     po::positional_options_description pos;
     po::variables_map vm;
@@ -306,33 +487,56 @@ int cmd_collide(int argc, char** argv) {
     if (vm.count("help")) {
         std::cout << opts
                   << "\nHead-on collision of two spheres (m = rho 4/3 pi R^3), no gravity, no "
-                     "friction.\nReports the restitution coefficient and the contact time.\n";
+                     "friction.\nReports the restitution coefficient and the contact time. A "
+                     "contact shorter than 20 steps\nis reported as under-resolved (a warning); "
+                     "a restitution coefficient above 1 (energy\ncreated: the step is far too "
+                     "large) is refused with exit status 1.\n";
         return kOk;
     }
     po::notify(vm);
+    if (const std::string m = missing_options(vm, {"r1", "gamma-n", "v"}); !m.empty())
+        throw InputError(m + " (see 'study collide --help')");
+    if (!vm.count("r2")) c.r2 = c.r1;
     if (integ != "gear6" && integ != "verlet")
-        throw InputError("study collide: --integrator: expected gear6 or verlet, got '" + integ +
-                         "'");
+        throw InputError("--integrator: expected gear6 or verlet, got '" + integ + "'");
+    c.integrator =
+        integ == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
+    if (!vm.count("dt")) c.dt = integ == "gear6" ? kGear6Dt : kVerletDt;
     for (const auto& [name, v] : {std::pair{"r1", c.r1},
                                   {"r2", c.r2},
                                   {"v", c.v},
                                   {"dt", c.dt},
                                   {"y-eff", c.y_eff},
                                   {"density", c.density}})
-        if (!(v > 0)) throw InputError(std::string("study collide: --") + name + " must be > 0");
-    if (!(c.gamma_n >= 0)) throw InputError("study collide: --gamma-n must be >= 0");
-    c.integrator =
-        integ == "gear6" ? engine::IntegratorKind::gear6 : engine::IntegratorKind::verlet;
+        if (!(v > 0) || !std::isfinite(v))
+            throw InputError(std::string("--") + name + " must be > 0");
+    if (!(c.gamma_n >= 0) || !std::isfinite(c.gamma_n)) throw InputError("--gamma-n must be >= 0");
     c.wall = vm.count("wall") > 0;
     c.clamp = vm.count("no-clamp") == 0;
     const engine::CollideResult r = engine::collide(c);
+    const double contact_steps = r.contact_time / c.dt;
     if (vm.count("json")) {
-        std::printf("{\"eps\": %.10f, \"contact_time\": %.10g, \"xi_max\": %.8g, \"steps\": %ld}\n",
-                    r.eps, r.contact_time, r.xi_max, r.steps);
+        std::printf("{\"eps\": %.10f, \"contact_time\": %.10g, \"xi_max\": %.8g, \"steps\": %ld, "
+                    "\"contact_steps\": %.1f, \"dt\": %.6g}\n",
+                    r.eps, r.contact_time, r.xi_max, r.steps, contact_steps, c.dt);
     } else {
-        std::printf("eps = %.6f, contact time = %.6g s, max overlap = %.5g cm (%ld steps)\n", r.eps,
-                    r.contact_time, r.xi_max, r.steps);
+        std::printf("eps = %.6f, contact time = %.6g s, max overlap = %.5g cm (%ld steps, %.1f "
+                    "in contact; %s dt = %g s)\n",
+                    r.eps, r.contact_time, r.xi_max, r.steps, contact_steps, integ.c_str(), c.dt);
     }
+    if (r.eps > 1.0) {
+        std::fprintf(stderr,
+                     "study collide: eps = %.4g > 1: the integration created energy, so the "
+                     "result is not a restitution coefficient; the contact spans %.1f steps of "
+                     "dt = %g s (at least %.0f are needed): lower --dt\n",
+                     r.eps, contact_steps, c.dt, kMinContactSteps);
+        return kRunFailed;
+    }
+    if (contact_steps < kMinContactSteps)
+        std::fprintf(stderr,
+                     "study collide: warning: the contact spans only %.1f steps of dt = %g s "
+                     "(fewer than %.0f): eps and the contact time are not resolved; lower --dt\n",
+                     contact_steps, c.dt, kMinContactSteps);
     return kOk;
 }
 

@@ -20,6 +20,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
+#include "engine/scene/scene_yaml.hpp"
 #include "engine/text/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -253,7 +254,8 @@ std::optional<FileLock> ResultsDir::claim(const std::string& id) const {
 void ResultsDir::write_scene(const RunSpec& run) const {
     write_file_atomic((fs::path(run_dir(run.id)) / "scene.yaml").string(),
                       "# Resolved scene of run " + run.id + " (" + run.label() +
-                          "); `study run` accepts it as a scene file.\n" + run.canonical);
+                          "); `study run` accepts it as a scene file.\n" +
+                          engine::to_scene_text(run.scene));
 }
 
 void ResultsDir::write_failure(const std::string& id, const std::string& error, double wall) const {
