@@ -81,11 +81,17 @@ const Transition* find(const AnalysisResults& r, const std::string& key) {
 /// gnuplot commands drawing a located transition as a vertical line (and its total interval as
 /// a shaded band) on a log-gamma_n axis; an absent one becomes a label.
 std::string mark(const Transition* t, const std::string& colour, const std::string& dash, int& obj,
-                 double label_y) {
+                 double label_y, bool shade = true) {
     if (!t) return "";
     std::ostringstream s;
     if (t->status == "located") {
-        if (std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
+        // Over a colour map a shaded band would change the colours a reader compares: there the
+        // interval is a bar with end marks at the top of the frame instead.
+        if (!shade && std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
+            s << "set arrow from " << num(t->total_lo) << ", graph " << label_y - 0.03 << " to "
+              << num(t->total_hi) << ", graph " << label_y - 0.03
+              << " heads size screen 0.005,90 lc rgb '" << colour << "' lw 2 front\n";
+        else if (std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
             s << "set object " << ++obj << " rect from " << num(t->total_lo) << ", graph 0 to "
               << num(t->total_hi) << ", graph 1 front fc rgb '" << colour
               << "' fs transparent solid 0.12 noborder\n";
@@ -326,7 +332,7 @@ Figure fig2(const AnalysisResults& r) {
                 "Fig. 2-like: seed-mean displacement (" + unit_label(r) +
                     ") vs height and decreasing gamma_n; white = positive (right/up), black = "
                     "negative; orange: column surface; lines: transitions (red dashed: columns, "
-                    "blue dotted: pattern; shaded: total interval)",
+                    "blue dotted: pattern; bar at the top: total interval)",
                 1200, 560);
     s << "set multiplot layout 1,2\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
       << "]\nset yrange [0:" << num(ymax) << "]\n";
@@ -336,16 +342,16 @@ Figure fig2(const AnalysisResults& r) {
     int obj = 0;
     s << "set title 'u_x at x = " << num(r.options.surface_x) << " (and mirrored)'\n";
     s << "set cbrange [" << num(-mu) << ":" << num(mu) << "]\n";
-    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.95)
-      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.90);
+    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.95, false)
+      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.88, false);
     s << "plot 'fig2_ux_surface.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:2 with linespoints pt 7 "
          "ps 0.4 lc rgb 'orange'\n";
     s << "unset arrow\nunset label\nunset object\n";
     s << "set title 'u_y at x = " << num(r.options.bulk_x) << " (and mirrored)'\n";
     s << "set cbrange [" << num(-mv) << ":" << num(mv) << "]\n";
-    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.95)
-      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.90);
+    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.95, false)
+      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.88, false);
     s << "plot 'fig2_uy_bulk.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:3 with linespoints pt 7 "
          "ps 0.4 lc rgb 'orange'\n";
@@ -482,10 +488,9 @@ Figure fig_eta(const AnalysisResults& r) {
     for (std::size_t i = 0; i < titles.size(); ++i) {
         const int lc = static_cast<int>(i) + 1;
         s << (i ? ", \\\n     " : "") << "'fig_eta.dat' index " << i
-          << " using 1:4 with lines lw 2 lc " << lc << " title '" << titles[i]
-          << " exact', '' index " << i << " using 1:2 with lines dt 2 lc " << lc
-          << " notitle, '' index " << i << " using 1:5 with points pt 7 ps 0.6 lc " << lc
-          << " notitle";
+          << " using 1:4 with lines lw 2 lc " << lc << " title '" << titles[i] << "', '' index "
+          << i << " using 1:2 with lines dt 2 lc " << lc << " notitle, '' index " << i
+          << " using 1:5 with points pt 7 ps 0.6 lc " << lc << " notitle";
     }
     // What the line styles mean (the colours name the case, as titled above).
     s << ", \\\n     NaN with lines lw 2 lc rgb 'black' title 'solid: exact ODE', NaN with "

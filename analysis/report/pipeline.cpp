@@ -217,43 +217,6 @@ void group_seeds(AnalysisResults& r) {
                              "unreliable; add seeds (sweep `replicas`)");
 }
 
-/// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
-/// on seed means within their standard error at the bracketing grid points.
-void warn_transition(Transition& t, const std::vector<SeriesPoint>& pts) {
-    if (t.status != "located") return;
-    // pts are in descending gamma_n (as the groups); the bracket names ascending-grid neighbours.
-    const std::size_t n = pts.size();
-    const double lo = std::min(t.bracket_lo, t.bracket_hi),
-                 hi = std::max(t.bracket_lo, t.bracket_hi);
-    if (n >= 2 && (lo <= t.range_min * (1 + 1e-9) || hi >= t.range_max * (1 - 1e-9)))
-        t.warnings.push_back("located between the two " +
-                             std::string(lo <= t.range_min * (1 + 1e-9) ? "lowest" : "highest") +
-                             " grid values (" + num(lo) + ", " + num(hi) +
-                             "): at the edge of the grid, so the other side is seen at one point "
-                             "only; extend the grid past it");
-    if (t.total_lo < t.range_min || t.total_hi > t.range_max)
-        t.warnings.push_back("the total interval [" + num(t.total_lo) + ", " + num(t.total_hi) +
-                             "] reaches beyond the grid [" + num(t.range_min) + ", " +
-                             num(t.range_max) + "]");
-    for (const SeriesPoint& p : pts) {
-        const bool at_bracket =
-            std::abs(p.gamma_n - lo) <= 1e-9 * lo || std::abs(p.gamma_n - hi) <= 1e-9 * hi;
-        if (!at_bracket) continue;
-        std::vector<double> v;
-        for (double x : p.values)
-            if (std::isfinite(x)) v.push_back(x);
-        if (v.size() < 3)
-            t.warnings.push_back("from " + std::to_string(v.size()) + " seed(s) at gamma_n " +
-                                 num(p.gamma_n) + " (fewer than three)");
-        const auto [m, se] = seed_mean_se(v);
-        if (v.size() >= 2 && std::isfinite(se) && std::abs(m) <= se)
-            t.warnings.push_back("rests on " + t.indicator + " = " + num(m) + " ± " + num(se) +
-                                 " at gamma_n " + num(p.gamma_n) +
-                                 ": the seed mean is within one standard error of zero, so its "
-                                 "sign is not resolved");
-    }
-}
-
 /// Stage 3: the four transitions (columns and pattern, gamma_1 and gamma_2) with bootstrap
 /// intervals, and the cross-checks of the two methods.
 void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
@@ -330,7 +293,7 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
         [](const RunAnalysis& a) { return a.W; }};
     for (std::size_t i = 0; i < r.transitions.size(); ++i)
-        warn_transition(r.transitions[i], series(r, kIndicator[i]));
+        add_transition_warnings(r.transitions[i], series(r, kIndicator[i]));
 }
 
 /// Stage 4: eta on the grid of gamma_n and radii and at the located transitions.

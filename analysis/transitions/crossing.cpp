@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "engine/core/rng.hpp"
 
@@ -36,6 +38,29 @@ double quantile(const std::vector<double>& s, double q) {
     const auto lo = static_cast<std::size_t>(std::floor(h));
     const std::size_t hi = std::min(s.size() - 1, lo + 1);
     return s[lo] + (h - static_cast<double>(lo)) * (s[hi] - s[lo]);
+}
+
+/// Four significant digits, for warnings a person reads.
+std::string g4(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+/// Mean and standard error (sd / sqrt(n), NaN for n < 2).
+std::pair<double, double> mean_and_se(const std::vector<double>& v) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (v.empty()) return {nan, nan};
+    double m = 0;
+    for (double x : v)
+        m += x;
+    m /= static_cast<double>(v.size());
+    if (v.size() < 2) return {m, nan};
+    double ss = 0;
+    for (double x : v)
+        ss += (x - m) * (x - m);
+    const double n = static_cast<double>(v.size());
+    return {m, std::sqrt(ss / (n - 1) / n)};
 }
 
 } // namespace
@@ -183,6 +208,43 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         tr.note += std::string(tr.note.empty() ? "" : "; ") +
                    "unstable: most bootstrap resamples show no crossing";
     return tr;
+}
+
+/// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
+/// on seed means within their standard error at the bracketing grid points.
+void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts) {
+    if (t.status != "located") return;
+    // pts are in descending gamma_n (as the groups); the bracket names ascending-grid neighbours.
+    const std::size_t n = pts.size();
+    const double lo = std::min(t.bracket_lo, t.bracket_hi),
+                 hi = std::max(t.bracket_lo, t.bracket_hi);
+    if (n >= 2 && (lo <= t.range_min * (1 + 1e-9) || hi >= t.range_max * (1 - 1e-9)))
+        t.warnings.push_back("located between the two " +
+                             std::string(lo <= t.range_min * (1 + 1e-9) ? "lowest" : "highest") +
+                             " grid values (" + g4(lo) + ", " + g4(hi) +
+                             "): at the edge of the grid, so the other side is seen at one point "
+                             "only; extend the grid past it");
+    if (t.total_lo < t.range_min || t.total_hi > t.range_max)
+        t.warnings.push_back("the total interval [" + g4(t.total_lo) + ", " + g4(t.total_hi) +
+                             "] reaches beyond the grid [" + g4(t.range_min) + ", " +
+                             g4(t.range_max) + "]");
+    for (const SeriesPoint& p : pts) {
+        const bool at_bracket =
+            std::abs(p.gamma_n - lo) <= 1e-9 * lo || std::abs(p.gamma_n - hi) <= 1e-9 * hi;
+        if (!at_bracket) continue;
+        std::vector<double> v;
+        for (double x : p.values)
+            if (std::isfinite(x)) v.push_back(x);
+        if (v.size() < 3)
+            t.warnings.push_back("from " + std::to_string(v.size()) + " seed(s) at gamma_n " +
+                                 g4(p.gamma_n) + " (fewer than three)");
+        const auto [m, se] = mean_and_se(v);
+        if (v.size() >= 2 && std::isfinite(se) && std::abs(m) <= se)
+            t.warnings.push_back("rests on " + t.indicator + " = " + g4(m) + " ± " + g4(se) +
+                                 " at gamma_n " + g4(p.gamma_n) +
+                                 ": the seed mean is within one standard error of zero, so its "
+                                 "sign is not resolved");
+    }
 }
 
 } // namespace gs::analysis

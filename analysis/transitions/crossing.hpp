@@ -71,4 +71,10 @@ struct Transition {
 Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen when,
                            const BootstrapSpec& boot);
 
+/// Appends to t.warnings (a located transition only) what may make it misleading: located between
+/// the two lowest or the two highest grid values, a total interval beyond the grid, a bracketing
+/// grid value with fewer than three seeds, a bracketing seed mean within one standard error
+/// (sd / sqrt(n)) of zero. `points` are the series t was located on.
+void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& points);
+
 } // namespace gs::analysis

@@ -126,10 +126,13 @@ struct OutputSpec {
 };
 
 struct GuardSpec {
-    // Stop when xi > fraction * min(R_i, R_j). Resolved impacts reach xi ~ R physically in this
-    // soft model (a grain of R = 0.66 squeezed out at ~2700 cm/s hits a flat wall with xi = R),
-    // so the default leaves room up to 1.5 R (elastic impact at ~4000 cm/s).
-    double max_overlap_fraction = 1.5;
+    // Stop when xi > fraction * min(R_i, R_j). A grain falling back from the highest the drive
+    // throws it lands at <= 3 v0 (754 cm/s for the paper's drive): xi <= 0.43 R. The few grains
+    // accelerated between the two shaken flat walls above the lining hit at up to ~4400 cm/s
+    // (seen in the damping sweep and in a 60 cm box at the paper's settings): xi = 1.5-1.75 R. The
+    // default is the largest the schema allows, 2 R (flat-wall impacts to ~6000 cm/s, wall
+    // particles to ~5000 cm/s); derivation in docs/validation.md, "Stability guard".
+    double max_overlap_fraction = 2.0;
     double max_height = 1.0e5; // cm: a grain above this is treated as lost
     // Stop when the energy ledger's residual exceeds this fraction of the wall work at a cycle
     // end (with output.ledger): an integration that creates or destroys energy, e.g. Gear-6 past

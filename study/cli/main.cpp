@@ -480,7 +480,10 @@ int cmd_collide(int argc, char** argv) {
         "dt", po::value<double>(&c.dt),
         "time step, s (default: the integrator's production step, gear6 1e-05, verlet 3e-05)")(
         "wall", "body 2 is a kinematic wall particle at rest")(
-        "no-clamp", "keep the attractive normal force")("json", "print one JSON object");
+        "max-overlap-fraction", po::value<double>(&c.overlap_fraction)->default_value(1.0, "1"),
+        "stop when the overlap exceeds this fraction of the smaller radius (at most 2, as the "
+        "scene's guard.max_overlap_fraction)")("no-clamp", "keep the attractive normal force")(
+        "json", "print one JSON object");
     po::positional_options_description pos;
     po::variables_map vm;
     po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
