@@ -34,8 +34,8 @@ struct AnalysisOptions {
     std::string particles_run;               // run id for the particle picture ("" = auto)
     double fig1_base = 1e4;                  // Fig. 1 frames gamma_n = base / 2^k
     int fig1_count = 9;                      // k = 0 .. count - 1
-    double fig1_min_phi = 0.2;               // Fig. 1: cells below this solid fraction masked
-    std::string units = "interval";          // figures: "interval" (cm per snapshot) | "cm/s"
+    double fig1_min_phi = 0.5; // Fig. 1: cells below this x the bed's median solid fraction masked
+    std::string units = "interval"; // figures: "interval" (cm per snapshot) | "cm/s"
     std::string kind = "damping"; // the gamma_n study; "accuracy": integrator x dt; "sensitivity";
                                   // "stability"; "sensitivity-global": a sampled design
     std::vector<std::string> responses; // sensitivity-global: response names (empty: defaults)

@@ -114,9 +114,10 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         for (const auto& e : fs::directory_iterator(dir))
             if (e.is_directory() && is_run_folder(e.path())) folders.push_back(e.path());
         if (folders.empty())
-            throw InputError(dir + ": no runs to analyse (expected a sweep's " + runs.string() +
-                             "/*/run.h5, a run folder " + (fs::path(dir) / "run.h5").string() +
-                             " or run folders " + (fs::path(dir) / "*" / "run.h5").string() + ")");
+            throw InputError(dir + ": no runs/ folder and no run folder (expected a sweep's " +
+                             runs.string() + "/*/run.h5, a run folder " +
+                             (fs::path(dir) / "run.h5").string() + " or run folders " +
+                             (fs::path(dir) / "*" / "run.h5").string() + ")");
     }
     Discovery d;
     const fs::path sweep_file = fs::path(dir) / layout::kSweepCopy;

@@ -184,8 +184,8 @@ Figure fig1(const AnalysisResults& r) {
     s << header(r, f.name,
                 "Fig. 1-like: seed-pooled displacement field (" + unit_label(r) +
                     ", container frame); arrows scaled by S_k (edit to restyle), red arrow: "
-                    "scale key; dashed: surface; grey +: cells below solid fraction " +
-                    num(o.fig1_min_phi) + " (masked)",
+                    "scale key; dashed: surface; grey +: cells below " +
+                    num(o.fig1_min_phi) + " x the bed's median solid fraction (masked)",
                 cols * pw, rows * ph + 40);
     s << "set multiplot layout " << rows << "," << cols << " title '"
       << esc("cycle-averaged displacement field (" + r.method + "; " + unit_label(r) +
@@ -201,11 +201,24 @@ Figure fig1(const AnalysisResults& r) {
         std::ostringstream d, sd;
         const double uf = unit_factor(r);
         d << "# x y ux uy (cm, " << unit_label(r) << "); gamma_n = " << num(p.g->gamma_n) << ", "
-          << p.g->runs.size() << " seeds; cells with solid fraction < " << num(o.fig1_min_phi)
-          << " are in "
+          << p.g->runs.size()
+          << " seeds; cells with solid fraction < fig1.min_phi x the bed's "
+             "median are in "
           << "fig1_panel" << pi + 1 << "_masked.dat\n";
+        // The bed's typical solid fraction: the median over the sampled cells below the surface.
+        std::vector<double> bed_phi;
+        for (int iy = 0; iy < fl.grid.ny; ++iy)
+            for (int ix = 0; ix < fl.grid.nx; ++ix) {
+                const std::size_t c = fl.grid.at(ix, iy);
+                if (c < fl.phi.size() && fl.samples[c] > 0 && fl.grid.y(iy) < p.g->h)
+                    bed_phi.push_back(fl.phi[c]);
+            }
+        std::sort(bed_phi.begin(), bed_phi.end());
+        const double phi_cut =
+            o.fig1_min_phi * (bed_phi.empty() ? 1.0 : bed_phi[bed_phi.size() / 2]);
         std::ostringstream md;
-        md << "# x y phi: cells with solid fraction below fig1.min_phi (no arrow drawn)\n";
+        md << "# x y phi: cells with solid fraction below " << num(phi_cut) << " = fig1.min_phi "
+           << num(o.fig1_min_phi) << " x the bed's median (no arrow drawn)\n";
         std::vector<double> mag;
         for (int iy = 0; iy < fl.grid.ny; ++iy)
             for (int ix = 0; ix < fl.grid.nx; ++ix) {
@@ -215,7 +228,7 @@ Figure fig1(const AnalysisResults& r) {
                 // A nearly empty cell (the gap beside the wall particles, the dilute top) holds a
                 // few fast grains: its mean displacement is large and noisy, and would dominate
                 // the arrows and their scale.
-                if (c < fl.phi.size() && fl.phi[c] < o.fig1_min_phi) {
+                if (c < fl.phi.size() && fl.phi[c] < phi_cut) {
                     md << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(fl.phi[c])
                        << "\n";
                     continue;
