@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "engine/core/errors.hpp"
 #include "theory/restitution.hpp"
@@ -51,11 +52,17 @@ constexpr double kAboveWallsRadii = 4;
 std::string above_walls(const System& sys, const GuardLimits& limits, std::size_t i, double v0,
                         bool damping_unstable, Diagnosis& d) {
     const Particles& p = sys.p;
-    if (damping_unstable || !(p.y[i] > limits.wall_top + kAboveWallsRadii * p.radius[i])) return "";
+    // Above the bed too: a bed taller than its lining has grains above the walls that were never
+    // thrown. The bed's top is taken as twice the median grain height (a uniform bed).
+    std::vector<double> y(p.y.begin(), p.y.begin() + p.ng);
+    std::nth_element(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(y.size() / 2), y.end());
+    const double bed_top = y.empty() ? 0.0 : 2.0 * y[y.size() / 2];
+    const double above = std::max(limits.wall_top, bed_top) + kAboveWallsRadii * p.radius[i];
+    if (damping_unstable || !(p.y[i] > above)) return "";
     d.above = true;
     const double peak = sys.drive.amplitude * sys.drive.omega;
     return fmt("; the grain is %.4g cm above the top of the side walls (y = %.4g): it was thrown "
-               "far out of the bed and hit at ~%.3g cm/s (%.2g times the drive's peak speed %.4g "
+               "far out of the bed and hit at ~%.0f cm/s (%.2g times the drive's peak speed %.4g "
                "cm/s), a physical impact of the few fast grains above the walls, not an "
                "instability (docs/validation.md, \"A hot gas above the bed\"); a smaller dt does "
                "not make it shallower: raise guard.max_overlap_fraction (at most 2), or keep "

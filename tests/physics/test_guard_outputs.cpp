@@ -9,6 +9,8 @@
 #include "analysis/stability/stability.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/run/engine.hpp"
+#include "engine/run/setup.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
@@ -91,4 +93,37 @@ TEST_CASE("guard: a grain pressed through the side-wall lining is diagnosed as s
                                                "its top at y = 40)"));
     CHECK_THAT(what, Catch::Matchers::Contains("container.wall_gap < 0"));
     fs::remove_all(dir);
+}
+
+TEST_CASE("guard: a fast grain far above the walls is diagnosed as a physical impact",
+          "[physics][guard]") {
+    // A grain of the hot gas above the bed (docs/validation.md, "A hot gas above the bed"): on
+    // the settled small scene, grain 0 is put 80 cm above the 40 cm walls, beside the left flat
+    // wall, flying into it at 4000 cm/s, with an overlap limit of 0.5 R. Its impact (xi ~ 1.5 R
+    // on a flat wall at that speed, docs/validation.md "The default overlap limit") trips the
+    // guard; the message must say the grain is far above the walls and advise the limit (or keeping
+    // grains in the box), never a smaller dt.
+    Scene s = gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
+    s.guard.max_overlap_fraction = 0.5;
+    Engine e = build_engine(s);
+    settle_and_start_drive(e, s);
+    Particles& p = e.sys.p;
+    const double xb = e.sys.drive.x(e.sys.time());
+    p.x[0] = xb + 1.0 + p.radius[0] + 0.5; // the flat wall stands at the mean wall radius (~1 cm)
+    p.y[0] = s.container.wall_height + 80.0;
+    p.vx[0] = -4000.0;
+    p.vy[0] = 0.0;
+    e.init();
+    std::string what;
+    try {
+        e.advance(2000); // 40 ms: the grain reaches the wall within 0.2 ms
+    } catch (const gs::RunError& err) {
+        what = err.what();
+    }
+    INFO(what);
+    CHECK_THAT(what, Catch::Matchers::Contains("between grain 0"));
+    CHECK_THAT(what, Catch::Matchers::Contains("above the top of the side walls (y = 40)"));
+    CHECK_THAT(what, Catch::Matchers::Contains("raise guard.max_overlap_fraction"));
+    CHECK_THAT(what, Catch::Matchers::Contains("container.wall_height"));
+    CHECK_THAT(what, !Catch::Matchers::Contains("suggested dt"));
 }
