@@ -583,6 +583,10 @@ void make_figures(AnalysisResults& r, std::ostream* log) {
     figs.push_back(fig_indicators(r));
     figs.push_back(fig_eta(r));
     figs.push_back(fig_particles(r, note));
+    if (!note.empty()) // an option that fell back: said in the report and on the terminal too
+        r.warnings.push_back(
+            note.substr(0, note.size() - 2) +
+            " (the particle picture shows the run nearest the middle of the grid)");
     for (const Figure& f : figs) {
         for (const auto& [name, text] : f.data) {
             std::ofstream(fs::path(r.out_dir) / name) << text;

@@ -51,18 +51,22 @@ constexpr int kOk = 0, kRunFailed = 1, kUsage = 2;
 const char* kTopHelp = R"(usage: study <command> [options]
 
 commands:
-  run <scene.yaml> [--out DIR]    run one scene, write DIR/run.h5
+  run <scene.yaml> [--out DIR]    run one scene, write DIR/run.h5 (--set KEY=VALUE changes a
+                                  scene key)
   run <sweep.yaml> [options]      run a sweep: DIR/runs/<id>/run.h5, cached and resumable
                                   (--jobs N, --shard K/N, --retry-failed, --dry-run)
   design <sweep.yaml> [--csv F]   list a sweep's design rows (id, seed, replica, block, values)
   status [DIR]                    summarise a sweep's results folder (default: results)
-  analyze [DIR]                   profiles, transitions, eta, figures, report.md into DIR/analysis
-                                  (default DIR: results/damping)
+  analyze [DIR]                   profiles, wall flow, transitions, eta, figures, report.md into
+                                  DIR/analysis for a sweep, a run folder or a folder of run
+                                  folders (default DIR: results/damping)
   gsa --design D.csv --responses R.csv
                                   global sensitivity indices (Morris, Sobol, rank) from CSV files
-  eta [--gamma-n G ...]           restitution and energy loss: paper formula, exact ODE, engine
+  eta [--gamma-n G ...] [--scene F]
+                                  restitution and energy loss: paper formula, exact ODE, engine
   bench <scene.yaml> [--steps N]  time the shaken scene's time loop
-  collide --r1 R --r2 R ...       one head-on collision in the engine
+  collide --r1 R --gamma-n G --v V ...
+                                  one head-on collision in the engine
   scene-keys [--markdown]         list every scene-file key: type, unit, default, accepted values
   version                         print version and build information
 

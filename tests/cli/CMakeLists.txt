@@ -136,3 +136,6 @@ gs_cli_test(analyze_run_folder EXPECT_EXIT 0 DEPENDS cli.run_set
 gs_cli_test(analyze_kernel_fallback_warns EXPECT_EXIT 0 DEPENDS cli.run_set
             MATCH "warning: run .*kernel requested, but the run has no particle frames.*binned field used"
             COMMAND ${STUDY}|analyze|${SCRATCH}/set|--no-figures|--quiet|--kernel|gaussian|--out|${SCRATCH}/set/kernel)
+gs_cli_test(analyze_particles_run_fallback_warns EXPECT_EXIT 0 DEPENDS cli.run_set
+            MATCH "warning: particles\\.run 'nope' not among the runs used \\(the particle picture shows"
+            COMMAND ${STUDY}|analyze|${SCRATCH}/set|--no-figures|--quiet|--particles-run|nope|--out|${SCRATCH}/set/prun)

@@ -18,6 +18,7 @@
 
 #include "engine/core/version.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/scene/scene_yaml.hpp"
 #include "study/exec/store.hpp"
 #include "study/sweep/sweep.hpp"
 
@@ -107,7 +108,11 @@ int provenance(const std::string& dir) {
             if (attr("parameters").find(idx.keys[k] + ": " + row.params[k]) == std::string::npos)
                 fail(row.id + ": provenance parameters '" + attr("parameters") + "' lack " +
                      idx.keys[k]);
-        if (run_id(f.read_string("/parameters/scene"), gs::engine::build::model_version) != row.id)
+        // The stored text is the readable form (shortest decimals); the id hashes the canonical
+        // form of the scene it parses to.
+        const std::string stored = gs::engine::to_canonical_yaml(
+            gs::engine::parse_scene(f.read_string("/parameters/scene"), row.id));
+        if (run_id(stored, gs::engine::build::model_version) != row.id)
             fail(row.id + ": the stored scene does not hash to the run id");
         if (f.attr_string("/provenance", "status") != "complete")
             fail(row.id + ": status is not complete");
