@@ -62,5 +62,19 @@ grep -q '"key": "wall_flow"' "$w/pair/analysis/transitions.json" || fail "no wal
 grep -q '"warnings": \[' "$w/pair/analysis/transitions.json" || fail "no warnings in json"
 grep -q "## Warnings" "$w/pair/analysis/report.md" || fail "no Warnings section in report.md"
 grep -q "## Wall flow" "$w/pair/analysis/report.md" || fail "no Wall flow section in report.md"
+# 5. Figures: every grid value labelled on the log axis, the arrow-scale key and the masked cells
+# of Fig. 1, and cm/s on request (gnuplot need not be installed: the scripts and data are checked).
+grep -q "set xtics ('2000' 2000, '500' 500)" "$w/pair/analysis/fig2_map.gp" ||
+    fail "fig2 tics: $(grep xtics "$w/pair/analysis/fig2_map.gp")"
+grep -q "_key.dat' using 1:2:(\$3\*S_1):4 with vectors" "$w/pair/analysis/fig1_fields.gp" ||
+    fail "no arrow-scale key in fig1"
+[[ -s $w/pair/analysis/fig1_panel1_masked.dat ]] || fail "no masked-cells file"
+"$study" analyze "$w/pair" --no-figures --quiet --units cm/s --out "$w/pair/cms" 2>/dev/null ||
+    fail "analyze --units cm/s"
+head -1 "$w/pair/cms/fig1_panel1.dat" | grep -q "(cm, cm/s)" || fail "fig1 data not in cm/s"
+grep -q "set ylabel 'W (cm/s)'" "$w/pair/cms/fig_indicators.gp" || fail "fig_indicators not in cm/s"
+out=$("$study" analyze "$w/pair" --no-figures --quiet --units furlongs 2>&1)
+[[ $? == 2 ]] && grep -q "units: expected interval or cm/s, got 'furlongs'" <<<"$out" ||
+    fail "bad --units accepted: $out"
 rm -rf "$w"
 echo "ok"
