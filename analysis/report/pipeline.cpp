@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <ostream>
+#include <utility>
 
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
@@ -75,6 +77,22 @@ std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const 
     return pts;
 }
 
+/// Mean and standard error (sd / sqrt(n), NaN for n < 2) of finite values.
+std::pair<double, double> seed_mean_se(const std::vector<double>& v) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (v.empty()) return {nan, nan};
+    double m = 0;
+    for (double x : v)
+        m += x;
+    m /= static_cast<double>(v.size());
+    if (v.size() < 2) return {m, nan};
+    double ss = 0;
+    for (double x : v)
+        ss += (x - m) * (x - m);
+    const double n = static_cast<double>(v.size());
+    return {m, std::sqrt(ss / (n - 1) / n)};
+}
+
 bool overlaps(const Transition& a, const Transition& b) {
     return a.total_lo <= b.total_hi && b.total_lo <= a.total_hi;
 }
@@ -121,6 +139,10 @@ void analyse_runs(AnalysisResults& r) {
         a.ind = column_indicators(a.surface_col, a.bulk_col, a.field.grid.cell, is);
         a.pattern = stream_pattern(a.field, a.h, ps);
         a.agree = a.ind.regime == a.pattern.regime;
+        const BandMean w =
+            band_mean(a.bulk_col.folded, a.field.grid.cell, o.bottom, a.ind.h_bulk_col);
+        a.W = w.mean;
+        a.W_se = w.se;
         r.runs.push_back(std::move(a));
     }
     if (o.kernel.type == KernelType::none)
@@ -168,7 +190,31 @@ void group_seeds(AnalysisResults& r) {
         g.uy_bulk = mean_profile(pb_);
         g.h_surface_col = hs / static_cast<double>(g.runs.size());
         g.h_bulk_col = hb / static_cast<double>(g.runs.size());
+        std::vector<double> ws;
+        for (std::size_t i : g.runs)
+            if (std::isfinite(r.runs[i].W)) ws.push_back(r.runs[i].W);
+        const auto [m, se] = seed_mean_se(ws);
+        g.W = m;
+        g.W_se = se;
+        g.W_se_from = "seeds";
+        if (ws.size() == 1 && g.runs.size() == 1) {
+            g.W_se = r.runs[g.runs.front()].W_se;
+            g.W_se_from = "blocks (one seed)";
+        }
+        g.wall_flow = wall_flow_direction(g.W, g.W_se, o.significance);
     }
+    // Seeds per grid point: standard errors from fewer than three are themselves too uncertain to
+    // support a "within / beyond k se" statement (the t quantile for 1 degree of freedom is 12.7
+    // at 95 %, 4.3 for 2).
+    std::string few;
+    for (const GammaGroup& g : r.groups)
+        if (g.runs.size() < 3)
+            few += (few.empty() ? "" : ", ") + num(g.gamma_n) + " (" +
+                   std::to_string(g.runs.size()) + ")";
+    if (!few.empty())
+        r.warnings.push_back("fewer than three seeds at gamma_n " + few +
+                             ": standard errors (and bootstrap intervals) from so few seeds are "
+                             "unreliable; add seeds (sweep `replicas`)");
 }
 
 /// Stage 3: the four transitions (columns and pattern, gamma_1 and gamma_2) with bootstrap
@@ -228,6 +274,26 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     }
     r.cross_checks.push_back(cross_check("gamma_1", r.transitions[0], r.transitions[2]));
     r.cross_checks.push_back(cross_check("gamma_2", r.transitions[1], r.transitions[3]));
+    {
+        Transition t = find_transition(series(r, [](const RunAnalysis& a) { return a.W; }),
+                                       PresentWhen::positive, bs);
+        t.key = "wall_flow";
+        t.name = "wall flow changes direction";
+        t.indicator = "W";
+        t.method = "columns: W = mean u_y over (" + num(o.bottom) + ", h) at x = " + num(o.bulk_x) +
+                   " (and mirrored x = " + num(scene.container.width - o.bulk_x) +
+                   "); sign change of the seed mean (present: W > 0, grains rise along the "
+                   "wall), linear in ln gamma_n";
+        t.paper = 0; // the paper does not report it
+        r.transitions.push_back(std::move(t));
+    }
+    static constexpr double (*kIndicator[])(const RunAnalysis&) = {
+        [](const RunAnalysis& a) { return a.ind.S; }, [](const RunAnalysis& a) { return a.ind.D; },
+        [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; },
+        [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
+        [](const RunAnalysis& a) { return a.W; }};
+    for (std::size_t i = 0; i < r.transitions.size(); ++i)
+        add_transition_warnings(r.transitions[i], series(r, kIndicator[i]));
 }
 
 /// Stage 4: eta on the grid of gamma_n and radii and at the located transitions.
@@ -264,6 +330,13 @@ void tabulate_eta(AnalysisResults& r, const engine::Scene& scene, std::ostream* 
 
 } // namespace
 
+std::string wall_flow_direction(double w, double se, double k) {
+    if (!std::isfinite(w) || !std::isfinite(se)) return "unclear";
+    if (w > k * se) return "up";
+    if (w < -k * se) return "down";
+    return "unclear";
+}
+
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
     AnalysisResults r;
     r.dir = dir;
@@ -290,6 +363,11 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
              << " left out)\n";
 
     analyse_runs(r);
+    for (const RunAnalysis& a : r.runs)
+        if (!a.method_note.empty()) {
+            r.warnings.push_back("run " + a.run.id + ": " + a.method_note);
+            break; // the same reason for every such run; the count is in the method line
+        }
     group_seeds(r);
     locate_transitions(r, scene);
     tabulate_eta(r, scene, log);
