@@ -3,11 +3,15 @@ set(STUDY $<TARGET_FILE:study>)
 set(DATA ${CMAKE_SOURCE_DIR}/tests/data)
 set(SCRATCH ${CMAKE_BINARY_DIR}/cli-scratch)
 
+# A command line: exit status and a regular expression on its output. SCRATCH: the test's own
+# folder under cli-scratch, emptied before the command runs; POST: a check run afterwards on it
+# (as DIR).
 function(gs_cli_test name)
-  cmake_parse_arguments(T "" "EXPECT_EXIT;MATCH" "COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "EXPECT_EXIT;MATCH;SCRATCH;POST" "COMMAND" ${ARGN})
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=${T_COMMAND} -DEXPECT_EXIT=${T_EXPECT_EXIT}
-                   -DMATCH=${T_MATCH} -DWORKDIR=${CMAKE_SOURCE_DIR}
+                   -DMATCH=${T_MATCH} -DWORKDIR=${CMAKE_SOURCE_DIR} -DCLEAN=${T_SCRATCH}
+                   -DDIR=${T_SCRATCH} -DPOST=${T_POST}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
@@ -35,20 +39,20 @@ gs_cli_test(bench_overrides EXPECT_EXIT 0 MATCH "\"integrator\": \"gear6\", \"dt
 gs_cli_test(bench_bad_integrator EXPECT_EXIT 2 MATCH "gear6 or verlet"
             COMMAND ${STUDY}|bench|studies/scenes/small.yaml|--integrator|euler)
 # Found under studies/ when not relative to the working directory.
-gs_cli_test(run_small EXPECT_EXIT 0 MATCH "wrote .*run.h5"
+gs_cli_test(run_small EXPECT_EXIT 0 MATCH "wrote .*run.h5" SCRATCH ${SCRATCH}/small
             COMMAND ${STUDY}|run|scenes/small.yaml|--out|${SCRATCH}/small|--quiet)
 # A time step far beyond the stable one: the guard stops the run with a diagnosis, exit 1,
-# and the partial data go to run.failed.h5 (never run.h5).
+# and the partial data go to run.failed.h5 (never run.h5), checked in the same test on a folder
+# it emptied first (no_result.cmake).
 gs_cli_test(run_unstable EXPECT_EXIT 1 MATCH "stability guard stopped the run.*suggested dt"
+            SCRATCH ${SCRATCH}/unstable POST ${CMAKE_CURRENT_SOURCE_DIR}/no_result.cmake
             COMMAND ${STUDY}|run|${DATA}/unstable.yaml|--out|${SCRATCH}/unstable|--quiet)
-gs_cli_test(run_escape EXPECT_EXIT 1 MATCH "left the box"
+gs_cli_test(run_escape EXPECT_EXIT 1 MATCH "left the box" SCRATCH ${SCRATCH}/escape
+            POST ${CMAKE_CURRENT_SOURCE_DIR}/no_result.cmake
             COMMAND ${STUDY}|run|${DATA}/escape.yaml|--out|${SCRATCH}/escape|--quiet)
-add_test(NAME cli.unstable_leaves_no_result
-         COMMAND ${CMAKE_COMMAND} -DDIR=${SCRATCH}/unstable -P ${CMAKE_CURRENT_SOURCE_DIR}/no_result.cmake)
-set_tests_properties(cli.unstable_leaves_no_result PROPERTIES DEPENDS cli.run_unstable LABELS cli)
 # Global sensitivity from CSV files: a rank design crossed with a gamma_n grid.
 gs_cli_test(gsa_rank EXPECT_EXIT 0 MATCH "rank, 2 factors, 1 responses, 2 grid points"
-            COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|material.mu,material.gamma_s|-o|${SCRATCH}/gsa)
+            SCRATCH ${SCRATCH}/gsa COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|material.mu,material.gamma_s|-o|${SCRATCH}/gsa)
 gs_cli_test(gsa_missing_args EXPECT_EXIT 2 MATCH "needs --design and --responses" COMMAND ${STUDY}|gsa)
 gs_cli_test(gsa_bad_factor EXPECT_EXIT 2 MATCH "rank_design.csv.*'nope' is not a column"
             COMMAND ${STUDY}|gsa|--design|${DATA}/gsa/rank_design.csv|--responses|${DATA}/gsa/rank_responses.csv|--factors|nope)

@@ -1,5 +1,12 @@
 # Runs CMD (a |-separated argument list) in WORKDIR; checks its exit code and that its combined
-# output matches the regular expression MATCH.
+# output matches the regular expression MATCH. Optional: CLEAN, |-separated folders removed before
+# the command (the test's own scratch: nothing an earlier run left can make it pass); ABSENT,
+# |-separated paths that must not exist afterwards (a command that must write nothing); POST, a
+# CMake script included afterwards (it sees the same variables, e.g. DIR).
+if(CLEAN)
+  string(REPLACE "|" ";" clean "${CLEAN}")
+  file(REMOVE_RECURSE ${clean})
+endif()
 string(REPLACE "|" ";" args "${CMD}")
 execute_process(COMMAND ${args} WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -9,5 +16,16 @@ if(NOT "${rc}" STREQUAL "${EXPECT_EXIT}")
 endif()
 if(MATCH AND NOT all MATCHES "${MATCH}")
   message(FATAL_ERROR "output does not match '${MATCH}'\n--- output ---\n${all}")
+endif()
+if(ABSENT)
+  string(REPLACE "|" ";" absent "${ABSENT}")
+  foreach(p ${absent})
+    if(EXISTS ${p})
+      message(FATAL_ERROR "${p} exists: the command was expected to write nothing there\n--- output ---\n${all}")
+    endif()
+  endforeach()
+endif()
+if(POST)
+  include(${POST})
 endif()
 message(STATUS "ok: exit ${rc}\n${all}")

@@ -9,14 +9,16 @@ set(SCRATCH ${CMAKE_BINARY_DIR}/study-scratch)
 add_executable(check_runs check_runs.cpp)
 target_link_libraries(check_runs PRIVATE gs_study)
 add_executable(check_transitions check_transitions.cpp)
-target_link_libraries(check_transitions PRIVATE yaml-cpp)
+target_link_libraries(check_transitions PRIVATE gs_engine yaml-cpp)
 
 # A command line: exit status and a regular expression on its output.
+# NOTHING_IN: a folder (the test's own, emptied first) in which the command must write nothing.
 function(gs_study_expect name)
-  cmake_parse_arguments(T "" "EXPECT_EXIT;MATCH" "COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "EXPECT_EXIT;MATCH;NOTHING_IN" "COMMAND" ${ARGN})
   add_test(NAME study.${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=${T_COMMAND} -DEXPECT_EXIT=${T_EXPECT_EXIT}
-                   -DMATCH=${T_MATCH} -DWORKDIR=${CMAKE_SOURCE_DIR}
+                   -DMATCH=${T_MATCH} -DWORKDIR=${CMAKE_SOURCE_DIR} -DCLEAN=${T_NOTHING_IN}
+                   -DABSENT=${T_NOTHING_IN}
                    -P ${CMAKE_SOURCE_DIR}/tests/cli/expect.cmake)
   set_tests_properties(study.${name} PROPERTIES LABELS study)
 endfunction()
@@ -32,15 +34,15 @@ endfunction()
 gs_study_expect(run_help EXPECT_EXIT 0 MATCH "--shard.*--retry-failed.*--dry-run"
                 COMMAND ${STUDY}|run|--help)
 gs_study_expect(status_help EXPECT_EXIT 0 MATCH "index.csv" COMMAND ${STUDY}|status|--help)
-# A sweep path is looked up under studies/ too; --dry-run writes nothing.
+# A sweep path is looked up under studies/ too; --dry-run writes nothing (its --out folder, removed
+# first, does not exist afterwards: checked in the same test).
 gs_study_expect(dry_run_damping EXPECT_EXIT 0
                 MATCH "damping: 90 runs \\(30 points x 3 replicas\\).*\n0 +[0-9a-f]+ +[a-z]+ +0 +[0-9]+ +50\n.*\n89 +[0-9a-f]+ +[a-z]+ +2 +[0-9]+ +10000\n"
-                COMMAND ${STUDY}|run|sweeps/damping.yaml|--dry-run|--out|${SCRATCH}/never-written)
+                NOTHING_IN ${SCRATCH}/never-written-damping
+                COMMAND ${STUDY}|run|sweeps/damping.yaml|--dry-run|--out|${SCRATCH}/never-written-damping)
 gs_study_expect(dry_run_small EXPECT_EXIT 0 MATCH "damping-small: 90 runs .* 90 to run \\(dry run: nothing written\\)"
-                COMMAND ${STUDY}|run|sweeps/damping-small.yaml|--dry-run|--out|${SCRATCH}/never-written)
-add_test(NAME study.dry_run_left_no_folder COMMAND bash -c "! test -e ${SCRATCH}/never-written")
-set_tests_properties(study.dry_run_left_no_folder PROPERTIES LABELS study
-                     DEPENDS "study.dry_run_damping;study.dry_run_small")
+                NOTHING_IN ${SCRATCH}/never-written-small
+                COMMAND ${STUDY}|run|sweeps/damping-small.yaml|--dry-run|--out|${SCRATCH}/never-written-small)
 gs_study_expect(bad_shard EXPECT_EXIT 2 MATCH "--shard: expected K/N with 0 <= K < N \\(e.g. 0/4\\), got '2/2'"
                 COMMAND ${STUDY}|run|${SWEEPS}/tiny.yaml|--dry-run|--shard|2/2)
 gs_study_expect(bad_jobs EXPECT_EXIT 2 MATCH "--jobs: expected an integer >= 1"
@@ -56,7 +58,8 @@ gs_study_expect(status_missing EXPECT_EXIT 2 MATCH "no_such_folder: no such fold
 gs_study_expect(status_not_results EXPECT_EXIT 2 MATCH "no index.csv here or in its subfolders"
                 COMMAND ${STUDY}|status|${CMAKE_SOURCE_DIR}/tests/data)
 
-# Bad sweep files: each a specific message with file and line (point 9 of the issue). Each
+# Bad sweep files: each a specific message with file and line (point 9 of the issue), and no
+# output folder written. Each
 # entry is "<file stem> <regular expression>" (no semicolons: they would split the command).
 set(B ${SWEEPS}/bad)
 foreach(case
@@ -84,7 +87,7 @@ foreach(case
     "bad_name bad_name.yaml:2: key 'name': expected a name of letters, digits")
   string(REGEX REPLACE " .*" "" name "${case}")
   string(REGEX REPLACE "^[^ ]+ " "" match "${case}")
-  gs_study_expect(bad_${name} EXPECT_EXIT 2 MATCH "${match}"
+  gs_study_expect(bad_${name} EXPECT_EXIT 2 MATCH "${match}" NOTHING_IN ${SCRATCH}/bad-${name}
                   COMMAND ${STUDY}|run|${B}/${name}.yaml|--out|${SCRATCH}/bad-${name})
 endforeach()
 

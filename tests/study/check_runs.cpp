@@ -5,7 +5,8 @@
 //   check_runs provenance DIR  each done run's file names its sweep, id, replica, seed and
 //                              parameters as index.csv does, and its stored scene hashes to its id
 //   check_runs files DIR [--allow-tmp]
-//                              no run.h5 without the completion marker (and no run.h5.tmp)
+//                              DIR exists and holds at least one complete run.h5, and no run.h5
+//                              lacks the completion marker (and no run.h5.tmp is left)
 //   check_runs attr FILE NAME  prints the /provenance attribute NAME of a run file
 // Exit 0 when the check holds, 1 otherwise (with the reason on stderr).
 
@@ -118,8 +119,14 @@ int provenance(const std::string& dir) {
 }
 
 int files(const std::string& dir, bool allow_tmp) {
-    std::size_t complete = 0;
+    // A folder that is missing, or holds no complete run, is a failure: the callers check folders
+    // where runs were computed, and "no bad file" must not pass on an empty or misspelt folder.
     std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        fail("no such folder: " + dir);
+        return 1;
+    }
+    std::size_t complete = 0;
     for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
         const std::string name = e.path().filename().string();
         if (name.ends_with(".h5.tmp") && !allow_tmp)
@@ -135,6 +142,8 @@ int files(const std::string& dir, bool allow_tmp) {
             fail("unreadable run.h5: " + std::string(ex.what()));
         }
     }
+    if (ec) fail("cannot list " + dir + ": " + ec.message());
+    if (complete == 0) fail("no complete run file below " + dir);
     std::printf("%zu complete run files, %s\n", complete,
                 failures == 0 ? "no partial files" : "BAD");
     return failures == 0 ? 0 : 1;

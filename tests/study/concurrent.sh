@@ -17,6 +17,8 @@ na=$(sed -n 's/.*(\([0-9]*\) computed now.*/\1/p' "$OUT/a.log")
 nb=$(sed -n 's/.*(\([0-9]*\) computed now.*/\1/p' "$OUT/b.log")
 echo "computed: $na + $nb"
 [ $((na + nb)) = 12 ] || fail "runs computed $na + $nb times, expected 12 in all"
+# Both took part (each run takes ~1 s, so neither can finish all 12 before the other starts).
+[ "$na" -ge 1 ] && [ "$nb" -ge 1 ] || fail "one runner computed nothing: $na + $nb"
 "$CHECK" files "$R" || fail "run files"
 "$CHECK" provenance "$R" || fail "provenance"
 [ "$(grep -c ',done,' "$R/index.csv")" = 12 ] || fail "index.csv: 12 done rows"

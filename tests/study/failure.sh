@@ -32,13 +32,10 @@ expect_in "$OUT/3.log" "(1 computed now, 2 already done)"
 C=$OUT/crash
 "$STUDY" run "$SWEEPS/kill.yaml" --out "$C" --jobs 2 --shard 0/3 >"$OUT/crash.log" 2>&1 &
 pid=$!
-for _ in $(seq 600); do
-    child=$(pgrep -P $pid | head -1)
-    [ -n "$child" ] && break
-    sleep 0.02
-done
-[ -n "$child" ] || fail "no run process appeared"
-sleep 0.2
+first_child() { child=$(pgrep -P $pid | head -1) && [ -n "$child" ]; }
+wait_until 120 "a run process" first_child
+# Mid-run: the process has its run file open (its handlers are the defaults by then).
+wait_until 120 "run process $child to open its run file" writing_run_file "$child"
 kill -SEGV "$child" || fail "the run process ended too early"
 wait $pid
 rc=$?

@@ -4,10 +4,7 @@ source "$(dirname "$0")/lib.sh" "$@"
 R=$OUT/r
 "$STUDY" run "$SWEEPS/kill.yaml" --out "$R" --jobs 2 >"$OUT/1.log" 2>&1 &
 pid=$!
-for _ in $(seq 600); do
-    [ "$(complete_count "$R")" -ge 1 ] && break
-    sleep 0.05
-done
+wait_until 300 "a complete run" at_least 1 complete_count "$R"
 kill -INT $pid
 wait $pid
 rc=$?

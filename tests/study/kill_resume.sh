@@ -5,10 +5,7 @@ source "$(dirname "$0")/lib.sh" "$@"
 R=$OUT/r
 "$STUDY" run "$SWEEPS/kill.yaml" --out "$R" --jobs 2 >"$OUT/1.log" 2>&1 &
 pid=$!
-for _ in $(seq 600); do
-    [ "$(complete_count "$R")" -ge 2 ] && break
-    sleep 0.05
-done
+wait_until 300 "two complete runs" at_least 2 complete_count "$R"
 kill -KILL $pid
 wait $pid
 rc=$?
