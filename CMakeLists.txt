@@ -65,6 +65,15 @@ target_compile_definitions(gs_engine PUBLIC ${HDF5_DEFINITIONS})
 # Without GS_NATIVE, no contraction into fused multiply-adds: the AVX2/AVX-512 clones of the
 # hot loops (engine/core/simd.hpp) then give the same bits as the baseline x86-64 code.
 target_compile_options(gs_engine PUBLIC -fno-math-errno $<$<NOT:$<BOOL:${GS_NATIVE}>>:-ffp-contract=off>)
+# GS_SIMD_ISA: pin the hot loops to one clone (avx512f, avx2 or default) instead of picking one
+# at load time; only for comparing the clones' bits (tests/golden/simd_clones.sh).
+set(GS_SIMD_ISA "" CACHE STRING "Compile only this clone of the hot loops: avx512f, avx2, default")
+if(GS_SIMD_ISA)
+  if(NOT GS_SIMD_ISA MATCHES "^(avx512f|avx2|default)$")
+    message(FATAL_ERROR "GS_SIMD_ISA: expected avx512f, avx2 or default, got '${GS_SIMD_ISA}'")
+  endif()
+  target_compile_definitions(gs_engine PUBLIC GS_SIMD_ISA_${GS_SIMD_ISA})
+endif()
 
 # --- analysis: run files -> profiles, transitions, eta, figures -------------------------------
 # Reads run files and scenes (engine/io, engine/scene) and asks the engine for facts of a
