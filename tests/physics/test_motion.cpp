@@ -98,6 +98,50 @@ TEST_CASE("motion: linear momentum is conserved in free collisions", "[physics][
     }
 }
 
+TEST_CASE("motion: angular momentum is conserved in a frictionless free cloud (Verlet)",
+          "[physics][motion]") {
+    // Without friction every contact force is central (along the line of centres), so
+    // sum m x_i x a_i = 0 at every step; velocity Verlet then keeps L = sum m (x v_y - y v_x) + I w
+    // exactly: the half kicks add dt/2 sum m x x a = 0, the drift adds dt sum m v x v = 0. What is
+    // left is rounding: ~1e-16 per term and step over 3000 steps, far below 1e-11 of
+    // sum m |x x v| (the scale of the terms that cancel). The spins do not change at all.
+    // (With friction L is not a constant of the law: the torques act with lever arms R_i, R_j
+    // while the centres are R_i + R_j - xi apart, so each sliding contact changes L at the rate
+    // -xi F_t; docs/model.md §1.4.)
+    World w;
+    w.gear6 = false;
+    w.dt = 1e-5;
+    w.gamma_n = 2000;
+    w.friction = false;
+    std::vector<Body> b;
+    gs::engine::Rng rng(11);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+            b.push_back({i * 2.9 + rng.uniform(-0.2, 0.2), j * 2.9 + rng.uniform(-0.2, 0.2),
+                         rng.uniform(-300, 300), rng.uniform(-300, 300), rng.uniform(-100, 100),
+                         rng.uniform(0.6, 1.4)});
+    auto e = test::make_engine(b, w);
+    auto angular = [&](double& l, double& scale) {
+        l = scale = 0;
+        const auto& p = e.sys.p;
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const double orb = p.mass[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]);
+            l += orb + p.omega[i] / p.inv_inertia[i];
+            scale += std::abs(orb) + std::abs(p.omega[i] / p.inv_inertia[i]);
+        }
+    };
+    double l0, s0, l1, s1;
+    angular(l0, s0);
+    const double e0 = test::total_energy(e);
+    e.advance(3000);
+    angular(l1, s1);
+    INFO("L " << l0 << " -> " << l1 << ", scale " << s0);
+    CHECK(std::abs(l1 - l0) < 1e-11 * s0);
+    CHECK(test::total_energy(e) < 0.99 * e0); // collisions happened
+    for (std::size_t i = 0; i < b.size(); ++i)
+        CHECK(e.sys.p.omega[i] == b[i].omega);
+}
+
 TEST_CASE("motion: a sliding contact transfers tangential impulse mu times the normal",
           "[physics][motion][coulomb]") {
     // Oblique collision with a large slip (g_t = 600 cm/s) and mu = 0.1: the viscous branch
