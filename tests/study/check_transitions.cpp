@@ -1,18 +1,28 @@
 // Test helper for the CI transition check (tests/study/ci_transitions.sh, ctest label
 // `transitions`):
-//   check_transitions ANALYSIS_DIR BANDS.yaml
-// reads `study analyze`'s transitions.json and indicators_mean.dat from ANALYSIS_DIR and checks
-// them against the expectations of BANDS.yaml (tests/study/ci_transitions.yaml):
+//   check_transitions ANALYSIS_DIR BANDS.yaml [--values-only] [--scale-gamma-n X]
+// reads `study analyze`'s transitions.json, indicators_mean.dat and runs.csv from ANALYSIS_DIR
+// (and the energy ledger of each run file runs.csv names) and checks them against the
+// expectations of BANDS.yaml (tests/study/ci_transitions.yaml):
 //   transitions: {KEY: {status: located, band: [lo, hi]} | {status: absent}}
 //       each transition's status, and a located estimate inside [lo, hi];
 //   regimes: [{gamma_n: G, bulk: present|absent|any, surface: present|absent|any}]
 //       the seed-mean indicators at gamma_n = G (relative match 1e-6): bulk present when D < 0,
 //       absent when D > 0; surface present when S > 2 se, absent when S < 2 se;
 //   and, when both are located, that surface rolls appear at a larger gamma_n than the one at
-//   which bulk rolls vanish (gamma_1 > gamma_2, the paper's order).
+//   which bulk rolls vanish (gamma_1 > gamma_2, the paper's order);
 //   trend: {indicator: D | S, high: [G...], low: [G...]}
 //       the indicator's mean over the `low` gamma_n exceeds its mean over the `high` ones by more
-//       than 2 combined standard errors (D rising as gamma_n falls: the bulk rolls weaken).
+//       than 2 combined standard errors (D rising as gamma_n falls: the bulk rolls weaken);
+//   values: [{gamma_n: G, QUANTITY: [reference mean, sigma], ...}], alpha: A
+//       the seed mean of each quantity (kValues) at each gamma_n within its band: with
+//       z = (mean - reference) / sigma over the k values checked, every |z| <= z_max, the
+//       two-sided normal quantile at A / k (Bonferroni: all k inside with probability >= 1 - A
+//       for a correct engine), and sum z^2 <= the chi-square quantile with k degrees of freedom
+//       at 1 - A (many small shifts together, e.g. a damping off by a factor 2).
+// --values-only checks the values alone, at the gamma_n the analysis has (a subset of the
+// points: the negative controls); --scale-gamma-n X multiplies the analysis' gamma_n by X before
+// matching (a run at 2 g checked at g is what an engine that doubles gamma_n computes at g).
 // Prints one line per check; exit 0 when all hold, 1 otherwise, 2 on unreadable input.
 //
 //   check_transitions derive REF_ANALYSIS_DIR FACTOR
@@ -22,8 +32,12 @@
 // |indicator| > 3 FACTOR se_ref (wrong sign in the checked study: < 0.2 % per point), se_ref
 // being at least the median of the reference's standard errors over the points; a transition
 // the reference locates in >= 90 % of its bootstrap resamples gets a band of its estimate +- (3
-// FACTOR times its 16-84 % half-width + the grid half-spacing) in ln gamma_n; the trend compares
-// the 3 largest and 3 smallest gamma_n.
+// FACTOR times its 16-84 % half-width + the grid half-spacing) in ln gamma_n, one it locates in
+// <= 10 % is asserted absent; the trend compares the 3 largest and 3 smallest gamma_n. Each
+// value's sigma is that of the difference of two independent means: sqrt(se_ci^2 + se_ref^2)
+// with se_ci = FACTOR se_ref, se_ref floored at the median over the points (of se for D and S,
+// which cross zero; of se / |mean| times |mean| for the positive quantities): a 6-seed standard
+// error alone is uncertain by ~30 %, the median over 12 points by ~10 %.
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -35,7 +49,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
+
 namespace {
+
+namespace layout = gs::engine::layout;
 
 int failures = 0;
 
@@ -62,6 +81,121 @@ std::map<double, Indicators> read_indicators(const std::string& path) {
         if (ls >> g >> v.S >> v.S_err >> v.D >> v.D_err >> n) out[g] = v;
     }
     return out;
+}
+
+/// The quantities of `values`: the roll indicators D and S (cm per snapshot interval) and the
+/// stream function's extremes psi_ccw_max, psi_cw_max (g per interval) of runs.csv; from the
+/// run's energy ledger over the averaged cycles: the mean translational kinetic energy
+/// (`kinetic`) and the energy dissipated per cycle in the normal and the tangential damping
+/// (`diss_normal`, `diss_tangential`; erg). The last four are positive: their standard errors
+/// are floored in relative terms (derive).
+const std::vector<std::string> kValues = {"D",       "S",           "psi_ccw_max",    "psi_cw_max",
+                                          "kinetic", "diss_normal", "diss_tangential"};
+bool positive_quantity(const std::string& q) {
+    return q != "D" && q != "S";
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (const char c : line) {
+        if (c == '"')
+            quoted = !quoted;
+        else if (c == ',' && !quoted)
+            out.emplace_back();
+        else
+            out.back() += c;
+    }
+    return out;
+}
+
+struct Stat {
+    double mean = 0, se = 0;
+    int n = 0;
+};
+using PointValues = std::map<double, std::map<std::string, Stat>>;
+
+/// Per gamma_n, the seed mean and its standard error (sd / sqrt(n)) of each of kValues, from
+/// runs.csv and the run files it names.
+PointValues read_values(const std::string& dir, double scale) {
+    const std::string path = dir + "/runs.csv";
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::string line;
+    std::vector<std::string> head;
+    std::map<double, std::map<std::string, std::vector<double>>> per;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (head.empty()) {
+            head = split_csv(line);
+            continue;
+        }
+        const std::vector<std::string> f = split_csv(line);
+        auto col = [&](const std::string& name) -> const std::string& {
+            for (std::size_t i = 0; i < head.size() && i < f.size(); ++i)
+                if (head[i] == name) return f[i];
+            throw std::runtime_error(path + ": no column '" + name + "'");
+        };
+        const double g = std::stod(col("gamma_n")) * scale;
+        auto& v = per[g];
+        for (const char* q : {"D", "S", "psi_ccw_max", "psi_cw_max"})
+            v[q].push_back(std::stod(col(q)));
+        std::string file = col("path");
+        if (!std::ifstream(file)) file = dir + "/../runs/" + col("run_id") + "/run.h5";
+        const gs::engine::io::RunFileReader r(file);
+        const YAML::Node scene = YAML::Load(r.read_string(layout::kSceneDataset));
+        const auto t = static_cast<std::size_t>(scene["schedule"]["transient_cycles"].as<int>());
+        auto ledger = [&](const char* m) {
+            const std::vector<double> x = r.read_doubles(layout::member(layout::kEnergy, m));
+            if (x.size() < t + 2)
+                throw std::runtime_error(file + ": " + m + " has " + std::to_string(x.size()) +
+                                         " rows, expected more than transient_cycles + 1");
+            return x;
+        };
+        const std::vector<double> ke = ledger(layout::kEnergyKinTrans);
+        const std::vector<double> dn = ledger(layout::kEnergyDissNormal);
+        const std::vector<double> dt = ledger(layout::kEnergyDissTangential);
+        const double cycles = static_cast<double>(ke.size() - 1 - t);
+        double k = 0;
+        for (std::size_t i = t; i < ke.size(); ++i)
+            k += ke[i];
+        v["kinetic"].push_back(k / static_cast<double>(ke.size() - t));
+        v["diss_normal"].push_back((dn.back() - dn[t]) / cycles);
+        v["diss_tangential"].push_back((dt.back() - dt[t]) / cycles);
+    }
+    PointValues out;
+    for (const auto& [g, qs] : per)
+        for (const auto& [q, x] : qs) {
+            Stat st;
+            st.n = static_cast<int>(x.size());
+            for (const double xi : x)
+                st.mean += xi / st.n;
+            double ss = 0;
+            for (const double xi : x)
+                ss += (xi - st.mean) * (xi - st.mean);
+            st.se = st.n > 1 ? std::sqrt(ss / (st.n - 1) / st.n) : 0.0;
+            out[g][q] = st;
+        }
+    if (out.empty()) throw std::runtime_error(path + ": no run");
+    return out;
+}
+
+/// Upper quantile of the standard normal distribution: z with P(Z > z) = p (bisection on erfc).
+double normal_upper(double p) {
+    double lo = 0, hi = 40;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(mid / std::sqrt(2.0)) > p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/// Upper quantile of chi-square with k degrees of freedom at probability p (Wilson-Hilferty:
+/// (X/k)^(1/3) is nearly normal with mean 1 - 2/(9k), variance 2/(9k); relative error of the
+/// quantile below 1 % for k >= 5 at p = 1e-3).
+double chi2_upper(int k, double p) {
+    const double v = 2.0 / (9.0 * k);
+    return k * std::pow(1 - v + normal_upper(p) * std::sqrt(v), 3);
 }
 
 std::string fmt(double v, int digits) {
@@ -92,10 +226,23 @@ int derive(const std::string& dir, double factor) {
     std::printf("transitions:\n");
     int located = 0;
     for (const YAML::Node& tr : t["transitions"]) {
-        // Only a transition the reference's bootstrap locates robustly (>= 90 % of resamples).
-        if (tr["status"].as<std::string>() != "located" ||
-            tr["bootstrap"]["located_fraction"].as<double>() < 0.9)
+        // A status only where the reference's bootstrap is decisive: located in >= 90 % of the
+        // resamples (with a band) or in <= 10 % (absent).
+        const std::string key = tr["key"].as<std::string>();
+        const double frac = tr["bootstrap"]["located_fraction"].as<double>();
+        const std::string status = tr["status"].as<std::string>();
+        if (status != "located" && frac <= 0.1) {
+            std::printf("  %s: {status: %s} # reference: located in %s of the resamples\n",
+                        key.c_str(), status.c_str(), fmt(frac, 3).c_str());
+            ++located;
             continue;
+        }
+        if (status != "located" || frac < 0.9) {
+            std::printf("  # %s: not asserted, the reference is not decisive (%s, located in %s "
+                        "of the resamples)\n",
+                        key.c_str(), status.c_str(), fmt(frac, 3).c_str());
+            continue;
+        }
         const double est = tr["estimate"].as<double>();
         const double lo16 = tr["interval_16_84"][0].as<double>();
         const double hi84 = tr["interval_16_84"][1].as<double>();
@@ -133,6 +280,39 @@ int derive(const std::string& dir, double factor) {
                     fmt(g, 10).c_str(), bulk, surf, fmt(v.D, 3).c_str(), fmt(v.D_err, 2).c_str(),
                     fmt(v.S, 3).c_str(), fmt(v.S_err, 2).c_str());
     }
+    // Values: the reference mean and sigma of each quantity at each gamma_n (see the header).
+    const PointValues pv = read_values(dir, 1.0);
+    std::map<std::string, double> floor_abs, floor_rel;
+    for (const std::string& q : kValues) {
+        std::vector<double> a, r;
+        for (const auto& [g, qs] : pv) {
+            a.push_back(qs.at(q).se);
+            r.push_back(qs.at(q).se / std::max(std::abs(qs.at(q).mean), 1e-300));
+        }
+        std::sort(a.begin(), a.end());
+        std::sort(r.begin(), r.end());
+        floor_abs[q] = a[a.size() / 2];
+        floor_rel[q] = r[r.size() / 2];
+    }
+    std::printf("# values: [reference mean, sigma], sigma = sqrt(1 + FACTOR^2) max(se_ref, floor); "
+                "floors (median over gamma_n):");
+    for (const std::string& q : kValues)
+        std::printf(" %s %s%s", q.c_str(),
+                    fmt(positive_quantity(q) ? floor_rel[q] : floor_abs[q], 2).c_str(),
+                    positive_quantity(q) ? " x |mean|" : "");
+    std::printf("\nalpha: 0.001\nvalues:\n");
+    for (auto it = pv.rbegin(); it != pv.rend(); ++it) {
+        std::printf("  - {gamma_n: %s", fmt(it->first, 10).c_str());
+        for (const std::string& q : kValues) {
+            const Stat& st = it->second.at(q);
+            const double fl =
+                positive_quantity(q) ? floor_rel[q] * std::abs(st.mean) : floor_abs[q];
+            const double sigma = std::sqrt(1 + factor * factor) * std::max(st.se, fl);
+            std::printf(", %s: [%s, %s]", q.c_str(), fmt(st.mean, 6).c_str(),
+                        fmt(sigma, 3).c_str());
+        }
+        std::printf("}\n");
+    }
     if (ind.size() >= 6) {
         std::vector<double> g;
         for (const auto& [gi, vi] : ind)
@@ -162,15 +342,68 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: check_transitions ANALYSIS_DIR BANDS.yaml\n"
+    bool values_only = false;
+    double scale = 1.0;
+    bool usage = argc < 3;
+    for (int i = 3; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--values-only")
+            values_only = true;
+        else if (a == "--scale-gamma-n" && i + 1 < argc)
+            scale = std::stod(argv[++i]);
+        else
+            usage = true;
+    }
+    if (usage) {
+        std::fprintf(stderr, "usage: check_transitions ANALYSIS_DIR BANDS.yaml [--values-only] "
+                             "[--scale-gamma-n X]\n"
                              "       check_transitions derive REF_ANALYSIS_DIR FACTOR\n");
         return 2;
     }
     const std::string dir = argv[1];
     try {
-        const YAML::Node t = YAML::LoadFile(dir + "/transitions.json");
         const YAML::Node bands = YAML::LoadFile(argv[2]);
+        if (const YAML::Node vals = bands["values"]) {
+            const PointValues pv = read_values(dir, scale);
+            const double alpha = bands["alpha"].as<double>();
+            std::vector<std::pair<std::string, double>> z;
+            int points = 0;
+            for (const YAML::Node& row : vals) {
+                const double g = row["gamma_n"].as<double>();
+                const std::map<std::string, Stat>* qs = nullptr;
+                for (const auto& [gi, vi] : pv)
+                    if (std::abs(gi - g) <= 1e-6 * g) qs = &vi;
+                if (!qs) {
+                    if (!values_only)
+                        report(false, "gamma_n = " + fmt(g) + ": no such point in runs.csv");
+                    continue;
+                }
+                ++points;
+                for (const std::string& q : kValues) {
+                    const double ref = row[q][0].as<double>(), sigma = row[q][1].as<double>();
+                    z.emplace_back("gamma_n = " + fmt(g) + ": " + q + " = " + fmt(qs->at(q).mean) +
+                                       ", reference " + fmt(ref) + " +- " + fmt(sigma),
+                                   (qs->at(q).mean - ref) / sigma);
+                }
+            }
+            if (z.empty()) throw std::runtime_error("no gamma_n of the analysis is in the bands");
+            const int k = static_cast<int>(z.size());
+            const double zmax = normal_upper(alpha / (2 * k));
+            double chi2 = 0;
+            for (const auto& [what, zi] : z) {
+                report(std::abs(zi) <= zmax,
+                       what + ": |z| = " + fmt(std::abs(zi)) + " <= " + fmt(zmax));
+                chi2 += zi * zi;
+            }
+            const double lim = chi2_upper(k, alpha);
+            report(chi2 <= lim, "values at " + std::to_string(points) + " gamma_n: sum z^2 = " +
+                                    fmt(chi2) + " <= chi-square(" + std::to_string(k) +
+                                    ") at 1 - " + fmt(alpha) + " = " + fmt(lim));
+        } else if (values_only) {
+            throw std::runtime_error(std::string(argv[2]) + ": no values");
+        }
+        if (values_only) return failures == 0 ? 0 : 1;
+        const YAML::Node t = YAML::LoadFile(dir + "/transitions.json");
         const auto ind = read_indicators(dir + "/indicators_mean.dat");
         std::map<std::string, YAML::Node> found;
         for (const YAML::Node& tr : t["transitions"])

@@ -1,7 +1,7 @@
 # Fig. 1-like: seed-pooled displacement field per snapshot interval (container frame); arrows scaled by S_k (edit to restyle); dashed: surface
-# grainshake analysis (git c1d9895c7280-dirty, 2026-12-13T16:29:17Z) of results/ci-transitions-reference
+# grainshake analysis (git 32644f682a84, 2026-12-18T07:52:00Z) of results/ci-transitions-reference
 # method: binning
-# options: cell=stored; columns.bulk_x=4; columns.surface_x=12; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=1; kernel.cutoff=3; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; kind=damping; collisions=(none)
+# options: cell=stored; columns.bulk_x=4; columns.surface_x=12; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=1; kernel.cutoff=3; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig1_fields.gp
 set terminal pngcairo size 1440,2101 enhanced font 'Sans,10'
 set output 'fig1_fields.png'
