@@ -62,3 +62,26 @@ TEST_CASE("analysis: the bootstrap 16-84 % interval of a transition covers the t
     // ln g: mean over 400 within 3.3 s / 20 = 0.008).
     CHECK(std::abs(bias) < 0.008);
 }
+
+TEST_CASE("analysis: the bootstrap quantiles interpolate between order statistics (type 7)",
+          "[analysis][transitions][bootstrap]") {
+    // With two resamples whose crossings la < lb (ln gamma_n), the type-7 quantile at q is
+    // la + q (lb - la): the median is their midpoint, and ln q84 - ln q16 = 0.68 (lb - la) is
+    // twice ln median - ln q16 = 0.34 (lb - la). A quantile without the interpolation
+    // (the lower order statistic) gives q16 = median = q84 = la.
+    std::vector<SeriesPoint> pts;
+    for (int k = 0; k < 12; ++k) {
+        SeriesPoint sp;
+        sp.gamma_n = 100.0 * std::pow(100.0, k / 11.0);
+        for (int s = 0; s < 4; ++s) // 4 seeds, deterministic scatter +-0.1
+            sp.values.push_back(std::log(1000.0) - std::log(sp.gamma_n) +
+                                0.1 * ((s * 7 + k * 3) % 5 - 2) / 2.0);
+        pts.push_back(sp);
+    }
+    const Transition t = find_transition(pts, PresentWhen::positive, {2, 5});
+    REQUIRE(t.status == "located");
+    REQUIRE(t.located_fraction == 1.0);
+    const double l16 = std::log(t.q16), l50 = std::log(t.median), l84 = std::log(t.q84);
+    REQUIRE(l84 - l16 > 1e-6); // the two resamples differ (else the seed would need changing)
+    CHECK((l84 - l16) / (l50 - l16) == Approx(2.0).epsilon(1e-9));
+}
