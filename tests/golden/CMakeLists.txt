@@ -1,4 +1,4 @@
-# Golden runs (label `golden`; docs/validation.md "Golden runs"): the digests of 48 short runs,
+# Golden runs (label `golden`; docs/validation.md "Golden runs"): the digests of the 60 short runs (30 laws x 2 integrators),
 # each contact law with each integrator, against tests/data/golden/digests.txt.
 add_executable(run_digest run_digest.cpp)
 target_link_libraries(run_digest PRIVATE gs_study)
