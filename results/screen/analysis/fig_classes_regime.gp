@@ -1,0 +1,31 @@
+# regime over the two top factors per grid point; re-run in this folder with: gnuplot fig_classes_regime.gp
+set terminal pngcairo size 1320,360 noenhanced font 'Sans,9'
+set output 'fig_classes_regime.png'
+set multiplot layout 1,3 title 'regime (results/screen)'
+set grid
+set key below
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title 'material.gamma_n=10000'
+set xlabel 'drive_speed'
+set ylabel 'grains.count'
+plot 'fig_classes_regime.dat' index 0 using 1:2 with points pt 7 ps 1.2 lc 1 title 'bulk rolls only', 'fig_classes_regime.dat' index 1 using 1:2 with points pt 7 ps 1.2 lc 2 title 'none', 'fig_classes_regime.dat' index 2 using 1:2 with points pt 7 ps 1.2 lc 3 title 'surface rolls only', 'fig_classes_regime.dat' index 3 using 1:2 with points pt 7 ps 1.2 lc 4 title 'unclear'
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title 'material.gamma_n=2000'
+set xlabel 'drive_speed'
+set ylabel 'grains.count'
+plot 'fig_classes_regime.dat' index 4 using 1:2 with points pt 7 ps 1.2 lc 1 title 'bulk rolls only', 'fig_classes_regime.dat' index 5 using 1:2 with points pt 7 ps 1.2 lc 2 title 'none', 'fig_classes_regime.dat' index 6 using 1:2 with points pt 7 ps 1.2 lc 3 title 'surface rolls only', 'fig_classes_regime.dat' index 7 using 1:2 with points pt 7 ps 1.2 lc 4 title 'unclear'
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title 'material.gamma_n=200'
+set xlabel 'drive_speed'
+set ylabel 'grains.count'
+plot 'fig_classes_regime.dat' index 8 using 1:2 with points pt 7 ps 1.2 lc 1 title 'bulk rolls only', 'fig_classes_regime.dat' index 9 using 1:2 with points pt 7 ps 1.2 lc 2 title 'none', 'fig_classes_regime.dat' index 10 using 1:2 with points pt 7 ps 1.2 lc 3 title 'surface rolls only', 'fig_classes_regime.dat' index 11 using 1:2 with points pt 7 ps 1.2 lc 4 title 'unclear'
+unset multiplot
