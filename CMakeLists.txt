@@ -21,7 +21,11 @@ option(GS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; .ci/fuzz)" OFF
 
 add_compile_options(-Wall -Wextra)
 if(GS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -Wno-maybe-uninitialized: under the sanitizers at -O1, GCC 12's maybe-uninitialized analysis
+  # reports false positives inside libstdc++'s <regex> (std::function members of its automaton);
+  # the Release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GS_NATIVE)
