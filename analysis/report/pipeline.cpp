@@ -15,6 +15,7 @@
 #include "analysis/report/files.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/report/tables.hpp"
+#include "analysis/transitions/crossing.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
@@ -75,22 +76,6 @@ std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const 
         pts.push_back(std::move(p));
     }
     return pts;
-}
-
-/// Mean and standard error (sd / sqrt(n), NaN for n < 2) of finite values.
-std::pair<double, double> seed_mean_se(const std::vector<double>& v) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    if (v.empty()) return {nan, nan};
-    double m = 0;
-    for (double x : v)
-        m += x;
-    m /= static_cast<double>(v.size());
-    if (v.size() < 2) return {m, nan};
-    double ss = 0;
-    for (double x : v)
-        ss += (x - m) * (x - m);
-    const double n = static_cast<double>(v.size());
-    return {m, std::sqrt(ss / (n - 1) / n)};
 }
 
 bool overlaps(const Transition& a, const Transition& b) {
@@ -193,7 +178,7 @@ void group_seeds(AnalysisResults& r) {
         std::vector<double> ws;
         for (std::size_t i : g.runs)
             if (std::isfinite(r.runs[i].W)) ws.push_back(r.runs[i].W);
-        const auto [m, se] = seed_mean_se(ws);
+        const auto [m, se] = mean_and_se(ws);
         g.W = m;
         g.W_se = se;
         g.W_se_from = "seeds";

@@ -102,9 +102,9 @@ void write_report(AnalysisResults& r) {
     std::map<double, int> per_gamma;
     for (const RunAnalysis& a : r.runs)
         ++per_gamma[a.run.gamma_n];
-    s << r.runs.size() << " complete runs used at " << r.groups.size()
-      << " values of gamma_n in [" << num(r.groups.back().gamma_n) << ", "
-      << num(r.groups.front().gamma_n) << "] g/(cm s); seeds per value:";
+    s << r.runs.size() << " complete runs used at " << r.groups.size() << " values of gamma_n in ["
+      << num(r.groups.back().gamma_n) << ", " << num(r.groups.front().gamma_n)
+      << "] g/(cm s); seeds per value:";
     for (const GammaGroup& g : r.groups)
         s << " " << num(g.gamma_n) << ": " << g.runs.size() << (&g == &r.groups.back() ? "." : ",");
     s << "\n\n";

@@ -47,7 +47,8 @@ std::string g4(double v) {
     return b;
 }
 
-/// Mean and standard error (sd / sqrt(n), NaN for n < 2).
+} // namespace
+
 std::pair<double, double> mean_and_se(const std::vector<double>& v) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (v.empty()) return {nan, nan};
@@ -62,8 +63,6 @@ std::pair<double, double> mean_and_se(const std::vector<double>& v) {
     const double n = static_cast<double>(v.size());
     return {m, std::sqrt(ss / (n - 1) / n)};
 }
-
-} // namespace
 
 Crossing locate_crossing(const std::vector<double>& lg, const std::vector<double>& v,
                          PresentWhen when) {

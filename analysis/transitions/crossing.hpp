@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gs::analysis {
@@ -76,5 +77,8 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
 /// grid value with fewer than three seeds, a bracketing seed mean within one standard error
 /// (sd / sqrt(n)) of zero. `points` are the series t was located on.
 void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& points);
+
+/// Mean and standard error (sd / sqrt(n), NaN for n < 2) of the values.
+std::pair<double, double> mean_and_se(const std::vector<double>& v);
 
 } // namespace gs::analysis

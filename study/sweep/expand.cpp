@@ -157,12 +157,11 @@ Expansion expand_design(const Sweep& sw) {
             for (const auto& [k, j] : sampled)
                 if (e.key() == k) {
                     const std::string& name = sw.sample->design.factors[j].key;
-                    throw text::SourceError(sw.file, sw.sample->factor_lines[j], e.key(),
-                                            "sample factor '" + name + "' value '" +
-                                                svals[s_at][j].text + "' (sample point " +
-                                                std::to_string(s_at) +
-                                                (k == name ? "" : ", setting '" + k + "'") +
-                                                "): " + msg);
+                    throw text::SourceError(
+                        sw.file, sw.sample->factor_lines[j], e.key(),
+                        "sample factor '" + name + "' value '" + svals[s_at][j].text +
+                            "' (sample point " + std::to_string(s_at) +
+                            (k == name ? "" : ", setting '" + k + "'") + "): " + msg);
                 }
             if (variant)
                 for (const Axis& a : variant->set)
@@ -217,7 +216,7 @@ Expansion expand_design(const Sweep& sw) {
                     }
             params.emplace_back(k, k == "variant" && variant ? variant->name
                                    : coupled                 ? svals[s_at][cj].text
-                                                             : engine::canonical_value_of(scene, k));
+                                             : engine::canonical_value_of(scene, k));
         }
         const std::size_t param_point = var * grid_points + grid;
         for (int r = 0; r < sw.replicas; ++r) {

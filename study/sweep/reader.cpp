@@ -352,8 +352,8 @@ class SweepReader {
     }
 
     /// The distribution of a factor: the one entry of `spec` (besides `set`, where coupled).
-    design::Distribution read_distribution(const std::string& key, const YAML::Node& spec,
-                                           int line, bool coupled = false) const {
+    design::Distribution read_distribution(const std::string& key, const YAML::Node& spec, int line,
+                                           bool coupled = false) const {
         const std::string where = "sample factor '" + key + "'";
         // Copies: the iterator's pairs are temporaries.
         std::vector<std::pair<YAML::Node, YAML::Node>> forms;
@@ -363,8 +363,8 @@ class SweepReader {
                     forms.emplace_back(kv.first, kv.second);
         if (!spec.IsMap() || forms.size() != 1 || !forms.front().first.IsScalar())
             fail(line_of(spec, line),
-                 where + ": expected " + std::string(kDistForms) +
-                     (coupled ? " (and 'set')" : "") + ", got " + describe(spec),
+                 where + ": expected " + std::string(kDistForms) + (coupled ? " (and 'set')" : "") +
+                     ", got " + describe(spec),
                  key);
         const YAML::Node form_node = forms.front().first;
         const std::string form = form_node.Scalar();
@@ -621,8 +621,8 @@ class SweepReader {
         if (std::find(all.begin(), all.end(), name) != all.end() || name == "variant")
             fail(line, where + ": a coupled factor's name must not be a scene key", name);
         if (const auto it = seen.find(name); it != seen.end())
-            fail(line,
-                 where + " given twice (first on line " + std::to_string(it->second) + ")", name);
+            fail(line, where + " given twice (first on line " + std::to_string(it->second) + ")",
+                 name);
         seen[name] = line;
         design::Factor out;
         out.key = name;
@@ -636,8 +636,9 @@ class SweepReader {
         const int sl = line_of(set, line);
         if (!set.IsMap() || set.size() == 0)
             fail(sl,
-                 where + " set: expected a map of dotted scene keys to {times: c, power: p} "
-                         "(the key's value is c x^p), got " +
+                 where +
+                     " set: expected a map of dotted scene keys to {times: c, power: p} "
+                     "(the key's value is c x^p), got " +
                      describe(set),
                  name);
         for (const auto& kv : set) {
