@@ -16,6 +16,7 @@
 #include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/gsa/global_study.hpp"
+#include "analysis/phase/phase_map.hpp"
 #include "analysis/report/pipeline.hpp"
 #include "analysis/sensitivity/sensitivity.hpp"
 #include "analysis/stability/stability.hpp"
@@ -59,8 +60,10 @@ With `analysis: {kind: stability}` in sweep.yaml: stability.csv and report.md (g
 ledger checks, non-finite outputs, dt: auto); exit 1 on a violation (docs/validation.md,
 "Numerical stability"). With `analysis: {kind: sensitivity-global}` (or --kind
 sensitivity-global): a sampled design's responses.csv, gsa.csv, classes.csv, scatter figures and
-report.md from DIR/design.csv (docs/analysis.md, "Global sensitivity of a study"). Details:
-docs/analysis.md.
+report.md from DIR/design.csv (docs/analysis.md, "Global sensitivity of a study"). With
+`analysis: {kind: phase-map, axes: [KEY_A, KEY_B]}`: phase.csv, phase_runs.csv,
+phase_boundaries.csv, phase_map.png and report.md, the wall-flow class of every grid point and
+the boundaries between classes (docs/analysis.md, "Phase maps"). Details: docs/analysis.md.
 )";
 
 } // namespace
@@ -169,8 +172,8 @@ int analyze_command(int argc, char** argv) {
     flag("particles-run", "particles.run", o.particles_run, prun);
     if (vm.count("kind")) {
         if (!known_kind(kind))
-            throw InputError("--kind: expected damping, accuracy, sensitivity, stability or "
-                             "sensitivity-global, got '" +
+            throw InputError("--kind: expected damping, accuracy, sensitivity, stability, "
+                             "sensitivity-global or phase-map, got '" +
                              kind + "'");
         o.kind = kind;
         o.source["kind"] = "flag";
@@ -240,6 +243,17 @@ int analyze_command(int argc, char** argv) {
         write_sensitivity(st);
         if (!quiet)
             std::printf("report: %s\n", (fs::path(st.out_dir) / "report.md").string().c_str());
+        return 0;
+    }
+    if (o.kind == "phase-map") {
+        PhaseMap m = analyse_phase_map(dir, o, log);
+        write_phase_map(m, o.figures, log);
+        if (!quiet)
+            std::printf("report: %s\n", (fs::path(m.out_dir) / "report.md").string().c_str());
+        if (!m.figures_note.empty() && m.figures_note.rfind("figures skipped", 0) != 0) {
+            std::fprintf(stderr, "study analyze: figures failed: %s\n", m.figures_note.c_str());
+            return 1;
+        }
         return 0;
     }
     if (o.kind == "stability") {

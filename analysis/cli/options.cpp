@@ -186,8 +186,24 @@ const std::map<std::string, Setter>& setters() {
                                                          if (!known_kind(o.kind))
                                                              refuse(n, k, s,
                                                                     "'damping', 'accuracy', "
-                                                                    "'sensitivity', 'stability' "
-                                                                    "or 'sensitivity-global'");
+                                                                    "'sensitivity', 'stability', "
+                                                                    "'sensitivity-global' or "
+                                                                    "'phase-map'");
+                                                     }},
+                                                    {"axes",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.axes = as_list(n, k, s);
+                                                         if (o.axes.size() != 2)
+                                                             refuse(n, k, s,
+                                                                    "a list of two scene keys");
+                                                     }},
+                                                    {"level",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.phase_level = as_number(n, k, s);
+                                                         if (!(o.phase_level > 0.5 &&
+                                                               o.phase_level < 1))
+                                                             refuse(n, k, s,
+                                                                    "a number in (0.5, 1)");
                                                      }},
                                                     {"responses",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
@@ -353,43 +369,52 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
 }
 
 std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptions& o) {
-    return {{"cell", o.cell > 0 ? fmt(o.cell) : "stored"},
-            {"columns.bulk_x", fmt(o.bulk_x)},
-            {"columns.surface_x", fmt(o.surface_x)},
-            {"columns.width", fmt(o.column_width)},
-            {"bottom", fmt(o.bottom)},
-            {"surface.band", fmt(o.surface_band)},
-            {"surface.fraction", fmt(o.surface_fraction)},
-            {"significance", fmt(o.significance)},
-            {"bootstrap.count", std::to_string(o.bootstrap)},
-            {"bootstrap.seed", std::to_string(o.bootstrap_seed)},
-            {"kernel.type", kernel_type_name(o.kernel.type)},
-            {"kernel.width", fmt(o.kernel.width)},
-            {"kernel.cutoff", fmt(o.kernel.cutoff)},
-            {"pattern.threshold", fmt(o.psi_threshold)},
-            {"pattern.min_cells", std::to_string(o.psi_min_cells)},
-            {"pattern.significance", fmt(o.psi_significance)},
-            {"figures", o.figures ? "true" : "false"},
-            {"particles.colour", o.particles_colour},
-            {"particles.run", o.particles_run.empty() ? "auto" : o.particles_run},
-            {"fig1.base", fmt(o.fig1_base)},
-            {"fig1.count", std::to_string(o.fig1_count)},
-            {"fig1.min_phi", fmt(o.fig1_min_phi)},
-            {"units", o.units},
-            {"kind", o.kind},
-            {"collisions", o.collisions.empty() ? "(none)" : o.collisions},
-            {"responses",
-             [&] {
-                 std::string r;
-                 for (const std::string& n : o.responses)
-                     r += (r.empty() ? "" : ",") + n;
-                 return r.empty() ? std::string("default") : r;
-             }()},
-            {"gsa.method", o.gsa_method.empty() ? "from the blocks" : o.gsa_method},
-            {"gsa.confidence", fmt(o.gsa_confidence)},
-            {"gsa.levels", o.gsa_levels > 0 ? std::to_string(o.gsa_levels) : "sweep"},
-            {"classes.bins", std::to_string(o.class_bins)},
-            {"classes.rank_by", o.rank_by.empty() ? "auto" : o.rank_by}};
+    std::vector<std::pair<std::string, std::string>> out = {
+        {"cell", o.cell > 0 ? fmt(o.cell) : "stored"},
+        {"columns.bulk_x", fmt(o.bulk_x)},
+        {"columns.surface_x", fmt(o.surface_x)},
+        {"columns.width", fmt(o.column_width)},
+        {"bottom", fmt(o.bottom)},
+        {"surface.band", fmt(o.surface_band)},
+        {"surface.fraction", fmt(o.surface_fraction)},
+        {"significance", fmt(o.significance)},
+        {"bootstrap.count", std::to_string(o.bootstrap)},
+        {"bootstrap.seed", std::to_string(o.bootstrap_seed)},
+        {"kernel.type", kernel_type_name(o.kernel.type)},
+        {"kernel.width", fmt(o.kernel.width)},
+        {"kernel.cutoff", fmt(o.kernel.cutoff)},
+        {"pattern.threshold", fmt(o.psi_threshold)},
+        {"pattern.min_cells", std::to_string(o.psi_min_cells)},
+        {"pattern.significance", fmt(o.psi_significance)},
+        {"figures", o.figures ? "true" : "false"},
+        {"particles.colour", o.particles_colour},
+        {"particles.run", o.particles_run.empty() ? "auto" : o.particles_run},
+        {"fig1.base", fmt(o.fig1_base)},
+        {"fig1.count", std::to_string(o.fig1_count)},
+        {"fig1.min_phi", fmt(o.fig1_min_phi)},
+        {"units", o.units},
+        {"kind", o.kind},
+        {"collisions", o.collisions.empty() ? "(none)" : o.collisions},
+        {"responses",
+         [&] {
+             std::string r;
+             for (const std::string& n : o.responses)
+                 r += (r.empty() ? "" : ",") + n;
+             return r.empty() ? std::string("default") : r;
+         }()},
+        {"gsa.method", o.gsa_method.empty() ? "from the blocks" : o.gsa_method},
+        {"gsa.confidence", fmt(o.gsa_confidence)},
+        {"gsa.levels", o.gsa_levels > 0 ? std::to_string(o.gsa_levels) : "sweep"},
+        {"classes.bins", std::to_string(o.class_bins)},
+        {"classes.rank_by", o.rank_by.empty() ? "auto" : o.rank_by}};
+    if (o.kind == "phase-map") { // listed only where they apply (other outputs unchanged)
+        std::string axes;
+        for (const std::string& a : o.axes)
+            axes += (axes.empty() ? "" : ",") + a;
+        out.emplace_back("axes", axes.empty() ? std::string("sweep") : axes);
+        out.emplace_back("level", fmt(o.phase_level));
+    }
+    return out;
 }
 
 std::string option_line(const AnalysisOptions& o) {
@@ -404,7 +429,7 @@ std::string option_line(const AnalysisOptions& o) {
 
 bool known_kind(const std::string& kind) {
     return kind == "damping" || kind == "accuracy" || kind == "sensitivity" ||
-           kind == "stability" || kind == "sensitivity-global";
+           kind == "stability" || kind == "sensitivity-global" || kind == "phase-map";
 }
 
 std::vector<std::string> split_names(const std::string& text) {

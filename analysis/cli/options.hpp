@@ -44,6 +44,8 @@ struct AnalysisOptions {
     int gsa_levels = 0;                 // Morris levels; 0: the sweep's sample.levels, else 4
     int class_bins = 4;                 // categorical responses: quantile bins per factor
     std::string rank_by;                // class map: the response ranking the factors
+    std::vector<std::string> axes;      // phase-map: the two axis keys (empty: sweep's varied)
+    double phase_level = 0.95;          // phase-map: two-sided level of the wall-flow class
     std::string collisions;             // accuracy: the collision study's folder ("" = none)
     std::string sweep;                  // expected sweep name ("" = sweep.yaml / majority)
     std::string out;                    // output folder ("" = DIR/analysis)
@@ -58,7 +60,7 @@ struct AnalysisOptions {
 /// significance}, figures, particles.{colour, run}, fig1.{base, count}, kind (damping |
 /// accuracy | sensitivity | stability | sensitivity-global), collisions (a folder, relative to
 /// the working directory), responses (a list or comma-separated), gsa.{method, confidence,
-/// levels}, classes.{bins, rank_by}.
+/// levels}, classes.{bins, rank_by}, axes (phase-map: two scene keys), level (phase-map).
 /// Throws gs::InputError naming the file, line and key for unknown keys, wrong types and YAML
 /// syntax errors.
 void apply_analysis_block(AnalysisOptions& o, const std::string& yaml_text,
@@ -74,7 +76,8 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
 /// "name=value (source); ..." on one line.
 std::string option_line(const AnalysisOptions& o);
 
-/// True for the analysis kinds: damping, accuracy, sensitivity, stability, sensitivity-global.
+/// True for the analysis kinds: damping, accuracy, sensitivity, stability, sensitivity-global,
+/// phase-map.
 bool known_kind(const std::string& kind);
 
 /// "a, b,c" -> {"a", "b", "c"} (spaces around names trimmed, empty names dropped).

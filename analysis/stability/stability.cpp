@@ -132,7 +132,7 @@ double drive_speed(const engine::Scene& s) {
 StepLimits step_limits(const engine::Scene& s) {
     StepLimits L;
     const double v = drive_speed(s), y = s.material.y_eff;
-    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double r = s.grains.radii.min, rw = s.container.min_wall_radius();
     const double m = engine::grain_mass(s.grains, r);
     // F = (2/3) y sqrt(R_eff) xi^{3/2}: k_lin = dF/dxi = y sqrt(R_eff xi) at the impact overlap.
     auto omega = [&](double reff, double meff) {
@@ -148,6 +148,8 @@ StepLimits step_limits(const engine::Scene& s) {
     consider(omega(0.5 * r, 0.5 * m), "grain pair");
     consider(omega(r * rw / (r + rw), m), "grain on wall particle");
     if (s.container.flat_backing) consider(omega(r, m), "grain on flat wall");
+    if (s.container.bottom == engine::BottomKind::flat)
+        consider(omega(r, m), "grain on flat floor");
     const bool gear = s.integrator.kind == engine::IntegratorKind::gear6;
     L.dt_oscillation = (gear ? kGearOscillationLimit : kVerletOscillationLimit) / L.omega;
     L.lambda = engine::damping_rate(s);

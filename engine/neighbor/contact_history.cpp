@@ -89,6 +89,7 @@ void remap(ContactHistory& h, const Particles& p, const NeighborList& nl) {
     remap_pairs(h.gw, p, nl.wall_pairs(), r, true, stale);
     remap_plane(h.left, p, nl.left_plane(), r, stale);
     remap_plane(h.right, p, nl.right_plane(), r, stale);
+    remap_plane(h.floor, p, nl.floor_plane(), r, stale);
     h.stale_coeffs = false;
 }
 

@@ -48,14 +48,16 @@ struct HistoryColumn {
     double find(std::uint64_t k) const;
 };
 
-/// The four lists' histories: grain-grain, grain-wall particle, left and right flat wall.
+/// The five lists' histories: grain-grain, grain-wall particle, left and right flat wall, floor.
 struct ContactHistory {
     bool enabled = false;
     bool stale_coeffs = true; // recompute every slot's spring constants at the next remap
-    HistoryColumn gg, gw, left, right;
-    std::size_t bytes() const { return gg.bytes() + gw.bytes() + left.bytes() + right.bytes(); }
+    HistoryColumn gg, gw, left, right, floor;
+    std::size_t bytes() const {
+        return gg.bytes() + gw.bytes() + left.bytes() + right.bytes() + floor.bytes();
+    }
     void clear() {
-        for (HistoryColumn* h : {&gg, &gw, &left, &right})
+        for (HistoryColumn* h : {&gg, &gw, &left, &right, &floor})
             h->clear();
     }
 };

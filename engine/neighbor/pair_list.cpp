@@ -18,6 +18,7 @@ void NeighborList::set_history(bool on) {
 }
 
 double FlatWalls::distance(int side, double xc, double y) const {
+    if (side == 2) return y - y_floor;
     const double ex = xc - (side == 0 ? x_left : x_right);
     const double ey = y - (side == 0 ? y_start_left : y_start_right);
     return ey >= 0 ? std::abs(ex) : std::sqrt(ex * ex + ey * ey);
@@ -273,6 +274,16 @@ void NeighborList::build(const Particles& p, double x_box) {
             if (flat_.distance(1, xc, p.y[u]) < reach) {
                 right_.i.push_back(i);
                 right_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
+            }
+        }
+    }
+    floor_.clear();
+    if (flat_.floor) {
+        for (Index i = 0; i < p.ng; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            if (p.y[u] - flat_.y_floor < p.radius[u] + skin_) {
+                floor_.i.push_back(i);
+                floor_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
         }
     }

@@ -38,7 +38,8 @@ struct PairList {
     }
 };
 
-/// Grains that may touch a flat backing wall (sign: +1 left wall, normal +x; -1 right wall).
+/// Grains that may touch a flat backing wall (sign: +1 left wall, normal +x; -1 right wall) or
+/// the flat floor.
 struct PlaneList {
     std::vector<Index> i;
     std::vector<contact::PairCoeffs> c;
@@ -50,11 +51,16 @@ struct PlaneList {
 
 /// Geometry of the flat walls that continue the side walls upward (container frame): the
 /// half-lines {x = x_left, y >= y_start_left} and {x = x_right, y >= y_start_right}.
+/// `floor`: a flat bottom, the line y = y_floor (container.bottom: flat), independent of
+/// `enabled`.
 struct FlatWalls {
     bool enabled = false;
     double x_left = 0, x_right = 0;
     double y_start_left = 0, y_start_right = 0; // tops of the highest wall particles
-    /// Distance from a container-frame point to a half-line (side: 0 left, 1 right).
+    bool floor = false;
+    double y_floor = 0;
+    /// Distance from a container-frame point to a half-line (side: 0 left, 1 right) or, side 2,
+    /// the signed height above the floor.
     double distance(int side, double xc, double y) const;
 };
 
@@ -112,6 +118,7 @@ class NeighborList {
     const PairList& wall_pairs() const { return gw_; }
     const PlaneList& left_plane() const { return left_; }
     const PlaneList& right_plane() const { return right_; }
+    const PlaneList& floor_plane() const { return floor_; }
     const FlatWalls& flat() const { return flat_; }
     const CoeffRecipe& recipe() const { return recipe_; }
     long builds() const { return builds_; }
@@ -127,7 +134,7 @@ class NeighborList {
     /// Bytes held: grid, lists, scratch, contact history.
     std::size_t bytes() const {
         return gg_.bytes() + gw_.bytes() + hist_.bytes() +
-               capacity_bytes(left_.i, left_.c, right_.i, right_.c) +
+               capacity_bytes(left_.i, left_.c, right_.i, right_.c, floor_.i, floor_.c) +
                capacity_bytes(grains_.start, grains_.cell, grains_.slot, walls_.start, walls_.cell,
                               walls_.slot, next_, over_, x0_, y0_) +
                capacity_bytes(cand_gg_.i, cand_gg_.j, cand_gg_.rsum, cand_gw_.i, cand_gw_.j,
@@ -176,7 +183,7 @@ class NeighborList {
     std::vector<Index> over_;
     std::vector<double> x0_, y0_; // container-frame grain positions at the last build
     PairList gg_, gw_;
-    PlaneList left_, right_;
+    PlaneList left_, right_, floor_;
     ContactHistory hist_;
     long builds_ = 0;
     int verdict_ = -1; // -1: none reported, 0: no grain far, 1: some grain far

@@ -124,9 +124,13 @@ void diagnose_overlap(const System& sys, const GuardLimits& limits, bool damping
     const FlatWalls& fw = sys.nl.flat();
     double plane_worst = 0, plane_xi = 0, plane_lim = 0;
     std::size_t plane_i = 0;
-    if (fw.enabled) {
-        for (int side = 0; side < 2; ++side) {
-            const PlaneList& L = side == 0 ? sys.nl.left_plane() : sys.nl.right_plane();
+    bool plane_floor = false;
+    for (int side = 0; side < 3; ++side) {
+        if (side < 2 ? !fw.enabled : !fw.floor) continue;
+        {
+            const PlaneList& L = side == 0   ? sys.nl.left_plane()
+                                 : side == 1 ? sys.nl.right_plane()
+                                             : sys.nl.floor_plane();
             for (std::size_t k = 0; k < L.i.size(); ++k) {
                 const auto i = static_cast<std::size_t>(L.i[k]);
                 const double xi = p.radius[i] - fw.distance(side, p.x[i] - xb, p.y[i]);
@@ -135,6 +139,7 @@ void diagnose_overlap(const System& sys, const GuardLimits& limits, bool damping
                     plane_i = i;
                     plane_xi = xi;
                     plane_lim = L.c[k].xi_lim;
+                    plane_floor = side == 2;
                 }
             }
         }
@@ -146,12 +151,12 @@ void diagnose_overlap(const System& sys, const GuardLimits& limits, bool damping
                            : "is deepest after the step (the predicted state exceeded its "
                              "limit), limit";
     if (plane_worst > worst) {
-        const double vn = p.vx[plane_i] - sys.drive.v(t);
+        const double vn = plane_floor ? p.vy[plane_i] : p.vx[plane_i] - sys.drive.v(t);
         d.what = fmt("overlap xi = %.4g cm %s %.4g cm between grain %zu "
-                     "(R = %.3g, at x = %.4g, y = %.4g in the box, speed %.4g cm/s) and a flat "
-                     "wall",
+                     "(R = %.3g, at x = %.4g, y = %.4g in the box, speed %.4g cm/s) and %s",
                      plane_xi, verb, plane_lim, plane_i, p.radius[plane_i], p.x[plane_i] - xb,
-                     p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]));
+                     p.y[plane_i], std::hypot(p.vx[plane_i], p.vy[plane_i]),
+                     plane_floor ? "the flat floor" : "a flat wall");
         double v0 = 0;
         d.what += resolution(sys, damping_unstable, p.radius[plane_i], p.mass[plane_i], plane_xi,
                              vn, d, &v0);

@@ -279,6 +279,44 @@ inline void plane_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
     }
 }
 
+/// Grains against the flat floor y = y_floor (container.bottom: flat), normal +y. The floor moves
+/// with (v_box, 0) and does not spin; R_eff = R_i, m_eff = m_i, as for the flat side walls.
+template <class Law, bool Ledger, bool Commit>
+inline void floor_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
+                       const typename Law::Consts& kc, double y_floor, double v_box, double h,
+                       KernelSums& s) {
+    using Tan = typename Law::tangential;
+    for (std::size_t k = 0; k < L.i.size(); ++k) {
+        const auto i = static_cast<std::size_t>(L.i[k]);
+        const double xi = p.radius[i] - (p.y[i] - y_floor);
+        if (xi <= 0) {
+            if constexpr (Commit) Tan::reset(H, k);
+            continue;
+        }
+        const contact::PairCoeffs& c = L.c[k];
+        const double dvx = p.vx[i] - v_box, dvy = p.vy[i];
+        const double xi_dot = -dvy;
+        const contact::NormalForce f = Law::template normal<Ledger>(c, xi, xi_dot);
+        s.bad |= xi > c.xi_lim;
+        const double ri = p.radius[i];
+        typename Law::State st = Tan::load(H, k);
+        const contact::Loads l = Law::template tangential_loads<Ledger>(
+            kc, c.gs_m, 0.0, 1.0, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri, 0.0,
+            p.omega[i], ri, h, st);
+        if constexpr (Commit) Tan::store(H, k, st);
+        if constexpr (Law::needs_rotation) p.tau[i] -= l.ti;
+        p.fx[i] += l.fx;
+        p.fy[i] += l.fy;
+        if constexpr (Ledger) {
+            if constexpr (Law::needs_rotation) s.diss_t -= l.pt;
+            if constexpr (Law::stores_energy) s.spring += Tan::energy(st);
+            s.diss_n += f.dn;
+            s.elastic += f.el;
+            s.wall_power += l.fx * v_box;
+        }
+    }
+}
+
 } // namespace detail
 
 /// Zero the grain forces and evaluate every contact at time t (walls already placed). Commit =
@@ -307,6 +345,9 @@ inline void compute_forces(System& s, double t) {
         detail::plane_pass<Law, Ledger, Commit>(s.nl.right_plane(), hist.right, p, wall, fw.x_right,
                                                 -1.0, fw.y_start_right, xb, vb, h, sums);
     }
+    if (fw.floor)
+        detail::floor_pass<Law, Ledger, Commit>(s.nl.floor_plane(), hist.floor, p, wall, fw.y_floor,
+                                                s.drive.v(t), h, sums);
     s.overlap_flag |= sums.bad;
     if constexpr (Ledger) {
         s.rates.wall_power = sums.wall_power;

@@ -85,14 +85,14 @@ CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
 }
 
 double grid_top(const Scene& s) {
-    const double rmax = std::max(s.grains.radii.max, s.container.wall_radii.max);
+    const double rmax = std::max(s.grains.radii.max, s.container.max_wall_radius());
     return s.container.wall_height + 2.0 * (2.0 * rmax + s.neighbor.skin);
 }
 
 void setup_neighbors(Engine& e, const Scene& s, double gamma_n, bool settling,
                      const FlatWalls& flat) {
-    const double rmax = std::max(s.grains.radii.max, s.container.wall_radii.max);
-    const double margin = s.container.wall_radii.max + s.neighbor.skin;
+    const double rmax = std::max(s.grains.radii.max, s.container.max_wall_radius());
+    const double margin = s.container.max_wall_radius() + s.neighbor.skin;
     NeighborList::Geometry g;
     g.x_lo = -margin;
     g.x_hi = s.container.width + margin;
@@ -107,7 +107,7 @@ void setup_neighbors(Engine& e, const Scene& s, double gamma_n, bool settling,
 
 double shortest_contact_time(const Scene& s) {
     const double v = drive_speed(s);
-    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double r = s.grains.radii.min, rw = s.container.min_wall_radius();
     const double m = grain_mass(s.grains, r);
     const double pair = theory::hertz_contact_time(s.material.y_eff, 0.5 * r, 0.5 * m, v);
     const double wall = theory::hertz_contact_time(s.material.y_eff, r * rw / (r + rw), m, v);
@@ -117,13 +117,14 @@ double shortest_contact_time(const Scene& s) {
 double shortest_tangential_half_period(const Scene& s) {
     if (friction_of(s) != TangentialLaw::cundall_strack) return HUGE_VAL;
     const CoeffRecipe rec = recipe_for(s, s.material.gamma_n, false);
-    const double r = s.grains.radii.min, rw = s.container.wall_radii.min;
+    const double r = s.grains.radii.min, rw = s.container.min_wall_radius();
     const double m = grain_mass(s.grains, r), mw = grain_mass(s.grains, rw);
     const double rot = 1.0 + 1.0 / s.grains.inertia_factor; // m R^2 / I + 1
     // Omega^2 = k_t (1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j); wall particles are immovable.
     double omega2 = rec.spring(r, r, m, m, false).k_t * 2.0 * rot / m;
     omega2 = std::max(omega2, rec.spring(r, rw, m, mw, true).k_t * rot / m);
-    if (s.container.flat_backing) omega2 = std::max(omega2, rec.spring_plane(r, m).k_t * rot / m);
+    if (s.container.flat_backing || s.container.bottom == BottomKind::flat)
+        omega2 = std::max(omega2, rec.spring_plane(r, m).k_t * rot / m);
     return std::numbers::pi / std::sqrt(omega2);
 }
 
@@ -202,7 +203,7 @@ Engine build_engine(const Scene& s) {
     const double d = gs.start_overlap > 0 ? (2.0 - gs.start_overlap) * rmax : 2.07 * rmax;
     const double x_lo = s.container.wall_radii.max + rmax + 0.05 * rmax;
     const double x_hi = s.container.width - x_lo;
-    const double y0 = s.container.wall_radii.max + rmax + 0.05 * rmax;
+    const double y0 = s.container.max_wall_radius() + rmax + 0.05 * rmax;
     if (x_hi < x_lo)
         throw InputError(s.source + ": container.width " + std::to_string(s.container.width) +
                          " leaves no room for grains between the walls");
@@ -240,6 +241,8 @@ Engine build_engine(const Scene& s) {
     flat.x_right = box.x_flat_right;
     flat.y_start_left = box.y_top_left;
     flat.y_start_right = box.y_top_right;
+    flat.floor = box.floor;
+    flat.y_floor = box.y_floor;
     setup_neighbors(e, s, s.material.gamma_n, false, flat);
 
     e.sys.mu = s.material.mu;

@@ -3,6 +3,7 @@
 // engine/run/setup.hpp. All quantities are cgs: cm, g, s.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,6 +27,8 @@ struct WallMaterial {
     std::optional<double> gamma_t; // Cundall-Strack tangential damping, 1/s
 };
 
+enum class BottomKind { particles, flat }; // container.bottom
+
 /// The box: side walls at x = 0 and x = width (centre lines of the wall particles, container
 /// frame), bottom row centred on y = 0. The side walls are particle-lined up to `wall_height`
 /// and continue upward as flat walls of the same material (infinite height in effect).
@@ -36,6 +39,30 @@ struct ContainerSpec {
     bool flat_backing = true;   // flat wall above the particle-lined part
     double wall_gap = 0.0; // cm, surface gap between neighbouring wall particles (< 0: overlap)
     WallMaterial material; // overrides at grain-wall contacts
+    /// The bottom between the two corner particles: a row of wall particles (by default drawn
+    /// like the side walls' and spaced alike; bottom_radii and bottom_gap set its own), or a flat
+    /// floor of the same material at y = the mean wall radius (the flat side walls' offset).
+    BottomKind bottom = BottomKind::particles;
+    std::optional<double> bottom_radii_min, bottom_radii_max; // cm; empty: as wall_radii
+    std::optional<double> bottom_gap;                         // cm; empty: as wall_gap
+
+    /// The bottom row's radius distribution and gap, resolved.
+    RadiusRange bottom_radii() const {
+        return {bottom_radii_min.value_or(wall_radii.min),
+                bottom_radii_max.value_or(wall_radii.max)};
+    }
+    double bottom_spacing() const { return bottom_gap.value_or(wall_gap); }
+    /// Smallest and largest radius of any wall particle (side walls and bottom row).
+    double min_wall_radius() const {
+        return bottom == BottomKind::particles ? std::min(wall_radii.min, bottom_radii().min)
+                                               : wall_radii.min;
+    }
+    double max_wall_radius() const {
+        return bottom == BottomKind::particles ? std::max(wall_radii.max, bottom_radii().max)
+                                               : wall_radii.max;
+    }
+    /// Height of the flat floor (BottomKind::flat): the mean wall radius.
+    double floor_height() const { return 0.5 * (wall_radii.min + wall_radii.max); }
 };
 
 /// Mass of a grain of radius R: a sphere, rho 4/3 pi R^3 (docs/model.md §1.2), or a disc of a

@@ -50,6 +50,8 @@ constexpr Choice mass_choices[] = {{"sphere", int(MassModel::sphere)},
                                    {"disc", int(MassModel::disc)}};
 constexpr Choice wall_meff_choices[] = {{"pair", int(WallMeff::pair)},
                                         {"grain", int(WallMeff::grain)}};
+constexpr Choice bottom_choices[] = {{"particles", int(BottomKind::particles)},
+                                     {"flat", int(BottomKind::flat)}};
 constexpr Choice probe_choices[] = {{"none", int(ProbeKind::none)},
                                     {"collision", int(ProbeKind::collision)}};
 constexpr Choice scheme_choices[] = {{"gear6", int(IntegratorKind::gear6)},
@@ -171,6 +173,21 @@ std::vector<Entry> make_entries() {
     e.push_back(
         omitted_at_default(real_key("container.wall_gap", optional, Range{},
                                     [](Scene& s) -> double& { return s.container.wall_gap; })));
+    e.push_back(omitted_at_default(choice_key(
+        "container.bottom", optional, bottom_choices,
+        [](const Scene& s) { return int(s.container.bottom); },
+        [](Scene& s, int v) { s.container.bottom = BottomKind(v); })));
+    e.push_back(omitted_at_default(map_key("container.bottom_radii", optional)));
+    e.push_back(omitted_at_default(same_or_real_key(
+        "container.bottom_radii.min", above(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.bottom_radii_min; })));
+    e.push_back(omitted_at_default(same_or_real_key(
+        "container.bottom_radii.max", above(0),
+        [](Scene& s) -> std::optional<double>& { return s.container.bottom_radii_max; })));
+    e.push_back(omitted_at_default(
+        same_or_real_key("container.bottom_gap", Range{}, [](Scene& s) -> std::optional<double>& {
+            return s.container.bottom_gap;
+        })));
     e.push_back(omitted_at_default(map_key("container.material", optional)));
     e.push_back(omitted_at_default(same_or_real_key(
         "container.material.mu", at_least(0),
@@ -331,6 +348,18 @@ constexpr KeyDoc key_docs[] = {
     {"container.wall_gap", "cm",
      "surface gap between neighbouring wall particles, < 0 for an overlap; must lie between "
      "-`container.wall_radii.min` and `grains.radii.min`/2"},
+    {"container.bottom", "",
+     "the bottom between the corner particles: a row of wall particles (`particles`) or a flat "
+     "floor of the same material at y = the mean wall radius (`flat`)"},
+    {"container.bottom_radii.min", "cm",
+     "smallest radius of the bottom row's particles (uniform distribution; the corner particles "
+     "belong to the side walls); `same`: `container.wall_radii.min`; only with `container.bottom: "
+     "particles`"},
+    {"container.bottom_radii.max", "cm",
+     "largest radius of the bottom row's particles; `same`: `container.wall_radii.max`"},
+    {"container.bottom_gap", "cm",
+     "surface gap between neighbouring bottom-row particles; `same`: `container.wall_gap`; must "
+     "lie between minus the smallest bottom radius and `grains.radii.min`/2"},
     {"container.material.mu", "",
      "Coulomb coefficient at grain-wall contacts (wall particles and flat walls); `same`: "
      "`material.mu`"},

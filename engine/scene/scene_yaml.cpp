@@ -233,8 +233,8 @@ class SceneReader {
         }
         // Wall particles (centres on x = 0 and x = width) reach one radius inwards; grains must fit
         // between them.
-        const bool grain_wider = s.grains.radii.max >= s.container.wall_radii.max;
-        const double largest = std::max(s.grains.radii.max, s.container.wall_radii.max);
+        const bool grain_wider = s.grains.radii.max >= s.container.max_wall_radius();
+        const double largest = std::max(s.grains.radii.max, s.container.max_wall_radius());
         // Overlapping by a wall radius or more would put a neighbour's centre inside a wall
         // particle. A grain whose centre passes between two wall particles a gap g apart overlaps
         // each by R - g/2; g < R_min/2 keeps that above 0.75 R_min, beyond the deepest wall
@@ -247,11 +247,44 @@ class SceneReader {
                     format_short(-s.container.wall_radii.min) +
                     " and < grains.radii.min / 2 = " + format_short(0.5 * s.grains.radii.min));
         }
+        check_bottom();
         if (!(s.container.width > 4 * largest)) {
             fail_cross("container.width", s.container.width,
                        std::string("a number > 4 * ") +
                            (grain_wider ? "grains.radii.max" : "container.wall_radii.max") + " = " +
                            format_short(4 * largest));
+        }
+    }
+
+    /// The bottom row's own radii and gap (container.bottom_radii, container.bottom_gap).
+    void check_bottom() const {
+        const ContainerSpec& c = scene_.container;
+        const bool own = c.bottom_radii_min || c.bottom_radii_max || c.bottom_gap;
+        if (c.bottom == BottomKind::flat && own) {
+            const char* key = c.bottom_radii_min   ? "container.bottom_radii.min"
+                              : c.bottom_radii_max ? "container.bottom_radii.max"
+                                                   : "container.bottom_gap";
+            const Given* g = given(key);
+            if (!g) g = given("container.bottom_radii");
+            fail(g ? g->line : 0, key,
+                 std::string(key) + ": a flat bottom (container.bottom: flat) has no particles; "
+                                    "remove this key or set container.bottom: particles");
+        }
+        const RadiusRange r = c.bottom_radii();
+        if (!(r.min <= r.max)) {
+            fail_cross(c.bottom_radii_min ? "container.bottom_radii.min"
+                                          : "container.bottom_radii.max",
+                       c.bottom_radii_min ? r.min : r.max,
+                       c.bottom_radii_min
+                           ? "a number <= container.bottom_radii.max = " + format_short(r.max)
+                           : "a number >= container.bottom_radii.min = " + format_short(r.min));
+        }
+        const double gap = c.bottom_spacing();
+        if (c.bottom_gap && !(gap > -r.min && gap < 0.5 * scene_.grains.radii.min)) {
+            fail_cross(
+                "container.bottom_gap", gap,
+                "a number > -(smallest bottom radius) = " + format_short(-r.min) +
+                    " and < grains.radii.min / 2 = " + format_short(0.5 * scene_.grains.radii.min));
         }
     }
 

@@ -20,12 +20,14 @@ struct ContainerLayout {
     double y_top_left = 0, y_top_right = 0; // top surface of each column's highest particle
     double x_flat_left = 0; // flat-wall plane positions (mean wall radius inside the centre lines)
     double x_flat_right = 0;
+    bool floor = false; // container.bottom: flat: the floor y = y_floor between the corners
+    double y_floor = 0;
 };
 
 /// Bottom row spanning [0, width] between two corner particles, the leftover length (less than
 /// the diameter 2 r_max of the particle that no longer fitted) spread evenly over the J joints,
-/// so every gap is below 2 r_max / J; then columns of touching particles up both sides to
-/// `wall_height`.
+/// so every gap is below 2 r_max / J (a flat bottom: the corner particles only, and the floor);
+/// then columns of touching particles up both sides to `wall_height`.
 ContainerLayout build_container(const ContainerSpec& c, Rng& rng);
 
 } // namespace gs::engine

@@ -741,3 +741,51 @@ TEST_CASE("scene_yaml: grains.start_overlap is at least 0 and below 1, left out 
     CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  start_overlap: -0.1\n")),
                Contains("key 'grains.start_overlap'") && Contains("got '-0.1'"));
 }
+
+TEST_CASE("scene_yaml: the bottom boundary: container.bottom, bottom_radii, bottom_gap") {
+    const Scene d = parse_scene(base, "base.yaml");
+    CHECK(d.container.bottom == BottomKind::particles);
+    CHECK(d.container.bottom_radii().min == d.container.wall_radii.min);
+    CHECK(d.container.bottom_radii().max == d.container.wall_radii.max);
+    CHECK(d.container.bottom_spacing() == d.container.wall_gap);
+    const std::string dc = to_canonical_yaml(d);
+    CHECK(dc.find("bottom") == std::string::npos); // left out at the default (ids unchanged)
+
+    const Scene f = parse_scene(
+        with(base, "  wall_height: 40\n", "  wall_height: 40\n  bottom: flat\n"), "f.yaml");
+    CHECK(f.container.bottom == BottomKind::flat);
+    CHECK(f.container.floor_height() == 1.0);
+    CHECK_THAT(to_canonical_yaml(f), Contains("\n  bottom: flat\n"));
+
+    const Scene o = parse_scene(
+        with(base, "  wall_height: 40\n",
+             "  wall_height: 40\n  bottom_radii: {min: 1.5, max: 2.0}\n  bottom_gap: 0.2\n"),
+        "o.yaml");
+    CHECK(o.container.bottom_radii().min == 1.5);
+    CHECK(o.container.bottom_radii().max == 2.0);
+    CHECK(o.container.bottom_spacing() == 0.2);
+    CHECK(o.container.max_wall_radius() == 2.0);
+    CHECK(o.container.min_wall_radius() == 0.6);
+    const std::string oc = to_canonical_yaml(o);
+    CHECK(to_canonical_yaml(parse_scene(oc, "c.yaml")) == oc);
+    CHECK(canonical_yaml_without(o, {}) != canonical_yaml_without(d, {}));
+
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  bottom: flat\n  bottom_gap: 0.1\n")),
+               Contains("bad.yaml:6: key 'container.bottom_gap': container.bottom_gap: a flat "
+                        "bottom (container.bottom: flat) has no particles"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
+                             "  wall_height: 40\n  bottom_radii: {min: 2.5, max: 2.0}\n")),
+               Contains("key 'container.bottom_radii.min': expected a number <= "
+                        "container.bottom_radii.max = 2"));
+    CHECK_THAT(
+        error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  bottom_gap: 0.4\n")),
+        Contains("bad.yaml:5: key 'container.bottom_gap': expected a number > -(smallest "
+                 "bottom radius) = -0.6 and < grains.radii.min / 2 = 0.3, got '0.4'"));
+    CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  bottom: round\n")),
+               Contains("bad.yaml:5: key 'container.bottom': expected one of 'particles', 'flat', "
+                        "got 'round'"));
+    CHECK(is_scene_key("container.bottom"));
+    CHECK(is_scene_key("container.bottom_radii.min"));
+    CHECK(is_scene_key("container.bottom_gap"));
+}

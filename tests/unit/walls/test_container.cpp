@@ -195,3 +195,82 @@ TEST_CASE("container: wall_gap sets the surface gap between neighbouring wall pa
         }
     }
 }
+
+TEST_CASE("container: the bottom row's own radii and gap, and a flat bottom",
+          "[container][walls][bottom]") {
+    // bottom_radii / bottom_gap change the particles between the corners only: the corners and
+    // the side columns keep the side walls' distribution and gap. The bottom gaps follow the same
+    // construction bound as above with the bottom's own r_max and gap.
+    for (const Case& c : cases) {
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+            ContainerSpec s = spec(c);
+            s.bottom_radii_min = 2.0;
+            s.bottom_radii_max = 2.5;
+            s.bottom_gap = 0.3;
+            Rng rng(seed);
+            const ContainerLayout l = build_container(s, rng);
+            INFO("width " << c.width << ", seed " << seed);
+            const auto row = select(
+                l, [](const WallParticle& w) { return w.y == 0.0; },
+                [](const WallParticle& w) { return w.x; });
+            REQUIRE(row.size() >= 3);
+            CHECK(row.front().x == 0.0);
+            CHECK(row.back().x == c.width);
+            for (const WallParticle* w : {&row.front(), &row.back()}) {
+                CHECK(w->r >= c.r_min);
+                CHECK(w->r <= c.r_max);
+            }
+            const double joints = static_cast<double>(row.size() - 1);
+            for (std::size_t k = 0; k + 1 < row.size(); ++k) {
+                if (k > 0) {
+                    CHECK(row[k].r >= 2.0);
+                    CHECK(row[k].r <= 2.5);
+                }
+                const double g = row[k + 1].x - row[k].x - row[k].r - row[k + 1].r;
+                CHECK(g >= 0.3 - len_tol);
+                CHECK(g < 0.3 + (2.0 * 2.5 + 0.3) / joints + len_tol);
+            }
+            CHECK_FALSE(l.floor);
+            for (const WallParticle& w : l.particles) {
+                if (w.y == 0.0) continue;
+                CHECK(w.r >= c.r_min);
+                CHECK(w.r <= c.r_max);
+            }
+        }
+        // Flat: the two corner particles are the only ones at y = 0, the floor at the mean
+        // wall radius; the side columns are drawn as with a particle bottom (same count of draws
+        // before them: none from the bottom), so only they and the corners remain.
+        ContainerSpec s = spec(c);
+        s.bottom = BottomKind::flat;
+        Rng rng(7);
+        const ContainerLayout l = build_container(s, rng);
+        const auto row = select(
+            l, [](const WallParticle& w) { return w.y == 0.0; },
+            [](const WallParticle& w) { return w.x; });
+        REQUIRE(row.size() == 2);
+        CHECK(row[0].x == 0.0);
+        CHECK(row[1].x == c.width);
+        CHECK(l.floor);
+        CHECK(l.y_floor == 0.5 * (c.r_min + c.r_max));
+        for (const WallParticle& w : l.particles)
+            CHECK((w.x == 0.0 || w.x == c.width));
+    }
+    // The default (no bottom keys) is the side walls' row: the same layout, bit for bit, as a
+    // bottom with the wall radii and gap given explicitly.
+    auto same = [](const ContainerLayout& a, const ContainerLayout& b) {
+        if (a.particles.size() != b.particles.size()) return false;
+        for (std::size_t k = 0; k < a.particles.size(); ++k) {
+            const WallParticle &p = a.particles[k], &q = b.particles[k];
+            if (p.x != q.x || p.y != q.y || p.r != q.r) return false;
+        }
+        return a.y_top_left == b.y_top_left && a.y_top_right == b.y_top_right;
+    };
+    for (const Case& c : cases) {
+        ContainerSpec a = spec(c), b = spec(c);
+        b.bottom_radii_min = c.r_min;
+        b.bottom_radii_max = c.r_max;
+        b.bottom_gap = 0.0;
+        Rng ra(11), rb(11);
+        CHECK(same(build_container(a, ra), build_container(b, rb)));
+    }
+}
