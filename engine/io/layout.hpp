@@ -59,6 +59,18 @@ inline constexpr char kFieldBlocks[] = "blocks";
 inline constexpr char kFieldAreaFraction[] = "area_fraction";
 inline constexpr char kFieldJx[] = "jx";
 inline constexpr char kFieldJy[] = "jy";
+inline constexpr char kFieldFluxX[] = "face_flux_x";    // [ny][nx + 1], g per interval
+inline constexpr char kFieldFluxY[] = "face_flux_y";    // [ny + 1][nx]
+inline constexpr char kFieldMassMean[] = "mass_mean";   // [ny][nx], g
+inline constexpr char kFieldMassStart[] = "mass_start"; // at the first snapshot
+inline constexpr char kFieldMassEnd[] = "mass_end";     // at the last snapshot
+// Per-block means, [blocks][...]: a subgroup of kDisplacement.
+inline constexpr char kBlockMeans[] = "/fields/displacement/block_means";
+inline constexpr char kBlockFluxX[] = "face_flux_x"; // [blocks][ny][nx + 1]
+inline constexpr char kBlockFluxY[] = "face_flux_y"; // [blocks][ny + 1][nx]
+inline constexpr char kBlockUx[] = "ux";             // [blocks][ny][nx], NaN without samples
+inline constexpr char kBlockUy[] = "uy";
+inline constexpr char kBlockSamples[] = "samples";
 // Members of kEnergy (one row per cycle).
 inline constexpr char kEnergyTime[] = "time";
 inline constexpr char kEnergyKinTrans[] = "kinetic_translation";
@@ -91,6 +103,9 @@ inline constexpr char kFieldNy[] = "ny";
 inline constexpr char kFieldCellSize[] = "cell_size";
 inline constexpr char kFieldSnapshots[] = "snapshots";
 inline constexpr char kFieldIntervals[] = "intervals";
+inline constexpr char kFieldBlockCycles[] = "block_cycles";
+inline constexpr char kBlockCount[] = "blocks";              // of kBlockMeans
+inline constexpr char kBlockIntervals[] = "block_intervals"; // of kBlockMeans
 // Of kEnergy.
 inline constexpr char kE0[] = "e0";
 // Of kSettle.

@@ -62,6 +62,41 @@ void write_field(io::RunFileWriter& w, const Scene& s, const DisplacementField& 
     w.attr(g, "meaning",
            std::string("mean displacement per snapshot interval, binned at the "
                        "interval's start; row-major [iy][ix], iy = 0 at y = 0"));
+    // Exact face fluxes and the cells' mass content (the storage term of their balance).
+    const auto nx = static_cast<std::size_t>(field.nx()), ny = static_cast<std::size_t>(field.ny());
+    auto put_dims = [&](const char* group, const char* name, const std::vector<double>& v,
+                        std::vector<std::size_t> d, const char* unit, const char* meaning) {
+        const std::string path = L::member(group, name);
+        w.write(path, v, std::move(d));
+        w.attr(path, "unit", std::string(unit));
+        w.attr(path, "meaning", std::string(meaning));
+    };
+    put_dims(g, L::kFieldFluxX, f.flux_x, {ny, nx + 1}, "g",
+             "mass per snapshot interval crossing x = i cell_size in +x, [iy][i]");
+    put_dims(g, L::kFieldFluxY, f.flux_y, {ny + 1, nx}, "g",
+             "mass per snapshot interval crossing y = j cell_size in +y, [j][ix]");
+    put_dims(g, L::kFieldMassMean, f.mass_mean, {ny, nx}, "g",
+             "time-averaged mass of the grains centred in the cell");
+    put_dims(g, L::kFieldMassStart, f.mass_start, {ny, nx}, "g",
+             "mass of the grains centred in the cell at the first snapshot");
+    put_dims(g, L::kFieldMassEnd, f.mass_end, {ny, nx}, "g",
+             "mass of the grains centred in the cell at the last snapshot");
+    // Per-block means (blocks of block_cycles cycles; a trailing partial block is not stored).
+    const auto nb = static_cast<std::size_t>(field.complete_blocks());
+    const char* b = L::kBlockMeans;
+    w.create_group(b);
+    w.attr(b, L::kBlockCount, static_cast<std::int64_t>(nb));
+    w.attr(b, L::kBlockIntervals, static_cast<std::int64_t>(field.block_intervals()));
+    put_dims(b, L::kBlockFluxX, field.block_flux_x(), {nb, ny, nx + 1}, "g",
+             "block mean of face_flux_x, [block][iy][i]");
+    put_dims(b, L::kBlockFluxY, field.block_flux_y(), {nb, ny + 1, nx}, "g",
+             "block mean of face_flux_y, [block][j][ix]");
+    put_dims(b, L::kBlockUx, field.block_ux(), {nb, ny, nx}, "cm",
+             "block mean of the binned ux (NaN without samples in the block)");
+    put_dims(b, L::kBlockUy, field.block_uy(), {nb, ny, nx}, "cm",
+             "block mean of the binned uy (NaN without samples in the block)");
+    put_dims(b, L::kBlockSamples, field.block_samples(), {nb, ny, nx}, "1",
+             "displacement samples of the cell in the block");
 }
 
 void write_ledger(io::RunFileWriter& w, const EnergySeries& led, double e0) {

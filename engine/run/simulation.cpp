@@ -47,7 +47,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     DisplacementField field;
     const int spc = s.schedule.snapshots_per_cycle;
     field.setup(s.container.width, s.output.field_height, s.output.field_cell,
-                s.output.block_cycles * spc);
+                s.output.block_cycles * spc, static_cast<long>(s.schedule.averaged_cycles) * spc);
     EnergySeries led;
     const EnergyGuard energy_guard{
         s.guard.max_ledger_residual, s.integrator.kind == IntegratorKind::gear6,
