@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/core/errors.hpp"
 
@@ -39,6 +41,67 @@ std::vector<std::pair<int, double>> column_weights(const Grid& g, double x, doub
     return w;
 }
 
+namespace {
+
+// Sums the fine face values of one field layout onto the coarse faces (see rebin()).
+void coarsen_faces(const Grid& fine, const Grid& g, int k, const double* fx, const double* fy,
+                   double* cx, double* cy) {
+    const auto fxa = [&](int i, int iy) {
+        return static_cast<std::size_t>(iy) * static_cast<std::size_t>(fine.nx + 1) +
+               static_cast<std::size_t>(i);
+    };
+    const auto fya = [&](int ix, int j) {
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(fine.nx) +
+               static_cast<std::size_t>(ix);
+    };
+    for (int iy = 0; iy < g.ny; ++iy)
+        for (int i = 0; i <= g.nx; ++i) {
+            double s = 0;
+            for (int d = 0; d < k; ++d)
+                s += fx[fxa(i * k, iy * k + d)];
+            cx[static_cast<std::size_t>(iy) * static_cast<std::size_t>(g.nx + 1) +
+               static_cast<std::size_t>(i)] = s;
+        }
+    for (int j = 0; j <= g.ny; ++j)
+        for (int ix = 0; ix < g.nx; ++ix) {
+            double s = 0;
+            for (int d = 0; d < k; ++d)
+                s += fy[fya(ix * k + d, j * k)];
+            cy[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx) +
+               static_cast<std::size_t>(ix)] = s;
+        }
+}
+
+std::shared_ptr<const FaceFluxes> rebin_faces(const FaceFluxes& f, const Grid& g, int k) {
+    auto r = std::make_shared<FaceFluxes>();
+    r->grid = g;
+    r->intervals = f.intervals;
+    r->fx.assign(r->nfx(), 0.0);
+    r->fy.assign(r->nfy(), 0.0);
+    coarsen_faces(f.grid, g, k, f.fx.data(), f.fy.data(), r->fx.data(), r->fy.data());
+    for (auto [src, dst] :
+         {std::pair{&f.mass_start, &r->mass_start}, std::pair{&f.mass_end, &r->mass_end},
+          std::pair{&f.mass_mean, &r->mass_mean}}) {
+        dst->assign(g.size(), 0.0);
+        for (int iy = 0; iy < g.ny; ++iy)
+            for (int ix = 0; ix < g.nx; ++ix)
+                for (int dy = 0; dy < k; ++dy)
+                    for (int dx = 0; dx < k; ++dx)
+                        (*dst)[g.at(ix, iy)] += (*src)[f.grid.at(ix * k + dx, iy * k + dy)];
+    }
+    r->blocks = f.blocks;
+    r->block_intervals = f.block_intervals;
+    r->block_fx.assign(f.blocks * r->nfx(), 0.0);
+    r->block_fy.assign(f.blocks * r->nfy(), 0.0);
+    for (std::size_t b = 0; b < f.blocks; ++b)
+        coarsen_faces(f.grid, g, k, f.block_fx.data() + b * f.nfx(),
+                      f.block_fy.data() + b * f.nfy(), r->block_fx.data() + b * r->nfx(),
+                      r->block_fy.data() + b * r->nfy());
+    return r;
+}
+
+} // namespace
+
 Field rebin(const Field& f, int factor) {
     if (factor < 1) throw InputError("re-binning factor must be >= 1");
     if (factor == 1) return f;
@@ -52,6 +115,7 @@ Field rebin(const Field& f, int factor) {
     Field r;
     r.allocate(g);
     r.method = f.method + " re-binned x" + std::to_string(factor);
+    if (f.faces) r.faces = rebin_faces(*f.faces, g, factor);
     const double k2 = static_cast<double>(factor * factor);
     for (int iy = 0; iy < g.ny; ++iy) {
         for (int ix = 0; ix < g.nx; ++ix) {
@@ -107,6 +171,35 @@ Field pool(const std::vector<const Field*>& fields) {
     r.allocate(g);
     r.method = fields.front()->method;
     const double k = static_cast<double>(fields.size());
+    bool all_faces = true;
+    for (const Field* f : fields)
+        all_faces = all_faces && f->faces && f->faces->grid.nx == g.nx && f->faces->grid.ny == g.ny;
+    if (all_faces) {
+        auto pf = std::make_shared<FaceFluxes>();
+        pf->grid = g;
+        pf->fx.assign(pf->nfx(), 0.0);
+        pf->fy.assign(pf->nfy(), 0.0);
+        for (auto* v : {&pf->mass_start, &pf->mass_end, &pf->mass_mean})
+            v->assign(g.size(), 0.0);
+        // The balance of the mean: intervals * div(mean F) = mean(intervals_k div F_k) only for
+        // equal windows; with unequal ones the storage term is mean((M0 - M1) / intervals_k), kept
+        // exact by storing mass_start - mass_end scaled to the common `intervals` below.
+        pf->intervals = fields.front()->faces->intervals;
+        for (const Field* f : fields) {
+            const FaceFluxes& s = *f->faces;
+            for (std::size_t i = 0; i < pf->fx.size(); ++i)
+                pf->fx[i] += s.fx[i] / k;
+            for (std::size_t i = 0; i < pf->fy.size(); ++i)
+                pf->fy[i] += s.fy[i] / k;
+            const double scale = pf->intervals / s.intervals;
+            for (std::size_t c = 0; c < g.size(); ++c) {
+                pf->mass_start[c] += s.mass_start[c] * scale / k;
+                pf->mass_end[c] += s.mass_end[c] * scale / k;
+                pf->mass_mean[c] += s.mass_mean[c] / k;
+            }
+        }
+        r.faces = pf;
+    }
     for (std::size_t c = 0; c < g.size(); ++c) {
         double n = 0, sx = 0, sy = 0, vx = 0, vy = 0, ph = 0, jx = 0, jy = 0, vj = 0, b = 0;
         double nse = 0;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -338,6 +339,38 @@ Field binned_field(const RunRecord& run) {
                          ? run.mean_grain_mass * f.samples[c] * f.ux_se[c] / (area * intervals)
                          : (f.samples[c] > 0 ? std::numeric_limits<double>::quiet_NaN() : 0.0);
     f.method = "binning";
+    const std::string ffx = g + "/" + layout::kFieldFluxX;
+    if (r.has(ffx)) {
+        auto ff = std::make_shared<FaceFluxes>();
+        ff->grid = grid;
+        ff->intervals = intervals;
+        auto get_n = [&](const std::string& path, std::vector<double>& v, std::size_t n) {
+            v = r.read_doubles(path);
+            if (v.size() != n)
+                throw InputError(run.path + ": " + path + " has " + std::to_string(v.size()) +
+                                 " values, expected " + std::to_string(n));
+        };
+        get_n(ffx, ff->fx, ff->nfx());
+        get_n(g + "/" + layout::kFieldFluxY, ff->fy, ff->nfy());
+        get_n(g + "/" + layout::kFieldMassStart, ff->mass_start, grid.size());
+        get_n(g + "/" + layout::kFieldMassEnd, ff->mass_end, grid.size());
+        get_n(g + "/" + layout::kFieldMassMean, ff->mass_mean, grid.size());
+        const std::string b = layout::kBlockMeans;
+        if (r.has(b + "/" + layout::kBlockFluxX)) {
+            const std::int64_t nb = r.attr_int(b, layout::kBlockCount);
+            if (nb < 0 || nb > 10000000)
+                throw InputError(run.path + ": " + b + "@" + layout::kBlockCount + " = " +
+                                 std::to_string(nb) + ": expected 0 to 1e7 blocks");
+            ff->blocks = static_cast<std::size_t>(nb);
+            ff->block_intervals = static_cast<double>(r.attr_int(b, layout::kBlockIntervals));
+            get_n(b + "/" + layout::kBlockFluxX, ff->block_fx, ff->blocks * ff->nfx());
+            get_n(b + "/" + layout::kBlockFluxY, ff->block_fy, ff->blocks * ff->nfy());
+            get_n(b + "/" + layout::kBlockUx, ff->block_ux, ff->blocks * grid.size());
+            get_n(b + "/" + layout::kBlockUy, ff->block_uy, ff->blocks * grid.size());
+            get_n(b + "/" + layout::kBlockSamples, ff->block_samples, ff->blocks * grid.size());
+        }
+        f.faces = std::move(ff);
+    }
     return f;
 }
 

@@ -55,7 +55,9 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
                         const std::vector<std::string>& free_keys = {"material.gamma_n"});
 
 /// The binned field of a run (/fields/displacement); jx_se is estimated from ux_se with the
-/// run's mean grain mass: se(jx) = m_mean samples se(ux) / (cell area intervals).
+/// run's mean grain mass: se(jx) = m_mean samples se(ux) / (cell area intervals). Field::faces
+/// holds the exact face fluxes, cell masses and (when present) their block means if the file has
+/// them (run files written before they existed load without).
 Field load_binned_field(const RunRecord& run);
 
 /// Particle frames of a run inside its averaging window (container frame).

@@ -1,5 +1,6 @@
 // Pattern cross-check independent of the two columns (docs/model.md §5.3): the stream function of
-// the averaged mass flux, psi(x, y) = integral_0^y j_x dy' (j_x = d psi/dy, j_y ~ -d psi/dx), is
+// the averaged mass flux (j_x = d psi/dy, j_y = -d psi/dx; from the exact face fluxes, else the
+// divergence-free projection of the binned flux: see StreamFunction below), is
 // folded onto the left half (psi_f(x) = (psi(x) - psi(width - x)) / 2, the mirror image of a
 // counter-rotating right half), and its significant cells are counted: connected regions inside
 // the bed (bottom < y < surface) where |psi_f| exceeds both k standard errors and a fraction of
@@ -7,7 +8,9 @@
 // down along the wall), a minimum a clockwise one (the surface-type roll).
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/fields/field.hpp"
@@ -46,7 +49,105 @@ struct Pattern {
     std::string regime;
 };
 
-/// psi at cell centres: sum of j_x dy over the rows below plus half the own row (NaN flux as 0).
+/// The stream function of the cycle-averaged mass flux at the grid nodes (docs/analysis.md,
+/// "Stream function"): node (i, j) at (i cell, j cell), i = 0..nx, j = 0..ny, g per snapshot
+/// interval, with j_x = d psi / dy and j_y = -d psi / dx, i.e. the flux across a vertical face
+/// is psi(upper node) - psi(lower node) and across a horizontal face psi(left) - psi(right).
+struct StreamFunction {
+    Grid grid;                  // the cells; psi lives on their corners
+    std::vector<double> psi;    // [(ny + 1)][(nx + 1)]
+    std::vector<double> psi_se; // standard error from the block means; NaN without blocks
+    std::size_t se_blocks = 0;  // blocks behind psi_se (0: none)
+    bool exact = false;         // from exact face fluxes (else the approximate projection)
+    std::string method;         // "face fluxes" or "projection of the binned flux (approximate)"
+    // Closure (exact face fluxes only; psi = 0 at node (0, 0) by construction). The walls, the
+    // bottom and the top of the grid should carry no flux, so psi should vanish on the whole
+    // boundary; what the right wall and the top hold instead is
+    //   residual      max |psi| over the nodes of the right wall (i = nx) and the top (j = ny);
+    //   boundary_flux max |psi| those nodes get from the fluxes across the grid's boundary alone
+    //                 (along the bottom and up the right wall; up the left wall and along the top);
+    //   storage       max over the top nodes of |sum of (mass_start - mass_end) / intervals over
+    //                 the cells of the columns left of the node|: the mass the bed moved between
+    //                 the window's first and last snapshot, which a time average of a finite
+    //                 window cannot close;
+    //   defect        max |psi - (boundary part + storage part)| on those nodes: round-off only.
+    // So residual <= boundary_flux + storage + defect, and with no flux across the boundary the
+    // residual is the storage term.
+    double residual = 0, boundary_flux = 0, storage = 0, defect = 0;
+    std::size_t at(int i, int j) const {
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.nx + 1) +
+               static_cast<std::size_t>(i);
+    }
+};
+
+/// psi from exact face fluxes: psi(0, 0) = 0, along the bottom line with the horizontal faces
+/// (psi(i + 1, 0) = psi(i, 0) - fy(i, 0)), then up each vertical line with the vertical faces
+/// (psi(i, j + 1) = psi(i, j) + fx(i, j)); the closure as described above; psi_se from the
+/// block means (merge_blocks consecutive stored blocks per block; see psi_block_se).
+StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks = 1);
+
+/// Fallback for fields without face fluxes (older run files, kernel fields): the divergence-free
+/// projection of the binned mass flux. Face fluxes are estimated from the cell-centred jx, jy
+/// (the mean of the two cells beside an interior face, times the face length; zero across the
+/// walls, the bottom and the top) and psi at the interior nodes minimises the squared mismatch
+/// with them, psi = 0 on the whole boundary: a discrete Poisson problem (5-point Laplacian, the
+/// curl of the estimated fluxes as source), solved by sparse Cholesky (Eigen). Approximate: the
+/// binned flux credits each displacement to its start cell, so it is not the flux through the
+/// faces, and the projection hides any storage term. NaN fluxes count as 0. No psi_se.
+StreamFunction stream_projection(const Field& f);
+
+/// stream_from_faces(*f.faces) when the field has face fluxes, else stream_projection(f).
+StreamFunction stream_of(const Field& f);
+
+/// Standard error of psi at every node from the stored block means: psi of each block (the same
+/// integration), grouped `merge` consecutive blocks at a time (a trailing incomplete group is
+/// left out), se = sd(group psi) / sqrt(groups). NaN everywhere with fewer than two groups.
+/// Comparing merge = 1, 2, 4, ... is a blocking analysis: while the groups are shorter than the
+/// flow's correlation time the se grows with merge, and it levels off once they are independent.
+std::vector<double> psi_block_se(const FaceFluxes& f, int merge, std::size_t* groups = nullptr);
+
+/// Standard error of the mean of a series of block values, blocks merged `merge` at a time; NaN
+/// with fewer than two merged blocks. blocking_curve() gives it for merge = 1, 2, 4, ... while at
+/// least `min_groups` merged blocks remain.
+double block_se(const std::vector<double>& blocks, int merge);
+std::vector<std::pair<int, double>> blocking_curve(const std::vector<double>& blocks,
+                                                   int min_groups = 4);
+
+/// psi of several runs (the seeds at one point) on one grid: the mean per node, the standard
+/// error of that mean from the seed scatter (sd / sqrt(seeds), NaN with one seed) and the seed
+/// count, so that callers can take a t-quantile with seeds - 1 degrees of freedom. Throws
+/// std::invalid_argument for no fields or differing grids.
+struct SeedPsi {
+    Grid grid;
+    std::vector<double> mean, se; // [(ny + 1)][(nx + 1)]
+    int seeds = 0;
+    std::size_t at(int i, int j) const {
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.nx + 1) +
+               static_cast<std::size_t>(i);
+    }
+};
+SeedPsi pool_seed_psi(const std::vector<const StreamFunction*>& runs);
+
+/// Node values averaged onto the cell centres (mean of each cell's four corners), [ny][nx].
+std::vector<double> cell_centred(const Grid& g, const std::vector<double>& node_values);
+
+/// Wall-gap cells: cells of the two wall columns that the bed leaves during part of a cycle.
+/// Flagged where the cell's time-averaged area fraction is below `ratio` times that of the cell
+/// `ref_offset` columns further in on the same row, and that cell is inside the bed (area
+/// fraction >= min_phi). The binned field's u there is biased (each displacement is credited to
+/// the cell where it starts, and only grains in the gap at the snapshot phase start there);
+/// face fluxes are not. [ny][nx], 1 for a flagged cell.
+std::vector<int> wall_gap_cells(const Field& f, double ratio = 0.8, int ref_offset = 2,
+                                double min_phi = 0.3);
+
+/// Cell u_x from the face fluxes: the mean of the cell's two vertical faces' flux per unit length
+/// divided by the time-averaged mass per unit area, cm per interval (NaN without mass), to set
+/// beside the binned ux. [ny][nx].
+std::vector<double> face_ux(const FaceFluxes& f);
+
+/// psi at cell centres: the cell-centred stream_of(f) (face fluxes when the field has them,
+/// else the projection; both vanish on the boundary up to the closure residual). The former
+/// column integral of j_x from the bottom did not close (docs/analysis.md).
 std::vector<double> stream_function(const Field& f);
 
 /// The folded pattern inside the bed (bottom < y < surface; surface in cm).
