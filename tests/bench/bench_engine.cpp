@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/core/errors.hpp"
+#include "engine/observe/field.hpp"
 #include "engine/run/forces.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
@@ -164,6 +165,28 @@ void BM_Step(benchmark::State& st, IntegratorKind kind, bool ledger) {
                                                           benchmark::Counter::kAvgIterations);
 }
 
+/// One DisplacementField::snapshot of the paper scene's grains (binning, face-flux walk, masses,
+/// block bookkeeping), alternating between the shaken state and the state half a cycle later, so
+/// that every call accumulates displacements of the size a run's snapshots see (2 per cycle),
+/// without closing blocks (see below).
+void BM_FieldSnapshot(benchmark::State& st) {
+    const Fixture& fx = fixture(IntegratorKind::gear6);
+    Engine a = fx.engine, b = fx.engine;
+    b.advance(fx.steps_per_cycle / 2);
+    const Scene s = load_scene(scene_path());
+    // One block never closes here (closing one costs O(cells) once per block_cycles cycles and
+    // stores the block means: unbounded storage over the benchmark's iterations).
+    DisplacementField f;
+    f.setup(s.container.width, s.output.field_height, s.output.field_cell, 1 << 30);
+    bool odd = false;
+    for (auto _ : st) {
+        const Engine& e = odd ? b : a;
+        f.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
+        odd = !odd;
+    }
+    benchmark::DoNotOptimize(f.intervals());
+}
+
 template <class B>
 B* common(B* b) {
     return b->Unit(benchmark::kMicrosecond)
@@ -199,6 +222,7 @@ void add(const std::string& name, const std::string& baseline, auto fn, auto... 
     add("BM_Step/gear6/no_ledger", step, BM_Step, IntegratorKind::gear6, false);
     add("BM_Step/verlet/ledger", step, BM_Step, IntegratorKind::verlet, true);
     add("BM_Step/verlet/no_ledger", step, BM_Step, IntegratorKind::verlet, false);
+    add("BM_FieldSnapshot", step, BM_FieldSnapshot);
     return true;
 }();
 
