@@ -258,31 +258,29 @@ std::vector<double> face_ux(const FaceFluxes& f) {
 }
 
 std::vector<double> stream_function(const Field& f) {
-    return cell_centred(f.grid, stream_of(f).psi);
+    const Grid& g = f.grid;
+    std::vector<double> psi(g.size(), 0.0);
+    for (int ix = 0; ix < g.nx; ++ix) {
+        double acc = 0;
+        for (int iy = 0; iy < g.ny; ++iy) {
+            const double j = f.jx[g.at(ix, iy)];
+            const double jd = std::isfinite(j) ? j * g.cell : 0.0;
+            psi[g.at(ix, iy)] = acc + 0.5 * jd;
+            acc += jd;
+        }
+    }
+    return psi;
 }
 
 Pattern stream_pattern(const Field& f, double surface, const PatternSpec& spec) {
     const Grid& g = f.grid;
     Pattern p;
-    const StreamFunction sf = stream_of(f);
-    p.psi = cell_centred(g, sf.psi);
+    p.psi = stream_function(f);
     p.half = Grid{g.nx / 2, g.ny, g.cell};
     const Grid& h = p.half;
-    // Variance of psi: from the block means when there are some (the cell value is the mean of
-    // four corners; the mean of their se bounds the se of that mean), else from the flux errors
-    // (rows independent), per column.
+    // Variance of psi from the flux errors (rows independent), per column.
     std::vector<double> var(g.size(), 0.0);
-    for (int ix = 0; ix < g.nx && sf.se_blocks >= 2; ++ix)
-        for (int iy = 0; iy < g.ny; ++iy) {
-            const std::size_t n = static_cast<std::size_t>(iy) *
-                                      static_cast<std::size_t>(g.nx + 1) +
-                                  static_cast<std::size_t>(ix),
-                              w = static_cast<std::size_t>(g.nx + 1);
-            const double m =
-                0.25 * (sf.psi_se[n] + sf.psi_se[n + 1] + sf.psi_se[n + w] + sf.psi_se[n + w + 1]);
-            var[g.at(ix, iy)] = m * m;
-        }
-    for (int ix = 0; ix < g.nx && sf.se_blocks < 2; ++ix) {
+    for (int ix = 0; ix < g.nx; ++ix) {
         double acc = 0;
         for (int iy = 0; iy < g.ny; ++iy) {
             const double e = f.jx_se[g.at(ix, iy)];

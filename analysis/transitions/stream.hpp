@@ -1,11 +1,12 @@
 // Pattern cross-check independent of the two columns (docs/model.md §5.3): the stream function of
-// the averaged mass flux (j_x = d psi/dy, j_y = -d psi/dx; from the exact face fluxes, else the
-// divergence-free projection of the binned flux: see StreamFunction below), is
+// the averaged mass flux, psi(x, y) = integral_0^y j_x dy' (j_x = d psi/dy, j_y ~ -d psi/dx), is
 // folded onto the left half (psi_f(x) = (psi(x) - psi(width - x)) / 2, the mirror image of a
 // counter-rotating right half), and its significant cells are counted: connected regions inside
 // the bed (bottom < y < surface) where |psi_f| exceeds both k standard errors and a fraction of
 // the largest |psi_f|. A maximum is a counter-clockwise cell (the bulk roll of the left half,
-// down along the wall), a minimum a clockwise one (the surface-type roll).
+// down along the wall), a minimum a clockwise one (the surface-type roll). That psi does not
+// close; the closing one, from exact face fluxes (else a divergence-free projection), is
+// StreamFunction / stream_of below, for the classifiers built on it.
 #pragma once
 
 #include <cstddef>
@@ -145,9 +146,10 @@ std::vector<int> wall_gap_cells(const Field& f, double ratio = 0.8, int ref_offs
 /// beside the binned ux. [ny][nx].
 std::vector<double> face_ux(const FaceFluxes& f);
 
-/// psi at cell centres: the cell-centred stream_of(f) (face fluxes when the field has them,
-/// else the projection; both vanish on the boundary up to the closure residual). The former
-/// column integral of j_x from the bottom did not close (docs/analysis.md).
+/// The former psi at cell centres: the sum of j_x dy over the rows below plus half the own row
+/// (NaN flux as 0). It does not close (the binned wall columns' bias accumulates up every column:
+/// docs/analysis.md "Stream function"); the pattern below and its CI bands still use it until a
+/// classifier on stream_of() replaces them.
 std::vector<double> stream_function(const Field& f);
 
 /// The folded pattern inside the bed (bottom < y < surface; surface in cm).
