@@ -62,7 +62,13 @@ void DisplacementField::add_path(double x0, double y0, double x1, double y1, dou
     const double fx0 = std::floor(x0 / cell_), fy0 = std::floor(y0 / cell_);
     const double fx1 = std::floor(x1 / cell_), fy1 = std::floor(y1 / cell_);
     if (fx0 == fx1 && fy0 == fy1) return;
-    // Grains are within a few box sizes of the grid: the indices fit in a long.
+    // A runaway grain (the guard stops such runs) must neither overflow the integer indices nor
+    // walk for ever: paths crossing more than 1e6 lines are skipped (2e6 cm per snapshot interval
+    // at the default cell), the only case in which the balance is not exact.
+    constexpr double max_lines = 1e6;
+    if (!(std::abs(fx1 - fx0) + std::abs(fy1 - fy0) <= max_lines && std::abs(fx0) < 1e12 &&
+          std::abs(fy0) < 1e12))
+        return;
     long ix = static_cast<long>(fx0), iy = static_cast<long>(fy0);
     long nxs = std::labs(static_cast<long>(fx1) - ix), nys = std::labs(static_cast<long>(fy1) - iy);
     const long sx = fx1 > fx0 ? 1 : -1, sy = fy1 > fy0 ? 1 : -1;

@@ -280,3 +280,19 @@ TEST_CASE("face flux: stored block means reproduce the cell standard errors",
         }
     }
 }
+
+TEST_CASE("face flux: a runaway jump is skipped, not walked", "[field][observe][flux]") {
+    // 1e7 cm in one interval crosses 5e6 lines of 2 cm (> the 1e6 limit): nothing is counted,
+    // and the call returns at once; a NaN position is ignored too.
+    DisplacementField f;
+    f.setup(10, 6, 2, 1);
+    Particles p = grains(2, 1.0);
+    p.x = {1.0, 1.0};
+    p.y = {1.0, 3.0};
+    f.snapshot(p, 0.0);
+    p.x = {1.0e7, std::nan("")};
+    f.snapshot(p, 0.0);
+    const auto r = f.result();
+    CHECK(sum_abs(r.flux_x) == 0.0);
+    CHECK(sum_abs(r.flux_y) == 0.0);
+}
