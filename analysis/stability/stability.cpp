@@ -85,8 +85,22 @@ std::vector<bool> allowed_nan(const engine::io::RunFileReader& r, const std::str
     if (name == g + layout::kFieldUxSe || name == g + layout::kFieldUySe)
         return where(layout::kFieldBlocks, 2);
     if (name == g + layout::kFieldAreaFraction) return all_if(layout::kFieldSnapshots);
-    if (name == g + layout::kFieldJx || name == g + layout::kFieldJy)
+    if (name == g + layout::kFieldJx || name == g + layout::kFieldJy ||
+        name == g + layout::kFieldFluxX || name == g + layout::kFieldFluxY)
         return all_if(layout::kFieldIntervals);
+    if (name == g + layout::kFieldMassMean || name == g + layout::kFieldMassStart ||
+        name == g + layout::kFieldMassEnd)
+        return all_if(layout::kFieldSnapshots);
+    // Block means of ux, uy: NaN where the block had no samples in the cell.
+    const std::string b = std::string(layout::kBlockMeans) + "/";
+    if (name == b + layout::kBlockUx || name == b + layout::kBlockUy) {
+        std::vector<bool> m(n, false);
+        if (!r.has(b + layout::kBlockSamples)) return m;
+        const std::vector<double> c = r.read_doubles(b + layout::kBlockSamples);
+        for (std::size_t k = 0; k < n && k < c.size(); ++k)
+            m[k] = c[k] < 1;
+        return m;
+    }
     return std::vector<bool>(n, false);
 }
 
