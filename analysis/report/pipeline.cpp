@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <ostream>
 #include <utility>
 
@@ -13,6 +14,7 @@
 #include "analysis/fields/surface.hpp"
 #include "analysis/plot/figures.hpp"
 #include "analysis/report/files.hpp"
+#include "analysis/report/regimes.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/report/tables.hpp"
 #include "analysis/transitions/crossing.hpp"
@@ -103,6 +105,20 @@ CrossCheck cross_check(const std::string& name, const Transition& col, const Tra
     return c;
 }
 
+/// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
+double presence_value(const std::string& p) {
+    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : std::numeric_limits<double>::quiet_NaN());
+}
+double topo_surface(const RunAnalysis& a) {
+    return presence_value(a.topo.surface);
+}
+double topo_bulk(const RunAnalysis& a) {
+    return presence_value(a.topo.bulk);
+}
+double topo_dominance(const RunAnalysis& a) {
+    return a.topo.dominance;
+}
+
 /// Stage 1: each run's field, surface, columns, indicators and stream pattern; the method.
 void analyse_runs(AnalysisResults& r) {
     const AnalysisOptions& o = r.options;
@@ -124,6 +140,9 @@ void analyse_runs(AnalysisResults& r) {
         a.ind = column_indicators(a.surface_col, a.bulk_col, a.field.grid.cell, is);
         a.pattern = stream_pattern(a.field, a.h, ps);
         a.agree = a.ind.regime == a.pattern.regime;
+        a.topo_in = topology_input(a.field, a.surface, o.bottom);
+        a.topo = classify_topology(a.topo_in, TopologySpec{});
+        a.topo_disagreement = regime_disagreement(a.ind, a.topo, o);
         const BandMean w =
             band_mean(a.bulk_col.folded, a.field.grid.cell, o.bottom, a.ind.h_bulk_col);
         a.W = w.mean;
@@ -187,6 +206,19 @@ void group_seeds(AnalysisResults& r) {
             g.W_se_from = "blocks (one seed)";
         }
         g.wall_flow = wall_flow_direction(g.W, g.W_se, o.significance);
+        // The seed-averaged topology (equal seed weights, as the profiles).
+        std::vector<const TopologyInput*> ins;
+        std::map<std::string, int> classes;
+        for (std::size_t i : g.runs) {
+            if (!same_grid) break;
+            ins.push_back(&r.runs[i].topo_in);
+        }
+        for (std::size_t i : g.runs)
+            ++classes[r.runs[i].topo.regime];
+        if (ins.empty()) ins.push_back(&r.runs[g.runs.front()].topo_in);
+        g.topo = classify_topology(pool_topology_inputs(ins, g.kappa), TopologySpec{});
+        for (const auto& [name, count] : classes)
+            g.topo_runs += (g.topo_runs.empty() ? "" : ", ") + std::to_string(count) + " " + name;
     }
     // Seeds per grid point: standard errors from fewer than three are themselves too uncertain to
     // support a "within / beyond k se" statement (the t quantile for 1 degree of freedom is 12.7
@@ -272,11 +304,55 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         t.paper = 0; // the paper does not report it
         r.transitions.push_back(std::move(t));
     }
+    // The topology: the fraction of seeds whose run has a cell of each kind present (seeds where
+    // the classifier cannot decide do not count), and the dominance order parameter.
+    {
+        Transition t = find_transition(series(r, topo_surface), PresentWhen::positive, bs);
+        t.key = "gamma_1_topology";
+        t.name = "surface rolls appear (gamma_1)";
+        t.indicator = "T_s";
+        t.method = "topology: fraction of seeds whose folded stream function has a significant "
+                   "clockwise cell at the free surface (field-wide level), minus 1/2 (undecided "
+                   "seeds left out); crossing linear in ln gamma_n";
+        t.paper = 2000;
+        r.transitions.push_back(std::move(t));
+    }
+    {
+        Transition t = find_transition(series(r, topo_bulk), PresentWhen::positive, bs);
+        t.key = "gamma_2_topology";
+        t.name = "bulk rolls disappear (gamma_2)";
+        t.indicator = "T_b";
+        t.method = "topology: fraction of seeds with a significant counter-clockwise cell "
+                   "(wall-side flow down), minus 1/2 (undecided seeds left out); crossing linear "
+                   "in ln gamma_n";
+        t.paper = 200;
+        r.transitions.push_back(std::move(t));
+    }
+    {
+        Transition t = find_transition(series(r, topo_dominance), PresentWhen::positive, bs);
+        t.key = "dominance_topology";
+        t.name = "surface rolls outweigh bulk rolls";
+        t.indicator = "Q";
+        t.method = "topology: Q = (G_s - G_b) / (G_s + G_b), G_s the strongest clockwise extremum "
+                   "reaching the surface, G_b the strongest counter-clockwise one, |psi| in g per "
+                   "interval; sign change of the seed mean (present: Q > 0), linear in ln "
+                   "gamma_n";
+        t.paper = 0;
+        r.transitions.push_back(std::move(t));
+    }
+    r.cross_checks.push_back(
+        cross_check("gamma_1 (columns vs topology)", r.transitions[0], r.transitions[5]));
+    r.cross_checks.push_back(
+        cross_check("gamma_2 (columns vs topology)", r.transitions[1], r.transitions[6]));
     static constexpr double (*kIndicator[])(const RunAnalysis&) = {
-        [](const RunAnalysis& a) { return a.ind.S; }, [](const RunAnalysis& a) { return a.ind.D; },
+        [](const RunAnalysis& a) { return a.ind.S; },
+        [](const RunAnalysis& a) { return a.ind.D; },
         [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; },
         [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
-        [](const RunAnalysis& a) { return a.W; }};
+        [](const RunAnalysis& a) { return a.W; },
+        topo_surface,
+        topo_bulk,
+        topo_dominance};
     for (std::size_t i = 0; i < r.transitions.size(); ++i)
         add_transition_warnings(r.transitions[i], series(r, kIndicator[i]));
 }

@@ -140,8 +140,10 @@ void write_report(AnalysisResults& r) {
             result = t.status;
         const EtaRow* ep = eta_at(r, t.key + " estimate", "pair");
         const EtaRow* ew = eta_at(r, t.key + " estimate", "wall");
-        s << "| " << t.name << " | " << (t.key.ends_with("pattern") ? "pattern" : "columns") << " ("
-          << t.indicator << ") | " << result << " | "
+        const char* view = t.key.ends_with("pattern")    ? "pattern"
+                           : t.key.ends_with("topology") ? "topology"
+                                                         : "columns";
+        s << "| " << t.name << " | " << view << " (" << t.indicator << ") | " << result << " | "
           << (std::isfinite(t.median) ? num(t.median) + " " + interval(t.q16, t.q84) : "–") << " | "
           << num(t.half_spacing_log, "%.3f") << " | " << interval(t.total_lo, t.total_hi) << " | "
           << (t.paper > 0 ? "≈ " + num(t.paper) : "–") << " | "
@@ -179,15 +181,76 @@ void write_report(AnalysisResults& r) {
     s << ".\n\nThe columns sit at fixed x (the paper's choice); a roll whose extent changes with "
          "the bed height can miss them, which the pattern count does not depend on.\n\n";
 
+    // Topology.
+    {
+        s << "## Roll cells and regime from the flow's topology\n\n";
+        s << "Roll cells are the significant extrema of the folded stream function of the mass "
+             "flux (left half, x from the side wall) with the regions they enclose; a "
+             "counter-clockwise cell (wall-side flow down) is a bulk roll, a clockwise cell at the "
+             "free surface (wall-side flow up) a surface roll, a clockwise cell below the surface "
+             "is buried. Significance: a field-wide search over the bed's points (Bonferroni, "
+             "Student t at the standard errors' degrees of freedom), present above the "
+             "family-wise 1 % level, absent below the 5 % level, undetermined in between. A "
+             "seed-averaged point's standard error is its runs' block error scaled up by the "
+             "seeds' scatter ratio kappa where that exceeds 1. Cells: cells.csv; classes and "
+             "order parameters: topology.csv (docs/analysis.md).\n\n";
+        s << "| gamma_n | seeds | regime (seed average) | runs | cells (bulk / surface) | G_b ± se "
+             "| G_s ± se | dominance Q | surface cells' depth (cm) | kappa | columns (majority) "
+             "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const GammaGroup& g : r.groups) {
+            int nb = 0, ns = 0;
+            for (const RollCell& c : g.topo.cells) {
+                nb += c.kind == "bulk";
+                ns += c.kind == "surface";
+            }
+            std::map<std::string, int> cols;
+            for (std::size_t i : g.runs)
+                ++cols[r.runs[i].ind.regime];
+            std::string col;
+            int best = 0;
+            for (const auto& [name, count] : cols)
+                if (count > best) {
+                    best = count;
+                    col = name;
+                }
+            s << "| " << num(g.gamma_n) << " | " << g.runs.size() << " | " << g.topo.regime << " | "
+              << g.topo_runs << " | " << nb << " / " << ns << " | "
+              << num(g.topo.gamma_bulk, "%.3g") << " ± " << num(g.topo.gamma_bulk_se, "%.2g")
+              << " | " << num(g.topo.gamma_surface, "%.3g") << " ± "
+              << num(g.topo.gamma_surface_se, "%.2g") << " | " << num(g.topo.dominance, "%.2f")
+              << " | " << num(g.topo.boundary_depth, "%.3g") << " | " << num(g.kappa, "%.2f")
+              << " | " << col << " (" << best << "/" << g.runs.size() << ") |\n";
+        }
+        int dis = 0;
+        for (const RunAnalysis& a : r.runs)
+            dis += !a.topo_disagreement.empty();
+        s << "\nColumn indicators against the topology, per run: " << r.runs.size() - dis
+          << " agree, " << dis << " disagree.";
+        if (dis > 0) {
+            s << " Where and the likely reason:\n\n";
+            int shown = 0;
+            for (const RunAnalysis& a : r.runs)
+                if (!a.topo_disagreement.empty() && shown++ < 20)
+                    s << "- " << a.run.id << " (gamma_n " << num(a.run.gamma_n) << "): columns '"
+                      << a.ind.regime << "', topology '" << a.topo.regime
+                      << "': " << a.topo_disagreement << "\n";
+            if (dis > 20) s << "- ... " << dis - 20 << " more in topology.csv\n";
+        } else {
+            s << "\n";
+        }
+        s << "\n";
+    }
+
     // Regimes.
     s << "## Regime of every run\n\n";
-    s << "| run | gamma_n | seed | surface h (cm) | S ± se | D ± se | columns | pattern |\n";
-    s << "|---|---|---|---|---|---|---|---|\n";
+    s << "| run | gamma_n | seed | surface h (cm) | S ± se | D ± se | columns | pattern | "
+         "topology |\n";
+    s << "|---|---|---|---|---|---|---|---|---|\n";
     for (const RunAnalysis& a : r.runs)
         s << "| " << a.run.id << " | " << num(a.run.gamma_n) << " | " << a.run.seed << " | "
           << num(a.h, "%.1f") << " | " << num(a.ind.S, "%.3g") << " ± " << num(a.ind.S_se, "%.2g")
           << " | " << num(a.ind.D, "%.3g") << " ± " << num(a.ind.D_se, "%.2g") << " | "
-          << a.ind.regime << " | " << a.pattern.regime << " |\n";
+          << a.ind.regime << " | " << a.pattern.regime << " | " << a.topo.regime << " |\n";
     s << "\n";
     bool notes = false;
     for (const RunAnalysis& a : r.runs)

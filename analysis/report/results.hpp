@@ -14,6 +14,7 @@
 #include "analysis/transitions/crossing.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "analysis/transitions/stream.hpp"
+#include "analysis/transitions/topology.hpp"
 
 namespace gs::analysis {
 
@@ -28,6 +29,10 @@ struct RunAnalysis {
     ColumnIndicators ind;
     Pattern pattern;
     bool agree = false; // column and pattern regimes are the same
+    // Roll cells and regime from the topology of the folded stream function (topology.hpp).
+    TopologyInput topo_in;
+    Topology topo;
+    std::string topo_disagreement; // empty if the column and topology regimes agree, else why
     // Wall flow: mean u_y of the wall (bulk) column over the bed, (bottom, h of the column); > 0
     // the grains rise along the wall, < 0 they sink. Its standard error from the field's blocks.
     double W = 0, W_se = 0; // cm per snapshot interval
@@ -51,6 +56,11 @@ struct GammaGroup {
     double W = 0, W_se = 0;
     std::string W_se_from; // "seeds" or "blocks (one seed)"
     std::string wall_flow;
+    // The topology of the seed-averaged point (regimes.hpp: psi averaged over seeds, standard
+    // error from the blocks scaled by the seeds' scatter ratio kappa when it exceeds 1).
+    Topology topo;
+    double kappa = 0;      // seed scatter / block error of psi over the field (NaN: one seed)
+    std::string topo_runs; // the runs' topology classes, e.g. "3 coexisting, 1 undetermined"
 };
 
 /// Column and pattern estimates of one transition compared.

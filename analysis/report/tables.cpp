@@ -115,6 +115,8 @@ std::string runs_csv(const AnalysisResults& r) {
         {"note", [](const A& a) { return in_quotes(a.method_note); }},
         {"W", [](const A& a) { return num(a.W); }},
         {"W_se", [](const A& a) { return num(a.W_se); }},
+        {"regime_topology", [](const A& a) { return a.topo.regime; }},
+        {"topology_disagreement", [](const A& a) { return in_quotes(a.topo_disagreement); }},
     };
     for (const A& a : r.runs)
         t.add(a);
@@ -315,6 +317,132 @@ std::string rolls_csv(const AnalysisResults& r) {
            t.text();
 }
 
+/// One run's or one seed-averaged point's topology, for cells.csv and topology.csv.
+struct TopoRow {
+    std::string level; // "run" or "point"
+    std::string run_id;
+    double gamma_n;
+    std::string seeds; // seed (run) or number of seeds (point)
+    const Topology& t;
+    const RunAnalysis* run; // null for a point
+    const GammaGroup* group;
+};
+
+std::vector<TopoRow> topo_rows(const AnalysisResults& r) {
+    std::vector<TopoRow> v;
+    for (const RunAnalysis& a : r.runs)
+        v.push_back({"run", a.run.id, a.run.gamma_n, str(a.run.seed), a.topo, &a, nullptr});
+    for (const GammaGroup& g : r.groups)
+        v.push_back({"point", "", g.gamma_n, str(g.runs.size()), g.topo, nullptr, &g});
+    return v;
+}
+
+/// cells.csv: the significant roll cells of every run and every seed-averaged point.
+std::string cells_csv(const AnalysisResults& r) {
+    struct Row {
+        const TopoRow& w;
+        std::size_t i;
+        const RollCell& c() const { return w.t.cells[i]; }
+    };
+    auto yes = [](bool b) { return std::string(b ? "yes" : "no"); };
+    CsvTable<Row> t{
+        {"level", [](const Row& x) { return x.w.level; }},
+        {"run_id", [](const Row& x) { return x.w.run_id; }},
+        {"gamma_n", [](const Row& x) { return num(x.w.gamma_n); }},
+        {"seed_or_seeds", [](const Row& x) { return x.w.seeds; }},
+        {"cell", [](const Row& x) { return str(x.i); }},
+        {"kind", [](const Row& x) { return x.c().kind; }},
+        {"sense", [](const Row& x) { return str(x.c().sense); }},
+        {"wall_flow",
+         [](const Row& x) { return std::string(x.c().wall_flow < 0 ? "down" : "up"); }},
+        {"extremum", [](const Row& x) { return num(x.c().extremum); }},
+        {"extremum_se", [](const Row& x) { return num(x.c().extremum_se); }},
+        {"z", [](const Row& x) { return num(x.c().z); }},
+        {"saddle", [](const Row& x) { return num(x.c().saddle); }},
+        {"x", [](const Row& x) { return num(x.c().x); }},
+        {"y", [](const Row& x) { return num(x.c().y); }},
+        {"centroid_x", [](const Row& x) { return num(x.c().cx); }},
+        {"centroid_y", [](const Row& x) { return num(x.c().cy); }},
+        {"x_min", [](const Row& x) { return num(x.c().x_min); }},
+        {"x_max", [](const Row& x) { return num(x.c().x_max); }},
+        {"y_min", [](const Row& x) { return num(x.c().y_min); }},
+        {"y_max", [](const Row& x) { return num(x.c().y_max); }},
+        {"area", [](const Row& x) { return num(x.c().area); }},
+        {"circulation", [](const Row& x) { return num(x.c().circulation); }},
+        {"depth", [](const Row& x) { return num(x.c().depth); }},
+        {"touches_wall", [&](const Row& x) { return yes(x.c().touches_wall); }},
+        {"touches_surface", [&](const Row& x) { return yes(x.c().touches_surface); }},
+        {"touches_bottom", [&](const Row& x) { return yes(x.c().touches_bottom); }},
+        {"touches_centre", [&](const Row& x) { return yes(x.c().touches_centre); }},
+        {"regime", [](const Row& x) { return x.w.t.regime; }},
+    };
+    const std::vector<TopoRow> rows = topo_rows(r);
+    for (const TopoRow& w : rows)
+        for (std::size_t i = 0; i < w.t.cells.size(); ++i)
+            t.add({w, i});
+    return csv_preamble(r, "cells.csv: roll cells (significant extrema of the folded stream "
+                           "function, left half, x from the side wall) of every run (level run) "
+                           "and seed-averaged point (level point); psi in g per interval, "
+                           "lengths in cm, areas in cm^2; kind bulk (counter-clockwise, wall-side "
+                           "flow down), surface (clockwise, at the free surface), buried "
+                           "(clockwise, below it)") +
+           t.text();
+}
+
+/// topology.csv: class, presences and order parameters of every run and point.
+std::string topology_csv(const AnalysisResults& r) {
+    using W = TopoRow;
+    auto kinds = [](const Topology& t, const char* k) {
+        int n = 0;
+        for (const RollCell& c : t.cells)
+            n += c.kind == k;
+        return str(n);
+    };
+    CsvTable<W> t{
+        {"level", [](const W& w) { return w.level; }},
+        {"run_id", [](const W& w) { return w.run_id; }},
+        {"gamma_n", [](const W& w) { return num(w.gamma_n); }},
+        {"seed_or_seeds", [](const W& w) { return w.seeds; }},
+        {"regime", [](const W& w) { return w.t.regime; }},
+        {"bulk", [](const W& w) { return w.t.bulk; }},
+        {"surface", [](const W& w) { return w.t.surface; }},
+        {"n_bulk", [&](const W& w) { return kinds(w.t, "bulk"); }},
+        {"n_surface", [&](const W& w) { return kinds(w.t, "surface"); }},
+        {"n_buried", [&](const W& w) { return kinds(w.t, "buried"); }},
+        {"tests", [](const W& w) { return str(w.t.tests); }},
+        {"z_detect", [](const W& w) { return num(w.t.z_detect); }},
+        {"z_present", [](const W& w) { return num(w.t.z_present); }},
+        {"G_bulk", [](const W& w) { return num(w.t.gamma_bulk); }},
+        {"G_bulk_se", [](const W& w) { return num(w.t.gamma_bulk_se); }},
+        {"z_bulk", [](const W& w) { return num(w.t.z_bulk); }},
+        {"G_surface", [](const W& w) { return num(w.t.gamma_surface); }},
+        {"G_surface_se", [](const W& w) { return num(w.t.gamma_surface_se); }},
+        {"z_surface", [](const W& w) { return num(w.t.z_surface); }},
+        {"dominance", [](const W& w) { return num(w.t.dominance); }},
+        {"area_bulk", [](const W& w) { return num(w.t.area_bulk); }},
+        {"area_surface", [](const W& w) { return num(w.t.area_surface); }},
+        {"bed_area", [](const W& w) { return num(w.t.bed_area); }},
+        {"boundary_depth", [](const W& w) { return num(w.t.boundary_depth); }},
+        {"kappa", [](const W& w) { return w.group ? num(w.group->kappa) : std::string(); }},
+        {"regime_columns", [](const W& w) { return w.run ? w.run->ind.regime : std::string(); }},
+        {"runs_classes", [](const W& w) { return in_quotes(w.group ? w.group->topo_runs : ""); }},
+        {"reason", [](const W& w) { return in_quotes(w.t.reason); }},
+        {"disagreement",
+         [](const W& w) { return in_quotes(w.run ? w.run->topo_disagreement : ""); }},
+    };
+    const std::vector<TopoRow> rows = topo_rows(r);
+    for (const TopoRow& w : rows)
+        t.add(w);
+    return csv_preamble(r,
+                        "topology.csv: roll regime from the topology of the folded stream "
+                        "function per run (level run) and seed-averaged point (level point), "
+                        "with the order parameters: G = strongest |psi| extremum of each kind "
+                        "(g per interval), dominance = (G_surface - G_bulk) / (G_surface + "
+                        "G_bulk), areas of the significant cells (cm^2), boundary_depth = how "
+                        "deep the surface cells reach (cm); kappa = seed scatter / block error") +
+           t.text();
+}
+
 } // namespace
 
 std::string csv_preamble(const AnalysisResults& r, const std::string& what) {
@@ -338,6 +466,8 @@ void write_tables(AnalysisResults& r) {
     write_file(r, "profiles_mean.csv", profiles_mean_csv(r));
     write_file(r, "fields_mean.csv", fields_mean_csv(r));
     write_file(r, "rolls.csv", rolls_csv(r));
+    write_file(r, "cells.csv", cells_csv(r));
+    write_file(r, "topology.csv", topology_csv(r));
     // eta.csv
     {
         std::ostringstream s;
@@ -446,11 +576,26 @@ void write_tables(AnalysisResults& r) {
             x.set("regime_columns", a.ind.regime);
             x.set("regime_pattern", a.pattern.regime);
             x.set("agree", a.agree);
+            x.set("regime_topology", a.topo.regime);
+            x.set("topology_disagreement", a.topo_disagreement);
             if (!a.agree) ++disagree;
             runs.push(std::move(x));
         }
         j.set("runs", std::move(runs));
         j.set("runs_disagreeing", disagree);
+        int topo_disagree = 0;
+        for (const RunAnalysis& a : r.runs)
+            topo_disagree += !a.topo_disagreement.empty();
+        j.set("runs_disagreeing_topology", topo_disagree);
+        Json pts = Json(Json::Array{});
+        for (const GammaGroup& g : r.groups)
+            pts.push(Json(Json::Object{{"gamma_n", g.gamma_n},
+                                       {"seeds", static_cast<double>(g.runs.size())},
+                                       {"regime_topology", g.topo.regime},
+                                       {"runs", g.topo_runs},
+                                       {"kappa", g.kappa},
+                                       {"dominance", g.topo.dominance}}));
+        j.set("points_topology", std::move(pts));
         Json lo = Json(Json::Array{});
         for (const LeftOut& l : r.discovery.left_out) {
             Json x;
