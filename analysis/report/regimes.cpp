@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "analysis/report/files.hpp"
 #include "analysis/transitions/stream.hpp"
@@ -19,14 +20,15 @@ std::string num(double v) {
 
 } // namespace
 
-TopologyInput topology_input(const Field& f, const std::vector<double>& surface, double bottom) {
-    // The fold and its standard error of stream.hpp, without the smoothing (the classifier's
-    // significance needs the standard error of the values it tests).
+namespace {
+
+/// The fallback without block errors of psi (no face fluxes): stream_pattern's fold at the cell
+/// centres, its standard error from the flux errors.
+TopologyInput cell_input(const Field& f, const std::vector<double>& surface, double bottom) {
     PatternSpec ps;
     ps.bottom = bottom;
-    ps.smooth = false;
-    const double h = 0.5 * f.grid.height(); // only sets stream_pattern's own search
-    const Pattern p = stream_pattern(f, h, ps);
+    ps.smooth = false; // the classifier tests the values whose standard error it has
+    const Pattern p = stream_pattern(f, 0.5 * f.grid.height(), ps);
     TopologyInput in;
     in.nx = p.half.nx;
     in.ny = p.half.ny;
@@ -34,8 +36,6 @@ TopologyInput topology_input(const Field& f, const std::vector<double>& surface,
     in.x0 = in.y0 = 0.5 * p.half.cell;
     in.psi = p.psi_fold;
     in.se = p.psi_fold_se;
-    in.bottom = bottom;
-    in.wall = 0;
     in.surface.resize(static_cast<std::size_t>(in.nx));
     for (int ix = 0; ix < in.nx; ++ix) {
         const double l = surface[static_cast<std::size_t>(ix)];
@@ -54,6 +54,46 @@ TopologyInput topology_input(const Field& f, const std::vector<double>& surface,
         std::nth_element(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(b.size() / 2), b.end());
         in.dof = std::max(0.0, b[b.size() / 2] - 1);
     }
+    return in;
+}
+
+/// Mean of the finite values of a and b (NaN if neither).
+double mean_finite(double a, double b) {
+    return std::isfinite(a) && std::isfinite(b) ? 0.5 * (a + b) : (std::isfinite(a) ? a : b);
+}
+
+} // namespace
+
+TopologyInput topology_input(const Field& f, const std::vector<double>& surface, double bottom) {
+    const StreamFunction sf = stream_of(f);
+    if (sf.se_blocks < 2) return cell_input(f, surface, bottom);
+    // The closed psi at the grid nodes (i cell, j cell), folded: node i with its mirror nx - i;
+    // the half keeps i = 0 .. nx / 2 (the mirror plane itself when nx is even, where the fold is
+    // 0). Errors of the two mirror nodes combined as independent.
+    const Grid& g = f.grid;
+    TopologyInput in;
+    in.nx = g.nx / 2 + 1;
+    in.ny = g.ny + 1;
+    in.spacing = g.cell;
+    in.x0 = in.y0 = 0;
+    in.psi.resize(static_cast<std::size_t>(in.nx) * static_cast<std::size_t>(in.ny));
+    in.se.resize(in.psi.size());
+    for (int j = 0; j < in.ny; ++j)
+        for (int i = 0; i < in.nx; ++i) {
+            const std::size_t l = sf.at(i, j), r = sf.at(g.nx - i, j);
+            in.psi[in.at(i, j)] = 0.5 * (sf.psi[l] - sf.psi[r]);
+            in.se[in.at(i, j)] = 0.5 * std::hypot(sf.psi_se[l], sf.psi_se[r]);
+        }
+    // The surface at a node: the mean of the two columns beside it, folded.
+    auto col = [&](int ix) {
+        return ix >= 0 && ix < g.nx ? surface[static_cast<std::size_t>(ix)]
+                                    : std::numeric_limits<double>::quiet_NaN();
+    };
+    in.surface.resize(static_cast<std::size_t>(in.nx));
+    for (int i = 0; i < in.nx; ++i)
+        in.surface[static_cast<std::size_t>(i)] = mean_finite(
+            mean_finite(col(i - 1), col(i)), mean_finite(col(g.nx - i - 1), col(g.nx - i)));
+    in.dof = static_cast<double>(sf.se_blocks) - 1;
     return in;
 }
 

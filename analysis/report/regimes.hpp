@@ -14,9 +14,11 @@
 
 namespace gs::analysis {
 
-/// The folded left half of f's stream function (unsmoothed) at cell centres, its standard error,
-/// the folded surface (mean of a column and its mirror) and dof = (median blocks over the bed's
-/// cells) - 1 (0 with fewer than two blocks).
+/// The folded left half of f's closed stream function (stream.hpp) at the grid nodes, its
+/// standard error from the block means and dof = blocks - 1, the surface folded onto the nodes.
+/// Fields without face fluxes (older run files, kernel fields) have no block psi: then the
+/// cell-centred fold of stream_pattern (unsmoothed) with the standard error from the flux errors
+/// and dof = (median blocks over the bed's cells) - 1.
 TopologyInput topology_input(const Field& f, const std::vector<double>& surface, double bottom);
 
 /// A seed-averaged point from its runs' inputs (same lattice): psi the equal-weight mean, the
