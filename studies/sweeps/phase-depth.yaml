@@ -1,7 +1,8 @@
 # Phase map in (gamma_n, h/L): the stated model with the paper's 1000 grains in boxes 55 to 120 cm
 # wide, so the bed depth over the box width h/L runs from about 1.5 to 0.3 (the paper's box: 0.44;
 # the 75 cm box of damping-narrow.yaml: 0.86), at five gamma_n from 1e4 to 50 and the paper's
-# drive (A = 4 cm, f = 10 Hz, 16.1 g), 3 seeds, 20 transient + 80 averaged cycles: 90 runs.
+# drive (A = 4 cm, f = 10 Hz, 16.1 g), 3 seeds, 15 transient + 60 averaged cycles (as
+# screen.yaml): 90 runs.
 # `study analyze results/phase-depth` draws the regime map with its boundaries (docs/results.md,
 # "Phase maps").
 name: phase-depth
@@ -10,8 +11,8 @@ seed: 8101
 replicas: 3
 output: results/phase-depth
 set:
-  schedule.transient_cycles: 20
-  schedule.averaged_cycles: 80
+  schedule.transient_cycles: 15
+  schedule.averaged_cycles: 60
   output.field_height: 130 # the deepest bed (55 cm box) reaches about 80 cm
   guard.max_overlap_fraction: 2.0 # as sweeps/damping.yaml
 vary:

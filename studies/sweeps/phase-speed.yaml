@@ -1,7 +1,8 @@
 # Phase map in (gamma_n, A 2 pi f / sqrt(L g)) at the paper's peak acceleration A (2 pi f)^2 =
 # 16.1 g: the drive speed 251 s cm/s with amplitude 4 s^2 cm and frequency 10/s Hz, s from 0.5 to
 # 2, in the 75 cm box (1000 grains, h/L = 0.86, the geometry with the paper's high-damping bulk
-# rolls), at five gamma_n from 1e4 to 50, 3 seeds, 20 transient + 80 averaged cycles: 75 runs.
+# rolls), at five gamma_n from 1e4 to 50, 3 seeds, 15 transient + 60 averaged cycles (as
+# screen.yaml): 75 runs.
 # It tests the paper's claim that the transitions depend only weakly on the shaking velocity.
 # `study analyze results/phase-speed` draws the regime map (docs/results.md, "Phase maps").
 name: phase-speed
@@ -11,8 +12,8 @@ replicas: 3
 output: results/phase-speed
 set:
   container.width: 75
-  schedule.transient_cycles: 20
-  schedule.averaged_cycles: 80
+  schedule.transient_cycles: 15
+  schedule.averaged_cycles: 60
   guard.max_overlap_fraction: 2.0 # as sweeps/damping.yaml
 vary:
   material.gamma_n: [1.0e4, 2000, 500, 200, 50]
