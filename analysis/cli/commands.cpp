@@ -91,10 +91,11 @@ int analyze_command(int argc, char** argv) {
         "bootstrap-seed", po::value<std::uint64_t>(&boot_seed), "bootstrap seed (default 1)")(
         "kernel", po::value<std::string>(&kernel),
         "binning (default) | gaussian | lucy (needs particle frames)")(
-        "kernel-width", po::value<double>(&kw), "cm: Gaussian sigma (default 1) or Lucy support h")(
-        "kernel-cutoff", po::value<double>(&kc),
-        "cm: Gaussian cutoff (default 3)")("psi-threshold", po::value<double>(&psi_t),
-                                           "pattern cells: fraction of max |psi| (default 0.2)")(
+        "kernel-width", po::value<double>(&kw),
+        "cm: Gaussian sigma or Lucy support h (default auto: 0.5 or 1.5 cells)")(
+        "kernel-cutoff", po::value<double>(&kc), "cm: Gaussian cutoff (default auto: 3 sigma)")(
+        "psi-threshold", po::value<double>(&psi_t),
+        "pattern cells: fraction of max |psi| (default 0.2)")(
         "psi-min-cells", po::value<int>(&min_cells), "pattern cells: minimum size (default 3)")(
         "psi-significance", po::value<double>(&psi_k),
         "pattern cells: standard errors of the extremum (default 3)")(
@@ -265,9 +266,11 @@ int analyze_command(int argc, char** argv) {
                 std::printf("%.4g  (16-84 %%: %.4g .. %.4g; total %.4g .. %.4g)\n", t.estimate,
                             t.q16, t.q84, t.total_lo, t.total_hi);
             else if (t.status == "absent")
-                std::printf("absent in [%.4g, %.4g]\n", t.range_min, t.range_max);
+                std::printf("absent in [%.4g, %.4g]%s%s\n", t.range_min, t.range_max,
+                            t.bound.empty() ? "" : ": ", t.bound.c_str());
             else
-                std::printf("%s\n", t.status.c_str());
+                std::printf("%s%s%s%s\n", t.status.c_str(), t.bound.empty() ? "" : " (",
+                            t.bound.c_str(), t.bound.empty() ? "" : ")");
         }
         for (const GammaGroup& g : r.groups)
             std::printf("wall flow at gamma_n %-8.4g W = %.3g ± %.2g cm/interval (%zu seed%s): "

@@ -334,8 +334,8 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
     check(o.surface_fraction > 0 && o.surface_fraction < 1, "surface.fraction: expected in (0, 1)");
     check(o.significance >= 0, "significance: expected >= 0");
     check(o.bootstrap >= 0 && o.bootstrap <= 1000000, "bootstrap.count: expected 0 .. 1e6");
-    check(o.kernel.width > 0, "kernel.width: expected > 0");
-    check(o.kernel.cutoff > 0, "kernel.cutoff: expected > 0");
+    check(o.kernel.width >= 0, "kernel.width: expected > 0, or 0 for auto (from the cell)");
+    check(o.kernel.cutoff >= 0, "kernel.cutoff: expected > 0, or 0 for auto (3 widths)");
     check(o.psi_threshold >= 0 && o.psi_threshold < 1, "pattern.threshold: expected in [0, 1)");
     check(o.psi_min_cells >= 1, "pattern.min_cells: expected >= 1");
     check(o.psi_significance >= 0, "pattern.significance: expected >= 0");
@@ -364,8 +364,8 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
             {"bootstrap.count", std::to_string(o.bootstrap)},
             {"bootstrap.seed", std::to_string(o.bootstrap_seed)},
             {"kernel.type", kernel_type_name(o.kernel.type)},
-            {"kernel.width", fmt(o.kernel.width)},
-            {"kernel.cutoff", fmt(o.kernel.cutoff)},
+            {"kernel.width", o.kernel.width > 0 ? fmt(o.kernel.width) : "auto"},
+            {"kernel.cutoff", o.kernel.cutoff > 0 ? fmt(o.kernel.cutoff) : "auto"},
             {"pattern.threshold", fmt(o.psi_threshold)},
             {"pattern.min_cells", std::to_string(o.psi_min_cells)},
             {"pattern.significance", fmt(o.psi_significance)},

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include "engine/core/errors.hpp"
 
@@ -17,10 +20,75 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 std::string KernelSpec::describe() const {
     if (type == KernelType::none) return "binning";
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%s width %g cm cutoff %g cm", kernel_type_name(type), width,
-                  type == KernelType::lucy ? width : cutoff);
-    return buf;
+    char buf[200];
+    if (type == KernelType::lucy) {
+        if (width > 0)
+            std::snprintf(buf, sizeof buf, "lucy width %g cm cutoff %g cm", width, width);
+        else
+            std::snprintf(buf, sizeof buf, "lucy width auto (%g cells)", kLucyAutoCells);
+    } else if (width > 0) {
+        if (cutoff > 0)
+            std::snprintf(buf, sizeof buf, "gaussian width %g cm cutoff %g cm", width, cutoff);
+        else
+            std::snprintf(buf, sizeof buf, "gaussian width %g cm cutoff auto (%g widths)", width,
+                          kGaussAutoCutoff);
+    } else {
+        std::snprintf(buf, sizeof buf, "gaussian width auto (%g cells) cutoff %s", kGaussAutoCells,
+                      cutoff > 0 ? (std::to_string(cutoff) + " cm").c_str() : "auto (3 widths)");
+    }
+    return std::string(buf) + " (mass-weighted; binning: number-weighted)";
+}
+
+KernelSpec resolve_kernel(const KernelSpec& k, double cell) {
+    KernelSpec r = k;
+    if (k.type == KernelType::lucy) {
+        if (!(r.width > 0)) r.width = kLucyAutoCells * cell;
+        r.cutoff = r.width;
+    } else if (k.type == KernelType::gaussian) {
+        if (!(r.width > 0)) r.width = kGaussAutoCells * cell;
+        if (!(r.cutoff > 0)) r.cutoff = kGaussAutoCutoff * r.width;
+    }
+    return r;
+}
+
+std::pair<double, double> node_sum_range(const KernelSpec& k0, double c) {
+    const KernelSpec k = resolve_kernel(k0, c);
+    const double rc = k.type == KernelType::lucy ? k.width : k.cutoff;
+    const int reach = static_cast<int>(std::ceil(rc / c)) + 1;
+    double lo = HUGE_VAL, hi = 0;
+    const int n = 16; // points per cell edge (a 17 x 17 lattice over one cell, corners included)
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            const double x = c * i / n, y = c * j / n; // node at (0, 0) and its neighbours
+            double s = 0;
+            for (int a = -reach; a <= reach + 1; ++a)
+                for (int b = -reach; b <= reach + 1; ++b)
+                    s += kernel_weight(k, std::hypot(x - a * c, y - b * c));
+            lo = std::min(lo, s * c * c);
+            hi = std::max(hi, s * c * c);
+        }
+    return {lo, hi};
+}
+
+KernelCoverage kernel_coverage(const Frames& fr, const Grid& g, const KernelSpec& k0) {
+    const KernelSpec k = resolve_kernel(k0, g.cell);
+    const double rc = k.type == KernelType::lucy ? k.width : k.cutoff;
+    KernelCoverage out;
+    out.min_support = g.cell / std::numbers::sqrt2;
+    std::tie(out.node_sum_min, out.node_sum_max) = node_sum_range(k, g.cell);
+    const std::size_t n = fr.grains;
+    double total = 0, beyond = 0;
+    for (std::size_t f = 0; f < fr.count(); ++f)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = fr.xy[(f * n + i) * 2], y = fr.xy[(f * n + i) * 2 + 1];
+            // The nearest node: the cell centre nearest to (x, y), clamped to the grid.
+            const int ix = std::clamp(static_cast<int>(std::floor(x / g.cell)), 0, g.nx - 1);
+            const int iy = std::clamp(static_cast<int>(std::floor(y / g.cell)), 0, g.ny - 1);
+            total += 1;
+            if (!(std::hypot(g.x(ix) - x, g.y(iy) - y) < rc)) beyond += 1;
+        }
+    out.uncovered = total > 0 ? beyond / total : 0.0;
+    return out;
 }
 
 KernelType parse_kernel_type(const std::string& name) {
@@ -63,9 +131,21 @@ double kernel_weight(const KernelSpec& k, double r) {
     return 0.0;
 }
 
-Field coarse_grain(const Frames& fr, const Grid& g, const KernelSpec& k) {
-    if (k.type == KernelType::none) throw InputError("coarse_grain: no kernel selected");
+Field coarse_grain(const Frames& fr, const Grid& g, const KernelSpec& k0) {
+    if (k0.type == KernelType::none) throw InputError("coarse_grain: no kernel selected");
+    const KernelSpec k = resolve_kernel(k0, g.cell);
     const double rc = k.type == KernelType::lucy ? k.width : k.cutoff;
+    if (!(rc > g.cell / std::numbers::sqrt2)) {
+        char b[320];
+        std::snprintf(b, sizeof b,
+                      "%s: %g cm leaves the corners of every %g cm cell beyond the reach of all "
+                      "nodes (%.0f %% of the area for a disc support); expected > cell / sqrt 2 "
+                      "= %.4g cm (the default, 'auto', derives it from the cell)",
+                      k.type == KernelType::lucy ? "kernel.width" : "kernel.cutoff", rc, g.cell,
+                      100.0 * std::max(0.0, 1.0 - std::numbers::pi * rc * rc / (g.cell * g.cell)),
+                      g.cell / std::numbers::sqrt2);
+        throw InputError(b);
+    }
     const std::size_t nc = g.size();
     const double area = g.cell * g.cell;
     std::vector<double> rho(nc, 0), jx(nc, 0), jy(nc, 0), wsum(nc, 0), phi(nc, 0);
@@ -145,6 +225,16 @@ Field coarse_grain(const Frames& fr, const Grid& g, const KernelSpec& k) {
     Field out;
     out.allocate(g);
     out.method = "kernel " + k.describe();
+    {
+        // Grains beyond every node's reach (e.g. above the grid) contribute nothing: say so.
+        const KernelCoverage cov = kernel_coverage(fr, g, k);
+        if (cov.uncovered > 0) {
+            char b[96];
+            std::snprintf(b, sizeof b, "; %.3g %% of grain positions beyond every node",
+                          100.0 * cov.uncovered);
+            out.method += b;
+        }
+    }
     const double np = static_cast<double>(std::max(1L, pairs));
     const double nf = static_cast<double>(fr.count());
     for (std::size_t c = 0; c < nc; ++c) {

@@ -78,6 +78,16 @@ std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const 
     return pts;
 }
 
+/// The decision by significance of a column transition (crossing.hpp).
+DecisionSpec decide(const AnalysisOptions& o, Expect e, const std::string& symbol) {
+    DecisionSpec d;
+    d.significance = true;
+    d.alpha = one_sided_level(o.significance);
+    d.expect = e;
+    d.symbol = symbol;
+    return d;
+}
+
 bool overlaps(const Transition& a, const Transition& b) {
     return a.total_lo <= b.total_hi && b.total_lo <= a.total_hi;
 }
@@ -129,6 +139,22 @@ void analyse_runs(AnalysisResults& r) {
         a.W = w.mean;
         a.W_se = w.se;
         r.runs.push_back(std::move(a));
+    }
+    // Per-run presences: the three one-sided tests of every run (S, R, D_ho) with the
+    // Benjamini-Hochberg control over the study (analysis/transitions/indicators.hpp).
+    {
+        std::vector<ColumnIndicators*> inds;
+        for (RunAnalysis& a : r.runs)
+            inds.push_back(&a.ind);
+        const double alpha = one_sided_level(o.significance);
+        const double thr = control_presences(inds, alpha);
+        for (RunAnalysis& a : r.runs)
+            a.agree = a.ind.regime == a.pattern.regime;
+        r.presence_control = "per-run presences: one-sided tests S > 0, R < 0, D_ho < 0 with " +
+                             std::string("the runs' block standard errors, Benjamini-Hochberg "
+                                         "false discovery rate ") +
+                             num(alpha) + " over the " + std::to_string(3 * r.runs.size()) +
+                             " tests of the study (largest rejected p-value " + num(thr) + ")";
     }
     if (o.kernel.type == KernelType::none)
         r.method = r.runs.front().field.method;
@@ -209,8 +235,9 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     const BootstrapSpec bs{o.bootstrap, o.bootstrap_seed};
     const std::string band = num(o.surface_band);
     {
-        Transition t = find_transition(series(r, [](const RunAnalysis& a) { return a.ind.S; }),
-                                       PresentWhen::positive, bs);
+        Transition t =
+            find_transition(series(r, [](const RunAnalysis& a) { return a.ind.S; }),
+                            PresentWhen::positive, bs, decide(o, Expect::present_below, "gamma_1"));
         t.key = "gamma_1_columns";
         t.name = "surface rolls appear (gamma_1)";
         t.indicator = "S";
@@ -221,15 +248,17 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         r.transitions.push_back(std::move(t));
     }
     {
-        Transition t = find_transition(series(r, [](const RunAnalysis& a) { return a.ind.D; }),
-                                       PresentWhen::negative, bs);
+        Transition t =
+            find_transition(series(r, [](const RunAnalysis& a) { return a.ind.D_ho; }),
+                            PresentWhen::negative, bs, decide(o, Expect::present_above, "gamma_2"));
         t.key = "gamma_2_columns";
         t.name = "bulk rolls disappear (gamma_2)";
-        t.indicator = "D";
-        t.method = "columns: D = (1/H) int min(u_y, 0) dy + noise floor over (" + num(o.bottom) +
-                   ", h - " + band + ") at x = " + num(o.bulk_x) +
+        t.indicator = "D_ho";
+        t.method = "columns: D_ho = (1/H) int u_y dy over the downward region of (" +
+                   num(o.bottom) + ", h - " + band + ") at x = " + num(o.bulk_x) +
                    " (and mirrored x = " + num(scene.container.width - o.bulk_x) +
-                   "); sign change of the seed mean (present: D < 0), linear in ln gamma_n";
+                   "), the region chosen on the mirror column (cross-fitted); sign change of "
+                   "the seed mean (present: D_ho < 0), linear in ln gamma_n";
         t.paper = 200;
         r.transitions.push_back(std::move(t));
     }
@@ -260,8 +289,9 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     r.cross_checks.push_back(cross_check("gamma_1", r.transitions[0], r.transitions[2]));
     r.cross_checks.push_back(cross_check("gamma_2", r.transitions[1], r.transitions[3]));
     {
-        Transition t = find_transition(series(r, [](const RunAnalysis& a) { return a.W; }),
-                                       PresentWhen::positive, bs);
+        Transition t =
+            find_transition(series(r, [](const RunAnalysis& a) { return a.W; }),
+                            PresentWhen::positive, bs, decide(o, Expect::either, "gamma_w"));
         t.key = "wall_flow";
         t.name = "wall flow changes direction";
         t.indicator = "W";
@@ -273,7 +303,8 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         r.transitions.push_back(std::move(t));
     }
     static constexpr double (*kIndicator[])(const RunAnalysis&) = {
-        [](const RunAnalysis& a) { return a.ind.S; }, [](const RunAnalysis& a) { return a.ind.D; },
+        [](const RunAnalysis& a) { return a.ind.S; },
+        [](const RunAnalysis& a) { return a.ind.D_ho; },
         [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; },
         [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
         [](const RunAnalysis& a) { return a.W; }};

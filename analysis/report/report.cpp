@@ -125,6 +125,20 @@ void write_report(AnalysisResults& r) {
       << o.bootstrap << " resamples of the seeds at every gamma_n (seed " << o.bootstrap_seed
       << "), median and 16-84 %; total interval adds the grid half-spacing in quadrature. An "
          "indicator that never changes sign is reported as absent from the range.\n\n";
+    s << "Column transitions (S, D_ho, W) are decided by significance: at every gamma_n the seed "
+         "mean is t-tested with the seed scatter (sd / sqrt(n), n - 1 degrees of freedom; the "
+         "seed scatter is the primary error of every seed-averaged quantity) at the one-sided "
+         "level "
+      << num(one_sided_level(o.significance), "%.4g")
+      << " in both directions; a transition is located when the significant grid values lie "
+         "on the expected sides (surface rolls present below gamma_1, bulk rolls present above "
+         "gamma_2) and absent from the range only when the grid value at the far end is "
+         "significant, with the side; otherwise undetermined, with a bound where the evidence "
+         "gives one (transitions.json: decision, bound, evidence, grid_tests). The total interval "
+         "uses the expanded percentile interval (nominal 68 %, t-corrected for few seeds); the "
+         "percentile 16-84 % is shown for comparison. The pattern transitions keep the sign "
+         "rule (binary seed fractions).\n\n";
+    if (!r.presence_control.empty()) s << "Per-run regimes: " << r.presence_control << ".\n\n";
     s << "| transition | method | result | bootstrap median [16 %, 84 %] | grid half-spacing "
          "(ln) | total interval | paper | ratio to paper | eta exact pair / wall at R = "
       << num(0.5 * (r.radii.front() + r.radii.back())) << " | eta paper formula (wall) |\n";
@@ -135,9 +149,10 @@ void write_report(AnalysisResults& r) {
             result = num(t.estimate) + " (present " +
                      std::string(t.present_below ? "below" : "above") + ")";
         else if (t.status == "absent")
-            result = "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]";
+            result = "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]" +
+                     (t.bound.empty() ? std::string() : ": " + t.bound);
         else
-            result = t.status;
+            result = t.status + (t.bound.empty() ? std::string() : " (" + t.bound + ")");
         const EtaRow* ep = eta_at(r, t.key + " estimate", "pair");
         const EtaRow* ew = eta_at(r, t.key + " estimate", "wall");
         s << "| " << t.name << " | " << (t.key.ends_with("pattern") ? "pattern" : "columns") << " ("
@@ -152,7 +167,9 @@ void write_report(AnalysisResults& r) {
     }
     s << "\n";
     for (const Transition& t : r.transitions)
-        if (!t.note.empty()) s << "- " << t.key << ": " << t.note << "\n";
+        if (!t.note.empty() || !t.evidence.empty())
+            s << "- " << t.key << ": " << t.note
+              << (t.evidence.empty() ? "" : (t.note.empty() ? "" : "; ") + t.evidence) << "\n";
     s << "\nThe paper reads gamma_1 ≈ 2000 (surface rolls appear, eta ≈ 10-13 %) and gamma_2 ≈ "
          "200 (bulk rolls vanish, eta ≈ 1 %) off its Fig. 2 (docs/model.md §2.4, §5.2).\n\n";
 
@@ -181,12 +198,12 @@ void write_report(AnalysisResults& r) {
 
     // Regimes.
     s << "## Regime of every run\n\n";
-    s << "| run | gamma_n | seed | surface h (cm) | S ± se | D ± se | columns | pattern |\n";
+    s << "| run | gamma_n | seed | surface h (cm) | S ± se | D_ho ± se | columns | pattern |\n";
     s << "|---|---|---|---|---|---|---|---|\n";
     for (const RunAnalysis& a : r.runs)
         s << "| " << a.run.id << " | " << num(a.run.gamma_n) << " | " << a.run.seed << " | "
           << num(a.h, "%.1f") << " | " << num(a.ind.S, "%.3g") << " ± " << num(a.ind.S_se, "%.2g")
-          << " | " << num(a.ind.D, "%.3g") << " ± " << num(a.ind.D_se, "%.2g") << " | "
+          << " | " << num(a.ind.D_ho, "%.3g") << " ± " << num(a.ind.D_ho_se, "%.2g") << " | "
           << a.ind.regime << " | " << a.pattern.regime << " |\n";
     s << "\n";
     bool notes = false;

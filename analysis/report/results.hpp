@@ -76,6 +76,7 @@ struct AnalysisResults {
     std::string git_revision;          // of this binary
     std::string created;               // UTC time of the analysis
     std::vector<std::string> warnings; // study-wide: few seeds, options that fell back
+    std::string presence_control;      // how the per-run presences were decided
     // Figures (filled by the figure writer).
     bool figures_made = false;
     std::string figures_note;         // why figures were skipped, or rendering errors

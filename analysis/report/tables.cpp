@@ -52,13 +52,23 @@ Json transition_json(const Transition& t) {
     j.set("paper_value", t.paper);
     j.set("range", Json::numbers({t.range_min, t.range_max}));
     if (t.status == "absent")
-        j.set("result", "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]");
+        j.set("result", "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]" +
+                            (t.bound.empty() ? std::string() : ": " + t.bound));
+    j.set("decision", t.decision);
+    j.set("expected", t.expected);
+    j.set("side", t.side);
+    j.set("bound", t.bound);
+    j.set("evidence", t.evidence);
+    j.set("seeds_per_point",
+          Json::numbers({static_cast<double>(t.min_seeds), static_cast<double>(t.max_seeds)}));
     j.set("estimate", t.estimate);
     j.set("present", t.status == "located"
                          ? (t.present_below ? "below the estimate" : "above the estimate")
                          : "");
     j.set("bootstrap_median", t.median);
     j.set("interval_16_84", Json::numbers({t.q16, t.q84}));
+    j.set("interval_68_expanded", Json::numbers({t.ci_lo, t.ci_hi}));
+    j.set("interval_68_dof", t.ci_dof);
     j.set("grid_half_spacing_ln", t.half_spacing_log);
     j.set("interval_total", Json::numbers({t.total_lo, t.total_hi}));
     j.set("bracket", Json::numbers({t.bracket_lo, t.bracket_hi}));
@@ -67,8 +77,25 @@ Json transition_json(const Transition& t) {
     b.set("count", t.bootstrap_count);
     b.set("seed", t.bootstrap_seed);
     b.set("located_fraction", t.located_fraction);
+    b.set("unlocated_fraction", t.unlocated_fraction);
     j.set("bootstrap", std::move(b));
     j.set("note", t.note);
+    if (!t.tests.empty()) {
+        Json::Array pts;
+        for (const PointTest& p : t.tests) {
+            Json q;
+            q.set("gamma_n", p.gamma_n);
+            q.set("seeds", p.n);
+            q.set("mean", p.mean);
+            q.set("se_seeds", p.se);
+            q.set("t", p.t);
+            q.set("p_present", p.p_present);
+            q.set("p_absent", p.p_absent);
+            q.set("state", p.state);
+            pts.push_back(std::move(q));
+        }
+        j.set("grid_tests", Json(std::move(pts)));
+    }
     j.set("warnings", Json::strings(t.warnings));
     j.set("runs_used", Json::strings(t.runs));
     return j;
@@ -115,6 +142,11 @@ std::string runs_csv(const AnalysisResults& r) {
         {"note", [](const A& a) { return in_quotes(a.method_note); }},
         {"W", [](const A& a) { return num(a.W); }},
         {"W_se", [](const A& a) { return num(a.W_se); }},
+        {"D_ho", [](const A& a) { return num(a.ind.D_ho); }},
+        {"D_ho_se", [](const A& a) { return num(a.ind.D_ho_se); }},
+        {"p_S", [](const A& a) { return num(a.ind.p_S); }},
+        {"p_R", [](const A& a) { return num(a.ind.p_R); }},
+        {"p_D", [](const A& a) { return num(a.ind.p_D); }},
     };
     for (const A& a : r.runs)
         t.add(a);

@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include <gsl/gsl_cdf.h>
+
 #include "engine/core/rng.hpp"
 
 namespace gs::analysis {
@@ -65,7 +67,7 @@ std::pair<double, double> mean_and_se(const std::vector<double>& v) {
 }
 
 Crossing locate_crossing(const std::vector<double>& lg, const std::vector<double>& v,
-                         PresentWhen when) {
+                         PresentWhen when, int want_present_below) {
     Crossing c;
     const std::size_t n = lg.size();
     if (n < 2) return c;
@@ -82,6 +84,7 @@ Crossing locate_crossing(const std::vector<double>& lg, const std::vector<double
     for (std::size_t i = 0; i + 1 < n; ++i) {
         if (p[i] == p[i + 1]) continue;
         ++c.sign_changes;
+        if (want_present_below >= 0 && p[i] != (want_present_below == 1)) continue;
         const int left = static_cast<int>(i + 1);
         const int right = static_cast<int>(n) - left;
         // present below (p[i] true): present on the left, absent on the right
@@ -106,11 +109,80 @@ Crossing locate_crossing(const std::vector<double>& lg, const std::vector<double
     return c;
 }
 
+double t_quantile(double p, double nu) {
+    if (!(nu > 0)) return std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(nu) || nu > 1e6) return gsl_cdf_ugaussian_Pinv(p);
+    return gsl_cdf_tdist_Pinv(p, nu);
+}
+
+double distinct_resamples(int n) {
+    // C(2n - 1, n), as a double (exact below 2^53).
+    double c = 1;
+    for (int k = 1; k <= n; ++k)
+        c = c * (n - 1 + k) / k;
+    return std::round(c);
+}
+
+PointTest point_test(double g, const std::vector<double>& values, PresentWhen when, double alpha) {
+    PointTest pt;
+    pt.gamma_n = g;
+    std::vector<double> v;
+    for (double x : values)
+        if (std::isfinite(x)) v.push_back(x);
+    pt.n = static_cast<int>(v.size());
+    const auto [m, se] = mean_and_se(v);
+    pt.mean = m;
+    pt.se = se;
+    const double sgn = when == PresentWhen::positive ? 1.0 : -1.0;
+    pt.t = pt.p_present = pt.p_absent = nan;
+    pt.state = "undetermined";
+    if (pt.n < 2 || !std::isfinite(se)) return pt;
+    if (se > 0) {
+        pt.t = sgn * m / se;
+        const double nu = pt.n - 1.0;
+        pt.p_present = gsl_cdf_tdist_Q(pt.t, nu);
+        pt.p_absent = gsl_cdf_tdist_P(pt.t, nu);
+    } else { // every seed equal: the sign is certain unless it is zero
+        pt.t = sgn * m > 0 ? HUGE_VAL : sgn * m < 0 ? -HUGE_VAL : 0.0;
+        pt.p_present = sgn * m > 0 ? 0.0 : 1.0;
+        pt.p_absent = sgn * m < 0 ? 0.0 : 1.0;
+    }
+    if (pt.p_present < alpha)
+        pt.state = "present";
+    else if (pt.p_absent < alpha)
+        pt.state = "absent";
+    return pt;
+}
+
 Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen when,
                            const BootstrapSpec& boot) {
+    DecisionSpec d;
+    d.significance = false;
+    return find_transition(points, when, boot, d);
+}
+
+Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen when,
+                           const BootstrapSpec& boot, const DecisionSpec& ds) {
     Transition tr;
     tr.estimate = tr.median = tr.q16 = tr.q84 = tr.total_lo = tr.total_hi = nan;
     tr.bracket_lo = tr.bracket_hi = tr.half_spacing_log = nan;
+    tr.ci_lo = tr.ci_hi = tr.ci_dof = nan;
+    tr.expected = ds.expect == Expect::present_below   ? "present below"
+                  : ds.expect == Expect::present_above ? "present above"
+                                                       : "either";
+    if (ds.significance) {
+        char b[200];
+        std::snprintf(b, sizeof b,
+                      "significance: one-sided t-test of the seed mean per grid value (seed "
+                      "scatter, n - 1 dof) at alpha = %.4g",
+                      ds.alpha);
+        tr.decision = b;
+    } else {
+        tr.decision = "sign of the seed-mean curve only";
+    }
+    const int want = ds.expect == Expect::present_below   ? 1
+                     : ds.expect == Expect::present_above ? 0
+                                                          : -1;
     tr.bootstrap_count = boot.count;
     tr.bootstrap_seed = boot.seed;
     // Ascending grid with the finite values of each point.
@@ -150,8 +222,92 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
             s += x;
         mean[i] = s / static_cast<double>(pts[i].values.size());
     }
-    const Crossing c = locate_crossing(lg, mean, when);
+    tr.min_seeds = std::numeric_limits<int>::max();
+    for (const SeriesPoint& sp : pts) {
+        tr.tests.push_back(point_test(sp.gamma_n, sp.values, when, ds.alpha));
+        tr.min_seeds = std::min(tr.min_seeds, static_cast<int>(sp.values.size()));
+        tr.max_seeds = std::max(tr.max_seeds, static_cast<int>(sp.values.size()));
+    }
+    Crossing c = locate_crossing(lg, mean, when, want);
     tr.sign_changes = c.sign_changes;
+    // The decision by significance: where the significant points lie.
+    std::vector<std::size_t> P, A;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (tr.tests[i].state == "present") P.push_back(i);
+        if (tr.tests[i].state == "absent") A.push_back(i);
+    }
+    std::string sig_status; // empty: located by the sign rule alone
+    if (ds.significance) {
+        const std::string sym = ds.symbol;
+        char ev[320];
+        std::snprintf(ev, sizeof ev,
+                      "%zu of %zu grid values significantly present, %zu significantly absent "
+                      "(one-sided t at alpha = %.3g, %d-%d seeds)",
+                      P.size(), pts.size(), A.size(), ds.alpha, tr.min_seeds, tr.max_seeds);
+        tr.evidence = ev;
+        const bool below_ok = !P.empty() && !A.empty() && P.back() < A.front();
+        const bool above_ok = !P.empty() && !A.empty() && A.back() < P.front();
+        const bool ordered = want == 1 ? below_ok : want == 0 ? above_ok : (below_ok || above_ok);
+        if (ordered) {
+            // The crossing between the last significant point of one side and the first of the
+            // other, in the direction the points give.
+            const bool pb = below_ok;
+            const std::size_t a = pb ? P.back() : A.back(), b = pb ? A.front() : P.front();
+            const std::vector<double> sl(lg.begin() + static_cast<long>(a),
+                                         lg.begin() + static_cast<long>(b) + 1),
+                sv(mean.begin() + static_cast<long>(a), mean.begin() + static_cast<long>(b) + 1);
+            Crossing w = locate_crossing(sl, sv, when, pb ? 1 : 0);
+            if (w.found) {
+                w.lo += static_cast<int>(a);
+                w.hi += static_cast<int>(a);
+                w.sign_changes = c.sign_changes;
+                c = w;
+            }
+        } else {
+            c.found = false;
+            const bool any_p = !P.empty(), any_a = !A.empty();
+            // "present below" means the feature is present at low gamma_n: the absent end is the
+            // top of the grid. With no expectation, an end-to-end one-sided result has no side.
+            const bool exp_below = want == 1, exp_above = want == 0;
+            const std::size_t last = pts.size() - 1;
+            if (any_p && any_a) {
+                sig_status = "undetermined";
+                tr.note = (want >= 0 && (want == 1 ? above_ok : below_ok))
+                              ? "the significant points change in the opposite direction to "
+                                "the expected one (" +
+                                    tr.expected + ")"
+                              : "significantly present and absent grid values interleave";
+            } else if (any_p) {
+                // Present wherever decided: the transition lies beyond the absent end.
+                const std::size_t far = exp_below ? P.back() : P.front();
+                const bool at_end = exp_below ? far == last : exp_above ? far == 0 : false;
+                const std::string op = exp_below ? " > " : " < ";
+                if (want >= 0) tr.bound = sym + op + g4(pts[far].gamma_n);
+                if (at_end) {
+                    sig_status = "absent";
+                    tr.side = exp_below ? "above" : "below";
+                } else {
+                    sig_status = want >= 0 ? "undetermined" : "absent";
+                }
+                tr.note = "present at every decided grid value";
+            } else if (any_a) {
+                const std::size_t far = exp_below ? A.front() : A.back();
+                const bool at_end = exp_below ? far == 0 : exp_above ? far == last : false;
+                const std::string op = exp_below ? " < " : " > ";
+                if (want >= 0) tr.bound = sym + op + g4(pts[far].gamma_n);
+                if (at_end) {
+                    sig_status = "absent";
+                    tr.side = exp_below ? "below" : "above";
+                } else {
+                    sig_status = want >= 0 ? "undetermined" : "absent";
+                }
+                tr.note = "absent at every decided grid value";
+            } else {
+                sig_status = "undetermined";
+                tr.note = "no grid value is significant either way";
+            }
+        }
+    }
 
     // Bootstrap over seeds.
     engine::Rng rng(boot.seed);
@@ -165,15 +321,25 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                 s += x[draw(rng, x.size())];
             m[i] = s / static_cast<double>(x.size());
         }
-        const Crossing cb = locate_crossing(lg, m, when);
+        const Crossing cb =
+            locate_crossing(lg, m, when, c.found ? (c.present_below ? 1 : 0) : want);
         if (cb.found) located.push_back(cb.log_gamma);
     }
     tr.located_fraction = boot.count > 0 ? static_cast<double>(located.size()) / boot.count : 0.0;
+    tr.unlocated_fraction = boot.count > 0 ? 1.0 - tr.located_fraction : 0.0;
     std::sort(located.begin(), located.end());
 
     if (!c.found) {
+        char buf[200];
+        if (ds.significance) {
+            tr.status = sig_status.empty() ? "undetermined" : sig_status;
+            std::snprintf(buf, sizeof buf, "; %.1f %% of the bootstrap resamples cross%s",
+                          100.0 * tr.located_fraction,
+                          want >= 0 ? " in the expected direction" : "");
+            tr.note += buf;
+            return tr;
+        }
         tr.status = "absent";
-        char buf[160];
         std::snprintf(buf, sizeof buf,
                       "the indicator does not change sign over [%g, %g] (%.1f %% of the bootstrap "
                       "resamples do)",
@@ -197,21 +363,84 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         dlo = centre - quantile(located, 0.16);
         dhi = quantile(located, 0.84) - centre;
     }
+    // Expanded percentile interval: the crossing is linear in the two bracketing means a, b,
+    // ln g = lg_lo + a / (a - b) (lg_hi - lg_lo), with coefficients c_a = -b D / (a - b)^2,
+    // c_b = a D / (a - b)^2; its variance sum c^2 s^2 / n has Welch-Satterthwaite dof nu. A
+    // resample mean has the plug-in variance (n - 1)/n s^2 / n, so the bootstrap quantile at
+    // Phi(sqrt(n / (n - 1)) t_{0.84, nu}) estimates the t interval's end (Hesterberg's expanded
+    // percentile interval).
+    double elo = dlo, ehi = dhi;
+    {
+        const std::size_t ia = static_cast<std::size_t>(c.lo), ib = static_cast<std::size_t>(c.hi);
+        const auto [ma, sa] = mean_and_se(pts[ia].values);
+        const auto [mb, sb] = mean_and_se(pts[ib].values);
+        const double na = static_cast<double>(pts[ia].values.size()),
+                     nb = static_cast<double>(pts[ib].values.size());
+        const double den = (ma - mb) * (ma - mb);
+        if (na >= 2 && nb >= 2 && den > 0 && std::isfinite(sa) && std::isfinite(sb) &&
+            !located.empty()) {
+            const double va = mb * mb / (den * den) * sa * sa, vb = ma * ma / (den * den) * sb * sb;
+            const double nu =
+                (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1) + 1e-300);
+            tr.ci_dof = std::max(1.0, std::min(nu, na + nb - 2));
+            const double n = std::min(na, nb);
+            const double z = std::sqrt(n / (n - 1)) * t_quantile(0.84134, tr.ci_dof);
+            const double q = 0.5 * std::erfc(z / std::sqrt(2.0)); // Phi(-z)
+            tr.ci_lo = std::exp(quantile(located, q));
+            tr.ci_hi = std::exp(quantile(located, 1.0 - q));
+            if (ds.significance) {
+                elo = centre - quantile(located, q);
+                ehi = quantile(located, 1.0 - q) - centre;
+            }
+        }
+    }
     const double hs = tr.half_spacing_log;
-    tr.total_lo = std::exp(centre - std::sqrt(dlo * dlo + hs * hs));
-    tr.total_hi = std::exp(centre + std::sqrt(dhi * dhi + hs * hs));
+    tr.total_lo = std::exp(centre - std::sqrt(elo * elo + hs * hs));
+    tr.total_hi = std::exp(centre + std::sqrt(ehi * ehi + hs * hs));
     if (c.sign_changes > 1)
         tr.note = "non-monotonic: " + std::to_string(c.sign_changes) +
                   " sign changes; the best-separating one is reported";
     if (tr.located_fraction < 0.5)
         tr.note += std::string(tr.note.empty() ? "" : "; ") +
                    "unstable: most bootstrap resamples show no crossing";
+    if (tr.unlocated_fraction > 0) {
+        char b[200];
+        std::snprintf(b, sizeof b,
+                      "the intervals are from the %.1f %% of the resamples that cross; %.1f %% "
+                      "do not",
+                      100.0 * tr.located_fraction, 100.0 * tr.unlocated_fraction);
+        tr.note += std::string(tr.note.empty() ? "" : "; ") + b;
+    }
+    {
+        const int n = std::min(static_cast<int>(pts[static_cast<std::size_t>(c.lo)].values.size()),
+                               static_cast<int>(pts[static_cast<std::size_t>(c.hi)].values.size()));
+        if (n <= 5) {
+            char b[200];
+            std::snprintf(b, sizeof b,
+                          "with %d seed(s) at a bracketing grid value the bootstrap draws only "
+                          "%.0f distinct resamples there: its quantiles are coarse",
+                          n, distinct_resamples(n));
+            tr.note += std::string(tr.note.empty() ? "" : "; ") + b;
+        }
+    }
     return tr;
 }
 
 /// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
 /// on seed means within their standard error at the bracketing grid points.
 void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts) {
+    if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
+        std::string few;
+        for (const PointTest& p : t.tests)
+            if (p.n < 6) {
+                few = std::to_string(p.n);
+                break;
+            }
+        t.warnings.push_back("the decision rests on the seed scatter with as few as " +
+                             std::to_string(t.min_seeds) +
+                             " seeds per grid value (t-quantiles with n - 1 dof are used; at "
+                             "least 6 seeds are needed for a claim to rest on them)");
+    }
     if (t.status != "located") return;
     // pts are in descending gamma_n (as the groups); the bracket names ascending-grid neighbours.
     const std::size_t n = pts.size();

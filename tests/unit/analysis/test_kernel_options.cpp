@@ -58,7 +58,10 @@ TEST_CASE("analysis: kernels are normalised in 2D") {
         CHECK(s == Approx(1.0).epsilon(1e-6));
         CHECK(kernel_weight(k, rc * 1.0001) == 0.0);
     }
-    CHECK(KernelSpec{KernelType::lucy, 3, 3}.describe() == "lucy width 3 cm cutoff 3 cm");
+    // The description names the weighting (changed by design: the kernel is mass-weighted, the
+    // binning number-weighted).
+    CHECK(KernelSpec{KernelType::lucy, 3, 3}.describe() ==
+          "lucy width 3 cm cutoff 3 cm (mass-weighted; binning: number-weighted)");
     CHECK(parse_kernel_type("gaussian") == KernelType::gaussian);
     CHECK_THROWS_AS(parse_kernel_type("tophat"), gs::InputError);
 }
@@ -166,4 +169,67 @@ TEST_CASE("analysis: the sweep file's analysis block sets options, with file and
     bad = AnalysisOptions{};
     bad.surface_x = 150;
     CHECK_THROWS_WITH(resolve_options(bad, s), Contains("columns.surface_x"));
+}
+
+TEST_CASE("analysis: kernel coverage of the grid and the widths derived from the cell") {
+    // A point of a cell is farther than rho from all nodes iff it lies outside the disc of
+    // radius rho around its own cell's centre (for rho <= c/2 the neighbours' discs do not reach
+    // in). Uniform positions: the uncovered fraction is 1 - pi rho^2 / c^2 = 1 - pi / 4 = 0.215
+    // for the former default Lucy h = 1 cm on the 2 cm grid. A lattice of spacing 0.025 cm
+    // (80 x 80 points per cell) over [0, 40]^2 counts 0.2150 of its points outside (computed
+    // once: the midpoint rule's error on the circle's boundary), within 0.2 % of 0.2146.
+    Frames f;
+    for (int j = 0; j < 1600; ++j)
+        for (int i = 0; i < 1600; ++i) {
+            f.xy.push_back((i + 0.5) * 0.025);
+            f.xy.push_back((j + 0.5) * 0.025);
+        }
+    f.grains = 1600 * 1600;
+    f.mass.assign(f.grains, 1.0);
+    f.radius.assign(f.grains, 0.1);
+    f.time = {0.0};
+    f.interval = 1;
+    f.block_pairs = 1;
+    const Grid g{20, 20, 2.0};
+    const KernelCoverage old = kernel_coverage(f, g, KernelSpec{KernelType::lucy, 1.0, 1.0});
+    CHECK(old.uncovered == Approx(1.0 - std::numbers::pi / 4).epsilon(0.003));
+    CHECK(old.min_support == Approx(std::sqrt(2.0)));
+    // coarse_grain refuses a support that leaves cell corners unreached, naming the key.
+    CHECK_THROWS_WITH(coarse_grain(f, g, KernelSpec{KernelType::lucy, 1.0, 1.0}),
+                      Contains("kernel.width") && Contains("1.414"));
+    CHECK_THROWS_WITH(coarse_grain(f, g, KernelSpec{KernelType::gaussian, 0.4, 1.2}),
+                      Contains("kernel.cutoff"));
+    // The automatic widths: Lucy 1.5 cells, Gaussian 0.5 cells with the cutoff 3 sigma.
+    const KernelSpec lu = resolve_kernel(KernelSpec{KernelType::lucy, 0, 0}, 2.0);
+    CHECK(lu.width == 3.0);
+    CHECK(lu.cutoff == 3.0);
+    const KernelSpec ga = resolve_kernel(KernelSpec{KernelType::gaussian, 0, 0}, 2.0);
+    CHECK(ga.width == 1.0);
+    CHECK(ga.cutoff == 3.0);
+    CHECK(resolve_kernel(KernelSpec{KernelType::lucy, 2.5, 0}, 2.0).width == 2.5); // kept
+    // Full coverage with the defaults, and the node sum c^2 sum W (a partition of unity for an
+    // ideal kernel) near 1, so every position carries its mass to the field alike: Lucy at
+    // h = 1.5 c within 2.5 % (computed 0.990 .. 1.024); the Gaussian at sigma = c/2 (the former
+    // default, kept) within 5 %: by Poisson summation its ripple is 2 exp(-2 pi^2 sigma^2 / c^2)
+    // = 0.014 per direction and harmonic, at most ~4 cosines in phase, 0.057.
+    const auto check_cover = [&](const KernelSpec& k, double tol) {
+        INFO(k.describe());
+        const KernelCoverage c = kernel_coverage(f, g, k);
+        CHECK(c.uncovered == 0.0);
+        CHECK(c.node_sum_min > 1 - tol);
+        CHECK(c.node_sum_max < 1 + tol);
+    };
+    check_cover(lu, 0.025);
+    check_cover(ga, 0.057);
+    // The former Lucy default's node sum: 0 at the corners (h = c/2 < c/sqrt 2).
+    CHECK(node_sum_range(KernelSpec{KernelType::lucy, 1.0, 1.0}, 2.0).first == 0.0);
+    // At h = c the sum ranges about 0.50 .. 1.59: covered, but unequally weighted.
+    const auto [lo, hi] = node_sum_range(KernelSpec{KernelType::lucy, 2.0, 2.0}, 2.0);
+    CHECK(lo < 0.6);
+    CHECK(hi > 1.5);
+    // Grains above the grid are beyond every node: counted.
+    Frames up = f;
+    for (std::size_t i = 0; i < up.grains; ++i)
+        up.xy[2 * i + 1] += 40.0; // all above the grid's top at y = 40 by more than h
+    CHECK(kernel_coverage(up, g, lu).uncovered > 0.9);
 }

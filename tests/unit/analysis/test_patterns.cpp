@@ -121,10 +121,12 @@ TEST_CASE("analysis: stacked counter-rotating rolls give coexisting rolls") {
     const Analysed a = analyse(synth_field(SynthSpec{}, stacked));
     CHECK(a.ind.S > 0);
     CHECK(a.ind.R < 0);
-    // The positive top layer ends at the middle of the upper roll (y = 48), the return band is
-    // as thick below it.
+    // The positive top layer ends at the middle of the upper roll (y = 48); the return-flow
+    // lobe (u_x < 0) runs from there through the bulk roll's upper half down to its centre,
+    // y = 18, where the bulk roll's lower branch turns u_x positive. (The former rule took a
+    // band as thick as the top layer, down to y = 36.)
     CHECK(a.ind.R_hi == Approx(48).margin(2.01));
-    CHECK(a.ind.R_lo == Approx(36).margin(4.01));
+    CHECK(a.ind.R_lo == Approx(18).margin(2.01));
     CHECK(a.ind.D < 0);
     CHECK(a.ind.regime == "coexisting");
     REQUIRE(a.pat.rolls.size() == 2);

@@ -161,8 +161,12 @@ TEST_CASE("analysis: study analyze on a tiny real study writes every output, ker
     REQUIRE(analyze({"analyze", dir.string(), "--quiet", "--kernel", "gaussian", "--kernel-width",
                      "1.5", "--no-figures", "--out", kout.string()}) == 0);
     const std::string kruns = read_file(kout / "runs.csv");
-    CHECK_THAT(kruns, Contains("# method: kernel gaussian width 1.5 cm cutoff 3 cm"));
-    CHECK_THAT(kruns, Contains(",kernel gaussian width 1.5 cm cutoff 3 cm,"));
+    // The cutoff's default is 3 widths (changed by design from a fixed 3 cm, which cut a
+    // 1.5 cm Gaussian at 2 sigma); the method names the weighting.
+    CHECK_THAT(kruns, Contains("# method: kernel gaussian width 1.5 cm cutoff auto (3 widths) "
+                               "(mass-weighted; binning: number-weighted)"));
+    CHECK_THAT(kruns, Contains(",kernel gaussian width 1.5 cm cutoff 4.5 cm (mass-weighted; "
+                               "binning: number-weighted)"));
     CHECK_THAT(read_file(kout / "profiles.csv"), Contains("kernel.width=1.5 (flag)"));
     CHECK_THAT(read_file(kout / "report.md"), Contains("Figures skipped: disabled by the options"));
     CHECK_FALSE(fs::exists(kout / "fig2_map.png"));

@@ -1,0 +1,199 @@
+// Transitions decided by significance (analysis/transitions/crossing.hpp): the per-grid-value t
+// tests against their design level, the expected direction enforced, the side of a transition
+// outside the range, the bootstrap's unlocated fraction, and the coverage of the expanded
+// percentile interval on synthetic families with a known crossing and 3 or 6 seeds. Rates are
+// checked within binomial bands (3.3 sd: two-sided 1e-3).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "analysis/transitions/crossing.hpp"
+#include "engine/core/rng.hpp"
+#include "synthetic.hpp"
+
+using namespace gs::analysis;
+using gs::analysis::test::gauss;
+
+namespace {
+
+/// 12 grid values log-spaced over [100, 1e4]; each with n seeds of f(ln g) + sigma N(0, 1).
+template <class F>
+std::vector<SeriesPoint> family(F f, int n, double sigma, gs::engine::Rng& rng) {
+    std::vector<SeriesPoint> pts;
+    for (int k = 0; k < 12; ++k) {
+        SeriesPoint sp;
+        sp.gamma_n = 100.0 * std::pow(100.0, k / 11.0);
+        for (int s = 0; s < n; ++s)
+            sp.values.push_back(f(std::log(sp.gamma_n)) + sigma * gauss(rng));
+        pts.push_back(sp);
+    }
+    return pts;
+}
+
+DecisionSpec spec(Expect e, const char* sym) {
+    DecisionSpec d;
+    d.significance = true;
+    d.alpha = 0.5 * std::erfc(2.0 / std::numbers::sqrt2); // Phi(-2)
+    d.expect = e;
+    d.symbol = sym;
+    return d;
+}
+
+} // namespace
+
+TEST_CASE("analysis: t quantiles and distinct resamples", "[analysis][transitions]") {
+    // Tabulated t quantiles: t_{0.975, 2} = 4.3027, t_{0.975, 5} = 2.5706, normal 1.95996.
+    CHECK(t_quantile(0.975, 2) == Approx(4.3027).epsilon(1e-4));
+    CHECK(t_quantile(0.975, 5) == Approx(2.5706).epsilon(1e-4));
+    CHECK(t_quantile(0.975, HUGE_VAL) == Approx(1.95996).epsilon(1e-5));
+    // Multisets of size n from n values: C(2n - 1, n) = 1, 3, 10, 35, 126, 462.
+    CHECK(distinct_resamples(1) == 1);
+    CHECK(distinct_resamples(2) == 3);
+    CHECK(distinct_resamples(3) == 10);
+    CHECK(distinct_resamples(6) == 462);
+}
+
+TEST_CASE("analysis: the grid-value tests keep their level with 3 seeds",
+          "[analysis][transitions]") {
+    // Seeds N(0, 1): the t statistic with 2 dof makes P(present) = P(absent) = alpha exactly.
+    // 4000 tests: binomial sd sqrt(alpha (1 - alpha) / 4000) = 0.0024.
+    const double alpha = spec(Expect::either, "g").alpha;
+    gs::engine::Rng rng(5);
+    int present = 0, absent = 0;
+    const int R = 4000;
+    for (int k = 0; k < R; ++k) {
+        const PointTest t =
+            point_test(1.0, {gauss(rng), gauss(rng), gauss(rng)}, PresentWhen::positive, alpha);
+        present += t.state == "present";
+        absent += t.state == "absent";
+        REQUIRE(t.n == 3);
+    }
+    const double sd = std::sqrt(alpha * (1 - alpha) / R);
+    CHECK(std::abs(static_cast<double>(present) / R - alpha) < 3.3 * sd);
+    CHECK(std::abs(static_cast<double>(absent) / R - alpha) < 3.3 * sd);
+    // A normal quantile in place of t (the former k se rule) would call 1 - F_t2(2) = 0.092 of
+    // them present: 4 times the level.
+    // One seed: no seed error, undetermined.
+    CHECK(point_test(1.0, {5.0}, PresentWhen::positive, alpha).state == "undetermined");
+}
+
+TEST_CASE("analysis: a transition is located only in the expected direction",
+          "[analysis][transitions]") {
+    gs::engine::Rng rng(9);
+    const double l1000 = std::log(1000.0);
+    // S = ln 1000 - ln g: surface rolls present below 1000, the expected direction.
+    const auto good = family([&](double l) { return l1000 - l; }, 6, 0.1, rng);
+    const Transition t = find_transition(good, PresentWhen::positive, {300, 1},
+                                         spec(Expect::present_below, "gamma_1"));
+    REQUIRE(t.status == "located");
+    CHECK(t.present_below);
+    CHECK(std::abs(std::log(t.estimate / 1000.0)) < 0.2);
+    CHECK(t.tests.size() == 12);
+    CHECK(t.ci_lo < t.estimate);
+    CHECK(t.ci_hi > t.estimate);
+    // The reverse curve (present above): the sign rule would locate it; the decision refuses.
+    const auto bad = family([&](double l) { return l - l1000; }, 6, 0.1, rng);
+    CHECK(find_transition(bad, PresentWhen::positive, {100, 1}).status == "located");
+    const Transition r = find_transition(bad, PresentWhen::positive, {100, 1},
+                                         spec(Expect::present_below, "gamma_1"));
+    CHECK(r.status == "undetermined");
+    CHECK_THAT(r.note, Catch::Matchers::Contains("opposite direction"));
+    // With no expectation it is located, present above.
+    const Transition e =
+        find_transition(bad, PresentWhen::positive, {100, 1}, spec(Expect::either, "g"));
+    CHECK(e.status == "located");
+    CHECK_FALSE(e.present_below);
+}
+
+TEST_CASE("analysis: a transition outside the range says on which side",
+          "[analysis][transitions]") {
+    gs::engine::Rng rng(13);
+    // S < 0 everywhere (a bulk roll's return flow): surface rolls would appear below 100.
+    const auto neg = family([](double) { return -0.5; }, 3, 0.05, rng);
+    const Transition a = find_transition(neg, PresentWhen::positive, {100, 1},
+                                         spec(Expect::present_below, "gamma_1"));
+    CHECK(a.status == "absent");
+    CHECK(a.side == "below");
+    CHECK(a.bound == "gamma_1 < 100");
+    // S > 0 everywhere: surface rolls already at 1e4, gamma_1 above the range.
+    const auto pos = family([](double) { return 0.5; }, 3, 0.05, rng);
+    const Transition b = find_transition(pos, PresentWhen::positive, {100, 1},
+                                         spec(Expect::present_below, "gamma_1"));
+    CHECK(b.status == "absent");
+    CHECK(b.side == "above");
+    CHECK(b.bound == "gamma_1 > 1e+04");
+    // Bulk rolls (D_ho < 0) everywhere: they vanish below the range.
+    const Transition c = find_transition(neg, PresentWhen::negative, {100, 1},
+                                         spec(Expect::present_above, "gamma_2"));
+    CHECK(c.status == "absent");
+    CHECK(c.side == "below");
+    CHECK(c.bound == "gamma_2 < 100");
+    // Pure noise: undetermined (no side claimed) in most families; a side is claimed only when
+    // the far end is significant, i.e. with probability <= 2 alpha per family.
+    int claimed = 0;
+    const int R = 300;
+    for (int k = 0; k < R; ++k) {
+        const auto z = family([](double) { return 0.0; }, 3, 0.05, rng);
+        const Transition t = find_transition(z, PresentWhen::positive, {0, 1},
+                                             spec(Expect::present_below, "gamma_1"));
+        claimed += t.status != "undetermined";
+    }
+    INFO(claimed << " of " << R << " pure-noise families got a located or absent status");
+    // P(located or absent) <= P(some grid value significant and the ordering holds); a bound
+    // that holds whatever the ordering: 1 - (1 - 2 alpha)^12 = 0.42. The far-end requirement
+    // and the ordering cut it well below; the band is that bound's binomial 3.3 sd.
+    CHECK(claimed < (0.42 + 3.3 * std::sqrt(0.42 * 0.58 / R)) * R);
+}
+
+TEST_CASE("analysis: the bootstrap counts resamples without a crossing",
+          "[analysis][transitions]") {
+    gs::engine::Rng rng(17);
+    // A weak transition (slope 0.1 per ln g against sigma 0.1, 3 seeds): many resamples cross
+    // elsewhere or not at all in the expected direction.
+    const auto w = family([](double l) { return 0.3 * (std::log(1000.0) - l); }, 3, 0.3, rng);
+    const Transition t =
+        find_transition(w, PresentWhen::positive, {400, 2}, spec(Expect::present_below, "g1"));
+    CHECK(t.located_fraction + t.unlocated_fraction == Approx(1.0));
+    if (t.status == "located") {
+        if (t.unlocated_fraction > 0) CHECK_THAT(t.note, Catch::Matchers::Contains("do not"));
+        CHECK_THAT(t.note, Catch::Matchers::Contains("10 distinct resamples"));
+    }
+}
+
+TEST_CASE("analysis: the expanded percentile interval covers the true crossing at 68 %",
+          "[analysis][transitions][bootstrap]") {
+    // Family S = ln 1000 - ln g with seed noise sigma at 12 grid values (spacing 0.419 in ln g;
+    // 1000 lies 0.209 from both bracketing points). The crossing is linear in the two
+    // bracketing means (a/(a - b) weights), so studentised with the Welch-Satterthwaite dof it
+    // is close to a t variable, and the expanded percentile interval (crossing.hpp) has
+    // coverage near the nominal 68.27 %. The percentile 16-84 % interval, with the plug-in
+    // variance and the normal tail, covers 2 Phi(0.994 sqrt((n - 1)/n)) - 1 = 0.58 (n = 3),
+    // 0.64 (n = 6) before the t tail lowers it further. R families each: binomial sd
+    // sqrt(0.68 0.32 / R).
+    for (const int n : {3, 6}) {
+        const double sigma = n == 3 ? 0.06 : 0.1; // bracket means >= 0.209 / (sigma / sqrt n)
+        // = 6.0 and 5.1 se from zero: the bracket does not move and a/(a - b) is near-linear.
+        const int R = 400;
+        gs::engine::Rng rng(2026 + static_cast<std::uint64_t>(n));
+        int cov = 0, cov_pct = 0, located = 0;
+        for (int rep = 0; rep < R; ++rep) {
+            const auto pts = family([](double l) { return std::log(1000.0) - l; }, n, sigma, rng);
+            const Transition t = find_transition(pts, PresentWhen::positive,
+                                                 {400, static_cast<std::uint64_t>(rep + 1)},
+                                                 spec(Expect::present_below, "gamma_1"));
+            if (t.status != "located") continue;
+            ++located;
+            cov += t.ci_lo <= 1000.0 && 1000.0 <= t.ci_hi;
+            cov_pct += t.q16 <= 1000.0 && 1000.0 <= t.q84;
+        }
+        const double p = 0.6827, sd = std::sqrt(p * (1 - p) / R);
+        const double c = static_cast<double>(cov) / R, cp = static_cast<double>(cov_pct) / R;
+        INFO("n = " << n << ": expanded " << c << ", percentile " << cp << ", nominal " << p
+                    << " +- " << 3.3 * sd);
+        CHECK(located == R);
+        CHECK(std::abs(c - p) < 3.3 * sd);
+        CHECK(cp < p); // the plain percentile interval undercovers
+    }
+}
