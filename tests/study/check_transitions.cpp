@@ -4,8 +4,11 @@
 // reads `study analyze`'s transitions.json, indicators_mean.dat and runs.csv from ANALYSIS_DIR
 // (and the energy ledger of each run file runs.csv names) and checks them against the
 // expectations of BANDS.yaml (tests/study/ci_transitions.yaml):
-//   transitions: {KEY: {status: located, band: [lo, hi]} | {status: absent}}
-//       each transition's status, and a located estimate inside [lo, hi];
+//   transitions: {KEY: {status: located, band: [lo, hi]} | {status: absent} |
+//                      {status: [absent, undetermined]}}
+//       each transition's status (one of a list: "not located", for a transition decided by
+//       significance, which a 3-seed study may leave undetermined), and a located estimate
+//       inside [lo, hi];
 //   regimes: [{gamma_n: G, bulk: present|absent|any, surface: present|absent|any}]
 //       the seed-mean indicators at gamma_n = G (relative match 1e-6): bulk present when D < 0,
 //       absent when D > 0; surface present when S > 2 se, absent when S < 2 se;
@@ -232,8 +235,13 @@ int derive(const std::string& dir, double factor) {
         const double frac = tr["bootstrap"]["located_fraction"].as<double>();
         const std::string status = tr["status"].as<std::string>();
         if (status != "located" && frac <= 0.1) {
-            std::printf("  %s: {status: %s} # reference: located in %s of the resamples\n",
-                        key.c_str(), status.c_str(), fmt(frac, 3).c_str());
+            // Decided by significance: the checked study's fewer seeds may leave it undetermined
+            // where the reference says absent, or the reverse; either is "not located".
+            const bool sig =
+                tr["decision"] && tr["decision"].as<std::string>().rfind("significance", 0) == 0;
+            std::printf("  %s: {status: %s} # reference: %s, located in %s of the resamples\n",
+                        key.c_str(), sig ? "[absent, undetermined]" : status.c_str(),
+                        status.c_str(), fmt(frac, 3).c_str());
             ++located;
             continue;
         }
@@ -410,14 +418,23 @@ int main(int argc, char** argv) {
             found[tr["key"].as<std::string>()] = tr;
         for (const auto& b : bands["transitions"]) {
             const std::string key = b.first.as<std::string>();
-            const std::string want = b.second["status"].as<std::string>();
+            std::vector<std::string> wants;
+            if (b.second["status"].IsSequence())
+                for (const YAML::Node& w : b.second["status"])
+                    wants.push_back(w.as<std::string>());
+            else
+                wants.push_back(b.second["status"].as<std::string>());
+            std::string want = wants.front();
+            for (std::size_t i = 1; i < wants.size(); ++i)
+                want += "' or '" + wants[i];
             if (!found.count(key)) {
                 report(false, key + ": not in transitions.json");
                 continue;
             }
             const YAML::Node& tr = found[key];
             const std::string status = tr["status"].as<std::string>();
-            report(status == want, key + ": status '" + status + "', expected '" + want + "'");
+            report(std::find(wants.begin(), wants.end(), status) != wants.end(),
+                   key + ": status '" + status + "', expected '" + want + "'");
             if (want == "located" && status == "located") {
                 const double est = tr["estimate"].as<double>();
                 const double lo = b.second["band"][0].as<double>();

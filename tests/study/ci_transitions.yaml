@@ -10,8 +10,11 @@
 # (|indicator| > 3 FACTOR max(se_ref, median se_ref)); transition bands: estimate +- (3 FACTOR x 16-84 % half-width
 # + grid half-spacing) in ln gamma_n.
 transitions:
-  gamma_1_columns: {status: absent} # reference: located in 0 of the resamples
-  gamma_2_columns: {status: absent} # reference: located in 0 of the resamples
+  # Decided by significance since the statistics of issue 13: with 3 seeds (t, 2 dof) the CI
+  # study leaves these undetermined ("gamma_1 < 1233", "gamma_2 < 1233"), which is "not
+  # located" as the reference (6 seeds) says; the derive step now prints this list for them.
+  gamma_1_columns: {status: [absent, undetermined]} # reference: located in 0 of the resamples
+  gamma_2_columns: {status: [absent, undetermined]} # reference: located in 0 of the resamples
   gamma_1_pattern: {status: located, band: [2804, 2.698e+04]} # reference 8697 [7779, 1e+04]
   gamma_2_pattern: {status: absent} # reference: located in 0 of the resamples
 regimes:
