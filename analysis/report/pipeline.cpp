@@ -212,7 +212,12 @@ void group_seeds(AnalysisResults& r) {
             g.W_se = r.runs[g.runs.front()].W_se;
             g.W_se_from = "blocks (one seed)";
         }
-        g.wall_flow = wall_flow_direction(g.W, g.W_se, o.significance);
+        // Seed scatter: the t quantile for n - 1 degrees of freedom at the level Phi(-k).
+        const double k_t = ws.size() >= 2 && g.W_se_from == "seeds"
+                               ? t_quantile(1.0 - one_sided_level(o.significance),
+                                            static_cast<double>(ws.size()) - 1.0)
+                               : o.significance;
+        g.wall_flow = wall_flow_direction(g.W, g.W_se, k_t);
     }
     // Seeds per grid point: standard errors from fewer than three are themselves too uncertain to
     // support a "within / beyond k se" statement (the t quantile for 1 degree of freedom is 12.7

@@ -67,9 +67,10 @@ void write_report(AnalysisResults& r) {
           << num(o.bottom)
           << " cm to the column's surface, in cm per snapshot interval (> 0: the grains rise "
              "along the walls, < 0: they sink). Per gamma_n: seed mean ± standard error (sd / "
-             "sqrt(n) over seeds; one seed: its block standard error); direction at "
+             "sqrt(n) over seeds; one seed: its block standard error); direction where |W| exceeds "
           << num(o.significance)
-          << " standard errors. Profiles: profiles_mean.csv (uy_bulk); "
+          << " standard errors with one seed, the t quantile for n - 1 degrees of freedom at "
+             "the same one-sided level with seeds. Profiles: profiles_mean.csv (uy_bulk); "
              "table: wall_flow.csv.\n\n";
         s << "| gamma_n | seeds | W ± se (cm/interval) | W (cm/s) | direction |\n"
              "|---|---|---|---|---|\n";
