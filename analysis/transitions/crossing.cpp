@@ -430,12 +430,6 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
 /// on seed means within their standard error at the bracketing grid points.
 void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts) {
     if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
-        std::string few;
-        for (const PointTest& p : t.tests)
-            if (p.n < 6) {
-                few = std::to_string(p.n);
-                break;
-            }
         t.warnings.push_back("the decision rests on the seed scatter with as few as " +
                              std::to_string(t.min_seeds) +
                              " seeds per grid value (t-quantiles with n - 1 dof are used; at "

@@ -176,15 +176,16 @@ TEST_CASE("analysis: kernel coverage of the grid and the widths derived from the
     // radius rho around its own cell's centre (for rho <= c/2 the neighbours' discs do not reach
     // in). Uniform positions: the uncovered fraction is 1 - pi rho^2 / c^2 = 1 - pi / 4 = 0.215
     // for the former default Lucy h = 1 cm on the 2 cm grid. A lattice of spacing 0.025 cm
-    // (80 x 80 points per cell) over [0, 40]^2 counts 0.2150 of its points outside (computed
-    // once: the midpoint rule's error on the circle's boundary), within 0.2 % of 0.2146.
+    // (80 x 80 points per cell) over [0, 10]^2 (25 of the grid's cells) counts 0.2150 of its
+    // points outside (computed once: the midpoint rule's error on the circle's boundary),
+    // within 0.2 % of 0.2146.
     Frames f;
-    for (int j = 0; j < 1600; ++j)
-        for (int i = 0; i < 1600; ++i) {
+    for (int j = 0; j < 400; ++j)
+        for (int i = 0; i < 400; ++i) {
             f.xy.push_back((i + 0.5) * 0.025);
             f.xy.push_back((j + 0.5) * 0.025);
         }
-    f.grains = 1600 * 1600;
+    f.grains = 400 * 400;
     f.mass.assign(f.grains, 1.0);
     f.radius.assign(f.grains, 0.1);
     f.time = {0.0};
@@ -230,6 +231,6 @@ TEST_CASE("analysis: kernel coverage of the grid and the widths derived from the
     // Grains above the grid are beyond every node: counted.
     Frames up = f;
     for (std::size_t i = 0; i < up.grains; ++i)
-        up.xy[2 * i + 1] += 40.0; // all above the grid's top at y = 40 by more than h
-    CHECK(kernel_coverage(up, g, lu).uncovered > 0.9);
+        up.xy[2 * i + 1] += 45.0; // y in [45, 55]: above the top node (y = 39) by more than h
+    CHECK(kernel_coverage(up, g, lu).uncovered == 1.0);
 }
