@@ -123,6 +123,19 @@ class Gear6 {
         d[static_cast<std::size_t>(k - 1)][static_cast<std::size_t>(i)] = value;
     }
 
+    /// Checkpoint (engine/io/checkpoint.hpp): the derivative columns r_1 .. r_5 of x, y, phi.
+    template <class A>
+    void checkpoint_state(A& a) {
+        static constexpr const char* names[3][5] = {
+            {"gear6.x1", "gear6.x2", "gear6.x3", "gear6.x4", "gear6.x5"},
+            {"gear6.y1", "gear6.y2", "gear6.y3", "gear6.y4", "gear6.y5"},
+            {"gear6.p1", "gear6.p2", "gear6.p3", "gear6.p4", "gear6.p5"}};
+        Cols* cols[3] = {&dx_, &dy_, &dp_};
+        for (int q = 0; q < 3; ++q)
+            for (int k = 0; k < 5; ++k)
+                a(names[q][k], (*cols[q])[static_cast<std::size_t>(k)]);
+    }
+
   private:
     using Cols = std::array<std::vector<double>, 5>; // r_1 .. r_5
 

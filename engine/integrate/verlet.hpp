@@ -63,6 +63,14 @@ class Verlet {
     /// Bytes held by the acceleration columns.
     std::size_t bytes() const { return capacity_bytes(ax_, ay_, al_); }
 
+    /// Checkpoint (engine/io/checkpoint.hpp): the accelerations of the last force evaluation.
+    template <class A>
+    void checkpoint_state(A& a) {
+        a("verlet.ax", ax_);
+        a("verlet.ay", ay_);
+        a("verlet.al", al_);
+    }
+
   private:
     /// The kick-drift-estimate pass; with Check, returns whether some grain moved far enough
     /// for a list rebuild (MoveCheck::far).

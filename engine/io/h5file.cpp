@@ -633,4 +633,27 @@ std::vector<std::string> RunFileReader::list(const std::string& group) const {
     return names;
 }
 
+std::vector<std::string> RunFileReader::attr_names(const std::string& obj) const {
+    const auto parts = split_path(obj);
+    const std::string name = join_path(parts, parts.size());
+    if (!object_exists(file_.get(), parts)) fail(path_, "no object '" + name + "'");
+    const H5Handle o = checked(H5Oopen(file_.get(), name.c_str(), H5P_DEFAULT), H5Oclose, path_,
+                               "cannot open object '" + name + "'");
+    std::vector<std::string> names;
+    const herr_t status = H5Aiterate2(
+        o.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+        [](hid_t, const char* attr, const H5A_info_t*, void* out) -> herr_t {
+            try {
+                static_cast<std::vector<std::string>*>(out)->emplace_back(attr);
+                return 0;
+            } catch (...) {
+                return -1; // no exception may cross the C library
+            }
+        },
+        &names);
+    check(status, path_, "cannot list the attributes of '" + name + "'");
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
 } // namespace gs::engine::io

@@ -159,6 +159,8 @@ class RunFileReader {
 
     /// Names of the members of group, sorted.
     std::vector<std::string> list(const std::string& group) const;
+    /// Names of the attributes of the group or dataset obj, sorted.
+    std::vector<std::string> attr_names(const std::string& obj) const;
     /// True if path names a group (false for a dataset or a missing path).
     bool is_group(const std::string& path) const;
 

@@ -77,9 +77,10 @@ inline constexpr char kError[] = "error";       // the guard's or the failure's 
 inline constexpr char kComplete[] = "complete"; // 1 on a complete run only
 inline constexpr char kWallSeconds[] = "wall_seconds";
 inline constexpr char kSteps[] = "steps";
-inline constexpr char kStopTime[] = "stop_time";   // failed runs: simulated time of the stop
-inline constexpr char kStopPhase[] = "stop_phase"; // failed runs: "settle" or "shake"
-inline constexpr char kRunId[] = "run_id";         // set by the study runner
+inline constexpr char kStopTime[] = "stop_time";         // failed runs: simulated time of the stop
+inline constexpr char kStopPhase[] = "stop_phase";       // failed runs: "settle" or "shake"
+inline constexpr char kResumedAt[] = "resumed_at_cycle"; // resumed from a checkpoint after N cycles
+inline constexpr char kRunId[] = "run_id";               // set by the study runner
 // Of kParameters.
 inline constexpr char kDt[] = "dt";
 inline constexpr char kIntegrator[] = "integrator";

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/contact/recipe.hpp"
@@ -132,6 +134,40 @@ class NeighborList {
                               walls_.slot, next_, over_, x0_, y0_) +
                capacity_bytes(cand_gg_.i, cand_gg_.j, cand_gg_.rsum, cand_gw_.i, cand_gw_.j,
                               cand_gw_.rsum);
+    }
+
+    /// Checkpoint (engine/io/checkpoint.hpp): visits with a(name, member) all that a rebuild
+    /// does not recompute from the positions alone: the lists as built (their order fixes the
+    /// order of the force sums), the build positions, the contact history, the counters. The
+    /// geometry and recipe come from setup(); the cell bins and candidates are scratch.
+    template <class A>
+    void checkpoint_state(A& a) {
+        a("nl.x0", x0_);
+        a("nl.y0", y0_);
+        a("nl.over", over_);
+        for (auto [name, L] : {std::pair{"nl.gg", &gg_}, std::pair{"nl.gw", &gw_}}) {
+            const std::string n(name);
+            a((n + ".i").c_str(), L->i);
+            a((n + ".j").c_str(), L->j);
+            a((n + ".rsum").c_str(), L->rsum);
+            a((n + ".c").c_str(), L->c);
+        }
+        a("nl.left.i", left_.i);
+        a("nl.left.c", left_.c);
+        a("nl.right.i", right_.i);
+        a("nl.right.c", right_.c);
+        a("nl.hist.enabled", hist_.enabled);
+        a("nl.hist.stale_coeffs", hist_.stale_coeffs);
+        for (auto [name, H] :
+             {std::pair{"nl.hist.gg", &hist_.gg}, std::pair{"nl.hist.gw", &hist_.gw},
+              std::pair{"nl.hist.left", &hist_.left}, std::pair{"nl.hist.right", &hist_.right}}) {
+            const std::string n(name);
+            a((n + ".zeta").c_str(), H->zeta);
+            a((n + ".c").c_str(), H->c);
+            a((n + ".key").c_str(), H->key);
+        }
+        a("nl.builds", builds_);
+        a("nl.verdict", verdict_);
     }
 
   private:

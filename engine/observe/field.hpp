@@ -41,6 +41,14 @@ class DisplacementField {
     };
     Result result() const;
 
+    // --- checkpoint (engine/observe/field_checkpoint.hpp) ---
+    /// Visits every member with a(name, member), for StateWriter/StateReader
+    /// (engine/io/checkpoint.hpp). Defined in field_checkpoint.hpp: a member added here is added
+    /// there too (a size check in engine/run/simulation.cpp fails to compile until it is).
+    template <class A>
+    void checkpoint_state(A& a);
+    // --- end checkpoint ---
+
   private:
     void close_block();
     int cell_index(double xc, double y) const;

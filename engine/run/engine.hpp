@@ -46,6 +46,39 @@ class Engine {
     /// lists, the integrator's columns.
     std::size_t state_bytes() const;
 
+    /// Checkpoint (engine/io/checkpoint.hpp): visits the mutable state with a(name, member):
+    /// particles, drive, clock, ledger sums and rates, neighbour lists and contact history,
+    /// the integrator's columns. Law, integrator kind and limits come from the scene (set-up).
+    template <class A>
+    void checkpoint_state(A& a) {
+        Particles& p = sys.p;
+        a("p.x", p.x);
+        a("p.y", p.y);
+        a("p.vx", p.vx);
+        a("p.vy", p.vy);
+        a("p.omega", p.omega);
+        a("p.phi", p.phi);
+        a("p.fx", p.fx);
+        a("p.fy", p.fy);
+        a("p.tau", p.tau);
+        a("p.radius", p.radius);
+        a("p.mass", p.mass);
+        a("p.inv_mass", p.inv_mass);
+        a("p.inv_inertia", p.inv_inertia);
+        a("p.wall_x0", p.wall_x0);
+        a("p.id", p.id);
+        a("sys.drive", sys.drive);
+        a("sys.dt", sys.dt);
+        a("sys.step", sys.step);
+        a("sys.t_offset", sys.t_offset);
+        a("sys.rates", sys.rates);
+        a("sys.ledger", sys.ledger);
+        a("sys.overlap_flag", sys.overlap_flag);
+        sys.nl.checkpoint_state(a);
+        std::visit([&](auto& g) { g.checkpoint_state(a); }, integ_);
+        a("engine.tripped", tripped_);
+    }
+
   private:
     contact::AnyLaw law_;
     AnyIntegrator integ_;

@@ -163,6 +163,14 @@ void set_damping_guard(Engine& e, const Scene& s, bool settling) {
         s.integrator.kind == IntegratorKind::gear6 ? kGearDampingLimit : kVerletDampingLimit;
 }
 
+/// The scene's own law, neighbour recipe, guard figures and ledger switch (after settling).
+void configure_shaking(Engine& e, const Scene& s, const FlatWalls& flat, bool ledger) {
+    setup_neighbors(e, s, s.material.gamma_n, false, flat);
+    set_damping_guard(e, s, false);
+    e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
+                ledger);
+}
+
 } // namespace
 
 double resolved_dt(const Scene& s) {
@@ -301,13 +309,14 @@ void settle_and_start_drive(Engine& e, const Scene& s, SettleInfo& info) {
         }
     }
     // The scene's own law from here on; the drive starts at phase 0 now.
-    setup_neighbors(e, s, s.material.gamma_n, false, flat);
-    set_damping_guard(e, s, false);
-    e.configure(law_for(s, s.material.gamma_n, false), s.integrator.kind == IntegratorKind::gear6,
-                ledger);
+    configure_shaking(e, s, flat, ledger);
     e.sys.drive.t0 = e.sys.time();
     e.sys.drive.on = true;
     e.init();
+}
+
+void configure_for_resume(Engine& e, const Scene& s) {
+    configure_shaking(e, s, e.sys.nl.flat(), s.output.ledger);
 }
 
 SettleInfo settle_and_start_drive(Engine& e, const Scene& s) {

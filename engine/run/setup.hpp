@@ -72,6 +72,11 @@ struct SettleInfo {
 /// highest grain has passed. Throws RunError if not at rest by max_time. Afterwards the
 /// scene's own law is configured, the integrator restarted, and the drive starts at phase 0.
 SettleInfo settle_and_start_drive(Engine& e, const Scene& s);
+/// For a resume from a checkpoint (engine/io/checkpoint.hpp): on an engine from build_engine,
+/// the configuration settle_and_start_drive leaves (the scene's law, neighbour recipe, guard
+/// figures, ledger switch) without settling, starting the drive or initialising the integrator;
+/// Engine::checkpoint_state then restores the state.
+void configure_for_resume(Engine& e, const Scene& s);
 /// As above, with the settling figures in info as they stand at every check, so that a run
 /// stopped while settling (RunError) still reports how far it got.
 void settle_and_start_drive(Engine& e, const Scene& s, SettleInfo& info);

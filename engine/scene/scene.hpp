@@ -115,6 +115,7 @@ struct ScheduleSpec {
     int averaged_cycles = 200;
     int snapshots_per_cycle = 2; // field snapshots per cycle, at phases k / snapshots_per_cycle
     double snapshot_phase = 0.0; // drive phase (in cycles, [0, 1)) of the first snapshot
+    int checkpoint_every = 0;    // cycles between checkpoints (engine/io/checkpoint.hpp); 0 = off
 };
 
 struct OutputSpec {

@@ -94,19 +94,25 @@ bool omitted(const SchemaNode& node, Scene& s) {
     return canonical_value(*node.entry, s) == canonical_value(*node.entry, defaults);
 }
 
-void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
+/// Returns whether a key of `skip` was left out below node.
+bool emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
               const std::vector<std::string>& skip = {}, Numbers numbers = Numbers::id) {
+    bool skipped = false;
     for (const std::size_t c : node.children) {
         const SchemaNode& child = schema().nodes[c];
         if (omitted(child, s)) continue;
-        if (std::find(skip.begin(), skip.end(), child.entry->path) != skip.end()) continue;
+        if (std::find(skip.begin(), skip.end(), child.entry->path) != skip.end()) {
+            skipped = true;
+            continue;
+        }
         out.append(2 * static_cast<std::size_t>(depth), ' ');
         out += child.name;
         out += ':';
         if (child.entry->kind == Kind::map) {
             std::string inner;
-            emit_map(child, depth + 1, s, inner, skip, numbers);
-            if (inner.empty() && !skip.empty()) { // every key skipped: no empty map header
+            const bool inner_skipped = emit_map(child, depth + 1, s, inner, skip, numbers);
+            skipped |= inner_skipped;
+            if (inner.empty() && inner_skipped) { // every key skipped: no empty map header
                 out.resize(out.size() - child.name.size() - 1 -
                            2 * static_cast<std::size_t>(depth));
                 continue;
@@ -117,6 +123,14 @@ void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
             out += ' ' + canonical_value(*child.entry, s, numbers) + '\n';
         }
     }
+    return skipped;
+}
+
+/// Keys that change how a run is carried out, never its results: left out of the id form (run
+/// ids, seeds), kept in the readable form.
+const std::vector<std::string>& not_in_id() {
+    static const std::vector<std::string> keys = {"schedule.checkpoint_every"};
+    return keys;
 }
 
 } // namespace
@@ -124,7 +138,7 @@ void emit_map(const SchemaNode& node, int depth, Scene& s, std::string& out,
 std::string to_canonical_yaml(const Scene& s) {
     Scene copy = s; // the accessors take a mutable Scene
     std::string out;
-    emit_map(schema::schema().nodes[0], 0, copy, out);
+    emit_map(schema::schema().nodes[0], 0, copy, out, not_in_id());
     return out;
 }
 
@@ -138,7 +152,9 @@ std::string to_scene_text(const Scene& s) {
 std::string canonical_yaml_without(const Scene& s, const std::vector<std::string>& keys) {
     Scene copy = s;
     std::string out;
-    emit_map(schema::schema().nodes[0], 0, copy, out, keys);
+    std::vector<std::string> skip = keys;
+    skip.insert(skip.end(), not_in_id().begin(), not_in_id().end());
+    emit_map(schema::schema().nodes[0], 0, copy, out, skip);
     return out;
 }
 

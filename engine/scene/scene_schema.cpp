@@ -275,6 +275,9 @@ std::vector<Entry> make_entries() {
     e.push_back(omitted_at_default(
         real_key("schedule.snapshot_phase", optional, right_open(0, 1),
                  [](Scene& s) -> double& { return s.schedule.snapshot_phase; })));
+    e.push_back(omitted_at_default(
+        count_key("schedule.checkpoint_every", optional, at_least(0),
+                  [](Scene& s) -> int& { return s.schedule.checkpoint_every; })));
 
     e.push_back(map_key("output", optional));
     e.push_back(real_key("output.field_cell", optional, above(0),
@@ -395,6 +398,9 @@ constexpr KeyDoc key_docs[] = {
     {"schedule.snapshot_phase", "cycles",
      "drive phase of the snapshots: they are taken at phases phase + k / n (the first transient "
      "cycle is that much longer)"},
+    {"schedule.checkpoint_every", "cycles",
+     "cycles between checkpoints of the whole state beside the run file, from which a killed "
+     "run resumes (docs/studies.md, Checkpoints); 0: none. Not part of the run id"},
     {"output.field_cell", "cm", "cell edge of the displacement field"},
     {"output.field_height", "cm", "top of the field grid (container frame)"},
     {"output.block_cycles", "cycles", "cycles per block for the standard errors"},

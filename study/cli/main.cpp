@@ -24,6 +24,7 @@
 #include "analysis/cli/view_commands.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
+#include "engine/io/checkpoint.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/io/run_file.hpp"
@@ -300,6 +301,12 @@ int cmd_run(int argc, char** argv) {
     try {
         const engine::RunSummary s = engine::run_scene(scene, ro);
         bar.finish();
+        if (s.resumed_at >= 0)
+            std::printf("resumed from the checkpoint %s after cycle %ld\n",
+                        engine::io::checkpoint_path(out).c_str(), s.resumed_at);
+        if (s.checkpoints > 0)
+            std::printf("%ld checkpoints of %.2f MB written in %.3f s\n", s.checkpoints,
+                        static_cast<double>(s.checkpoint_bytes) / 1e6, s.checkpoint_seconds);
         // The new result replaces whatever failed before in this folder (the same scene: the
         // check above refused another scene's files).
         std::error_code ec;
@@ -318,10 +325,13 @@ int cmd_run(int argc, char** argv) {
     } catch (const RunError& e) {
         bar.finish();
         if (const int sig = InterruptGuard::signal()) {
+            const std::string ckpt = engine::io::checkpoint_path(out);
+            const bool resumable = scene.schedule.checkpoint_every > 0 && fs::exists(ckpt);
             std::fprintf(stderr,
                          "study run: %s: %s\n(partial results kept in %s; run the "
-                         "command again to start over)\n",
-                         scene.source.c_str(), e.what(), failed.c_str());
+                         "command again to %s)\n",
+                         scene.source.c_str(), e.what(), failed.c_str(),
+                         resumable ? ("resume from " + ckpt).c_str() : "start over");
             return 128 + sig;
         }
         std::fprintf(stderr, "study run: %s: %s\n(partial results kept in %s)\n",

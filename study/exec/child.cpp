@@ -72,6 +72,9 @@ void write_all(int fd, const void* data, std::size_t n) {
             [[maybe_unused]] const ssize_t w = ::write(wfd, &r, sizeof r);
         };
         const engine::RunSummary s = engine::run_scene(run.scene, ro);
+        if (s.resumed_at >= 0)
+            std::printf("run %s resumed from its checkpoint after cycle %ld\n", run.id.c_str(),
+                        s.resumed_at);
         std::printf("run %s complete: %ld steps in %.2f s\n", run.id.c_str(), s.steps,
                     s.wall_seconds);
         code = 0;
