@@ -243,7 +243,12 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
         }
         const std::string canon = gs::engine::to_canonical_yaml(s);
         INFO(key);
-        CHECK(run_id(canon, gs::engine::build::model_version) != base.id);
+        // How a run is carried out, never its results (docs/studies.md, Checkpoints): the one
+        // key that must not change the id.
+        if (key == "schedule.checkpoint_every")
+            CHECK(run_id(canon, gs::engine::build::model_version) == base.id);
+        else
+            CHECK(run_id(canon, gs::engine::build::model_version) != base.id);
         ++changed;
     }
     CHECK(changed == scene_keys().size());
