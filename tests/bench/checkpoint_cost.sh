@@ -30,7 +30,7 @@ for r in $(seq 1 "$reps"); do
         echo "$cpu" >>"$work/cpu$every"
         echo "$e" >>"$work/wall$every"
         ck=$(grep -o '[0-9]* checkpoints of [0-9.]* MB written in [0-9.]* s' "$work/log" || true)
-        [[ -z $ck ]] || echo "$ck" | awk '{print $7}' >>"$work/ck1"
+        [[ -z $ck ]] || echo "$ck" | awk '{print $8}' >>"$work/ck1"
         echo "checkpoint_every=$every rep $r: cpu $cpu s, wall $e s${ck:+, $ck}"
     done
 done
