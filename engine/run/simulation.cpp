@@ -55,6 +55,10 @@ static_assert(sizeof(Frames) == 5 * 24, "Frames changed: update series_state");
 static_assert(sizeof(SettleInfo) == 24, "SettleInfo changed: update run_state");
 static_assert(sizeof(Gear6) == 15 * 24 && sizeof(Verlet) == 3 * 24,
               "an integrator changed: update its checkpoint_state");
+// The neighbour lists: a new list (e.g. another plane) or history column must be saved too.
+static_assert(sizeof(ContactHistory) == 8 + 4 * sizeof(HistoryColumn) &&
+                  sizeof(NeighborList) == 1512,
+              "NeighborList or ContactHistory changed: update NeighborList::checkpoint_state");
 #endif
 
 /// The ledger rows and particle frames.
