@@ -36,6 +36,19 @@ void DisplacementField::checkpoint_state(A& a) {
     a("field.mbx2", mbx2_);
     a("field.mby2", mby2_);
     a("field.nb", nb_);
+    a("field.fx", fx_);
+    a("field.fy", fy_);
+    a("field.bfx", bfx_);
+    a("field.bfy", bfy_);
+    a("field.mass_sum", mass_sum_);
+    a("field.mass_start", mass_start_);
+    a("field.mass_now", mass_now_);
+    a("field.blk_fx", blk_fx_);
+    a("field.blk_fy", blk_fy_);
+    a("field.blk_ux", blk_ux_);
+    a("field.blk_uy", blk_uy_);
+    a("field.blk_n", blk_n_);
+    a("field.blocks_done", blocks_done_);
 }
 
 } // namespace gs::engine

@@ -47,7 +47,7 @@ static_assert(sizeof(Particles) == 8 + 15 * 24,
               "Particles changed: update Engine::checkpoint_state");
 static_assert(sizeof(Drive) == 32 && sizeof(LedgerRates) == 40 && sizeof(LedgerTotals) == 32,
               "System's parts changed: update Engine::checkpoint_state");
-static_assert(sizeof(DisplacementField) == 3 * 8 + 16 + 4 * 8 + 16 * 24,
+static_assert(sizeof(DisplacementField) == 3 * 8 + 16 + 4 * 8 + 28 * 24 + 8,
               "DisplacementField changed: list the new members in its checkpoint_state "
               "(engine/observe/field_checkpoint.hpp)");
 static_assert(sizeof(EnergySeries) == 9 * 24, "EnergySeries changed: update series_state");
@@ -56,8 +56,8 @@ static_assert(sizeof(SettleInfo) == 24, "SettleInfo changed: update run_state");
 static_assert(sizeof(Gear6) == 15 * 24 && sizeof(Verlet) == 3 * 24,
               "an integrator changed: update its checkpoint_state");
 // The neighbour lists: a new list (e.g. another plane) or history column must be saved too.
-static_assert(sizeof(ContactHistory) == 8 + 4 * sizeof(HistoryColumn) &&
-                  sizeof(NeighborList) == 1512,
+static_assert(sizeof(ContactHistory) == 8 + 5 * sizeof(HistoryColumn) &&
+                  sizeof(NeighborList) == 1720,
               "NeighborList or ContactHistory changed: update NeighborList::checkpoint_state");
 #endif
 
@@ -136,7 +136,8 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     const int spc = s.schedule.snapshots_per_cycle;
     auto setup_field = [&] {
         field.setup(s.container.width, s.output.field_height, s.output.field_cell,
-                    s.output.block_cycles * spc);
+                    s.output.block_cycles * spc,
+                    static_cast<long>(s.schedule.averaged_cycles) * spc);
     };
     setup_field();
     EnergySeries led;
