@@ -107,7 +107,8 @@ target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_opti
 # --- study: sweeps, executors and the command-line front end (bin: build/study) --------------
 find_package(MPI COMPONENTS C)
 file(GLOB GS_STUDY_SOURCES CONFIGURE_DEPENDS study/*/*.cpp)
-list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
+# main.cpp and responses.cpp (the refinement responses, from the analysis) belong to the binary.
+list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/(main|responses)\\.cpp$")
 add_library(gs_study STATIC ${GS_STUDY_SOURCES})
 target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
 # The library runs scenes and sweeps (engine only); the front end adds the analysis commands.
@@ -121,7 +122,7 @@ if(MPI_C_FOUND)
   target_sources(gs_study PRIVATE ${GS_STUDY_MPI_SOURCES})
 endif()
 
-add_executable(study study/cli/main.cpp)
+add_executable(study study/cli/main.cpp study/cli/responses.cpp)
 target_link_libraries(study PRIVATE gs_study gs_analysis)
 # The repository root, for scene and sweep paths given relative to studies/ from any folder.
 target_compile_definitions(study PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -36,6 +36,7 @@
 #include "engine/text/source_error.hpp"
 #include "engine/text/yaml.hpp"
 #include "study/cli/progress.hpp"
+#include "study/cli/responses.hpp"
 #include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
 #include "study/exec/runner.hpp"
@@ -570,6 +571,7 @@ int cmd_scene_keys(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    gs::study::register_analysis_responses(); // the names a sweep's `refine:` block may use
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
         std::fputs(kTopHelp, argc < 2 ? stderr : stdout);

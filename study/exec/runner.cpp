@@ -11,6 +11,7 @@
 #include "engine/io/layout.hpp"
 #include "study/exec/local.hpp"
 #include "study/exec/mpi.hpp"
+#include "study/exec/refine_rounds.hpp"
 
 namespace fs = std::filesystem;
 
@@ -91,6 +92,8 @@ std::optional<bool> summarize(const std::string& root) {
                         row->replica.c_str(), rec.error.c_str());
         }
     };
+    for (const std::string& line : refine_status(root))
+        std::printf("  %s\n", line.c_str());
     list("failed runs", failed);
     list("lost runs (pending: the next `study run` computes them)", lost);
     std::size_t others = 0;
@@ -107,12 +110,43 @@ std::optional<bool> summarize(const std::string& root) {
 
 int run_sweep(const RunRequest& req) {
     if (launcher_size() > 1) return run_mpi(req);
-    Prepared p = prepare(req);
     const int jobs = req.jobs > 0 ? req.jobs : available_cores();
-    Session session(p, req, "local", jobs);
-    const std::vector<std::size_t> todo = session.begin();
-    const bool complete = run_local(session, todo, jobs);
-    return session.end(!complete);
+    // A refined sweep: round after round, each prepared afresh from the folder (so its runs are
+    // planned from what is on disk, whoever computed it), until the refinement has finished or a
+    // round cannot (its other runs belong to other shards or runners).
+    int status = 0;
+    std::size_t last_runs = 0;
+    for (bool first = true;; first = false) {
+        Prepared p = prepare(req);
+        if (p.refine && !first && (p.refine->finished() || p.runs.size() == last_runs)) {
+            write_file_atomic((fs::path(p.dir.root()) / kRefineCsv).string(),
+                              refine_csv(p.sweep, *p.refine));
+            if (!req.quiet) {
+                if (p.refine->finished())
+                    std::printf("refinement %s after %d round%s: %s\n", p.refine->state.c_str(),
+                                p.refine->rounds, p.refine->rounds == 1 ? "" : "s",
+                                p.refine->detail.c_str());
+                else
+                    std::printf("refinement: %s (runs of other shards or runners); the next "
+                                "`study run` continues it\n",
+                                p.refine->detail.c_str());
+            }
+            return status;
+        }
+        last_runs = p.runs.size();
+        Session session(p, req, "local", jobs);
+        const std::vector<std::size_t> todo = session.begin();
+        const bool complete = run_local(session, todo, jobs);
+        status = session.end(!complete);
+        if (!p.refine || !complete) return status;
+        if (p.refine->finished()) {
+            if (!req.quiet)
+                std::printf("refinement %s after %d round%s: %s\n", p.refine->state.c_str(),
+                            p.refine->rounds, p.refine->rounds == 1 ? "" : "s",
+                            p.refine->detail.c_str());
+            return status;
+        }
+    }
 }
 
 int dry_run(const RunRequest& req) {
@@ -120,8 +154,13 @@ int dry_run(const RunRequest& req) {
     const Prepared p = prepare(req);
     const Sweep& s = p.sweep;
     std::printf("%s: %zu runs (%zu points x %d replicas), scene %s, master seed %llu -> %s\n",
-                s.name.c_str(), p.runs.size(), s.points(), s.replicas, s.scene_file.c_str(),
-                static_cast<unsigned long long>(s.seed), p.dir.root().c_str());
+                s.name.c_str(), p.runs.size(), p.refine ? p.refine->points.size() : s.points(),
+                s.replicas, s.scene_file.c_str(), static_cast<unsigned long long>(s.seed),
+                p.dir.root().c_str());
+    if (p.refine)
+        std::printf("refinement of %s by %s: %d round%s so far, %s: %s\n", s.refine->axis.c_str(),
+                    s.refine->response.c_str(), p.refine->rounds, p.refine->rounds == 1 ? "" : "s",
+                    p.refine->state.c_str(), p.refine->detail.c_str());
     if (!p.shard.empty())
         std::printf("shard %s: %zu of the %zu runs\n", p.shard.c_str(), p.scope.size(),
                     p.runs.size());

@@ -47,13 +47,6 @@ double epoch_now() {
 Prepared prepare(const RunRequest& req) {
     Prepared p;
     p.sweep = load_sweep(req.input);
-    Expansion e = expand_design(p.sweep);
-    p.runs = std::move(e.runs);
-    p.design = std::move(e.rows);
-    for (std::size_t i = 0; i < p.runs.size(); ++i)
-        if (static_cast<int>(i % static_cast<std::size_t>(req.shard_n)) == req.shard_k)
-            p.scope.push_back(i);
-    if (req.shard_n > 1) p.shard = std::to_string(req.shard_k) + "/" + std::to_string(req.shard_n);
     p.dir = ResultsDir(req.out.empty() ? p.sweep.output : req.out);
     if (!req.out.empty())
         p.where = "--out " + req.out;
@@ -62,6 +55,21 @@ Prepared prepare(const RunRequest& req) {
     else
         p.where = p.sweep.file + ": default output folder (results/<name>)";
     p.dir.check_owner(p.sweep, p.where);
+    Expansion e;
+    if (p.sweep.refine) {
+        p.refine = replay_refinement(p.sweep, p.dir);
+        e = p.refine->expansion;
+    } else {
+        e = expand_design(p.sweep);
+    }
+    p.runs = std::move(e.runs);
+    p.design = std::move(e.rows);
+    // In expansion order, which a refined sweep keeps from round to round (each round's runs
+    // after the earlier ones'), so a shard keeps its runs.
+    for (std::size_t i = 0; i < p.runs.size(); ++i)
+        if (static_cast<int>(i % static_cast<std::size_t>(req.shard_n)) == req.shard_k)
+            p.scope.push_back(i);
+    if (req.shard_n > 1) p.shard = std::to_string(req.shard_k) + "/" + std::to_string(req.shard_n);
     return p;
 }
 
@@ -136,6 +144,9 @@ std::vector<std::size_t> Session::begin() {
         write_file_atomic((fs::path(p_.dir.root()) / layout::kDesignCsv).string(),
                           design_csv(p_.sweep, e));
     }
+    if (p_.refine)
+        write_file_atomic((fs::path(p_.dir.root()) / kRefineCsv).string(),
+                          refine_csv(p_.sweep, *p_.refine));
     const int removed = p_.dir.remove_stale(p_.runs);
     const std::size_t n = p_.runs.size();
     records_.resize(n);
@@ -163,7 +174,10 @@ std::vector<std::size_t> Session::begin() {
     if (!req_.quiet) {
         const Sweep& s = p_.sweep;
         std::printf("%s: %zu runs (%zu points x %d replicas)", s.name.c_str(), p_.runs.size(),
-                    s.points(), s.replicas);
+                    p_.refine ? p_.refine->points.size() : s.points(), s.replicas);
+        if (p_.refine)
+            std::printf(", refinement round %d (%s)", p_.refine->rounds - 1,
+                        p_.refine->state.c_str());
         if (!p_.shard.empty())
             std::printf(", shard %s: %zu runs", p_.shard.c_str(), p_.scope.size());
         std::printf("; %zu already done, %zu failed earlier%s, %zu to run with %d %s -> %s\n",

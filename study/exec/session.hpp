@@ -11,6 +11,7 @@
 
 #include "study/exec/child.hpp"
 #include "study/exec/monitor.hpp"
+#include "study/exec/refine_rounds.hpp"
 #include "study/exec/store.hpp"
 #include "study/sweep/sweep.hpp"
 
@@ -42,10 +43,12 @@ struct Prepared {
     ResultsDir dir{""};
     std::string where; // names the output setting in messages ("--out", "sweep.yaml:5: key ...")
     std::string shard; // "K/N", or "" without --shard
+    std::optional<RefineRounds> refine; // a refined sweep: its rounds replayed from the folder
 };
 
 /// Loads and expands the sweep, selects the shard and checks (read-only) that the output folder
-/// is this sweep's or new. Throws InputError.
+/// is this sweep's or new. A refined sweep's runs are those of its rounds so far, replayed from
+/// the folder (refine_rounds.hpp). Throws InputError.
 Prepared prepare(const RunRequest& req);
 
 enum class Claimed { run, busy, done, failed };

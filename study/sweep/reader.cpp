@@ -25,6 +25,7 @@
 #include "engine/text/number.hpp"
 #include "engine/text/source_error.hpp"
 #include "engine/text/yaml.hpp"
+#include "study/sweep/refine.hpp"
 
 namespace fs = std::filesystem;
 
@@ -37,9 +38,11 @@ using text::format_display;
 using text::line_of;
 
 constexpr const char* kTopKeys =
-    "name, scene, seed, replicas, output, set, vary, zip, variants, sample, analysis";
-const std::string kTopKeyList[] = {"name", "scene", "seed",     "replicas", "output",  "set",
-                                   "vary", "zip",   "variants", "sample",   "analysis"};
+    "name, scene, seed, replicas, output, set, vary, zip, variants, sample, refine, analysis";
+const std::string kTopKeyList[] = {"name", "scene", "seed",     "replicas", "output", "set",
+                                   "vary", "zip",   "variants", "sample",   "refine", "analysis"};
+constexpr const char* kRefineKeys = "axis, response, width, max_runs";
+const std::string kRefineKeyList[] = {"axis", "response", "width", "max_runs"};
 constexpr const char* kSampleKeys = "method, count, levels, second_order, shift_seed, factors";
 const std::string kSampleKeyList[] = {"method",       "count",      "levels",
                                       "second_order", "shift_seed", "factors"};
@@ -265,10 +268,126 @@ class SweepReader {
         if (top.contains("variants"))
             read_variants(sw, top["variants"], key_line["variants"], axis_lines);
         if (top.contains("sample")) read_sample(sw, top["sample"], key_line["sample"], axis_lines);
+        if (top.contains("refine")) read_refine(sw, top["refine"], key_line["refine"]);
         return sw;
     }
 
   private:
+    void read_refine(Sweep& sw, const YAML::Node& v, int key_line) const {
+        Refine r;
+        r.line = line_of(v, key_line);
+        if (!v.IsMap() || v.size() == 0)
+            fail(r.line,
+                 "key 'refine': expected a map with the keys " + std::string(kRefineKeys) +
+                     ", got " + describe(v),
+                 "refine");
+        std::map<std::string, YAML::Node> keys;
+        std::map<std::string, int> lines;
+        for (const auto& kv : v) {
+            const int l = line_of(kv.first, r.line);
+            const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+            if (std::find(std::begin(kRefineKeyList), std::end(kRefineKeyList), k) ==
+                std::end(kRefineKeyList))
+                fail(l,
+                     "refine: unknown key '" + k + "'; accepted keys: " + kRefineKeys +
+                         text::did_you_mean(k, kRefineKeyList),
+                     "refine." + k);
+            if (lines.contains(k))
+                fail(l,
+                     "refine: duplicate key '" + k + "' (first given on line " +
+                         std::to_string(lines[k]) + ")",
+                     "refine." + k);
+            keys[k] = kv.second;
+            lines[k] = line_of(kv.second, l);
+        }
+        for (const char* k : {"axis", "response", "width", "max_runs"})
+            if (!keys.contains(k))
+                fail(r.line,
+                     std::string("refine: missing required key '") + k + "' (" + kRefineKeys + ")",
+                     std::string("refine.") + k);
+        r.axis_line = lines["axis"];
+        r.response_line = lines["response"];
+        r.width_line = lines["width"];
+        r.max_runs_line = lines["max_runs"];
+        // axis: the sweep's one `vary` axis, evenly spaced.
+        const YAML::Node& an = keys["axis"];
+        if (!an.IsScalar() || an.Scalar().empty())
+            fail(r.axis_line, "refine key 'axis': expected a dotted scene key, got " + describe(an),
+                 "refine.axis");
+        r.axis = an.Scalar();
+        const Axis* axis = nullptr;
+        for (const AxisGroup& g : sw.groups)
+            for (const Axis& a : g.axes)
+                if (a.key == r.axis) axis = &a;
+        if (!axis)
+            fail(r.axis_line,
+                 "refine key 'axis': '" + r.axis +
+                     "' is not an axis of 'vary' (refinement bisects a vary axis given as "
+                     "linspace or logspace)",
+                 "refine.axis");
+        if (axis->form == AxisForm::values)
+            fail(r.axis_line,
+                 "refine key 'axis': axis '" + r.axis + "' (line " + std::to_string(axis->line) +
+                     ") is a list of values; refinement needs linspace: [first, last, count] or "
+                     "logspace: [first, last, count], whose finer grids its points belong to",
+                 "refine.axis");
+        if (axis->values.size() < 2)
+            fail(r.axis_line,
+                 "refine key 'axis': axis '" + r.axis + "' has one point; expected at least two",
+                 "refine.axis");
+        if (sw.groups.size() != 1 || sw.groups.front().zipped || !sw.variants.empty() || sw.sample)
+            fail(r.line,
+                 "key 'refine': refinement takes a sweep whose only varied key is its axis '" +
+                     r.axis +
+                     "' (no other vary axis, zip group, variants or sample block); "
+                     "put other values in 'set', or one sweep per value",
+                 "refine");
+        // response: a registered name.
+        const YAML::Node& rn = keys["response"];
+        if (!rn.IsScalar() || rn.Scalar().empty())
+            fail(r.response_line,
+                 "refine key 'response': expected a response name, got " + describe(rn),
+                 "refine.response");
+        r.response = rn.Scalar();
+        if (!find_response(r.response)) {
+            const std::vector<std::string> names = response_names();
+            std::string list;
+            for (const std::string& n : names)
+                list += (list.empty() ? "" : ", ") + n;
+            fail(r.response_line,
+                 "refine key 'response': unknown response '" + r.response +
+                     "'; known: " + (list.empty() ? "(none registered)" : list) +
+                     text::did_you_mean(r.response, names),
+                 "refine.response");
+        }
+        // width: > 0, in ln units for logspace.
+        const YAML::Node& wn = keys["width"];
+        const std::optional<double> w =
+            text::is_plain_scalar(wn) ? text::parse_number(wn.Scalar()) : std::nullopt;
+        if (!w || !(*w > 0) || !std::isfinite(*w))
+            fail(r.width_line,
+                 std::string("refine key 'width': expected a number > 0 (the widest bracket "
+                             "left, ") +
+                     (axis->form == AxisForm::logspace ? "in ln of '" + r.axis + "'"
+                                                       : "in units of '" + r.axis + "'") +
+                     "), got " + describe(wn),
+                 "refine.width");
+        r.width = *w;
+        // max_runs: at least the initial grid.
+        const YAML::Node& mn = keys["max_runs"];
+        const std::optional<std::uint64_t> m =
+            text::is_plain_scalar(mn) ? text::parse_count(mn.Scalar()) : std::nullopt;
+        const std::size_t grid = axis->values.size() * static_cast<std::size_t>(sw.replicas);
+        if (!m || *m < grid || *m > 100000000)
+            fail(r.max_runs_line,
+                 "refine key 'max_runs': expected an integer >= the initial grid's " +
+                     std::to_string(grid) + " runs (" + std::to_string(axis->values.size()) +
+                     " points x " + std::to_string(sw.replicas) + " replicas), got " + describe(mn),
+                 "refine.max_runs");
+        r.max_runs = static_cast<std::size_t>(*m);
+        sw.refine = std::move(r);
+    }
+
     void read_variants(Sweep& sw, const YAML::Node& v, int key_line,
                        const std::map<std::string, int>& axis_lines) const {
         const int line = line_of(v, key_line);
@@ -779,22 +898,11 @@ class SweepReader {
                      format_display(last),
                  a.key);
         const std::size_t count = *n;
-        for (std::size_t i = 0; i < count; ++i) {
-            double v;
-            if (i == 0) {
-                v = first;
-            } else if (i + 1 == count) {
-                v = last; // the endpoints come out exactly as written
-            } else {
-                const double t = static_cast<double>(i) / static_cast<double>(count - 1);
-                v = form == "linspace"
-                        ? first + (last - first) * t
-                        : std::pow(10.0,
-                                   std::log10(first) + (std::log10(last) - std::log10(first)) * t);
-                v = round12(v);
-            }
-            a.values.push_back({format_display(v), false});
-        }
+        a.form = form == "linspace" ? AxisForm::linspace : AxisForm::logspace;
+        a.first = first;
+        a.last = last;
+        for (std::size_t i = 0; i < count; ++i)
+            a.values.push_back({format_display(grid_value(a.form, first, last, count, i)), false});
         return a;
     }
 
@@ -802,6 +910,17 @@ class SweepReader {
 };
 
 } // namespace
+
+double grid_value(AxisForm form, double first, double last, std::size_t count, std::size_t i) {
+    if (i == 0) return first;
+    if (i + 1 == count) return last; // the endpoints come out exactly as written
+    const double t = static_cast<double>(i) / static_cast<double>(count - 1);
+    const double v =
+        form == AxisForm::linspace
+            ? first + (last - first) * t
+            : std::pow(10.0, std::log10(first) + (std::log10(last) - std::log10(first)) * t);
+    return round12(v);
+}
 
 const std::vector<std::string>& scene_keys() {
     static const std::vector<std::string> keys = engine::scene_key_list();

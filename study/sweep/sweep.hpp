@@ -22,11 +22,36 @@ struct AxisValue {
     bool quoted = false; // a quoted scalar stays a string for the scene parser
 };
 
+/// How an axis's values were given: a list, or evenly spaced (linspace, logspace) from `first`
+/// to `last` in `count` points.
+enum class AxisForm { values, linspace, logspace };
+
 /// The values of one dotted scene key.
 struct Axis {
     std::string key; // e.g. "material.gamma_n"
     std::vector<AxisValue> values;
     int line = 0; // line of the key in the sweep file
+    AxisForm form = AxisForm::values;
+    double first = 0, last = 0; // linspace, logspace: the endpoints as written
+};
+
+/// Value i of linspace/logspace [first, last, count] as a number (the endpoints exactly as
+/// written, inner points rounded to 12 significant digits); the axis's values are its
+/// format_display texts. Used by the reader and by refinement, so a refined point has the value,
+/// hence the scene, seed and id, it has in the finer grid it belongs to.
+double grid_value(AxisForm form, double first, double last, std::size_t count, std::size_t i);
+
+/// `refine:` (docs/studies.md, "Refining a boundary"): bisect the brackets of one
+/// linspace/logspace axis where a named response differs between neighbouring points, round
+/// after round, until every such bracket is at most `width` wide (in ln of the value for a
+/// logspace axis) or the next round would exceed `max_runs` runs in all.
+struct Refine {
+    std::string axis;     // a `vary` axis (linspace or logspace)
+    std::string response; // a registered response (study/sweep/refine.hpp)
+    double width = 0;     // > 0: in the axis's units, ln units for logspace
+    std::size_t max_runs = 0;
+    int line = 0; // line of `refine`
+    int axis_line = 0, response_line = 0, width_line = 0, max_runs_line = 0;
 };
 
 /// One factor of the product: a single axis, or a zipped group of axes of equal length whose i-th
@@ -69,6 +94,7 @@ struct Sweep {
     std::vector<Variant> variants; // `variants`, in file order (empty: none)
     int variants_line = 0;
     std::optional<Sample> sample; // `sample`
+    std::optional<Refine> refine; // `refine`
 
     /// Varied keys in column order: "variant" (with variants), the grid axes (the order of
     /// groups and of axes within them), then the sampled factors.

@@ -1,0 +1,137 @@
+// The responses a sweep's `refine:` block may name (study/sweep/refine.hpp), evaluated with the
+// analysis (so they live in the `study` binary, which links it; the study library does not).
+// Each classifies a parameter point from its replicas' complete run files with the options of
+// the sweep's `analysis:` block, as `study analyze` would:
+// - W, S, D, D_raw, R, uy_wall: the sign of the seed mean ("+", "-", "0"), the quantity whose sign
+//   change the analysis locates (W: the wall flow of the `wall_flow` transition);
+// - regime, regime_pattern: the class most of the replicas have (ties joined with "|").
+// docs/studies.md, "Refining a boundary", lists them; a new one is a register_response call here.
+#include "study/cli/responses.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "analysis/cli/options.hpp"
+#include "analysis/fields/runs.hpp"
+#include "analysis/fields/surface.hpp"
+#include "analysis/gsa/global_study.hpp"
+#include "analysis/profiles/profiles.hpp"
+#include "analysis/transitions/indicators.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/text/number.hpp"
+#include "study/sweep/refine.hpp"
+
+namespace fs = std::filesystem;
+
+namespace gs::study {
+
+namespace {
+
+/// The complete run file as the analysis reads it (its folder discovered on its own).
+analysis::RunRecord run_record(const std::string& file) {
+    const analysis::Discovery d =
+        analysis::discover_runs(fs::path(file).parent_path().string(), "", {});
+    if (d.used.empty())
+        throw InputError(file + ": not a complete run file the analysis can use" +
+                         (d.left_out.empty() ? "" : " (" + d.left_out.front().reason + ")"));
+    return d.used.front();
+}
+
+analysis::AnalysisOptions options_for(const Sweep& sweep, const engine::Scene& scene) {
+    analysis::AnalysisOptions o;
+    analysis::apply_analysis_block(o, sweep.text, sweep.file);
+    analysis::resolve_options(o, scene);
+    return o;
+}
+
+/// W of one run: the mean u_y of the (folded) wall column over (bottom, h), as the analysis's
+/// `wall_flow` transition has it (analysis/report/pipeline.cpp, analyse_runs), binned field.
+double wall_flow(const analysis::RunRecord& rec, const analysis::AnalysisOptions& o) {
+    using namespace analysis;
+    const Field f = load_binned_field(rec);
+    const std::vector<double> surf = surface_heights(f, {o.surface_fraction, o.bottom});
+    const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
+    const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
+    const ColumnIndicators c =
+        column_indicators(sc, bc, f.grid.cell, {o.bottom, o.surface_band, o.significance});
+    return band_mean(bc.folded, f.grid.cell, o.bottom, c.h_bulk_col).mean;
+}
+
+/// One run's value of a response as text ("" if it has none).
+std::string run_value(const std::string& name, const std::string& file, const Sweep& sweep) {
+    const analysis::RunRecord rec = run_record(file);
+    const analysis::AnalysisOptions o = options_for(sweep, rec.scene);
+    if (name == "W") {
+        const double w = wall_flow(rec, o);
+        return std::isfinite(w) ? text::format_display(w) : "";
+    }
+    const std::vector<analysis::gsa::ResponseSpec> spec = {analysis::gsa::parse_response(name)};
+    return analysis::gsa::run_responses(rec, spec, o).front();
+}
+
+std::string sign_of_mean(const std::string& name, const std::vector<std::string>& files,
+                         const Sweep& sweep) {
+    double sum = 0;
+    int n = 0;
+    for (const std::string& f : files)
+        if (const auto v = text::parse_number(run_value(name, f, sweep)); v && std::isfinite(*v)) {
+            sum += *v;
+            ++n;
+        }
+    return n == 0 ? "" : sign_class(sum / n);
+}
+
+std::string majority(const std::string& name, const std::vector<std::string>& files,
+                     const Sweep& sweep) {
+    std::map<std::string, int> count;
+    for (const std::string& f : files)
+        if (const std::string v = run_value(name, f, sweep); !v.empty()) ++count[v];
+    int best = 0;
+    std::string out;
+    for (const auto& [cls, k] : count) {
+        if (k > best) {
+            best = k;
+            out = cls;
+        } else if (k == best) {
+            out += "|" + cls;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+void register_analysis_responses() {
+    struct Signed {
+        const char* name;
+        const char* what;
+    };
+    for (const Signed& s : {
+             Signed{"W", "sign of the seed mean of the wall column's u_y over the bed (the "
+                         "analysis's wall flow: + up, - down at the walls)"},
+             Signed{"S", "sign of the seed mean of the surface-roll indicator S"},
+             Signed{"D", "sign of the seed mean of the bulk-roll indicator D"},
+             Signed{"D_raw", "sign of the seed mean of D without its noise floor"},
+             Signed{"R", "sign of the seed mean of the indicator R"},
+             Signed{"uy_wall", "sign of the seed mean of u_y at the wall column below the surface "
+                               "band (the sensitivity studies' uy_wall)"},
+         }) {
+        const std::string name = s.name;
+        register_response(
+            {name, s.what, [name](const std::vector<std::string>& files, const Sweep& sweep) {
+                 return sign_of_mean(name, files, sweep);
+             }});
+    }
+    for (const char* n : {"regime", "regime_pattern"}) {
+        const std::string name = n;
+        register_response({name,
+                           "the class most replicas have (the column or the stream-function "
+                           "regime of docs/analysis.md)",
+                           [name](const std::vector<std::string>& files, const Sweep& sweep) {
+                               return majority(name, files, sweep);
+                           }});
+    }
+}
+
+} // namespace gs::study

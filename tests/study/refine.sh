@@ -1,0 +1,83 @@
+# Refinement (docs/studies.md, "Refining a boundary"): a refined sweep on the tiny scene (3-point
+# logspace grid, 2 replicas, response R, whose classes on this grid are - + -, so it refines two
+# brackets) runs round after round locally; every refined point's runs have the id and seed of
+# the finer uniform grid they belong to; a rerun computes nothing; status and --dry-run show the
+# rounds; two shards run alternately until the refinement ends reach the same points and runs; a
+# bad refine block is refused with its line.
+source "$(dirname "$0")/lib.sh" "$@"
+cat >"$OUT/t.yaml" <<EOF
+name: tiny-refine
+scene: $SWEEPS/tiny_scene.yaml
+seed: 42
+replicas: 2
+vary:
+  material.gamma_n: {logspace: [100, 10000, 3]}
+refine:
+  axis: material.gamma_n
+  response: R
+  width: 0.5
+  max_runs: 16
+EOF
+R=$OUT/r
+expect_rc 0 "$OUT/1.log" "$STUDY" run "$OUT/t.yaml" --out "$R" --jobs 2 --quiet
+state=$(sed -n 's/^# state: \([a-z]*\):.*/\1/p' "$R/refine.csv")
+case $state in converged | budget | stuck) ;; *) fail "refinement not finished: '$state'" ;; esac
+rounds=$(awk -F, 'NR > 4 && $1 > m {m = $1} END {print m + 0}' "$R/refine.csv")
+[ "$rounds" -ge 1 ] || fail "no refinement round (the premise of this test: R is - + - on the grid)"
+rows=$(awk -F, 'NR > 4' "$R/refine.csv" | wc -l)
+[ "$(tail -n +2 "$R/index.csv" | wc -l)" = $((2 * rows)) ] || fail "index.csv: 2 runs per point"
+[ "$(grep -c ',done,' "$R/index.csv")" = $((2 * rows)) ] || fail "every run done"
+
+# Each point (depth d, index i) is point i of logspace [100, 10000, 2 * 2^d + 1]: same id, seed.
+awk -F, 'NR > 4 {print $2, $3, $4}' "$R/refine.csv" | while read -r value depth index; do
+    count=$((2 * (1 << depth) + 1))
+    sed -e "s/\[100, 10000, 3\]/[100, 10000, $count]/" -e '/^refine:/,$d' "$OUT/t.yaml" \
+        >"$OUT/grid$count.yaml"
+    "$STUDY" run "$OUT/grid$count.yaml" --dry-run --out "$OUT/never-$count" >"$OUT/grid$count.log" ||
+        fail "dry run of the $count-point grid"
+    for rep in 0 1; do
+        want=$(awk -v i=$((2 * index + rep)) '$1 == i && length($2) == 16 {print $2 "," $5}' \
+            "$OUT/grid$count.log")
+        got=$(awk -F, -v v="$value" -v r=$rep '$2 == v && $3 == r {print $1 "," $4}' "$R/index.csv")
+        [ -n "$want" ] && [ "$want" = "$got" ] ||
+            fail "point $value (depth $depth, index $index) replica $rep: id,seed '$got', grid has '$want'"
+    done
+done || exit 1
+
+# A rerun computes nothing and changes no run file.
+mtimes "$R" >"$OUT/before"
+cp "$R/refine.csv" "$OUT/refine-before.csv"
+expect_rc 0 "$OUT/2.log" "$STUDY" run "$OUT/t.yaml" --out "$R"
+expect_in "$OUT/2.log" "(0 computed now, $((2 * rows)) already done)"
+expect_in "$OUT/2.log" "refinement $state"
+mtimes "$R" >"$OUT/after"
+cmp "$OUT/before" "$OUT/after" || fail "a rerun touched finished runs"
+cmp "$R/refine.csv" "$OUT/refine-before.csv" || fail "a rerun changed refine.csv"
+expect_rc 0 "$OUT/status.log" "$STUDY" status "$R"
+expect_in "$OUT/status.log" "state: $state"
+expect_in "$OUT/status.log" "round 0: 3 points"
+expect_in "$OUT/status.log" "round 1: "
+expect_rc 0 "$OUT/dry.log" "$STUDY" run "$OUT/t.yaml" --out "$R" --dry-run
+expect_in "$OUT/dry.log" "refinement of material.gamma_n by R: $((rounds + 1)) rounds so far, $state"
+
+# Two shards, alternately, each rerun until the refinement has ended: the same points and runs.
+S=$OUT/s
+for pass in 1 2 3 4 5 6 7 8; do
+    for k in 0 1; do
+        "$STUDY" run "$OUT/t.yaml" --out "$S" --shard $k/2 >"$OUT/shard$pass-$k.log" 2>&1 ||
+            fail "shard $k/2, pass $pass"
+    done
+    grep -q '^# state: \(converged\|budget\|stuck\)' "$S/refine.csv" && break
+done
+cmp "$R/refine.csv" "$S/refine.csv" || fail "shards reached other points than the local run"
+cmp <(cut -d, -f1 "$R/index.csv" | sort) <(cut -d, -f1 "$S/index.csv" | sort) ||
+    fail "shards ran other runs"
+grep -q "runs of other shards or runners" "$OUT"/shard*-0.log ||
+    fail "shard 0 never reported waiting for shard 1's runs"
+
+# A bad refine block: refused with its file and line, nothing written.
+sed 's/  axis: material.gamma_n/  axis: material.mu/' "$OUT/t.yaml" >"$OUT/bad.yaml"
+expect_rc 2 "$OUT/bad.log" "$STUDY" run "$OUT/bad.yaml" --out "$OUT/bad"
+expect_in "$OUT/bad.log" "bad.yaml:8: refine key 'axis': 'material.mu' is not an axis of 'vary'"
+[ ! -e "$OUT/bad" ] || fail "a refused sweep wrote its folder"
+echo "ok"
