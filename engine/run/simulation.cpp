@@ -3,7 +3,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <span>
 
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
@@ -15,6 +17,7 @@
 #include "engine/observe/ledger.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
+#include "engine/run/stopping.hpp"
 
 namespace gs::engine {
 
@@ -48,6 +51,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     const int spc = s.schedule.snapshots_per_cycle;
     field.setup(s.container.width, s.output.field_height, s.output.field_cell,
                 s.output.block_cycles * spc);
+    // --- sequential stopping (schedule.stop; stopping.hpp): inert with rule none ---
+    AveragingStop stop(s, field);
+    long averaged_done = s.schedule.averaged_cycles;
+    // ---
     EnergySeries led;
     const EnergyGuard energy_guard{
         s.guard.max_ledger_residual, s.integrator.kind == IntegratorKind::gear6,
@@ -101,6 +108,13 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
             if (s.output.snapshot_every > 0 && (c + 1) % s.output.snapshot_every == 0)
                 frames.add(e.sys);
             report("shake", c + 1);
+            // --- sequential stopping: the averaging ends at a block end the rule accepts ---
+            if (stop.enabled() && averaging &&
+                stop.after_cycle(field, c + 1 - s.schedule.transient_cycles)) {
+                averaged_done = c + 1 - s.schedule.transient_cycles;
+                break;
+            }
+            // ---
         }
     } catch (const RunError& err) {
         // Keep what was computed, under a name no reader takes as a result.
@@ -121,6 +135,26 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
             ? std::abs(e.ledger_residual()) / std::abs(e.sys.ledger.wall_work)
             : std::numeric_limits<double>::quiet_NaN();
     write_run_file(writer, record(sum.wall_seconds, sum.steps, "complete", ""));
+    // --- sequential stopping: why and when the averaging ended (only with a rule) ---
+    if (stop.enabled()) {
+        std::string why = stop.reason();
+        if (why.empty()) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "max: schedule.averaged_cycles reached, undecided after %ld blocks "
+                          "(mean %.4g, se %.4g)",
+                          stop.blocks(), stop.mean(), stop.se());
+            why = buf;
+        }
+        writer.attr(layout::kDisplacement, kAveragingStop, why);
+        writer.attr(layout::kDisplacement, kAveragingCycles,
+                    static_cast<std::int64_t>(averaged_done));
+        const double ind[3] = {stop.mean(), stop.se(), static_cast<double>(stop.blocks())};
+        writer.attr(layout::kDisplacement, kAveragingIndicator, std::span<const double>(ind));
+        writer.attr(layout::kDisplacement, kAveragingBlocks,
+                    std::span<const double>(stop.block_means()));
+    }
+    // ---
     writer.attr(layout::kProvenance, layout::kComplete, static_cast<std::int64_t>(1));
     writer.commit();
     sum.xdmf_error = sidecar(opts.out_file);

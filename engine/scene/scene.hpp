@@ -109,8 +109,24 @@ struct SettleSpec {
     double max_time = 10.0;       // s: not at rest by then -> the run fails with a diagnosis
 };
 
+/// Sequential stopping of the averaging (engine/run/stopping.hpp): none (the fixed schedule),
+/// se (the indicator's standard error below `se`) or sign (its sign decided at `alpha`).
+enum class StopRule { none, se, sign };
+enum class StopComponent { uy, ux };
+
+struct StopSpec {
+    StopRule rule = StopRule::none;
+    StopComponent component = StopComponent::uy;
+    double x_min = 0, x_max = 0; // cm: the indicator's region, folded about the box centre
+    double y_min = 0, y_max = 0; // cm
+    double se = 0.01;            // rule se: target standard error, cm per snapshot interval
+    double alpha = 0.01;         // rule sign: error probability over all looks
+    int min_cycles = 50;         // averaged cycles before the first look
+};
+
 struct ScheduleSpec {
     SettleSpec settle;
+    StopSpec stop;
     int transient_cycles = 50;
     int averaged_cycles = 200;
     int snapshots_per_cycle = 2; // field snapshots per cycle, at phases k / snapshots_per_cycle

@@ -54,6 +54,10 @@ constexpr Choice probe_choices[] = {{"none", int(ProbeKind::none)},
                                     {"collision", int(ProbeKind::collision)}};
 constexpr Choice scheme_choices[] = {{"gear6", int(IntegratorKind::gear6)},
                                      {"verlet", int(IntegratorKind::verlet)}};
+constexpr Choice stop_rule_choices[] = {
+    {"none", int(StopRule::none)}, {"se", int(StopRule::se)}, {"sign", int(StopRule::sign)}};
+constexpr Choice stop_component_choices[] = {{"uy", int(StopComponent::uy)},
+                                             {"ux", int(StopComponent::ux)}};
 
 Entry omitted_at_default(Entry e) {
     e.omit_default = true;
@@ -276,6 +280,39 @@ std::vector<Entry> make_entries() {
         real_key("schedule.snapshot_phase", optional, right_open(0, 1),
                  [](Scene& s) -> double& { return s.schedule.snapshot_phase; })));
 
+    // Sequential stopping (engine/run/stopping.hpp): omitted at its defaults, so scenes
+    // without it keep their canonical text, seeds and ids.
+    e.push_back(omitted_at_default(map_key("schedule.stop", optional)));
+    e.push_back(omitted_at_default(choice_key(
+        "schedule.stop.rule", optional, stop_rule_choices,
+        [](const Scene& s) { return int(s.schedule.stop.rule); },
+        [](Scene& s, int v) { s.schedule.stop.rule = StopRule(v); })));
+    e.push_back(omitted_at_default(choice_key(
+        "schedule.stop.component", optional, stop_component_choices,
+        [](const Scene& s) { return int(s.schedule.stop.component); },
+        [](Scene& s, int v) { s.schedule.stop.component = StopComponent(v); })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.x_min", optional, at_least(0),
+                                    [](Scene& s) -> double& { return s.schedule.stop.x_min; })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.x_max", optional, at_least(0),
+                                    [](Scene& s) -> double& { return s.schedule.stop.x_max; })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.y_min", optional, at_least(0),
+                                    [](Scene& s) -> double& { return s.schedule.stop.y_min; })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.y_max", optional, at_least(0),
+                                    [](Scene& s) -> double& { return s.schedule.stop.y_max; })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.se", optional, above(0),
+                                    [](Scene& s) -> double& { return s.schedule.stop.se; })));
+    e.push_back(
+        omitted_at_default(real_key("schedule.stop.alpha", optional, left_open(0, 0.5),
+                                    [](Scene& s) -> double& { return s.schedule.stop.alpha; })));
+    e.push_back(
+        omitted_at_default(count_key("schedule.stop.min_cycles", optional, at_least(0),
+                                     [](Scene& s) -> int& { return s.schedule.stop.min_cycles; })));
+
     e.push_back(map_key("output", optional));
     e.push_back(real_key("output.field_cell", optional, above(0),
                          [](Scene& s) -> double& { return s.output.field_cell; }));
@@ -395,6 +432,22 @@ constexpr KeyDoc key_docs[] = {
     {"schedule.snapshot_phase", "cycles",
      "drive phase of the snapshots: they are taken at phases phase + k / n (the first transient "
      "cycle is that much longer)"},
+    {"schedule.stop.rule", "",
+     "sequential stopping of the averaging: none (the fixed schedule), se (the indicator's "
+     "standard error below `schedule.stop.se`) or sign (its sign decided at "
+     "`schedule.stop.alpha`); at most `schedule.averaged_cycles` cycles either way"},
+    {"schedule.stop.component", "", "the indicator: mean u_y or u_x of the grains in the region"},
+    {"schedule.stop.x_min", "cm",
+     "the region's left edge (folded: the mirror region about the box centre counts too)"},
+    {"schedule.stop.x_max", "cm", "the region's right edge; at most half the width"},
+    {"schedule.stop.y_min", "cm", "the region's bottom"},
+    {"schedule.stop.y_max", "cm", "the region's top; above `schedule.stop.y_min`"},
+    {"schedule.stop.se", "cm per interval", "rule se: the target standard error"},
+    {"schedule.stop.alpha", "",
+     "rule sign: the probability of a decision at zero mean over all looks (Bonferroni-t)"},
+    {"schedule.stop.min_cycles", "cycles",
+     "averaged cycles before the first look (at least two blocks); at most "
+     "`schedule.averaged_cycles`"},
     {"output.field_cell", "cm", "cell edge of the displacement field"},
     {"output.field_height", "cm", "top of the field grid (container frame)"},
     {"output.block_cycles", "cycles", "cycles per block for the standard errors"},

@@ -253,6 +253,39 @@ class SceneReader {
                            (grain_wider ? "grains.radii.max" : "container.wall_radii.max") + " = " +
                            format_short(4 * largest));
         }
+        check_stop();
+    }
+
+    /// schedule.stop (engine/run/stopping.hpp): a region inside the left half of the field with
+    /// cells in it, and at least two blocks before the first look.
+    void check_stop() const {
+        const Scene& s = scene_;
+        const StopSpec& st = s.schedule.stop;
+        if (st.rule == StopRule::none) return;
+        const double half = 0.5 * s.container.width;
+        if (!(st.x_max > st.x_min))
+            fail_cross("schedule.stop.x_max", st.x_max,
+                       "a number > schedule.stop.x_min = " + format_short(st.x_min));
+        if (!(st.x_max <= half))
+            fail_cross("schedule.stop.x_max", st.x_max,
+                       "a number <= container.width / 2 = " + format_short(half) +
+                           " (the region is folded about the centre)");
+        if (!(st.y_max > st.y_min))
+            fail_cross("schedule.stop.y_max", st.y_max,
+                       "a number > schedule.stop.y_min = " + format_short(st.y_min));
+        if (!(st.y_min < s.output.field_height))
+            fail_cross("schedule.stop.y_min", st.y_min,
+                       "a number < output.field_height = " + format_short(s.output.field_height));
+        const int blocks = s.schedule.averaged_cycles / s.output.block_cycles;
+        if (blocks < 2)
+            fail_cross("schedule.averaged_cycles", s.schedule.averaged_cycles,
+                       "at least two blocks of output.block_cycles = " +
+                           std::to_string(s.output.block_cycles) +
+                           " cycles with schedule.stop.rule set");
+        if (!(st.min_cycles <= s.schedule.averaged_cycles))
+            fail_cross("schedule.stop.min_cycles", st.min_cycles,
+                       "a number <= schedule.averaged_cycles = " +
+                           std::to_string(s.schedule.averaged_cycles));
     }
 
     std::string source_;

@@ -275,7 +275,7 @@ class SweepReader {
   private:
     void read_refine(Sweep& sw, const YAML::Node& v, int key_line) const {
         Refine r;
-        r.line = line_of(v, key_line);
+        r.line = key_line; // the `refine` key (a block map's own line is its first key's)
         if (!v.IsMap() || v.size() == 0)
             fail(r.line,
                  "key 'refine': expected a map with the keys " + std::string(kRefineKeys) +

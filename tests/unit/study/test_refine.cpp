@@ -12,6 +12,7 @@
 #include <string>
 
 #include "engine/core/errors.hpp"
+#include "engine/text/number.hpp"
 #include "engine/text/source_error.hpp"
 #include "study/exec/refine_rounds.hpp"
 #include "study/sweep/refine.hpp"
@@ -107,7 +108,7 @@ TEST_CASE("refine block: bad input names the file, line and key", "[study][refin
     CHECK_THAT(error_of("vary:\n  material.gamma_n: {logspace: [100, 10000, 5]}\n"
                         "  material.mu: [0.3, 0.5]\nrefine:\n  axis: material.gamma_n\n"
                         "  response: test_sign\n  width: 0.2\n  max_runs: 40\n"),
-               Contains("mem.yaml:7") && Contains("only varied key is its axis"));
+               Contains("mem.yaml:8") && Contains("only varied key is its axis"));
 }
 
 TEST_CASE("refined points are points of the finer grid: same values, seeds and ids",
