@@ -195,7 +195,7 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
     const std::map<std::string, std::string> flip = {
         {"true", "false"},     {"false", "true"},       {"gear6", "verlet"}, {"verlet", "gear6"},
         {"zero", "none"},      {"haff_werner", "none"}, {"pair", "grain"},   {"\"tiny\"", "tiny2"},
-        {"none", "collision"}, {"same", "0.5"},         {"sphere", "disc"}};
+        {"none", "collision"}, {"same", "0.5"},         {"sphere", "disc"},  {"uy", "ux"}};
     std::size_t changed = 0;
     for (const std::string& key : scene_keys()) {
         // The canonical scene with this key's value altered (set in the tree, so that keys the
@@ -204,6 +204,8 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
         std::string nv;
         if (key == "material.rolling") {
             nv = "constant_torque"; // default none (the flip table's none is probe.kind's)
+        } else if (key == "schedule.stop.rule") {
+            nv = "se"; // default none; a rule needs a region and two blocks (set below)
         } else if (flip.contains(v)) {
             nv = flip.at(v);
         } else {
@@ -228,6 +230,12 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
             if (!chain.back()[part]) chain.back()[part] = YAML::Node(YAML::NodeType::Map);
             chain.push_back(chain.back()[part]);
             start = dot + 1;
+        }
+        if (key == "schedule.stop.rule") {
+            root["schedule"]["averaged_cycles"] = "4";
+            root["output"]["block_cycles"] = "2";
+            for (const char* k : {"x_max", "y_max", "min_cycles"})
+                root["schedule"]["stop"][k] = "4";
         }
         YAML::Emitter emit;
         emit << root;
