@@ -30,7 +30,12 @@ gs_cli_test(run_help EXPECT_EXIT 0 MATCH "--out" COMMAND ${STUDY}|run|--help)
 gs_cli_test(bench_help EXPECT_EXIT 0 MATCH "--steps" COMMAND ${STUDY}|bench|--help)
 gs_cli_test(collide_help EXPECT_EXIT 0 MATCH "--gamma-n" COMMAND ${STUDY}|collide|--help)
 gs_cli_test(collide_missing EXPECT_EXIT 2 MATCH "required" COMMAND ${STUDY}|collide|--r1|1)
-gs_cli_test(collide_json EXPECT_EXIT 0 MATCH "\"eps\": 0\\.97[0-9]*, \"contact_time\": 0\\.00211"
+# collide_json: R = 1 on a wall particle, gamma_n = 1000, v = 251.327 cm/s, the default Gear-6 at
+# 1e-5 s. The exact ODE (theory::exact_collision) gives eps = 0.9742289, t_c = 2.116021e-3 s; the
+# engine must be within the contact's error budget (tests/physics/test_collisions.cpp,
+# eps_budget: onset terms 5.6e-5 + 2.3e-5 = 7.9e-5; contact time 1e-3 t_c + dt/50 = 2.3e-6 s):
+# eps in [0.974150, 0.974307], t_c in [0.0021137, 0.0021183] s.
+gs_cli_test(collide_json EXPECT_EXIT 0 MATCH "\"eps\": 0\\.974(1[5-9]|2[0-9]|30)[0-9]*, \"contact_time\": 0\\.00211(3[7-9]|[4-7][0-9]|8[0-3])"
             COMMAND ${STUDY}|collide|--r1|1|--r2|1|--gamma-n|1000|--v|251.327|--wall|--json)
 gs_cli_test(collide_bad_integrator EXPECT_EXIT 2 MATCH "gear6 or verlet"
             COMMAND ${STUDY}|collide|--r1|1|--r2|1|--gamma-n|1000|--v|100|--integrator|rk4)

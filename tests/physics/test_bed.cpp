@@ -20,9 +20,11 @@ Scene small_scene() {
     return load_scene(std::string(GS_SOURCE_DIR) + "/studies/scenes/small.yaml");
 }
 
-/// |residual| / wall work after `cycles` shaking cycles.
+/// |residual| / wall work after `cycles` shaking cycles; `half`, if given, gets the same after
+/// the first half cycle (the run continues from there: advance() in two calls is bit-identical).
 double ledger_closure(IntegratorKind k, double dt, int cycles,
-                      TangentialLaw law = TangentialLaw::haff_werner, Engine* out = nullptr) {
+                      TangentialLaw law = TangentialLaw::haff_werner, Engine* out = nullptr,
+                      double* half = nullptr) {
     Scene s = small_scene();
     s.integrator.kind = k;
     s.integrator.dt = dt;
@@ -30,7 +32,12 @@ double ledger_closure(IntegratorKind k, double dt, int cycles,
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
     e.reset_ledger();
-    e.advance(std::lround(cycles / s.drive.frequency / dt));
+    const long n = std::lround(cycles / s.drive.frequency / dt);
+    const long n_half = std::lround(0.5 / s.drive.frequency / dt);
+    e.advance(n_half);
+    REQUIRE(e.sys.ledger.wall_work > 0);
+    if (half) *half = std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
+    e.advance(n - n_half);
     REQUIRE(e.sys.ledger.wall_work > 0);
     const double r = std::abs(e.ledger_residual()) / e.sys.ledger.wall_work;
     if (out) *out = std::move(e);
@@ -41,21 +48,33 @@ double ledger_closure(IntegratorKind k, double dt, int cycles,
 
 TEST_CASE("bed: the energy ledger closes and converges with dt", "[physics][ledger]") {
     // residual = E_now - (E0 + W_walls - D_n - D_t). The rates are exact at each force
-    // evaluation and integrated by the trapezoid rule, and the trajectory error of both schemes
-    // is second order in smooth stretches, so the residual must fall ~4x per halving of dt
-    // (require > 2.5x: contact onsets and chaos spread the ratio). Acceptance at the production
-    // time steps: below 1e-3 of the wall work (Verlet, 2e-5) and 1e-5 (Gear-6, 1e-5).
+    // evaluation and integrated by the trapezoid rule (O(dt^2)), and the trajectory error of
+    // both schemes is second order in smooth stretches; a contact onset (forces ~ tau^{1/2})
+    // contributes O(dt^{3/2}) (test_collisions.cpp). So the residual falls by 2^p per halving
+    // of dt with 1.5 <= p <= 2 (4x for dt^2); a first-order error (2x) is what a broken ledger
+    // term or integration would show. Require more than 2^1.5 = 2.83x: order above 1.5, the
+    // lower end of the legitimate range (measured: Verlet 4.7x over 3 cycles, Gear-6 4.6x over
+    // the first half cycle). Acceptance at the production time steps: below 1e-3 of the wall
+    // work (Verlet, 2e-5) and 1e-5 (Gear-6, 1e-5).
+    const double kHalving = std::pow(2.0, 1.5);
     const double v2 = ledger_closure(IntegratorKind::verlet, 2e-5, 3);
     const double v1 = ledger_closure(IntegratorKind::verlet, 1e-5, 3);
     INFO("verlet residual/W: dt 2e-5 " << v2 << ", 1e-5 " << v1);
     CHECK(v2 < 1e-3);
-    CHECK(v1 < v2 / 2.5);
-    const double g1 = ledger_closure(IntegratorKind::gear6, 1e-5, 3);
-    const double g05 = ledger_closure(IntegratorKind::gear6, 5e-6, 3);
-    INFO("gear6 residual/W: dt 1e-5 " << g1 << ", 5e-6 " << g05);
-    // Gear-6 closes 3-4 orders better than Verlet; at that level (1e-8..1e-7) the residual is set
-    // by the particular sequence of contact onsets of each chaotic trajectory and no longer falls
-    // steadily with dt, so only the acceptance bound is asserted for both steps.
+    CHECK(v1 < v2 / kHalving);
+    double g1_half = 0, g05_half = 0;
+    const double g1 = ledger_closure(IntegratorKind::gear6, 1e-5, 3, TangentialLaw::haff_werner,
+                                     nullptr, &g1_half);
+    const double g05 = ledger_closure(IntegratorKind::gear6, 5e-6, 3, TangentialLaw::haff_werner,
+                                      nullptr, &g05_half);
+    INFO("gear6 residual/W: dt 1e-5 " << g1 << " (half cycle " << g1_half << "), 5e-6 " << g05
+                                      << " (half cycle " << g05_half << ")");
+    // Gear-6 closes 3-4 orders better than Verlet. Over the first half cycle the two runs still
+    // follow the same trajectory and the residual converges as above; over 3 cycles, at the 1e-8
+    // level, it is set by the particular sequence of contact onsets of each chaotic trajectory
+    // (the runs at dt and dt/2 have diverged, and the signed residuals partly cancel) and no
+    // longer falls steadily with dt, so only the acceptance bound is asserted there.
+    CHECK(g05_half < g1_half / kHalving);
     CHECK(g1 < 1e-5);
     CHECK(g05 < 1e-5);
 }
@@ -83,7 +102,7 @@ TEST_CASE("bed: the ledger closes with Cundall-Strack springs",
     const double v1 =
         ledger_closure(IntegratorKind::verlet, 1e-5, 3, TangentialLaw::cundall_strack);
     INFO("verlet residual/W: dt 1e-5 " << v1);
-    CHECK(v1 < v2 / 2.5);
+    CHECK(v1 < v2 / std::pow(2.0, 1.5)); // order > 1.5, as for Haff-Werner
 }
 
 TEST_CASE("bed: Gear-6 beyond its damping limit breaks the ledger, dt: auto stays inside",

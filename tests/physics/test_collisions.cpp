@@ -3,6 +3,7 @@
 // at the production time step, free pairs and grains against a kinematic wall particle.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "engine/core/errors.hpp"
 #include "engine/run/probes.hpp"
@@ -38,22 +39,43 @@ engine::CollideResult run(double r1, double r2, double gn, bool wall, Integrator
     return engine::collide(c);
 }
 
+/// Per-contact error budget of eps at step dt (the contact's own, where smaller than the docs'
+/// acceptance 1e-3). A polynomial step cannot resolve a force that switches on inside it: at
+/// first touch (xi = v tau) the dashpot gamma_n sqrt(R_eff) sqrt(xi) xi_dot = gamma_n
+/// sqrt(R_eff) v^{3/2} tau^{1/2} and the spring k_r xi^{3/2} = k_r v^{3/2} tau^{3/2} are
+/// misplaced by at most their impulse over the one step that straddles the touch,
+/// (2/3) gamma_n sqrt(R_eff) v^{3/2} dt^{3/2} and (2/5) k_r v^{3/2} dt^{5/2}; the same at
+/// separation (at speed eps v <= v). Relative to m_eff v, both ends together:
+///   B = (4/3) gamma_n sqrt(R_eff v) dt^{3/2} / m_eff + (4/5) k_r sqrt(v) dt^{5/2} / m_eff,
+/// k_r = (2/3) y_eff sqrt(R_eff) (the interior of the contact is resolved by ~100 steps and its
+/// O(dt^2) error is far below these terms). For the stiffest, most damped contacts B exceeds
+/// 1e-3 (R = 0.6 pair at gamma_n = 1e4: 4e-3 for Gear-6 at 1e-5 s, 1.1e-2 for Verlet at
+/// 2e-5 s); there the bound is the docs' measured acceptance 1e-3 (docs/validation.md).
+double eps_budget(const theory::Contact& c, double dt, double v = kV0) {
+    const double k_r = 2.0 / 3.0 * c.y_eff * std::sqrt(c.reff);
+    const double b = 4.0 / 3.0 * c.gamma_n * std::sqrt(c.reff * v) * std::pow(dt, 1.5) / c.meff +
+                     0.8 * k_r * std::sqrt(v) * std::pow(dt, 2.5) / c.meff;
+    return std::min(1e-3, b);
+}
+
 } // namespace
 
 TEST_CASE("restitution: engine vs exact ODE at the production dt", "[physics][restitution]") {
-    // The issue's acceptance bound: |eps_engine - eps_exact| < 1e-3 at dt = 2e-5.
+    // |eps_engine - eps_exact| below the contact's own budget (eps_budget: the onset terms,
+    // at most the docs' acceptance 1e-3) at the production dt.
     for (const IntegratorKind k : {IntegratorKind::gear6, IntegratorKind::verlet}) {
         for (const double gn : {50.0, 200.0, 1000.0, 2000.0, 10000.0}) {
             for (const double r : {0.6, 1.0, 1.4}) {
                 for (const bool wall : {false, true}) {
-                    const auto exact = theory::exact_collision(
-                        theory::sphere_pair(kYeff, gn, kRho, r, r, wall), kV0);
+                    const auto pair = theory::sphere_pair(kYeff, gn, kRho, r, r, wall);
+                    const auto exact = theory::exact_collision(pair, kV0);
                     const double kDt = production_dt(k);
                     const auto e = run(r, r, gn, wall, k, kDt);
                     INFO("integrator " << (k == IntegratorKind::gear6 ? "gear6" : "verlet")
                                        << " gamma_n " << gn << " R " << r << " wall " << wall
-                                       << ": engine " << e.eps << " exact " << exact.eps);
-                    CHECK(std::abs(e.eps - exact.eps) < 1e-3);
+                                       << ": engine " << e.eps << " exact " << exact.eps
+                                       << ", budget " << eps_budget(pair, kDt));
+                    CHECK(std::abs(e.eps - exact.eps) < eps_budget(pair, kDt));
                     // Contact time: an eps error delta moves the end of the contact by about
                     // delta * t_c (the separation speed is eps v0 over the last part of the
                     // overlap), and the linear interpolation of the end event adds < dt/50
@@ -75,12 +97,14 @@ TEST_CASE("restitution: unequal radii and the unclamped law", "[physics][restitu
     for (const IntegratorKind k : {IntegratorKind::gear6, IntegratorKind::verlet}) {
         for (const bool clamp : {true, false}) {
             for (const double gn : {200.0, 2000.0, 10000.0}) {
-                const auto exact = theory::exact_collision(
-                    theory::sphere_pair(kYeff, gn, kRho, 0.6, 1.4, false, clamp), kV0);
+                const auto pair = theory::sphere_pair(kYeff, gn, kRho, 0.6, 1.4, false, clamp);
+                const auto exact = theory::exact_collision(pair, kV0);
                 const auto e = run(0.6, 1.4, gn, false, k, production_dt(k), kV0, clamp);
-                INFO("gamma_n " << gn << " clamp " << clamp << ": " << e.eps << " vs "
-                                << exact.eps);
-                CHECK(std::abs(e.eps - exact.eps) < 1e-3);
+                INFO("gamma_n " << gn << " clamp " << clamp << ": " << e.eps << " vs " << exact.eps
+                                << ", budget " << eps_budget(pair, production_dt(k)));
+                // The unclamped law's dashpot is the same at the onset (the clamp acts only
+                // near separation, where it removes attraction): the same budget.
+                CHECK(std::abs(e.eps - exact.eps) < eps_budget(pair, production_dt(k)));
             }
         }
     }
@@ -97,7 +121,7 @@ TEST_CASE("restitution: elastic Hertz contact time and overlap (docs/model.md §
                 const double xm = theory::hertz_max_overlap(kYeff, c.reff, c.meff, kV0);
                 const double kDt = production_dt(k);
                 const auto e = run(r, r, 0.0, wall, k, kDt);
-                CHECK(std::abs(e.eps - 1.0) < 1e-3);
+                CHECK(std::abs(e.eps - 1.0) < eps_budget(c, kDt)); // the spring's term alone
                 CHECK(std::abs(e.contact_time - tc) < 1e-3 * tc + kDt / 50);
                 const double sample = xm * std::pow(kV0 * kDt / xm, 2) / 8;
                 CHECK(std::abs(e.xi_max - xm) < 1e-3 * xm + sample);
@@ -108,23 +132,42 @@ TEST_CASE("restitution: elastic Hertz contact time and overlap (docs/model.md §
 
 TEST_CASE("restitution: observed convergence order of the collision", "[physics][restitution]") {
     // Near the onset the damping force gamma_n sqrt(R xi) xi_dot grows like t^{1/2}: a
-    // polynomial-based step over it has a local error O(dt^{3/2}) per contact, so no scheme
-    // exceeds order 1.5 in eps (cf. docs/model.md §4.3), while any consistent scheme reaches at
-    // least order 1. Require the error to shrink monotonically and the observed order over a
-    // factor 4 in dt to be >= 0.9 (order 1 less the pre-asymptotic slack). Measured when this
-    // was written: Gear-6 1.6, Verlet 1.15.
+    // polynomial-based step over it has a local error O(dt^{3/2}) per contact (eps_budget), so no
+    // scheme exceeds order 1.5 in eps (docs/model.md §4.3), while the interior of the contact
+    // is second order for both schemes (test_integrators.cpp). On this hard contact (R = 0.6
+    // pair, gamma_n = 2000, where the onset term dominates) the least-squares order over 9 steps
+    // from 4e-5 to 2.5e-6 s (factors sqrt 2) must therefore be near 1.5 for Gear-6: a second-
+    // order term contributes at most 0.5 times its share of the error, so |order - 1.5| < 0.2
+    // allows it up to 40 % of the error at the coarsest step. Verlet stays below the onset
+    // bound and above first order (a consistent scheme), 0.9 < order < 1.7: its half-step velocity
+    // estimate in the dashpot (docs/model.md §4.2) gives it ~1.2 in this range (docs/model.md
+    // §4.3). The error must also shrink from each factor 4 in dt to the next.
     const double gn = 2000.0, r = 0.6;
     const auto exact =
         theory::exact_collision(theory::sphere_pair(kYeff, gn, kRho, r, r, false), kV0);
     for (const IntegratorKind k : {IntegratorKind::gear6, IntegratorKind::verlet}) {
-        const double e1 = std::abs(run(r, r, gn, false, k, 4e-5).eps - exact.eps);
-        const double e2 = std::abs(run(r, r, gn, false, k, 2e-5).eps - exact.eps);
-        const double e4 = std::abs(run(r, r, gn, false, k, 1e-5).eps - exact.eps);
-        const double order = std::log2(e1 / e4) / 2;
-        INFO("errors " << e1 << " -> " << e2 << " -> " << e4 << ", order " << order);
-        CHECK(e2 < e1);
-        CHECK(e4 < e2);
-        CHECK(order > 0.9);
+        const bool gear = k == IntegratorKind::gear6;
+        double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+        std::vector<double> errors;
+        for (int j = 0; j < 9; ++j) {
+            const double dt = 4e-5 * std::pow(2.0, -0.5 * j);
+            const double err = std::abs(run(r, r, gn, false, k, dt).eps - exact.eps);
+            errors.push_back(err);
+            n += 1;
+            sx += std::log(dt);
+            sy += std::log(err);
+            sxx += std::log(dt) * std::log(dt);
+            sxy += std::log(dt) * std::log(err);
+        }
+        const double order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        INFO((gear ? "gear6" : "verlet") << ": errors at 4e-5, 1e-5, 2.5e-6 s " << errors[0] << ", "
+                                         << errors[4] << ", " << errors[8] << "; order " << order);
+        CHECK(errors[4] < errors[0]);
+        CHECK(errors[8] < errors[4]);
+        if (gear)
+            CHECK(std::abs(order - 1.5) < 0.2);
+        else
+            CHECK((order > 0.9 && order < 1.7));
     }
 }
 

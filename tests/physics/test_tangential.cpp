@@ -174,7 +174,13 @@ TEST_CASE("tangential: a stuck Cundall-Strack contact oscillates with the period
         INFO("period: measured " << measured << " s, theory " << period << " s, k_t " << k_t);
         CHECK(std::abs(measured / period - 1) < 1e-4);
         CHECK(k_t * zmax < 0.5 * m * kg); // stuck (mu = 0.5): never at the Coulomb cap
-        CHECK(zmax == Approx(0.2 / omega).epsilon(0.02)); // amplitude v0 / Omega
+        // Amplitude: v0 / Omega without the history's numerical damping (rate Omega^2 dt/4,
+        // above); the largest |zeta| is the first peak, a quarter period in, lowered by
+        // exp(-Omega^2 dt/4 * pi/(2 Omega)) = 1 - pi Omega dt/8 (4.5e-3). Left over: the peak's
+        // sampling at steps ((Omega dt)^2/8 = 1.6e-5), the decay's second-order term (1e-5), the
+        // rate estimate's own O(Omega dt) relative error (5e-5) and the tilt (1e-5): 1e-4.
+        const double peak = 0.2 / omega * (1 - std::numbers::pi * omega * w.dt / 8);
+        CHECK(std::abs(zmax / peak - 1) < 1e-4);
     }
 }
 
@@ -275,13 +281,42 @@ TEST_CASE("tangential: the paper's printed torque signs let a contact gain energ
         w.gear6 = gear;
         w.tangential = TangentialLaw::haff_werner_paper;
         auto e = test::make_engine({{0, 0, 100, 0, 50, 1}, {2.01, 0, -100, 0, 50, 1}}, w);
-        e.advance(1000);
+        // The tangential and normal impulses on i, J_t = int F.t dt and J_n = int F.n dt (n from
+        // j to i, t = z x n), from the loads of each force evaluation at the positions they were
+        // evaluated at. Velocity Verlet evaluates them at the step's final positions and
+        // integrates the spin by the trapezoid rule, so with the printed torque tau_i = +F_t R_i,
+        // omega_i - omega_0 = (R/I) J_t (trapezoid sums) exactly, and omega_j - omega_0 =
+        // -(R/I) J_t (rounding over ~200 contact steps: 1e-9 relative). (Gear-6 evaluates at
+        // predicted positions, which the step does not keep: only the sums are checked there.)
         const auto& p = e.sys.p;
-        INFO((gear ? "gear6" : "verlet") << " co-rotating pair, paper signs");
+        const double inertia = 0.4 * test::sphere_mass(2, 1);
+        double jt = 0, jn = 0, ft_prev = 0, fn_prev = 0;
+        for (int k = 0; k < 1000; ++k) {
+            e.advance(1);
+            const double dx = p.x[0] - p.x[1], dy = p.y[0] - p.y[1], d = std::hypot(dx, dy);
+            const double nx = dx / d, ny = dy / d;
+            const double ft = -p.fx[0] * ny + p.fy[0] * nx, fn = p.fx[0] * nx + p.fy[0] * ny;
+            jt += 0.5 * (ft_prev + ft) * w.dt;
+            jn += 0.5 * (fn_prev + fn) * w.dt;
+            ft_prev = ft;
+            fn_prev = fn;
+        }
+        INFO((gear ? "gear6" : "verlet") << " co-rotating pair, paper signs: omega " << p.omega[0]
+                                         << ", " << p.omega[1] << "; J_t " << jt << ", J_n " << jn);
+        const double dw0 = p.omega[0] - 50, dw1 = p.omega[1] - 50;
+        if (!gear) {
+            CHECK(std::abs(dw0 - jt / inertia) < 1e-9 * std::abs(dw0));
+            CHECK(std::abs(dw1 + jt / inertia) < 1e-9 * std::abs(dw1));
+            // Coulomb: |F_t| <= mu F_N at every evaluation, so |J_t| <= mu J_n.
+            CHECK(std::abs(jt) <= 0.5 * jn * (1 + 1e-12));
+        }
         CHECK(std::abs(p.omega[0] + p.omega[1] - 100) < 1e-12 * 100);
-        CHECK(p.omega[0] > 50); // i spins up, j down
-        CHECK(p.omega[1] < 50);
-        CHECK(p.omega[0] - 50 > 10); // a large effect: the slip stays -100 cm/s from the spins
+        CHECK(dw0 > 0); // i spins up, j down
+        // A large effect: with the viscous law alone (gamma_s = 1e3 /s) the slip -100 cm/s would
+        // relax as exp(-gamma_s t) over the ~1.7 ms contact, J_t/m_eff = 100 (1 - e^{-1.7}) =
+        // 82 cm/s and d omega = J_t R / I = 2.5 * 41 = 100 /s; the cap and the tilt of the normal
+        // (the grains' y velocities part them sideways) lower it: measured 94 /s.
+        CHECK(dw0 > 10);
     }
 }
 

@@ -11,6 +11,7 @@
 #include "analysis/cli/commands.hpp"
 #include "capture.hpp"
 #include "engine/io/h5file.hpp"
+#include "engine/io/layout.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
@@ -108,16 +109,30 @@ TEST_CASE("accuracy: collision study analysis finds worst cases, orders and writ
                 worst = std::max(worst, std::abs(row.eps_error));
         CHECK(s.max_eps_error == worst);
     }
-    // Observed orders: the sqrt(xi) damping makes the contact onset non-smooth, so neither
-    // scheme reaches its formal order on restitution (physics tests: Gear 1.6, Verlet 1.15 at
-    // the hardest contact); both converge at order >= 1 and neither exceeds 2.5 here.
+    // Observed orders: the least-squares slope of ln|error| on ln dt over the steps <= fit_dt_max
+    // (2e-5 s: all four here), recomputed from the rows. (What the orders should be is the
+    // physics tests' matter: tests/physics/test_collisions.cpp.)
     REQUIRE(c.fits.size() == 4);
     for (const OrderFit& f : c.fits) {
         INFO(f.integrator << " wall " << f.wall << " order " << f.order_eps);
         CHECK(f.points == 4);
-        CHECK(f.order_eps > 1.0);
-        CHECK(f.order_eps < 2.5);
-        CHECK(f.order_contact_time > 1.0);
+        double n = 0, sx = 0, sxx = 0, se = 0, sxe = 0, st = 0, sxt = 0;
+        for (const CollisionRow& row : c.rows) {
+            if (row.integrator != f.integrator || row.wall != f.wall) continue;
+            const double x = std::log(row.dt), ye = std::log(std::abs(row.eps_error)),
+                         yt = std::log(std::abs(row.contact_time_error));
+            n += 1;
+            sx += x;
+            sxx += x * x;
+            se += ye;
+            sxe += x * ye;
+            st += yt;
+            sxt += x * yt;
+        }
+        REQUIRE(n == 4);
+        const double den = n * sxx - sx * sx;
+        CHECK(f.order_eps == Approx((n * sxe - sx * se) / den).epsilon(1e-12));
+        CHECK(f.order_contact_time == Approx((n * sxt - sx * st) / den).epsilon(1e-12));
     }
     // Through the command: every file, in DIR/analysis.
     StdoutCapture cap;
@@ -171,8 +186,31 @@ TEST_CASE("accuracy: bed-level analysis compares points with the finest Gear-6 s
     CHECK(std::isfinite(v.q_field));
     CHECK(v.q_field > 0);
     CHECK(v.seconds_per_cycle > 0);
-    CHECK(v.residual < 1e-2);
-    CHECK(v.restitution_error > 0);
+    // The point's ledger residual: the median over its runs (b1, b3) of max_t |residual| over
+    // the final wall work, read here from the run files; its restitution error: the collision
+    // study's Verlet 2e-5 run (c3), |eps - eps_exact| as that run recorded it.
+    {
+        namespace layout = gs::engine::layout;
+        double sum = 0;
+        for (const char* id : {"b1", "b3"}) {
+            gs::engine::io::RunFileReader r((dir.path() / "runs" / id / "run.h5").string());
+            const auto res =
+                r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyResidual));
+            const auto work =
+                r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyWallWork));
+            double m = 0;
+            for (const double x : res)
+                m = std::max(m, std::abs(x));
+            sum += m / std::abs(work.back());
+        }
+        CHECK(v.residual == Approx(sum / 2).epsilon(1e-12));
+        gs::engine::io::RunFileReader cr((coll.path() / "runs" / "c3" / "run.h5").string());
+        CHECK(v.restitution_error ==
+              std::abs(cr.attr_double("/observables/collision", "eps_error")));
+    }
+    // Verlet's production step against the docs' acceptance bounds (docs/validation.md, the
+    // verification table; tests/physics/test_bed.cpp, test_collisions.cpp).
+    CHECK(v.residual < 1e-3);
     CHECK(v.restitution_error < 1e-3);
     // Exactly one default is chosen, or none with a reason.
     int chosen = 0;

@@ -175,19 +175,29 @@ TEST_CASE("analysis: the regimes survive noise, and the noise floor debiases D")
     // Pure noise: the raw D is biased negative, the debiased D is not (mean over seeds).
     SynthSpec z;
     z.noise = 0.1;
-    double raw = 0, deb = 0, se = 0;
-    const int n = 40;
+    double raw = 0, raw2 = 0, deb = 0, se = 0;
+    const int n = 200;
     for (int k = 0; k < n; ++k) {
         z.seed = 100 + static_cast<std::uint64_t>(k);
         const Analysed a = analyse(synth_field(z, [](double, double) { return 0.0; }));
         raw += a.ind.D_raw / n;
+        raw2 += a.ind.D_raw * a.ind.D_raw / n;
         deb += a.ind.D / n;
         se += a.ind.D_se / n;
         CHECK(a.ind.surface != Presence::present);
         CHECK(a.pat.rolls.empty());
     }
-    // The folded column pools four cells: se 0.05.
-    CHECK(raw == Approx(-0.05 / std::sqrt(2 * std::numbers::pi)).epsilon(0.1));
+    // The folded column pools four cells: each row's u ~ N(0, s^2), s = 0.05, so
+    // E min(u, 0) = -s / sqrt(2 pi) and Var min(u, 0) = s^2 (1/2 - 1/(2 pi)). D_raw is the mean of
+    // min(u, 0) over the column's K ~ 25 rows below the surface band, so the mean over n runs has
+    // the standard error s sqrt(0.341 / (n K)) = 1.2 % of the expectation at n = 200, taken here
+    // from the runs themselves (sample variance); bound: 4 standard errors (a false failure once
+    // in 1.6e4 seeds), about 5 % of the expectation.
+    const double expected = -0.05 / std::sqrt(2 * std::numbers::pi);
+    const double se_raw = std::sqrt((raw2 - raw * raw) / (n - 1));
+    INFO("mean D_raw " << raw << ", expected " << expected << ", standard error " << se_raw);
+    CHECK(se_raw < 0.035 * std::abs(expected)); // K >= 10 rows (3.3 %): the power it claims
+    CHECK(std::abs(raw - expected) < 4 * se_raw);
     CHECK(std::abs(deb) < 3 * se / std::sqrt(n));
 }
 

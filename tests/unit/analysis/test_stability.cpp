@@ -14,6 +14,7 @@
 #include "engine/io/h5file.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "tests/physics/gear_model.hpp"
 
 namespace fs = std::filesystem;
 using namespace gs::analysis;
@@ -62,10 +63,32 @@ TEST_CASE("stability: the oscillation limits are the integrators' own", "[stabil
     // 1e-4 over 900 periods), divergent beyond.
     CHECK(std::abs(growth_per_period<gs::engine::Verlet>(0.99 * kVerletOscillationLimit)) < 1e-4);
     CHECK(!(growth_per_period<gs::engine::Verlet>(1.01 * kVerletOscillationLimit) < 0.1));
-    // Gear-6: growth below 1 % per period at the limit, above it 10 % beyond (measured: 0.9 %
-    // and 1.8 %), so the constant is neither optimistic nor needlessly small.
-    CHECK(growth_per_period<gs::engine::Gear6>(kGearOscillationLimit) < 0.01);
-    CHECK(growth_per_period<gs::engine::Gear6>(1.1 * kGearOscillationLimit) > 0.01);
+    // Gear-6: linear on this problem, so its growth per period is rho^(2 pi / c) - 1 with rho
+    // the spectral radius of the documented one-step matrix (tests/physics/gear_model.hpp). The
+    // constant is the step where that growth reaches 1 % per period, rounded down to 0.6:
+    // c_1% found by bisection must lie in [0.6, 0.66) (not optimistic, not 10 % too small).
+    auto predicted = [](double c) {
+        return std::pow(gs::test::gear_spectral_radius(c, 0.0), 2 * M_PI / c) - 1.0;
+    };
+    double lo = 0.3, hi = 1.0;
+    REQUIRE(predicted(lo) < 0.01);
+    REQUIRE(predicted(hi) > 0.01);
+    for (int k = 0; k < 60; ++k)
+        (predicted(0.5 * (lo + hi)) < 0.01 ? lo : hi) = 0.5 * (lo + hi);
+    INFO("growth 1 % per period at omega dt = " << lo << "; at 0.6: " << predicted(0.6)
+                                                << ", at 0.66: " << predicted(0.66));
+    CHECK(kGearOscillationLimit <= lo);
+    CHECK(kGearOscillationLimit >= lo / 1.1);
+    // The engine's growth is the predicted one. The measurement's error: each window's max
+    // |x| samples the growing mode at steps (phase advance c per step), so it can sit below the
+    // envelope by at most a factor cos(c/2) (1 - 0.045 at c = 0.6), and may fall up to one
+    // period before the window's end (a factor 1/(1 + growth)); over the 900 periods between the
+    // windows that is |d growth| < (0.045 + 0.02) / 900 = 7.2e-5: bound 1e-4.
+    for (const double c : {kGearOscillationLimit, 1.1 * kGearOscillationLimit}) {
+        const double g = growth_per_period<gs::engine::Gear6>(c);
+        INFO("omega dt " << c << ": engine " << g << ", predicted " << predicted(c));
+        CHECK(std::abs(g - predicted(c)) < 1e-4);
+    }
 }
 
 TEST_CASE("stability: stable step of the study's scene against a hand calculation", "[stability]") {
