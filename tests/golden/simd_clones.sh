@@ -15,9 +15,10 @@ for isa in default avx2 avx512f; do
         continue
     fi
     B=$SRC/build-simd-$isa
+    mkdir -p "$B" # the logs go inside it (build*/ is ignored by git, files beside it are not)
     cmake -S "$SRC" -B "$B" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-        -DGS_SIMD_ISA=$isa -DGS_BUILD_BENCH=OFF >"$B.cmake.log" 2>&1 || { cat "$B.cmake.log"; exit 1; }
-    make -C "$B" -j2 study run_digest >"$B.make.log" 2>&1 || { tail -30 "$B.make.log"; exit 1; }
+        -DGS_SIMD_ISA=$isa -DGS_BUILD_BENCH=OFF >"$B/simd-cmake.log" 2>&1 || { cat "$B/simd-cmake.log"; exit 1; }
+    make -C "$B" -j2 study run_digest >"$B/simd-make.log" 2>&1 || { tail -30 "$B/simd-make.log"; exit 1; }
     # Pinned: no load-time dispatch left in the binary.
     n=$(nm "$B/study" | grep -c '\.resolver$')
     if [ "$n" != 0 ]; then
@@ -26,10 +27,10 @@ for isa in default avx2 avx512f; do
         continue
     fi
     if bash "$SRC/tests/golden/golden.sh" "$B/study" "$B/tests/golden/run_digest" "$SRC" \
-        "$B/golden-scratch" >"$B.golden.log" 2>&1; then
-        echo "ok   $isa: $(grep 'digests of' "$B.golden.log")"
+        "$B/golden-scratch" >"$B/simd-golden.log" 2>&1; then
+        echo "ok   $isa: $(grep 'digests of' "$B/simd-golden.log")"
     else
-        tail -20 "$B.golden.log"
+        tail -20 "$B/simd-golden.log"
         echo "FAIL $isa: bits differ from the golden digests"
         status=1
     fi
