@@ -19,7 +19,7 @@ namespace gs::analysis {
 
 /// Undamped oscillator x'' = -omega^2 x: velocity Verlet is stable for omega dt < 2 (exact);
 /// Gear-6 (as implemented) has no sharp limit but an amplitude growth per period that rises
-/// steeply, 0.9 % at omega dt = 0.6 and 1.8 % at 0.66; its limit here is the step at which the
+/// steeply, 0.94 % at omega dt = 0.6 and 1.71 % at 0.66; its limit here is the step at which the
 /// growth reaches 1 % per period (tests/unit/analysis/test_stability.cpp measures both).
 inline constexpr double kVerletOscillationLimit = 2.0;
 inline constexpr double kGearOscillationLimit = 0.6;

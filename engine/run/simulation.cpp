@@ -22,8 +22,8 @@
 #include "engine/observe/ledger.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
-#include "engine/scene/scene_yaml.hpp"
 #include "engine/run/stopping.hpp"
+#include "engine/scene/scene_yaml.hpp"
 
 namespace gs::engine {
 

@@ -141,8 +141,14 @@ TEST_CASE("bed: the same seed gives bit-identical run files", "[physics][regress
     for (const std::string g : {"/fields/displacement", "/observables/energy",
                                 "/particles/grains/final", "/particles/grains/position"}) {
         REQUIRE(ra.has(g));
-        for (const std::string& name : ra.list(g)) {
-            const std::string path = g + "/" + name;
+        std::vector<std::string> names = ra.list(g);
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            const std::string path = g + "/" + names[k];
+            if (ra.is_group(path)) { // e.g. /fields/displacement/block_means: its datasets too
+                for (const std::string& sub : ra.list(path))
+                    names.push_back(names[k] + "/" + sub);
+                continue;
+            }
             const auto x = ra.read_doubles(path), y = rb.read_doubles(path);
             REQUIRE(x.size() == y.size());
             INFO(path);

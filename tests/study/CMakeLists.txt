@@ -106,6 +106,7 @@ if(MPI_C_FOUND)
   # copy compiles without it and the library's MPI variant is not linked in). Built with
   # check_runs, which every study test needs.
   add_executable(study_nompi ${CMAKE_SOURCE_DIR}/study/cli/main.cpp
+                             ${CMAKE_SOURCE_DIR}/study/cli/responses.cpp
                              ${CMAKE_SOURCE_DIR}/study/exec/mpi.cpp)
   target_link_libraries(study_nompi PRIVATE gs_study gs_analysis)
   add_dependencies(check_runs study_nompi)

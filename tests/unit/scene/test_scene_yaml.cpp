@@ -772,18 +772,18 @@ TEST_CASE("scene_yaml: the bottom boundary: container.bottom, bottom_radii, bott
 
     CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
                              "  wall_height: 40\n  bottom: flat\n  bottom_gap: 0.1\n")),
-               Contains("bad.yaml:6: key 'container.bottom_gap': container.bottom_gap: a flat "
-                        "bottom (container.bottom: flat) has no particles"));
+               Contains("bad.yaml:7: container.bottom_gap: a flat bottom (container.bottom: "
+                        "flat) has no particles"));
     CHECK_THAT(error_of(with(base, "  wall_height: 40\n",
                              "  wall_height: 40\n  bottom_radii: {min: 2.5, max: 2.0}\n")),
                Contains("key 'container.bottom_radii.min': expected a number <= "
                         "container.bottom_radii.max = 2"));
     CHECK_THAT(
         error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  bottom_gap: 0.4\n")),
-        Contains("bad.yaml:5: key 'container.bottom_gap': expected a number > -(smallest "
+        Contains("bad.yaml:6: key 'container.bottom_gap': expected a number > -(smallest "
                  "bottom radius) = -0.6 and < grains.radii.min / 2 = 0.3, got '0.4'"));
     CHECK_THAT(error_of(with(base, "  wall_height: 40\n", "  wall_height: 40\n  bottom: round\n")),
-               Contains("bad.yaml:5: key 'container.bottom': expected one of 'particles', 'flat', "
+               Contains("bad.yaml:6: key 'container.bottom': expected one of 'particles', 'flat', "
                         "got 'round'"));
     CHECK(is_scene_key("container.bottom"));
     CHECK(is_scene_key("container.bottom_radii.min"));

@@ -204,6 +204,14 @@ TEST_CASE("study: any change of a scene parameter changes the run id", "[study]"
         std::string nv;
         if (key == "material.rolling") {
             nv = "constant_torque"; // default none (the flip table's none is probe.kind's)
+        } else if (key == "container.bottom") {
+            nv = "flat"; // default particles
+        } else if (key == "container.bottom_radii.min") {
+            nv = "0.5"; // default same (wall_radii.min 0.6)
+        } else if (key == "container.bottom_radii.max") {
+            nv = "2.0"; // default same (wall_radii.max 1.4)
+        } else if (key == "container.bottom_gap") {
+            nv = "0.1"; // default same (wall_gap 0), below grains.radii.min / 2
         } else if (key == "schedule.stop.rule") {
             nv = "se"; // default none; a rule needs a region and two blocks (set below)
         } else if (flip.contains(v)) {
