@@ -287,6 +287,12 @@ class SceneReader {
             fail_cross("schedule.stop.min_cycles", st.min_cycles,
                        "a number <= schedule.averaged_cycles = " +
                            std::to_string(s.schedule.averaged_cycles));
+        // The stopping rule's block series is not part of a checkpoint, so a resumed run would
+        // look at a wrong first block: refused rather than resumed wrongly.
+        if (s.schedule.checkpoint_every > 0)
+            fail_cross("schedule.checkpoint_every", s.schedule.checkpoint_every,
+                       "0 while schedule.stop.rule is set (a checkpoint does not hold the "
+                       "stopping rule's block series)");
     }
 
     /// The bottom row's own radii and gap (container.bottom_radii, container.bottom_gap).

@@ -1,6 +1,6 @@
-# Refinement (docs/studies.md, "Refining a boundary"): a refined sweep on the tiny scene (3-point
-# logspace grid, 2 replicas, response R, whose classes on this grid are - + -, so it refines two
-# brackets) runs round after round locally; every refined point's runs have the id and seed of
+# Refinement (docs/studies.md, "Refining a boundary"): a refined sweep on the tiny scene (5-point
+# logspace grid, 2 replicas, response R, whose classes on this grid are + - + + +, so it refines
+# two brackets) runs round after round locally; every refined point's runs have the id and seed of
 # the finer uniform grid they belong to; a rerun computes nothing; status and --dry-run show the
 # rounds; two shards run alternately until the refinement ends reach the same points and runs; a
 # bad refine block is refused with its line.
@@ -11,27 +11,27 @@ scene: $SWEEPS/tiny_scene.yaml
 seed: 42
 replicas: 2
 vary:
-  material.gamma_n: {logspace: [100, 10000, 3]}
+  material.gamma_n: {logspace: [100, 10000, 5]}
 refine:
   axis: material.gamma_n
   response: R
   width: 0.5
-  max_runs: 16
+  max_runs: 20
 EOF
 R=$OUT/r
 expect_rc 0 "$OUT/1.log" "$STUDY" run "$OUT/t.yaml" --out "$R" --jobs 2 --quiet
 state=$(sed -n 's/^# state: \([a-z]*\):.*/\1/p' "$R/refine.csv")
 case $state in converged | budget | stuck) ;; *) fail "refinement not finished: '$state'" ;; esac
 rounds=$(awk -F, 'NR > 4 && $1 > m {m = $1} END {print m + 0}' "$R/refine.csv")
-[ "$rounds" -ge 1 ] || fail "no refinement round (the premise of this test: R is - + - on the grid)"
+[ "$rounds" -ge 1 ] || fail "no refinement round (the premise of this test: R is + - + + + on the grid)"
 rows=$(awk -F, 'NR > 4' "$R/refine.csv" | wc -l)
 [ "$(tail -n +2 "$R/index.csv" | wc -l)" = $((2 * rows)) ] || fail "index.csv: 2 runs per point"
 [ "$(grep -c ',done,' "$R/index.csv")" = $((2 * rows)) ] || fail "every run done"
 
-# Each point (depth d, index i) is point i of logspace [100, 10000, 2 * 2^d + 1]: same id, seed.
+# Each point (depth d, index i) is point i of logspace [100, 10000, 4 * 2^d + 1]: same id, seed.
 awk -F, 'NR > 4 {print $2, $3, $4}' "$R/refine.csv" | while read -r value depth index; do
-    count=$((2 * (1 << depth) + 1))
-    sed -e "s/\[100, 10000, 3\]/[100, 10000, $count]/" -e '/^refine:/,$d' "$OUT/t.yaml" \
+    count=$((4 * (1 << depth) + 1))
+    sed -e "s/\[100, 10000, 5\]/[100, 10000, $count]/" -e '/^refine:/,$d' "$OUT/t.yaml" \
         >"$OUT/grid$count.yaml"
     "$STUDY" run "$OUT/grid$count.yaml" --dry-run --out "$OUT/never-$count" >"$OUT/grid$count.log" ||
         fail "dry run of the $count-point grid"
@@ -55,7 +55,7 @@ cmp "$OUT/before" "$OUT/after" || fail "a rerun touched finished runs"
 cmp "$R/refine.csv" "$OUT/refine-before.csv" || fail "a rerun changed refine.csv"
 expect_rc 0 "$OUT/status.log" "$STUDY" status "$R"
 expect_in "$OUT/status.log" "state: $state"
-expect_in "$OUT/status.log" "round 0: 3 points"
+expect_in "$OUT/status.log" "round 0: 5 points"
 expect_in "$OUT/status.log" "round 1: "
 expect_rc 0 "$OUT/dry.log" "$STUDY" run "$OUT/t.yaml" --out "$R" --dry-run
 expect_in "$OUT/dry.log" "refinement of material.gamma_n by R: $((rounds + 1)) rounds so far, $state"

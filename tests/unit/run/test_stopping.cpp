@@ -210,6 +210,10 @@ TEST_CASE("stopping: schedule.stop keys are checked", "[stopping][scene]") {
                Contains("at least two blocks"));
     CHECK_THAT(err("schedule: {transient_cycles: 1, averaged_cycles: 50, stop: {rule: maybe}}\n"),
                Contains("schedule.stop.rule"));
+    CHECK_THAT(err("schedule: {transient_cycles: 1, averaged_cycles: 50, checkpoint_every: 10, "
+                   "stop: {rule: sign, x_min: 2, x_max: 4, y_min: 2, y_max: 30, min_cycles: "
+                   "20}}\n"),
+               Contains("schedule.checkpoint_every") && Contains("0 while schedule.stop.rule"));
     // Without a rule the keys change nothing, and a scene without them has no stop in its
     // canonical text (so its seeds and ids are those it had before the keys existed).
     const Scene s =
