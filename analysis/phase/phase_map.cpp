@@ -20,6 +20,7 @@
 #include "analysis/plot/gnuplot.hpp"
 #include "analysis/profiles/profiles.hpp"
 #include "analysis/report/files.hpp"
+#include "analysis/report/regimes.hpp"
 #include "analysis/transitions/crossing.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "engine/core/clock.hpp"
@@ -131,6 +132,7 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
     // Every point must be one scene up to the seed: keys other than the axes may vary only with
     // them (a zipped partner such as drive.amplitude beside drive.frequency).
     std::map<std::pair<double, double>, std::string> scene_at;
+    std::vector<TopologyInput> inputs; // per run, as m.run_values
     std::set<double> as, bs;
     for (const RunRecord& rec : d.used) {
         PhaseRun r;
@@ -164,6 +166,10 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
         r.speed = 2 * std::numbers::pi * rec.scene.drive.frequency * rec.scene.drive.amplitude /
                   std::sqrt(r.width * rec.scene.gravity);
         r.regime = ind.regime;
+        inputs.push_back(topology_input(f, surf, ro.bottom));
+        const Topology topo = classify_topology(inputs.back(), TopologySpec{});
+        r.topology = topo.regime;
+        r.dominance = topo.dominance;
         as.insert(r.a);
         bs.insert(r.b);
         m.run_values.push_back(r);
@@ -198,9 +204,14 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
             std::vector<double> W, hl, sp;
             std::map<std::string, int> regimes;
             double single_se = nan;
-            for (const PhaseRun& r : m.run_values) {
+            std::vector<const TopologyInput*> ins;
+            for (std::size_t k = 0; k < m.run_values.size(); ++k) {
+                const PhaseRun& r = m.run_values[k];
                 if (r.a != a || r.b != b) continue;
                 ++p.runs;
+                if (ins.empty() ||
+                    (inputs[k].nx == ins.front()->nx && inputs[k].ny == ins.front()->ny))
+                    ins.push_back(&inputs[k]);
                 W.push_back(r.W);
                 hl.push_back(r.h / r.width);
                 sp.push_back(r.speed);
@@ -222,6 +233,15 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
             }
             p.t = p.W / p.W_se;
             p.wall_flow = wall_flow_class(p.W, p.W_se, p.t_crit);
+            if (!ins.empty()) {
+                const Topology t =
+                    classify_topology(pool_topology_inputs(ins, p.kappa), TopologySpec{});
+                p.topology = t.regime;
+                p.dominance = t.dominance;
+            } else {
+                p.kappa = nan;
+                p.dominance = nan;
+            }
             p.h_over_L = mean_and_se(hl).first;
             p.speed = mean_and_se(sp).first;
             for (const auto& [name, n] : regimes)
@@ -312,20 +332,24 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
          "block error), t = W / se, the two-sided t quantile at level "
       << num(m.level) << " and the class; h_over_L, speed = A 2 pi f / sqrt(L g) seed means\n"
       << m.key_a << "," << m.key_b
-      << ",runs,failed,W,W_se,t,t_crit,wall_flow,h_over_L,speed,regimes\n";
+      << ",runs,failed,W,W_se,t,t_crit,wall_flow,h_over_L,speed,regimes,topology,dominance,"
+         "kappa\n";
     for (const PhasePoint& p : m.points)
         c << num(p.a) << "," << num(p.b) << "," << p.runs << "," << p.failed << "," << num(p.W)
           << "," << num(p.W_se) << "," << num(p.t) << "," << num(p.t_crit) << "," << p.wall_flow
-          << "," << num(p.h_over_L) << "," << num(p.speed) << ",\"" << p.regimes << "\"\n";
+          << "," << num(p.h_over_L) << "," << num(p.speed) << ",\"" << p.regimes << "\","
+          << p.topology << "," << num(p.dominance) << "," << num(p.kappa) << "\n";
     put("phase.csv", c.str());
 
     std::ostringstream r;
     r << "# " << head << ", study " << m.dir << "\n"
-      << "run," << m.key_a << "," << m.key_b << ",W,W_se,S,D,surface,width,speed,regime\n";
+      << "run," << m.key_a << "," << m.key_b
+      << ",W,W_se,S,D,surface,width,speed,regime,topology,dominance\n";
     for (const PhaseRun& v : m.run_values)
         r << v.id << "," << num(v.a) << "," << num(v.b) << "," << num(v.W) << "," << num(v.W_se)
           << "," << num(v.S) << "," << num(v.D) << "," << num(v.h) << "," << num(v.width) << ","
-          << num(v.speed) << ",\"" << v.regime << "\"\n";
+          << num(v.speed) << ",\"" << v.regime << "\"," << v.topology << "," << num(v.dominance)
+          << "\n";
     put("phase_runs.csv", r.str());
 
     std::ostringstream b;
@@ -400,8 +424,9 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
           "t se, with se the seed standard error and t the two-sided Student quantile at level "
        << num(m.level)
        << " for n - 1 degrees of freedom (one seed: its block error and the normal quantile); "
-          "'undetermined' otherwise. Each cell: class, W ± se, h/L; regimes of the seeds by "
-          "the column indicators in `phase.csv`.\n\n| "
+          "'undetermined' otherwise. Each cell: class, W ± se, h/L; then the roll regime from "
+          "the topology of the seed-pooled stream function (docs/analysis.md, \"Roll cells and "
+          "regime\"). The seeds' column regimes and the dominance Q are in `phase.csv`.\n\n| "
        << m.key_b << " \\ " << m.key_a << " |";
     for (const double a : m.a_values)
         md << " " << num(a) << " |";
@@ -418,7 +443,8 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
                 continue;
             }
             md << " " << p.wall_flow << " " << num(p.W) << " ± " << num(p.W_se) << ", h/L "
-               << format_g(p.h_over_L, 2) << (p.failed ? " (+failed)" : "") << " |";
+               << format_g(p.h_over_L, 2) << "; " << p.topology << (p.failed ? " (+failed)" : "")
+               << " |";
         }
         md << "\n";
     }

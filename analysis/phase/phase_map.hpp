@@ -5,7 +5,8 @@
 // by a t-test at a stated level, the column regime of every seed, the measured bed depth over the
 // box width h/L and the dimensionless drive speed A 2 pi f / sqrt(L g); and the boundaries where
 // the class changes between neighbours along each axis, located by the zero of the seed-mean W
-// (linear in the log of the axis) with a bootstrap over seeds (analysis/transitions/crossing.hpp).
+// (linear in the log of the axis) with a bootstrap over seeds. Beside the wall flow, the roll
+// regime from the topology of the seed-pooled stream function (analysis/report/regimes.hpp).
 #pragma once
 
 #include <iosfwd>
@@ -27,6 +28,8 @@ struct PhaseRun {
     double width = 0;       // cm
     double speed = 0;       // A 2 pi f / sqrt(L g)
     std::string regime;     // column regime of the run
+    std::string topology;   // regime from the topology of the stream function (regimes.hpp)
+    double dominance = 0;   // its order parameter Q = (G_s - G_b) / (G_s + G_b)
 };
 
 /// Seed statistics of one grid point.
@@ -40,7 +43,10 @@ struct PhasePoint {
     std::string wall_flow;  // "down", "up", "undetermined", "no data"
     double h_over_L = 0;    // seed means
     double speed = 0;
-    std::string regimes; // "a (2), b (1)"
+    std::string regimes;  // column regimes of the seeds, "a (2), b (1)"
+    std::string topology; // topology regime of the seed-pooled stream function
+    double dominance = 0; // its Q
+    double kappa = 0;     // seed scatter over block error of psi (regimes.hpp)
 };
 
 /// A class change between neighbours along one axis at a fixed value of the other.

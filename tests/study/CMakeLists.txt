@@ -100,6 +100,7 @@ gs_study_script(concurrent)
 gs_study_script(stability)
 gs_study_script(gsa_study)
 gs_study_script(refine)
+gs_study_script(phase_map)
 if(MPI_C_FOUND)
   # The study command as a build without MPI has it: linked with the no-MPI variant of
   # study/exec/mpi.cpp, the only source GS_HAVE_MPI changes (it is private to gs_study, so this
