@@ -388,15 +388,41 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
             }
             put("phase_boundaries.dat", bd.str() + "\n");
             const bool lga = log_axis(m.a_values), lgb = log_axis(m.b_values);
+            // Ranges a little beyond the grid (a factor on a log axis, a fraction otherwise), and
+            // each row's mean h/L and drive speed written beside it.
+            auto range = [](const std::vector<double>& v, bool lg) {
+                const double lo = v.front(), hi = v.back();
+                const double pad = lg ? 0 : 0.08 * (hi - lo > 0 ? hi - lo : std::abs(lo) + 1);
+                std::ostringstream r;
+                r << "[" << (lg ? lo / 1.4 : lo - pad) << ":" << (lg ? hi * 1.4 : hi + pad) << "]";
+                return r.str();
+            };
             std::ostringstream gp;
-            gp << "set terminal pngcairo size 900,640 font 'sans,11'\n"
+            gp << "set terminal pngcairo size 900,640 font 'sans,11' noenhanced\n"
                << "set output 'phase_map.png'\n"
                << (lga ? "set logscale x\n" : "") << (lgb ? "set logscale y\n" : "")
+               << "set xrange " << range(m.a_values, lga) << "\nset yrange "
+               << range(m.b_values, lgb) << "\n"
                << "set xlabel '" << m.key_a << "'\nset ylabel '" << m.key_b << "'\n"
-               << "set title 'wall flow at the column x = 0.1 L (" << num(100 * m.level)
+               << "set rmargin 28\n";
+            for (std::size_t ib = 0; ib < m.b_values.size(); ++ib) {
+                double hl = 0, sp = 0;
+                int n = 0;
+                for (std::size_t ia = 0; ia < m.a_values.size(); ++ia) {
+                    const PhasePoint& p = *m.at(ia, ib);
+                    if (!std::isfinite(p.h_over_L)) continue;
+                    hl += p.h_over_L;
+                    sp += p.speed;
+                    ++n;
+                }
+                if (n > 0)
+                    gp << "set label " << ib + 1 << " sprintf('h/L %.2f, v* %.2f', " << hl / n
+                       << ", " << sp / n << ") at graph 1.02, first " << m.b_values[ib]
+                       << " left\n";
+            }
+            gp << "set title 'wall flow at the column x = 0.1 L (" << num(100 * m.level)
                << " % t-test over seeds)'\n"
-               << "set key outside right\nset offsets graph 0.05, graph 0.05, graph 0.08, graph "
-                  "0.08\n"
+               << "set key below horizontal\n"
                << "plot 'phase_map.dat' using 1:($3==0?$2:1/0) with points pt 7 ps 2.2 lc rgb "
                   "'#2166ac' title 'down (bulk rolls)', \\\n"
                << "     'phase_map.dat' using 1:($3==1?$2:1/0) with points pt 7 ps 2.2 lc rgb "
