@@ -5,7 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string_view>
@@ -246,6 +248,33 @@ const std::map<std::string, Setter>& setters() {
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.rank_by = as_string(n, k, s);
                                                      }},
+                                                    {"sequence.axis",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.sequence_axis = as_string(n, k, s);
+                                                     }},
+                                                    {"sequence.response",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.sequence_response = as_string(n, k, s);
+                                                     }},
+                                                    {"sequence.values",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.sequence_values.clear();
+                                                         for (const std::string& v :
+                                                              as_list(n, k, s)) {
+                                                             char* end = nullptr;
+                                                             const double x =
+                                                                 std::strtod(v.c_str(), &end);
+                                                             if (v.empty() || *end != '\0' ||
+                                                                 !std::isfinite(x))
+                                                                 refuse(n, k, s,
+                                                                        "a list of numbers");
+                                                             o.sequence_values.push_back(x);
+                                                         }
+                                                     }},
+                                                    {"sequence.classes",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.sequence_classes = as_list(n, k, s);
+                                                     }},
                                                     {"collisions",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
                                                          o.collisions = as_string(n, k, s);
@@ -366,6 +395,10 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
     check(o.gsa_levels == 0 || (o.gsa_levels >= 2 && o.gsa_levels % 2 == 0),
           "gsa.levels: expected an even number >= 2");
     check(o.class_bins >= 1 && o.class_bins <= 100, "classes.bins: expected 1 .. 100");
+    check(o.sequence_values.size() == o.sequence_classes.size(),
+          "sequence.values and sequence.classes: expected lists of the same length, got " +
+              std::to_string(o.sequence_values.size()) + " values and " +
+              std::to_string(o.sequence_classes.size()) + " classes");
 }
 
 std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptions& o) {
@@ -407,6 +440,17 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
         {"gsa.levels", o.gsa_levels > 0 ? std::to_string(o.gsa_levels) : "sweep"},
         {"classes.bins", std::to_string(o.class_bins)},
         {"classes.rank_by", o.rank_by.empty() ? "auto" : o.rank_by}};
+    if (!o.sequence_values.empty()) {
+        std::string v, c;
+        for (std::size_t k = 0; k < o.sequence_values.size(); ++k) {
+            v += (k ? ", " : "") + fmt(o.sequence_values[k]);
+            c += (k ? ", " : "") + o.sequence_classes[k];
+        }
+        out.push_back({"sequence.axis", o.sequence_axis.empty() ? "auto" : o.sequence_axis});
+        out.push_back({"sequence.response", o.sequence_response});
+        out.push_back({"sequence.values", "[" + v + "]"});
+        out.push_back({"sequence.classes", "[" + c + "]"});
+    }
     if (o.kind == "phase-map") { // listed only where they apply (other outputs unchanged)
         std::string axes;
         for (const std::string& a : o.axes)

@@ -44,11 +44,15 @@ struct AnalysisOptions {
     int gsa_levels = 0;                 // Morris levels; 0: the sweep's sample.levels, else 4
     int class_bins = 4;                 // categorical responses: quantile bins per factor
     std::string rank_by;                // class map: the response ranking the factors
-    std::vector<std::string> axes;      // phase-map: the two axis keys (empty: sweep's varied)
-    double phase_level = 0.95;          // phase-map: two-sided level of the wall-flow class
-    std::string collisions;             // accuracy: the collision study's folder ("" = none)
-    std::string sweep;                  // expected sweep name ("" = sweep.yaml / majority)
-    std::string out;                    // output folder ("" = DIR/analysis)
+    std::string sequence_axis; // sensitivity-global: target sequence axis ("" = first grid key)
+    std::string sequence_response = "regime";  // sensitivity-global: its categorical response
+    std::vector<double> sequence_values;       // its axis values (empty: no target sequence)
+    std::vector<std::string> sequence_classes; // its class at each value
+    std::vector<std::string> axes; // phase-map: the two axis keys (empty: sweep's varied)
+    double phase_level = 0.95;     // phase-map: two-sided level of the wall-flow class
+    std::string collisions;        // accuracy: the collision study's folder ("" = none)
+    std::string sweep;             // expected sweep name ("" = sweep.yaml / majority)
+    std::string out;               // output folder ("" = DIR/analysis)
 
     /// Where each option's value came from: "default", "<sweep file>:<line>", "flag".
     std::map<std::string, std::string> source;
@@ -60,7 +64,8 @@ struct AnalysisOptions {
 /// significance}, figures, particles.{colour, run}, fig1.{base, count}, kind (damping |
 /// accuracy | sensitivity | stability | sensitivity-global), collisions (a folder, relative to
 /// the working directory), responses (a list or comma-separated), gsa.{method, confidence,
-/// levels}, classes.{bins, rank_by}, axes (phase-map: two scene keys), level (phase-map).
+/// levels}, classes.{bins, rank_by}, sequence.{axis, response, values, classes}
+/// (sensitivity-global: a target sequence), axes (phase-map: two scene keys), level (phase-map).
 /// Throws gs::InputError naming the file, line and key for unknown keys, wrong types and YAML
 /// syntax errors.
 void apply_analysis_block(AnalysisOptions& o, const std::string& yaml_text,

@@ -22,6 +22,7 @@
 #include "analysis/fields/surface.hpp"
 #include "analysis/profiles/profiles.hpp"
 #include "analysis/report/files.hpp"
+#include "analysis/report/regimes.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "analysis/transitions/stream.hpp"
 #include "engine/core/errors.hpp"
@@ -41,8 +42,15 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const std::vector<std::string>& indicator_names() {
-    static const std::vector<std::string> n = {"S",       "R",       "D",      "D_raw",
-                                               "uy_wall", "surface", "regime", "regime_pattern"};
+    static const std::vector<std::string> n = {"S",
+                                               "R",
+                                               "D",
+                                               "D_raw",
+                                               "uy_wall",
+                                               "surface",
+                                               "regime",
+                                               "regime_pattern",
+                                               "regime_topology"};
     return n;
 }
 
@@ -265,6 +273,15 @@ std::vector<std::string> run_responses(const RunRecord& rec, const std::vector<R
             const PatternSpec ps{o.bottom, o.psi_significance, o.psi_threshold, o.psi_min_cells,
                                  true};
             ind["regime_pattern"] = std::isfinite(h) ? stream_pattern(f, h, ps).regime : "";
+        }
+        if (std::any_of(rs.begin(), rs.end(),
+                        [](const ResponseSpec& r) { return r.name == "regime_topology"; })) {
+            // The topology of the closed stream function (docs/analysis.md, "Roll cells and
+            // regime"), as the damping analysis classifies each run.
+            ind["regime_topology"] =
+                std::isfinite(h)
+                    ? classify_topology(topology_input(f, surf, o.bottom), TopologySpec{}).regime
+                    : "";
         }
     }
     const RunFileReader r(rec.path);
@@ -610,6 +627,26 @@ GlobalStudy analyse_global(const std::string& dir, AnalysisOptions o, std::ostre
             st.maps.push_back(std::move(m));
         }
     }
+    // The target sequence (docs/analysis.md, "Target sequence").
+    if (!o.sequence_values.empty()) {
+        SequenceSpec sp;
+        sp.axis = o.sequence_axis;
+        if (sp.axis.empty()) {
+            if (res.grid_keys.empty())
+                throw InputError("analysis option sequence.axis: the design has no grid axis to "
+                                 "follow a sequence along");
+            sp.axis = res.grid_keys.front();
+        }
+        sp.response = o.sequence_response;
+        sp.values = o.sequence_values;
+        sp.classes = o.sequence_classes;
+        if (std::none_of(st.responses.begin(), st.responses.end(),
+                         [&](const ResponseSpec& r) { return r.name == sp.response; }))
+            throw InputError("analysis option sequence.response: '" + sp.response +
+                             "' is not one of the analysed responses (responses)");
+        st.sequence = score_sequences(st.design, st.table, sp);
+        st.has_sequence = true;
+    }
     if (log)
         *log << "sensitivity-global: " << st.runs << " runs used, " << st.failed << " failed, "
              << st.missing << " missing; " << res.method << ", " << res.factors.size()
@@ -645,6 +682,7 @@ void write_global(GlobalStudy& st, std::ostream* log) {
         }
         put("classes.csv", c);
     }
+    if (st.has_sequence) put("sequence.csv", sequence_csv(st.sequence));
 
     // Scatter figures: scatter.dat, one gnuplot index per grid point; per numeric response one
     // script with a panel per factor.
@@ -890,6 +928,7 @@ void write_global(GlobalStudy& st, std::ostream* log) {
             m << "\n";
         }
     }
+    if (st.has_sequence) m << sequence_report(st.sequence, 10);
     m << "## Figures\n\n";
     for (const std::string& f : st.files)
         if (f.ends_with(".png")) m << "![" << f << "](" << f << ")\n\n";

@@ -10,13 +10,15 @@
 
 #include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/gsa/sequence.hpp"
 #include "analysis/gsa/tables.hpp"
 
 namespace gs::analysis::gsa {
 
 /// A response named in the options: an indicator of the analysis (S, R, D, D_raw, uy_wall,
-/// surface, regime, regime_pattern), a ledger rate (diss_normal, diss_tangential, wall_power) or
-/// a run-file path: "/group@attribute" (an attribute), "/path/dataset" (a scalar dataset) or
+/// surface, regime, regime_pattern, regime_topology), a ledger rate (diss_normal, diss_tangential,
+/// wall_power) or a run-file path: "/group@attribute" (an attribute), "/path/dataset" (a scalar
+/// dataset) or
 /// "/path/dataset[i]" (element i of a dataset, flattened; i < 0 counts from the end).
 struct ResponseSpec {
     std::string name; // as written: the column name in responses.csv
@@ -78,6 +80,8 @@ struct GlobalStudy {
     std::vector<LeftOut> left_out;
     std::vector<ClassRow> classes;
     std::vector<ClassMap> maps;
+    bool has_sequence = false; // options.sequence_values given
+    SequenceResult sequence;   // then: every sample point scored against the target
     std::vector<std::string> notes, files;
     std::string figures_note;
     AnalysisOptions options;

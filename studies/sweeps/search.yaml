@@ -50,3 +50,6 @@ sample:
 analysis:
   kind: sensitivity-global
   responses: [uy_wall, S, D, surface, regime, regime_topology]
+  sequence: # the paper's: surface rolls appear near gamma_n 2000, bulk rolls vanish near 200
+    values: [1.0e4, 2000, 200, 50]
+    classes: [bulk rolls only, coexisting, coexisting, surface rolls only]

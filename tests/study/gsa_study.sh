@@ -81,7 +81,52 @@ mv "$OUT/moved" "$R/runs/$victim"
 # Bad input: an unknown response, a folder without design.csv.
 expect_rc 2 "$OUT/bad.log" "$STUDY" analyze "$R" --kind sensitivity-global --responses S,speed
 expect_in "$OUT/bad.log" "response 'speed': expected one of S, R, D"
+# A target sequence (docs/analysis.md, "Target sequence") from the sweep's analysis block: one
+# row per sample point (the Morris points that differ only in gamma_n), each point's classes
+# those of its runs in responses.csv, and its distance recomputed here from the classes.
+cp "$R/sweep.yaml" "$OUT/sweep.yaml.orig"
+cat >>"$R/sweep.yaml" <<'SEQ'
+  sequence:
+    values: [1000, 100]
+    classes: [bulk rolls only, surface rolls only]
+SEQ
+Q=$OUT/sequence
+expect_rc 0 "$OUT/analyze-seq.log" "$STUDY" analyze "$R" --no-figures --out "$Q" --quiet
+[ -s "$Q/sequence.csv" ] || fail "no sequence.csv"
+[ "$(head -1 "$Q/sequence.csv")" = "rank,point,material.mu,material.gamma_s,material.tangential,class@1000,class@100,matches,distance,missing,ids" ] ||
+    fail "sequence.csv header: $(head -1 "$Q/sequence.csv")"
+points=$(tail -n +2 "$R/design.csv" | awk -F, '{print $6","$7","$8}' | sort -u | wc -l)
+[ "$(tail -n +2 "$Q/sequence.csv" | wc -l)" = "$points" ] || fail "sequence.csv: not one row per sample point ($points)"
+awk -F, 'NR == FNR { if (FNR > 1) regime[$1] = $6; next }
+    FNR > 1 {
+        split($11, ids, ";")
+        if (regime[ids[1]] != $6 || regime[ids[2]] != $7) { print "classes of point " $2 " differ from responses.csv"; exit 1 }
+        rank["bulk rolls only"] = 0; rank["coexisting"] = 1; rank["surface rolls only"] = 2
+        d = 0; m = 0; n = split("bulk rolls only,surface rolls only", t, ",")
+        for (k = 1; k <= n; ++k) {
+            c = $(5 + k)
+            if (c == t[k]) { ++m; continue }
+            if (c == "") d += 2; else if ((c in rank) && (t[k] in rank)) d += (rank[c] > rank[t[k]] ? rank[c] - rank[t[k]] : rank[t[k]] - rank[c]); else d += 1
+        }
+        if (d != $9 || m != $8) { print "point " $2 ": distance " $9 " matches " $8 ", recomputed " d " " m; exit 1 }
+        if (FNR > 2 && (d < last || (d == last && m > lastm))) { print "sequence.csv is not ranked at row " FNR; exit 1 }
+        last = d; lastm = m
+    }' "$A/responses.csv" "$Q/sequence.csv" || fail "sequence.csv inconsistent with responses.csv"
+expect_in "$Q/report.md" "## Target sequence"
+expect_in "$Q/report.md" "sequence.values=[1000, 100] ("
+# Bad sequences: lengths that differ, a response not analysed.
+cp "$OUT/sweep.yaml.orig" "$R/sweep.yaml"
+printf '  sequence: {values: [1000, 100], classes: [coexisting]}\n' >>"$R/sweep.yaml"
+expect_rc 2 "$OUT/seq-bad1.log" "$STUDY" analyze "$R" --no-figures --out "$OUT/seq-bad1" --quiet
+expect_in "$OUT/seq-bad1.log" "sequence.values and sequence.classes: expected lists of the same length, got 2 values and 1 classes"
+cp "$OUT/sweep.yaml.orig" "$R/sweep.yaml"
+printf '  sequence: {response: regime_topology, values: [1000], classes: [none]}\n' >>"$R/sweep.yaml"
+expect_rc 2 "$OUT/seq-bad2.log" "$STUDY" analyze "$R" --no-figures --out "$OUT/seq-bad2" --quiet
+expect_in "$OUT/seq-bad2.log" "sequence.response: 'regime_topology' is not one of the analysed responses"
+cp "$OUT/sweep.yaml.orig" "$R/sweep.yaml"
+
 rm "$R/design.csv"
 expect_rc 2 "$OUT/nodesign.log" "$STUDY" analyze "$R" --out "$OUT/never"
 expect_in "$OUT/nodesign.log" "no design.csv"
 echo "gsa_study: ok"
+
