@@ -383,8 +383,12 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
             const double nu =
                 (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1) + 1e-300);
             tr.ci_dof = std::max(1.0, std::min(nu, na + nb - 2));
-            const double n = std::min(na, nb);
-            const double z = std::sqrt(n / (n - 1)) * t_quantile(0.84134, tr.ci_dof);
+            // The resamples' variance of the crossing is va (na - 1)/na + vb (nb - 1)/nb, the
+            // t interval's va + vb: their ratio is the expansion, n / (n - 1) when na = nb = n
+            // (a refined sweep's topped-up bracket ends have more seeds than their neighbours).
+            const double boot_var = va * (na - 1) / na + vb * (nb - 1) / nb;
+            const double expand = boot_var > 0 ? std::sqrt((va + vb) / boot_var) : 1.0;
+            const double z = expand * t_quantile(0.84134, tr.ci_dof);
             const double q = 0.5 * std::erfc(z / std::sqrt(2.0)); // Phi(-z)
             tr.ci_lo = std::exp(quantile(located, q));
             tr.ci_hi = std::exp(quantile(located, 1.0 - q));

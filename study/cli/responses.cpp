@@ -5,6 +5,8 @@
 // - W, S, D, D_raw, R, uy_wall: the sign of the seed mean ("+", "-", "0"), the quantity whose sign
 //   change the analysis locates (W: the wall flow of the `wall_flow` transition);
 // - regime, regime_pattern: the class most of the replicas have (ties joined with "|").
+// The signed ones also say whether the sign is decided (the analysis's t-test of the seed mean),
+// which `refine.replicas` asks of the bracket ends before topping them up.
 // docs/studies.md, "Refining a boundary", lists them; a new one is a register_response call here.
 #include "study/cli/responses.hpp"
 
@@ -17,6 +19,7 @@
 #include "analysis/fields/surface.hpp"
 #include "analysis/gsa/global_study.hpp"
 #include "analysis/profiles/profiles.hpp"
+#include "analysis/transitions/crossing.hpp"
 #include "analysis/transitions/indicators.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/number.hpp"
@@ -70,16 +73,37 @@ std::string run_value(const std::string& name, const std::string& file, const Sw
     return analysis::gsa::run_responses(rec, spec, o).front();
 }
 
+/// The finite values of a signed response, one per run file that has one.
+std::vector<double> run_values(const std::string& name, const std::vector<std::string>& files,
+                               const Sweep& sweep) {
+    std::vector<double> out;
+    for (const std::string& f : files)
+        if (const auto v = text::parse_number(run_value(name, f, sweep)); v && std::isfinite(*v))
+            out.push_back(*v);
+    return out;
+}
+
 std::string sign_of_mean(const std::string& name, const std::vector<std::string>& files,
                          const Sweep& sweep) {
+    const std::vector<double> v = run_values(name, files, sweep);
     double sum = 0;
-    int n = 0;
-    for (const std::string& f : files)
-        if (const auto v = text::parse_number(run_value(name, f, sweep)); v && std::isfinite(*v)) {
-            sum += *v;
-            ++n;
-        }
-    return n == 0 ? "" : sign_class(sum / n);
+    for (double x : v)
+        sum += x;
+    return v.empty() ? "" : sign_class(sum / static_cast<double>(v.size()));
+}
+
+/// Whether the seed mean's sign is decided as `study analyze` decides a grid value of a
+/// transition: the one-sided t-test of the seed mean (sd / sqrt(n), n - 1 dof) at the level of
+/// the `analysis:` block's significance (Phi(-2) = 0.02275 by default) in either direction
+/// (analysis/transitions/crossing.hpp point_test). Fewer than two values never decide.
+bool sign_decided(const std::string& name, const std::vector<std::string>& files,
+                  const Sweep& sweep) {
+    const std::vector<double> v = run_values(name, files, sweep);
+    if (v.size() < 2) return false;
+    const analysis::AnalysisOptions o = options_for(sweep, run_record(files.front()).scene);
+    const analysis::PointTest t = analysis::point_test(0, v, analysis::PresentWhen::positive,
+                                                       analysis::one_sided_level(o.significance));
+    return t.state != "undetermined";
 }
 
 std::string majority(const std::string& name, const std::vector<std::string>& files,
@@ -118,10 +142,13 @@ void register_analysis_responses() {
                                "band (the sensitivity studies' uy_wall)"},
          }) {
         const std::string name = s.name;
-        register_response(
-            {name, s.what, [name](const std::vector<std::string>& files, const Sweep& sweep) {
-                 return sign_of_mean(name, files, sweep);
-             }});
+        register_response({name, s.what,
+                           [name](const std::vector<std::string>& files, const Sweep& sweep) {
+                               return sign_of_mean(name, files, sweep);
+                           },
+                           [name](const std::vector<std::string>& files, const Sweep& sweep) {
+                               return sign_decided(name, files, sweep);
+                           }});
     }
     for (const char* n : {"regime", "regime_pattern"}) {
         const std::string name = n;
@@ -130,7 +157,8 @@ void register_analysis_responses() {
                            "regime of docs/analysis.md)",
                            [name](const std::vector<std::string>& files, const Sweep& sweep) {
                                return majority(name, files, sweep);
-                           }});
+                           },
+                           {}}); // no test of a majority: every bracket end is topped up
     }
 }
 

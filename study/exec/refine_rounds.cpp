@@ -1,6 +1,7 @@
 // Replay of a refined sweep's rounds from its results folder, refine.csv (refine_rounds.hpp).
 #include "study/exec/refine_rounds.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -37,25 +38,52 @@ RefineRounds replay_refinement(const Sweep& sw, const ResultsDir& dir) {
     const Axis& axis = sw.groups.front().axes.front();
     const std::size_t count = axis.values.size();
     RefineRounds r;
+    std::vector<std::vector<std::size_t>> runs_of; // per point: its runs (indices), in order
+    // Appends the runs of replicas [from, to) of the points `ks` (a round's): those of the sweep
+    // with the axis listing these points and `to` replicas, so each run is the one it is in a
+    // grid (the replica index enters the seed), numbered after every earlier round's runs.
+    const auto add_runs = [&](const std::vector<std::size_t>& ks, int from, int to) {
+        Sweep s2 = sw;
+        s2.refine.reset();
+        s2.replicas = to;
+        Axis& a2 = s2.groups.front().axes.front();
+        a2.values.clear();
+        for (std::size_t k : ks)
+            a2.values.push_back({r.points[k].text, false});
+        const Expansion e = expand_design(s2);
+        runs_of.resize(r.points.size());
+        for (const DesignRow& row : e.rows) {
+            RunSpec run = e.runs[row.run];
+            if (run.replica < from) continue;
+            const std::size_t k = ks[row.point];
+            run.index = r.expansion.runs.size();
+            r.expansion.rows.push_back({run.index, "", k});
+            runs_of[k].push_back(run.index);
+            r.expansion.runs.push_back(std::move(run));
+        }
+        for (std::size_t k : ks)
+            r.points[k].replicas = to;
+    };
+    std::vector<std::size_t> grid;
     for (std::size_t i = 0; i < count; ++i) {
         RefinedPoint p;
         p.at = {i, 0};
         p.value = grid_point_value(axis, count, p.at);
         p.text = axis.values[i].text;
+        grid.push_back(r.points.size());
         r.points.push_back(p);
     }
+    add_runs(grid, 0, sw.replicas);
+    const auto files_of = [&](std::size_t k) {
+        std::vector<std::string> files;
+        for (std::size_t i : runs_of[k]) {
+            const RunSpec& run = r.expansion.runs[i];
+            if (dir.probe(run.id).state == RunState::done) files.push_back(dir.run_file(run.id));
+        }
+        return files;
+    };
     for (;;) {
-        Sweep s2 = sw;
-        s2.refine.reset();
-        Axis& a2 = s2.groups.front().axes.front();
-        a2.values.clear();
-        for (const RefinedPoint& p : r.points)
-            a2.values.push_back({p.text, false});
-        r.expansion = expand_design(s2);
         // Each point's runs and their states.
-        std::vector<std::vector<std::size_t>> runs_of(r.points.size());
-        for (const DesignRow& row : r.expansion.rows)
-            runs_of[row.point].push_back(row.run);
         bool all_finished = true;
         for (std::size_t k = 0; k < r.points.size(); ++k) {
             RefinedPoint& p = r.points[k];
@@ -92,39 +120,89 @@ RefineRounds replay_refinement(const Sweep& sw, const ResultsDir& dir) {
         const RoundPlan plan = plan_round(axis, count, cps, rf.width, r.expansion.runs.size(),
                                           sw.replicas, rf.max_runs);
         r.brackets = plan.all;
-        if (plan.add.empty()) {
-            std::string list;
-            for (const Bracket& b : plan.all)
-                list += (list.empty() ? "" : ", ") + bracket_text(axis, count, b);
-            const std::string where = plan.all.empty()
-                                          ? "no neighbours of different " + rf.response + " classes"
-                                          : "brackets " + list;
-            if (plan.kept_out > 0) {
-                r.state = "budget";
-                r.detail = std::string("the next round would exceed max_runs ") +
-                           std::to_string(rf.max_runs) + " (" + std::to_string(plan.kept_out) +
-                           " brackets still wider than " + num(rf.width) + "); " + where;
-            } else if (plan.stuck > 0) {
-                r.state = "stuck";
-                r.detail = std::to_string(plan.stuck) + " brackets wider than " + num(rf.width) +
-                           " have an undecided midpoint (its runs failed or gave no class); " +
-                           where;
-            } else {
-                r.state = "converged";
-                r.detail =
-                    std::string("every bracket is at most ") + num(rf.width) + " wide; " + where;
+        if (!plan.add.empty()) {
+            std::vector<std::size_t> ks;
+            for (const GridPoint& g : plan.add) {
+                RefinedPoint p;
+                p.at = g;
+                p.value = grid_point_value(axis, count, g);
+                p.text = num(p.value);
+                p.round = r.rounds;
+                ks.push_back(r.points.size());
+                r.points.push_back(p);
             }
-            return r;
+            add_runs(ks, 0, sw.replicas);
+            ++r.rounds;
+            continue;
         }
-        for (const GridPoint& g : plan.add) {
-            RefinedPoint p;
-            p.at = g;
-            p.value = grid_point_value(axis, count, g);
-            p.text = num(p.value);
-            p.round = r.rounds;
-            r.points.push_back(p);
+        // Bisection has nothing to add: top up the undecided bracket ends.
+        TopUpPlan top;
+        if (rf.replicas > sw.replicas) {
+            std::vector<EndState> ends;
+            for (std::size_t k = 0; k < r.points.size(); ++k) {
+                const RefinedPoint& p = r.points[k];
+                const bool end =
+                    std::any_of(plan.all.begin(), plan.all.end(),
+                                [&](const Bracket& b) { return b.lo == p.at || b.hi == p.at; });
+                if (!end) continue;
+                // Only an end that may be topped up asks the response (it reads the run files).
+                const bool decided = p.replicas >= rf.replicas ||
+                                     (response->decided && response->decided(files_of(k), sw));
+                ends.push_back({p.at, p.replicas, decided});
+            }
+            top = plan_topup(plan.all, ends, rf.replicas, r.expansion.runs.size(), rf.max_runs);
+            if (!top.add.empty()) {
+                std::vector<std::size_t> ks;
+                for (const GridPoint& g : top.add)
+                    for (std::size_t k = 0; k < r.points.size(); ++k)
+                        if (r.points[k].at == g) ks.push_back(k);
+                // One call per replica count the points have now (all the sweep's, usually).
+                std::map<int, std::vector<std::size_t>> by_from;
+                for (std::size_t k : ks)
+                    by_from[r.points[k].replicas].push_back(k);
+                for (const auto& [from, group] : by_from)
+                    add_runs(group, from, rf.replicas);
+                for (std::size_t k : ks) {
+                    r.points[k].topup_round = r.rounds;
+                    r.points[k].classified = false; // classified again from all its replicas
+                }
+                r.topped_up += ks.size();
+                ++r.rounds;
+                continue;
+            }
         }
-        ++r.rounds;
+        std::string list;
+        for (const Bracket& b : plan.all)
+            list += (list.empty() ? "" : ", ") + bracket_text(axis, count, b);
+        const std::string where = plan.all.empty()
+                                      ? "no neighbours of different " + rf.response + " classes"
+                                      : "brackets " + list;
+        const std::string topped = rf.replicas > sw.replicas
+                                       ? std::string("; ") + std::to_string(r.topped_up) +
+                                             " bracket end" + (r.topped_up == 1 ? "" : "s") +
+                                             " topped up to " + std::to_string(rf.replicas) +
+                                             " replicas"
+                                       : "";
+        if (plan.kept_out > 0 || top.kept_out > 0) {
+            r.state = "budget";
+            r.detail =
+                std::string("the next round would exceed max_runs ") + std::to_string(rf.max_runs) +
+                " (" +
+                (plan.kept_out > 0
+                     ? std::to_string(plan.kept_out) + " brackets still wider than " + num(rf.width)
+                     : std::to_string(top.kept_out) + " undecided bracket ends not topped up") +
+                "); " + where + topped;
+        } else if (plan.stuck > 0) {
+            r.state = "stuck";
+            r.detail = std::to_string(plan.stuck) + " brackets wider than " + num(rf.width) +
+                       " have an undecided midpoint (its runs failed or gave no class); " + where +
+                       topped;
+        } else {
+            r.state = "converged";
+            r.detail = std::string("every bracket is at most ") + num(rf.width) + " wide; " +
+                       where + topped;
+        }
+        return r;
     }
 }
 
@@ -137,13 +215,19 @@ std::string refine_csv(const Sweep& sw, const RefineRounds& r) {
       << (axis.form == AxisForm::logspace ? "logspace, width in ln" : "linspace") << " ["
       << num(axis.first) << ", " << num(axis.last) << ", " << axis.values.size() << "]), response "
       << rf.response << ", width " << num(rf.width) << ", max_runs " << rf.max_runs << ", replicas "
-      << sw.replicas << "\n"
+      << sw.replicas;
+    if (rf.replicas > 0) s << " (bracket ends topped up to " << rf.replicas << ")";
+    s << "\n"
       << "# state: " << r.state << ": " << r.detail << "\n"
-      << "round,value,depth,index,class,runs,done,failed\n";
-    for (const RefinedPoint& p : r.points)
+      << "round,value,depth,index,class,runs,done,failed" << (rf.replicas > 0 ? ",topup_round" : "")
+      << "\n";
+    for (const RefinedPoint& p : r.points) {
         s << p.round << "," << p.text << "," << p.at.depth << "," << p.at.index << ","
           << (p.classified ? (p.cls.empty() ? "undecided" : p.cls) : "") << "," << p.runs << ","
-          << p.done << "," << p.failed << "\n";
+          << p.done << "," << p.failed;
+        if (rf.replicas > 0) s << "," << (p.topup_round < 0 ? "" : std::to_string(p.topup_round));
+        s << "\n";
+    }
     return s.str();
 }
 
@@ -152,7 +236,8 @@ std::vector<std::string> refine_status(const std::string& root) {
     std::ifstream in(f);
     if (!in) return {};
     std::vector<std::string> out;
-    std::map<int, std::pair<std::size_t, std::string>> rounds; // round -> points, values
+    // round -> points added, their values; points topped up, their values
+    std::map<int, std::pair<std::size_t, std::string>> rounds, topups;
     std::string line;
     bool header = false;
     while (std::getline(in, line)) {
@@ -176,11 +261,26 @@ std::vector<std::string> refine_status(const std::string& root) {
         if (round > 0)
             values += (values.empty() ? "" : ", ") + cells[1] +
                       (cells[4].empty() ? "" : " (" + cells[4] + ")");
+        if (cells.size() >= 9 && !cells[8].empty()) {
+            auto& [tn, tvalues] = topups[std::atoi(cells[8].c_str())];
+            ++tn;
+            tvalues += (tvalues.empty() ? "" : ", ") + cells[1] + " (" +
+                       (cells[4].empty() ? "" : cells[4] + ", ") + cells[5] + " runs)";
+        }
     }
-    for (const auto& [round, nv] : rounds)
-        out.push_back(std::string("round ") + std::to_string(round) + ": " +
-                      std::to_string(nv.first) + " point" + (nv.first == 1 ? "" : "s") +
-                      (nv.second.empty() ? "" : ": " + nv.second));
+    for (const auto& [round, nv] : topups)
+        rounds.try_emplace(round, 0, "");
+    for (const auto& [round, nv] : rounds) {
+        const auto t = topups.find(round);
+        if (t != topups.end())
+            out.push_back(std::string("round ") + std::to_string(round) + ": topped up " +
+                          std::to_string(t->second.first) + " point" +
+                          (t->second.first == 1 ? "" : "s") + ": " + t->second.second);
+        if (nv.first > 0 || t == topups.end())
+            out.push_back(std::string("round ") + std::to_string(round) + ": " +
+                          std::to_string(nv.first) + " point" + (nv.first == 1 ? "" : "s") +
+                          (nv.second.empty() ? "" : ": " + nv.second));
+    }
     return out;
 }
 

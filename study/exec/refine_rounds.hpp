@@ -1,7 +1,9 @@
 // The rounds of a refined sweep (sweep `refine:`, docs/studies.md "Refining a boundary"),
 // replayed from its results folder: round 0 is the sweep's grid; once every run so far has
 // finished, each point is classified by the named response (study/sweep/refine.hpp) and
-// plan_round adds the midpoints of the brackets still too wide; the replay stops at the first
+// plan_round adds the midpoints of the brackets still too wide; when it has nothing to add and the
+// block has `replicas`, a round tops the undecided bracket ends up to that many replicas
+// (plan_topup), after which bisection goes on if a class changed; the replay stops at the first
 // round with runs not finished, or when nothing is left to add. The runs are those of the
 // sweep with the axis's values replaced by every point so far (in round order), so a point's
 // scene, seed and id are those it has in the finer grid it belongs to, and every executor,
@@ -28,6 +30,8 @@ struct RefinedPoint {
     std::string cls; // "" until classified (or undecided)
     bool classified = false;
     std::size_t runs = 0, done = 0, failed = 0;
+    int replicas = 0;     // replicas so far (the sweep's, or refine.replicas once topped up)
+    int topup_round = -1; // the round that topped it up (-1: none)
 };
 
 struct RefineRounds {
@@ -39,7 +43,8 @@ struct RefineRounds {
     std::string state;
     std::string detail;            // one line: why, with the brackets
     std::vector<Bracket> brackets; // of the last plan (every bracket of differing classes)
-    Expansion expansion;           // the runs of every point so far
+    Expansion expansion;           // the runs of every point so far, round after round
+    std::size_t topped_up = 0;     // points topped up so far
     bool finished() const { return state != "running"; }
 };
 

@@ -173,8 +173,11 @@ std::vector<std::size_t> Session::begin() {
                                          workers_);
     if (!req_.quiet) {
         const Sweep& s = p_.sweep;
-        std::printf("%s: %zu runs (%zu points x %d replicas)", s.name.c_str(), p_.runs.size(),
+        std::printf("%s: %zu runs (%zu points x %d replicas", s.name.c_str(), p_.runs.size(),
                     p_.refine ? p_.refine->points.size() : s.points(), s.replicas);
+        if (p_.refine && p_.refine->topped_up > 0)
+            std::printf(", %zu topped up to %d", p_.refine->topped_up, s.refine->replicas);
+        std::printf(")");
         if (p_.refine)
             std::printf(", refinement round %d (%s)", p_.refine->rounds - 1,
                         p_.refine->state.c_str());

@@ -41,8 +41,8 @@ constexpr const char* kTopKeys =
     "name, scene, seed, replicas, output, set, vary, zip, variants, sample, refine, analysis";
 const std::string kTopKeyList[] = {"name", "scene", "seed",     "replicas", "output", "set",
                                    "vary", "zip",   "variants", "sample",   "refine", "analysis"};
-constexpr const char* kRefineKeys = "axis, response, width, max_runs";
-const std::string kRefineKeyList[] = {"axis", "response", "width", "max_runs"};
+constexpr const char* kRefineKeys = "axis, response, width, max_runs, replicas";
+const std::string kRefineKeyList[] = {"axis", "response", "width", "max_runs", "replicas"};
 constexpr const char* kSampleKeys = "method, count, levels, second_order, shift_seed, factors";
 const std::string kSampleKeyList[] = {"method",       "count",      "levels",
                                       "second_order", "shift_seed", "factors"};
@@ -385,6 +385,30 @@ class SweepReader {
                      " points x " + std::to_string(sw.replicas) + " replicas), got " + describe(mn),
                  "refine.max_runs");
         r.max_runs = static_cast<std::size_t>(*m);
+        // replicas (optional): more than the sweep's, at most the sweep key's own limit.
+        if (keys.contains("replicas")) {
+            r.replicas_line = lines["replicas"];
+            const YAML::Node& pn = keys["replicas"];
+            const std::optional<std::uint64_t> n =
+                text::is_plain_scalar(pn) ? text::parse_count(pn.Scalar()) : std::nullopt;
+            if (!n || *n <= static_cast<std::uint64_t>(sw.replicas) || *n > 1000000)
+                fail(r.replicas_line,
+                     "refine key 'replicas': expected an integer > the sweep's " +
+                         std::to_string(sw.replicas) +
+                         " replicas and <= 1000000 (the replicas the bracket ends are topped up "
+                         "to), got " +
+                         describe(pn),
+                     "refine.replicas");
+            r.replicas = static_cast<int>(*n);
+            if (r.max_runs < grid + static_cast<std::size_t>(r.replicas - sw.replicas))
+                fail(r.replicas_line,
+                     "refine key 'replicas': topping up one point to " +
+                         std::to_string(r.replicas) + " replicas needs max_runs >= " +
+                         std::to_string(grid + static_cast<std::size_t>(r.replicas - sw.replicas)) +
+                         " (line " + std::to_string(r.max_runs_line) + ": " +
+                         std::to_string(r.max_runs) + ")",
+                     "refine.replicas");
+        }
         sw.refine = std::move(r);
     }
 

@@ -123,4 +123,34 @@ RoundPlan plan_round(const Axis& axis, std::size_t count, std::vector<ClassedPoi
     return plan;
 }
 
+TopUpPlan plan_topup(const std::vector<Bracket>& brackets, const std::vector<EndState>& ends,
+                     int target, std::size_t runs_so_far, std::size_t max_runs) {
+    TopUpPlan plan;
+    std::vector<const Bracket*> order;
+    for (const Bracket& b : brackets)
+        order.push_back(&b);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const Bracket* a, const Bracket* b) { return a->width > b->width; });
+    std::vector<GridPoint> seen;
+    std::size_t runs = runs_so_far;
+    for (const Bracket* b : order)
+        for (const GridPoint& g : {b->lo, b->hi}) {
+            if (std::find(seen.begin(), seen.end(), g) != seen.end()) continue;
+            seen.push_back(g);
+            const auto e = std::find_if(ends.begin(), ends.end(),
+                                        [&](const EndState& s) { return s.at == g; });
+            if (e == ends.end() || e->decided || e->replicas >= target) continue;
+            const std::size_t more = static_cast<std::size_t>(target - e->replicas);
+            if (runs + more > max_runs) {
+                ++plan.kept_out;
+                continue;
+            }
+            runs += more;
+            plan.runs += more;
+            plan.add.push_back(g);
+        }
+    std::sort(plan.add.begin(), plan.add.end(), before);
+    return plan;
+}
+
 } // namespace gs::study

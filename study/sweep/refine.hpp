@@ -25,6 +25,10 @@ struct RefineResponse {
     std::string description; // one line, for messages and the docs
     std::function<std::string(const std::vector<std::string>& run_files, const Sweep& sweep)>
         classify;
+    /// Optional, for `refine.replicas`: true when the point's class is decided beyond seed noise
+    /// (a signed indicator: its seed mean's t-test). Without it every bracket end counts as
+    /// undecided, so every end is topped up.
+    std::function<bool(const std::vector<std::string>& run_files, const Sweep& sweep)> decided;
 };
 
 /// Adds (or replaces) a response by name.
@@ -88,5 +92,24 @@ struct RoundPlan {
 };
 RoundPlan plan_round(const Axis& axis, std::size_t count, std::vector<ClassedPoint> points,
                      double width, std::size_t runs_so_far, int replicas, std::size_t max_runs);
+
+/// A bracket end as the top-up sees it: its replicas so far and whether its class is decided.
+struct EndState {
+    GridPoint at;
+    int replicas = 0;
+    bool decided = false;
+};
+
+/// The top-up (`refine.replicas`), once bisection has nothing to add: the ends of `brackets`
+/// with fewer than `target` replicas and an undecided class, brackets widest first (ties in
+/// axis order, lo before hi), each topped up to `target` while `runs_so_far` plus the added
+/// replicas stays <= max_runs. `ends` holds the state of every end (others are ignored).
+struct TopUpPlan {
+    std::vector<GridPoint> add; // in axis order
+    std::size_t runs = 0;       // replicas added in all
+    std::size_t kept_out = 0;   // ends the budget left out
+};
+TopUpPlan plan_topup(const std::vector<Bracket>& brackets, const std::vector<EndState>& ends,
+                     int target, std::size_t runs_so_far, std::size_t max_runs);
 
 } // namespace gs::study

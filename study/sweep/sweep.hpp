@@ -44,14 +44,17 @@ double grid_value(AxisForm form, double first, double last, std::size_t count, s
 /// `refine:` (docs/studies.md, "Refining a boundary"): bisect the brackets of one
 /// linspace/logspace axis where a named response differs between neighbouring points, round
 /// after round, until every such bracket is at most `width` wide (in ln of the value for a
-/// logspace axis) or the next round would exceed `max_runs` runs in all.
+/// logspace axis) or the next round would exceed `max_runs` runs in all. With `replicas` (more
+/// than the sweep's), the ends of the brackets left whose class seed noise may have decided are
+/// then topped up to that many replicas (docs/studies.md, "Topping up the bracket ends").
 struct Refine {
     std::string axis;     // a `vary` axis (linspace or logspace)
     std::string response; // a registered response (study/sweep/refine.hpp)
     double width = 0;     // > 0: in the axis's units, ln units for logspace
     std::size_t max_runs = 0;
-    int line = 0; // line of `refine`
-    int axis_line = 0, response_line = 0, width_line = 0, max_runs_line = 0;
+    int replicas = 0; // 0: no top-up; else > the sweep's replicas
+    int line = 0;     // line of `refine`
+    int axis_line = 0, response_line = 0, width_line = 0, max_runs_line = 0, replicas_line = 0;
 };
 
 /// One factor of the product: a single axis, or a zipped group of axes of equal length whose i-th
