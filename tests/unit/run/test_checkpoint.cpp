@@ -3,7 +3,8 @@
 // resumes from its last checkpoint and writes a run file equal, bit for bit in every dataset and
 // attribute outside /provenance, to that of the uninterrupted run: velocity Verlet with
 // Haff-Werner friction, Gear-6 with Cundall-Strack springs (contact history, derivative columns)
-// and Verlet with Cundall-Strack, stopped at a checkpoint and between two. A checkpoint of another
+// and Verlet with Cundall-Strack, and a flat bottom (container.bottom: flat), stopped at a
+// checkpoint and between two. A checkpoint of another
 // model version or scene is refused (InputError naming the file and what differs) and left
 // alone; a damaged or truncated one is ignored with a warning and the run starts over; the
 // checkpoint is gone once the run completes; checkpoint_every = 0 writes none.
@@ -197,6 +198,15 @@ TEST_CASE("checkpoint resume is bit-identical with Gear-6 and Cundall-Strack spr
 TEST_CASE("checkpoint resume is bit-identical with velocity Verlet and Cundall-Strack springs",
           "[checkpoint]") {
     check_resume(scene(false, true));
+}
+
+TEST_CASE("checkpoint resume is bit-identical with a flat bottom", "[checkpoint]") {
+    // container.bottom: flat replaces the bottom row of wall particles by a flat floor: the bed
+    // rests on it, so the floor's pair list and its Cundall-Strack springs (one of the contact
+    // history's five lists, engine/neighbor/contact_history.hpp) are part of the saved state.
+    Scene s = scene(false, true);
+    s.container.bottom = BottomKind::flat;
+    check_resume(s);
 }
 
 TEST_CASE("a checkpoint of another model version or scene is refused and left alone",
