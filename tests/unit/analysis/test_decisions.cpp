@@ -197,3 +197,42 @@ TEST_CASE("analysis: the expanded percentile interval covers the true crossing a
         CHECK(cp < p); // the plain percentile interval undercovers
     }
 }
+
+TEST_CASE("analysis: the expanded percentile interval with unequal seed counts at the bracket",
+          "[analysis][transitions][bootstrap]") {
+    // A refined sweep tops up bracket ends (study refine.replicas), so the two bracketing grid
+    // values can have different seed counts: here 8 at a (mean 0.2) and 3 at b (mean -0.6), the
+    // other grid values 3, seed noise sigma = 0.1, spacing 0.4 in ln g, S = 2 (ln g* - ln g) with
+    // the crossing g* a quarter of the way from a to b. The crossing's variance is
+    // c_a^2 s_a^2 / n_a + c_b^2 s_b^2 / n_b with c_a ~ b, c_b ~ a: 77 % of it from a, whose
+    // resample means have the plug-in factor 7/8, b's 2/3; the expansion is
+    // sqrt((va + vb) / (va 7/8 + vb 2/3)) = 1.10, not the sqrt(3/2) = 1.22 of the smaller count
+    // (which would cover about 0.74). R families: binomial sd sqrt(0.68 0.32 / R).
+    const double la = std::log(1000.0), step = 0.4, star = la + 0.1, sigma = 0.1;
+    const int R = 2000;
+    gs::engine::Rng rng(77);
+    int cov = 0, located = 0;
+    for (int rep = 0; rep < R; ++rep) {
+        std::vector<SeriesPoint> pts;
+        for (int k = -5; k <= 6; ++k) {
+            SeriesPoint sp;
+            const double l = la + step * k;
+            sp.gamma_n = std::exp(l);
+            const int n = k == 0 ? 8 : 3;
+            for (int s = 0; s < n; ++s)
+                sp.values.push_back(2.0 * (star - l) + sigma * gauss(rng));
+            pts.push_back(sp);
+        }
+        const Transition t =
+            find_transition(pts, PresentWhen::positive, {400, static_cast<std::uint64_t>(rep + 1)},
+                            spec(Expect::present_below, "gamma_1"));
+        if (t.status != "located") continue;
+        ++located;
+        cov += t.ci_lo <= std::exp(star) && std::exp(star) <= t.ci_hi;
+    }
+    const double p = 0.6827, sd = std::sqrt(p * (1 - p) / R);
+    const double c = static_cast<double>(cov) / R;
+    INFO("coverage " << c << ", nominal " << p << " +- " << 3.3 * sd);
+    CHECK(located == R);
+    CHECK(std::abs(c - p) < 3.3 * sd);
+}
