@@ -6,8 +6,9 @@
 # flow of `study analyze`'s wall_flow transition) differs between neighbours, until every such
 # bracket is at most 0.2 wide in ln gamma_n (4 rounds for one sign change: 1.766 / 2^4 = 0.110,
 # a half-spacing of 0.055); then the bracket ends whose sign the analysis's t-test leaves
-# undetermined are topped up from 3 to 5 replicas (2 runs each): 12 + 4 x 3 = 24 runs, 28 with
-# both ends topped up, within max_runs 28 (0.31 of the uniform grid's 90 runs). Same seed,
+# undetermined are topped up from 3 to 6 replicas (3 runs each): 12 + 4 x 3 = 24 runs, 30 with
+# both ends topped up, within max_runs 30 (one third of the uniform grid's 90 runs; with 5
+# replicas, 28 runs, the interval's upper side is 0.106: results/refine-narrow). Same seed,
 # scene and schedule as damping-narrow (50 + 200 cycles), so a point both grids share (50 and
 # 1e4) is the same run, and a refined run has the seed and id it has in any grid containing it.
 name: refine-narrow
@@ -24,5 +25,5 @@ refine:
   axis: material.gamma_n
   response: W
   width: 0.2
-  max_runs: 28
-  replicas: 5
+  max_runs: 30
+  replicas: 6

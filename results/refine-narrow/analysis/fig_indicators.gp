@@ -1,7 +1,7 @@
 # roll indicators and wall flow against gamma_n: grey = seeds (own standard errors), black = seed means (errors over seeds); lines: located transitions
-# grainshake analysis (git 5e2a7e600ace-dirty, 2026-12-18T11:11:59Z) of scratch/refine-narrow
+# grainshake analysis (git a862b79b109a-dirty, 2026-12-18T13:36:38Z) of scratch-rn/rn30
 # method: binning
-# options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=1; kernel.cutoff=3; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
+# options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=auto; kernel.cutoff=auto; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig_indicators.gp
 set terminal pngcairo size 900,1150 enhanced font 'Sans,10'
 set output 'fig_indicators.png'
@@ -11,7 +11,7 @@ set xrange [12500:40]
 set xzeroaxis lt -1
 set key top right opaque box
 set grid
-set xtics ('10000' 10000, '2659' 2659.148, '1371' 1371.241, '1162' 1162.001, '985' 984.6897, '707' 707.1068, '188' 188.0302, '50' 50) rotate by 45 right
+set xtics ('10000' 10000, '1710' 1709.976, '1100' 1099.607, '985' 984.6897, '882' 881.782, '707' 707.1068, '292' 292.4018, '50' 50) rotate by 45 right
 set mxtics 1
 set bmargin 5
 set lmargin 11
@@ -27,7 +27,7 @@ unset label
 unset object
 set ylabel 'D (cm per snapshot interval)'
 set title 'bulk-roll indicator D (downward flow at x = 7.5, debiased): < 0 bulk rolls'
-set label 'D: absent' at graph 0.02, graph 0.12 tc rgb 'red' front
+set label 'D_{ho}: undetermined' at graph 0.02, graph 0.12 tc rgb 'red' front
 set label 'P_{ccw}: absent' at graph 0.02, graph 0.05 tc rgb 'blue' front
 plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb 'black' title 'seed mean'
 unset arrow
@@ -35,8 +35,8 @@ unset label
 unset object
 set ylabel 'W (cm per snapshot interval)'
 set title 'wall flow W (mean u_y over the bed at x = 7.5): > 0 up along the walls, < 0 down'
-set object 1 rect from 889.4686, graph 0 to 1111.378, graph 1 front fc rgb 'dark-green' fs transparent solid 0.12 noborder
-set arrow from 1009.812, graph 0 to 1009.812, graph 1 nohead lc rgb 'dark-green' lw 2 dt 2 front
-set label 'W: 1010' at 1009.812, graph 0.12 offset 0.5,0 tc rgb 'dark-green' front
+set object 1 rect from 928.0672, graph 0 to 1079.575, graph 1 front fc rgb 'dark-green' fs transparent solid 0.12 noborder
+set arrow from 989.9596, graph 0 to 989.9596, graph 1 nohead lc rgb 'dark-green' lw 2 dt 2 front
+set label 'W: 990' at 989.9596, graph 0.12 offset 0.5,0 tc rgb 'dark-green' front
 plot 'indicators_runs.dat' using 1:8:9 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' title 'seeds', 'indicators_mean.dat' using 1:7:8 with yerrorlines pt 7 lc rgb 'black' title 'seed mean'
 unset multiplot
