@@ -4,7 +4,8 @@
 # the finer uniform grid they belong to; a rerun computes nothing; status and --dry-run show the
 # rounds; two shards run alternately until the refinement ends reach the same points and runs; a
 # top-up (refine.replicas) adds only the third replicas of undecided bracket ends, with a grid's
-# ids and seeds; a bad refine block is refused with its line.
+# ids and seeds, and two shards reach the same top-up; a bad refine block is refused with its
+# line.
 source "$(dirname "$0")/lib.sh" "$@"
 cat >"$OUT/t.yaml" <<EOF
 name: tiny-refine
@@ -108,6 +109,18 @@ awk -F, 'NR > 4 && $9 != "" {print $2, $3, $4}' "$R/refine.csv" | while read -r 
 done || exit 1
 expect_rc 0 "$OUT/status3.log" "$STUDY" status "$R"
 expect_in "$OUT/status3.log" ": topped up "
+# The same sweep with its top-up from an empty folder by two shards, alternately: the same rounds.
+S3=$OUT/s3
+for pass in 1 2 3 4 5 6 7 8 9 10; do
+    for k in 0 1; do
+        "$STUDY" run "$OUT/t3.yaml" --out "$S3" --shard $k/2 >"$OUT/shard3-$pass-$k.log" 2>&1 ||
+            fail "top-up sweep: shard $k/2, pass $pass"
+    done
+    grep -q '^# state: \(converged\|budget\|stuck\)' "$S3/refine.csv" && break
+done
+cmp "$R/refine.csv" "$S3/refine.csv" || fail "shards reached another top-up than the local run"
+cmp <(cut -d, -f1 "$R/index.csv" | sort) <(cut -d, -f1 "$S3/index.csv" | sort) ||
+    fail "shards ran other runs with the top-up"
 # A bad value names its line and key.
 sed 's/^  replicas: 3$/  replicas: 2/' "$OUT/t3.yaml" >"$OUT/bad3.yaml"
 expect_rc 2 "$OUT/bad3.log" "$STUDY" run "$OUT/bad3.yaml" --out "$R"
