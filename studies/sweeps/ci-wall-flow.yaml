@@ -3,13 +3,14 @@
 # the bed is 0.9 of the box width deep. There the model's one regime boundary of the damping
 # axis lies inside the sweep: grains move down the walls (the paper's bulk rolls) at
 # gamma_n = 1e4 and up them (the low-damping pattern) at 500 (docs/results.md, "The CI checks").
-# 8 gamma_n log-spaced over [500, 1e4], 3 seeds, 20 + 100 cycles: 24 runs, about a minute on
-# two cores. `study analyze` must locate the wall-flow reversal inside the band of
+# 8 gamma_n log-spaced over [500, 1e4], 6 seeds, 20 + 100 cycles: 48 runs, about two minutes on
+# two cores (with 3 seeds the wall flow at 1e4, W = -0.025, is not significant at t(2): the
+# reversal would be "absent"). `study analyze` must locate the wall-flow reversal inside the band of
 # tests/study/ci_wall_flow.yaml, derived from sweeps/ci-wall-flow-reference.yaml.
 name: ci-wall-flow
 scene: ../scenes/ci.yaml
 seed: 2029
-replicas: 3
+replicas: 6
 output: results/ci-wall-flow
 set:
   container.width: 44

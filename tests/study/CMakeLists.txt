@@ -127,3 +127,10 @@ add_test(NAME transitions.ci
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_transitions.sh ${STUDY}
                  $<TARGET_FILE:check_transitions> ${CMAKE_SOURCE_DIR} ${SCRATCH}/ci_transitions)
 set_tests_properties(transitions.ci PROPERTIES LABELS transitions TIMEOUT 1500 COST 10000)
+
+# The wall-flow check (label `transitions`, issue 13 part 5): the wall-flow reversal of the CI
+# system in a 44 cm box located inside the band of ci_wall_flow.yaml; about two minutes on two cores.
+add_test(NAME transitions.ci_wall_flow
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_wall_flow.sh ${STUDY}
+                 $<TARGET_FILE:check_transitions> ${CMAKE_SOURCE_DIR} ${SCRATCH}/ci_wall_flow)
+set_tests_properties(transitions.ci_wall_flow PROPERTIES LABELS transitions TIMEOUT 900 COST 9000)
