@@ -4,7 +4,7 @@
 # it is the one variant with the paper's high-damping pattern, grains moving down along the
 # walls at gamma_n = 1e4 ("bulk rolls"). Same grid as sweeps/damping.yaml: 30 gamma_n log-spaced
 # over [50, 1e4], 3 seeds, 50 + 200 cycles, 90 runs. `study analyze results/damping-narrow`
-# locates the transitions (README, "Results").
+# locates the transitions (docs/results.md).
 name: damping-narrow
 scene: ../scenes/paper.yaml
 seed: 2005
