@@ -194,6 +194,25 @@ int sweep_levels(const std::string& dir) {
     return 4;
 }
 
+/// The sampled factors of the study's sweep copy (the keys of sample.factors, in file order),
+/// so that a grid axis crossed with a rank design (random, lhs, quasi-random) stays a grid axis
+/// instead of being taken for a factor; empty when the copy is missing or has no factors.
+std::vector<std::string> sweep_factors(const std::string& dir) {
+    std::vector<std::string> out;
+    const fs::path p = fs::path(dir) / layout::kSweepCopy;
+    if (!fs::exists(p)) return out;
+    try {
+        const YAML::Node n = YAML::Load(read_text(p));
+        if (n.IsMap() && n["sample"] && n["sample"].IsMap() && n["sample"]["factors"] &&
+            n["sample"]["factors"].IsMap())
+            for (const auto& kv : n["sample"]["factors"])
+                out.push_back(kv.first.as<std::string>());
+    } catch (const YAML::Exception&) {
+        out.clear();
+    }
+    return out;
+}
+
 } // namespace
 
 ResponseSpec parse_response(const std::string& name) {
@@ -449,13 +468,27 @@ GlobalStudy analyse_global(const std::string& dir, AnalysisOptions o, std::ostre
     st.gsa.confidence = o.gsa_confidence;
     st.gsa.seed = o.bootstrap_seed;
     st.gsa.levels = o.gsa_levels;
+    // The sweep's own factors, where every one is a design column (a design of an older sweep
+    // copy may name others: then the factors are deduced from the blocks as by `study gsa`).
+    {
+        std::vector<std::string> f = sweep_factors(dir);
+        const bool all = !f.empty() && std::all_of(f.begin(), f.end(), [&](const std::string& x) {
+            return std::find(st.design.header.begin(), st.design.header.end(), x) !=
+                   st.design.header.end();
+        });
+        if (all) st.gsa.factors = std::move(f);
+    }
     try {
         st.result = gsa_tables(st.design, st.table, st.gsa);
     } catch (const InputError& e) {
         throw InputError(design_path.string() + ", " + resp_path.string() + ": " + e.what());
     }
+    std::string factor_arg;
+    for (const std::string& f : st.gsa.factors)
+        factor_arg.append(factor_arg.empty() ? "" : ",").append(f);
     st.gsa_command = "study gsa --design " + design_path.string() + " --responses " +
                      resp_path.string() +
+                     (factor_arg.empty() ? std::string() : " --factors " + factor_arg) +
                      (o.gsa_method.empty() ? "" : " --method " + o.gsa_method) + " --levels " +
                      std::to_string(o.gsa_levels) + " --bootstrap " + std::to_string(o.bootstrap) +
                      " --confidence " + arg(o.gsa_confidence) + " --seed " +

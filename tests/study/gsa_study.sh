@@ -125,6 +125,23 @@ expect_rc 2 "$OUT/seq-bad2.log" "$STUDY" analyze "$R" --no-figures --out "$OUT/s
 expect_in "$OUT/seq-bad2.log" "sequence.response: 'regime_topology' is not one of the analysed responses"
 cp "$OUT/sweep.yaml.orig" "$R/sweep.yaml"
 
+# A rank design (lhs) crossed with gamma_n: the sweep's factors are the factors, gamma_n the grid
+# (before, every column after `block` was taken for a factor), and the recorded `study gsa`
+# command, which names them with --factors, reproduces gsa.csv.
+L=$OUT/lhs
+expect_rc 0 "$OUT/lhs-run.log" "$STUDY" run "$SWEEPS/gsa_lhs.yaml" --out "$L" --jobs 2 --quiet
+expect_rc 0 "$OUT/lhs-analyze.log" "$STUDY" analyze "$L" --quiet
+grep -q '^uy_wall,material.mu,prcc,.*,material.gamma_n=1000$' "$L/analysis/gsa.csv" ||
+    fail "lhs: no prcc of material.mu at the grid point gamma_n = 1000"
+grep -q '^uy_wall,material.gamma_n,' "$L/analysis/gsa.csv" && fail "lhs: gamma_n taken for a factor"
+cmd=$(grep '^study gsa ' "$L/analysis/report.md") || fail "lhs: no study gsa command"
+case "$cmd" in *"--factors material.mu,material.gamma_s"*) ;; *) fail "lhs: the command does not name the factors: $cmd" ;; esac
+args=${cmd#study gsa }
+args=${args% -o DIR}
+# shellcheck disable=SC2086
+expect_rc 0 "$OUT/lhs-gsa.log" "$STUDY" gsa $args -o "$OUT/lhs-gsa"
+cmp "$OUT/lhs-gsa/gsa.csv" "$L/analysis/gsa.csv" || fail "lhs: study gsa does not reproduce gsa.csv"
+
 rm "$R/design.csv"
 expect_rc 2 "$OUT/nodesign.log" "$STUDY" analyze "$R" --out "$OUT/never"
 expect_in "$OUT/nodesign.log" "no design.csv"
