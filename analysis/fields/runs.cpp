@@ -232,9 +232,21 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
                 sw.push_back(c.rec.sweep);
             sweep_name = most_common(sw);
         }
+        // A run another sweep computed is this study's when the study's index.csv lists its id:
+        // runs are content-addressed, so `study run` takes a run of the same scene and seed
+        // found in the folder (copied from another study, or shared by two sweeps) as its own.
+        std::set<std::string> members;
+        const fs::path index = fs::path(dir) / layout::kIndexCsv;
+        if (fs::exists(index)) {
+            std::istringstream in(read_text(index));
+            std::string line;
+            std::getline(in, line); // header: id first
+            while (std::getline(in, line))
+                members.insert(line.substr(0, line.find(',')));
+        }
         std::vector<Candidate> kept;
         for (Candidate& c : cands) {
-            if (c.rec.sweep != sweep_name)
+            if (c.rec.sweep != sweep_name && !members.count(c.rec.id))
                 d.left_out.push_back({c.rec.path, "foreign: sweep '" + c.rec.sweep + "' (study: '" +
                                                       sweep_name + "')"});
             else

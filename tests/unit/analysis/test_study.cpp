@@ -263,6 +263,32 @@ TEST_CASE("analysis: failed, partial and foreign runs are left out and named") {
                         "material.gamma_n and seed (amplitude: 3"));
 }
 
+TEST_CASE("analysis: a run of another sweep that the study's index.csv lists is the study's") {
+    // Runs are content-addressed: `study run` takes a finished run of the same scene and seed in
+    // its folder as its own (copied from another study, or shared by two sweeps), and lists it in
+    // index.csv; the analysis uses it. One not listed stays foreign.
+    ScratchDir tmp("gs_shared_study");
+    const fs::path dir = tmp.path() / "study";
+    copy_study(dir);
+    const fs::path runs = dir / "runs";
+    gs::engine::Scene s = tiny_scene(1000, 31);
+    run_into(runs, "shared", s, "other", "0");
+    run_into(runs, "unlisted", tiny_scene(1000, 32), "other", "0");
+    std::string index = "id,material.gamma_n,replica,seed,state,wall_seconds,error\n";
+    for (const auto& e : fs::directory_iterator(runs))
+        if (e.path().filename() != "unlisted")
+            index += e.path().filename().string() + ",1000,0,1,done,1,\n";
+    std::ofstream(dir / "index.csv") << index;
+    REQUIRE(analyze({"analyze", dir.string(), "--quiet", "--no-figures", "--bootstrap", "50"}) ==
+            0);
+    const fs::path out = dir / "analysis";
+    CHECK(data_rows(out / "runs.csv") == 7); // the tiny study's 6 and the shared run
+    CHECK_THAT(read_file(out / "runs.csv"), Contains("shared"));
+    const std::string lo = read_file(out / "left_out.csv");
+    CHECK_THAT(lo, Contains("unlisted/run.h5,\"foreign: sweep 'other' (study: 'tiny')\""));
+    CHECK_THAT(lo, !Contains("shared/run.h5"));
+}
+
 TEST_CASE("analysis: study analyze input errors and help") {
     ScratchDir tmp("gs_bad_study");
     CHECK_THROWS_AS(analyze({"analyze", (tmp.path() / "nothere").string()}), gs::InputError);
