@@ -1,6 +1,7 @@
-# The wall-flow check (issue 13, part 5; ctest transitions.ci_wall_flow): the model shows no
-# configuration with the paper's two transitions (docs/results.md), so CI asserts the regime
-# boundary it does show on a small system: the CI system in a 44 cm box (studies/sweeps/
+# The wall-flow check (issue 13, part 5; ctest transitions.ci_wall_flow): the paper's two
+# transitions appear, by the flow's topology, in a 1000-grain bed at 200 cycles (docs/results.md)
+# but are not decided on a system small enough for CI, so CI asserts the regime boundary the
+# model does show on a small system: the CI system in a 44 cm box (studies/sweeps/
 # ci-wall-flow.yaml, 48 runs), where grains move down the walls at gamma_n = 1e4 and up them at
 # 500. `study analyze` must locate the wall-flow reversal inside the band of
 # tests/study/ci_wall_flow.yaml (derived from sweeps/ci-wall-flow-reference.yaml, 6 seeds x 300
