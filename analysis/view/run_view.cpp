@@ -115,7 +115,8 @@ RunView load(const std::string& path, const FrameChoice& choice, bool with_field
             ViewFrame f;
             f.time = t[k];
             f.index = static_cast<long>(k);
-            f.step = steps.empty() || !std::isfinite(steps[k])
+            // A step outside the int64 range (a damaged file) is as unknown as a missing one.
+            f.step = steps.empty() || !(std::abs(steps[k]) < 9.2e18)
                          ? -1
                          : static_cast<std::int64_t>(steps[k]);
             f.xy = slice(xy, k, 2 * n);

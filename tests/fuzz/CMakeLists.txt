@@ -29,6 +29,7 @@ file(GLOB GS_FUZZ_ANALYSIS_SOURCES CONFIGURE_DEPENDS
      ${SRC}/analysis/profiles/*.cpp)
 add_library(gs_fuzz_analysis STATIC ${GS_FUZZ_ANALYSIS_SOURCES}
             ${SRC}/analysis/transitions/indicators.cpp ${SRC}/analysis/transitions/stream.cpp
+            ${SRC}/analysis/transitions/topology.cpp ${SRC}/analysis/report/regimes.cpp
             ${SRC}/analysis/accuracy/common.cpp ${SRC}/analysis/report/files.cpp
             ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/cli/options.cpp
             ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp)
