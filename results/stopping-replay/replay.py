@@ -123,19 +123,19 @@ def main():
                 stop, sign = K, (1 if mk > 0 else -1)
                 break
         full = 1 if mean > 0 else -1
-        rows.append((g, os.path.basename(os.path.dirname(p)), mean, r1, stop, sign, full))
+        rows.append((g, os.path.basename(os.path.dirname(p)), mean, r1, stop, sign, full, nb))
         print(f"{g:10.4g} {rows[-1][1]} full mean {mean:+.4f} rho1 {r1:+.3f} stop "
               f"{stop if stop else '-'} sign {sign:+d} full sign {full:+d}", flush=True)
     stopped = [r for r in rows if r[4]]
     wrong = [r for r in stopped if r[5] != r[6]]
     rho.sort()
+    nb_all = sum(r[7] for r in rows) / len(rows)
     print(f"runs {len(rows)}; lag-1 autocorrelation of the block means: median {rho[len(rho)//2]:+.3f}, "
           f"mean {sum(rho)/len(rho):+.3f}, 10-90 % [{rho[len(rho)//10]:+.3f}, {rho[(9*len(rho))//10]:+.3f}]"
-          f" (independent blocks: mean -1/(n-1) = {-1/19:+.3f} for 20 blocks)")
-    nb_all = 20
-    cyc = sum((r[4] if r[4] else nb_all) for r in rows) / len(rows)
+          f" (independent blocks of {nb_all:.3g}: mean -1/(n-1) = {-1/(nb_all-1):+.3f})")
+    cyc = sum((r[4] if r[4] else r[7]) for r in rows) / len(rows)
     print(f"sign rule alpha {alpha}, looks from {kmin} blocks: {len(stopped)} of {len(rows)} runs decide; "
-          f"{len(wrong)} of them against their own full average; mean blocks averaged {cyc:.2f} of {nb_all}")
+          f"{len(wrong)} of them against their own full average; mean blocks averaged {cyc:.2f} of {nb_all:.3g}")
 
 
 main()
