@@ -50,7 +50,10 @@ const std::vector<std::string>& indicator_names() {
                                                "surface",
                                                "regime",
                                                "regime_pattern",
-                                               "regime_topology"};
+                                               "regime_topology",
+                                               "dominance",
+                                               "G_bulk",
+                                               "G_surface"};
     return n;
 }
 
@@ -293,14 +296,21 @@ std::vector<std::string> run_responses(const RunRecord& rec, const std::vector<R
                                  true};
             ind["regime_pattern"] = std::isfinite(h) ? stream_pattern(f, h, ps).regime : "";
         }
-        if (std::any_of(rs.begin(), rs.end(),
-                        [](const ResponseSpec& r) { return r.name == "regime_topology"; })) {
+        if (std::any_of(rs.begin(), rs.end(), [](const ResponseSpec& r) {
+                return r.name == "regime_topology" || r.name == "dominance" || r.name == "G_bulk" ||
+                       r.name == "G_surface";
+            })) {
             // The topology of the closed stream function (docs/analysis.md, "Roll cells and
-            // regime"), as the damping analysis classifies each run.
-            ind["regime_topology"] =
-                std::isfinite(h)
-                    ? classify_topology(topology_input(f, surf, o.bottom), TopologySpec{}).regime
-                    : "";
+            // regime"), as the damping analysis classifies each run: the class and its
+            // continuous order parameters (topology.csv's dominance, G_bulk, G_surface).
+            if (std::isfinite(h)) {
+                const Topology t =
+                    classify_topology(topology_input(f, surf, o.bottom), TopologySpec{});
+                ind["regime_topology"] = t.regime;
+                ind["dominance"] = number_cell(t.dominance);
+                ind["G_bulk"] = number_cell(t.gamma_bulk);
+                ind["G_surface"] = number_cell(t.gamma_surface);
+            }
         }
     }
     const RunFileReader r(rec.path);

@@ -1,7 +1,8 @@
 // The study analysis kind sensitivity-global (analysis/gsa/global_study): response names and
 // their errors, quantile bins, responses read from a synthetic run file (attributes, datasets,
-// ledger rates), and a small rank study of real tiny runs with a failed and a missing run whose
-// gsa.csv equals the indices of gsa_tables on the files it wrote.
+// ledger rates), the topology order parameters against the damping analysis, and a small rank study
+// of real tiny runs with a failed and a missing run whose gsa.csv equals the indices of gsa_tables
+// on the files it wrote.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "analysis/cli/commands.hpp"
 #include "analysis/cli/options.hpp"
 #include "analysis/gsa/global_study.hpp"
+#include "analysis/report/pipeline.hpp"
 #include "capture.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
@@ -252,4 +254,50 @@ TEST_CASE("sensitivity-global: a rank study with a failed and a missing run", "[
     // Without design.csv: an input error naming it.
     fs::remove(dir.path() / "design.csv");
     CHECK_THROWS_AS(gsa::analyse_global(dir.str(), o, nullptr), gs::InputError);
+}
+
+TEST_CASE("sensitivity-global: the topology's order parameters equal the damping analysis's",
+          "[gsa-study]") {
+    // Two tiny runs at gamma_n = 1e3 and 1e2 (1 + 40 cycles, under a second): the responses
+    // dominance, G_bulk, G_surface and regime_topology of each run are the run-level values the
+    // damping analysis reports (topology.csv), and dominance = (G_s - G_b) / (G_s + G_b) as
+    // defined.
+    ScratchDir dir("gs_gsa_topo");
+    gs::engine::Scene base =
+        gs::engine::load_scene(std::string(GS_SOURCE_DIR) + "/tests/data/sweeps/tiny_scene.yaml");
+    base.schedule.transient_cycles = 1;
+    base.schedule.averaged_cycles = 40;
+    for (const double g : {1e3, 1e2}) {
+        gs::engine::Scene s = base;
+        s.material.gamma_n = g;
+        const std::string id = std::string("g").append(std::to_string(static_cast<int>(g)));
+        fs::create_directories(dir.path() / id);
+        gs::engine::RunOptions o;
+        o.out_file = (dir.path() / id / "run.h5").string();
+        o.provenance = {{"sweep", "t"}, {"run_id", id}};
+        gs::engine::run_scene(s, o);
+    }
+    AnalysisOptions o;
+    o.figures = false;
+    o.bootstrap = 20;
+    const AnalysisResults r = analyse_study(dir.str(), o);
+    REQUIRE(r.runs.size() == 2);
+    std::vector<gsa::ResponseSpec> rs;
+    for (const char* n : {"dominance", "G_bulk", "G_surface", "regime_topology"})
+        rs.push_back(gsa::parse_response(n));
+    for (const RunAnalysis& a : r.runs) {
+        const std::vector<std::string> v = gsa::run_responses(a.run, rs, r.options);
+        REQUIRE(v.size() == 4);
+        REQUIRE(!v[0].empty());
+        const double q = std::stod(v[0]), gb = std::stod(v[1]), gs_ = std::stod(v[2]);
+        // The cells are shortest round-trip decimals: equal to the doubles.
+        CHECK(q == a.topo.dominance);
+        CHECK(gb == a.topo.gamma_bulk);
+        CHECK(gs_ == a.topo.gamma_surface);
+        CHECK(v[3] == a.topo.regime);
+        CHECK(q >= -1.0);
+        CHECK(q <= 1.0);
+        REQUIRE(gb + gs_ > 0); // 40 cycles: both runs have a psi extremum (not all zero)
+        CHECK(q == Approx((gs_ - gb) / (gs_ + gb)).margin(1e-12));
+    }
 }
