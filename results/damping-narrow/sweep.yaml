@@ -8,7 +8,7 @@
 name: damping-narrow
 scene: ../scenes/paper.yaml
 seed: 2005
-replicas: 3
+replicas: 6
 output: results/damping-narrow
 set:
   container.width: 75
