@@ -397,12 +397,24 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
                 r << "[" << (lg ? lo / 1.4 : lo - pad) << ":" << (lg ? hi * 1.4 : hi + pad) << "]";
                 return r.str();
             };
+            // A log axis spanning less than a decade gets at most one automatic tick label:
+            // label the grid values instead.
+            auto grid_tics = [](const char* axis, const std::vector<double>& v, bool lg) {
+                std::ostringstream t;
+                if (!lg || v.size() < 2 || v.back() >= 10 * v.front()) return t.str();
+                t << "set " << axis << "tics (";
+                for (std::size_t k = 0; k < v.size(); ++k)
+                    t << (k ? ", " : "") << "'" << num(v[k]) << "' " << v[k];
+                t << ")\n";
+                return t.str();
+            };
             std::ostringstream gp;
             gp << "set terminal pngcairo size 900,640 font 'sans,11' noenhanced\n"
                << "set output 'phase_map.png'\n"
                << (lga ? "set logscale x\n" : "") << (lgb ? "set logscale y\n" : "")
                << "set xrange " << range(m.a_values, lga) << "\nset yrange "
                << range(m.b_values, lgb) << "\n"
+               << grid_tics("x", m.a_values, lga) << grid_tics("y", m.b_values, lgb)
                << "set xlabel '" << m.key_a << "'\nset ylabel '" << m.key_b << "'\n"
                << "set rmargin 28\n";
             for (std::size_t ib = 0; ib < m.b_values.size(); ++ib) {

@@ -1,6 +1,8 @@
 // Phase maps (analysis/phase/phase_map.hpp): the t quantile against tabulated values, the class
 // rule, and the boundary location on synthetic maps with a known crossing.
 #include "analysis/phase/phase_map.hpp"
+#include "analysis/plot/gnuplot.hpp"
+#include "capture.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -106,4 +108,30 @@ TEST_CASE("phase map: seed scatter widens the boundary's bootstrap interval", "[
     CHECK(x.q16 >= 3.0 * std::exp(-0.2) * (1 - 1e-12));
     CHECK(x.q84 <= 3.0 * std::exp(0.2) * (1 + 1e-12));
     CHECK(x.located_fraction == 1.0); // |offset| 0.2 < |W| at a = 2 and 4 (0.41, 0.29)
+}
+
+TEST_CASE("phase map: a log axis spanning less than a decade is labelled at its grid values",
+          "[phase][analysis]") {
+    // gamma_n over 50 ... 1e4 (a log axis over two decades: gnuplot's own labels) and the drive
+    // frequency over 5 ... 20 Hz (a log axis inside one decade, where gnuplot labels only 10).
+    const double a_star[2] = {3.0, 11.0}, zero[3] = {0, 0, 0};
+    PhaseMap m = synthetic(1.0, a_star, zero);
+    m.a_values = {50, 200, 1000, 1e4, 5e4};
+    m.key_b = "drive.frequency";
+    m.b_values = {5, 20};
+    for (PhasePoint& p : m.points) {
+        p.a *= 50;
+        p.b = p.b == 10 ? 5 : 20;
+    }
+    test::ScratchDir dir("gs_phase_fig");
+    m.out_dir = dir.str();
+    if (!gnuplot_check().ok) {
+        WARN("gnuplot not available: the figure script is not written");
+        return;
+    }
+    write_phase_map(m, true, nullptr);
+    const std::string gp = test::read_file(dir.path() / "phase_map.gp");
+    CHECK_THAT(gp, Catch::Contains("set logscale x\nset logscale y\n"));
+    CHECK_THAT(gp, Catch::Contains("set ytics ('5' 5, '20' 20)\n"));
+    CHECK_THAT(gp, !Catch::Contains("set xtics"));
 }
