@@ -4,6 +4,7 @@ set logscale x
 set logscale y
 set xrange [35.7143:14000]
 set yrange [3.57143:28]
+set ytics ('5' 5, '7.071' 7.07107, '10' 10, '14.14' 14.1421, '20' 20)
 set xlabel 'material.gamma_n'
 set ylabel 'drive.frequency'
 set rmargin 28
