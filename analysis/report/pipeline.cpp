@@ -342,7 +342,11 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     // The topology: the fraction of seeds whose run has a cell of each kind present (seeds where
     // the classifier cannot decide do not count), and the dominance order parameter.
     {
-        Transition t = find_transition(series(r, topo_surface), PresentWhen::positive, bs);
+        // Binary seed values: decided per grid value by the exact sign test (6 agreeing seeds
+        // reach p = 1/64 < alpha; 5 do not), so a few agreeing seeds do not decide alone.
+        DecisionSpec ds = decide(o, Expect::present_below, "gamma_1");
+        ds.sign_test = true;
+        Transition t = find_transition(series(r, topo_surface), PresentWhen::positive, bs, ds);
         t.key = "gamma_1_topology";
         t.name = "surface rolls appear (gamma_1)";
         t.indicator = "T_s";
@@ -353,7 +357,9 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         r.transitions.push_back(std::move(t));
     }
     {
-        Transition t = find_transition(series(r, topo_bulk), PresentWhen::positive, bs);
+        DecisionSpec ds = decide(o, Expect::present_above, "gamma_2");
+        ds.sign_test = true;
+        Transition t = find_transition(series(r, topo_bulk), PresentWhen::positive, bs, ds);
         t.key = "gamma_2_topology";
         t.name = "bulk rolls disappear (gamma_2)";
         t.indicator = "T_b";
@@ -364,7 +370,8 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
         r.transitions.push_back(std::move(t));
     }
     {
-        Transition t = find_transition(series(r, topo_dominance), PresentWhen::positive, bs);
+        Transition t = find_transition(series(r, topo_dominance), PresentWhen::positive, bs,
+                                       decide(o, Expect::present_below, "Q"));
         t.key = "dominance_topology";
         t.name = "surface rolls outweigh bulk rolls";
         t.indicator = "Q";

@@ -123,7 +123,8 @@ double distinct_resamples(int n) {
     return std::round(c);
 }
 
-PointTest point_test(double g, const std::vector<double>& values, PresentWhen when, double alpha) {
+PointTest point_test(double g, const std::vector<double>& values, PresentWhen when, double alpha,
+                     bool sign_test) {
     PointTest pt;
     pt.gamma_n = g;
     std::vector<double> v;
@@ -136,6 +137,21 @@ PointTest point_test(double g, const std::vector<double>& values, PresentWhen wh
     const double sgn = when == PresentWhen::positive ? 1.0 : -1.0;
     pt.t = pt.p_present = pt.p_absent = nan;
     pt.state = "undetermined";
+    if (sign_test) {
+        unsigned k = 0, n = 0;
+        for (double x : v) {
+            if (sgn * x > 0) ++k;
+            if (x != 0) ++n;
+        }
+        if (n == 0) return pt;
+        pt.p_present = k == 0 ? 1.0 : gsl_cdf_binomial_Q(k - 1, 0.5, n); // P(X >= k)
+        pt.p_absent = gsl_cdf_binomial_P(k, 0.5, n);                     // P(X <= k)
+        if (pt.p_present < alpha)
+            pt.state = "present";
+        else if (pt.p_absent < alpha)
+            pt.state = "absent";
+        return pt;
+    }
     if (pt.n < 2 || !std::isfinite(se)) return pt;
     if (se > 0) {
         pt.t = sgn * m / se;
@@ -172,10 +188,16 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                                                        : "either";
     if (ds.significance) {
         char b[200];
-        std::snprintf(b, sizeof b,
-                      "significance: one-sided t-test of the seed mean per grid value (seed "
-                      "scatter, n - 1 dof) at alpha = %.4g",
-                      ds.alpha);
+        if (ds.sign_test)
+            std::snprintf(b, sizeof b,
+                          "significance: exact sign test of the seeds per grid value (k of n "
+                          "towards present against Binomial(n, 1/2)) at alpha = %.4g",
+                          ds.alpha);
+        else
+            std::snprintf(b, sizeof b,
+                          "significance: one-sided t-test of the seed mean per grid value (seed "
+                          "scatter, n - 1 dof) at alpha = %.4g",
+                          ds.alpha);
         tr.decision = b;
     } else {
         tr.decision = "sign of the seed-mean curve only";
@@ -224,7 +246,7 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
     }
     tr.min_seeds = std::numeric_limits<int>::max();
     for (const SeriesPoint& sp : pts) {
-        tr.tests.push_back(point_test(sp.gamma_n, sp.values, when, ds.alpha));
+        tr.tests.push_back(point_test(sp.gamma_n, sp.values, when, ds.alpha, ds.sign_test));
         tr.min_seeds = std::min(tr.min_seeds, static_cast<int>(sp.values.size()));
         tr.max_seeds = std::max(tr.max_seeds, static_cast<int>(sp.values.size()));
     }
@@ -242,8 +264,9 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         char ev[320];
         std::snprintf(ev, sizeof ev,
                       "%zu of %zu grid values significantly present, %zu significantly absent "
-                      "(one-sided t at alpha = %.3g, %d-%d seeds)",
-                      P.size(), pts.size(), A.size(), ds.alpha, tr.min_seeds, tr.max_seeds);
+                      "(%s at alpha = %.3g, %d-%d seeds)",
+                      P.size(), pts.size(), A.size(), ds.sign_test ? "sign test" : "one-sided t",
+                      ds.alpha, tr.min_seeds, tr.max_seeds);
         tr.evidence = ev;
         const bool below_ok = !P.empty() && !A.empty() && P.back() < A.front();
         const bool above_ok = !P.empty() && !A.empty() && A.back() < P.front();

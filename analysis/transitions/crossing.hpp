@@ -64,6 +64,10 @@ struct DecisionSpec {
     double alpha = 0.02275;   // one-sided level per grid value (Phi(-2))
     Expect expect = Expect::either;
     std::string symbol = "gamma"; // for the bound text, e.g. "gamma_1"
+    /// Binary seed values (a presence fraction: each seed +1/2 or -1/2): an exact sign test per
+    /// grid value (k of n seeds towards "present" against Binomial(n, 1/2)) instead of the t-test,
+    /// whose standard error is 0 whenever the seeds agree, however few.
+    bool sign_test = false;
 };
 
 /// A grid value's seed test.
@@ -72,7 +76,7 @@ struct PointTest {
     int n = 0;               // seeds with a value
     double mean = 0, se = 0; // seed mean and sd / sqrt(n) (NaN for n < 2)
     double t = 0;            // mean / se, signed so that > 0 is towards "present"
-    double p_present = 0;    // one-sided P(T >= t), t distribution with n - 1 dof
+    double p_present = 0;    // one-sided P(T >= t), t distribution with n - 1 dof (or sign test)
     double p_absent = 0;     // one-sided P(T <= t)
     std::string state;       // "present", "absent", "undetermined"
 };
@@ -123,9 +127,11 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
 Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen when,
                            const BootstrapSpec& boot, const DecisionSpec& decision);
 
-/// The seed test of one grid value (values: the seeds').
+/// The seed test of one grid value (values: the seeds'): a one-sided t-test of the seed mean, or
+/// with sign_test the exact sign test (p_present = P(X >= k), p_absent = P(X <= k) for X ~
+/// Binomial(n, 1/2), k the seeds towards "present"; zeros left out; t is NaN).
 PointTest point_test(double gamma_n, const std::vector<double>& values, PresentWhen when,
-                     double alpha);
+                     double alpha, bool sign_test = false);
 
 /// Quantile of Student's t distribution with nu degrees of freedom (nu = inf: normal).
 double t_quantile(double p, double nu);

@@ -3,8 +3,10 @@
 # near the paper's y ~ 60 (65 cm) instead of 44. In the sensitivity study (sweeps/sensitivity.yaml)
 # it is the one variant with the paper's high-damping pattern, grains moving down along the
 # walls at gamma_n = 1e4 ("bulk rolls"). Same grid as sweeps/damping.yaml: 30 gamma_n log-spaced
-# over [50, 1e4], 3 seeds, 50 + 200 cycles, 90 runs. `study analyze results/damping-narrow`
-# locates the transitions (docs/results.md).
+# over [50, 1e4], 50 + 200 cycles, with 6 seeds (180 runs; the first 3 replicas are the 90 runs
+# of the 3-seed study, kept by id) so that the transitions, which rest on seed fractions and seed
+# scatter, are decided with 5 degrees of freedom. `study analyze results/damping-narrow` locates
+# the transitions (docs/results.md).
 name: damping-narrow
 scene: ../scenes/paper.yaml
 seed: 2005

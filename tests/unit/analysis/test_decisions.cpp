@@ -236,3 +236,88 @@ TEST_CASE("analysis: the expanded percentile interval with unequal seed counts a
     CHECK(located == R);
     CHECK(std::abs(c - p) < 3.3 * sd);
 }
+
+TEST_CASE("analysis: the sign test of binary seed values", "[analysis][transitions]") {
+    // Seed values +-1/2 (a presence fraction minus 1/2): k of n towards "present" against
+    // Binomial(n, 1/2). Hand values: P(X >= 6 | 6) = 1/64, P(X >= 5 | 5) = 1/32,
+    // P(X >= 6 | 7) = 8/128, P(X >= 7 | 8) = 9/256, P(X >= 8 | 8) = 1/256.
+    const double alpha = spec(Expect::either, "g").alpha; // 0.02275
+    auto test = [&](int k, int n) {
+        std::vector<double> v;
+        for (int i = 0; i < n; ++i)
+            v.push_back(i < k ? 0.5 : -0.5);
+        v.push_back(std::nan("")); // an undecided seed: left out
+        return point_test(1.0, v, PresentWhen::positive, alpha, true);
+    };
+    const PointTest a = test(6, 6);
+    CHECK(a.p_present == Approx(1.0 / 64).epsilon(1e-12));
+    CHECK(a.p_absent == Approx(1.0).epsilon(1e-12));
+    CHECK(a.state == "present");
+    CHECK(a.n == 6);
+    CHECK(std::isnan(a.t));
+    CHECK(test(5, 5).p_present == Approx(1.0 / 32).epsilon(1e-12));
+    CHECK(test(5, 5).state == "undetermined"); // the t-test would call it certain (se = 0)
+    CHECK(point_test(1.0, {0.5, 0.5, 0.5}, PresentWhen::positive, alpha).state == "present");
+    CHECK(test(6, 7).p_present == Approx(8.0 / 128).epsilon(1e-12));
+    CHECK(test(7, 8).p_present == Approx(9.0 / 256).epsilon(1e-12));
+    CHECK(test(7, 8).state == "undetermined");
+    CHECK(test(8, 8).p_present == Approx(1.0 / 256).epsilon(1e-12));
+    const PointTest z = test(0, 6);
+    CHECK(z.p_absent == Approx(1.0 / 64).epsilon(1e-12));
+    CHECK(z.p_present == 1.0);
+    CHECK(z.state == "absent");
+    // p_present + p_absent = 1 + P(X = k): 3 of 6 gives 42/64 + 42/64.
+    const PointTest h = test(3, 6);
+    CHECK(h.p_present == Approx(42.0 / 64).epsilon(1e-12));
+    CHECK(h.p_absent == Approx(42.0 / 64).epsilon(1e-12));
+    CHECK(h.state == "undetermined");
+    CHECK(point_test(1.0, {std::nan("")}, PresentWhen::positive, alpha, true).state ==
+          "undetermined");
+    // Its size under the null: fair coins, 8 seeds, 20000 tests. P(present) = P(X >= 7 | 8) when
+    // 9/256 > alpha, so only X = 8 counts: 1/256 (sd 0.00044).
+    gs::engine::Rng rng(17);
+    int present = 0;
+    const int R = 20000;
+    for (int r = 0; r < R; ++r) {
+        std::vector<double> v;
+        for (int i = 0; i < 8; ++i)
+            v.push_back(rng.uniform() < 0.5 ? 0.5 : -0.5);
+        present += point_test(1.0, v, PresentWhen::positive, alpha, true).state == "present";
+    }
+    const double p = 1.0 / 256, sd = std::sqrt(p * (1 - p) / R);
+    CHECK(std::abs(static_cast<double>(present) / R - p) < 3.3 * sd);
+}
+
+TEST_CASE("analysis: a binary fraction is located only where the sign test decides both sides",
+          "[analysis][transitions]") {
+    // Every seed agrees: present (+1/2) below 1000, absent (-1/2) above. With 3 seeds the sign
+    // rule locates it, the t-test would too (se = 0), the sign test decides no grid value
+    // (p = 1/8): undetermined. With 6 seeds (p = 1/64) it is located between the grid values
+    // beside 1000.
+    auto step = [](int n) {
+        std::vector<SeriesPoint> pts;
+        for (int k = 0; k < 12; ++k) {
+            SeriesPoint sp;
+            sp.gamma_n = 100.0 * std::pow(100.0, k / 11.0);
+            sp.values.assign(static_cast<std::size_t>(n), sp.gamma_n < 1000 ? 0.5 : -0.5);
+            pts.push_back(sp);
+        }
+        return pts;
+    };
+    DecisionSpec d = spec(Expect::present_below, "gamma_1");
+    CHECK(find_transition(step(3), PresentWhen::positive, {100, 1}).status == "located");
+    CHECK(find_transition(step(3), PresentWhen::positive, {100, 1}, d).status == "located");
+    d.sign_test = true;
+    const Transition u = find_transition(step(3), PresentWhen::positive, {100, 1}, d);
+    CHECK(u.status == "undetermined");
+    CHECK_THAT(u.decision, Catch::Contains("exact sign test"));
+    CHECK_THAT(u.evidence, Catch::Contains("0 of 12 grid values significantly present"));
+    const Transition t = find_transition(step(6), PresentWhen::positive, {100, 1}, d);
+    REQUIRE(t.status == "located");
+    CHECK(t.present_below);
+    // The grid values beside 1000: 100 * 100^(5/11) = 811 and 100 * 100^(6/11) = 1233; the
+    // seed-mean curve crosses zero midway in ln gamma_n.
+    CHECK(t.bracket_lo == Approx(100.0 * std::pow(100.0, 5.0 / 11.0)));
+    CHECK(t.bracket_hi == Approx(100.0 * std::pow(100.0, 6.0 / 11.0)));
+    CHECK(t.estimate == Approx(100.0 * std::pow(100.0, 5.5 / 11.0)).epsilon(1e-12));
+}
