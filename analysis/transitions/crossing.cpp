@@ -456,7 +456,12 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
 /// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
 /// on seed means within their standard error at the bracketing grid points.
 void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts) {
-    if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
+    if (t.decision.rfind("significance: exact sign test", 0) == 0 && t.min_seeds > 0 &&
+        t.min_seeds < 6) {
+        t.warnings.push_back("the sign test has as few as " + std::to_string(t.min_seeds) +
+                             " decided seeds at a grid value, which it cannot decide (fewer "
+                             "than 6 agreeing seeds: p = 2^-n > alpha)");
+    } else if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
         t.warnings.push_back("the decision rests on the seed scatter with as few as " +
                              std::to_string(t.min_seeds) +
                              " seeds per grid value (t-quantiles with n - 1 dof are used; at "

@@ -312,6 +312,10 @@ TEST_CASE("analysis: a binary fraction is located only where the sign test decid
     CHECK(u.status == "undetermined");
     CHECK_THAT(u.decision, Catch::Contains("exact sign test"));
     CHECK_THAT(u.evidence, Catch::Contains("0 of 12 grid values significantly present"));
+    Transition w = u;
+    add_transition_warnings(w, step(3));
+    REQUIRE(!w.warnings.empty());
+    CHECK_THAT(w.warnings.front(), Catch::Contains("the sign test has as few as 3 decided seeds"));
     const Transition t = find_transition(step(6), PresentWhen::positive, {100, 1}, d);
     REQUIRE(t.status == "located");
     CHECK(t.present_below);
