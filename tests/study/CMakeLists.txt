@@ -129,7 +129,7 @@ add_test(NAME transitions.ci
 set_tests_properties(transitions.ci PROPERTIES LABELS transitions TIMEOUT 1500 COST 10000)
 
 # The wall-flow and gamma_1 check (label `transitions`, issue 13 part 5): the wall-flow reversal
-# and the topology's gamma_1 of the CI system in a 44 cm box (48 runs of 200 cycles) located
+# and the topology's gamma_1 of the CI system in a 44 cm box (48 runs of 300 cycles, as its reference with other seeds) located
 # inside the bands of ci_wall_flow.yaml; about two minutes on two cores.
 add_test(NAME transitions.ci_wall_flow
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_wall_flow.sh ${STUDY}

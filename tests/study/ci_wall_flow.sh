@@ -1,7 +1,7 @@
-# The CI transition check (issue 13, part 5; ctest transitions.ci_wall_flow): the paper's two
-# transitions appear, by the flow's topology, in a 1000-grain bed at 200 cycles (docs/results.md);
-# on a system small enough for CI the model shows two regime boundaries, which CI asserts: the CI
-# system in a 44 cm box (studies/sweeps/ci-wall-flow.yaml, 48 runs of 200 cycles), where grains
+# The CI transition check (issue 13, part 5): in a 1000-grain bed (the 75 cm box) the flow's
+# topology shows the paper's gamma_1, not its gamma_2 (docs/results.md); on a system small enough
+# for CI the model shows two regime boundaries, which CI asserts: the CI
+# system in a 44 cm box (studies/sweeps/ci-wall-flow.yaml, 48 runs of 300 cycles), where grains
 # move down the walls at gamma_n = 1e4 and up them at 500, and a surface cell appears (gamma_1 by
 # the topology) as gamma_n falls. `study analyze` must locate the wall-flow reversal and
 # gamma_1_topology inside the bands of tests/study/ci_wall_flow.yaml (derived from

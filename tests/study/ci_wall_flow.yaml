@@ -1,18 +1,18 @@
 # tests/study/ci_wall_flow.yaml: bands for the CI transition check (ctest transitions.ci_wall_flow,
 # issue 13 part 5): the regime boundaries of the damping axis that the model shows on a small
-# system, the CI system in a 44 cm box (sweeps/ci-wall-flow.yaml, 6 seeds x 200 cycles): the
+# system, the CI system in a 44 cm box (sweeps/ci-wall-flow.yaml, 6 seeds x 300 cycles): the
 # wall-flow reversal and, by the topology of the closed stream function, the paper's gamma_1
 # (surface rolls appear), with the statuses of the other transitions, the regimes, the trend and
 # the values at every point. gamma_2 (bulk rolls vanish) is not shown by this system: no single
 # run has a bulk cell at the field-wide level at any gamma_n (1 of 6 at 1e4 with 300 cycles), so
-# gamma_2_topology is asserted "absent" as the reference has it.
+# gamma_2_topology is asserted "absent" or "undetermined" as the reference has it.
 # Regenerate (from a clean commit: the reference's git revision below must not be -dirty):
 #   build/study run sweeps/ci-wall-flow-reference.yaml && build/study analyze
 #   results/ci-wall-flow-reference && build/tests/study/check_transitions derive
-#   results/ci-wall-flow-reference/analysis 1.225 (FACTOR = sqrt(6/6 seeds x 300/200 cycles))
+#   results/ci-wall-flow-reference/analysis 1 (FACTOR = sqrt(6/6 seeds x 300/300 cycles))
 # Acceptance bands for the CI transition check, derived by
-#   check_transitions derive results/ci-wall-flow-reference/analysis 1.225
-# from the reference study (sweep 'ci-wall-flow-reference', git 2ddc1e7978d3). FACTOR = expected ratio of the CI study's
+#   check_transitions derive results/ci-wall-flow-reference/analysis 1
+# from the reference study (sweep 'ci-wall-flow-reference', git f8f6823c4c52). FACTOR = expected ratio of the CI study's
 # standard errors to the reference's. Regimes only where the reference is decisive
 # (|indicator| > 3 FACTOR max(se_ref, median se_ref)); transition bands: estimate +- (3 FACTOR x 16-84 % half-width
 # + grid half-spacing) in ln gamma_n.
@@ -21,10 +21,10 @@ transitions:
   # gamma_2_columns: not asserted, the reference is not decisive (undetermined, located in 0.959 of the resamples)
   gamma_1_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   gamma_2_pattern: {status: absent} # reference: absent, located in 0 of the resamples
-  wall_flow: {status: located, band: [3481, 8021]} # reference 5284 [5014, 5601]
-  gamma_1_topology: {status: located, band: [2622, 1.308e+04]} # reference 5857 [5263, 7254]
-  gamma_2_topology: {status: absent} # reference: absent, located in 0.06 of the resamples
-  dominance_topology: {status: absent} # reference: absent, located in 0.065 of the resamples
+  wall_flow: {status: located, band: [3614, 7727]} # reference 5284 [5014, 5601]
+  gamma_1_topology: {status: located, band: [2922, 1.174e+04]} # reference 5857 [5263, 7254]
+  gamma_2_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.06 of the resamples
+  dominance_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.065 of the resamples
 regimes:
 # se floors (median over gamma_n): D 0.0019, S 0.011
   - {gamma_n: 10000, bulk: present, surface: absent} # reference D = -0.0375 +- 0.0031, S = -0.0893 +- 0.0046
@@ -34,16 +34,16 @@ regimes:
   - {gamma_n: 1805.32, bulk: any, surface: absent} # reference D = -0.00107 +- 0.0013, S = -0.0686 +- 0.016
   - {gamma_n: 1176.773, bulk: any, surface: absent} # reference D = 0.00203 +- 0.0016, S = -0.0576 +- 0.011
   - {gamma_n: 767.0637, bulk: absent, surface: absent} # reference D = 0.00782 +- 0.0011, S = -0.0601 +- 0.015
-  - {gamma_n: 500, bulk: any, surface: any} # reference D = 0.00559 +- 0.0012, S = -0.0501 +- 0.016
+  - {gamma_n: 500, bulk: any, surface: absent} # reference D = 0.00559 +- 0.0012, S = -0.0501 +- 0.016
 # values: [reference mean, sigma], sigma = sqrt(1 + FACTOR^2) max(se_ref, floor); floors (median over gamma_n): D 0.0019 S 0.011 psi_ccw_max 0.019 x |mean| psi_cw_max 0.031 x |mean| kinetic 0.028 x |mean| diss_normal 0.019 x |mean| diss_tangential 0.021 x |mean|
 alpha: 0.001
 values:
-  - {gamma_n: 10000, D: [-0.0375366, 0.00489], S: [-0.0892958, 0.0171], psi_ccw_max: [10.676, 0.494], psi_cw_max: [3.39264, 0.166], kinetic: [5.27613e+06, 2.38e+05], diss_normal: [1.49743e+07, 4.56e+05], diss_tangential: [2.35115e+07, 7.66e+05]}
-  - {gamma_n: 6518.3634, D: [-0.0311693, 0.00614], S: [-0.0721707, 0.0171], psi_ccw_max: [11.3026, 0.414], psi_cw_max: [4.0933, 0.267], kinetic: [6.14078e+06, 3.36e+05], diss_normal: [1.39943e+07, 5.1e+05], diss_tangential: [2.61801e+07, 1.16e+06]}
-  - {gamma_n: 4248.9062, D: [-0.0178813, 0.00662], S: [-0.0727978, 0.0171], psi_ccw_max: [11.2221, 0.513], psi_cw_max: [4.9095, 0.278], kinetic: [6.96586e+06, 3.45e+05], diss_normal: [1.17818e+07, 4.5e+05], diss_tangential: [2.68261e+07, 1.24e+06]}
-  - {gamma_n: 2769.5915, D: [-0.00919627, 0.00301], S: [-0.0722609, 0.0171], psi_ccw_max: [12.2734, 0.364], psi_cw_max: [5.70017, 0.28], kinetic: [8.68246e+06, 5.57e+05], diss_normal: [1.02283e+07, 4.59e+05], diss_tangential: [2.94399e+07, 1.57e+06]}
-  - {gamma_n: 1805.3204, D: [-0.00107189, 0.00301], S: [-0.0685581, 0.0251], psi_ccw_max: [12.609, 0.374], psi_cw_max: [6.23084, 0.31], kinetic: [1.04172e+07, 4.69e+05], diss_normal: [8.14138e+06, 2.48e+05], diss_tangential: [3.11096e+07, 1.01e+06]}
-  - {gamma_n: 1176.7734, D: [0.00202556, 0.00301], S: [-0.0576412, 0.0171], psi_ccw_max: [13.0603, 0.387], psi_cw_max: [6.73428, 0.33], kinetic: [1.27707e+07, 5.75e+05], diss_normal: [6.41013e+06, 1.95e+05], diss_tangential: [3.36795e+07, 1.1e+06]}
-  - {gamma_n: 767.0637, D: [0.00781744, 0.00301], S: [-0.0601263, 0.0235], psi_ccw_max: [13.4759, 0.399], psi_cw_max: [6.92343, 0.34], kinetic: [1.51903e+07, 6.84e+05], diss_normal: [4.74699e+06, 1.45e+05], diss_tangential: [3.41748e+07, 1.11e+06]}
-  - {gamma_n: 500, D: [0.0055946, 0.00301], S: [-0.0501413, 0.0252], psi_ccw_max: [13.6637, 0.405], psi_cw_max: [7.37877, 0.362], kinetic: [1.77192e+07, 7.98e+05], diss_normal: [3.57184e+06, 1.09e+05], diss_tangential: [3.72353e+07, 1.21e+06]}
+  - {gamma_n: 10000, D: [-0.0375366, 0.00438], S: [-0.0892958, 0.0153], psi_ccw_max: [10.676, 0.442], psi_cw_max: [3.39264, 0.149], kinetic: [5.27613e+06, 2.13e+05], diss_normal: [1.49743e+07, 4.08e+05], diss_tangential: [2.35115e+07, 6.85e+05]}
+  - {gamma_n: 6518.3634, D: [-0.0311693, 0.0055], S: [-0.0721707, 0.0153], psi_ccw_max: [11.3026, 0.37], psi_cw_max: [4.0933, 0.239], kinetic: [6.14078e+06, 3e+05], diss_normal: [1.39943e+07, 4.56e+05], diss_tangential: [2.61801e+07, 1.04e+06]}
+  - {gamma_n: 4248.9062, D: [-0.0178813, 0.00592], S: [-0.0727978, 0.0153], psi_ccw_max: [11.2221, 0.459], psi_cw_max: [4.9095, 0.249], kinetic: [6.96586e+06, 3.09e+05], diss_normal: [1.17818e+07, 4.03e+05], diss_tangential: [2.68261e+07, 1.1e+06]}
+  - {gamma_n: 2769.5915, D: [-0.00919627, 0.00269], S: [-0.0722609, 0.0153], psi_ccw_max: [12.2734, 0.325], psi_cw_max: [5.70017, 0.25], kinetic: [8.68246e+06, 4.98e+05], diss_normal: [1.02283e+07, 4.11e+05], diss_tangential: [2.94399e+07, 1.41e+06]}
+  - {gamma_n: 1805.3204, D: [-0.00107189, 0.00269], S: [-0.0685581, 0.0225], psi_ccw_max: [12.609, 0.334], psi_cw_max: [6.23084, 0.277], kinetic: [1.04172e+07, 4.2e+05], diss_normal: [8.14138e+06, 2.22e+05], diss_tangential: [3.11096e+07, 9.07e+05]}
+  - {gamma_n: 1176.7734, D: [0.00202556, 0.00269], S: [-0.0576412, 0.0153], psi_ccw_max: [13.0603, 0.346], psi_cw_max: [6.73428, 0.295], kinetic: [1.27707e+07, 5.14e+05], diss_normal: [6.41013e+06, 1.75e+05], diss_tangential: [3.36795e+07, 9.81e+05]}
+  - {gamma_n: 767.0637, D: [0.00781744, 0.00269], S: [-0.0601263, 0.021], psi_ccw_max: [13.4759, 0.357], psi_cw_max: [6.92343, 0.304], kinetic: [1.51903e+07, 6.12e+05], diss_normal: [4.74699e+06, 1.29e+05], diss_tangential: [3.41748e+07, 9.96e+05]}
+  - {gamma_n: 500, D: [0.0055946, 0.00269], S: [-0.0501413, 0.0225], psi_ccw_max: [13.6637, 0.362], psi_cw_max: [7.37877, 0.324], kinetic: [1.77192e+07, 7.14e+05], diss_normal: [3.57184e+06, 9.74e+04], diss_tangential: [3.72353e+07, 1.09e+06]}
 trend: {indicator: D, high: [10000, 6518.363, 4248.906], low: [500, 767.0637, 1176.773]}
