@@ -49,5 +49,6 @@ analysis:
   kind: sensitivity-global
   responses: [uy_wall, S, D, surface, dominance, G_bulk, G_surface, regime, regime_topology]
   sequence: # the paper's: surface rolls appear near gamma_n 2000, bulk rolls vanish near 200
+    response: regime_topology # the classifier that sees a surface cell below the column's band
     values: [1.0e4, 2000, 200, 50]
     classes: [bulk rolls only, coexisting, coexisting, surface rolls only]
