@@ -17,6 +17,7 @@
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/csv.hpp"
 
 namespace gs::analysis {
 
@@ -238,11 +239,13 @@ Discovery discover_runs(const std::string& dir, const std::string& expected_swee
         std::set<std::string> members;
         const fs::path index = fs::path(dir) / layout::kIndexCsv;
         if (fs::exists(index)) {
-            std::istringstream in(read_text(index));
-            std::string line;
-            std::getline(in, line); // header: id first
-            while (std::getline(in, line))
-                members.insert(line.substr(0, line.find(',')));
+            try { // RFC 4180 rows (an error field may hold commas or line breaks); id first
+                const auto rows = text::parse_csv(read_text(index));
+                for (std::size_t k = 1; k < rows.size(); ++k)
+                    if (!rows[k].empty()) members.insert(rows[k][0]);
+            } catch (const std::runtime_error&) {
+                members.clear(); // a damaged index: only the study's own runs are used
+            }
         }
         std::vector<Candidate> kept;
         for (Candidate& c : cands) {

@@ -188,6 +188,13 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                                                        : "either";
     if (ds.significance) {
         char b[200];
+        if (ds.sign_test) {
+            // n agreeing seeds give p = 2^-n: the smallest n below alpha.
+            tr.sign_test_min_seeds = 1;
+            while (tr.sign_test_min_seeds < 1100 &&
+                   std::ldexp(1.0, -tr.sign_test_min_seeds) >= ds.alpha)
+                ++tr.sign_test_min_seeds;
+        }
         if (ds.sign_test)
             std::snprintf(b, sizeof b,
                           "significance: exact sign test of the seeds per grid value (k of n "
@@ -456,11 +463,13 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
 /// Warnings on one transition: located at the grid's edge, from fewer than three seeds, or resting
 /// on seed means within their standard error at the bracketing grid points.
 void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts) {
-    if (t.decision.rfind("significance: exact sign test", 0) == 0 && t.min_seeds > 0 &&
-        t.min_seeds < 6) {
-        t.warnings.push_back("the sign test has as few as " + std::to_string(t.min_seeds) +
-                             " decided seeds at a grid value, which it cannot decide (fewer "
-                             "than 6 agreeing seeds: p = 2^-n > alpha)");
+    if (t.sign_test_min_seeds > 0) {
+        if (t.min_seeds > 0 && t.min_seeds < t.sign_test_min_seeds)
+            t.warnings.push_back("the sign test has as few as " + std::to_string(t.min_seeds) +
+                                 " decided seeds at a grid value, which it cannot decide (fewer "
+                                 "than " +
+                                 std::to_string(t.sign_test_min_seeds) +
+                                 " agreeing seeds: p = 2^-n > alpha)");
     } else if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
         t.warnings.push_back("the decision rests on the seed scatter with as few as " +
                              std::to_string(t.min_seeds) +

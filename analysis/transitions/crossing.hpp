@@ -112,6 +112,9 @@ struct Transition {
     std::string evidence; // the significant points, one line
     std::vector<PointTest> tests; // per grid value (ascending gamma_n)
     int min_seeds = 0, max_seeds = 0;
+    /// With the sign test: the fewest decided seeds that can decide a grid value at its alpha
+    /// (the smallest n with 2^-n < alpha; 0 without the sign test).
+    int sign_test_min_seeds = 0;
     bool present_below = false;
     int bootstrap_count = 0;
     std::uint64_t bootstrap_seed = 0;

@@ -316,6 +316,17 @@ TEST_CASE("analysis: a binary fraction is located only where the sign test decid
     add_transition_warnings(w, step(3));
     REQUIRE(!w.warnings.empty());
     CHECK_THAT(w.warnings.front(), Catch::Contains("the sign test has as few as 3 decided seeds"));
+    // The seeds that can decide follow from alpha: 2^-6 < 0.02275 <= 2^-5; 2^-5 < 0.05 <= 2^-4.
+    CHECK(u.sign_test_min_seeds == 6);
+    DecisionSpec d5 = d;
+    d5.alpha = 0.05;
+    Transition v = find_transition(step(5), PresentWhen::positive, {100, 1}, d5);
+    CHECK(v.sign_test_min_seeds == 5);
+    CHECK(v.status == "located"); // 5 agreeing seeds: p = 1/32 < 0.05
+    add_transition_warnings(v, step(5));
+    for (const std::string& x : v.warnings)
+        CHECK_THAT(x, !Catch::Contains("the sign test has as few as"));
+    CHECK(find_transition(step(5), PresentWhen::positive, {100, 1}).sign_test_min_seeds == 0);
     const Transition t = find_transition(step(6), PresentWhen::positive, {100, 1}, d);
     REQUIRE(t.status == "located");
     CHECK(t.present_below);
