@@ -102,7 +102,11 @@ endif()
 file(GLOB GS_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*/*.cpp)
 add_library(gs_analysis STATIC ${GS_ANALYSIS_SOURCES})
 target_include_directories(gs_analysis PUBLIC ${CMAKE_SOURCE_DIR})
+# OpenTURNS (Debian libopenturns-dev): the Gaussian-process emulators of analysis/emulate
+# (KrigingAlgorithm); its headers are included only in analysis/emulate/emulator.cpp.
+find_package(OpenTURNS CONFIG REQUIRED)
 target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_options)
+target_link_libraries(gs_analysis PRIVATE OT)
 
 # --- study: sweeps, executors and the command-line front end (bin: build/study) --------------
 find_package(MPI COMPONENTS C)

@@ -1,0 +1,115 @@
+// History matching in waves (docs/calibration.md): each wave runs a space-filling design inside
+// the part of the factor space not yet ruled out, fits one emulator per target response (and per
+// level of the categorical factor: separate emulators per level), validates each by leave-one-out
+// and rules out the points whose implausibility
+//   I(x) = |z - E[f(x)]| / sqrt(Var_emulator(x) + Var_observation + Var_discrepancy)
+// exceeds the cut (3: by Pukelsheim's three-sigma rule a unimodal error exceeds 3 sd with
+// probability <= 5 %) for any target, using only emulators that passed their validation. The
+// space still "not ruled out yet" after every wave (NROY) is tracked as the share of fresh
+// quasi-random candidates over the whole box that pass every wave's cut. The loop stops when the
+// NROY share is empty, stops shrinking, no emulator can cut, or the waves run out.
+// The simulator is a callable so that the same loop drives engine runs (a calibration study) and
+// the analytic test functions that verify it; it is called once per wave, outside any time loop.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/emulate/emulator.hpp"
+
+namespace gs::analysis {
+
+/// A continuous factor in the emulator's coordinates (a log-uniform factor enters as its log).
+struct CalibrationFactor {
+    std::string name;
+    double lo = 0, hi = 1;
+};
+
+/// An observed value of one response with its observation and model-discrepancy variances.
+struct CalibrationTarget {
+    std::string response;
+    double value = 0;
+    double obs_var = 0;
+    double discrepancy_var = 0;
+};
+
+/// The simulator's answer at one point: per target response, the mean and its sampling variance.
+struct SimulatorOutput {
+    std::vector<double> mean, var;
+    bool ok = true; // false: the run failed (the point is reported, not emulated)
+};
+
+/// Runs the points (one categorical level, continuous coordinates) and returns their outputs.
+using Simulator = std::function<std::vector<SimulatorOutput>(
+    int level, const std::vector<std::vector<double>>& points)>;
+
+struct HistoryMatchSpec {
+    int levels = 1;           // levels of the categorical factor
+    int first_wave_runs = 40; // runs per level in wave 1
+    int runs_per_wave = 30;   // runs per level still alive in later waves
+    int candidates = 20000;   // quasi-random candidates per level per wave
+    double cut = 3.0;         // implausibility cut
+    int max_waves = 6;
+    double min_shrink = 0.8; // stop when a wave keeps more than this share of the NROY space
+    std::uint64_t seed = 1;  // of the candidates' random shift
+    EmulatorSpec emulator;
+};
+
+struct WaveReport {
+    int wave = 0;                       // 1, 2, ...
+    int runs = 0;                       // runs made in this wave (all levels)
+    int failed_runs = 0;                // of which failed
+    std::vector<double> level_fraction; // NROY share of each level's box after the wave
+    double fraction = 0;                // NROY share of the whole space (levels pooled)
+    std::vector<std::vector<LooDiagnostics>> validation; // [level][target]
+    std::vector<std::vector<bool>> used; // [level][target]: passed, so it cut the space
+    std::string stop;                    // why the loop stopped after this wave (or empty)
+};
+
+/// The waves' emulators and reports, and every run made.
+class HistoryMatch {
+  public:
+    std::vector<WaveReport> waves;
+    struct Run {
+        int wave = 0, level = 0;
+        std::vector<double> x;
+        SimulatorOutput out;
+    };
+    std::vector<Run> runs;
+
+    /// Largest implausibility over the targets of the emulators of waves 1..upto (all waves
+    /// when upto <= 0) that passed their validation; 0 when none can judge the point.
+    double implausibility(int level, const std::vector<double>& x, int upto = 0) const;
+    bool non_implausible(int level, const std::vector<double>& x, int upto = 0) const;
+
+    /// Emulators of a wave: [level][target], null where none was fitted or it failed.
+    struct WaveEmulators {
+        std::vector<std::vector<std::shared_ptr<const Emulator>>> em;
+    };
+    std::vector<WaveEmulators> emulators;
+    std::vector<CalibrationTarget> targets;
+    double cut = 3.0;
+};
+
+/// Runs the waves. Throws gs::InputError for an empty factor list, a target list that does not
+/// match the simulator's outputs, or a spec with non-positive sizes.
+HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
+                           const std::vector<CalibrationTarget>& targets,
+                           const Simulator& simulator, const HistoryMatchSpec& spec);
+
+/// Quasi-random points (Sobol, GSL) over the box, with a random shift modulo 1 (Cranley-Patterson)
+/// drawn from seed so that waves draw fresh candidates.
+std::vector<std::vector<double>> sobol_points(const std::vector<CalibrationFactor>& factors,
+                                              int count, std::uint64_t seed);
+
+/// Greedy maximin subset: `count` of the points, each the farthest (in box-scaled distance) from
+/// those already chosen and from `existing`.
+std::vector<std::vector<double>> maximin_subset(const std::vector<std::vector<double>>& points,
+                                                const std::vector<std::vector<double>>& existing,
+                                                const std::vector<CalibrationFactor>& factors,
+                                                int count);
+
+} // namespace gs::analysis

@@ -1,0 +1,197 @@
+// The emulator and history matching (analysis/emulate) on analytic functions: predictions
+// within their stated uncertainty, leave-one-out validation that accepts a good emulator and
+// refuses a bad one, and the waves on a noisy synthetic simulator of 6 factors and a categorical
+// factor whose truth is known: the true point is never ruled out, the space shrinks, the loop
+// stops by itself.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/emulate/emulator.hpp"
+#include "analysis/emulate/history_match.hpp"
+#include "engine/core/errors.hpp"
+
+using namespace gs::analysis;
+
+namespace {
+
+double smooth2(double a, double b) {
+    return std::sin(3 * a) + b * b;
+}
+
+} // namespace
+
+TEST_CASE("emulate: predictions of a smooth function are within their uncertainty", "[emulate]") {
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> n(0, 1);
+    TrainingSet t;
+    const double sd = 0.02;
+    for (int i = 0; i < 40; ++i) {
+        const double a = u(rng), b = u(rng);
+        t.x.push_back({a, b});
+        t.y.push_back(smooth2(a, b) + sd * n(rng));
+        t.noise_var.push_back(sd * sd);
+    }
+    const Emulator e = Emulator::fit(t, {0, 0}, {1, 1});
+    // 200 fresh points: the share of |error| / sd_pred <= 2 is ~95 % for a calibrated emulator;
+    // Binomial(200, 0.95) has sd 0.015, so at least 0.85 (more than 6 sd below) must hold, and
+    // the errors must be small against the function's range (~2): rmse < 0.05.
+    int within = 0;
+    double se2 = 0;
+    for (int i = 0; i < 200; ++i) {
+        const double a = u(rng), b = u(rng);
+        const Prediction p = e.predict({a, b});
+        const double err = p.mean - smooth2(a, b);
+        within += std::abs(err) <= 2 * std::sqrt(p.var);
+        se2 += err * err;
+    }
+    CHECK(within >= 170);
+    CHECK(std::sqrt(se2 / 200) < 0.05);
+    const LooDiagnostics l = e.leave_one_out();
+    CHECK(l.passed);
+    CHECK(l.z.size() == 40);
+}
+
+TEST_CASE("emulate: leave-one-out refuses an emulator whose noise is understated", "[emulate]") {
+    // The responses carry noise of sd 0.3 but are declared with sd 0.001 and the function is
+    // rough on the design's scale: the standardised errors are far beyond 3.
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> n(0, 1);
+    TrainingSet t;
+    for (int i = 0; i < 30; ++i) {
+        const double a = u(rng);
+        t.x.push_back({a});
+        t.y.push_back(std::sin(40 * a) + 0.3 * n(rng));
+        t.noise_var.push_back(1e-6);
+    }
+    const Emulator e = Emulator::fit(t, {0}, {1});
+    const LooDiagnostics l = e.leave_one_out();
+    CHECK_FALSE(l.passed);
+    CHECK(l.verdict.find("not valid") == 0);
+}
+
+TEST_CASE("emulate: bad training sets are refused with the reason", "[emulate]") {
+    TrainingSet t;
+    t.x = {{0.1}, {0.2}, {0.3}};
+    t.y = {1, 2, 3};
+    CHECK_THROWS_AS(Emulator::fit(t, {0}, {1}), gs::InputError); // 3 points < d + 3 = 4
+    t.x.push_back({0.4});
+    t.y.push_back(4);
+    CHECK_THROWS_AS(Emulator::fit(t, {1}, {1}), gs::InputError); // empty range
+    t.noise_var = {0.1};
+    CHECK_THROWS_AS(Emulator::fit(t, {0}, {1}), gs::InputError); // sizes differ
+}
+
+namespace {
+
+// Three responses of six factors in [0, 1] and a two-level categorical factor c.
+std::vector<double> synthetic_truth(int c, const std::vector<double>& x) {
+    const double pi = 3.14159265358979323846;
+    return {2 * std::sin(pi * x[0]) + x[1] + 0.5 * x[2] * x[2] + 0.8 * c,
+            x[0] * x[3] + std::exp(x[4]) - x[5] + 0.3 * c * x[1],
+            (x[1] - 0.5) * (x[1] - 0.5) + x[2] * x[4] + 0.5 * x[3]};
+}
+
+} // namespace
+
+TEST_CASE("emulate: history matching keeps the true point, shrinks the space and stops",
+          "[emulate]") {
+    const std::vector<double> truth = {0.3, 0.6, 0.4, 0.7, 0.2, 0.5};
+    const int true_level = 1;
+    const double noise = 0.1;
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 6; ++j)
+        factors.push_back({"x" + std::to_string(j + 1), 0.0, 1.0});
+    const std::vector<double> z = synthetic_truth(true_level, truth);
+    std::vector<CalibrationTarget> targets;
+    for (int t = 0; t < 3; ++t)
+        targets.push_back(
+            {"f" + std::to_string(t + 1), z[static_cast<std::size_t>(t)], noise * noise, 0.0});
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n(0, 1);
+    int calls = 0;
+    const Simulator sim = [&](int level, const std::vector<std::vector<double>>& pts) {
+        ++calls;
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts) {
+            SimulatorOutput o;
+            for (double v : synthetic_truth(level, p)) {
+                o.mean.push_back(v + noise * n(rng));
+                o.var.push_back(noise * noise);
+            }
+            out.push_back(o);
+        }
+        return out;
+    };
+    HistoryMatchSpec spec;
+    spec.levels = 2;
+    spec.first_wave_runs = 40;
+    spec.runs_per_wave = 30;
+    spec.candidates = 3000;
+    spec.max_waves = 5;
+    const HistoryMatch hm = history_match(factors, targets, sim, spec);
+    REQUIRE_FALSE(hm.waves.empty());
+    CHECK_FALSE(hm.waves.back().stop.empty()); // it stopped by itself, with a reason
+    // The true point stays non-implausible after every wave.
+    for (std::size_t w = 1; w <= hm.waves.size(); ++w)
+        CHECK(hm.non_implausible(true_level, truth, static_cast<int>(w)));
+    // The first wave's emulators were valid and cut; the space shrank to a small share.
+    CHECK(hm.waves.front().used[static_cast<std::size_t>(true_level)][0]);
+    // Against the exact non-implausible set of the true level (the function itself, observation
+    // error only, cut at 3), on 20000 fresh points: the emulated space keeps at least 90 % of it
+    // (only points near its boundary, where emulator error moves I across 3, may be lost) and is
+    // at most twice its size (the emulators' own variance widens it; a factor 2 in 6 dimensions
+    // is a boundary moved by about 12 % of the set's radius).
+    int exact = 0, exact_kept = 0, kept = 0;
+    for (const auto& x : sobol_points(factors, 20000, 99)) {
+        const std::vector<double> f = synthetic_truth(true_level, x);
+        double I = 0;
+        for (std::size_t t = 0; t < 3; ++t)
+            I = std::max(I, std::abs(f[t] - z[t]) / noise);
+        const bool k = hm.non_implausible(true_level, x);
+        exact += I <= 3;
+        exact_kept += I <= 3 && k;
+        kept += k;
+    }
+    REQUIRE(exact > 100);
+    CHECK(exact_kept >= 0.9 * exact);
+    CHECK(kept <= 2 * exact);
+    for (std::size_t w = 1; w < hm.waves.size(); ++w)
+        CHECK(hm.waves[w].fraction <= hm.waves[w - 1].fraction);
+}
+
+TEST_CASE("emulate: an unreachable target empties the space and says so", "[emulate]") {
+    // f1 <= 2 + 1 + 0.5 + 0.8 = 4.3 everywhere: a target of 10 with sd 0.1 is 57 sd away.
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 6; ++j)
+        factors.push_back({"x" + std::to_string(j + 1), 0.0, 1.0});
+    const std::vector<CalibrationTarget> targets = {{"f1", 10.0, 0.01, 0.0}};
+    const Simulator sim = [](int level, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts)
+            out.push_back({{synthetic_truth(level, p)[0]}, {1e-4}, true});
+        return out;
+    };
+    HistoryMatchSpec spec;
+    spec.levels = 2;
+    spec.first_wave_runs = 30;
+    spec.candidates = 2000;
+    const HistoryMatch hm = history_match(factors, targets, sim, spec);
+    REQUIRE(hm.waves.size() == 1);
+    CHECK(hm.waves.front().fraction == 0);
+    CHECK(hm.waves.front().stop.find("empty") == 0);
+}
+
+TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emulate]") {
+    std::vector<CalibrationFactor> f = {{"a", 0, 1}};
+    std::vector<std::vector<double>> pts;
+    for (int i = 0; i <= 10; ++i)
+        pts.push_back({i / 10.0});
+    const auto s = maximin_subset(pts, {{0.0}}, f, 2);
+    REQUIRE(s.size() == 2);
+    CHECK(s[0][0] == Approx(1.0)); // farthest from the existing point at 0
+    CHECK(s[1][0] == Approx(0.5)); // then farthest from both
+}
