@@ -16,7 +16,7 @@
 #include <gsl/gsl_qrng.h>
 
 #include "engine/core/rng.hpp"
-#include "study/sweep/hash.hpp"
+#include "study/design/hash.hpp"
 
 namespace gs::study::design {
 namespace {

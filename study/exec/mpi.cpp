@@ -9,7 +9,7 @@
 #include <string>
 
 #include "engine/core/errors.hpp"
-#include "study/sweep/hash.hpp"
+#include "study/design/hash.hpp"
 
 #if GS_HAVE_MPI
 #include "study/exec/mpi/protocol.hpp"

@@ -14,7 +14,7 @@
 #include "engine/text/number.hpp"
 #include "engine/text/source_error.hpp"
 #include "engine/text/yaml.hpp"
-#include "study/sweep/hash.hpp"
+#include "study/design/hash.hpp"
 
 namespace gs::study {
 

@@ -9,7 +9,7 @@
 //                          and groups moved (run_digest FILE on two files then names the objects)
 //   run_digest --model-version
 //                          the model version of this build (GS_MODEL_VERSION)
-// The hash (16 hex digits) is study/sweep/hash.hpp's stable_hash of the object's type (class,
+// The hash (16 hex digits) is study/design/hash.hpp's stable_hash of the object's type (class,
 // size, sign, order), its shape and its raw bytes as stored (variable-length strings: their
 // characters), so a change of one bit anywhere in the data changes it. Exit 0, or 1 with the
 // reason on stderr.
@@ -26,7 +26,7 @@
 
 #include "engine/core/version.hpp"
 #include "study/exec/store.hpp"
-#include "study/sweep/hash.hpp"
+#include "study/design/hash.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "engine/core/version.hpp"
 #include "engine/scene/scene_yaml.hpp"
 #include "engine/text/source_error.hpp"
-#include "study/sweep/hash.hpp"
+#include "study/design/hash.hpp"
 
 #include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>

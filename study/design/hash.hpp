@@ -1,6 +1,8 @@
-// Stable hashes behind run seeds and run ids (docs/studies.md, "Seeds and run ids"): FNV-1a
-// 64 over bytes, finished with the SplitMix64 mixer. These are part of the results' identity:
-// changing them changes every seed and id, so they are fixed forever.
+// Stable hashes behind run seeds and run ids (docs/studies.md, "Seeds and run ids") and the
+// designs' random draws: FNV-1a 64 over bytes, finished with the SplitMix64 mixer. They sit here,
+// at the bottom of study/, because both study/design (the draws) and study/sweep (seeds, ids) use
+// them. These are part of the results' identity: changing them changes every seed and id, so they
+// are fixed forever.
 #pragma once
 
 #include <cstdint>
