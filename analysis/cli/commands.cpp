@@ -23,6 +23,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/options.hpp"
 
 namespace gs::analysis {
 
@@ -32,18 +33,6 @@ namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
 namespace {
-
-po::variables_map parse(int argc, char** argv, const po::options_description& opts,
-                        const po::positional_options_description& pos, const char* cmd) {
-    po::variables_map vm;
-    try {
-        po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-        if (!vm.count("help")) po::notify(vm);
-    } catch (const po::error& e) {
-        throw InputError(std::string(e.what()) + " (see 'study " + cmd + " --help')");
-    }
-    return vm;
-}
 
 const char* kAnalyzeMore = R"(
 Reads DIR/runs/*/run.h5 (a sweep), DIR/run.h5 (one `study run --out DIR`) or DIR/*/run.h5 (a
@@ -126,7 +115,7 @@ int analyze_command(int argc, char** argv) {
         "quiet,q", "no progress output");
     po::positional_options_description pos;
     pos.add("dir", 1);
-    const po::variables_map vm = parse(argc, argv, opts, pos, "analyze");
+    const po::variables_map vm = text::parse_options(argc, argv, opts, pos, "analyze");
     if (vm.count("help")) {
         std::cout << opts << kAnalyzeMore;
         return 0;
@@ -332,7 +321,7 @@ int eta_command(int argc, char** argv) {
         "3e-05; with --scene the scene's)")("no-clamp", "keep the attractive normal force")(
         "no-engine", "skip the engine collision")("csv", "print CSV (the columns of eta.csv)");
     po::positional_options_description pos;
-    const po::variables_map vm = parse(argc, argv, opts, pos, "eta");
+    const po::variables_map vm = text::parse_options(argc, argv, opts, pos, "eta");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nRelative energy loss eta = 1 - eps^2 of a head-on collision of spheres "

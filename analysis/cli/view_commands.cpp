@@ -13,6 +13,7 @@
 #include "analysis/view/run_view.hpp"
 #include "analysis/view/show.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/text/options.hpp"
 
 namespace gs::analysis {
 
@@ -20,18 +21,6 @@ namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
 namespace {
-
-po::variables_map parse(int argc, char** argv, const po::options_description& opts,
-                        const po::positional_options_description& pos, const char* cmd) {
-    po::variables_map vm;
-    try {
-        po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-        if (!vm.count("help")) po::notify(vm);
-    } catch (const po::error& e) {
-        throw InputError(std::string(e.what()) + " (see 'study " + cmd + " --help')");
-    }
-    return vm;
-}
 
 /// --frame K / --final / (movie) as a FrameChoice; `dflt` when none is given.
 FrameChoice frame_choice(const po::variables_map& vm, bool movie, FrameChoice dflt) {
@@ -69,7 +58,7 @@ int export_command(int argc, char** argv) {
         "final", "the final state (/particles/grains/final) instead of the recorded frames");
     po::positional_options_description pos;
     pos.add("run", 1);
-    const po::variables_map vm = parse(argc, argv, opts, pos, "export");
+    const po::variables_map vm = text::parse_options(argc, argv, opts, pos, "export");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nWrites the run's particle frames (recorded every output.snapshot_every "
@@ -118,7 +107,7 @@ int show_command(int argc, char** argv) {
         "delay", po::value<int>()->default_value(10), "movie: 1/100 s per frame");
     po::positional_options_description pos;
     pos.add("input", 1);
-    const po::variables_map vm = parse(argc, argv, opts, pos, "show");
+    const po::variables_map vm = text::parse_options(argc, argv, opts, pos, "show");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nA picture of the grains (discs to scale) and wall particles through "
