@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The layers import only downward (theory < engine < analysis, study): fails on any #include in
-# theory/ of engine/, analysis/ or study/, in engine/ of analysis/ or study/, and in analysis/ of
-# study/. Usage: check_layers.sh SOURCE_DIR.
+# theory/ of engine/, analysis/ or study/, in engine/ of analysis/ or study/, in analysis/ of
+# study/, and inside study/ of a folder above (design < sweep < exec < cli). Usage:
+# check_layers.sh SOURCE_DIR.
 cd "$1" || exit 2
 status=0
 # forbid FOLDER TARGET...: every '#include "TARGET/..."' in FOLDER is an upward import.
@@ -22,5 +23,9 @@ forbid() {
 forbid theory engine analysis study
 forbid engine analysis study
 forbid analysis study
+# Inside study/: design < sweep < exec < cli (study/design/hash.hpp serves both design and sweep).
+forbid study/design study/sweep study/exec study/cli
+forbid study/sweep study/exec study/cli
+forbid study/exec study/cli
 [ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study"
 exit "$status"

@@ -4,6 +4,7 @@
 
 #include "engine/text/source_error.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 namespace gs::text {
@@ -11,6 +12,11 @@ namespace gs::text {
 YAML::Node load_yaml(const std::string& text, const std::string& file) {
     try {
         return YAML::Load(text);
+    } catch (const YAML::DeepRecursion& e) {
+        // yaml-cpp's own message for this is "bad file".
+        throw SourceError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "",
+                          "YAML nested too deep: more than " + std::to_string(kMaxYamlDepth) +
+                              " levels of maps and sequences (the most the YAML reader takes)");
     } catch (const YAML::ParserException& e) {
         const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
         std::string what = "YAML syntax error: " + e.msg;

@@ -11,8 +11,12 @@ class Node;
 
 namespace gs::text {
 
+/// Deepest nesting of maps and sequences that yaml-cpp 0.7 parses (its DepthGuard limit on the
+/// recursion over nodes); deeper text is refused by load_yaml.
+inline constexpr int kMaxYamlDepth = 498;
+
 /// Parse `text`; a syntax error is a SourceError "<file>:<line>: YAML syntax error: <what>
-/// (column <c>)".
+/// (column <c>)", nesting deeper than kMaxYamlDepth "<file>:<line>: YAML nested too deep: ...".
 YAML::Node load_yaml(const std::string& text, const std::string& file);
 
 /// 1-based line of a node, or `fallback` for a node without a mark (built or edited in code).

@@ -8,14 +8,17 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,7 @@
 #include "engine/scene/scene_schema.hpp"
 #include "engine/scene/scene_yaml.hpp"
 #include "engine/text/key_path.hpp"
+#include "engine/text/options.hpp"
 #include "engine/text/source_error.hpp"
 #include "engine/text/yaml.hpp"
 #include "study/cli/progress.hpp"
@@ -95,7 +99,8 @@ fs::path repository_root() {
 
 /// A scene or sweep path: as given (relative to the working directory), else under the working
 /// directory's studies/, else under the repository's studies/. A missing file is an InputError
-/// listing every path tried.
+/// listing every path tried; a path that is there but is a folder (or another non-file) is
+/// refused as such, not as missing.
 std::string find_input(const std::string& path) {
     std::vector<fs::path> tried{fs::path(path)};
     if (fs::path(path).is_relative()) {
@@ -106,18 +111,16 @@ std::string find_input(const std::string& path) {
     std::error_code ec;
     for (const fs::path& t : tried)
         if (fs::is_regular_file(t, ec)) return t.string();
+    for (const fs::path& t : tried)
+        if (fs::exists(t, ec))
+            throw InputError(
+                t.string() +
+                (fs::is_directory(t, ec) ? ": is a directory" : ": is not a regular file") +
+                ", expected a scene or sweep file (YAML)");
     std::string list;
     for (const fs::path& t : tried)
         list += (list.empty() ? "" : ", ") + t.string();
     throw InputError(path + ": no such file (tried " + list + ")");
-}
-
-po::variables_map parse(int argc, char** argv, const po::options_description& opts,
-                        const po::positional_options_description& pos) {
-    po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    return vm;
 }
 
 /// The scene of `path` with the --set KEY=VALUE overrides applied at their dotted keys before
@@ -224,7 +227,7 @@ int cmd_run(int argc, char** argv) {
         "(default 60)");
     po::positional_options_description pos;
     pos.add("scene", 1);
-    const auto vm = parse(argc, argv, opts, pos);
+    const auto vm = text::parse_options(argc, argv, opts, pos, "run");
     if (vm.count("help")) {
         std::cout
             << opts
@@ -342,6 +345,38 @@ int cmd_run(int argc, char** argv) {
     return kOk;
 }
 
+/// Writes `text` to `path` whole or not at all: a regular file (or a new one) through a temporary
+/// file in its folder, renamed over it once every byte is written, flushed and closed; a device
+/// or pipe (/dev/stdout, /dev/full) directly. A folder that cannot take the file, or a path that
+/// is a folder, is an InputError (exit 2); a failed write or close (a full disk: ENOSPC, EIO) a
+/// runtime_error (exit 1), each naming the path and the system's reason, with the temporary
+/// file removed and any file already at `path` left as it was.
+void write_whole_file(const std::string& path, const std::string& text, const std::string& what) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (fs::is_directory(st))
+        throw InputError(path + ": cannot write " + what + ": it is a directory");
+    const bool direct = fs::exists(st) && !fs::is_regular_file(st);
+    const std::string target =
+        direct ? path : path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+    std::FILE* f = std::fopen(target.c_str(), "wb");
+    if (!f)
+        throw InputError(path + ": cannot write " + what + ": " + std::strerror(errno) +
+                         (direct ? "" : " (creating " + target + ")"));
+    int err = 0; // the first failure's errno
+    errno = 0;
+    if (std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fflush(f) != 0 ||
+        (!direct && ::fsync(::fileno(f)) != 0))
+        err = errno ? errno : EIO;
+    if (std::fclose(f) != 0 && err == 0) err = errno ? errno : EIO;
+    if (err == 0 && !direct && std::rename(target.c_str(), path.c_str()) != 0) err = errno;
+    if (err != 0) {
+        if (!direct) std::remove(target.c_str());
+        throw std::runtime_error(path + ": cannot write " + what + ": " + std::strerror(err) +
+                                 (direct ? "" : " (nothing written there)"));
+    }
+}
+
 int cmd_design(int argc, char** argv) {
     po::options_description opts("study design <sweep.yaml> [--csv FILE]");
     opts.add_options()("help,h", "show this help")(
@@ -349,7 +384,7 @@ int cmd_design(int argc, char** argv) {
         "csv", po::value<std::string>(), "write the design to FILE instead of standard output");
     po::positional_options_description pos;
     pos.add("sweep", 1);
-    const auto vm = parse(argc, argv, opts, pos);
+    const auto vm = text::parse_options(argc, argv, opts, pos, "design");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nThe expanded design of a sweep, without running anything: one row per "
@@ -368,12 +403,14 @@ int cmd_design(int argc, char** argv) {
     const study::Expansion e = study::expand_design(sw);
     const std::string text = study::design_csv(sw, e);
     if (!vm.count("csv")) {
-        std::cout << text;
+        std::cout << text << std::flush;
+        if (!std::cout)
+            throw std::runtime_error("cannot write the design to standard output: " +
+                                     std::string(std::strerror(errno)));
         return kOk;
     }
     const std::string out = vm["csv"].as<std::string>();
-    std::ofstream f(out, std::ios::binary);
-    if (!(f << text) || !f.flush()) throw InputError(out + ": cannot write the design");
+    write_whole_file(out, text, "the design");
     std::printf("%s: %zu design rows (%zu points x %d replicas), %zu distinct runs -> %s\n",
                 sw.name.c_str(), e.rows.size(), sw.points(), sw.replicas, e.runs.size(),
                 out.c_str());
@@ -388,7 +425,7 @@ int cmd_status(int argc, char** argv) {
         "check", "exit status 1 unless every run listed in index.csv is done");
     po::positional_options_description pos;
     pos.add("dir", 1);
-    const auto vm = parse(argc, argv, opts, pos);
+    const auto vm = text::parse_options(argc, argv, opts, pos, "status");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nCounts per state (done, failed, running, pending), failed runs with "
@@ -412,7 +449,7 @@ int cmd_bench(int argc, char** argv) {
                                                                         "print one JSON object");
     po::positional_options_description pos;
     pos.add("scene", 1);
-    const auto vm = parse(argc, argv, opts, pos);
+    const auto vm = text::parse_options(argc, argv, opts, pos, "bench");
     if (vm.count("help")) {
         std::cout
             << opts
@@ -502,9 +539,7 @@ int cmd_collide(int argc, char** argv) {
         "stop when the overlap exceeds this fraction of the smaller radius (at most 2, as the "
         "scene's guard.max_overlap_fraction)")("no-clamp", "keep the attractive normal force")(
         "json", "print one JSON object");
-    po::positional_options_description pos;
-    po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    const po::variables_map vm = text::parse_options(argc, argv, opts, {}, "collide");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nHead-on collision of two spheres (m = rho 4/3 pi R^3), no gravity, no "
@@ -514,7 +549,6 @@ int cmd_collide(int argc, char** argv) {
                      "large) is refused with exit status 1.\n";
         return kOk;
     }
-    po::notify(vm);
     if (const std::string m = missing_options(vm, {"r1", "gamma-n", "v"}); !m.empty())
         throw InputError(m + " (see 'study collide --help')");
     if (!vm.count("r2")) c.r2 = c.r1;
@@ -565,7 +599,7 @@ int cmd_scene_keys(int argc, char** argv) {
     po::options_description opts("study scene-keys [--markdown]");
     opts.add_options()("help,h", "show this help")(
         "markdown", "print a Markdown table (the block of docs/scene-file.md)");
-    const po::variables_map vm = parse(argc, argv, opts, {});
+    const po::variables_map vm = text::parse_options(argc, argv, opts, {}, "scene-keys");
     if (vm.count("help")) {
         std::cout << opts
                   << "\nEvery scalar key of the scene schema in canonical order, with its type, "

@@ -298,10 +298,13 @@ const char* method_name(Method m) {
 }
 
 std::optional<Method> method_of(const std::string& name) {
-    for (Method m : {Method::random, Method::lhs, Method::sobol, Method::halton,
-                     Method::niederreiter, Method::morris, Method::saltelli})
+    for (Method m : kMethods)
         if (name == method_name(m)) return m;
     return std::nullopt;
+}
+
+int min_count(Method m) {
+    return m == Method::morris || m == Method::saltelli ? 2 : 1;
 }
 
 double morris_delta(int levels) {
@@ -323,10 +326,9 @@ std::optional<DesignError> check(const Design& d) {
             if (d.factors[a].key == d.factors[b].key)
                 return DesignError{"factors." + d.factors[a].key, "factor listed twice"};
     const int k = static_cast<int>(d.factors.size());
-    const int min_count = d.method == Method::morris || d.method == Method::saltelli ? 2 : 1;
-    if (d.count < min_count)
+    if (d.count < min_count(d.method))
         return DesignError{"count", std::string(method_name(d.method)) +
-                                        " needs count >= " + std::to_string(min_count) +
+                                        " needs count >= " + std::to_string(min_count(d.method)) +
                                         (d.method == Method::morris     ? " (trajectories)"
                                          : d.method == Method::saltelli ? " (base rows)"
                                                                         : "")};

@@ -73,9 +73,16 @@ struct Factor {
 };
 
 enum class Method { random, lhs, sobol, halton, niederreiter, morris, saltelli };
+/// Every method, in the order the docs and the sweep reader's messages list them.
+inline constexpr Method kMethods[] = {Method::random,  Method::lhs,          Method::sobol,
+                                      Method::halton,  Method::niederreiter, Method::morris,
+                                      Method::saltelli};
 /// The sweep-file name of a method, and the method of a name (nullopt if unknown).
 const char* method_name(Method m);
 std::optional<Method> method_of(const std::string& name);
+/// The smallest `count` a method can use: 2 for morris and saltelli (their estimators compare
+/// trajectories or base rows), else 1. check() and the sweep reader's message both use it.
+int min_count(Method m);
 
 struct Design {
     Method method = Method::sobol;

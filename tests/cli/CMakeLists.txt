@@ -43,6 +43,7 @@ gs_cli_test(run_missing_file EXPECT_EXIT 2 MATCH "no_such_scene.yaml"
             COMMAND ${STUDY}|run|no_such_scene.yaml)
 gs_cli_test(run_bad_scene EXPECT_EXIT 2 MATCH "bad_gamma.yaml:[0-9]+: key 'material.gamma_n'"
             COMMAND ${STUDY}|run|${DATA}/bad/bad_gamma.yaml)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep_inputs.cmake)
 gs_cli_test(bench_json EXPECT_EXIT 0
             MATCH "\"us_per_step\": [0-9.]+, \"ns_per_particle_step\": [0-9.]+, \"contacts_per_step\": [0-9.]+, \"particles\": [0-9]+, \"steps\": 200, \"integrator\": \"verlet\", \"dt\": 2e-05"
             COMMAND ${STUDY}|bench|studies/scenes/small.yaml|--steps|200|--json)

@@ -148,7 +148,8 @@ TEST_CASE("sample: bad designs get file:line:key errors", "[study][sample]") {
     // A count the method cannot use, odd levels, an unbounded normal for morris.
     CHECK_THAT(error_of("sample:\n  method: morris\n  count: 1\n  factors:\n    material.mu: "
                         "{uniform: [0, 1]}\n"),
-               Catch::Contains("mem.yaml:6: sample: count: morris needs count >= 2"));
+               Catch::Contains("mem.yaml:6: sample key 'count': expected an integer in [2, "
+                               "1000000] (morris: the number of trajectories), got '1'"));
     CHECK_THAT(error_of("sample:\n  method: morris\n  count: 4\n  levels: 5\n  factors:\n    "
                         "material.mu: {uniform: [0, 1]}\n"),
                Catch::Contains("mem.yaml:7: sample: levels"));

@@ -142,3 +142,29 @@ TEST_CASE("text: set_at_path creates maps and keeps quoted values strings") {
     CHECK(root["name"].Tag() == "!");
     CHECK(root["seed"]["sub"].Scalar() == "1");
 }
+
+TEST_CASE("text: YAML nested deeper than the reader's limit is named as such") {
+    // yaml-cpp's own message for this was "bad file". kMaxYamlDepth levels of sequences (flow)
+    // or maps (block) still load, one more does not: both sides of the limit.
+    const auto flow = [](int n) { return std::string(n, '[') + "1" + std::string(n, ']'); };
+    const auto block = [](int n) {
+        std::string s;
+        for (int i = 0; i < n; ++i)
+            s += std::string(static_cast<std::size_t>(i), ' ') + "k:\n";
+        return s + std::string(static_cast<std::size_t>(n), ' ') + "v\n";
+    };
+    CHECK(load_yaml(flow(kMaxYamlDepth), "deep.yaml").IsSequence());
+    CHECK(load_yaml(block(kMaxYamlDepth), "deep.yaml").IsMap());
+    for (const std::string& text :
+         {flow(kMaxYamlDepth + 1), block(kMaxYamlDepth + 1), flow(10000)}) {
+        try {
+            load_yaml(text, "deep.yaml");
+            FAIL("no error");
+        } catch (const SourceError& e) {
+            CHECK_THAT(e.what(), Catch::Contains("deep.yaml:") &&
+                                     Catch::Contains("YAML nested too deep: more than 498 levels "
+                                                     "of maps and sequences"));
+            CHECK_THAT(e.what(), !Catch::Contains("bad file"));
+        }
+    }
+}
