@@ -1,8 +1,9 @@
 // XDMF sidecar of a run file (docs/run-file.md#xdmf-sidecar): an XML file beside run.h5 that
 // describes its particle frames (a temporal collection of point sets: positions, velocities,
-// radii, spin), the wall particles and the averaged displacement field (a 2D cell grid with ux,
-// uy, their standard errors, area fraction, jx, jy) as references into the HDF5 file, so that
-// ParaView opens the run without conversion. The shapes are read from the file itself.
+// radii, spin), the wall particles and the averaged displacement field (one layer of cells in the
+// x-y plane with ux, uy, their standard errors, area fraction, jx, jy) as plain references into
+// the HDF5 file and a small views file of virtual datasets beside it, so that ParaView opens the
+// run without conversion in both of its XDMF readers. The shapes are read from the file itself.
 #pragma once
 
 #include <string>
@@ -15,14 +16,22 @@ class RunFileReader;
 /// "run.xdmf", "run.failed.h5" -> "run.failed.xdmf"); ".xdmf" appended to other names.
 std::string xdmf_path(const std::string& run_file);
 
-/// The XDMF text for the run file r, whose datasets are referenced as "<h5_name>:<path>"
-/// (h5_name relative to the sidecar's folder). "" if r has neither frames nor a field.
-/// Throws std::runtime_error (naming the file and the dataset) if a dataset it describes has an
-/// unexpected shape.
-std::string xdmf_text(const RunFileReader& r, const std::string& h5_name);
+/// The sidecar's HDF5 views file: xdmf_path + ".h5" ("run.xdmf.h5"). It holds no data of its own
+/// but virtual datasets onto the run file (one frame's positions, velocities, spins; the walls'
+/// points; the field's u) and the points' connectivity 0..n-1, so that every XDMF DataItem is a
+/// plain HDF reference, which both of ParaView's readers read.
+std::string xdmf_views_path(const std::string& run_file);
 
-/// Writes the sidecar of run_file atomically (tmp + rename) beside it and returns its path, or
-/// returns "" and writes nothing if the file has neither frames nor a field.
+/// The XDMF text for the run file r, whose datasets are referenced as "<h5_name>:<path>" and
+/// "<views_name>:<path>" (names relative to the sidecar's folder; views_name "" means the name
+/// xdmf_views_path gives h5_name). "" if r has neither frames nor a field. Throws std::runtime_error (naming the file and the dataset) if a dataset it
+/// describes has an unexpected shape.
+std::string xdmf_text(const RunFileReader& r, const std::string& h5_name,
+                      const std::string& views_name = "");
+
+/// Writes the sidecar of run_file (the XDMF file and its views file, each tmp + rename, the XML
+/// last) beside it and returns the XDMF path, or returns "" and writes nothing if the file has
+/// neither frames nor a field.
 std::string write_xdmf(const std::string& run_file);
 
 } // namespace gs::engine::io
