@@ -83,19 +83,23 @@ void write_export(std::ostream& out, const RunView& v, ExportFormat fmt) {
                     << num(p.w) << '\n';
             });
         } else {
-            // Extended XYZ: the cell as Lattice (its three vectors) and Origin, the columns in
-            // Properties; pbc none (the container has walls, the z extent is nominal).
+            // Extended XYZ, read by ASE (ase.io.read(..., index=':')) and OVITO: species are
+            // element symbols (ASE accepts nothing else; docs/viewing.md says which stands for
+            // what), velocities both as `velo` (OVITO's Velocity) and as ASE's own arrays
+            // `momenta` and `masses` (Atoms.get_velocities() = momenta / masses), `wall` 0 or 1.
+            // The cell as Lattice (its three vectors) and Origin; pbc none (the container has
+            // walls, the z extent is nominal).
             out << n << "\nLattice=\"" << num(b.xhi - b.xlo) << " 0 0 0 " << num(b.yhi - b.ylo)
                 << " 0 0 0 " << num(b.zhi - b.zlo) << "\" Origin=\"" << num(b.xlo) << ' '
-                << num(b.ylo) << ' ' << num(b.zlo)
-                << "\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1:omega:R:1"
+                << num(b.ylo) << ' ' << num(b.zlo) << "\" Properties=" << kXyzProperties
                 << " Time=" << num(f.time)
                 << " Timestep=" << (f.step >= 0 ? f.step : static_cast<std::int64_t>(k))
                 << " pbc=\"F F F\"\n";
             each_particle(v, f, [&](std::size_t, bool wall, const Particle& p) {
-                out << (wall ? 'W' : 'G') << ' ' << num(p.x) << ' ' << num(p.y) << " 0 "
-                    << num(p.vx) << ' ' << num(p.vy) << " 0 " << num(p.r) << ' ' << num(p.m) << ' '
-                    << num(p.w) << '\n';
+                out << (wall ? kXyzWallSpecies : kXyzGrainSpecies) << ' ' << num(p.x) << ' '
+                    << num(p.y) << " 0 " << num(p.vx) << ' ' << num(p.vy) << " 0 "
+                    << num(p.m * p.vx) << ' ' << num(p.m * p.vy) << " 0 " << num(p.m) << ' '
+                    << num(p.r) << ' ' << num(p.w) << ' ' << (wall ? 1 : 0) << '\n';
             });
         }
     }

@@ -193,8 +193,8 @@ TEST_CASE("export: extended XYZ reads back to the run file's frames", "[view]") 
         std::getline(in, line);
         REQUIRE(std::stoul(line) == f.n + nw);
         std::getline(in, line);
-        CHECK_THAT(line, Contains("Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1:"
-                                  "omega:R:1"));
+        CHECK_THAT(line, Contains("Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:"
+                                  "masses:R:1:radius:R:1:omega:R:1:wall:I:1 "));
         CHECK_THAT(line, Contains("pbc=\"F F F\""));
         const auto tpos = line.find(" Time=");
         REQUIRE(tpos != std::string::npos);
@@ -203,21 +203,33 @@ TEST_CASE("export: extended XYZ reads back to the run file's frames", "[view]") 
         for (std::size_t i = 0; i < f.n + nw; ++i) {
             std::getline(in, line);
             const auto c = words(line);
-            REQUIRE(c.size() == 10);
+            // species, pos 3, velo 3, momenta 3, masses, radius, omega, wall
+            REQUIRE(c.size() == 14);
+            CHECK(num(c[3]) == 0);
+            CHECK(num(c[6]) == 0);
+            CHECK(num(c[9]) == 0);
             if (i < f.n) {
                 const std::size_t q = k * f.n + i;
-                CHECK(c[0] == "G");
+                CHECK(c[0] == "Si");
                 CHECK(num(c[1]) == f.xy[2 * q]);
                 CHECK(num(c[2]) == f.xy[2 * q + 1]);
                 CHECK(num(c[4]) == f.v[2 * q]);
                 CHECK(num(c[5]) == f.v[2 * q + 1]);
-                CHECK(num(c[7]) == f.radius[i]);
-                CHECK(num(c[8]) == f.mass[i]);
-                CHECK(num(c[9]) == f.w[q]);
+                // The momentum is the double product m v, printed to read back exactly.
+                CHECK(num(c[7]) == f.mass[i] * f.v[2 * q]);
+                CHECK(num(c[8]) == f.mass[i] * f.v[2 * q + 1]);
+                CHECK(num(c[10]) == f.mass[i]);
+                CHECK(num(c[11]) == f.radius[i]);
+                CHECK(num(c[12]) == f.w[q]);
+                CHECK(c[13] == "0");
             } else {
-                CHECK(c[0] == "W");
+                CHECK(c[0] == "Fe");
                 CHECK(num(c[1]) == f.wx[i - f.n]);
-                CHECK(num(c[7]) == f.wr[i - f.n]);
+                CHECK(num(c[2]) == f.wy[i - f.n]);
+                CHECK(num(c[7]) == 0);
+                CHECK(num(c[10]) == 0);
+                CHECK(num(c[11]) == f.wr[i - f.n]);
+                CHECK(c[13] == "1");
             }
         }
     }
