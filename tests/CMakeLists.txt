@@ -39,6 +39,8 @@ add_test(NAME unit.scene_keys_doc
 set_tests_properties(unit.scene_keys_doc PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
+# ParaView, ASE and LAMMPS on the run's outputs (label clients; docs/viewing.md).
+add_subdirectory(clients)
 add_subdirectory(golden)
 # The study runner's tests (sweeps, executors, MPI) live in their own folder.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/study/CMakeLists.txt)
