@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/view/export.hpp"
+#include "analysis/view/output.hpp"
 #include "analysis/view/run_view.hpp"
 #include "analysis/view/show.hpp"
 #include "engine/core/errors.hpp"
@@ -87,16 +88,18 @@ int export_command(int argc, char** argv) {
     const std::string out = vm.count("out")
                                 ? vm["out"].as<std::string>()
                                 : beside(run, fmt == ExportFormat::xyz ? ".xyz" : ".dump");
-    const std::string tmp = out + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw InputError(out + ": cannot write");
-        write_export(f, v, fmt);
-        if (!f.flush()) throw InputError(out + ": cannot write");
-    }
-    std::error_code ec;
-    fs::rename(tmp, out, ec);
-    if (ec) throw InputError(out + ": cannot write (" + ec.message() + ")");
+    for (const ViewFrame& f : v.frames)
+        if (const std::size_t bad = nonfinite_grains(v, f); bad > 0)
+            std::fprintf(stderr,
+                         "warning: %s: %s: %zu of %zu grains have non-finite positions (NaN or "
+                         "inf), written as they are\n",
+                         run.c_str(),
+                         v.final_state ? "the final state"
+                                       : ("frame " + std::to_string(f.index)).c_str(),
+                         bad, v.grains);
+    OutputFile file(out); // checked writes: a failure is an error naming out, nothing left
+    write_export(file.stream(), v, fmt);
+    file.commit();
     std::printf("wrote %s: %zu frame%s of %zu grains and %zu wall particles (%s)\n", out.c_str(),
                 v.frames.size(), v.frames.size() == 1 ? "" : "s", v.grains, v.wx.size(),
                 fmt == ExportFormat::xyz ? "extended XYZ" : "LAMMPS dump");
@@ -115,7 +118,8 @@ int show_command(int argc, char** argv) {
         "out,o", po::value<std::string>(),
         "output file (default: beside the run file, run.png or run.gif; DIR/sheet.png)")(
         "width", po::value<int>()->default_value(900), "pixels per picture (or panel)")(
-        "delay", po::value<int>()->default_value(10), "movie: 1/100 s per frame");
+        "delay", po::value<int>()->default_value(10), "movie: 1/100 s per frame")(
+        "all", "frame every grain (default: the bed; grains thrown far above it are cut)");
     po::positional_options_description pos;
     pos.add("input", 1);
     const po::variables_map vm = parse(argc, argv, opts, pos, "show");
@@ -137,6 +141,7 @@ int show_command(int argc, char** argv) {
     o.field = vm.count("field") > 0;
     o.width = vm["width"].as<int>();
     o.delay = vm["delay"].as<int>();
+    o.all = vm.count("all") > 0;
     if (o.width < 100 || o.width > 4000) throw InputError("--width: expected 100 to 4000 pixels");
     if (o.delay < 1 || o.delay > 1000) throw InputError("--delay: expected 1 to 1000");
     const bool movie = vm.count("movie") > 0;
@@ -164,6 +169,7 @@ int show_command(int argc, char** argv) {
                              std::to_string(runs[0].frames.size()) + " (scene key " + kFramesKey +
                              ")");
     }
+    o.gif = gif_for(out, movie);
     draw(runs, titles, o, out);
     std::printf("wrote %s (%zu panel%s, %zu frame%s)\n", out.c_str(), runs.size(),
                 runs.size() == 1 ? "" : "s", runs[0].frames.size(),

@@ -105,9 +105,11 @@ RunView load(const std::string& path, const FrameChoice& choice, bool with_field
             const long k =
                 choice.index < 0 ? static_cast<long>(frames) + choice.index : choice.index;
             if (k < 0 || k >= static_cast<long>(frames))
-                throw InputError(path + ": frame " + std::to_string(choice.index) +
-                                 " does not exist (the run has " + std::to_string(frames) +
-                                 " frames: 0 to " + std::to_string(frames) + " - 1)");
+                throw InputError(
+                    path + ": frame " + std::to_string(choice.index) +
+                    " does not exist (the run has " + std::to_string(frames) +
+                    (frames == 1 ? " frame: 0" : " frames: 0 to " + std::to_string(frames - 1)) +
+                    ", or -" + std::to_string(frames) + " to -1 from the end)");
             first = static_cast<std::size_t>(k);
             last = first + 1;
         }

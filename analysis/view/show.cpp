@@ -2,15 +2,18 @@
 #include "analysis/view/show.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "analysis/plot/gnuplot.hpp"
+#include "analysis/view/output.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/text/csv.hpp"
@@ -77,7 +80,9 @@ struct Bounds {
 };
 
 /// The extent of every disc shown (grains of the frames, wall particles), and the box width.
-Bounds bounds(const RunView& v) {
+/// Unless all: the top is the higher of the walls' top and the frames' bed_top (plus r_max), so
+/// that a few grains thrown far up do not shrink the bed.
+Bounds bounds(const RunView& v, bool all) {
     Bounds b{0, v.width, 0, 0};
     bool any = false;
     auto take = [&](double x, double y, double r) {
@@ -88,14 +93,48 @@ Bounds bounds(const RunView& v) {
         b.yhi = std::max(b.yhi, y + r);
         any = true;
     };
-    for (const ViewFrame& f : v.frames)
+    double cut = -std::numeric_limits<double>::infinity(), rmax = 0;
+    for (std::size_t j = 0; j < v.wx.size(); ++j) {
+        take(v.wx[j], v.wy[j], v.wr[j]);
+        if (std::isfinite(v.wy[j] + v.wr[j])) cut = std::max(cut, v.wy[j] + v.wr[j]);
+    }
+    for (const double r : v.radius)
+        if (std::isfinite(r)) rmax = std::max(rmax, r);
+    for (const ViewFrame& f : v.frames) {
+        cut = std::max(cut, bed_top(v, f) + rmax);
         for (std::size_t i = 0; i < v.grains; ++i)
             take(f.xy[2 * i], f.xy[2 * i + 1], v.radius[i]);
-    for (std::size_t j = 0; j < v.wx.size(); ++j)
-        take(v.wx[j], v.wy[j], v.wr[j]);
+    }
+    if (!all && std::isfinite(cut)) b.yhi = std::min(b.yhi, cut);
     if (!any || !(b.xhi > b.xlo)) b.xhi = b.xlo + 1;
     if (!(b.yhi > b.ylo)) b.yhi = b.ylo + 1;
     return b;
+}
+
+/// Grains of frame f drawn entirely above y.
+std::size_t above(const RunView& v, const ViewFrame& f, double y) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < v.grains; ++i)
+        if (f.xy[2 * i + 1] - v.radius[i] > y) ++n;
+    return n;
+}
+
+/// A complete PNG ends with its IEND chunk (length 0, "IEND", CRC AE 42 60 82); a complete GIF
+/// with its trailer byte 0x3B. gnuplot can exit 0 after a short write.
+bool complete_picture(const std::string& path, bool gif) {
+    if (gif ? !is_gif(path) : !is_png(path)) return false;
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::streamoff size = in.tellg();
+    if (size < 12) return false;
+    char tail[12] = {};
+    in.seekg(size - 12);
+    in.read(tail, 12);
+    if (in.gcount() != 12) return false;
+    if (gif) return tail[11] == 0x3B;
+    const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    for (int k = 0; k < 12; ++k)
+        if (static_cast<unsigned char>(tail[k]) != iend[k]) return false;
+    return true;
 }
 
 const char* colour_label(Colour c) {
@@ -124,6 +163,54 @@ Colour colour_of(const std::string& name) {
     throw InputError("--colour: expected radius, speed or spin, got '" + name + "'");
 }
 
+bool gif_for(const std::string& out, bool movie) {
+    std::string ext = fs::path(out).extension().string();
+    for (char& c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (movie) {
+        std::error_code ec;
+        const fs::file_status st = fs::status(out, ec);
+        if (ext == ".gif" ||
+            (ext.empty() && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)))
+            return true;
+        throw InputError("-o " + out + ": --movie writes an animated GIF; give a .gif name (or " +
+                         "leave out --movie for one frame as PNG)");
+    }
+    if (ext == ".png") return false;
+    if (ext == ".gif") return true;
+    // A device or FIFO without an extension (/dev/stdout): a PNG.
+    std::error_code ec;
+    const fs::file_status st = fs::status(out, ec);
+    if (ext.empty() && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st))
+        return false;
+    throw InputError("-o " + out + ": expected a .png or .gif name (the picture's format), got '" +
+                     ext + "'");
+}
+
+double bed_top(const RunView& v, const ViewFrame& f) {
+    std::vector<double> tops;
+    double rmax = 0;
+    for (std::size_t i = 0; i < v.grains; ++i) {
+        const double t = f.xy[2 * i + 1] + v.radius[i];
+        if (std::isfinite(t) && std::isfinite(f.xy[2 * i])) {
+            tops.push_back(t);
+            rmax = std::max(rmax, v.radius[i]);
+        }
+    }
+    if (tops.empty()) return -std::numeric_limits<double>::infinity();
+    std::sort(tops.begin(), tops.end());
+    for (std::size_t k = 1; k < tops.size(); ++k)
+        if (tops[k] - tops[k - 1] > 4 * rmax) return tops[k - 1];
+    return tops.back();
+}
+
+std::size_t nonfinite_grains(const RunView& v, const ViewFrame& f) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < v.grains; ++i)
+        if (!std::isfinite(f.xy[2 * i]) || !std::isfinite(f.xy[2 * i + 1])) ++n;
+    return n;
+}
+
 bool is_gif(const std::string& path, std::size_t min_bytes) {
     std::ifstream in(path, std::ios::binary);
     char sig[6] = {};
@@ -137,8 +224,26 @@ bool is_gif(const std::string& path, std::size_t min_bytes) {
 std::string write_show_script(const std::vector<RunView>& runs,
                               const std::vector<std::string>& titles, const ShowOptions& o,
                               const std::string& work_dir, const std::string& out) {
-    if (runs.empty()) throw InputError("study show: nothing to draw");
+    if (runs.empty()) throw InputError("nothing to draw");
     const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
+    if (movie && !o.gif) throw InputError(out + ": a movie is an animated GIF, not a PNG");
+    // Grains that are not finite (a diverged run) cannot be drawn: all of them is an error (the
+    // picture would be an empty box), some a warning.
+    for (const RunView& v : runs)
+        for (const ViewFrame& f : v.frames) {
+            const std::size_t bad = nonfinite_grains(v, f);
+            if (bad == 0) continue;
+            const std::string where = v.path + ": " +
+                                      (v.final_state ? std::string("the final state")
+                                                     : "frame " + std::to_string(f.index));
+            if (bad == v.grains)
+                throw InputError(where + ": all " + std::to_string(bad) +
+                                 " grains have non-finite positions (NaN or inf): nothing to draw");
+            std::fprintf(stderr,
+                         "warning: %s: %zu of %zu grains have non-finite positions (NaN or inf) "
+                         "and are not drawn\n",
+                         where.c_str(), bad, v.grains);
+        }
     // One colour scale for everything drawn: radius from its range, speed from 0 to the 99th
     // percentile (a few fast grains would wash out the rest), spin symmetric about 0.
     std::vector<double> values;
@@ -171,9 +276,9 @@ std::string write_show_script(const std::vector<RunView>& runs,
     std::ostringstream s;
     // Panel geometry: every panel the size of the first run's box at o.width pixels wide.
     // On a sheet every panel gets the union of the runs' extents, so that the panels compare.
-    Bounds b0 = bounds(runs[0]);
+    Bounds b0 = bounds(runs[0], o.all);
     for (const RunView& v : runs) {
-        const Bounds b = bounds(v);
+        const Bounds b = bounds(v, o.all);
         b0 = {std::min(b0.xlo, b.xlo), std::max(b0.xhi, b.xhi), std::min(b0.ylo, b.ylo),
               std::max(b0.yhi, b.yhi)};
     }
@@ -189,6 +294,8 @@ std::string write_show_script(const std::vector<RunView>& runs,
     if (movie)
         s << "set terminal gif animate delay " << o.delay << " optimize size " << w << "," << h
           << " noenhanced font 'sans,10'\n";
+    else if (o.gif)
+        s << "set terminal gif size " << w << "," << h << " noenhanced font 'sans,10'\n";
     else
         s << "set terminal pngcairo size " << w << "," << h << " noenhanced font 'sans,10'\n";
     s << "set output " << quoted(out) << "\n"
@@ -269,6 +376,12 @@ std::string write_show_script(const std::vector<RunView>& runs,
                 t = "final state";
             }
             if (o.field && v.nx > 0) t += ", arrows: mean displacement";
+            if (const std::size_t up = above(v, f, b.yhi); up > 0) {
+                char buf[120];
+                std::snprintf(buf, sizeof buf, ", %zu grain%s above y = %.4g cm not shown (--all)",
+                              up, up == 1 ? "" : "s", b.yhi);
+                t += buf;
+            }
             s << "set title " << lines({titles.at(p), t}) << "\n" << base << " index " << k << tail;
         }
     }
@@ -340,13 +453,31 @@ void draw(const std::vector<RunView>& runs, const std::vector<std::string>& titl
             fs::remove_all(p, ec);
         }
     } cleanup{work};
-    const std::string abs_out = fs::absolute(out).string();
-    const std::string script = write_show_script(runs, titles, o, work.string(), abs_out);
-    if (const std::string err = run_gnuplot(work.string(), script); !err.empty())
-        throw InputError("study show: " + err);
+    // gnuplot draws into the temporary folder; the picture is checked there and only then
+    // copied to out (checked writes), so a failure never leaves a partial file at out.
     const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
-    if (movie ? !is_gif(abs_out) : !is_png(abs_out))
-        throw InputError("study show: gnuplot did not write " + out);
+    const bool gif = movie || o.gif;
+    const std::string picture = (work / (gif ? "picture.gif" : "picture.png")).string();
+    const std::string script = write_show_script(runs, titles, o, work.string(), picture);
+    if (const std::string err = run_gnuplot(work.string(), script); !err.empty()) {
+        // gnuplot's own messages (the last lines of its log that are not blank or a caret
+        // marker), not just its exit status.
+        std::ifstream log(work / (script + ".log"));
+        std::vector<std::string> said;
+        for (std::string l; std::getline(log, l);)
+            if (l.find_first_not_of(" \t\r^") != std::string::npos) said.push_back(l);
+        std::string text;
+        for (std::size_t k = said.size() > 4 ? said.size() - 4 : 0; k < said.size(); ++k)
+            text += (text.empty() ? "" : " | ") + said[k];
+        const std::size_t at = err.find("exit status");
+        const std::string status =
+            at == std::string::npos ? err : err.substr(at, err.find(" |", at) - at);
+        throw InputError(out + ": gnuplot failed (" + status + ")" +
+                         (text.empty() ? std::string() : ": " + text));
+    }
+    if (!complete_picture(picture, gif))
+        throw InputError(out + ": gnuplot did not write a complete " + (gif ? "GIF" : "PNG"));
+    install_file(picture, out);
 }
 
 } // namespace gs::analysis

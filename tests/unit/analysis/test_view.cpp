@@ -246,13 +246,20 @@ TEST_CASE("export and show: frame choice and a run without frames", "[view]") {
     REQUIRE_THROWS_WITH(load_run_view(short_run(false), {}),
                         Contains("output.snapshot_every") && Contains("no particle frames"));
     REQUIRE_THROWS_WITH(load_run_view(short_run(true), {FrameChoice::Kind::one, 3}),
-                        Contains("frame 3 does not exist") && Contains("3 frames"));
+                        Contains("frame 3 does not exist") &&
+                            Contains("3 frames: 0 to 2, or -3 to -1 from the end)"));
     test::Args a({"show", short_run(false), "-o", "x.png"});
     REQUIRE_THROWS_WITH(show_command(a.argc(), a.argv()), Contains("output.snapshot_every"));
     test::Args e({"export", short_run(false), "--format", "xyz"});
     REQUIRE_THROWS_WITH(export_command(e.argc(), e.argv()), Contains("output.snapshot_every"));
     test::Args bad({"export", short_run(true), "--format", "pdb"});
     REQUIRE_THROWS_WITH(export_command(bad.argc(), bad.argv()), Contains("lammps-dump or xyz"));
+    // A full device: an error naming it, not "wrote".
+    test::Args full({"export", short_run(true), "--format", "xyz", "-o", "/dev/full"});
+    test::StdoutCapture cap;
+    REQUIRE_THROWS_WITH(export_command(full.argc(), full.argv()),
+                        Contains("/dev/full: cannot write (No space left on device)"));
+    CHECK(cap.text().empty());
 }
 
 TEST_CASE("show: a frame is a PNG of the requested width, a movie a GIF of every frame", "[view]") {
@@ -288,6 +295,23 @@ TEST_CASE("show: a frame is a PNG of the requested width, a movie a GIF of every
     CHECK(gce >= 3);
     test::Args both({"show", short_run(true), "--movie", "--frame", "1"});
     CHECK_THROWS_WITH(show_command(both.argc(), both.argv()), Contains("at most one"));
+    // The format follows -o: one frame as .gif is a GIF; a movie as .png is refused; a full
+    // device is an error naming it.
+    const std::string one = (dir.path() / "one.gif").string();
+    {
+        test::Args a({"show", short_run(true), "--width", "200", "-o", one});
+        test::StdoutCapture cap;
+        REQUIRE(show_command(a.argc(), a.argv()) == 0);
+    }
+    CHECK(is_gif(one, 1000));
+    test::Args png_movie({"show", short_run(true), "--movie", "-o", png});
+    CHECK_THROWS_WITH(show_command(png_movie.argc(), png_movie.argv()),
+                      Contains("--movie writes an animated GIF"));
+    test::Args full({"show", short_run(true), "--width", "200", "-o", "/dev/full"});
+    test::StdoutCapture cap;
+    CHECK_THROWS_WITH(show_command(full.argc(), full.argv()),
+                      Contains("/dev/full: cannot write (No space left on device)"));
+    CHECK(cap.text().empty());
 }
 
 TEST_CASE("show: a study's sheet has one panel per grid point", "[view]") {
