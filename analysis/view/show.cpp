@@ -226,7 +226,6 @@ std::string write_show_script(const std::vector<RunView>& runs,
                               const std::string& work_dir, const std::string& out) {
     if (runs.empty()) throw InputError("nothing to draw");
     const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
-    if (movie && !o.gif) throw InputError(out + ": a movie is an animated GIF, not a PNG");
     // Grains that are not finite (a diverged run) cannot be drawn: all of them is an error (the
     // picture would be an empty box), some a warning.
     for (const RunView& v : runs)
@@ -456,7 +455,8 @@ void draw(const std::vector<RunView>& runs, const std::vector<std::string>& titl
     // gnuplot draws into the temporary folder; the picture is checked there and only then
     // copied to out (checked writes), so a failure never leaves a partial file at out.
     const bool movie = runs.size() == 1 && runs[0].frames.size() > 1;
-    const bool gif = movie || o.gif;
+    if (movie && !o.gif) throw InputError(out + ": a movie is an animated GIF, not a PNG");
+    const bool gif = o.gif;
     const std::string picture = (work / (gif ? "picture.gif" : "picture.png")).string();
     const std::string script = write_show_script(runs, titles, o, work.string(), picture);
     if (const std::string err = run_gnuplot(work.string(), script); !err.empty()) {
