@@ -399,17 +399,34 @@ void write_views(const std::string& path, const std::string& src_name, const Vie
     auto closer = [](herr_t (*f)(hid_t)) -> Handle::Closer { return f; };
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), closer(H5Pclose));
     Handle fcpl(H5Pcreate(H5P_FILE_CREATE), closer(H5Pclose));
+    if (!fcpl.valid() || H5Pset_obj_track_times(fcpl.get(), 0) < 0) throw fail("file properties");
     Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), closer(H5Fclose));
     if (!file.valid()) throw fail("create");
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), closer(H5Pclose));
-    if (H5Pset_create_intermediate_group(lcpl.get(), 1) < 0) throw fail("link properties");
+    // No object time stamps (like the run file's writer): equal run files give equal views files.
+    Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), closer(H5Pclose));
+    if (!gcpl.valid() || H5Pset_obj_track_times(gcpl.get(), 0) < 0) throw fail("group properties");
+    const hid_t lcpl = H5P_DEFAULT;
+    // The parent groups of path, made once each ("/frames/3/position": /frames, /frames/3).
+    auto parents = [&](const std::string& path) {
+        for (std::size_t at = path.find('/', 1); at != std::string::npos;
+             at = path.find('/', at + 1)) {
+            const std::string g = path.substr(0, at);
+            if (H5Lexists(file.get(), g.c_str(), H5P_DEFAULT) > 0) continue;
+            Handle made(H5Gcreate2(file.get(), g.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
+                        closer(H5Gclose));
+            if (!made.valid()) throw fail(g);
+        }
+    };
     for (const Ids& ids : v.ids) {
         std::vector<int> n(ids.n);
         std::iota(n.begin(), n.end(), 0);
         const hsize_t d = ids.n;
+        parents(ids.path);
         Handle space(H5Screate_simple(1, &d, nullptr), closer(H5Sclose));
-        Handle set(H5Dcreate2(file.get(), ids.path.c_str(), H5T_STD_I32LE, space.get(), lcpl.get(),
-                              H5P_DEFAULT, H5P_DEFAULT),
+        Handle idcpl(H5Pcreate(H5P_DATASET_CREATE), closer(H5Pclose));
+        if (!idcpl.valid() || H5Pset_obj_track_times(idcpl.get(), 0) < 0) throw fail(ids.path);
+        Handle set(H5Dcreate2(file.get(), ids.path.c_str(), H5T_STD_I32LE, space.get(), lcpl,
+                              idcpl.get(), H5P_DEFAULT),
                    closer(H5Dclose));
         if (!set.valid() ||
             H5Dwrite(set.get(), H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, n.data()) < 0 ||
@@ -424,7 +441,8 @@ void write_views(const std::string& path, const std::string& src_name, const Vie
         Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), closer(H5Pclose));
         // NaN where the run file cannot be read (moved away), rather than HDF5's default 0.
         if (!vspace.valid() || !dcpl.valid() ||
-            H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan) < 0)
+            H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan) < 0 ||
+            H5Pset_obj_track_times(dcpl.get(), 0) < 0)
             throw fail(x.path);
         for (const Piece& p : x.pieces) {
             const std::vector<hsize_t> sd = hs(p.src_dims), ss = hs(p.src_start), sc = hs(p.count),
@@ -441,7 +459,8 @@ void write_views(const std::string& path, const std::string& src_name, const Vie
                 throw fail(x.path + " from " + p.src);
         }
         if (H5Sselect_all(vspace.get()) < 0) throw fail(x.path);
-        Handle set(H5Dcreate2(file.get(), x.path.c_str(), H5T_IEEE_F64LE, vspace.get(), lcpl.get(),
+        parents(x.path);
+        Handle set(H5Dcreate2(file.get(), x.path.c_str(), H5T_IEEE_F64LE, vspace.get(), lcpl,
                               dcpl.get(), H5P_DEFAULT),
                    closer(H5Dclose));
         if (!set.valid() || set.close() < 0) throw fail(x.path);
