@@ -51,6 +51,14 @@ FrameChoice frame_choice(const po::variables_map& vm, bool movie, FrameChoice df
     return c;
 }
 
+/// Where "wrote ..." goes: stdout, or stderr when the output itself is a device or FIFO
+/// (-o /dev/stdout must hold only the picture or the export).
+std::FILE* report_stream(const std::string& out) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(out, ec);
+    return fs::exists(st) && !fs::is_regular_file(st) ? stderr : stdout;
+}
+
 /// "<dir>/<stem><ext>" beside the run file.
 std::string beside(const std::string& run, const std::string& ext) {
     fs::path p(run);
@@ -100,9 +108,10 @@ int export_command(int argc, char** argv) {
     OutputFile file(out); // checked writes: a failure is an error naming out, nothing left
     write_export(file.stream(), v, fmt);
     file.commit();
-    std::printf("wrote %s: %zu frame%s of %zu grains and %zu wall particles (%s)\n", out.c_str(),
-                v.frames.size(), v.frames.size() == 1 ? "" : "s", v.grains, v.wx.size(),
-                fmt == ExportFormat::xyz ? "extended XYZ" : "LAMMPS dump");
+    std::fprintf(report_stream(out),
+                 "wrote %s: %zu frame%s of %zu grains and %zu wall particles (%s)\n", out.c_str(),
+                 v.frames.size(), v.frames.size() == 1 ? "" : "s", v.grains, v.wx.size(),
+                 fmt == ExportFormat::xyz ? "extended XYZ" : "LAMMPS dump");
     return 0;
 }
 
@@ -116,8 +125,9 @@ int show_command(int argc, char** argv) {
         "colour", po::value<std::string>()->default_value("speed"),
         "radius | speed | spin")("field", "overlay the averaged displacement field as arrows")(
         "out,o", po::value<std::string>(),
-        "output file (default: beside the run file, run.png or run.gif; DIR/sheet.png)")(
-        "width", po::value<int>()->default_value(900), "pixels per picture (or panel)")(
+        "output file, .png or .gif (default: beside the run file, run.png or run.gif; "
+        "DIR/sheet.png); --movie needs .gif")("width", po::value<int>()->default_value(900),
+                                              "pixels per picture (or panel)")(
         "delay", po::value<int>()->default_value(10), "movie: 1/100 s per frame")(
         "all", "frame every grain (default: the bed; grains thrown far above it are cut)");
     po::positional_options_description pos;
@@ -171,9 +181,9 @@ int show_command(int argc, char** argv) {
     }
     o.gif = gif_for(out, movie);
     draw(runs, titles, o, out);
-    std::printf("wrote %s (%zu panel%s, %zu frame%s)\n", out.c_str(), runs.size(),
-                runs.size() == 1 ? "" : "s", runs[0].frames.size(),
-                runs[0].frames.size() == 1 ? "" : "s");
+    std::fprintf(report_stream(out), "wrote %s (%zu panel%s, %zu frame%s)\n", out.c_str(),
+                 runs.size(), runs.size() == 1 ? "" : "s", runs[0].frames.size(),
+                 runs[0].frames.size() == 1 ? "" : "s");
     return 0;
 }
 
