@@ -193,8 +193,8 @@ TEST_CASE("export: extended XYZ reads back to the run file's frames", "[view]") 
         std::getline(in, line);
         REQUIRE(std::stoul(line) == f.n + nw);
         std::getline(in, line);
-        CHECK_THAT(line, Contains("Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1:mass:R:1:"
-                                  "omega:R:1"));
+        CHECK_THAT(line, Contains("Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:"
+                                  "masses:R:1:radius:R:1:omega:R:1:wall:I:1 "));
         CHECK_THAT(line, Contains("pbc=\"F F F\""));
         const auto tpos = line.find(" Time=");
         REQUIRE(tpos != std::string::npos);
@@ -203,21 +203,33 @@ TEST_CASE("export: extended XYZ reads back to the run file's frames", "[view]") 
         for (std::size_t i = 0; i < f.n + nw; ++i) {
             std::getline(in, line);
             const auto c = words(line);
-            REQUIRE(c.size() == 10);
+            // species, pos 3, velo 3, momenta 3, masses, radius, omega, wall
+            REQUIRE(c.size() == 14);
+            CHECK(num(c[3]) == 0);
+            CHECK(num(c[6]) == 0);
+            CHECK(num(c[9]) == 0);
             if (i < f.n) {
                 const std::size_t q = k * f.n + i;
-                CHECK(c[0] == "G");
+                CHECK(c[0] == "Si");
                 CHECK(num(c[1]) == f.xy[2 * q]);
                 CHECK(num(c[2]) == f.xy[2 * q + 1]);
                 CHECK(num(c[4]) == f.v[2 * q]);
                 CHECK(num(c[5]) == f.v[2 * q + 1]);
-                CHECK(num(c[7]) == f.radius[i]);
-                CHECK(num(c[8]) == f.mass[i]);
-                CHECK(num(c[9]) == f.w[q]);
+                // The momentum is the double product m v, printed to read back exactly.
+                CHECK(num(c[7]) == f.mass[i] * f.v[2 * q]);
+                CHECK(num(c[8]) == f.mass[i] * f.v[2 * q + 1]);
+                CHECK(num(c[10]) == f.mass[i]);
+                CHECK(num(c[11]) == f.radius[i]);
+                CHECK(num(c[12]) == f.w[q]);
+                CHECK(c[13] == "0");
             } else {
-                CHECK(c[0] == "W");
+                CHECK(c[0] == "Fe");
                 CHECK(num(c[1]) == f.wx[i - f.n]);
-                CHECK(num(c[7]) == f.wr[i - f.n]);
+                CHECK(num(c[2]) == f.wy[i - f.n]);
+                CHECK(num(c[7]) == 0);
+                CHECK(num(c[10]) == 0);
+                CHECK(num(c[11]) == f.wr[i - f.n]);
+                CHECK(c[13] == "1");
             }
         }
     }
@@ -234,13 +246,20 @@ TEST_CASE("export and show: frame choice and a run without frames", "[view]") {
     REQUIRE_THROWS_WITH(load_run_view(short_run(false), {}),
                         Contains("output.snapshot_every") && Contains("no particle frames"));
     REQUIRE_THROWS_WITH(load_run_view(short_run(true), {FrameChoice::Kind::one, 3}),
-                        Contains("frame 3 does not exist") && Contains("3 frames"));
+                        Contains("frame 3 does not exist") &&
+                            Contains("3 frames: 0 to 2, or -3 to -1 from the end)"));
     test::Args a({"show", short_run(false), "-o", "x.png"});
     REQUIRE_THROWS_WITH(show_command(a.argc(), a.argv()), Contains("output.snapshot_every"));
     test::Args e({"export", short_run(false), "--format", "xyz"});
     REQUIRE_THROWS_WITH(export_command(e.argc(), e.argv()), Contains("output.snapshot_every"));
     test::Args bad({"export", short_run(true), "--format", "pdb"});
     REQUIRE_THROWS_WITH(export_command(bad.argc(), bad.argv()), Contains("lammps-dump or xyz"));
+    // A full device: an error naming it, not "wrote".
+    test::Args full({"export", short_run(true), "--format", "xyz", "-o", "/dev/full"});
+    test::StdoutCapture cap;
+    REQUIRE_THROWS_WITH(export_command(full.argc(), full.argv()),
+                        Contains("/dev/full: cannot write (No space left on device)"));
+    CHECK(cap.text().empty());
 }
 
 TEST_CASE("show: a frame is a PNG of the requested width, a movie a GIF of every frame", "[view]") {
@@ -276,6 +295,23 @@ TEST_CASE("show: a frame is a PNG of the requested width, a movie a GIF of every
     CHECK(gce >= 3);
     test::Args both({"show", short_run(true), "--movie", "--frame", "1"});
     CHECK_THROWS_WITH(show_command(both.argc(), both.argv()), Contains("at most one"));
+    // The format follows -o: one frame as .gif is a GIF; a movie as .png is refused; a full
+    // device is an error naming it.
+    const std::string one = (dir.path() / "one.gif").string();
+    {
+        test::Args a({"show", short_run(true), "--width", "200", "-o", one});
+        test::StdoutCapture cap;
+        REQUIRE(show_command(a.argc(), a.argv()) == 0);
+    }
+    CHECK(is_gif(one, 1000));
+    test::Args png_movie({"show", short_run(true), "--movie", "-o", png});
+    CHECK_THROWS_WITH(show_command(png_movie.argc(), png_movie.argv()),
+                      Contains("--movie writes an animated GIF"));
+    test::Args full({"show", short_run(true), "--width", "200", "-o", "/dev/full"});
+    test::StdoutCapture cap;
+    CHECK_THROWS_WITH(show_command(full.argc(), full.argv()),
+                      Contains("/dev/full: cannot write (No space left on device)"));
+    CHECK(cap.text().empty());
 }
 
 TEST_CASE("show: a study's sheet has one panel per grid point", "[view]") {
