@@ -10,9 +10,8 @@
 #include <sstream>
 
 #include "analysis/accuracy/common.hpp"
-#include "analysis/fields/surface.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/transitions/indicators.hpp"
+#include "analysis/output/files.hpp"
+#include "analysis/run/run_analysis.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
@@ -36,20 +35,6 @@ struct RunData {
     double residual = nan, seconds_per_cycle = nan;
 };
 
-/// max_t |residual| / |final wall work| from /observables/energy (NaN without a ledger).
-double ledger_residual(const RunFileReader& r) {
-    if (!r.has(layout::member(layout::kEnergy, layout::kEnergyResidual))) return nan;
-    const std::vector<double> res =
-        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyResidual));
-    const std::vector<double> work =
-        r.read_doubles(layout::member(layout::kEnergy, layout::kEnergyWallWork));
-    if (res.empty() || work.empty() || work.back() == 0) return nan;
-    double m = 0;
-    for (double v : res)
-        m = std::max(m, std::abs(v));
-    return m / std::abs(work.back());
-}
-
 } // namespace
 
 BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisions_dir,
@@ -62,33 +47,19 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
     b.left_out = d.left_out;
     if (d.used.empty()) throw InputError(dir + ": no complete run to analyse");
     resolve_options(o, d.used.front().scene);
-    const SurfaceSpec ss{o.surface_fraction, o.bottom};
-    const IndicatorSpec is{o.bottom, o.surface_band, o.significance};
 
     std::map<std::pair<int, double>, std::vector<RunData>> groups; // (scheme, dt)
     for (const RunRecord& rec : d.used) {
         RunData rd;
         rd.rec = rec;
-        rd.field = load_binned_field(rec);
-        const std::vector<double> surf = surface_heights(rd.field, ss);
-        rd.h = median_surface(surf);
-        const FoldedColumn sc =
-            folded_column(rd.field, surf, o.surface_x, o.column_width, Component::ux);
-        const FoldedColumn bc =
-            folded_column(rd.field, surf, o.bulk_x, o.column_width, Component::uy);
-        const ColumnIndicators ind = column_indicators(sc, bc, rd.field.grid.cell, is);
-        rd.S = ind.S;
-        rd.D = ind.D;
-        RunFileReader r(rec.path);
-        rd.residual = ledger_residual(r);
-        const double wall = r.attr_double(layout::kProvenance, layout::kWallSeconds);
-        const double settle = r.attr_double(layout::kSettle, layout::kSettleTime);
-        const double period = 1.0 / rec.scene.drive.frequency;
-        const double cycles =
-            rec.scene.schedule.transient_cycles + rec.scene.schedule.averaged_cycles;
-        rd.seconds_per_cycle = wall * period / (settle + cycles * period);
-        const double dt = r.attr_double(layout::kParameters, layout::kDt);
-        groups[{static_cast<int>(rec.scene.integrator.kind), dt}].push_back(std::move(rd));
+        RunAnalysis a = analyse_run(rec, o);
+        rd.h = a.h;
+        rd.S = a.ind.S;
+        rd.D = a.ind.D;
+        rd.residual = a.ledger.residual;
+        rd.seconds_per_cycle = a.seconds_per_cycle;
+        rd.field = std::move(a.field);
+        groups[{static_cast<int>(rec.scene.integrator.kind), a.dt}].push_back(std::move(rd));
     }
     // Failed runs, by (scheme, dt).
     std::map<std::pair<int, double>, std::pair<int, std::string>> failures;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "analysis/accuracy/collisions.hpp"
-#include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/options/options.hpp"
 
 namespace gs::analysis {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "analysis/accuracy/common.hpp"
-#include "analysis/report/files.hpp"
+#include "analysis/output/files.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"

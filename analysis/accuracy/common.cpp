@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <ostream>
 
+#include "analysis/output/files.hpp"
 #include "analysis/plot/gnuplot.hpp"
-#include "analysis/report/files.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/gsa/tables.hpp"
+#include "analysis/options/options.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/csv.hpp"
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "analysis/report/csv_table.hpp"
+#include "analysis/output/csv_table.hpp"
 #include "engine/run/probes.hpp"
 #include "engine/run/setup.hpp"
 #include "theory/restitution.hpp"

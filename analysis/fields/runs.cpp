@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -12,6 +13,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
@@ -304,6 +306,12 @@ namespace {
 
 /// Runs a loader, turning the reader's own failures (a dataset of another type, an unreadable
 /// object: the file's fault) into the InputError every other bad input gives.
+std::string format_count(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f", v);
+    return b;
+}
+
 template <class F>
 auto as_input_error(F&& f) -> decltype(f()) {
     try {
@@ -312,6 +320,36 @@ auto as_input_error(F&& f) -> decltype(f()) {
         throw;
     } catch (const std::runtime_error& e) {
         throw InputError(e.what());
+    }
+}
+
+/// A stored field the analysis can use: sample and block counts finite in every cell; means,
+/// solid fraction and mass fluxes finite wherever a cell has samples (the engine writes NaN for
+/// the means of a cell without any; a standard error may be NaN with fewer than two blocks).
+/// A non-finite value there means the run went wrong (NaN or infinite positions): refused,
+/// naming the file, the dataset and the first such cell, rather than analysed into indicators
+/// that are silently NaN.
+void check_finite(const RunRecord& run, const Field& f) {
+    const Grid& g = f.grid;
+    auto refuse = [&](const char* name, std::size_t c, double v, const std::string& why) {
+        const std::size_t ix = c % static_cast<std::size_t>(g.nx);
+        const std::size_t iy = c / static_cast<std::size_t>(g.nx);
+        throw InputError(run.path + ": " + layout::kDisplacement + "/" + name + " is " +
+                         std::to_string(v) + " at cell (ix " + std::to_string(ix) + ", iy " +
+                         std::to_string(iy) + ")" + why +
+                         ": expected a finite value (a run whose grains left the numbers?); the "
+                         "run cannot be analysed");
+    };
+    for (std::size_t c = 0; c < g.size(); ++c) {
+        if (!std::isfinite(f.samples[c])) refuse(layout::kFieldSamples, c, f.samples[c], "");
+        if (!std::isfinite(f.blocks[c])) refuse(layout::kFieldBlocks, c, f.blocks[c], "");
+        if (!(f.samples[c] > 0)) continue;
+        const std::string held = ", which holds " + format_count(f.samples[c]) + " samples";
+        for (const auto& [name, v] :
+             {std::pair{layout::kFieldUx, &f.ux}, std::pair{layout::kFieldUy, &f.uy},
+              std::pair{layout::kFieldAreaFraction, &f.phi}, std::pair{layout::kFieldJx, &f.jx},
+              std::pair{layout::kFieldJy, &f.jy}})
+            if (!std::isfinite((*v)[c])) refuse(name, c, (*v)[c], held);
     }
 }
 
@@ -347,6 +385,7 @@ Field binned_field(const RunRecord& run) {
     get(layout::kFieldAreaFraction, f.phi);
     get(layout::kFieldJx, f.jx);
     get(layout::kFieldJy, f.jy);
+    check_finite(run, f);
     const double intervals = static_cast<double>(r.attr_int(g, layout::kFieldIntervals));
     const double area = grid.cell * grid.cell;
     for (std::size_t c = 0; c < grid.size(); ++c)

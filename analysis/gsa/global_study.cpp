@@ -13,18 +13,15 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "analysis/accuracy/common.hpp"
-#include "analysis/fields/surface.hpp"
-#include "analysis/profiles/profiles.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/report/regimes.hpp"
-#include "analysis/transitions/indicators.hpp"
-#include "analysis/transitions/stream.hpp"
+#include "analysis/output/files.hpp"
+#include "analysis/run/observables.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
@@ -40,27 +37,6 @@ using engine::io::RunFileReader;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const std::vector<std::string>& indicator_names() {
-    static const std::vector<std::string> n = {"S",
-                                               "R",
-                                               "D",
-                                               "D_raw",
-                                               "uy_wall",
-                                               "surface",
-                                               "regime",
-                                               "regime_pattern",
-                                               "regime_topology",
-                                               "dominance",
-                                               "G_bulk",
-                                               "G_surface"};
-    return n;
-}
-
-const std::vector<std::string>& ledger_names() {
-    static const std::vector<std::string> n = {"diss_normal", "diss_tangential", "wall_power"};
-    return n;
-}
 
 /// The shortest of %.15g, %.16g, %.17g that reads back as v.
 std::string shortest(double v) {
@@ -126,23 +102,6 @@ double element(const std::vector<double>& v, bool indexed, long index) {
     const long n = static_cast<long>(v.size());
     const long i = index < 0 ? n + index : index;
     return i >= 0 && i < n ? v[static_cast<std::size_t>(i)] : kNaN;
-}
-
-/// Rate of a ledger column over the averaged cycles (erg/s), or NaN.
-double ledger_rate(const RunFileReader& r, const engine::Scene& s, const char* column) {
-    const std::string g = std::string(layout::kEnergy) + "/";
-    if (!r.has(g + column) || !r.has(g + layout::kEnergyTime)) return kNaN;
-    const std::vector<double> t = r.read_doubles(g + layout::kEnergyTime);
-    const std::vector<double> x = r.read_doubles(g + column);
-    if (t.size() != x.size() || t.size() < 2) return kNaN;
-    const double period = 1.0 / s.drive.frequency;
-    const double t0 = s.schedule.transient_cycles * period - 1e-6 * period;
-    std::size_t k0 = 0;
-    while (k0 < t.size() && t[k0] < t0)
-        ++k0;
-    const std::size_t k1 = t.size() - 1;
-    if (k0 >= k1 || !(t[k1] > t[k0])) return kNaN;
-    return (x[k1] - x[k0]) / (t[k1] - t[k0]);
 }
 
 std::string grid_label(const Table& d, const std::vector<std::size_t>& gcol, std::size_t row) {
@@ -222,21 +181,12 @@ ResponseSpec parse_response(const std::string& name) {
     ResponseSpec r;
     r.name = name;
     if (name.empty() || name.front() != '/') {
-        const auto& ind = indicator_names();
-        const auto& led = ledger_names();
-        if (std::find(ind.begin(), ind.end(), name) != ind.end()) {
-            r.kind = ResponseSpec::indicator;
+        if (const Observable* obs = find_observable(name)) {
+            r.kind = obs->source == Observable::Source::ledger ? ResponseSpec::ledger
+                                                               : ResponseSpec::indicator;
             return r;
         }
-        if (std::find(led.begin(), led.end(), name) != led.end()) {
-            r.kind = ResponseSpec::ledger;
-            return r;
-        }
-        std::string known;
-        for (const auto* list : {&ind, &led})
-            for (const std::string& n : *list)
-                known += (known.empty() ? "" : ", ") + n;
-        throw InputError("response '" + name + "': expected one of " + known +
+        throw InputError("response '" + name + "': expected one of " + observable_names() +
                          ", or a run-file path: /group@attribute, /path/dataset or "
                          "/path/dataset[i]");
     }
@@ -270,63 +220,24 @@ const std::vector<std::string>& default_responses() {
 std::vector<std::string> run_responses(const RunRecord& rec, const std::vector<ResponseSpec>& rs,
                                        const AnalysisOptions& o) {
     std::vector<std::string> out(rs.size());
-    const bool fields = std::any_of(rs.begin(), rs.end(), [](const ResponseSpec& r) {
-        return r.kind == ResponseSpec::indicator;
-    });
-    std::map<std::string, std::string> ind;
-    if (fields) {
-        const Field f = load_binned_field(rec);
-        const std::vector<double> surf = surface_heights(f, {o.surface_fraction, o.bottom});
-        const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
-        const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
-        const ColumnIndicators c =
-            column_indicators(sc, bc, f.grid.cell, {o.bottom, o.surface_band, o.significance});
-        const double h = median_surface(surf);
-        ind["S"] = number_cell(c.S);
-        ind["R"] = number_cell(c.R);
-        ind["D"] = number_cell(c.D);
-        ind["D_raw"] = number_cell(c.D_raw);
-        ind["uy_wall"] =
-            number_cell(band_mean(bc.folded, f.grid.cell, o.bottom, bc.h - o.surface_band).mean);
-        ind["surface"] = number_cell(h);
-        ind["regime"] = c.regime;
-        if (std::any_of(rs.begin(), rs.end(),
-                        [](const ResponseSpec& r) { return r.name == "regime_pattern"; })) {
-            const PatternSpec ps{o.bottom, o.psi_significance, o.psi_threshold, o.psi_min_cells,
-                                 true};
-            ind["regime_pattern"] = std::isfinite(h) ? stream_pattern(f, h, ps).regime : "";
-        }
-        if (std::any_of(rs.begin(), rs.end(), [](const ResponseSpec& r) {
-                return r.name == "regime_topology" || r.name == "dominance" || r.name == "G_bulk" ||
-                       r.name == "G_surface";
-            })) {
-            // The topology of the closed stream function (docs/analysis.md, "Roll cells and
-            // regime"), as the damping analysis classifies each run: the class and its
-            // continuous order parameters (topology.csv's dominance, G_bulk, G_surface).
-            if (std::isfinite(h)) {
-                const Topology t =
-                    classify_topology(topology_input(f, surf, o.bottom), TopologySpec{});
-                ind["regime_topology"] = t.regime;
-                ind["dominance"] = number_cell(t.dominance);
-                ind["G_bulk"] = number_cell(t.gamma_bulk);
-                ind["G_surface"] = number_cell(t.gamma_surface);
-            }
-        }
-    }
+    // The named observables from the one analysis of the run (analysis/run/).
+    auto any = [&](ResponseSpec::Kind k) {
+        return std::any_of(rs.begin(), rs.end(),
+                           [k](const ResponseSpec& r) { return r.kind == k; });
+    };
+    std::optional<RunAnalysis> a;
+    if (any(ResponseSpec::indicator))
+        a = analyse_run(rec, o);
+    else if (any(ResponseSpec::ledger))
+        a = analyse_run(rec, o, FieldChoice::none);
     const RunFileReader r(rec.path);
     for (std::size_t k = 0; k < rs.size(); ++k) {
         const ResponseSpec& s = rs[k];
         switch (s.kind) {
         case ResponseSpec::indicator:
-            out[k] = ind[s.name];
+        case ResponseSpec::ledger:
+            out[k] = observable_cell(*find_observable(s.name), *a);
             break;
-        case ResponseSpec::ledger: {
-            const char* col = s.name == "diss_normal"       ? layout::kEnergyDissNormal
-                              : s.name == "diss_tangential" ? layout::kEnergyDissTangential
-                                                            : layout::kEnergyWallWork;
-            out[k] = number_cell(ledger_rate(r, rec.scene, col));
-            break;
-        }
         case ResponseSpec::attr:
             if (!r.has_attr(s.object, s.attribute)) break;
             try {

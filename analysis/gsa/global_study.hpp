@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
 #include "analysis/gsa/sequence.hpp"
 #include "analysis/gsa/tables.hpp"
+#include "analysis/options/options.hpp"
 
 namespace gs::analysis::gsa {
 

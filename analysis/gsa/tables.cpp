@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "analysis/gsa/estimators.hpp"
-#include "analysis/report/files.hpp"
+#include "analysis/output/files.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/csv.hpp"
 

@@ -16,13 +16,12 @@
 #include <gsl/gsl_cdf.h>
 #include <yaml-cpp/yaml.h>
 
-#include "analysis/fields/surface.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/flow/regimes.hpp"
+#include "analysis/output/files.hpp"
 #include "analysis/plot/gnuplot.hpp"
-#include "analysis/profiles/profiles.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/report/regimes.hpp"
+#include "analysis/run/run_analysis.hpp"
 #include "analysis/transitions/crossing.hpp"
-#include "analysis/transitions/indicators.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
@@ -149,27 +148,19 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
         // Columns at the same fractions of each run's own width.
         AnalysisOptions ro = o;
         resolve_options(ro, rec.scene);
-        const Field f = load_binned_field(rec);
-        const std::vector<double> surf = surface_heights(f, {ro.surface_fraction, ro.bottom});
-        const FoldedColumn sc =
-            folded_column(f, surf, ro.surface_x, ro.column_width, Component::ux);
-        const FoldedColumn bc = folded_column(f, surf, ro.bulk_x, ro.column_width, Component::uy);
-        const ColumnIndicators ind =
-            column_indicators(sc, bc, f.grid.cell, {ro.bottom, ro.surface_band, ro.significance});
-        const BandMean wall = band_mean(bc.folded, f.grid.cell, ro.bottom, bc.h - ro.surface_band);
-        r.W = wall.mean;
-        r.W_se = wall.se;
-        r.S = ind.S;
-        r.D = ind.D;
-        r.h = median_surface(surf);
+        RunAnalysis ra = analyse_run(rec, ro);
+        r.W = ra.uy_wall;
+        r.W_se = ra.uy_wall_se;
+        r.S = ra.ind.S;
+        r.D = ra.ind.D;
+        r.h = ra.h;
         r.width = rec.scene.container.width;
         r.speed = 2 * std::numbers::pi * rec.scene.drive.frequency * rec.scene.drive.amplitude /
                   std::sqrt(r.width * rec.scene.gravity);
-        r.regime = ind.regime;
-        inputs.push_back(topology_input(f, surf, ro.bottom));
-        const Topology topo = classify_topology(inputs.back(), TopologySpec{});
-        r.topology = topo.regime;
-        r.dominance = topo.dominance;
+        r.regime = ra.ind.regime;
+        r.topology = ra.topo.regime;
+        r.dominance = ra.topo.dominance;
+        inputs.push_back(std::move(ra.topo_in));
         as.insert(r.a);
         bs.insert(r.b);
         m.run_values.push_back(r);

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/options/options.hpp"
 
 namespace gs::analysis {
 

@@ -12,12 +12,12 @@
 
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
-#include "analysis/plot/figures.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/report/regimes.hpp"
+#include "analysis/flow/regimes.hpp"
+#include "analysis/output/files.hpp"
+#include "analysis/report/figures.hpp"
 #include "analysis/report/report.hpp"
 #include "analysis/report/tables.hpp"
-#include "analysis/transitions/crossing.hpp"
+#include "analysis/transitions/table.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
@@ -35,37 +35,6 @@ std::string num(double v) {
     return format_g(v, 8);
 }
 
-/// The field a run is analysed with, per the options.
-Field analysed_field(const RunRecord& run, const AnalysisOptions& o, std::string& note) {
-    Field stored = load_binned_field(run);
-    if (o.kernel.type == KernelType::none) {
-        if (o.cell > 0 && std::abs(o.cell - stored.grid.cell) > 1e-9 * stored.grid.cell) {
-            const double ratio = o.cell / stored.grid.cell;
-            const int k = static_cast<int>(std::lround(ratio));
-            if (k < 1 || std::abs(ratio - k) > 1e-6)
-                throw InputError("analysis option cell: " + num(o.cell) +
-                                 " cm is not a whole multiple of the stored cell " +
-                                 num(stored.grid.cell) + " cm (" + run.path +
-                                 "); re-binning merges whole cells");
-            return rebin(stored, k);
-        }
-        return stored;
-    }
-    const std::optional<Frames> fr = load_frames(run);
-    if (!fr) {
-        note = "kernel requested, but the run has no particle frames in its averaging window "
-               "(scene output.snapshot_every = 0): binned field used";
-        return stored;
-    }
-    const double w = run.scene.container.width;
-    const double want = o.cell > 0 ? o.cell : stored.grid.cell;
-    Grid g;
-    g.nx = std::max(1, static_cast<int>(std::lround(w / want)));
-    g.cell = w / g.nx;
-    g.ny = std::max(1, static_cast<int>(std::floor(stored.grid.height() / g.cell + 1e-9)));
-    return coarse_grain(*fr, g, o.kernel);
-}
-
 std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const RunAnalysis&)) {
     std::vector<SeriesPoint> pts;
     for (const GammaGroup& g : r.groups) {
@@ -80,87 +49,17 @@ std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const 
     return pts;
 }
 
-/// The decision by significance of a column transition (crossing.hpp).
-DecisionSpec decide(const AnalysisOptions& o, Expect e, const std::string& symbol) {
-    DecisionSpec d;
-    d.significance = true;
-    d.alpha = one_sided_level(o.significance);
-    d.expect = e;
-    d.symbol = symbol;
-    return d;
-}
-
-bool overlaps(const Transition& a, const Transition& b) {
-    return a.total_lo <= b.total_hi && b.total_lo <= a.total_hi;
-}
-
-CrossCheck cross_check(const std::string& name, const Transition& col, const Transition& pat) {
-    CrossCheck c;
-    c.transition = name;
-    const bool lc = col.status == "located", lp = pat.status == "located";
-    if (lc && lp) {
-        c.agree = overlaps(col, pat);
-        c.note = "columns " + num(col.estimate) + " [" + num(col.total_lo) + ", " +
-                 num(col.total_hi) + "], pattern " + num(pat.estimate) + " [" + num(pat.total_lo) +
-                 ", " + num(pat.total_hi) + "]: intervals " +
-                 (c.agree ? "overlap" : "do not overlap");
-    } else if (!lc && !lp) {
-        c.agree = col.status == pat.status;
-        c.note = "columns " + col.status + ", pattern " + pat.status;
-    } else {
-        c.agree = false;
-        c.note = "columns " + (lc ? "located at " + num(col.estimate) : col.status) + ", pattern " +
-                 (lp ? "located at " + num(pat.estimate) : pat.status);
-    }
-    return c;
-}
-
-/// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
-double presence_value(const std::string& p) {
-    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : std::numeric_limits<double>::quiet_NaN());
-}
-double topo_surface(const RunAnalysis& a) {
-    return presence_value(a.topo.surface);
-}
-double topo_bulk(const RunAnalysis& a) {
-    return presence_value(a.topo.bulk);
-}
-double topo_dominance(const RunAnalysis& a) {
-    return a.topo.dominance;
-}
-
 /// Stage 1: each run's field, surface, columns, indicators and stream pattern; the method.
 void analyse_runs(AnalysisResults& r) {
     const AnalysisOptions& o = r.options;
     const Discovery& d = r.discovery;
-    const SurfaceSpec ss{o.surface_fraction, o.bottom};
-    const IndicatorSpec is{o.bottom, o.surface_band, o.significance};
-    const PatternSpec ps{o.bottom, o.psi_significance, o.psi_threshold, o.psi_min_cells, true};
     int kernel_runs = 0;
     for (const RunRecord& run : d.used) {
-        RunAnalysis a;
-        a.run = run;
-        a.field = analysed_field(run, o, a.method_note);
-        if (a.field.method.rfind("kernel", 0) == 0) ++kernel_runs;
-        a.surface = surface_heights(a.field, ss);
-        a.h = median_surface(a.surface);
-        a.surface_col =
-            folded_column(a.field, a.surface, o.surface_x, o.column_width, Component::ux);
-        a.bulk_col = folded_column(a.field, a.surface, o.bulk_x, o.column_width, Component::uy);
-        a.ind = column_indicators(a.surface_col, a.bulk_col, a.field.grid.cell, is);
-        a.pattern = stream_pattern(a.field, a.h, ps);
-        a.agree = a.ind.regime == a.pattern.regime;
-        a.topo_in = topology_input(a.field, a.surface, o.bottom);
-        a.topo = classify_topology(a.topo_in, TopologySpec{});
-        a.topo_disagreement = regime_disagreement(a.ind, a.topo, o);
-        const BandMean w =
-            band_mean(a.bulk_col.folded, a.field.grid.cell, o.bottom, a.ind.h_bulk_col);
-        a.W = w.mean;
-        a.W_se = w.se;
-        r.runs.push_back(std::move(a));
+        r.runs.push_back(analyse_run(run, o, FieldChoice::options));
+        if (r.runs.back().field.method.rfind("kernel", 0) == 0) ++kernel_runs;
     }
     // Per-run presences: the three one-sided tests of every run (S, R, D_ho) with the
-    // Benjamini-Hochberg control over the study (analysis/transitions/indicators.hpp).
+    // Benjamini-Hochberg control over the study (analysis/flow/indicators.hpp).
     {
         std::vector<ColumnIndicators*> inds;
         for (RunAnalysis& a : r.runs)
@@ -265,138 +164,21 @@ void group_seeds(AnalysisResults& r) {
                              "unreliable; add seeds (sweep `replicas`)");
 }
 
-/// Stage 3: the four transitions (columns and pattern, gamma_1 and gamma_2) with bootstrap
-/// intervals, and the cross-checks of the two methods.
+/// Stage 3: every transition of the table (analysis/transitions/table.hpp) with bootstrap
+/// intervals and warnings, then the cross-checks the table names.
 void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     const AnalysisOptions& o = r.options;
     const BootstrapSpec bs{o.bootstrap, o.bootstrap_seed};
-    const std::string band = num(o.surface_band);
-    {
-        Transition t =
-            find_transition(series(r, [](const RunAnalysis& a) { return a.ind.S; }),
-                            PresentWhen::positive, bs, decide(o, Expect::present_below, "gamma_1"));
-        t.key = "gamma_1_columns";
-        t.name = "surface rolls appear (gamma_1)";
-        t.indicator = "S";
-        t.method = "columns: S = mean u_x over the top " + band + " cm at x = " + num(o.surface_x) +
-                   " (and mirrored x = " + num(scene.container.width - o.surface_x) +
-                   "); sign change of the seed mean (present: S > 0), linear in ln gamma_n";
-        t.paper = 2000;
-        r.transitions.push_back(std::move(t));
+    for (const TransitionSpec& spec : transition_specs()) {
+        const std::vector<SeriesPoint> pts = series(r, spec.value);
+        r.transitions.push_back(locate_transition(spec, pts, bs, o, scene.container.width));
+        add_transition_warnings(r.transitions.back(), pts);
     }
-    {
-        Transition t =
-            find_transition(series(r, [](const RunAnalysis& a) { return a.ind.D_ho; }),
-                            PresentWhen::negative, bs, decide(o, Expect::present_above, "gamma_2"));
-        t.key = "gamma_2_columns";
-        t.name = "bulk rolls disappear (gamma_2)";
-        t.indicator = "D_ho";
-        t.method = "columns: D_ho = (1/H) int u_y dy over the downward region of (" +
-                   num(o.bottom) + ", h - " + band + ") at x = " + num(o.bulk_x) +
-                   " (and mirrored x = " + num(scene.container.width - o.bulk_x) +
-                   "), the region chosen on the mirror column (cross-fitted); sign change of "
-                   "the seed mean (present: D_ho < 0), linear in ln gamma_n";
-        t.paper = 200;
-        r.transitions.push_back(std::move(t));
-    }
-    {
-        Transition t = find_transition(
-            series(r, [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; }),
-            PresentWhen::positive, bs);
-        t.key = "gamma_1_pattern";
-        t.name = "surface rolls appear (gamma_1)";
-        t.indicator = "P_cw";
-        t.method = "pattern: fraction of seeds whose folded stream function psi = int j_x dy "
-                   "has a significant clockwise cell, minus 1/2; crossing linear in ln gamma_n";
-        t.paper = 2000;
-        r.transitions.push_back(std::move(t));
-    }
-    {
-        Transition t = find_transition(
-            series(r, [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; }),
-            PresentWhen::positive, bs);
-        t.key = "gamma_2_pattern";
-        t.name = "bulk rolls disappear (gamma_2)";
-        t.indicator = "P_ccw";
-        t.method = "pattern: fraction of seeds whose folded stream function has a significant "
-                   "counter-clockwise cell, minus 1/2; crossing linear in ln gamma_n";
-        t.paper = 200;
-        r.transitions.push_back(std::move(t));
-    }
-    r.cross_checks.push_back(cross_check("gamma_1", r.transitions[0], r.transitions[2]));
-    r.cross_checks.push_back(cross_check("gamma_2", r.transitions[1], r.transitions[3]));
-    {
-        Transition t =
-            find_transition(series(r, [](const RunAnalysis& a) { return a.W; }),
-                            PresentWhen::positive, bs, decide(o, Expect::either, "gamma_w"));
-        t.key = "wall_flow";
-        t.name = "wall flow changes direction";
-        t.indicator = "W";
-        t.method = "columns: W = mean u_y over (" + num(o.bottom) + ", h) at x = " + num(o.bulk_x) +
-                   " (and mirrored x = " + num(scene.container.width - o.bulk_x) +
-                   "); sign change of the seed mean (present: W > 0, grains rise along the "
-                   "wall), linear in ln gamma_n";
-        t.paper = 0; // the paper does not report it
-        r.transitions.push_back(std::move(t));
-    }
-    // The topology: the fraction of seeds whose run has a cell of each kind present (seeds where
-    // the classifier cannot decide do not count), and the dominance order parameter.
-    {
-        // Binary seed values: decided per grid value by the exact sign test (6 agreeing seeds
-        // reach p = 1/64 < alpha; 5 do not), so a few agreeing seeds do not decide alone.
-        DecisionSpec ds = decide(o, Expect::present_below, "gamma_1");
-        ds.sign_test = true;
-        Transition t = find_transition(series(r, topo_surface), PresentWhen::positive, bs, ds);
-        t.key = "gamma_1_topology";
-        t.name = "surface rolls appear (gamma_1)";
-        t.indicator = "T_s";
-        t.method = "topology: fraction of seeds whose folded stream function has a significant "
-                   "clockwise cell at the free surface (field-wide level), minus 1/2 (undecided "
-                   "seeds left out); crossing linear in ln gamma_n";
-        t.paper = 2000;
-        r.transitions.push_back(std::move(t));
-    }
-    {
-        DecisionSpec ds = decide(o, Expect::present_above, "gamma_2");
-        ds.sign_test = true;
-        Transition t = find_transition(series(r, topo_bulk), PresentWhen::positive, bs, ds);
-        t.key = "gamma_2_topology";
-        t.name = "bulk rolls disappear (gamma_2)";
-        t.indicator = "T_b";
-        t.method = "topology: fraction of seeds with a significant counter-clockwise cell "
-                   "(wall-side flow down), minus 1/2 (undecided seeds left out); crossing linear "
-                   "in ln gamma_n";
-        t.paper = 200;
-        r.transitions.push_back(std::move(t));
-    }
-    {
-        Transition t = find_transition(series(r, topo_dominance), PresentWhen::positive, bs,
-                                       decide(o, Expect::present_below, "Q"));
-        t.key = "dominance_topology";
-        t.name = "surface rolls outweigh bulk rolls";
-        t.indicator = "Q";
-        t.method = "topology: Q = (G_s - G_b) / (G_s + G_b), G_s the strongest clockwise extremum "
-                   "reaching the surface, G_b the strongest counter-clockwise one, |psi| in g per "
-                   "interval; sign change of the seed mean (present: Q > 0), linear in ln "
-                   "gamma_n";
-        t.paper = 0;
-        r.transitions.push_back(std::move(t));
-    }
-    r.cross_checks.push_back(
-        cross_check("gamma_1 (columns vs topology)", r.transitions[0], r.transitions[5]));
-    r.cross_checks.push_back(
-        cross_check("gamma_2 (columns vs topology)", r.transitions[1], r.transitions[6]));
-    static constexpr double (*kIndicator[])(const RunAnalysis&) = {
-        [](const RunAnalysis& a) { return a.ind.S; },
-        [](const RunAnalysis& a) { return a.ind.D_ho; },
-        [](const RunAnalysis& a) { return a.pattern.cw ? 0.5 : -0.5; },
-        [](const RunAnalysis& a) { return a.pattern.ccw ? 0.5 : -0.5; },
-        [](const RunAnalysis& a) { return a.W; },
-        topo_surface,
-        topo_bulk,
-        topo_dominance};
-    for (std::size_t i = 0; i < r.transitions.size(); ++i)
-        add_transition_warnings(r.transitions[i], series(r, kIndicator[i]));
+    for (const TransitionSpec& spec : transition_specs())
+        if (*spec.cross_check_with)
+            r.cross_checks.push_back(cross_check(spec.cross_check_label,
+                                                 *transition_of(r, spec.cross_check_with),
+                                                 *transition_of(r, spec.key)));
 }
 
 /// Stage 4: eta on the grid of gamma_n and radii and at the located transitions.
@@ -432,13 +214,6 @@ void tabulate_eta(AnalysisResults& r, const engine::Scene& scene, std::ostream* 
 }
 
 } // namespace
-
-std::string wall_flow_direction(double w, double se, double k) {
-    if (!std::isfinite(w) || !std::isfinite(se)) return "unclear";
-    if (w > k * se) return "up";
-    if (w < -k * se) return "down";
-    return "unclear";
-}
 
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
     AnalysisResults r;

@@ -82,8 +82,9 @@ void write_report(AnalysisResults& r) {
             s << "| " << num(g.gamma_n) << " | " << g.runs.size() << " | " << num(g.W, "%.3g")
               << " ± " << num(g.W_se, "%.2g") << (g.runs.size() == 1 ? " (blocks)" : "") << " | "
               << num(g.W * per_s, "%.3g") << " | " << g.wall_flow << " |\n";
+        const TransitionSpec* wall = first_marked(Panel::wall);
         for (const Transition& t : r.transitions)
-            if (t.key == "wall_flow") {
+            if (wall && t.key == wall->key) {
                 s << "\nWhere it changes sign: ";
                 if (t.status == "located")
                     s << "gamma_n ≈ " << num(t.estimate) << " (total interval "

@@ -4,43 +4,21 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/fields/field.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/flow/stream.hpp"
+#include "analysis/flow/topology.hpp"
+#include "analysis/options/options.hpp"
 #include "analysis/profiles/profiles.hpp"
-#include "analysis/transitions/crossing.hpp"
-#include "analysis/transitions/indicators.hpp"
-#include "analysis/transitions/stream.hpp"
-#include "analysis/transitions/topology.hpp"
+#include "analysis/run/run_analysis.hpp"
+#include "analysis/transitions/table.hpp"
 
 namespace gs::analysis {
-
-struct RunAnalysis {
-    RunRecord run;
-    Field field;                 // as analysed (binned, re-binned or coarse-grained)
-    std::string method_note;     // e.g. why the kernel was not used for this run
-    std::vector<double> surface; // h(x) per column, cm
-    double h = 0;                // median surface, cm
-    FoldedColumn surface_col;    // u_x at surface_x and width - surface_x
-    FoldedColumn bulk_col;       // u_y at bulk_x and width - bulk_x
-    ColumnIndicators ind;
-    Pattern pattern;
-    bool agree = false; // column and pattern regimes are the same
-    // Roll cells and regime from the topology of the folded stream function (topology.hpp).
-    TopologyInput topo_in;
-    Topology topo;
-    std::string topo_disagreement; // empty if the column and topology regimes agree, else why
-    // Wall flow: mean u_y of the wall (bulk) column over the bed, (bottom, h of the column); > 0
-    // the grains rise along the wall, < 0 they sink. Its standard error from the field's blocks.
-    double W = 0, W_se = 0; // cm per snapshot interval
-};
-
-/// Direction of the wall flow from a mean and its standard error: "up" (W > k se), "down"
-/// (W < -k se) or "unclear".
-std::string wall_flow_direction(double w, double se, double k);
 
 /// The seeds at one gamma_n.
 struct GammaGroup {
@@ -63,13 +41,6 @@ struct GammaGroup {
     std::string topo_runs; // the runs' topology classes, e.g. "3 coexisting, 1 undetermined"
 };
 
-/// Column and pattern estimates of one transition compared.
-struct CrossCheck {
-    std::string transition; // "gamma_1" or "gamma_2"
-    bool agree = false;
-    std::string note;
-};
-
 struct AnalysisResults {
     std::string dir;     // study folder
     std::string out_dir; // DIR/analysis
@@ -77,7 +48,7 @@ struct AnalysisResults {
     Discovery discovery;
     std::vector<RunAnalysis> runs;       // same order as discovery.used
     std::vector<GammaGroup> groups;      // gamma_n descending
-    std::vector<Transition> transitions; // gamma_1/gamma_2 x columns/pattern
+    std::vector<Transition> transitions; // one per row of transition_specs(), in its order
     std::vector<CrossCheck> cross_checks;
     std::vector<EtaRow> eta; // grid rows, then rows at the located transitions
     EtaSetup eta_setup;
@@ -94,5 +65,12 @@ struct AnalysisResults {
     std::vector<std::string> figures; // PNG file names made
     std::vector<std::string> files;   // every file written (relative to out_dir)
 };
+
+/// The transition of r with this key (a TransitionSpec's key), or nullptr.
+inline const Transition* transition_of(const AnalysisResults& r, std::string_view key) {
+    for (const Transition& t : r.transitions)
+        if (t.key == key) return &t;
+    return nullptr;
+}
 
 } // namespace gs::analysis

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/report/csv_table.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/report/json.hpp"
+#include "analysis/output/csv_table.hpp"
+#include "analysis/output/files.hpp"
+#include "analysis/output/json.hpp"
 #include "engine/scene/scene.hpp"
 
 namespace gs::analysis {

@@ -12,10 +12,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "analysis/fields/surface.hpp"
-#include "analysis/profiles/profiles.hpp"
-#include "analysis/report/files.hpp"
-#include "analysis/transitions/indicators.hpp"
+#include "analysis/output/files.hpp"
+#include "analysis/run/run_analysis.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
@@ -84,8 +82,6 @@ SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, 
     st.left_out = d.left_out;
     if (d.used.empty()) throw InputError(dir + ": no complete run to analyse");
     resolve_options(o, d.used.front().scene);
-    const SurfaceSpec ss{o.surface_fraction, o.bottom};
-    const IndicatorSpec is{o.bottom, o.surface_band, o.significance};
 
     std::map<std::string, int> variant_of;    // canonical text without gamma_n, seed
     std::vector<engine::Scene> variant_scene; // one scene per variant
@@ -98,20 +94,15 @@ SensitivityStudy analyse_sensitivity(const std::string& dir, AnalysisOptions o, 
     };
     std::map<std::pair<int, double>, std::vector<RunValues>> groups;
     for (const RunRecord& rec : d.used) {
-        const Field f = load_binned_field(rec);
-        const std::vector<double> surf = surface_heights(f, ss);
-        const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
-        const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
-        const ColumnIndicators ind = column_indicators(sc, bc, f.grid.cell, is);
+        const RunAnalysis a = analyse_run(rec, o);
         RunValues v;
         v.gamma_n = rec.gamma_n;
-        v.S = ind.S;
-        v.D = ind.D;
-        v.h = median_surface(surf);
-        const BandMean wall = band_mean(bc.folded, f.grid.cell, o.bottom, bc.h - o.surface_band);
-        v.uy = wall.mean;
-        v.uy_se = wall.se;
-        v.regime = ind.regime;
+        v.S = a.ind.S;
+        v.D = a.ind.D;
+        v.h = a.h;
+        v.uy = a.uy_wall;
+        v.uy_se = a.uy_wall_se;
+        v.regime = a.ind.regime;
         groups[{variant(rec.scene), rec.gamma_n}].push_back(v);
     }
     std::map<std::pair<int, double>, std::pair<int, std::string>> failures;

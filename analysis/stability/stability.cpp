@@ -12,7 +12,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "analysis/report/files.hpp"
+#include "analysis/output/files.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"

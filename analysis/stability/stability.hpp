@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/options/options.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/scene/scene.hpp"
 

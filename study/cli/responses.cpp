@@ -1,5 +1,6 @@
 // The responses a sweep's `refine:` block may name (study/sweep/refine.hpp), evaluated with the
-// analysis (so they live in the `study` binary, which links it; the study library does not).
+// analysis of one run (analysis/run/: analyse_run and its table of named observables; so they
+// live in the `study` binary, which links the analysis; the study library does not).
 // Each classifies a parameter point from its replicas' complete run files with the options of
 // the sweep's `analysis:` block, as `study analyze` would:
 // - W, S, D, D_raw, R, uy_wall: the sign of the seed mean ("+", "-", "0"), the quantity whose sign
@@ -16,11 +17,9 @@
 
 #include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
-#include "analysis/fields/surface.hpp"
-#include "analysis/gsa/global_study.hpp"
-#include "analysis/profiles/profiles.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/run/observables.hpp"
 #include "analysis/transitions/crossing.hpp"
-#include "analysis/transitions/indicators.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/number.hpp"
 #include "study/sweep/refine.hpp"
@@ -48,29 +47,13 @@ analysis::AnalysisOptions options_for(const Sweep& sweep, const engine::Scene& s
     return o;
 }
 
-/// W of one run: the mean u_y of the (folded) wall column over (bottom, h), as the analysis's
-/// `wall_flow` transition has it (analysis/report/pipeline.cpp, analyse_runs), binned field.
-double wall_flow(const analysis::RunRecord& rec, const analysis::AnalysisOptions& o) {
-    using namespace analysis;
-    const Field f = load_binned_field(rec);
-    const std::vector<double> surf = surface_heights(f, {o.surface_fraction, o.bottom});
-    const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
-    const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
-    const ColumnIndicators c =
-        column_indicators(sc, bc, f.grid.cell, {o.bottom, o.surface_band, o.significance});
-    return band_mean(bc.folded, f.grid.cell, o.bottom, c.h_bulk_col).mean;
-}
-
 /// One run's value of a response as text ("" if it has none).
 std::string run_value(const std::string& name, const std::string& file, const Sweep& sweep) {
     const analysis::RunRecord rec = run_record(file);
     const analysis::AnalysisOptions o = options_for(sweep, rec.scene);
-    if (name == "W") {
-        const double w = wall_flow(rec, o);
-        return std::isfinite(w) ? text::format_display(w) : "";
-    }
-    const std::vector<analysis::gsa::ResponseSpec> spec = {analysis::gsa::parse_response(name)};
-    return analysis::gsa::run_responses(rec, spec, o).front();
+    const analysis::Observable* obs = analysis::find_observable(name);
+    if (!obs) throw InputError("refine response '" + name + "': not a per-run observable");
+    return analysis::observable_cell(*obs, analysis::analyse_run(rec, o));
 }
 
 /// The finite values of a signed response, one per run file that has one.

@@ -9,7 +9,7 @@ set(SCRATCH ${CMAKE_BINARY_DIR}/study-scratch)
 add_executable(check_runs check_runs.cpp)
 target_link_libraries(check_runs PRIVATE gs_study)
 add_executable(check_transitions check_transitions.cpp)
-target_link_libraries(check_transitions PRIVATE gs_engine yaml-cpp)
+target_link_libraries(check_transitions PRIVATE gs_analysis yaml-cpp)
 
 # A command line: exit status and a regular expression on its output.
 # NOTHING_IN: a folder (the test's own, emptied first) in which the command must write nothing.

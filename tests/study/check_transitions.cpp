@@ -12,8 +12,10 @@
 //   regimes: [{gamma_n: G, bulk: present|absent|any, surface: present|absent|any}]
 //       the seed-mean indicators at gamma_n = G (relative match 1e-6): bulk present when D < 0,
 //       absent when D > 0; surface present when S > 2 se, absent when S < 2 se;
-//   and, when both are located, that surface rolls appear at a larger gamma_n than the one at
-//   which bulk rolls vanish (gamma_1 > gamma_2, the paper's order);
+//   and, for each order the analysis's transition table asserts (TransitionSpec::above), when
+//   both are located, e.g. that surface rolls appear at a larger gamma_n than the one at which
+//   bulk rolls disappear (gamma_1 > gamma_2, the paper's order); a key the table does not have
+//   fails;
 //   trend: {indicator: D | S, high: [G...], low: [G...]}
 //       the indicator's mean over the `low` gamma_n exceeds its mean over the `high` ones by more
 //       than 2 combined standard errors (D rising as gamma_n falls: the bulk rolls weaken);
@@ -52,6 +54,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/transitions/table.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
 
@@ -60,6 +63,13 @@ namespace {
 namespace layout = gs::engine::layout;
 
 int failures = 0;
+
+/// A key of the analysis's transition table.
+bool known(const std::string& key) {
+    for (const gs::analysis::TransitionSpec& s : gs::analysis::transition_specs())
+        if (key == s.key) return true;
+    return false;
+}
 
 void report(bool ok, const std::string& what) {
     std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
@@ -427,6 +437,11 @@ int main(int argc, char** argv) {
             std::string want = wants.front();
             for (std::size_t i = 1; i < wants.size(); ++i)
                 want += "' or '" + wants[i];
+            if (!known(key)) {
+                report(false, key + ": not a transition of the analysis (its table: "
+                                    "analysis/transitions/table.cpp)");
+                continue;
+            }
             if (!found.count(key)) {
                 report(false, key + ": not in transitions.json");
                 continue;
@@ -443,15 +458,23 @@ int main(int argc, char** argv) {
                        key + ": estimate " + fmt(est) + " in [" + fmt(lo) + ", " + fmt(hi) + "]");
             }
         }
-        for (const char* m : {"columns", "pattern"}) {
-            const std::string k1 = std::string("gamma_1_") + m, k2 = std::string("gamma_2_") + m;
-            if (found.count(k1) && found.count(k2) &&
-                found[k1]["status"].as<std::string>() == "located" &&
-                found[k2]["status"].as<std::string>() == "located") {
-                const double g1 = found[k1]["estimate"].as<double>();
-                const double g2 = found[k2]["estimate"].as<double>();
-                report(g1 > g2, std::string(m) + ": surface rolls appear at gamma_1 = " + fmt(g1) +
-                                    " > gamma_2 = " + fmt(g2) + " where bulk rolls vanish");
+        // The order the table asserts (TransitionSpec::above): e.g. surface rolls appear at a
+        // larger gamma_n than the one at which bulk rolls vanish, per family.
+        auto feature = [](const gs::analysis::TransitionSpec& s) {
+            const std::string n = s.name;
+            return n.substr(0, n.find(" ("));
+        };
+        for (const gs::analysis::TransitionSpec& s : gs::analysis::transition_specs()) {
+            if (!*s.above) continue;
+            const gs::analysis::TransitionSpec& b = gs::analysis::transition_spec(s.above);
+            if (found.count(s.key) && found.count(b.key) &&
+                found[s.key]["status"].as<std::string>() == "located" &&
+                found[b.key]["status"].as<std::string>() == "located") {
+                const double g1 = found[s.key]["estimate"].as<double>();
+                const double g2 = found[b.key]["estimate"].as<double>();
+                report(g1 > g2, std::string(s.family) + ": " + feature(s) + " at " + s.symbol +
+                                    " = " + fmt(g1) + " > " + b.symbol + " = " + fmt(g2) +
+                                    " where " + feature(b));
             }
         }
         for (const YAML::Node& r : bands["regimes"]) {

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "analysis/transitions/indicators.hpp"
+#include "analysis/flow/indicators.hpp"
 #include "engine/core/rng.hpp"
 #include "synthetic.hpp"
 

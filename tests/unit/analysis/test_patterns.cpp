@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "analysis/fields/surface.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/flow/stream.hpp"
 #include "analysis/profiles/profiles.hpp"
-#include "analysis/transitions/indicators.hpp"
-#include "analysis/transitions/stream.hpp"
 #include "engine/core/errors.hpp"
 #include "synthetic.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/fields/surface.hpp"
-#include "analysis/report/regimes.hpp"
+#include "analysis/flow/regimes.hpp"
 #include "synthetic.hpp"
 
 using namespace gs::analysis;

@@ -5,7 +5,7 @@
 // re-binning and pooling of face fluxes, and one short real run: its closure residual within
 // the bound derived from its own storage term, its block means reproducing its standard errors.
 #include "analysis/fields/runs.hpp"
-#include "analysis/transitions/stream.hpp"
+#include "analysis/flow/stream.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/observe/field.hpp"
 #include "engine/run/simulation.hpp"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/flow/topology.hpp"
 #include "analysis/transitions/crossing.hpp"
-#include "analysis/transitions/topology.hpp"
 #include "engine/core/rng.hpp"
 #include "synthetic.hpp"
 

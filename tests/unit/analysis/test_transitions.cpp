@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "analysis/fields/surface.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/flow/stream.hpp"
 #include "analysis/profiles/profiles.hpp"
 #include "analysis/transitions/crossing.hpp"
-#include "analysis/transitions/indicators.hpp"
-#include "analysis/transitions/stream.hpp"
 #include "synthetic.hpp"
 
 using namespace gs::analysis;

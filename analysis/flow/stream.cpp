@@ -1,5 +1,5 @@
 // Stream function of the mass flux and its circulation cells (see stream.hpp).
-#include "analysis/transitions/stream.hpp"
+#include "analysis/flow/stream.hpp"
 
 #include <algorithm>
 #include <cmath>

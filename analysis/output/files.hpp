@@ -1,5 +1,6 @@
-// Output files of the analysis kinds that write their own folders (accuracy, sensitivity,
-// stability): one text file written whole, and the stamp their reports and CSVs open with.
+// Output files of the analysis: one text file written whole, the number formats every table and
+// report uses (format_g with a stated number of digits, format_roundtrip where nothing may be
+// lost), and the stamp reports and CSVs open with. The lowest layer of the analysis.
 #pragma once
 
 #include <string>
@@ -15,6 +16,10 @@ void write_text(std::vector<std::string>& files, const std::string& out_dir,
 
 /// v in printf's %g with `digits` significant digits; `non_finite` for NaN and infinities.
 std::string format_g(double v, int digits, std::string_view non_finite = "nan");
+
+/// The shortest of %.15g, %.16g, %.17g that reads back as v (a table cell or command-line value
+/// that loses nothing); `non_finite` for NaN and infinities.
+std::string format_roundtrip(double v, std::string_view non_finite = "nan");
 
 /// "grainshake VERSION (REVISION), UTC time": who wrote an analysis file, and when.
 std::string analysis_stamp();

@@ -1,4 +1,4 @@
-// The topology classifier (analysis/transitions/topology.hpp) in the study analysis: its input
+// The topology classifier (analysis/flow/topology.hpp) in the study analysis: its input
 // from a run's field (the folded stream function of stream.hpp, its standard error from the
 // blocks), the input of a seed-averaged point, and why the column indicators and the topology
 // disagree about a run (docs/analysis.md, "Roll cells and regime").
@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli/options.hpp"
 #include "analysis/fields/field.hpp"
-#include "analysis/transitions/indicators.hpp"
-#include "analysis/transitions/topology.hpp"
+#include "analysis/flow/indicators.hpp"
+#include "analysis/flow/stream.hpp"
+#include "analysis/flow/topology.hpp"
+#include "analysis/options/options.hpp"
 
 namespace gs::analysis {
 
@@ -20,6 +21,9 @@ namespace gs::analysis {
 /// cell-centred fold of stream_pattern (unsmoothed) with the standard error from the flux errors
 /// and dof = (median blocks over the bed's cells) - 1.
 TopologyInput topology_input(const Field& f, const std::vector<double>& surface, double bottom);
+/// The same from f's stream function sf = stream_of(f), computed once by the caller.
+TopologyInput topology_input(const Field& f, const StreamFunction& sf,
+                             const std::vector<double>& surface, double bottom);
 
 /// A seed-averaged point from its runs' inputs (same lattice): psi the equal-weight mean, the
 /// standard error sqrt(sum se_k^2) / n from the runs' blocks scaled by max(1, kappa), where

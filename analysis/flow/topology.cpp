@@ -1,5 +1,5 @@
 // Roll cells and regime from the topology of the folded stream function (see topology.hpp).
-#include "analysis/transitions/topology.hpp"
+#include "analysis/flow/topology.hpp"
 
 #include <gsl/gsl_cdf.h>
 

@@ -1,9 +1,10 @@
-// Output files of the self-contained analysis kinds (see files.hpp).
-#include "analysis/report/files.hpp"
+// Output files and number formats of the analysis (see files.hpp).
+#include "analysis/output/files.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -26,6 +27,16 @@ std::string format_g(double v, int digits, std::string_view non_finite) {
     if (!std::isfinite(v)) return std::string(non_finite);
     char b[40];
     std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+
+std::string format_roundtrip(double v, std::string_view non_finite) {
+    if (!std::isfinite(v)) return std::string(non_finite);
+    char b[40];
+    for (int p = 15; p <= 17; ++p) {
+        std::snprintf(b, sizeof b, "%.*g", p, v);
+        if (std::strtod(b, nullptr) == v) break;
+    }
     return b;
 }
 

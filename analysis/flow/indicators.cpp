@@ -10,7 +10,7 @@
 // +0.399 s for mu >> s. D_ho changes the estimand instead: the signed integral of u_y over a
 // region fixed independently of the values averaged (chosen on the mirror column), which a
 // linear mean estimates without bias.
-#include "analysis/transitions/indicators.hpp"
+#include "analysis/flow/indicators.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Minimal JSON writer (see json.hpp).
-#include "analysis/report/json.hpp"
+#include "analysis/output/json.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // The topology classifier's inputs in the study analysis, and the disagreements (regimes.hpp).
-#include "analysis/report/regimes.hpp"
+#include "analysis/flow/regimes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/report/files.hpp"
-#include "analysis/transitions/stream.hpp"
+#include "analysis/flow/stream.hpp"
+#include "analysis/output/files.hpp"
 
 namespace gs::analysis {
 
@@ -65,7 +65,11 @@ double mean_finite(double a, double b) {
 } // namespace
 
 TopologyInput topology_input(const Field& f, const std::vector<double>& surface, double bottom) {
-    const StreamFunction sf = stream_of(f);
+    return topology_input(f, stream_of(f), surface, bottom);
+}
+
+TopologyInput topology_input(const Field& f, const StreamFunction& sf,
+                             const std::vector<double>& surface, double bottom) {
     if (sf.se_blocks < 2) return cell_input(f, surface, bottom);
     // The closed psi at the grid nodes (i cell, j cell), folded: node i with its mirror nx - i;
     // the half keeps i = 0 .. nx / 2 (the mirror plane itself when nx is even, where the fold is

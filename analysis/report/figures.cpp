@@ -1,5 +1,5 @@
 // Figure data and gnuplot scripts (see figures.hpp).
-#include "analysis/plot/figures.hpp"
+#include "analysis/report/figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "analysis/fields/surface.hpp"
+#include "analysis/output/files.hpp"
 #include "analysis/plot/gnuplot.hpp"
-#include "analysis/report/files.hpp"
 
 namespace gs::analysis {
 
@@ -72,12 +72,6 @@ std::string header(const AnalysisResults& r, const std::string& name, const std:
     return s.str();
 }
 
-const Transition* find(const AnalysisResults& r, const std::string& key) {
-    for (const Transition& t : r.transitions)
-        if (t.key == key) return &t;
-    return nullptr;
-}
-
 /// gnuplot commands drawing a located transition as a vertical line (and its total interval as
 /// a shaded band) on a log-gamma_n axis; an absent one becomes a label.
 std::string mark(const Transition* t, const std::string& colour, const std::string& dash, int& obj,
@@ -105,6 +99,21 @@ std::string mark(const Transition* t, const std::string& colour, const std::stri
           << "' at graph 0.02, graph " << label_y << " tc rgb '" << colour << "' front\n";
     }
     return s.str();
+}
+
+/// The marks of the transitions the table (analysis/transitions/table.hpp) puts on `panel`, in
+/// their rank order, the label of rank k at height label_y[k] (the last one for higher ranks).
+std::string panel_marks(const AnalysisResults& r, Panel panel, int& obj,
+                        const std::vector<double>& label_y, bool shade = true) {
+    std::string s;
+    for (int rank = 0; rank < static_cast<int>(transition_specs().size()); ++rank)
+        for (const TransitionSpec& spec : transition_specs())
+            if (spec.mark.panel == panel && spec.mark.rank == rank)
+                s += mark(transition_of(r, spec.key), spec.mark.colour, spec.mark.dash, obj,
+                          label_y[std::min<std::size_t>(static_cast<std::size_t>(rank),
+                                                        label_y.size() - 1)],
+                          shade);
+    return s;
 }
 
 /// x-range edges of a log axis showing the groups, decreasing.
@@ -355,16 +364,14 @@ Figure fig2(const AnalysisResults& r) {
     int obj = 0;
     s << "set title 'u_x at x = " << num(r.options.surface_x) << " (and mirrored)'\n";
     s << "set cbrange [" << num(-mu) << ":" << num(mu) << "]\n";
-    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.95, false)
-      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.88, false);
+    s << panel_marks(r, Panel::surface, obj, {0.95, 0.88}, false);
     s << "plot 'fig2_ux_surface.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:2 with linespoints pt 7 "
          "ps 0.4 lc rgb 'orange'\n";
     s << "unset arrow\nunset label\nunset object\n";
     s << "set title 'u_y at x = " << num(r.options.bulk_x) << " (and mirrored)'\n";
     s << "set cbrange [" << num(-mv) << ":" << num(mv) << "]\n";
-    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.95, false)
-      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.88, false);
+    s << panel_marks(r, Panel::bulk, obj, {0.95, 0.88}, false);
     s << "plot 'fig2_uy_bulk.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:3 with linespoints pt 7 "
          "ps 0.4 lc rgb 'orange'\n";
@@ -431,8 +438,7 @@ Figure fig_indicators(const AnalysisResults& r) {
     s << "set ylabel 'S (" << ul << ")'\nset title 'surface-roll indicator S (top "
       << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
       << "): > 0 surface rolls'\n";
-    s << mark(find(r, "gamma_1_columns"), "red", "2", obj, 0.12)
-      << mark(find(r, "gamma_1_pattern"), "blue", "3", obj, 0.05);
+    s << panel_marks(r, Panel::surface, obj, {0.12, 0.05});
     s << "plot 'indicators_runs.dat' using 1:2:3 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:2:3 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
@@ -441,8 +447,7 @@ Figure fig_indicators(const AnalysisResults& r) {
       << ")'\nset title 'bulk-roll indicator D (downward flow at x "
          "= "
       << num(r.options.bulk_x) << ", debiased): < 0 bulk rolls'\n";
-    s << mark(find(r, "gamma_2_columns"), "red", "2", obj, 0.12)
-      << mark(find(r, "gamma_2_pattern"), "blue", "3", obj, 0.05);
+    s << panel_marks(r, Panel::bulk, obj, {0.12, 0.05});
     s << "plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
@@ -450,7 +455,7 @@ Figure fig_indicators(const AnalysisResults& r) {
     s << "set ylabel 'W (" << ul
       << ")'\nset title 'wall flow W (mean u_y over the bed at x = " << num(r.options.bulk_x)
       << "): > 0 up along the walls, < 0 down'\n";
-    s << mark(find(r, "wall_flow"), "dark-green", "2", obj, 0.12);
+    s << panel_marks(r, Panel::wall, obj, {0.12});
     s << "plot 'indicators_runs.dat' using 1:8:9 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:7:8 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
@@ -495,8 +500,11 @@ Figure fig_eta(const AnalysisResults& r) {
     s << "set title sprintf('relative energy loss at v = %.1f cm/s', " << num(r.eta_setup.v)
       << ")\n";
     int obj = 0;
-    for (const char* k : {"gamma_1_columns", "gamma_2_columns"})
-        s << mark(find(r, k), "red", "2", obj, std::string(k) == "gamma_1_columns" ? 0.1 : 0.15);
+    for (const auto& [panel, label_y] :
+         {std::pair{Panel::surface, 0.1}, std::pair{Panel::bulk, 0.15}})
+        if (const TransitionSpec* spec = first_marked(panel))
+            s << mark(transition_of(r, spec->key), spec->mark.colour, spec->mark.dash, obj,
+                      label_y);
     s << "plot ";
     for (std::size_t i = 0; i < titles.size(); ++i) {
         const int lc = static_cast<int>(i) + 1;
