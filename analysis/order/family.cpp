@@ -33,22 +33,6 @@ std::vector<bool> holm(const std::vector<double>& p, double alpha) {
     return reject;
 }
 
-std::vector<bool> benjamini_hochberg(const std::vector<double>& p, double q) {
-    const std::size_t m = p.size();
-    std::vector<std::size_t> order(m);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
-    // The largest rank r with p_(r) <= r q / m; every hypothesis up to it is rejected.
-    std::size_t last = 0;
-    for (std::size_t r = 1; r <= m; ++r)
-        if (p[order[r - 1]] <= static_cast<double>(r) * q / static_cast<double>(m)) last = r;
-    std::vector<bool> reject(m, false);
-    for (std::size_t r = 0; r < last; ++r)
-        reject[order[r]] = true;
-    return reject;
-}
-
 SignPValues sign_p_values(const SeedCounts& c) {
     const int n = c.present + c.absent + c.undetermined;
     return {sign_test_p(c.present, n), sign_test_p(c.absent, n)};

@@ -18,8 +18,7 @@ double sign_test_p(int k, int n);
 /// Holm's step-down rule at family-wise rate alpha: which hypotheses are rejected.
 std::vector<bool> holm(const std::vector<double>& p, double alpha);
 
-/// Benjamini-Hochberg step-up rule at false discovery rate q: which hypotheses are rejected.
-std::vector<bool> benjamini_hochberg(const std::vector<double>& p, double q);
+// The Benjamini-Hochberg rule is benjamini_hochberg() of analysis/flow/indicators.hpp.
 
 /// The seeds' classes at one grid value for one feature.
 struct SeedCounts {

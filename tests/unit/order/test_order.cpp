@@ -8,6 +8,7 @@
 
 #include "analysis/order/family.hpp"
 #include "analysis/order/step_fit.hpp"
+#include "analysis/flow/indicators.hpp"
 
 using namespace gs::analysis;
 
