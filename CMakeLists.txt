@@ -44,6 +44,8 @@ find_package(GSL REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
+# OpenTURNS (Debian libopenturns-dev): the reference Sobol estimators of the gsa unit tests.
+find_package(OpenTURNS 1.20 REQUIRED)
 
 # Build provenance baked into the binary (git revision when built from a checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -131,6 +133,8 @@ set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 if(GS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # tests/unit/gsa/test_openturns.cpp: the Sobol estimators against OpenTURNS's.
+  target_link_libraries(gs_unit_tests PRIVATE OT)
 endif()
 if(GS_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -3,6 +3,7 @@
 #include "analysis/cli/gsa_command.hpp"
 
 #include <boost/program_options.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,29 +12,31 @@
 #include "analysis/cli/options.hpp"
 #include "analysis/gsa/tables.hpp"
 #include "engine/core/errors.hpp"
-#include "engine/text/csv.hpp"
 
 namespace po = boost::program_options;
+namespace fs = std::filesystem;
 
 namespace gs::analysis {
 namespace {
 
+/// A CSV file as a gsa::Table: a regular file (not a folder, FIFO or device) of at most 1 GB.
 gsa::Table read_table(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    const auto st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) throw InputError(path + ": no such " + what + " file");
+    if (fs::is_directory(st))
+        throw InputError(path + ": is a directory, not a " + what + " CSV file");
+    if (!fs::is_regular_file(st))
+        throw InputError(path + ": not a regular file (a " + what + " CSV file is expected)");
+    const auto size = fs::file_size(path, ec);
+    if (ec || size > (std::uintmax_t{1} << 30))
+        throw InputError(path + ": the " + what + " file is larger than 1 GB");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the " + what + " file");
     std::ostringstream text;
     text << in.rdbuf();
-    std::vector<std::vector<std::string>> rows;
-    try {
-        rows = text::parse_csv(text.str());
-    } catch (const std::exception& e) {
-        throw InputError(path + ": " + e.what());
-    }
-    if (rows.empty()) throw InputError(path + ": the " + what + " file is empty (no header)");
-    gsa::Table t;
-    t.header = rows.front();
-    t.rows.assign(rows.begin() + 1, rows.end());
-    return t;
+    if (in.bad()) throw InputError(path + ": cannot read the " + what + " file");
+    return gsa::parse_table(text.str(), path);
 }
 
 } // namespace
@@ -53,7 +56,8 @@ int gsa_command(int argc, char** argv) {
         "factors", po::value<std::string>(),
         "comma-separated factor columns (default: the last k columns, k from the blocks)")(
         "levels", po::value<int>()->default_value(4), "morris: the design's grid levels p")(
-        "bootstrap", po::value<int>()->default_value(1000), "bootstrap resamples")(
+        "bootstrap", po::value<int>()->default_value(1000),
+        "bootstrap resamples (0: no bootstrap intervals, lo and hi left empty)")(
         "confidence", po::value<double>()->default_value(0.95, "0.95"), "level of the intervals")(
         "seed", po::value<unsigned long long>()->default_value(1),
         "bootstrap seed")("out,o", po::value<std::string>()->default_value("gsa"), "output folder");
@@ -89,12 +93,8 @@ int gsa_command(int argc, char** argv) {
         const std::string rpath = vm["responses"].as<std::string>();
         const auto design = read_table(dpath, "design");
         const auto resp = read_table(rpath, "responses");
-        gsa::TableResult r;
-        try {
-            r = gsa::gsa_tables(design, resp, o);
-        } catch (const InputError& e) {
-            throw InputError(dpath + ", " + rpath + ": " + e.what());
-        }
+        // The tables name their files (file:line:column) in every error.
+        const gsa::TableResult r = gsa::gsa_tables(design, resp, o);
         std::string cmdline = "study";
         for (int a = 0; a < argc; ++a)
             cmdline += std::string(" ") + argv[a];

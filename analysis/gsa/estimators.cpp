@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -92,11 +93,14 @@ SaltelliPoint saltelli_on(const SaltelliOutputs& y, const std::vector<std::size_
     p.S1.assign(k, kNaN);
     p.ST.assign(k, kNaN);
     if (!(V > 0)) return p;
+    // Centred on the mean of the rows' f_A and f_B: the first- and second-order sums are then
+    // invariant to Y -> Y + c (uncentred, they gain c-proportional terms of zero mean whose
+    // scatter grows with |c|: Ishigami + 1000 gave S1 intervals 15 wide).
     for (std::size_t i = 0; i < k; ++i) {
         double v1 = 0, vt = 0;
         for (std::size_t q = 0; q < n; ++q) {
             const std::size_t r = row(q);
-            v1 += y.B[r] * (y.AB[i][r] - y.A[r]);
+            v1 += (y.B[r] - mean) * (y.AB[i][r] - y.A[r]);
             vt += (y.A[r] - y.AB[i][r]) * (y.A[r] - y.AB[i][r]);
         }
         p.S1[i] = v1 / static_cast<double>(n) / V;
@@ -109,7 +113,8 @@ SaltelliPoint saltelli_on(const SaltelliOutputs& y, const std::vector<std::size_
                 double v = 0;
                 for (std::size_t q = 0; q < n; ++q) {
                     const std::size_t r = row(q);
-                    v += y.BA[i][r] * y.AB[j][r] - y.A[r] * y.B[r];
+                    v += (y.BA[i][r] - mean) * (y.AB[j][r] - mean) -
+                         (y.A[r] - mean) * (y.B[r] - mean);
                 }
                 p.S2[i][j] = v / static_cast<double>(n) / V - p.S1[i] - p.S1[j];
             }
@@ -145,6 +150,96 @@ void morris_on(const std::vector<MorrisTrajectory>& t, const std::vector<std::si
         mu_star[i] = ma / static_cast<double>(e.size());
         sigma[i] = e.size() > 1 ? std::sqrt(ss / static_cast<double>(e.size() - 1)) : kNaN;
     }
+}
+
+/// Point estimates of the rank indices on the points `idx` (all when null); pr_dof: the residual
+/// degrees of freedom n - 3 - q of each PRCC (q the controlled-for columns), for Fisher's z.
+struct RankPoint {
+    std::vector<double> sp, pr, pr_dof, eta;
+};
+RankPoint rank_on(const RankData& d, const std::vector<std::size_t>* idx,
+                  const std::vector<bool>& nominal) {
+    const std::size_t n = idx ? idx->size() : d.y.size(), k = d.x.size();
+    auto at = [&](std::size_t q) { return idx ? (*idx)[q] : q; };
+    std::vector<double> y(n);
+    for (std::size_t q = 0; q < n; ++q)
+        y[q] = d.y[at(q)];
+    const std::vector<double> ry = ranks(y);
+    // The regressor columns of each factor: its ranks, or one indicator per level but the
+    // first (levels in code order: any other order spans the same space).
+    std::vector<std::vector<std::vector<double>>> cols(k);
+    std::vector<std::vector<double>> rx(k);
+    for (std::size_t j = 0; j < k; ++j) {
+        std::vector<double> v(n);
+        for (std::size_t q = 0; q < n; ++q)
+            v[q] = d.x[j][at(q)];
+        if (!nominal[j]) {
+            rx[j] = ranks(v);
+            cols[j].push_back(rx[j]);
+            continue;
+        }
+        std::vector<double> levels = v;
+        std::sort(levels.begin(), levels.end());
+        levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+        for (std::size_t l = 1; l < levels.size(); ++l) {
+            std::vector<double> ind(n);
+            for (std::size_t q = 0; q < n; ++q)
+                ind[q] = v[q] == levels[l] ? 1.0 : 0.0;
+            cols[j].push_back(std::move(ind));
+        }
+        rx[j] = std::move(v);
+    }
+    RankPoint p;
+    p.sp.assign(k, kNaN);
+    p.pr.assign(k, kNaN);
+    p.pr_dof.assign(k, kNaN);
+    p.eta.assign(k, kNaN);
+    const double mean_rank = 0.5 * (static_cast<double>(n) + 1.0);
+    for (std::size_t j = 0; j < k; ++j) {
+        if (nominal[j]) {
+            std::map<double, std::pair<double, int>> by_level; // sum of ranks, count
+            double sst = 0;
+            for (std::size_t q = 0; q < n; ++q) {
+                auto& g = by_level[rx[j][q]];
+                g.first += ry[q];
+                ++g.second;
+                sst += (ry[q] - mean_rank) * (ry[q] - mean_rank);
+            }
+            double ssb = 0;
+            for (const auto& [level, g] : by_level) {
+                const double m = g.first / g.second;
+                ssb += g.second * (m - mean_rank) * (m - mean_rank);
+            }
+            if (sst > 0) p.eta[j] = ssb / sst;
+            continue;
+        }
+        p.sp[j] = pearson(rx[j], ry);
+        std::size_t q_cols = 0;
+        for (std::size_t m = 0; m < k; ++m)
+            if (m != j) q_cols += cols[m].size();
+        // As many points as 4 + the controlled-for columns at least (one residual degree of
+        // freedom more than Fisher's z needs), else no PRCC.
+        if (n <= q_cols + 4) continue;
+        Eigen::MatrixXd Z(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(q_cols + 1));
+        Z.col(0).setOnes();
+        Eigen::Index c = 1;
+        for (std::size_t m = 0; m < k; ++m)
+            if (m != j)
+                for (const auto& col : cols[m])
+                    Z.col(c++) =
+                        Eigen::Map<const Eigen::VectorXd>(col.data(), static_cast<Eigen::Index>(n));
+        const Eigen::VectorXd a =
+            Eigen::Map<const Eigen::VectorXd>(rx[j].data(), static_cast<Eigen::Index>(n));
+        const Eigen::VectorXd b =
+            Eigen::Map<const Eigen::VectorXd>(ry.data(), static_cast<Eigen::Index>(n));
+        const auto qr = Z.colPivHouseholderQr();
+        const Eigen::VectorXd ea = a - Z * qr.solve(a);
+        const Eigen::VectorXd eb = b - Z * qr.solve(b);
+        p.pr[j] = pearson(std::vector<double>(ea.data(), ea.data() + ea.size()),
+                          std::vector<double>(eb.data(), eb.data() + eb.size()));
+        p.pr_dof[j] = static_cast<double>(n) - 3.0 - static_cast<double>(q_cols);
+    }
+    return p;
 }
 
 } // namespace
@@ -280,6 +375,73 @@ std::vector<Interval> prcc(const std::vector<std::vector<double>>& x, const std:
                                  std::vector<double>(eb.data(), eb.data() + eb.size()));
         const double dof = static_cast<double>(n) - 3.0 - static_cast<double>(k - 1);
         out.push_back(fisher(r, dof > 0 ? 1.0 / std::sqrt(dof) : kNaN, confidence));
+    }
+    return out;
+}
+
+RankIndices rank_indices(const RankData& d, const Options& o) {
+    const std::size_t n = d.y.size(), k = d.x.size();
+    for (const auto& col : d.x)
+        if (col.size() != n) throw std::invalid_argument("rank_indices: column size differs");
+    if (!d.nominal.empty() && d.nominal.size() != k)
+        throw std::invalid_argument("rank_indices: one nominal flag per factor");
+    if (!d.cluster.empty() && d.cluster.size() != n)
+        throw std::invalid_argument("rank_indices: one cluster per point");
+    const std::vector<bool> nominal = d.nominal.empty() ? std::vector<bool>(k, false) : d.nominal;
+    const RankPoint full = rank_on(d, nullptr, nominal);
+    const bool clustered = !d.cluster.empty();
+    const bool any_nominal = std::find(nominal.begin(), nominal.end(), true) != nominal.end();
+    std::vector<std::vector<double>> bsp(k), bpr(k), beta(k);
+    if (clustered || any_nominal) {
+        // The resampled units: whole clusters (in first-appearance order), else single points.
+        std::vector<std::vector<std::size_t>> units;
+        if (clustered) {
+            std::map<int, std::size_t> unit_of;
+            for (std::size_t q = 0; q < n; ++q) {
+                const auto [it, added] = unit_of.emplace(d.cluster[q], units.size());
+                if (added) units.emplace_back();
+                units[it->second].push_back(q);
+            }
+        } else {
+            for (std::size_t q = 0; q < n; ++q)
+                units.push_back({q});
+        }
+        std::vector<std::size_t> idx;
+        for (const auto& pick : resamples(units.size(), o)) {
+            idx.clear();
+            for (const std::size_t u : pick)
+                idx.insert(idx.end(), units[u].begin(), units[u].end());
+            const RankPoint b = rank_on(d, &idx, nominal);
+            for (std::size_t j = 0; j < k; ++j) {
+                bsp[j].push_back(b.sp[j]);
+                bpr[j].push_back(b.pr[j]);
+                beta[j].push_back(b.eta[j]);
+            }
+        }
+    }
+    const Interval none{kNaN, kNaN, kNaN};
+    const double nd = static_cast<double>(n);
+    RankIndices out;
+    for (std::size_t j = 0; j < k; ++j) {
+        if (nominal[j]) {
+            out.spearman.push_back(none);
+            out.prcc.push_back(none);
+            out.eta2.push_back(percentile(full.eta[j], beta[j], o.confidence));
+            continue;
+        }
+        out.eta2.push_back(none);
+        if (clustered) {
+            out.spearman.push_back(percentile(full.sp[j], bsp[j], o.confidence));
+            out.prcc.push_back(
+                std::isfinite(full.pr[j]) ? percentile(full.pr[j], bpr[j], o.confidence) : none);
+        } else {
+            out.spearman.push_back(
+                fisher(full.sp[j], nd > 3 ? std::sqrt(1.06 / (nd - 3)) : kNaN, o.confidence));
+            out.prcc.push_back(
+                std::isfinite(full.pr[j])
+                    ? fisher(full.pr[j], 1.0 / std::sqrt(full.pr_dof[j]), o.confidence)
+                    : none);
+        }
     }
     return out;
 }

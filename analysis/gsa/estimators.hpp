@@ -1,7 +1,9 @@
 // Global sensitivity estimators (docs/analysis.md, "Global sensitivity"): Morris elementary
 // effects (mu, mu*, sigma), Sobol indices from Saltelli's A/B/AB_i/BA_i blocks (first order
-// after Saltelli et al. 2010, total after Jansen 1999, second order after Saltelli 2002), and
-// Spearman and partial rank correlations; bootstrap or Fisher-z confidence intervals.
+// after Saltelli et al. 2010, total after Jansen 1999, second order after Saltelli 2002, the
+// first- and second-order sums centred on the mean output), Spearman and partial rank
+// correlations of numeric factors and the rank correlation ratio eta^2 of nominal ones; bootstrap
+// (over points, base rows or whole Morris trajectories) or Fisher-z confidence intervals.
 #pragma once
 
 #include <cstdint>
@@ -33,10 +35,11 @@ struct SaltelliIndices {
     std::vector<std::vector<Interval>> S2;
 };
 
-/// First-order S_i = mean(f_B (f_ABi - f_A)) / V and total S_Ti = mean((f_A - f_ABi)^2) / (2 V),
-/// V the variance of all f_A and f_B; second-order S_ij = mean(f_BAi f_ABj - f_A f_B) / V - S_i
-/// - S_j. Percentile bootstrap intervals over the base rows. Throws std::invalid_argument on
-/// inconsistent sizes or fewer than 2 rows.
+/// With f0 the mean and V the variance of all f_A and f_B: first-order S_i = mean((f_B - f0)
+/// (f_ABi - f_A)) / V, total S_Ti = mean((f_A - f_ABi)^2) / (2 V), second-order S_ij =
+/// mean((f_BAi - f0)(f_ABj - f0) - (f_A - f0)(f_B - f0)) / V - S_i - S_j; every index is
+/// invariant to f -> a f + c. Percentile bootstrap intervals over the base rows (NaN bounds with
+/// o.bootstrap = 0). Throws std::invalid_argument on inconsistent sizes or fewer than 2 rows.
 SaltelliIndices saltelli(const SaltelliOutputs& y, const Options& o);
 
 /// One Morris trajectory: outputs y[0..k] at its k + 1 points; step s (1..k) changed factor
@@ -69,5 +72,34 @@ std::vector<Interval> spearman(const std::vector<std::vector<double>>& x,
 /// interval by Fisher's z with standard error 1 / sqrt(n - 3 - (k - 1)).
 std::vector<Interval> prcc(const std::vector<std::vector<double>>& x, const std::vector<double>& y,
                            double confidence);
+
+/// The rank indices of one response against every factor of a design.
+struct RankData {
+    /// Per factor, its value at each point; for a nominal factor any numeric codes of its levels
+    /// (only equality is used, so neither the codes nor their order change a result).
+    std::vector<std::vector<double>> x;
+    std::vector<bool> nominal; // per factor; empty: every factor numeric
+    std::vector<double> y;
+    /// Per point, the cluster it belongs to (a Morris trajectory); empty: independent points.
+    std::vector<int> cluster;
+};
+
+struct RankIndices {
+    /// Numeric factors: Spearman's rho and the partial rank correlation, in which the other
+    /// factors enter as their ranks (numeric) or as level indicators (nominal). NaN estimate and
+    /// bounds for a nominal factor: a rank of a nominal value has no meaning.
+    std::vector<Interval> spearman, prcc;
+    /// Nominal factors: eta^2 of the response's ranks by the factor's levels (between-level over
+    /// total sum of squares of the ranks, the Kruskal-Wallis H / (n - 1)); NaN for numeric ones.
+    std::vector<Interval> eta2;
+};
+
+/// Rank indices with their intervals: without clusters, Fisher's z for spearman and prcc (as the
+/// functions below) and a percentile bootstrap over points for eta2; with clusters, a percentile
+/// bootstrap that resamples whole clusters for all three (points of one Morris trajectory share
+/// all factors but one, so they are not independent and Fisher's z would be too narrow). PRCC
+/// needs more points than 3 + the controlled-for columns, else NaN. Throws
+/// std::invalid_argument on inconsistent sizes.
+RankIndices rank_indices(const RankData& d, const Options& o);
 
 } // namespace gs::analysis::gsa

@@ -39,3 +39,5 @@ target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene Eigen3::Eigen GSL::gsl ${HDF5_C_LIBRARIES})
 gs_fuzz_target(options LIBS gs_fuzz_analysis)
 gs_fuzz_target(runfile LIBS gs_fuzz_analysis)
+# study gsa's two CSV tables: analysis/gsa (tables, estimators) from the same library.
+gs_fuzz_target(gsa_csv LIBS gs_fuzz_analysis)

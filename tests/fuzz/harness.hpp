@@ -20,6 +20,7 @@
 
 #include "analysis/cli/options.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/gsa/tables.hpp"
 #include "analysis/view/export.hpp"
 #include "analysis/view/run_view.hpp"
 #include "analysis/view/show.hpp"
@@ -381,6 +382,46 @@ inline void runfile_input(const std::uint8_t* data, std::size_t size) {
             (void)analysis::load_particles(rec);
         }
     } catch (const InputError&) {
+    }
+}
+
+// --- study gsa's CSV inputs -------------------------------------------------------------------
+
+/// The two tables of `study gsa`: the bytes before the first NUL are the design CSV, the bytes
+/// up to a second NUL the response CSV (without a NUL, the same text is both); the byte after a
+/// second NUL picks the method (from the blocks, morris, saltelli, rank) and the intervals (5
+/// bootstrap resamples, or none); without it, the method comes from the blocks with 5
+/// resamples. gsa.csv and report.md are then written to strings. Tables are accepted or refused
+/// with gs::InputError; any other exception (the estimators' std::invalid_argument among them)
+/// is a finding, and so is a gsa.csv whose rows do not read back with the header's width.
+inline void gsa_csv_input(const std::uint8_t* data, std::size_t size) {
+    const std::string all = text_of(data, size);
+    const std::size_t nul = all.find('\0');
+    const std::string design = nul == std::string::npos ? all : all.substr(0, nul);
+    std::string resp = nul == std::string::npos ? all : all.substr(nul + 1);
+    const std::size_t nul2 = resp.find('\0');
+    const std::uint8_t control = nul2 != std::string::npos && nul2 + 1 < resp.size()
+                                     ? static_cast<std::uint8_t>(resp[nul2 + 1])
+                                     : 0;
+    if (nul2 != std::string::npos) resp.resize(nul2);
+    analysis::gsa::TableOptions o;
+    static const char* methods[4] = {"", "morris", "saltelli", "rank"};
+    o.method = methods[control % 4];
+    o.bootstrap = (control / 4) % 2 ? 0 : 5;
+    try {
+        const analysis::gsa::Table d = analysis::gsa::parse_table(design, "design.csv");
+        const analysis::gsa::Table r = analysis::gsa::parse_table(resp, "responses.csv");
+        const analysis::gsa::TableResult res = analysis::gsa::gsa_tables(d, r, o);
+        const std::string csv = analysis::gsa::gsa_csv(res);
+        (void)analysis::gsa::gsa_report(res, "fuzz");
+        const analysis::gsa::Table back = analysis::gsa::parse_table(csv, "gsa.csv");
+        for (const auto& row : back.rows)
+            if (row.size() != back.header.size())
+                finding("a gsa.csv row has " + std::to_string(row.size()) + " fields, the header " +
+                        std::to_string(back.header.size()) + ":\n" + csv);
+    } catch (const InputError&) {
+    } catch (const std::exception& e) {
+        finding(std::string("study gsa threw a non-input error: ") + e.what());
     }
 }
 

@@ -20,7 +20,10 @@ if tail -n +2 "$A/responses.csv" | grep -q ',,\|,$'; then fail "an empty respons
 [ "$(head -1 "$A/gsa.csv")" = "response,factor,index,estimate,lo,hi,grid" ] || fail "gsa.csv header"
 for resp in S D uy_wall surface diss_normal /provenance@wall_seconds '/observables/energy/residual\[-1\]'; do
     for f in material.mu material.gamma_s material.tangential; do
-        for i in mu mu_star sigma spearman prcc; do
+        # The tangential law is nominal: mu* and eta2, no signed or rank-coded index.
+        idx="mu mu_star sigma spearman prcc"
+        [ "$f" = material.tangential ] && idx="mu_star eta2"
+        for i in $idx; do
             for g in 1000 100; do
                 grep -q "^$resp,$f,$i,.*,material.gamma_n=$g\$" "$A/gsa.csv" ||
                     fail "gsa.csv lacks $resp $f $i at gamma_n = $g"
@@ -28,6 +31,8 @@ for resp in S D uy_wall surface diss_normal /provenance@wall_seconds '/observabl
         done
     done
 done
+grep -q '^[^,]*,material.tangential,\(mu\|sigma\|spearman\|prcc\),' "$A/gsa.csv" &&
+    fail "the nominal tangential law has a signed or rank-coded index in gsa.csv"
 grep -q '^regime,' "$A/gsa.csv" && fail "the categorical regime has indices in gsa.csv"
 grep -q '^regime,material.tangential,cundall_strack,,,[0-9]*,[a-z ]*,[0-9]*,[0-9.]*,material.gamma_n=1000$' "$A/classes.csv" ||
     fail "classes.csv lacks the class fractions of the regime per tangential law"

@@ -1,6 +1,8 @@
 // Global sensitivity estimators against analytic indices: the Ishigami function and the Sobol
-// g-function (closed-form first, total and second-order indices), Morris on a function with
-// inert factors, Spearman's rho of a bivariate normal, PRCC of a monotone model.
+// g-function (closed-form first, total and second-order indices), shifted and scaled Ishigami
+// (the centred estimators), Morris on a function with inert factors, Spearman's rho of a
+// bivariate normal, PRCC of a monotone model, nominal factors (eta^2, level indicators) and
+// the trajectory-cluster bootstrap on Morris designs.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -268,4 +270,203 @@ TEST_CASE("gsa: Spearman's rho of a bivariate normal and PRCC of a monotone mode
     CHECK(p[2].estimate > 0.0);
     // Ranks: ties share their average rank.
     CHECK(ranks({3, 1, 3, 2}) == std::vector<double>{3.5, 1, 3.5, 2});
+}
+
+TEST_CASE("gsa: Sobol indices of Ishigami + 1000 and x 1e6 equal those of Ishigami", "[gsa]") {
+    // Analytic indices of f = sin x1 + a sin^2 x2 + b x3^4 sin x1 on U(-pi, pi)^3, a = 7,
+    // b = 0.1: with E sin^2 = 1/2, E sin^4 = 3/8, E x^4 = pi^4/5, E x^8 = pi^8/9,
+    //   V1 = Var((1 + b E x3^4) sin x1) = (1 + b pi^4/5)^2 / 2,
+    //   V2 = a^2 Var(sin^2 x2) = a^2 (3/8 - 1/4) = a^2/8,   V3 = 0,
+    //   V13 = Var(b sin x1 (x3^4 - pi^4/5)) = b^2/2 (pi^8/9 - pi^8/25) = b^2 pi^8 (1/18 - 1/50),
+    //   V12 = V23 = 0, V = V1 + V2 + V13; S_i = V_i / V, S_ij = V_ij / V.
+    const double pi4 = std::pow(M_PI, 4), pi8 = pi4 * pi4;
+    const double V1 = 0.5 * std::pow(1 + kB * pi4 / 5, 2), V2 = kA * kA / 8;
+    const double V13 = kB * kB * pi8 * (1.0 / 18 - 1.0 / 50), V = V1 + V2 + V13;
+    const double S1[3] = {V1 / V, V2 / V, 0.0};
+    const double S2[3][3] = {{0, 0, V13 / V}, {0, 0, 0}, {0, 0, 0}};
+    Options o;
+    o.confidence = 0.99;
+    o.bootstrap = 400;
+    const SaltelliOutputs y = run_saltelli(ishigami, 3, 2048, -M_PI, M_PI, true);
+    auto transformed = [&](double a, double c) {
+        SaltelliOutputs t = y;
+        auto tr = [&](std::vector<double>& v) {
+            for (double& x : v)
+                x = a * x + c;
+        };
+        tr(t.A);
+        tr(t.B);
+        for (auto& b : t.AB)
+            tr(b);
+        for (auto& b : t.BA)
+            tr(b);
+        return t;
+    };
+    const SaltelliIndices base = saltelli(y, o);
+    for (const auto& [a, c] : {std::pair{1.0, 0.0}, std::pair{1.0, 1000.0}, std::pair{1e6, 0.0}}) {
+        const SaltelliIndices s = saltelli(transformed(a, c), o);
+        // The centred sums are invariant up to rounding: for + 1000 the outputs carry absolute
+        // errors of ~1e-13 (ulp of 1000) against a spread of ~3.7, ~1e-13 relative in each
+        // index; 1e-9 leaves a wide margin and is far below any estimator difference (the
+        // uncentred S1 of x2 moved by ~0.2 at + 1000).
+        for (std::size_t i = 0; i < 3; ++i) {
+            INFO("a " << a << ", c " << c << ", factor " << i + 1 << ": S1 " << s.S1[i].estimate
+                      << " [" << s.S1[i].lo << ", " << s.S1[i].hi << "] vs " << S1[i]);
+            CHECK(s.S1[i].lo <= S1[i]);
+            CHECK(S1[i] <= s.S1[i].hi);
+            CHECK(s.S1[i].estimate == Approx(base.S1[i].estimate).margin(1e-9));
+            CHECK(s.ST[i].estimate == Approx(base.ST[i].estimate).margin(1e-9));
+            // Intervals no wider than for Y itself (the same resamples).
+            CHECK(s.S1[i].hi - s.S1[i].lo <= base.S1[i].hi - base.S1[i].lo + 1e-9);
+            for (std::size_t j = i + 1; j < 3; ++j) {
+                INFO("S2 " << i + 1 << j + 1 << " " << s.S2[i][j].estimate << " [" << s.S2[i][j].lo
+                           << ", " << s.S2[i][j].hi << "] vs " << S2[i][j]);
+                CHECK(s.S2[i][j].lo <= S2[i][j]);
+                CHECK(S2[i][j] <= s.S2[i][j].hi);
+                CHECK(s.S2[i][j].estimate == Approx(base.S2[i][j].estimate).margin(1e-9));
+                CHECK(s.S2[i][j].hi - s.S2[i][j].lo <= base.S2[i][j].hi - base.S2[i][j].lo + 1e-9);
+            }
+        }
+    }
+    // Informative: S13 is told from zero, S12 and S23 are not.
+    CHECK(base.S2[0][2].lo > 0.0);
+    // Without bootstrap resamples there are no bounds (NaN), only estimates.
+    Options none = o;
+    none.bootstrap = 0;
+    const SaltelliIndices e = saltelli(y, none);
+    CHECK(e.S1[0].estimate == Approx(base.S1[0].estimate).margin(1e-15));
+    CHECK(std::isnan(e.S1[0].lo));
+}
+
+TEST_CASE("gsa: a nominal factor enters rank indices by its levels, never by a code", "[gsa]") {
+    // eta^2 by hand: y = 1..6, levels a a b b c c: ranks 1..6, level means 1.5, 3.5, 5.5 around
+    // 3.5: SS_between = 2 (4 + 0 + 4) = 16, SS_total = sum (r - 3.5)^2 = 17.5.
+    RankData h;
+    h.x = {{0, 0, 1, 1, 2, 2}};
+    h.nominal = {true};
+    h.y = {1, 2, 3, 4, 5, 6};
+    Options o;
+    o.bootstrap = 200;
+    const RankIndices hi = rank_indices(h, o);
+    CHECK(hi.eta2[0].estimate == Approx(16.0 / 17.5).margin(1e-14));
+    CHECK(std::isnan(hi.spearman[0].estimate));
+    CHECK(std::isnan(hi.prcc[0].estimate));
+
+    // y = x1 + 3 [law = b] + noise, law in {a, b, c}: non-monotone in any order of the codes.
+    gs::engine::Rng rng(5);
+    const int n = 300;
+    RankData d;
+    d.x.assign(3, {});
+    d.nominal = {false, true, false};
+    for (int q = 0; q < n; ++q) {
+        const double x1 = rng.uniform(), x3 = rng.uniform();
+        const int law = q % 3;
+        d.x[0].push_back(x1);
+        d.x[1].push_back(law);
+        d.x[2].push_back(x3);
+        d.y.push_back(x1 + (law == 1 ? 3.0 : 0.0) + 0.1 * rng.uniform());
+    }
+    const RankIndices r = rank_indices(d, o);
+    // The level indicators remove the law's effect: the PRCC of x1 is near 1 (the residual is
+    // the 0.1 noise against x1's unit range). Coding the law 0, 1, 2 as a number would leave
+    // the b-bump in the residual, PRCC(x1) ~ 0.3 (checked below with the old prcc()).
+    INFO("prcc x1 " << r.prcc[0].estimate << ", eta2 law " << r.eta2[1].estimate);
+    CHECK(r.prcc[0].estimate > 0.95);
+    CHECK(r.eta2[1].lo > 0.5);
+    CHECK(std::isnan(r.spearman[1].estimate));
+    CHECK(std::isnan(r.eta2[0].estimate));
+    CHECK(r.prcc[2].lo <= 0.0);
+    CHECK(0.0 <= r.prcc[2].hi);
+    const auto coded = prcc(d.x, d.y, 0.95);
+    CHECK(coded[0].estimate < 0.8);
+    // Any other codes of the levels (here b, c, a -> 7, -1, 2) give the same numbers.
+    RankData p = d;
+    for (double& v : p.x[1])
+        v = v == 0 ? 2.0 : v == 1 ? 7.0 : -1.0;
+    const RankIndices s = rank_indices(p, o);
+    for (std::size_t j = 0; j < 3; ++j) {
+        CHECK((std::isnan(s.prcc[j].estimate) ||
+               s.prcc[j].estimate == Approx(r.prcc[j].estimate).margin(1e-12)));
+        CHECK((std::isnan(s.spearman[j].estimate) ||
+               s.spearman[j].estimate == Approx(r.spearman[j].estimate).margin(1e-12)));
+    }
+    CHECK(s.eta2[1].estimate == Approx(r.eta2[1].estimate).margin(1e-12));
+    CHECK(s.eta2[1].lo == Approx(r.eta2[1].lo).margin(1e-12));
+}
+
+TEST_CASE("gsa: correlation intervals on Morris designs resample whole trajectories", "[gsa]") {
+    // A response that is a trajectory's own level plus small noise, y = c_t + 0.1 e, c_t and e
+    // standard normal: independent of every factor, so the true rank correlations are 0. The
+    // k + 1 = 7 points of a trajectory share c_t and all factors but one, so the 140 points are
+    // far fewer independent units: with y constant in a trajectory, Var(rho) grows by the design
+    // effect 1 + (m - 1) ICC_x (m = 7 points, ICC_x the factor's intra-trajectory correlation,
+    // ~0.2 for Morris steps of 2/3). Intervals that treat the points as independent (Fisher's z,
+    // a point bootstrap) then cover 0 less often than their 95 %; resampling trajectories keeps
+    // the level. Measured over 100 designs x 6 factors (600 intervals, fixed seeds): trajectories
+    // 0.948, points 0.787, Fisher 0.828, width ratio 1.57. The coverage of 600 intervals has a
+    // binomial SD of 0.009 at 0.95 (~0.015 allowing for the 6 factors of a design being
+    // correlated): the bounds below sit >= 3 such SDs from the measured values, on the side the
+    // method would fail towards.
+    sd::Design des;
+    des.method = sd::Method::morris;
+    des.count = 20;
+    des.levels = 4;
+    for (int j = 0; j < 6; ++j)
+        des.factors.push_back({std::string("x").append(std::to_string(j)), sd::Uniform{0, 1}});
+    Options o;
+    o.bootstrap = 100;
+    int covered_cluster = 0, covered_point = 0, covered_fisher = 0;
+    double width_cluster = 0, width_point = 0;
+    const int designs = 100;
+    gs::engine::Rng rng(11);
+    auto normal = [&] {
+        const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+        return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+    };
+    for (int m = 0; m < designs; ++m) {
+        const auto pts = sd::generate(des, static_cast<std::uint64_t>(m + 1));
+        std::vector<double> level(20);
+        for (double& c : level)
+            c = normal();
+        RankData d;
+        d.x.assign(6, {});
+        for (const auto& p : pts) {
+            for (std::size_t j = 0; j < 6; ++j)
+                d.x[j].push_back(p.u[j]);
+            d.y.push_back(level[static_cast<std::size_t>(p.group)] + 0.1 * normal());
+            d.cluster.push_back(p.group);
+        }
+        o.seed = static_cast<std::uint64_t>(m + 1);
+        const RankIndices c = rank_indices(d, o);
+        RankData pd = d;
+        for (std::size_t q = 0; q < pd.cluster.size(); ++q)
+            pd.cluster[q] = static_cast<int>(q);
+        const RankIndices p = rank_indices(pd, o);
+        RankData fd = d;
+        fd.cluster.clear();
+        const RankIndices f = rank_indices(fd, o);
+        for (std::size_t j = 0; j < 6; ++j) {
+            covered_cluster += c.spearman[j].lo <= 0 && 0 <= c.spearman[j].hi;
+            covered_point += p.spearman[j].lo <= 0 && 0 <= p.spearman[j].hi;
+            covered_fisher += f.spearman[j].lo <= 0 && 0 <= f.spearman[j].hi;
+            width_cluster += c.spearman[j].hi - c.spearman[j].lo;
+            width_point += p.spearman[j].hi - p.spearman[j].lo;
+        }
+    }
+    const double total = 6.0 * designs;
+    const double cc = covered_cluster / total, cp = covered_point / total,
+                 cf = covered_fisher / total;
+    INFO("coverage: trajectories " << cc << ", points " << cp << ", Fisher " << cf
+                                   << "; width ratio " << width_cluster / width_point);
+    CHECK(cc >= 0.90);
+    CHECK(cp <= 0.87);
+    CHECK(cf <= 0.90);
+    CHECK(width_cluster / width_point > 1.3);
+    // The estimate itself does not depend on the intervals.
+    RankData d;
+    d.x = {{1, 2, 3, 4, 5, 6}};
+    d.y = {2, 1, 4, 3, 6, 5};
+    d.cluster = {0, 0, 1, 1, 2, 2};
+    CHECK(rank_indices(d, o).spearman[0].estimate ==
+          Approx(spearman(d.x, d.y, 0.95)[0].estimate).margin(1e-15));
 }
