@@ -664,7 +664,7 @@ std::string gsa_report(const TableResult& r, const std::string& command) {
     md << "\n- intervals: " << format_g(100 * r.options.confidence, 4) << " %; "
        << (r.method == "rank" ? "spearman and prcc by Fisher z"
            : r.method == "morris"
-               ? "every index " + boot + ", for spearman and prcc over whole trajectories"
+               ? "every index " + boot + ", for spearman, prcc and eta2 over whole trajectories"
                : "S1, ST, S2 " + boot + ", spearman and prcc by Fisher z")
        << (r.nominal.empty() || r.method == "morris" ? "" : "; eta2 " + boot)
        << "; replicas of a design point averaged\n";
@@ -693,7 +693,7 @@ std::string gsa_report(const TableResult& r, const std::string& command) {
                 r.method == "saltelli" ? std::vector<std::string>{"S1", "ST", "prcc"}
                 : r.method == "morris" ? std::vector<std::string>{"mu_star", "mu", "sigma", "prcc"}
                                        : std::vector<std::string>{"prcc", "spearman"};
-            if (!r.nominal.empty() && r.method != "morris") cols.push_back("eta2");
+            if (!r.nominal.empty()) cols.push_back("eta2");
             md << "| rank | factor |";
             for (const auto& c : cols)
                 md << " " << c << " [CI] |";
