@@ -210,7 +210,13 @@ RankPoint rank_on(const RankData& d, const std::vector<std::size_t>* idx,
                 const double m = g.first / g.second;
                 ssb += g.second * (m - mean_rank) * (m - mean_rank);
             }
-            if (sst > 0) p.eta[j] = ssb / sst;
+            // Kruskal-Wallis H = (n - 1) SS_between / SS_total (ties by average ranks) and the
+            // bias-adjusted eta^2_H = (H - L + 1) / (n - L), L the levels present: the raw
+            // share SS_between / SS_total has the null expectation (L - 1) / (n - 1) > 0, so
+            // its interval would never hold 0; eta^2_H is ~0 without an effect.
+            const double levels = static_cast<double>(by_level.size()), nd = static_cast<double>(n);
+            if (sst > 0 && nd > levels)
+                p.eta[j] = ((nd - 1) * ssb / sst - (levels - 1)) / (nd - levels);
             continue;
         }
         p.sp[j] = pearson(rx[j], ry);

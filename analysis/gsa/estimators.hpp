@@ -89,8 +89,10 @@ struct RankIndices {
     /// factors enter as their ranks (numeric) or as level indicators (nominal). NaN estimate and
     /// bounds for a nominal factor: a rank of a nominal value has no meaning.
     std::vector<Interval> spearman, prcc;
-    /// Nominal factors: eta^2 of the response's ranks by the factor's levels (between-level over
-    /// total sum of squares of the ranks, the Kruskal-Wallis H / (n - 1)); NaN for numeric ones.
+    /// Nominal factors: eta^2_H of the response's ranks by the factor's L levels, (H - L + 1) /
+    /// (n - L) with the Kruskal-Wallis H = (n - 1) SS_between / SS_total of the ranks: ~0
+    /// without an effect (the raw share SS_between / SS_total is not: (L - 1) / (n - 1)), 1
+    /// when the levels order the response completely; NaN for numeric factors.
     std::vector<Interval> eta2;
 };
 

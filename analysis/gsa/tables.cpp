@@ -603,7 +603,8 @@ TableResult gsa_tables(const Table& design_in, const Table& responses_in, const 
         res.notes.push_back(
             "nominal factors (text levels) " + names +
             ": no Spearman or PRCC (a rank of a level would be an arbitrary code); eta2, the "
-            "share of the response ranks' variance between its levels, instead; they enter the "
+            "bias-adjusted share of the response ranks' variance between its levels (~0 without "
+            "an effect), instead; they enter the "
             "other factors' PRCC as level indicators" +
             (res.method == "morris" ? "; Morris gives their mu* only (a level change has no sign)"
                                     : ""));

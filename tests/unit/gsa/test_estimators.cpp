@@ -339,8 +339,9 @@ TEST_CASE("gsa: Sobol indices of Ishigami + 1000 and x 1e6 equal those of Ishiga
 }
 
 TEST_CASE("gsa: a nominal factor enters rank indices by its levels, never by a code", "[gsa]") {
-    // eta^2 by hand: y = 1..6, levels a a b b c c: ranks 1..6, level means 1.5, 3.5, 5.5 around
-    // 3.5: SS_between = 2 (4 + 0 + 4) = 16, SS_total = sum (r - 3.5)^2 = 17.5.
+    // eta^2_H by hand: y = 1..6, levels a a b b c c: ranks 1..6, level means 1.5, 3.5, 5.5
+    // around 3.5: SS_between = 2 (4 + 0 + 4) = 16, SS_total = sum (r - 3.5)^2 = 17.5, so
+    // H = (n - 1) 16 / 17.5 = 32/7 and eta^2_H = (H - L + 1) / (n - L) = (32/7 - 2) / 3 = 6/7.
     RankData h;
     h.x = {{0, 0, 1, 1, 2, 2}};
     h.nominal = {true};
@@ -348,7 +349,7 @@ TEST_CASE("gsa: a nominal factor enters rank indices by its levels, never by a c
     Options o;
     o.bootstrap = 200;
     const RankIndices hi = rank_indices(h, o);
-    CHECK(hi.eta2[0].estimate == Approx(16.0 / 17.5).margin(1e-14));
+    CHECK(hi.eta2[0].estimate == Approx(6.0 / 7.0).margin(1e-14));
     CHECK(std::isnan(hi.spearman[0].estimate));
     CHECK(std::isnan(hi.prcc[0].estimate));
 
@@ -392,6 +393,38 @@ TEST_CASE("gsa: a nominal factor enters rank indices by its levels, never by a c
     }
     CHECK(s.eta2[1].estimate == Approx(r.eta2[1].estimate).margin(1e-12));
     CHECK(s.eta2[1].lo == Approx(r.eta2[1].lo).margin(1e-12));
+}
+
+TEST_CASE("gsa: eta2 of a nominal factor without effect is 0 within its interval", "[gsa]") {
+    // y independent of a 3-level factor, n = 36: Kruskal-Wallis H has the null mean L - 1 = 2
+    // and variance ~2 (L - 1) = 4, so eta^2_H = (H - 2) / 33 has mean 0 and SD ~2/33 = 0.061;
+    // the mean over 300 data sets has an SE of 0.0035 (bound: 4 SE). The raw share
+    // SS_between / SS_total = H / 35 would have the mean 2/35 = 0.057 and a percentile interval
+    // that never holds 0. Measured coverage of 0 by the 95 % intervals: 0.98 (the bootstrap of
+    // a statistic bounded below at -(L - 1)/(n - L) is conservative); bound 0.93 (5 binomial
+    // SDs of 0.008 below).
+    gs::engine::Rng rng(3);
+    const int reps = 300, n = 36;
+    int covered = 0;
+    double mean = 0;
+    for (int m = 0; m < reps; ++m) {
+        RankData d;
+        d.x.assign(1, {});
+        d.nominal = {true};
+        for (int q = 0; q < n; ++q) {
+            d.x[0].push_back(q % 3);
+            d.y.push_back(rng.uniform());
+        }
+        Options o;
+        o.bootstrap = 200;
+        o.seed = static_cast<std::uint64_t>(m + 1);
+        const RankIndices r = rank_indices(d, o);
+        covered += r.eta2[0].lo <= 0 && 0 <= r.eta2[0].hi;
+        mean += r.eta2[0].estimate / reps;
+    }
+    INFO("mean " << mean << ", coverage " << covered / double(reps));
+    CHECK(std::abs(mean) < 4 * 0.0035);
+    CHECK(covered / double(reps) >= 0.93);
 }
 
 TEST_CASE("gsa: correlation intervals on Morris designs resample whole trajectories", "[gsa]") {
