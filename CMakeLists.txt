@@ -44,6 +44,9 @@ find_package(GSL REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
+# OpenTURNS (Debian libopenturns-dev): the emulators of analysis/emulate and the reference Sobol
+# estimators of the gsa unit tests.
+find_package(OpenTURNS 1.20 REQUIRED)
 
 # Build provenance baked into the binary (git revision when built from a checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -102,9 +105,8 @@ endif()
 file(GLOB GS_ANALYSIS_SOURCES CONFIGURE_DEPENDS analysis/*/*.cpp)
 add_library(gs_analysis STATIC ${GS_ANALYSIS_SOURCES})
 target_include_directories(gs_analysis PUBLIC ${CMAKE_SOURCE_DIR})
-# OpenTURNS (Debian libopenturns-dev): the Gaussian-process emulators of analysis/emulate
+# OpenTURNS (found above) also serves the Gaussian-process emulators of analysis/emulate
 # (KrigingAlgorithm); its headers are included only in analysis/emulate/emulator.cpp.
-find_package(OpenTURNS CONFIG REQUIRED)
 target_link_libraries(gs_analysis PUBLIC gs_engine gs_theory Boost::program_options)
 target_link_libraries(gs_analysis PRIVATE OT)
 
@@ -135,6 +137,8 @@ set_target_properties(study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 if(GS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # tests/unit/gsa/test_openturns.cpp: the Sobol estimators against OpenTURNS's.
+  target_link_libraries(gs_unit_tests PRIVATE OT)
 endif()
 if(GS_FUZZ)
   add_subdirectory(tests/fuzz)
