@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -57,13 +58,35 @@ constexpr std::size_t chunk_target = std::size_t{1} << 15;
 constexpr std::size_t chunk_threshold = 4096;
 constexpr unsigned deflate_level = 4;
 
-// HDF5 prints its error stack to stderr by default; we report through exceptions instead.
+// HDF5 prints its error stack to stderr by default; we report through exceptions instead. Before
+// any other HDF5 call: no clean-up of the library at exit. HDF5 1.10 keeps a file whose close
+// failed (a write refused by a full disk or a file size limit) in its table of open files, and
+// its exit handler closes that half-closed file again and crashes (SIGSEGV in H5F__close_cb):
+// every file this program writes is closed and checked explicitly (commit, or the writer's
+// destructor discarding its tmp file), and a reader's file is read-only, so nothing is left that
+// the exit handler would need to flush.
 void silence_hdf5_errors() {
     static const bool silenced = [] {
+        H5dont_atexit();
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         return true;
     }();
     (void)silenced;
+}
+
+// HDF5's description of a failed system call ("file write failed: time = ..., filename = ...,
+// errno = 28, error message = 'No space left on device', ...") shortened to "file write failed:
+// No space left on device"; other descriptions are kept as they are.
+std::string short_cause(const std::string& desc) {
+    const std::string key = "error message = '";
+    const std::size_t at = desc.find(key);
+    if (at == std::string::npos) return desc;
+    const std::size_t end = desc.find('\'', at + key.size());
+    const std::size_t colon = desc.find(':');
+    const std::string what = colon < at ? desc.substr(0, colon) : "system call failed";
+    return what + ": " +
+           desc.substr(at + key.size(),
+                       end == std::string::npos ? std::string::npos : end - at - key.size());
 }
 
 // The most specific message on HDF5's error stack (the cause of the last failed call), which is
@@ -79,7 +102,7 @@ std::string hdf5_cause() {
         },
         &cause);
     H5Eclear2(H5E_DEFAULT);
-    return cause;
+    return short_cause(cause);
 }
 
 std::string file_prefix(const std::string& file) {
@@ -167,6 +190,17 @@ herr_t reclaim_vlen(hid_t type, hid_t space, void* buf) {
 #endif
 }
 
+// The most a reader allocates for one dataset or attribute: half the physical memory (a larger
+// one could not be held together with what the analysis derives from it), at least 64 MB.
+std::size_t read_limit_bytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page = ::sysconf(_SC_PAGE_SIZE);
+    constexpr std::size_t floor_bytes = std::size_t{64} << 20;
+    if (pages <= 0 || page <= 0) return std::numeric_limits<std::size_t>::max() / 2;
+    const auto half = static_cast<std::size_t>(pages) / 2 * static_cast<std::size_t>(page);
+    return std::max(half, floor_bytes);
+}
+
 // A dataset or an attribute being read: the two differ only in the calls that get their space,
 // their type and their data.
 struct Source {
@@ -188,18 +222,43 @@ struct Source {
                                       : H5Dread(id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
         check(status, file, "cannot read " + what);
     }
-    // Shape (empty for a scalar) and element count (0 for a null space).
+    // Shape (empty for a scalar) and element count (0 for a null space), checked: the rank
+    // within HDF5's limit and the count equal to the product of the dimensions (no overflow).
     std::pair<std::vector<std::size_t>, std::size_t> shape() const {
         const H5Handle sp = space();
         const int rank = H5Sget_simple_extent_ndims(sp.get());
         if (rank < 0) fail_h5(file, "cannot get the shape of " + what);
+        if (rank > H5S_MAX_RANK)
+            fail(file, what + " has rank " + std::to_string(rank) + ", more than HDF5's " +
+                           std::to_string(H5S_MAX_RANK));
         std::vector<hsize_t> h(static_cast<std::size_t>(rank));
         if (rank > 0)
             check(H5Sget_simple_extent_dims(sp.get(), h.data(), nullptr), file,
                   "cannot get the shape of " + what);
         const hssize_t n = H5Sget_simple_extent_npoints(sp.get());
         if (n < 0) fail_h5(file, "cannot get the shape of " + what);
+        const H5S_class_t cls = H5Sget_simple_extent_type(sp.get());
+        std::size_t product = 1;
+        for (const hsize_t d : h) {
+            if (d != 0 && product > std::numeric_limits<std::size_t>::max() / d)
+                fail(file, what + ": its shape's element count overflows");
+            product *= static_cast<std::size_t>(d);
+        }
+        const std::size_t expected = cls == H5S_NULL ? 0 : product;
+        if (static_cast<std::size_t>(n) != expected)
+            fail(file, what + ": " + std::to_string(n) + " elements, but its shape holds " +
+                           std::to_string(expected));
         return {std::vector<std::size_t>(h.begin(), h.end()), static_cast<std::size_t>(n)};
+    }
+    // Refuses to allocate `count` elements of `bytes` each beyond read_limit_bytes(): a damaged or
+    // crafted file may declare any extent.
+    void check_size(std::size_t count, std::size_t bytes) const {
+        const std::size_t limit = read_limit_bytes();
+        if (bytes != 0 && count > limit / bytes)
+            fail(file, what + " declares " + std::to_string(count) + " elements of " +
+                           std::to_string(bytes) + " bytes, more than the " +
+                           std::to_string(limit) +
+                           " bytes (half the physical memory) a read may allocate");
     }
 };
 
@@ -211,6 +270,7 @@ std::vector<T> read_numeric(const Source& src, hid_t mem_type, bool allow_float,
     if (!ok)
         fail(src.file, src.what + (allow_float ? " is not numeric" : " is not of an integer type"));
     auto [shape, n] = src.shape();
+    src.check_size(n, sizeof(T));
     std::vector<T> out(n);
     if (n > 0) src.read(mem_type, out.data());
     if (dims != nullptr) *dims = std::move(shape);
@@ -248,6 +308,7 @@ std::string read_text(const Source& src) {
     }
     const std::size_t size = H5Tget_size(type.get());
     if (size == 0) fail_h5(src.file, "cannot get the type of " + src.what);
+    src.check_size(1, size);
     std::string text(size, '\0');
     src.read(mem.get(), text.data());
     text.resize(std::min(text.find('\0'), text.size()));
@@ -363,12 +424,14 @@ void RunFileWriter::write_numeric(const std::string& path, const void* data, std
               what);
         check(H5Pset_deflate(dcpl.get(), deflate_level), tmp_path_, what);
     }
-    const H5Handle dset = checked(H5Dcreate2(file, name.c_str(), file_type, space.get(),
-                                             H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                                  H5Dclose, tmp_path_, what);
+    H5Handle dset = checked(H5Dcreate2(file, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                       dcpl.get(), H5P_DEFAULT),
+                            H5Dclose, tmp_path_, what);
     if (count > 0)
         check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), tmp_path_,
               "cannot write dataset '" + name + "'");
+    // Closing writes the dataset's buffered data: a full disk is often first seen here.
+    check(dset.close(), tmp_path_, "cannot write dataset '" + name + "'");
 }
 
 void RunFileWriter::write(const std::string& path, std::span<const double> data,
@@ -403,12 +466,13 @@ void RunFileWriter::write_string(const std::string& path, const std::string& tex
     const H5Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, tmp_path_, what);
     const H5Handle dcpl = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, tmp_path_, what);
     check(H5Pset_obj_track_times(dcpl.get(), false), tmp_path_, what);
-    const H5Handle dset = checked(H5Dcreate2(file, name.c_str(), type.get(), space.get(),
-                                             H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                                  H5Dclose, tmp_path_, what);
+    H5Handle dset = checked(H5Dcreate2(file, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                       dcpl.get(), H5P_DEFAULT),
+                            H5Dclose, tmp_path_, what);
     const char* ptr = text.c_str();
     check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &ptr), tmp_path_,
           "cannot write dataset '" + name + "'");
+    check(dset.close(), tmp_path_, "cannot write dataset '" + name + "'");
 }
 
 void RunFileWriter::write_attr(const std::string& obj, const std::string& name,
@@ -425,10 +489,11 @@ void RunFileWriter::write_attr(const std::string& obj, const std::string& name,
     const htri_t exists = H5Aexists(o.get(), name.c_str());
     if (exists < 0) fail_h5(tmp_path_, "cannot look up " + what);
     if (exists > 0) check(H5Adelete(o.get(), name.c_str()), tmp_path_, "cannot replace " + what);
-    const H5Handle a =
+    H5Handle a =
         checked(H5Acreate2(o.get(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT),
                 H5Aclose, tmp_path_, "cannot create " + what);
     check(H5Awrite(a.get(), mem_type, data), tmp_path_, "cannot write " + what);
+    check(a.close(), tmp_path_, "cannot write " + what);
 }
 
 void RunFileWriter::attr(const std::string& obj, const std::string& name, double v) {
@@ -467,8 +532,10 @@ void RunFileWriter::attr(const std::string& obj, const std::string& name,
 void RunFileWriter::commit(const std::string& alt_path) {
     const std::string& target = alt_path.empty() ? final_path_ : alt_path;
     const hid_t file = require_open("commit to '" + target + "'");
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), tmp_path_, "cannot flush");
-    if (file_.close() < 0) fail_h5(tmp_path_, "cannot close");
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), tmp_path_,
+          "cannot flush (nothing is written under '" + target + "')");
+    if (file_.close() < 0)
+        fail_h5(tmp_path_, "cannot close (nothing is written under '" + target + "')");
     // Make the data durable before the rename makes them look complete.
     const int fd = ::open(tmp_path_.c_str(), O_RDONLY);
     if (fd < 0) fail(tmp_path_, std::string("cannot reopen for fsync: ") + std::strerror(errno));

@@ -181,7 +181,12 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
         try {
             if (const auto c = io::read_checkpoint(ckpt, ckpt_id)) {
                 configure_for_resume(e, s);
-                io::StateReader rd(c->payload);
+                // Every count and index is checked against this run's set-up as it is read.
+                const io::CheckpointLimits limits = io::run_checkpoint_limits(
+                    {static_cast<std::size_t>(e.sys.p.n), static_cast<std::size_t>(e.sys.p.ng),
+                     e.rotation(), e.sys.nl.history().enabled, cycles, field.nx(), field.ny(),
+                     field.block_intervals(), static_cast<long>(s.schedule.averaged_cycles) * spc});
+                io::StateReader rd(c->payload, &limits);
                 run_state(rd, ls, e, field, led, frames, settle);
                 rd.finish();
                 if (ls.cycles_done != c->cycles || ls.cycles_done <= 0 || ls.cycles_done >= cycles)

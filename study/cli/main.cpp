@@ -41,6 +41,7 @@
 #include "study/exec/design_table.hpp"
 #include "study/exec/mpi.hpp"
 #include "study/exec/runner.hpp"
+#include "study/exec/store.hpp"
 #include "study/sweep/sweep.hpp"
 
 namespace po = boost::program_options;
@@ -275,7 +276,8 @@ int cmd_run(int argc, char** argv) {
                         : engine::load_scene(input);
     const std::string dir =
         vm.count("out") ? vm["out"].as<std::string>() : (fs::path("results") / scene.name).string();
-    fs::create_directories(dir);
+    study::ensure_output_folder(dir, vm.count("out") ? "--out " + dir
+                                                     : "default output folder of " + input);
     const std::string out = (fs::path(dir) / "run.h5").string();
     const std::string failed = engine::failed_path(out);
     check_out_folder(scene, out, failed);

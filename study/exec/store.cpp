@@ -111,6 +111,22 @@ FileLock::~FileLock() {
     if (fd_ >= 0) ::close(fd_);
 }
 
+void ensure_output_folder(const std::string& dir, const std::string& where) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (fs::exists(st) && !fs::is_directory(st))
+        throw InputError(where + ": output folder '" + dir + "' exists and is not a folder");
+    if (!fs::exists(st)) {
+        fs::create_directories(dir, ec);
+        if (ec)
+            throw InputError(where + ": cannot create the output folder '" + dir +
+                             "': " + ec.message());
+    }
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw InputError(where + ": output folder '" + dir +
+                         "' is not writable: " + std::strerror(errno));
+}
+
 void write_file_atomic(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
     {
@@ -178,11 +194,11 @@ void ResultsDir::adopt(const Sweep& sweep, const std::string& where) const {
     // would look foreign), so then only the check under the lock counts.
     std::error_code ec;
     if (!fs::exists(fs::path(root_) / ".lock", ec)) check_owner(sweep, where);
-    fs::create_directories(root_);
+    ensure_output_folder(root_, where);
     const FileLock lock = FileLock::lock((fs::path(root_) / ".lock").string());
     check_owner(sweep, where); // another runner may have adopted it meanwhile
     write_file_atomic((fs::path(root_) / layout::kSweepCopy).string(), sweep.text);
-    fs::create_directories(fs::path(root_) / layout::kRunsDir);
+    ensure_output_folder((fs::path(root_) / layout::kRunsDir).string(), where);
 }
 
 int ResultsDir::remove_stale(const std::vector<RunSpec>& runs) const {

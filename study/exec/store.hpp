@@ -49,6 +49,11 @@ class FileLock {
     int fd_ = -1;
 };
 
+/// Creates the output folder dir (and its parents) if missing and checks that files can be
+/// created in it; throws InputError "<where>: ..." naming the folder and what is wrong (cannot
+/// be created and why, exists and is not a folder, not writable) otherwise.
+void ensure_output_folder(const std::string& dir, const std::string& where);
+
 /// Writes text to path via "<path>.tmp.<pid>" and rename (the directory must exist).
 void write_file_atomic(const std::string& path, const std::string& text);
 
