@@ -39,3 +39,5 @@ target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene Eigen3::Eigen GSL::gsl ${HDF5_C_LIBRARIES})
 gs_fuzz_target(options LIBS gs_fuzz_analysis)
 gs_fuzz_target(runfile LIBS gs_fuzz_analysis)
+# The checkpoint reader: engine/io/checkpoint.cpp alone (it needs only engine/core/errors.hpp).
+gs_fuzz_target(checkpoint SOURCES ${SRC}/engine/io/checkpoint.cpp)
