@@ -129,17 +129,22 @@ void ensure_output_folder(const std::string& dir, const std::string& where) {
 
 void write_file_atomic(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    std::error_code ec;
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         out << text;
-        out.flush();
-        if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+        out.close(); // a full disk may show only here
+        if (!out) {
+            const int err = errno;
+            fs::remove(tmp, ec); // no partial file left behind
+            throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(err));
+        }
     }
-    std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
+        const std::string why = ec.message(); // before remove() reuses ec
         fs::remove(tmp, ec);
-        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + why);
     }
 }
 
