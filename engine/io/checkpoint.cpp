@@ -168,8 +168,15 @@ void write_checkpoint(const std::string& path, const CheckpointId& id, long cycl
         throw std::runtime_error("cannot write checkpoint " + tmp + ": " + what + ": " +
                                  std::strerror(err));
     };
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    // Without blocking: a FIFO put at the tmp path fails the open (ENXIO) instead of waiting for
+    // a reader; anything but a regular file is refused.
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC, 0644);
     if (fd < 0) fail("open");
+    if (struct stat st{}; ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        errno = EINVAL;
+        fail("not a regular file");
+    }
     auto write_all = [&](const char* p, std::size_t n) {
         while (n > 0) {
             const ssize_t w = ::write(fd, p, n);

@@ -391,6 +391,12 @@ TEST_CASE("a checkpoint path that is not a regular file is refused naming it", "
         fs::create_symlink("/dev/zero", ckpt);
         refused("a character device");
     }
+    SECTION("a FIFO at the tmp path fails the write at once") {
+        REQUIRE(::mkfifo((ckpt + ".tmp").c_str(), 0644) == 0);
+        CHECK_THROWS_WITH(io::write_checkpoint(ckpt, id, 1, "x"),
+                          Catch::Contains("cannot write checkpoint " + ckpt + ".tmp"));
+        CHECK_FALSE(fs::exists(ckpt));
+    }
     SECTION("a dangling link is no checkpoint") {
         fs::create_symlink(dir.file("nowhere"), ckpt);
         CHECK_FALSE(io::read_checkpoint(ckpt, id));
