@@ -304,9 +304,7 @@ std::optional<LoadedCheckpoint> read_checkpoint(const std::string& path,
     return c;
 }
 
-} // namespace gs::engine::io
-
-namespace gs::engine::io {
+// --- the limits of a run's checkpoint --------------------------------------------------------
 
 namespace {
 
@@ -438,12 +436,12 @@ CheckpointLimits run_checkpoint_limits(const RunCheckpointShape& sh) {
     L.add("sys.ledger", count_is(1));
     L.add("sys.overlap_flag", flag_at(0));
     // Neighbour lists: build positions of every grain (none before the first build), the
-    // overflow list of grains, pairs (grain, grain) and (grain, wall particle), plane lists of
+    // overflow list of particles, pairs (grain, grain) and (grain, wall particle), plane lists of
     // grains, every column as long as its list's i.
     L.add("nl.x0", count_either(0, ng));
     L.add("nl.y0", count_as("nl.x0"));
-    L.add("nl.over", count_at_most(ng));
-    L.add("nl.over", values_in(0, in(ng)));
+    L.add("nl.over", count_at_most(n)); // grains and wall particles above the grid
+    L.add("nl.over", values_in(0, in(n)));
     L.add("nl.gg.i", count_at_most(ng * (ng > 0 ? ng - 1 : 0) / 2));
     L.add("nl.gg.i", values_in(0, in(ng)));
     L.add("nl.gg.j", values_in(0, in(ng)));

@@ -160,12 +160,12 @@ struct RunCheckpointShape {
 
 /// The limits of a run's checkpoint (the entries of engine/run/simulation.cpp's run_state):
 /// particle columns of n (wall offsets n - ng) elements, grain columns (neighbour build
-/// positions, integrator columns, the field's previous snapshot) of ng; particle ids in [0, n);
-/// pair lists with i a grain, j a grain (grain pairs) or a wall particle (wall pairs), at most
-/// ng (ng - 1) / 2 and ng (n - ng) pairs, their columns and contact histories as long as their
-/// i column (histories empty for a law without one); pair keys of ids in [0, n); flags 0 or 1;
-/// the field's grid as set up, its arrays of nx ny, (nx + 1) ny and nx (ny + 1) values, its
-/// counters within the schedule, its block means those of `blocks_done` blocks; at most
+/// positions, integrator columns, the field's previous snapshot) of ng; particle ids and the
+/// overflow list in [0, n); pair lists with i a grain, j a grain (grain pairs) or a wall particle
+/// (wall pairs), at most ng (ng - 1) / 2 and ng (n - ng) pairs, their columns and contact histories
+/// as long as their i column (histories empty for a law without one); pair keys of ids in [0, n);
+/// flags 0 or 1; the field's grid as set up, its arrays of nx ny, (nx + 1) ny and nx (ny + 1)
+/// values, its counters within the schedule, its block means those of `blocks_done` blocks; at most
 /// cycles + 1 ledger rows and `cycles` frames of ng grains, every column as long as its time.
 CheckpointLimits run_checkpoint_limits(const RunCheckpointShape& shape);
 

@@ -461,8 +461,9 @@ inline void use(const State& s, const Shape& sh) {
     if (!s.x0.empty())
         for (std::size_t i = 0; i < ng; ++i)
             (void)(s.x0.at(i) + s.y0.at(i));
-    for (const std::int32_t g : s.over)
-        (void)grain.at(static_cast<std::size_t>(g));
+    std::vector<double> particle(n);
+    for (const std::int32_t k : s.over) // grains and wall particles above the grid
+        (void)particle.at(static_cast<std::size_t>(k));
     const std::vector<std::int32_t>* lists[5] = {&s.gg.i, &s.gw.i, &s.left.i, &s.right.i,
                                                  &s.floor.i};
     for (std::size_t k = 0; k < s.gg.i.size(); ++k) {

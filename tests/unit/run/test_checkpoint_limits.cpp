@@ -240,7 +240,7 @@ TEST_CASE("a checkpoint with a valid checksum but out-of-range contents is refus
          [](auto& es) { set<std::int32_t>(find(es, "nl.gg.i"), 3, -1); }},
         {"nl.gw.j", "outside [150, 207]",
          [](auto& es) { set<std::int32_t>(find(es, "nl.gw.j"), 0, 7); }},
-        {"nl.over", "outside [0, 149]",
+        {"nl.over", "outside [0, 207]",
          [](auto& es) {
              Entry& e = find(es, "nl.over");
              if (e.count == 0) { // make room for one
