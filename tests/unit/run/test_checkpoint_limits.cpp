@@ -211,6 +211,38 @@ TEST_CASE("every entry of a run's checkpoint is covered by a limit", "[checkpoin
     }
 }
 
+TEST_CASE("the limits accept every checkpoint a run writes", "[checkpoint]") {
+    // A refusal of a sound checkpoint would silently recompute the run from the start: without
+    // friction (no angular columns), with springs on a flat bottom (plane lists and histories),
+    // with Gear-6, each stopped at its checkpoint resumes from it without a warning.
+    struct Kind {
+        const char* what;
+        TangentialLaw law;
+        bool gear6, flat;
+    };
+    for (const Kind& k :
+         {Kind{"no friction, Verlet", TangentialLaw::none, false, false},
+          Kind{"no friction, Gear-6", TangentialLaw::none, true, false},
+          Kind{"Cundall-Strack, flat bottom, Gear-6", TangentialLaw::cundall_strack, true, true},
+          Kind{"Haff-Werner, flat bottom", TangentialLaw::haff_werner, false, true}}) {
+        INFO(k.what);
+        Scratch dir;
+        Scene s = scene(false);
+        s.material.tangential = k.law;
+        if (k.gear6) {
+            s.integrator.kind = IntegratorKind::gear6;
+            s.integrator.dt = 1.0e-5;
+        }
+        if (k.flat) s.container.bottom = BottomKind::flat;
+        const std::string out = dir.file("run.h5");
+        REQUIRE(run(s, out, 2).stopped);
+        std::vector<std::string> warnings;
+        const RunSummary r = run(s, out, 0, &warnings);
+        CHECK(warnings.empty());
+        CHECK(r.resumed_at == 2);
+    }
+}
+
 TEST_CASE("a checkpoint with a valid checksum but out-of-range contents is refused, the run "
           "starts over",
           "[checkpoint]") {
