@@ -41,3 +41,5 @@ gs_fuzz_target(options LIBS gs_fuzz_analysis)
 gs_fuzz_target(runfile LIBS gs_fuzz_analysis)
 # study gsa's two CSV tables: analysis/gsa (tables, estimators) from the same library.
 gs_fuzz_target(gsa_csv LIBS gs_fuzz_analysis)
+# The checkpoint reader: engine/io/checkpoint.cpp alone (it needs only engine/core/errors.hpp).
+gs_fuzz_target(checkpoint SOURCES ${SRC}/engine/io/checkpoint.cpp)
