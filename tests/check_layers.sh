@@ -22,5 +22,38 @@ forbid() {
 forbid theory engine analysis study
 forbid engine analysis study
 forbid analysis study
-[ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study"
+
+# --- engine folders (owner: the engine) ---------------------------------------------------------
+# Inside engine/ the folders import only downward, in this order (a folder may include itself and
+# any folder on an earlier line; those on one line do not include each other):
+#   core
+#   text, contact
+#   scene, neighbor
+#   walls, state
+#   integrate, observe
+#   io
+#   run
+engine_rank() {
+    case $1 in
+    core) echo 0 ;; text | contact) echo 1 ;; scene | neighbor) echo 2 ;; walls | state) echo 3 ;;
+    integrate | observe) echo 4 ;; io) echo 5 ;; run) echo 6 ;; *) echo -1 ;;
+    esac
+}
+for dir in engine/*/; do
+    from=$(basename "$dir")
+    rf=$(engine_rank "$from")
+    if [ "$rf" -lt 0 ]; then
+        echo "engine/$from/ has no place in the engine's layer order (tests/check_layers.sh)"
+        status=1
+        continue
+    fi
+    for tdir in engine/*/; do
+        to=$(basename "$tdir")
+        [ "$to" = "$from" ] && continue
+        rt=$(engine_rank "$to")
+        if [ "$rt" -lt 0 ] || [ "$rt" -ge "$rf" ]; then forbid "engine/$from" "engine/$to"; fi
+    done
+done
+# --- end of the engine folders -------------------------------------------------------------------
+[ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study; engine folders in order"
 exit "$status"

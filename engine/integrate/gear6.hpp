@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/core/simd.hpp"
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 

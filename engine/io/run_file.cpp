@@ -13,8 +13,8 @@
 #include "engine/observe/field.hpp"
 #include "engine/observe/frames.hpp"
 #include "engine/observe/ledger.hpp"
-#include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/state/settle.hpp"
 
 namespace gs::engine {
 

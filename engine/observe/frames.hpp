@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 

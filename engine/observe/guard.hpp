@@ -3,7 +3,7 @@
 // RunError: the offending contact or grain, whether it is resolved in time, a suggested dt.
 #pragma once
 
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 

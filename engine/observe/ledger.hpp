@@ -5,14 +5,14 @@
 
 #include <vector>
 
-#include "engine/run/engine.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 
 /// Ledger rows, time from the drive start (erg; docs/run-file.md, /observables/energy).
 struct EnergySeries {
     std::vector<double> time, kin_t, kin_r, pot, el, work, dn, dt_, res;
-    void add(const Engine& e);
+    void add(const System& s);
 };
 
 /// The energy guard's bound and, for its diagnosis, the integrator's damping-stability limit
@@ -26,6 +26,6 @@ struct EnergyGuard {
 
 /// Throws RunError with a diagnosis if the ledger's residual exceeds g.max_residual of the wall
 /// work after `cycle` cycles.
-void check_energy(const Engine& e, const EnergyGuard& g, long cycle);
+void check_energy(const System& s, const EnergyGuard& g, long cycle);
 
 } // namespace gs::engine

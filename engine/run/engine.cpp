@@ -4,18 +4,6 @@
 
 namespace gs::engine {
 
-EnergyParts energy_parts(const System& s) {
-    EnergyParts e;
-    const Particles& p = s.p;
-    for (Index i = 0; i < p.ng; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        e.kin_trans += 0.5 * p.mass[u] * (p.vx[u] * p.vx[u] + p.vy[u] * p.vy[u]);
-        if (p.inv_inertia[u] > 0) e.kin_rot += 0.5 * p.omega[u] * p.omega[u] / p.inv_inertia[u];
-        e.potential += p.mass[u] * s.gravity * p.y[u];
-    }
-    return e;
-}
-
 void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
     law_ = law;
     sys.nl.set_history(
@@ -52,21 +40,11 @@ void Engine::advance(long n) {
                       sys.overlap_flag ? GuardCause::overlap : GuardCause::lost);
 }
 
-double Engine::mechanical_energy() const {
-    const EnergyParts e = energy_parts(sys);
-    return e.kin_trans + e.kin_rot + e.potential + sys.rates.elastic + sys.rates.spring;
-}
-
 void Engine::reset_ledger() {
     // Probe the rates at the current state (forces are recomputed by the next step anyway).
     std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::probe(sys); }, law_);
     sys.ledger = LedgerTotals{};
-    sys.ledger.e0 = mechanical_energy();
-}
-
-double Engine::ledger_residual() const {
-    const LedgerTotals& l = sys.ledger;
-    return mechanical_energy() - (l.e0 + l.wall_work - l.diss_normal - l.diss_tangential);
+    sys.ledger.e0 = engine::mechanical_energy(sys);
 }
 
 std::size_t Engine::state_bytes() const {

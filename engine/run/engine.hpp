@@ -11,7 +11,7 @@
 #include "engine/contact/registry.hpp"
 #include "engine/observe/guard.hpp"
 #include "engine/run/law_loop.hpp"
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 
@@ -31,8 +31,9 @@ class Engine {
     /// Reset the energy ledger at the current state.
     void reset_ledger();
     /// Current closure residual: E_now - (E0 + W_wall - D_n - D_t), erg.
-    double ledger_residual() const;
-    double mechanical_energy() const; // kinetic + rotational + potential + elastic + springs
+    double ledger_residual() const { return engine::ledger_residual(sys); }
+    /// Kinetic + rotational + potential + elastic + springs.
+    double mechanical_energy() const { return engine::mechanical_energy(sys); }
 
     const contact::AnyLaw& law() const { return law_; }
     std::string law_name() const { return contact::law_name(law_); }

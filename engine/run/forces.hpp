@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "engine/core/simd.hpp"
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 

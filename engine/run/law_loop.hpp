@@ -13,7 +13,7 @@
 #include "engine/integrate/gear6.hpp"
 #include "engine/integrate/verlet.hpp"
 #include "engine/observe/guard.hpp"
-#include "engine/run/system.hpp"
+#include "engine/state/system.hpp"
 
 namespace gs::engine {
 

@@ -5,6 +5,7 @@
 
 #include "engine/run/engine.hpp"
 #include "engine/scene/scene.hpp"
+#include "engine/state/settle.hpp"
 
 namespace gs::engine {
 
@@ -59,13 +60,6 @@ Timing resolve_timing(const Scene& s);
 /// (2 - grains.start_overlap) R_max, neighbours overlapping) above
 /// the floor, at rest; radii U[min, max] from Rng(seed).
 Engine build_engine(const Scene& s);
-
-/// Settling result (for provenance and the progress line).
-struct SettleInfo {
-    double time = 0;      // s of simulated settling
-    double max_speed = 0; // cm/s at the end
-    long steps = 0;
-};
 
 /// Gravity only, no drive, normal damping schedule.settle.gamma_n: advance until the largest
 /// grain speed is below v_rest, checked every check_interval once the free-fall time of the

@@ -224,7 +224,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
             ls.s0 = e.sys.step;
             if (s.output.ledger) {
                 e.reset_ledger();
-                led.add(e);
+                led.add(e.sys);
             }
         }
         const long s0 = ls.s0;
@@ -247,9 +247,9 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
                 if (averaging) field.snapshot(e.sys.p, e.sys.drive.x(e.sys.time()));
             }
             if (s.output.ledger) {
-                check_energy(e, energy_guard,
+                check_energy(e.sys, energy_guard,
                              c + 1); // before the row: no runaway energy reaches the file
-                led.add(e);
+                led.add(e.sys);
             }
             if (s.output.snapshot_every > 0 && (c + 1) % s.output.snapshot_every == 0)
                 frames.add(e.sys);

@@ -1,6 +1,7 @@
 // System: the mutable state of one simulation (particles, neighbour lists, drive, clock) and the
-// scene-wide constants the force kernel needs. Built from a Scene by setup.hpp or by hand (the
-// two-body collisions of `study collide`, tests). Plain data; the time loop is in engine.hpp.
+// scene-wide constants the force kernel needs. Built from a Scene by engine/run/setup.hpp or by
+// hand (the two-body collisions of `study collide`, tests). Plain data, below the integrators,
+// observers and writers that read it; the time loop is in engine/run/engine.hpp.
 #pragma once
 
 #include <cmath>
@@ -72,5 +73,12 @@ struct EnergyParts {
     double kin_trans = 0, kin_rot = 0, potential = 0;
 };
 EnergyParts energy_parts(const System& s);
+
+/// Kinetic + rotational + potential energy of the grains and the energy stored in the contacts
+/// (elastic and springs, from the last force evaluation's rates), erg.
+double mechanical_energy(const System& s);
+
+/// The ledger's closure residual E_now - (E0 + W_wall - D_n - D_t), erg.
+double ledger_residual(const System& s);
 
 } // namespace gs::engine
