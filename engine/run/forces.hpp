@@ -231,78 +231,66 @@ inline void pair_pass_scalar(const PairList& L, HistoryColumn& H, Particles& p,
     }
 }
 
-/// Grains against a flat wall: the half-line {x = x_plane, y >= y_start} (container frame)
-/// with inward side = +1 (left wall) or -1 (right wall). Below y_start the contact is with the
-/// half-line's end point, so the force is continuous where the flat wall meets the wall
-/// particles. The wall moves with (v_box, 0) and does not spin; R_eff = R_i, m_eff = m_i.
-template <class Law, bool Ledger, bool Commit>
-inline void plane_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
-                       const typename Law::Consts& kc, double x_plane, double side, double y_start,
-                       double x_box, double v_box, double h, KernelSums& s) {
-    using Tan = typename Law::tangential;
-    for (std::size_t k = 0; k < L.i.size(); ++k) {
-        const auto i = static_cast<std::size_t>(L.i[k]);
-        const double ex = p.x[i] - x_box - x_plane; // from the nearest wall point to the grain
-        const double ey = p.y[i] - y_start;
+/// Where a grain touches a flat wall: overlap xi (> 0 in contact) and the unit normal n from the
+/// wall to the grain.
+struct FlatContact {
+    double xi, nx, ny;
+};
+
+/// A flat side wall: the half-line {x = x_plane, y >= y_start} (container frame, the container
+/// at x_box) with inward side = +1 (left wall) or -1 (right wall). Below y_start the contact is
+/// with the half-line's end point, so the force is continuous where the flat wall meets the wall
+/// particles.
+struct SideWall {
+    double x_plane, side, y_start, x_box;
+    FlatContact contact(double x, double y, double r) const {
+        const double ex = x - x_box - x_plane; // from the nearest wall point to the grain
+        const double ey = y - y_start;
         double nx = side, ny = 0, gap = side * ex;
         if (ey < 0) {
             gap = std::sqrt(ex * ex + ey * ey);
             nx = ex / gap;
             ny = ey / gap;
         }
-        const double xi = p.radius[i] - gap;
-        if (xi <= 0) {
-            if constexpr (Commit) Tan::reset(H, k);
-            continue;
-        }
-        const contact::PairCoeffs& c = L.c[k];
-        const double dvx = p.vx[i] - v_box, dvy = p.vy[i];
-        const double xi_dot = -(dvx * nx + dvy * ny);
-        const contact::NormalForce f = Law::template normal<Ledger>(c, xi, xi_dot);
-        s.bad |= xi > c.xi_lim;
-        const double ri = p.radius[i];
-        typename Law::State st = Tan::load(H, k);
-        const contact::Loads l = Law::template tangential_loads<Ledger>(
-            kc, c.gs_m, nx, ny, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri, 0.0,
-            p.omega[i], ri, h, st);
-        if constexpr (Commit) Tan::store(H, k, st);
-        if constexpr (Law::needs_rotation) p.tau[i] -= l.ti;
-        p.fx[i] += l.fx;
-        p.fy[i] += l.fy;
-        if constexpr (Ledger) {
-            if constexpr (Law::needs_rotation) s.diss_t -= l.pt;
-            if constexpr (Law::stores_energy) s.spring += Tan::energy(st);
-            s.diss_n += f.dn;
-            s.elastic += f.el;
-            s.wall_power += l.fx * v_box;
-        }
+        return {r - gap, nx, ny};
     }
-}
+    /// Closing speed xi_dot of a slip (dvx, dvy) = v_i - v_wall along n.
+    static double closing(const FlatContact& c, double dvx, double dvy) {
+        return -(dvx * c.nx + dvy * c.ny);
+    }
+};
 
-/// Grains against the flat floor y = y_floor (container.bottom: flat), normal +y. The floor moves
-/// with (v_box, 0) and does not spin; R_eff = R_i, m_eff = m_i, as for the flat side walls.
-template <class Law, bool Ledger, bool Commit>
-inline void floor_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
-                       const typename Law::Consts& kc, double y_floor, double v_box, double h,
-                       KernelSums& s) {
+/// The flat floor y = y_floor (container.bottom: flat), normal +y.
+struct Floor {
+    double y_floor;
+    FlatContact contact(double, double y, double r) const { return {r - (y - y_floor), 0.0, 1.0}; }
+    static double closing(const FlatContact&, double, double dvy) { return -dvy; }
+};
+
+/// Grains of list L against one flat wall of geometry G (SideWall or Floor). The wall moves with
+/// (v_box, 0) and does not spin; R_eff = R_i, m_eff = m_i.
+template <class Law, bool Ledger, bool Commit, class G>
+inline void flat_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
+                      const typename Law::Consts& kc, const G& wall, double v_box, double h,
+                      KernelSums& s) {
     using Tan = typename Law::tangential;
     for (std::size_t k = 0; k < L.i.size(); ++k) {
         const auto i = static_cast<std::size_t>(L.i[k]);
-        const double xi = p.radius[i] - (p.y[i] - y_floor);
-        if (xi <= 0) {
+        const FlatContact g = wall.contact(p.x[i], p.y[i], p.radius[i]);
+        if (g.xi <= 0) {
             if constexpr (Commit) Tan::reset(H, k);
             continue;
         }
         const contact::PairCoeffs& c = L.c[k];
         const double dvx = p.vx[i] - v_box, dvy = p.vy[i];
-        const double xi_dot = -dvy;
-        const contact::NormalForce f = Law::template normal<Ledger>(c, xi, xi_dot);
-        s.bad |= xi > c.xi_lim;
+        const double xi_dot = G::closing(g, dvx, dvy);
+        const contact::NormalForce f = Law::template normal<Ledger>(c, g.xi, xi_dot);
+        s.bad |= g.xi > c.xi_lim;
         const double ri = p.radius[i];
         typename Law::State st = Tan::load(H, k);
         const contact::Loads l = Law::template tangential_loads<Ledger>(
-            kc, c.gs_m, 0.0, 1.0, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri, 0.0,
-            p.omega[i], ri, h, st);
+            kc, c.gs_m, g.nx, g.ny, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri,
+            0.0, p.omega[i], ri, h, st);
         if constexpr (Commit) Tan::store(H, k, st);
         if constexpr (Law::needs_rotation) p.tau[i] -= l.ti;
         p.fx[i] += l.fx;
@@ -340,14 +328,16 @@ inline void compute_forces(System& s, double t) {
     const FlatWalls& fw = s.nl.flat();
     if (fw.enabled) {
         const double xb = s.drive.x(t), vb = s.drive.v(t);
-        detail::plane_pass<Law, Ledger, Commit>(s.nl.left_plane(), hist.left, p, wall, fw.x_left,
-                                                1.0, fw.y_start_left, xb, vb, h, sums);
-        detail::plane_pass<Law, Ledger, Commit>(s.nl.right_plane(), hist.right, p, wall, fw.x_right,
-                                                -1.0, fw.y_start_right, xb, vb, h, sums);
+        detail::flat_pass<Law, Ledger, Commit>(
+            s.nl.left_plane(), hist.left, p, wall,
+            detail::SideWall{fw.x_left, 1.0, fw.y_start_left, xb}, vb, h, sums);
+        detail::flat_pass<Law, Ledger, Commit>(
+            s.nl.right_plane(), hist.right, p, wall,
+            detail::SideWall{fw.x_right, -1.0, fw.y_start_right, xb}, vb, h, sums);
     }
     if (fw.floor)
-        detail::floor_pass<Law, Ledger, Commit>(s.nl.floor_plane(), hist.floor, p, wall, fw.y_floor,
-                                                s.drive.v(t), h, sums);
+        detail::flat_pass<Law, Ledger, Commit>(s.nl.floor_plane(), hist.floor, p, wall,
+                                               detail::Floor{fw.y_floor}, s.drive.v(t), h, sums);
     s.overlap_flag |= sums.bad;
     if constexpr (Ledger) {
         s.rates.wall_power = sums.wall_power;

@@ -2,8 +2,9 @@
 # Refactor check: runs the bit-identity scenes with two `study` binaries and compares every run
 # file with h5diff, all but /provenance (exact: no tolerance). The scenes cover each kernel path:
 # the blocked pass (Haff-Werner, frictionless), the scalar pass with history (Cundall-Strack),
-# the paper's torque signs (a guard stop: the run.failed.h5 files are compared), both
-# integrators, and the paper scene shortened. Exit 1 on any difference. Not part of ctest.
+# the paper's torque signs (a guard stop: the run.failed.h5 files are compared), the flat floor
+# (container.bottom: flat) with and without history, both integrators, and the paper scene
+# shortened. Exit 1 on any difference. Not part of ctest.
 #
 # usage: tests/bench/bit_identity.sh BASE_STUDY NEW_STUDY [WORKDIR]   (from the repository root)
 set -euo pipefail
@@ -19,6 +20,7 @@ mkdir -p "$work"
 gear='s/^  scheme: verlet/  scheme: gear6/; s/^  dt: [0-9.e+-]*$/  dt: 1.0e-5/'
 cs='s/^  tangential: haff_werner$/  tangential: cundall_strack/'
 hwp='s/^  tangential: haff_werner$/  tangential: haff_werner_paper/'
+floor='s/^  wall_radii: {min: 0.6, max: 1.4}$/&\n  bottom: flat/'
 short='s/^  transient_cycles: .*/  transient_cycles: 2/; s/^  averaged_cycles: .*/  averaged_cycles: 4/; s/^  block_cycles: .*/  block_cycles: 2/'
 # name | source scene | sed program
 cases=(
@@ -27,6 +29,8 @@ cases=(
     "small_cs|$small|$cs"
     "small_cs_gear6|$small|$cs; $gear"
     "small_mu0|$small|s/^  mu: 0.5/  mu: 0.0/"
+    "small_floor|$small|$floor"
+    "small_floor_cs_gear6|$small|$floor; $cs; $gear"
     "paper_short|$paper|$short"
     "paper_short_cs_gear6|$paper|$short; $cs; $gear"
     "paper_short_hwp_gear6|$paper|$short; $hwp; $gear"

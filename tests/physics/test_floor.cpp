@@ -1,6 +1,6 @@
-// The flat floor (container.bottom: flat, engine/run/forces.hpp floor_pass): the same contact as
-// a flat side wall turned by 90 degrees, and, under gravity, a sphere sliding on it ends rolling
-// at 5/7 of its speed with the Coulomb deceleration mu g while it slides.
+// The flat floor (container.bottom: flat, engine/run/forces.hpp flat_pass with the Floor geometry):
+// the same contact as a flat side wall turned by 90 degrees, and, under gravity, a sphere sliding
+// on it ends rolling at 5/7 of its speed with the Coulomb deceleration mu g while it slides.
 #include <catch2/catch.hpp>
 
 #include <cmath>
