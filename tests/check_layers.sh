@@ -54,6 +54,14 @@ for dir in engine/*/; do
         if [ "$rt" -lt 0 ] || [ "$rt" -ge "$rf" ]; then forbid "engine/$from" "engine/$to"; fi
     done
 done
+# The scene's header stays free of the contact registry (one contact-part edit must not rebuild
+# every unit that reads a scene).
+hits=$(grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"engine/contact/registry\.hpp"' \
+    engine/scene/scene.hpp)
+if [ -n "$hits" ]; then
+    echo "engine/scene/scene.hpp must not include engine/contact/registry.hpp: $hits"
+    status=1
+fi
 # --- end of the engine folders -------------------------------------------------------------------
 [ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study; engine folders in order"
 exit "$status"

@@ -30,6 +30,8 @@ struct PairShape {
 /// > lo when lo_open) sets `grain`; `wall_key`, if not null, takes a number or "same" and sets
 /// `wall` (the value at grain-wall contacts; empty: the grain-grain one). Both are left out of
 /// the canonical scene text at their defaults, so that scenes without them keep their text.
+/// `unit` and `doc` document `key`, `wall_doc` the wall key, in the scene's key table (`study
+/// keys`, docs/scene-file.md).
 template <class Params>
 struct ParamKey {
     const char* key;      // e.g. "material.mu_roll"
@@ -38,6 +40,9 @@ struct ParamKey {
     bool lo_open;
     double Params::*grain;
     std::optional<double> Params::*wall;
+    const char* unit;     // "" for none
+    const char* doc;      // what the key means (one sentence)
+    const char* wall_doc; // what the wall key means, or nullptr
 };
 
 template <class... Ts>

@@ -14,6 +14,7 @@
 #include <utility>
 #include <variant>
 
+#include "engine/contact/choices.hpp"
 #include "engine/contact/law.hpp"
 #include "engine/contact/parts/constant_torque.hpp"
 
@@ -22,24 +23,13 @@ namespace gs::engine::contact {
 using NormalParts = TypeList<Hertz>;
 using DampingParts = TypeList<NoDamping, Viscoelastic>;
 using ClampParts = TypeList<ClampZero, NoClamp>;
-/// In the order of TangentialLaw.
+/// In the order of TangentialLaw (choices.hpp; checked below).
 using TangentialChoices =
     TypeList<TangentialChoice<NoTangential>, TangentialChoice<HaffWerner>,
              TangentialChoice<HaffWerner, PaperTorques>, TangentialChoice<CundallStrack>,
              TangentialChoice<HaffWerner, PaperSlip>>;
 /// The first is the default (no rolling resistance).
 using RollingParts = TypeList<NoRolling, ConstantTorque>;
-
-/// The scene's material.tangential (docs/model.md §1.4, §1.4b, §1.4c): none; Haff-Werner with
-/// the consistent torque signs; Haff-Werner with the paper's printed torque signs; Cundall-Strack;
-/// Haff-Werner with the printed torque signs and the slip that makes them dissipative.
-enum class TangentialLaw {
-    none,
-    haff_werner,
-    haff_werner_paper,
-    cundall_strack,
-    haff_werner_paper_slip
-};
 
 namespace lists {
 
@@ -158,7 +148,7 @@ using AnyLaw = typename lists::ToVariant<
 /// The scene-wide parameters of every part that declares scene keys (Part::keys), one
 /// Part::Params each (a part with keys must appear in one slot list once); held by the scene
 /// (MaterialSpec::parts) and by the recipe.
-using PartParams = typename lists::Keyed<lists::AllParts>::params;
+struct PartParams : lists::Keyed<lists::AllParts>::params {};
 /// std::tuple of the parts that declare scene keys (the scene schema adds their keys).
 using KeyedParts = typename lists::Keyed<lists::AllParts>::parts;
 
@@ -169,26 +159,50 @@ template <class Part>
 inline constexpr int rolling_index = static_cast<int>(lists::IndexOf<Part, RollingParts>::value);
 
 namespace lists {
+/// Scene name of one tangential choice: the part's name (or "none") and the torque suffix,
+/// joined at compile time.
+template <class C>
+struct ChoiceName {
+    static constexpr std::string_view base =
+        C::tangential::enabled ? std::string_view(C::tangential::name) : std::string_view("none");
+    static constexpr std::string_view suffix = C::torques::suffix;
+    static constexpr auto buf = [] {
+        std::array<char, base.size() + suffix.size() + 1> b{};
+        std::size_t n = 0;
+        for (const char ch : base)
+            b[n++] = ch;
+        for (const char ch : suffix)
+            b[n++] = ch;
+        return b;
+    }();
+    static constexpr std::string_view value{buf.data(), base.size() + suffix.size()};
+};
 template <class List>
 struct TangentialNames;
 template <class... C>
 struct TangentialNames<TypeList<C...>> {
-    template <class Q>
-    static constexpr std::string_view one() {
-        return Q::tangential::enabled ? std::string_view(Q::tangential::name) : "none";
-    }
-    static constexpr std::array<std::string_view, sizeof...(C)> base{one<C>()...};
-    static constexpr std::array<std::string_view, sizeof...(C)> suffix{
-        std::string_view(C::torques::suffix)...};
+    static constexpr std::array<std::string_view, sizeof...(C)> value{ChoiceName<C>::value...};
 };
 } // namespace lists
 
-/// Scene name of a tangential choice (material.tangential): the part's name and the torque
-/// convention's suffix ("haff_werner_paper"), "none" for no tangential part.
+/// Scene names of material.tangential, in the order of TangentialChoices (and TangentialLaw):
+/// the part's name and the torque convention's suffix ("haff_werner_paper"), "none" for no
+/// tangential part.
+inline constexpr auto tangential_names = lists::TangentialNames<TangentialChoices>::value;
+
+// TangentialLaw (choices.hpp) lists the choices in the order of TangentialChoices.
+static_assert(tangential_names.size() == 5 &&
+                  tangential_names[int(TangentialLaw::none)] == "none" &&
+                  tangential_names[int(TangentialLaw::haff_werner)] == "haff_werner" &&
+                  tangential_names[int(TangentialLaw::haff_werner_paper)] == "haff_werner_paper" &&
+                  tangential_names[int(TangentialLaw::cundall_strack)] == "cundall_strack" &&
+                  tangential_names[int(TangentialLaw::haff_werner_paper_slip)] ==
+                      "haff_werner_paper_slip",
+              "TangentialLaw (engine/contact/choices.hpp) must follow TangentialChoices");
+
+/// Scene name of a tangential choice (material.tangential), see tangential_names.
 inline std::string tangential_name(TangentialLaw t) {
-    using N = lists::TangentialNames<TangentialChoices>;
-    const auto k = static_cast<std::size_t>(t);
-    return std::string(N::base[k]) + std::string(N::suffix[k]);
+    return std::string(tangential_names[static_cast<std::size_t>(t)]);
 }
 inline constexpr std::size_t tangential_count = lists::Size<TangentialChoices>::value;
 

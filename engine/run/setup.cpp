@@ -61,8 +61,9 @@ std::optional<double> wall_gamma_n(const Scene& s, bool settling) {
 
 contact::AnyLaw law_for(const Scene& s, double gamma_n, bool settling) {
     const bool damping = gamma_n > 0 || wall_gamma_n(s, settling).value_or(gamma_n) > 0;
-    const int rolling =
-        contact::rolling_active(s.material.rolling, s.material.parts) ? s.material.rolling : 0;
+    const int rolling = contact::rolling_active(s.material.rolling, s.material.parts.get())
+                            ? s.material.rolling
+                            : 0;
     return contact::select_law(damping, s.material.clamp == ClampPolicy::zero, friction_of(s),
                                rolling);
 }
@@ -80,7 +81,7 @@ CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
     r.k_t_ratio = s.material.k_t_ratio;
     r.gamma_t = s.material.gamma_t;
     r.v_ref = drive_speed(s);
-    r.parts = s.material.parts;
+    r.parts = s.material.parts.get();
     return r;
 }
 

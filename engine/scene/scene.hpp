@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/contact/registry.hpp"
+#include "engine/contact/choices.hpp"
 
 namespace gs::engine {
 
@@ -82,9 +82,9 @@ struct GrainSpec {
 };
 
 enum class ClampPolicy { zero, none }; // attractive normal force: clamp at 0 or keep (§1.3)
-/// Tangential force law (engine/contact/registry.hpp): none; Haff-Werner with the consistent
-/// signs (§1.4); Haff-Werner with the paper's printed torque signs (§1.4, §7.1); Cundall-Strack
-/// spring with Coulomb limit (§1.4b).
+/// Tangential force law (engine/contact/choices.hpp, registry.hpp): none; Haff-Werner with the
+/// consistent signs (§1.4); Haff-Werner with the paper's printed torque signs (§1.4, §7.1);
+/// Cundall-Strack spring with Coulomb limit (§1.4b).
 using contact::TangentialLaw;
 enum class WallMeff { pair, grain }; // m_eff of the HW term at wall contacts (§1.4, §7.4)
 
@@ -105,7 +105,8 @@ struct MaterialSpec {
     /// Rolling resistance: an index into contact::RollingParts (registry.hpp), 0 = none.
     int rolling = 0;
     /// Parameters of the parts that declare their own scene keys (docs/contact-laws.md).
-    contact::PartParams parts;
+    /// (contact::PartParams behind a box: registry.hpp is not needed to hold a scene).
+    contact::PartParamsBox parts;
 };
 
 /// Container motion x_box(t) = amplitude sin(2 pi frequency t), horizontal.

@@ -4,6 +4,7 @@
 
 #include "engine/scene/scene_schema.hpp"
 
+#include "engine/contact/registry.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 #include "engine/text/key_path.hpp"
@@ -40,12 +41,19 @@ constexpr Range right_open(double lo, double hi) {
 
 constexpr Choice clamp_choices[] = {{"zero", int(ClampPolicy::zero)},
                                     {"none", int(ClampPolicy::none)}};
-constexpr Choice tangential_choices[] = {
-    {"haff_werner", int(TangentialLaw::haff_werner)},
-    {"haff_werner_paper", int(TangentialLaw::haff_werner_paper)},
-    {"haff_werner_paper_slip", int(TangentialLaw::haff_werner_paper_slip)},
-    {"cundall_strack", int(TangentialLaw::cundall_strack)},
-    {"none", int(TangentialLaw::none)}};
+/// material.tangential: the spelling of each choice in contact::TangentialChoices
+/// (contact::tangential_name), valued by its TangentialLaw; "none" last.
+constexpr auto tangential_choices = [] {
+    std::array<Choice, contact::tangential_count> c{};
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        if (contact::tangential_names[k] != "none") c[n++] = {contact::tangential_names[k], int(k)};
+    }
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        if (contact::tangential_names[k] == "none") c[n++] = {contact::tangential_names[k], int(k)};
+    }
+    return c;
+}();
 constexpr Choice mass_choices[] = {{"sphere", int(MassModel::sphere)},
                                    {"disc", int(MassModel::disc)}};
 constexpr Choice wall_meff_choices[] = {{"pair", int(WallMeff::pair)},
@@ -123,12 +131,12 @@ constexpr auto rolling_choices = [] {
 
 template <class Part, std::size_t K>
 double& part_value(Scene& s) {
-    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].grain);
+    return std::get<typename Part::Params>(s.material.parts.get()).*(Part::keys[K].grain);
 }
 
 template <class Part, std::size_t K>
 std::optional<double>& part_wall_value(Scene& s) {
-    return std::get<typename Part::Params>(s.material.parts).*(Part::keys[K].wall);
+    return std::get<typename Part::Params>(s.material.parts.get()).*(Part::keys[K].wall);
 }
 
 /// The keys a part declares (Part::keys, engine/contact/part.hpp), left out at their defaults.
@@ -137,10 +145,17 @@ void add_part_keys(std::vector<Entry>& e, std::index_sequence<K...>) {
     auto add = [&]<std::size_t k>(std::integral_constant<std::size_t, k>) {
         constexpr auto key = Part::keys[k];
         const Range r{key.lo, key.lo_open, inf, false};
-        e.push_back(omitted_at_default(real_key(key.key, optional, r, part_value<Part, k>)));
-        if constexpr (key.wall_key != nullptr)
-            e.push_back(
-                omitted_at_default(same_or_real_key(key.wall_key, r, part_wall_value<Part, k>)));
+        Entry g = omitted_at_default(real_key(key.key, optional, r, part_value<Part, k>));
+        g.unit = key.unit;
+        g.doc = key.doc;
+        e.push_back(g);
+        if constexpr (key.wall_key != nullptr) {
+            Entry w =
+                omitted_at_default(same_or_real_key(key.wall_key, r, part_wall_value<Part, k>));
+            w.unit = key.unit;
+            w.doc = key.wall_doc;
+            e.push_back(w);
+        }
     };
     (add(std::integral_constant<std::size_t, K>{}), ...);
 }
@@ -373,7 +388,9 @@ std::vector<Entry> make_entries() {
 /// Unit and meaning of every scalar key, in schema order (checked against the entries when the
 /// schema is built). Cross-key conditions that the reader checks are stated here too.
 constexpr KeyDoc key_docs[] = {
-    {"name", "", "label of the scene"},
+    {"name", "",
+     "label of the scene and name of its default output folder `results/<name>`: a plain name "
+     "(no `/`, not `.` or `..`)"},
     {"seed", "", "random seed of the run"},
     {"container.width", "cm",
      "distance between the side-wall centre lines; must exceed 4 times the largest grain or wall "
@@ -439,10 +456,6 @@ constexpr KeyDoc key_docs[] = {
     {"material.rolling", "",
      "rolling-resistance part (docs/contact-laws.md): none, or a constant torque -mu_roll R_r "
      "F_n against the relative rolling (Ai et al. 2011, model A)"},
-    {"material.mu_roll", "", "rolling-resistance coefficient mu_r of `constant_torque`"},
-    {"container.material.mu_roll", "", "mu_r at grain-wall contacts; `same`: `material.mu_roll`"},
-    {"material.omega_roll", "rad/s",
-     "`constant_torque`: relative rolling rate below which the torque falls linearly to 0"},
     {"gravity", "cm/s^2", "acceleration of gravity, along -y"},
     {"drive.amplitude", "cm", "A in x_box(t) = A sin(2 pi f t)"},
     {"drive.frequency", "Hz", "f in x_box(t) = A sin(2 pi f t)"},
@@ -543,6 +556,10 @@ const Schema& schema() {
         }
         for (const Entry& e : s.entries) {
             if (e.kind == Kind::map) continue;
+            if (e.doc != nullptr) {
+                s.docs.push_back({e.path, e.unit, e.doc});
+                continue;
+            }
             const auto doc = std::find_if(std::begin(key_docs), std::end(key_docs),
                                           [&](const KeyDoc& d) { return d.path == e.path; });
             if (doc == std::end(key_docs)) {

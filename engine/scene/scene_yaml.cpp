@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -70,6 +71,41 @@ class SceneReader {
     [[noreturn]] void fail_value(int line, const SchemaNode& node, const std::string& got) const {
         const std::string key(node.entry->path);
         fail(line, key, text::expected_got(key, expectation(node), got));
+    }
+
+    /// The scene's name labels the run and names its default output folder (results/<name>): a
+    /// name, not a path, so no '/' (nor a NUL, which would end the path early), and not '.' or
+    /// '..'.
+    void check_name(int line, const std::string& name) const {
+        const bool slash = name.find('/') != std::string::npos;
+        const bool nul = name.find('\0') != std::string::npos;
+        if (!slash && !nul && name != "." && name != "..") return;
+        const std::string why = slash ? "holds a path separator"
+                                : nul ? "holds a NUL character"
+                                      : "is a relative path";
+        fail(line, "name",
+             "key 'name': '" + name + "' " + why +
+                 ": the scene's name labels the run and names its output folder under results/, "
+                 "so it must be a plain name (no '/', not '.' or '..'), e.g. small_cs");
+    }
+
+    /// An integral value too large for parse_integer (beyond 2^64 - 1 digits, or beyond 2^53
+    /// written as a number): the value is an integer, only out of range.
+    static bool is_huge_integer(const std::string& scalar) {
+        const std::optional<double> v = text::parse_number(scalar);
+        return v && std::isfinite(*v) && *v == std::floor(*v);
+    }
+
+    /// A count key's integer is beyond what a count can hold (INT_MAX): say so, with the range.
+    [[noreturn]] void fail_out_of_range(int line, const SchemaNode& node,
+                                        const std::string& got) const {
+        const std::string key(node.entry->path);
+        const schema::Range& r = node.entry->range;
+        const double hi = std::isfinite(r.hi) ? r.hi : double(INT_MAX);
+        const std::string allowed = "an integer in " + std::string(r.lo_open ? "(" : "[") +
+                                    format_short(std::isfinite(r.lo) ? r.lo : double(INT_MIN)) +
+                                    ", " + format_short(hi) + (r.hi_open ? ")" : "]");
+        fail(line, key, "key '" + key + "': " + got + " is out of range: expected " + allowed);
     }
 
     /// Read the keys of `map` in document order, then report the first missing required key.
@@ -135,6 +171,7 @@ class SceneReader {
             break;
         case Kind::text:
             if (scalar.empty()) fail_value(line, node, got);
+            if (e.path == "name") check_name(line, scalar);
             e.text(scene_) = scalar;
             break;
         case Kind::flag:
@@ -144,9 +181,11 @@ class SceneReader {
         case Kind::count: {
             const std::optional<text::Integer> n =
                 quoted ? std::nullopt : text::parse_integer(scalar);
-            if (!n || n->magnitude > static_cast<std::uint64_t>(INT_MAX)) {
-                fail_value(line, node, got);
+            if (!quoted && (n ? n->magnitude > static_cast<std::uint64_t>(INT_MAX)
+                              : is_huge_integer(scalar))) {
+                fail_out_of_range(line, node, got);
             }
+            if (!n) fail_value(line, node, got);
             const double v = n->negative ? -double(n->magnitude) : double(n->magnitude);
             if (!e.range.contains(v)) fail_value(line, node, got);
             e.count(scene_) = static_cast<int>(n->negative ? -static_cast<long long>(n->magnitude)

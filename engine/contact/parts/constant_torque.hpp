@@ -30,8 +30,11 @@ struct ConstantTorque {
     };
     static constexpr ParamKey<Params> keys[] = {
         {"material.mu_roll", "container.material.mu_roll", 0.0, false, &Params::mu_roll,
-         &Params::mu_roll_wall},
-        {"material.omega_roll", nullptr, 0.0, true, &Params::omega_roll, nullptr}};
+         &Params::mu_roll_wall, "", "rolling-resistance coefficient mu_r of `constant_torque`",
+         "mu_r at grain-wall contacts; `same`: `material.mu_roll`"},
+        {"material.omega_roll", nullptr, 0.0, true, &Params::omega_roll, nullptr, "rad/s",
+         "`constant_torque`: relative rolling rate below which the torque falls linearly to 0",
+         nullptr}};
     struct Consts {
         double mu_r;      // 1
         double inv_omega; // s/rad

@@ -190,7 +190,7 @@ TEST_CASE("rolling: scene keys, their wall variant, and scenes without them unch
 
     const Scene s =
         scene_with(", rolling: constant_torque, mu_roll: 0.05, omega_roll: 2", "mu_roll: 0.2");
-    const auto& p = std::get<ConstantTorque::Params>(s.material.parts);
+    const auto& p = std::get<ConstantTorque::Params>(s.material.parts.get());
     CHECK(s.material.rolling == rolling_index<ConstantTorque>);
     CHECK(p.mu_roll == 0.05);
     CHECK(p.omega_roll == 2.0);
@@ -200,7 +200,7 @@ TEST_CASE("rolling: scene keys, their wall variant, and scenes without them unch
     // The canonical text reads back to the same scene.
     const Scene again = parse_scene(to_canonical_yaml(s), "again");
     CHECK(to_canonical_yaml(again) == to_canonical_yaml(s));
-    CHECK(std::get<ConstantTorque::Params>(again.material.parts).mu_roll_wall == 0.2);
+    CHECK(std::get<ConstantTorque::Params>(again.material.parts.get()).mu_roll_wall == 0.2);
 
     // A rolling part without a coefficient: no rolling in the law (as mu = 0 drops friction).
     const Scene zero = scene_with(", rolling: constant_torque");

@@ -511,8 +511,6 @@ TEST_CASE("scene_yaml: values out of range state the accepted range") {
     CHECK_THAT(error_of(with(base, "count: 150", "count: 0")),
                Contains("bad.yaml:7: key 'grains.count': expected an integer in [1, 10000000], "
                         "got '0'"));
-    CHECK_THAT(error_of(with(base, "count: 150", "count: 99999999999")),
-               Contains("bad.yaml:7: key 'grains.count'") && Contains("got '99999999999'"));
     CHECK_THAT(error_of(with(base, "  density: 2.0\n", "  density: 2.0\n  inertia_factor: 1.5\n")),
                Contains("bad.yaml:10: key 'grains.inertia_factor': expected a number in (0, 1], "
                         "got '1.5'"));
@@ -525,6 +523,43 @@ TEST_CASE("scene_yaml: values out of range state the accepted range") {
             "bad.yaml:23: key 'schedule.snapshots_per_cycle': expected an integer in [1, 1000]"));
     CHECK_THAT(error_of(base + "output:\n  block_cycles: 0\n"),
                Contains("bad.yaml:24: key 'output.block_cycles': expected an integer >= 1"));
+    // An integer a count cannot hold is out of range, and the message gives the range (INT_MAX
+    // is the bound of every count key): beyond 2^64 as digits, beyond 2^31 - 1, and as a number.
+    for (const char* big : {"99999999999999999999", "2147483648", "1e30"}) {
+        const std::string err =
+            error_of(with(base, "averaged_cycles: 6\n",
+                          std::string("averaged_cycles: 6\n  checkpoint_every: ") + big + "\n"));
+        INFO(err);
+        CHECK_THAT(err,
+                   Contains("bad.yaml:23: key 'schedule.checkpoint_every': '" + std::string(big) +
+                            "' is out of range: expected an integer in [0, 2147483647]"));
+    }
+    CHECK_THAT(error_of(with(base, "count: 150", "count: 99999999999")),
+               Contains("'99999999999' is out of range: expected an integer in [1, 10000000]"));
+}
+
+TEST_CASE("scene_yaml: the name is a name, not a path") {
+    // The name names the default output folder results/<name>: '../x' or '/abs' would put the
+    // run outside results/.
+    for (const char* bad : {"../x", "/abs/dir", "a/b", "..", "."}) {
+        const std::string err =
+            error_of(with(base, "name: base", std::string("name: '") + bad + "'"));
+        INFO(err);
+        CHECK_THAT(err, Contains("bad.yaml:1: key 'name': '" + std::string(bad) + "'") &&
+                            Contains("plain name"));
+    }
+    CHECK_THAT(error_of(with(base, "name: base", "name: ''")),
+               Contains("bad.yaml:1: key 'name': expected a non-empty string"));
+    CHECK_NOTHROW(parse_scene(with(base, "name: base", "name: small_cs.2"), "ok.yaml"));
+    CHECK_NOTHROW(parse_scene(with(base, "name: base", "name: '..x'"), "ok.yaml"));
+}
+
+TEST_CASE("scene_yaml: a part's own keys carry the part's documentation") {
+    const std::string md = scene_keys_table(true);
+    CHECK_THAT(md, Contains("| `material.omega_roll` | number | rad/s | 10 | > 0 | "
+                            "`constant_torque`: relative rolling rate below which"));
+    CHECK_THAT(md, Contains("| `container.material.mu_roll` | number or `same` |  |"));
+    CHECK_THAT(md, Contains("mu_r at grain-wall contacts; `same`: `material.mu_roll`"));
 }
 
 TEST_CASE("scene_yaml: bad enum values list the accepted values") {
@@ -674,7 +709,7 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK_THAT(
         error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
         Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
-                 "'haff_werner_paper', 'haff_werner_paper_slip', 'cundall_strack', 'none', got "
+                 "'haff_werner_paper', 'cundall_strack', 'haff_werner_paper_slip', 'none', got "
                  "'spring'"));
     CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  k_t_ratio: 0")),
                Contains("bad.yaml:14: key 'material.k_t_ratio': expected a number > 0, got '0'"));
