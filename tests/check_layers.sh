@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The layers import only downward (theory < engine < analysis, study): fails on any #include in
 # theory/ of engine/, analysis/ or study/, in engine/ of analysis/ or study/, and in analysis/ of
-# study/. Usage: check_layers.sh SOURCE_DIR.
+# study/; inside analysis/, the folder levels below. Usage: check_layers.sh SOURCE_DIR.
 cd "$1" || exit 2
 status=0
 # forbid FOLDER TARGET...: every '#include "TARGET/..."' in FOLDER is an upward import.
@@ -22,5 +22,40 @@ forbid() {
 forbid theory engine analysis study
 forbid engine analysis study
 forbid analysis study
-[ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study"
+# Inside analysis/ (ARCHITECTURE.md, "Layers"): every folder has a level and includes only
+# folders of a lower level (and itself), so no include runs back up and siblings stay apart; a
+# folder missing from the list fails until it is given its level.
+analysis_levels=(
+    "fields output plot"                            # 0: fields and files; the gnuplot runner
+    "options profiles eta"                          # 1: options; column profiles; the eta table
+    "flow"                                          # 2: one run's flow classified
+    "run"                                           # 3: the one analysis of one run
+    "transitions accuracy"                          # 4: transitions; accuracy (and its helpers)
+    "report sensitivity stability phase gsa view"   # 5: the analysis kinds and the viewers
+    "cli"                                           # 6: the commands
+)
+declare -A level
+for i in "${!analysis_levels[@]}"; do
+    for f in ${analysis_levels[$i]}; do level[$f]=$i; done
+done
+for dir in analysis/*/; do
+    folder=$(basename "$dir")
+    if [ -z "${level[$folder]+x}" ]; then
+        echo "analysis/$folder/ has no level in tests/check_layers.sh (analysis_levels)"
+        status=1
+        continue
+    fi
+    while IFS= read -r hit; do
+        [ -n "$hit" ] || continue
+        target=$(sed -E 's#.*include[[:space:]]*"analysis/([a-z_]+)/.*#\1#' <<<"${hit#*:*:}")
+        [ "$target" = "$folder" ] && continue
+        if [ -z "${level[$target]+x}" ] || [ "${level[$target]}" -ge "${level[$folder]}" ]; then
+            echo "analysis/$folder/ (level ${level[$folder]}) must not include analysis/$target/ (level ${level[$target]:-none}): $hit"
+            status=1
+        fi
+    done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"analysis/[a-z_]+/' \
+        --include='*.cpp' --include='*.hpp' "$dir")
+done
+order=$(printf ' < %s' "${analysis_levels[@]}")
+[ "$status" -eq 0 ] && echo "no upward include: theory < engine < analysis < study; analysis:${order:2}"
 exit "$status"
