@@ -1,7 +1,8 @@
 // The study analysis `kind: sensitivity-global` (docs/analysis.md, "Global sensitivity of a
-// study"): per-run responses of a sampled study folder into analysis/responses.csv, the indices
-// of analysis/gsa/tables.hpp from DIR/design.csv and that file, class fractions of categorical
-// responses, scatter figures and report.md.
+// study"), in three parts: the per-run responses of a sampled study folder (responses.hpp) into
+// analysis/responses.csv; the indices of analysis/gsa/tables.hpp from DIR/design.csv and that
+// file, with class fractions of categorical responses (global_study.cpp); and the writer of the
+// tables, scatter figures and report.md (global_writer.cpp).
 #pragma once
 
 #include <iosfwd>
@@ -9,36 +10,12 @@
 #include <vector>
 
 #include "analysis/fields/runs.hpp"
+#include "analysis/gsa/responses.hpp"
 #include "analysis/gsa/sequence.hpp"
 #include "analysis/gsa/tables.hpp"
 #include "analysis/options/options.hpp"
 
 namespace gs::analysis::gsa {
-
-/// A response named in the options: an indicator of the analysis (S, R, D, D_raw, uy_wall,
-/// surface, regime, regime_pattern, regime_topology), a ledger rate (diss_normal, diss_tangential,
-/// wall_power) or a run-file path: "/group@attribute" (an attribute), "/path/dataset" (a scalar
-/// dataset) or
-/// "/path/dataset[i]" (element i of a dataset, flattened; i < 0 counts from the end).
-struct ResponseSpec {
-    std::string name; // as written: the column name in responses.csv
-    enum Kind { indicator, ledger, attr, dataset } kind = indicator;
-    std::string object, attribute; // attr: the object path and attribute name
-    std::string path;              // dataset: the dataset path
-    bool indexed = false;
-    long index = 0;
-};
-
-/// Parses one response name; throws gs::InputError naming it and the accepted forms.
-ResponseSpec parse_response(const std::string& name);
-
-/// The default responses: S, D, uy_wall, surface, regime.
-const std::vector<std::string>& default_responses();
-
-/// The response values of one run file as text cells (numbers in %.17g, "" when the run file
-/// lacks the attribute or dataset, or the value is not finite); `rec` a complete run.
-std::vector<std::string> run_responses(const RunRecord& rec, const std::vector<ResponseSpec>& r,
-                                       const AnalysisOptions& o);
 
 /// Quantile bins of one factor's values: with at most `bins` distinct values one bin per value,
 /// else `bins` bins between the empirical quantiles j / bins (a value on an edge goes to the

@@ -6,11 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "analysis/output/files.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/csv.hpp"
+#include "engine/text/number.hpp"
 
 namespace gs::analysis::gsa {
 
@@ -30,17 +33,8 @@ std::size_t find_column(const Table& t, const std::string& name, const std::stri
     return static_cast<std::size_t>(it - t.header.begin());
 }
 
-bool number(const std::string& s, double& v) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0';
-}
-
 std::string g6(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
+    return format_g(v, 6);
 }
 
 } // namespace
@@ -91,7 +85,9 @@ SequenceResult score_sequences(const Table& design, const Table& responses,
     }
     auto target_index = [&](const std::string& cell) -> int {
         double v = 0;
-        if (!number(cell, v)) return -1;
+        const std::optional<double> x = text::parse_number(cell); // no inf, nan or hex
+        if (!x) return -1;
+        v = *x;
         for (std::size_t k = 0; k < spec.values.size(); ++k)
             if (std::abs(v - spec.values[k]) <=
                 1e-9 * std::max(std::abs(v), std::abs(spec.values[k])))
