@@ -20,6 +20,14 @@ double smooth2(double a, double b) {
     return std::sin(3 * a) + b * b;
 }
 
+// "x1", "f2", ...: appended rather than built with operator+ (GCC 12 warns falsely with
+// -Wrestrict on a literal + std::to_string).
+std::string indexed(const char* stem, int i) {
+    std::string s(stem);
+    s.append(std::to_string(i));
+    return s;
+}
+
 } // namespace
 
 TEST_CASE("emulate: predictions of a smooth function are within their uncertainty", "[emulate]") {
@@ -104,12 +112,12 @@ TEST_CASE("emulate: history matching keeps the true point, shrinks the space and
     const double noise = 0.1;
     std::vector<CalibrationFactor> factors;
     for (int j = 0; j < 6; ++j)
-        factors.push_back({"x" + std::to_string(j + 1), 0.0, 1.0});
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
     const std::vector<double> z = synthetic_truth(true_level, truth);
     std::vector<CalibrationTarget> targets;
     for (int t = 0; t < 3; ++t)
         targets.push_back(
-            {"f" + std::to_string(t + 1), z[static_cast<std::size_t>(t)], noise * noise, 0.0});
+            {indexed("f", t + 1), z[static_cast<std::size_t>(t)], noise * noise, 0.0});
     std::mt19937_64 rng(5);
     std::normal_distribution<double> n(0, 1);
     int calls = 0;
@@ -167,7 +175,7 @@ TEST_CASE("emulate: an unreachable target empties the space and says so", "[emul
     // f1 <= 2 + 1 + 0.5 + 0.8 = 4.3 everywhere: a target of 10 with sd 0.1 is 57 sd away.
     std::vector<CalibrationFactor> factors;
     for (int j = 0; j < 6; ++j)
-        factors.push_back({"x" + std::to_string(j + 1), 0.0, 1.0});
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
     const std::vector<CalibrationTarget> targets = {{"f1", 10.0, 0.01, 0.0}};
     const Simulator sim = [](int level, const std::vector<std::vector<double>>& pts) {
         std::vector<SimulatorOutput> out;
