@@ -170,6 +170,15 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     const AnalysisOptions& o = r.options;
     const BootstrapSpec bs{o.bootstrap, o.bootstrap_seed};
     for (const TransitionSpec& spec : transition_specs()) {
+        if (spec.rule == DecisionRule::step_fit) {
+            std::vector<CurvePoint> curve;
+            for (const GammaGroup& g : r.groups)
+                curve.push_back(
+                    {std::log(g.gamma_n), spec.pooled.value(g.topo), spec.pooled.se(g.topo)});
+            r.transitions.push_back(
+                locate_pooled_transition(spec, curve, o, scene.container.width));
+            continue;
+        }
         const std::vector<SeriesPoint> pts = series(r, spec.value);
         r.transitions.push_back(locate_transition(spec, pts, bs, o, scene.container.width));
         add_transition_warnings(r.transitions.back(), pts);

@@ -1,6 +1,8 @@
 // The table of transitions (see table.hpp).
 #include "analysis/transitions/table.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -16,6 +18,24 @@ using O = AnalysisOptions;
 
 std::string num(double v) {
     return format_g(v, 8);
+}
+
+/// The dominance Q = (s - b) / (s + b) and its error from those of s and b (independent):
+/// dQ/ds = 2 b / (s + b)^2, dQ/db = -2 s / (s + b)^2.
+double dominance_se(const Topology& t) {
+    const double s = t.gamma_surface, b = t.gamma_bulk, n = s + b;
+    if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return 2 * std::hypot(b * t.gamma_surface_se, s * t.gamma_bulk_se) / (n * n);
+}
+
+std::string pooled_method(const char* what, const char* reading) {
+    return std::string("pooled flow: ") + what +
+           " of the seed-pooled field per grid value with its error; a step m + d tanh((x - x0) "
+           "/ w) fitted in x = ln gamma_n by weighted least squares; the transition is the "
+           "step's " +
+           reading +
+           ", its 68 % interval from refits to the points redrawn within "
+           "their errors (scaled by the Birge ratio when the fit's chi^2/dof exceeds 1)";
 }
 
 /// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
@@ -185,6 +205,62 @@ const std::vector<TransitionSpec>& transition_specs() {
                      "|psi| in g per interval; sign change of the seed mean (present: Q > 0), "
                      "linear in ln gamma_n");
              }},
+        // The transitions of the seed-pooled flow (issue 25): continuous order parameters of the
+        // pooled topology, which converge as averaging and seeds grow, where the seed fractions
+        // above count how often single runs resolve a cell.
+        {.key = "gamma_1_flow",
+         .name = "surface cell strengthens (gamma_1, pooled flow)",
+         .family = "flow",
+         .indicator = "G_s",
+         .value = [](const A& a) { return a.topo.gamma_surface; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_1",
+         .paper = 2000,
+         .method =
+             [](const O&, double) {
+                 return pooled_method("G_s, the strongest clockwise extremum of psi reaching the "
+                                      "surface (g per interval),",
+                                      "centre (half-way between its weak- and strong-damping "
+                                      "plateaus)");
+             },
+         .pooled = {[](const Topology& t) { return t.gamma_surface; },
+                    [](const Topology& t) { return t.gamma_surface_se; }, StepReading::centre}},
+        {.key = "gamma_2_flow",
+         .name = "bulk cell weakens (gamma_2, pooled flow)",
+         .family = "flow",
+         .indicator = "G_b",
+         .value = [](const A& a) { return a.topo.gamma_bulk; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_2",
+         .paper = 200,
+         .method =
+             [](const O&, double) {
+                 return pooled_method("G_b, the strongest counter-clockwise extremum of psi (g per "
+                                      "interval),",
+                                      "centre (half-way between its plateaus; the weak-damping "
+                                      "plateau says whether the cell vanishes)");
+             },
+         .pooled = {[](const Topology& t) { return t.gamma_bulk; },
+                    [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::centre}},
+        {.key = "dominance_flow",
+         .name = "surface cell outweighs bulk cell (pooled flow)",
+         .family = "flow",
+         .indicator = "Q",
+         .value = [](const A& a) { return a.topo.dominance; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "Q",
+         .paper = 0,
+         .method =
+             [](const O&, double) {
+                 return pooled_method("Q = (G_s - G_b) / (G_s + G_b) (error propagated from G_s, "
+                                      "G_b)",
+                                      "zero crossing");
+             },
+         .pooled = {[](const Topology& t) { return t.dominance; }, dominance_se,
+                    StepReading::zero}},
     };
     return t;
 }
@@ -223,6 +299,80 @@ Transition locate_transition(const TransitionSpec& s, const std::vector<SeriesPo
     t.indicator = s.indicator;
     t.method = s.method(o, width);
     t.paper = s.paper;
+    return t;
+}
+
+Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<CurvePoint>& curve,
+                                    const AnalysisOptions& o, double width) {
+    Transition t;
+    t.key = s.key;
+    t.name = s.name;
+    t.indicator = s.indicator;
+    t.method = s.method(o, width);
+    t.paper = s.paper;
+    t.decision = "step fit of the seed-pooled order parameter (68 % Monte Carlo interval)";
+    t.expected = "either";
+    t.bootstrap_count = o.bootstrap;
+    t.bootstrap_seed = o.bootstrap_seed;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    t.estimate = t.median = t.q16 = t.q84 = t.total_lo = t.total_hi = t.ci_lo = t.ci_hi = nan;
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+    int usable = 0;
+    for (const CurvePoint& p : curve) {
+        xmin = std::min(xmin, p.x);
+        xmax = std::max(xmax, p.x);
+        usable += std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0;
+    }
+    if (!curve.empty()) {
+        t.range_min = std::exp(xmin);
+        t.range_max = std::exp(xmax);
+    }
+    if (usable < 5) {
+        t.status = "insufficient data";
+        t.note = std::to_string(usable) + " grid values with a pooled value and an error; the "
+                                          "step fit needs 5";
+        return t;
+    }
+    StepFitSpec fs;
+    fs.draws = std::max(o.bootstrap, 100);
+    fs.seed = o.bootstrap_seed;
+    fs.confidence = 0.6827;
+    const StepFit f = fit_step(curve, fs);
+    if (!f.ok) {
+        t.status = "undetermined";
+        t.note = f.note;
+        return t;
+    }
+    const Estimate& e = s.pooled.reading == StepReading::zero ? f.zero : f.centre;
+    auto g = [](double x) { return std::exp(x); };
+    t.note = "plateaus: weak damping " + num(f.low.value) + " [" + num(f.low.lo) + ", " +
+             num(f.low.hi) + "], strong damping " + num(f.high.value) + " [" + num(f.high.lo) +
+             ", " + num(f.high.hi) + "]; width " + num(f.width.value) + " in ln gamma_n; chi^2 " +
+             num(f.chi2) + " for " + std::to_string(f.dof) + " dof";
+    t.located_fraction = fs.draws > 0 ? 1.0 - static_cast<double>(f.failed_draws) / fs.draws : 0.0;
+    if (!std::isfinite(e.value)) {
+        t.status = "absent";
+        t.bound = std::string(s.symbol) + ": the fitted step does not cross zero in [" +
+                  num(t.range_min) + ", " + num(t.range_max) + "]";
+        return t;
+    }
+    t.estimate = t.median = g(e.value);
+    t.q16 = t.total_lo = t.ci_lo = g(e.lo);
+    t.q84 = t.total_hi = t.ci_hi = g(e.hi);
+    if (e.lo >= xmin && e.hi <= xmax) {
+        t.status = "located";
+    } else {
+        t.status = "undetermined";
+        t.bound = std::string(s.symbol) + ": the step's interval [" + num(t.q16) + ", " +
+                  num(t.q84) + "] reaches beyond the grid [" + num(t.range_min) + ", " +
+                  num(t.range_max) + "]";
+    }
+    if (f.birge > 1.5)
+        t.warnings.push_back("the step fits the points worse than their errors say (Birge ratio " +
+                             num(f.birge) + "): the interval is widened by that factor");
+    if (f.failed_draws > fs.draws / 20)
+        t.warnings.push_back(std::to_string(f.failed_draws) + " of " + std::to_string(fs.draws) +
+                             " Monte Carlo refits failed");
     return t;
 }
 

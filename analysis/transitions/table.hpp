@@ -12,7 +12,9 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/flow/topology.hpp"
 #include "analysis/options/options.hpp"
+#include "analysis/order/step_fit.hpp"
 #include "analysis/run/run_analysis.hpp"
 #include "analysis/transitions/crossing.hpp"
 
@@ -23,6 +25,20 @@ enum class DecisionRule {
     sign_only, // the seed-mean curve's sign change alone (no significance; legacy)
     t_test,    // one-sided t-test of the seed mean at alpha = Phi(-significance)
     sign_test, // exact sign test of binary seed values at the same alpha
+    step_fit,  // a smooth step fitted to a seed-pooled order parameter (analysis/order)
+};
+
+/// Which point of the fitted step is the transition (DecisionRule::step_fit).
+enum class StepReading {
+    centre, // half-way between the two plateaus
+    zero,   // where the step crosses zero (a signed order parameter such as Q)
+};
+
+/// A continuous order parameter of the seed-pooled flow at each grid value, with its error.
+struct PooledSeries {
+    double (*value)(const Topology&) = nullptr;
+    double (*se)(const Topology&) = nullptr;
+    StepReading reading = StepReading::centre;
 };
 
 /// The indicator panels of the figures (report/figures.cpp) on which a transition is marked.
@@ -56,6 +72,9 @@ struct TransitionSpec {
     /// at the larger gamma_n (the paper's order, gamma_1 > gamma_2): the CI check asserts it.
     const char* above = "";
     FigureMark mark = {};
+    /// DecisionRule::step_fit: the pooled order parameter the step is fitted to (value above is
+    /// then the per-run value of the same quantity, for tables).
+    PooledSeries pooled = {};
 };
 
 /// Every transition, in the order of transitions.json.
@@ -75,6 +94,12 @@ DecisionSpec decision_of(const TransitionSpec& s, const AnalysisOptions& o);
 /// row's decision) and fills its key, name, indicator, method and paper value.
 Transition locate_transition(const TransitionSpec& s, const std::vector<SeriesPoint>& points,
                              const BootstrapSpec& boot, const AnalysisOptions& o, double width);
+
+/// Locates a step_fit row on the seed-pooled order parameter, one point per grid value (x =
+/// ln gamma_n): the step's reading with its Monte Carlo 68 % interval (o.bootstrap draws from
+/// o.bootstrap_seed); "located" only when that interval lies inside the grid.
+Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<CurvePoint>& curve,
+                                    const AnalysisOptions& o, double width);
 
 /// Column and pattern estimates of one transition compared.
 struct CrossCheck {
