@@ -111,8 +111,9 @@ target_link_libraries(gs_analysis PRIVATE OT)
 # --- study: sweeps, executors and the command-line front end (bin: build/study) --------------
 find_package(MPI COMPONENTS C)
 file(GLOB GS_STUDY_SOURCES CONFIGURE_DEPENDS study/*/*.cpp)
-# main.cpp and responses.cpp (the refinement responses, from the analysis) belong to the binary.
-list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/(main|responses)\\.cpp$")
+# main.cpp, responses.cpp (the refinement responses) and calibrate.cpp (the calibration's waves),
+# which use the analysis, belong to the binary.
+list(FILTER GS_STUDY_SOURCES EXCLUDE REGEX ".*/study/cli/(main|responses|calibrate)\\.cpp$")
 add_library(gs_study STATIC ${GS_STUDY_SOURCES})
 target_include_directories(gs_study PUBLIC ${CMAKE_SOURCE_DIR})
 # The library runs scenes and sweeps (engine only); the front end adds the analysis commands.
@@ -126,7 +127,7 @@ if(MPI_C_FOUND)
   target_sources(gs_study PRIVATE ${GS_STUDY_MPI_SOURCES})
 endif()
 
-add_executable(study study/cli/main.cpp study/cli/responses.cpp)
+add_executable(study study/cli/main.cpp study/cli/responses.cpp study/cli/calibrate.cpp)
 target_link_libraries(study PRIVATE gs_study gs_analysis)
 # The repository root, for scene and sweep paths given relative to studies/ from any folder.
 target_compile_definitions(study PRIVATE GS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

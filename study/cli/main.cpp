@@ -40,6 +40,7 @@
 #include "engine/text/options.hpp"
 #include "engine/text/source_error.hpp"
 #include "engine/text/yaml.hpp"
+#include "study/cli/calibrate.hpp"
 #include "study/cli/progress.hpp"
 #include "study/cli/responses.hpp"
 #include "study/exec/design_table.hpp"
@@ -259,6 +260,9 @@ int cmd_run(int argc, char** argv) {
         }
         req.retry_failed = vm.count("retry-failed") > 0;
         req.quiet = vm.count("quiet") > 0;
+        if (study::load_sweep(input).calibrate) // waves of runs (study/cli/calibrate.hpp)
+            return vm.count("dry-run") ? study::dry_run_calibration(req)
+                                       : study::run_calibration(req);
         return vm.count("dry-run") ? study::dry_run(req) : study::run_sweep(req);
     }
     // --jobs is accepted on a scene (one run is a pool of one); the sweep-only options are not.
@@ -616,6 +620,7 @@ int cmd_scene_keys(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     gs::study::register_analysis_responses(); // the names a sweep's `refine:` block may use
+    gs::study::register_calibration_kind();   // a sweep's `calibrate:` block (its waves)
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
         std::string(argv[1]) == "help") {
         std::fputs(kTopHelp, argc < 2 ? stderr : stdout);

@@ -59,6 +59,9 @@ Prepared prepare(const RunRequest& req) {
     if (p.sweep.refine) {
         p.refine = replay_refinement(p.sweep, p.dir);
         e = p.refine->expansion;
+    } else if (p.sweep.calibrate) {
+        p.calibrate = replay_calibration(p.sweep, p.dir.root());
+        e = p.calibrate->expansion;
     } else {
         e = expand_design(p.sweep);
     }

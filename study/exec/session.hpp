@@ -44,6 +44,7 @@ struct Prepared {
     std::string where; // names the output setting in messages ("--out", "sweep.yaml:5: key ...")
     std::string shard; // "K/N", or "" without --shard
     std::optional<RefineRounds> refine; // a refined sweep: its rounds replayed from the folder
+    std::optional<CalibrationReplay> calibrate; // a calibration: its waves replayed from it
 };
 
 /// Loads and expands the sweep, selects the shard and checks (read-only) that the output folder

@@ -27,6 +27,11 @@ std::vector<std::string> Sweep::keys() const {
     if (sample)
         for (const design::Factor& f : sample->design.factors)
             out.push_back(f.key);
+    if (calibrate) { // a calibration's runs: its factors, then the target's gamma_n
+        for (const CalibrateFactor& f : calibrate->factors)
+            out.push_back(f.key);
+        out.emplace_back("material.gamma_n");
+    }
     return out;
 }
 
@@ -67,6 +72,8 @@ std::string run_id(const std::string& canonical_scene, int model_version) {
 }
 
 Expansion expand_design(const Sweep& sw) {
+    // A calibration's design is its waves' (wave 1 without runs on disk): the binary's replayer.
+    if (sw.calibrate) return replay_calibration(sw, "").expansion;
     Expansion out;
     std::vector<RunSpec>& runs = out.runs;
     const std::vector<std::string> keys = sw.keys();

@@ -94,9 +94,11 @@ using text::describe;
 using text::line_of;
 
 constexpr const char* kTopKeys =
-    "name, scene, seed, replicas, output, set, vary, zip, variants, sample, refine, analysis";
-const std::string kTopKeyList[] = {"name", "scene", "seed",     "replicas", "output", "set",
-                                   "vary", "zip",   "variants", "sample",   "refine", "analysis"};
+    "name, scene, seed, replicas, output, set, vary, zip, variants, sample, refine, calibrate, "
+    "analysis";
+const std::string kTopKeyList[] = {"name",   "scene",     "seed",    "replicas", "output",
+                                   "set",    "vary",      "zip",     "variants", "sample",
+                                   "refine", "calibrate", "analysis"};
 
 /// The design's rows (variants x grid points x sample points x replicas) within kMaxRuns, the
 /// product taken without overflow; else an error at the key of the largest factor.
@@ -272,6 +274,8 @@ Sweep read_top(const Source& src, const std::string& content) {
         reader::read_sample(sw, src, top["sample"], key_line["sample"], given);
     check_size(sw, src, key_line);
     if (top.contains("refine")) reader::read_refine(sw, src, top["refine"], key_line["refine"]);
+    if (top.contains("calibrate"))
+        reader::read_calibrate(sw, src, top["calibrate"], key_line["calibrate"], given);
     return sw;
 }
 

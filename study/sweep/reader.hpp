@@ -69,5 +69,8 @@ void read_sample(Sweep& sw, const Source& src, const YAML::Node& v, int key_line
                  const KeyLines& given);
 /// `refine`: into sw.refine (after the axes, variants and sample, which it checks).
 void read_refine(Sweep& sw, const Source& src, const YAML::Node& v, int key_line);
+/// `calibrate`: into sw.calibrate (a sweep without vary, zip, variants, sample or refine).
+void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_line,
+                    const KeyLines& given);
 
 } // namespace gs::study::reader

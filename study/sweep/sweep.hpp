@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -81,6 +82,36 @@ struct Sample {
     int line = 0;
 };
 
+/// `calibrate:` (docs/calibration.md, "The calibrate study kind"): history matching in waves over
+/// continuous factors (uniform or loguniform ranges; a loguniform factor is emulated in ln) and
+/// categorical ones (choice: one emulator per combination of levels), against targets that are a
+/// response of the per-run analysis at one gamma_n (set as material.gamma_n); each point runs at
+/// every target's gamma_n with `replicas` seeds.
+struct CalibrateFactor {
+    std::string key; // dotted scene key
+    enum Kind { uniform, loguniform, choice } kind = uniform;
+    double lo = 0, hi = 1;          // uniform, loguniform: the range as written
+    std::vector<AxisValue> choices; // choice: its values
+    int line = 0;
+};
+
+struct CalibrateTarget {
+    std::string response; // a per-run numeric response (the binary's registry)
+    double gamma_n = 0;
+    std::string gamma_text; // material.gamma_n as the runs' scenes have it
+    double value = 0, sd = 0, discrepancy_sd = 0;
+    int line = 0;
+};
+
+struct Calibrate {
+    std::vector<CalibrateFactor> factors; // in file order
+    std::vector<CalibrateTarget> targets;
+    int replicas = 2; // seeds per (point, gamma_n), >= 2
+    int first = 20, per_wave = 10, candidates = 5000, max_waves = 4;
+    double cut = 3;
+    int line = 0;
+};
+
 struct Sweep {
     std::string file;       // the sweep file, as read
     std::string text;       // its text (copied to <output>/sweep.yaml)
@@ -96,8 +127,9 @@ struct Sweep {
     std::vector<AxisGroup> groups; // `vary` axes in file order, then `zip` groups in file order
     std::vector<Variant> variants; // `variants`, in file order (empty: none)
     int variants_line = 0;
-    std::optional<Sample> sample; // `sample`
-    std::optional<Refine> refine; // `refine`
+    std::optional<Sample> sample;       // `sample`
+    std::optional<Refine> refine;       // `refine`
+    std::optional<Calibrate> calibrate; // `calibrate`
 
     /// Varied keys in column order: "variant" (with variants), the grid axes (the order of
     /// groups and of axes within them), then the sampled factors.
@@ -161,6 +193,27 @@ struct Expansion {
 Expansion expand_design(const Sweep& sweep);
 /// expand_design(sweep).runs.
 std::vector<RunSpec> expand(const Sweep& sweep);
+
+/// A calibration's waves replayed from its results folder (the binary registers the replayer: it
+/// needs the analysis, which the study library does not link; study/cli/calibrate.hpp).
+struct CalibrationReplay {
+    Expansion expansion; // the runs of every wave so far, wave after wave
+    int waves = 0;       // waves planned so far (the last one possibly still running)
+    bool finished = false;
+    std::string state; // one line: "running: ...", or why the waves stopped
+    /// Files to write under the results folder (relative path -> text): waves/wave_K.csv,
+    /// waves/summary.csv.
+    std::vector<std::pair<std::string, std::string>> files;
+};
+/// root: the results folder ("": none, every run pending: what wave 1 runs).
+using CalibrationReplayer =
+    std::function<CalibrationReplay(const Sweep& sweep, const std::string& root)>;
+/// check(name): "" if `name` is a response a target may use, else why not (with the names).
+using CalibrationResponseCheck = std::function<std::string(const std::string& name)>;
+void register_calibration(CalibrationReplayer replay, CalibrationResponseCheck check);
+/// The registered replayer; throws InputError naming the sweep if none is (a program without
+/// the analysis).
+CalibrationReplay replay_calibration(const Sweep& sweep, const std::string& root);
 
 /// Seed of a run: stable_hash("grainshake seed v1\nmaster: <m>\nreplica: <r>\n" + the canonical
 /// text of its resolved scene with seed 0) shifted right by one (63 bits). It depends on the run's

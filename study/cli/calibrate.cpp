@@ -1,0 +1,463 @@
+// The calibrate study kind (calibrate.hpp): the replay of the waves from the results folder, the
+// waves' files and the `study run` loop.
+#include "study/cli/calibrate.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "analysis/cli/options.hpp"
+#include "analysis/emulate/history_match.hpp"
+#include "analysis/fields/runs.hpp"
+#include "analysis/fields/surface.hpp"
+#include "analysis/gsa/global_study.hpp"
+#include "analysis/profiles/profiles.hpp"
+#include "analysis/transitions/indicators.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/text/number.hpp"
+#include "study/exec/launcher.hpp"
+#include "study/exec/local.hpp"
+#include "study/exec/mpi.hpp"
+#include "study/exec/runner.hpp"
+#include "study/exec/store.hpp"
+
+namespace fs = std::filesystem;
+
+namespace gs::study {
+
+namespace {
+
+// --- the responses: one number per complete run file ----------------------------------------
+
+/// The categorical responses of the per-run analysis: no emulator for them.
+bool categorical(const std::string& name) {
+    return name == "regime" || name == "regime_pattern" || name == "regime_topology";
+}
+
+std::string check_response(const std::string& name) {
+    if (name == "W") return "";
+    if (categorical(name))
+        return "'" + name +
+               "' is a class; a calibration target needs a number of the per-run "
+               "analysis (W, S, D, D_raw, R, uy_wall, surface, dominance, G_bulk, "
+               "G_surface, a ledger rate or a run-file path)";
+    try {
+        analysis::gsa::parse_response(name);
+    } catch (const InputError& e) {
+        return std::string(e.what()) + " (or W, the wall flow)";
+    }
+    return "";
+}
+
+analysis::RunRecord run_record(const std::string& file) {
+    const analysis::Discovery d =
+        analysis::discover_runs(fs::path(file).parent_path().string(), "", {});
+    if (d.used.empty())
+        throw InputError(file + ": not a complete run file the analysis can use" +
+                         (d.left_out.empty() ? "" : " (" + d.left_out.front().reason + ")"));
+    return d.used.front();
+}
+
+/// One run's value (NaN if it has none): W as the refine response W and the analysis's
+/// `wall_flow` transition define it (the mean u_y of the folded wall column over the bed,
+/// study/cli/responses.cpp), the others as `study gsa` reads them (analysis/gsa).
+double run_value(const std::string& name, const std::string& file, const Sweep& sweep) {
+    static std::map<std::pair<std::string, std::string>, double> cache; // (file, name)
+    const auto key = std::make_pair(file, name);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+    using namespace analysis;
+    const analysis::RunRecord rec = run_record(file);
+    AnalysisOptions o;
+    apply_analysis_block(o, sweep.text, sweep.file);
+    resolve_options(o, rec.scene);
+    double v = std::numeric_limits<double>::quiet_NaN();
+    if (name == "W") {
+        const Field f = load_binned_field(rec);
+        const std::vector<double> surf = surface_heights(f, {o.surface_fraction, o.bottom});
+        const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
+        const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
+        const ColumnIndicators c =
+            column_indicators(sc, bc, f.grid.cell, {o.bottom, o.surface_band, o.significance});
+        v = band_mean(bc.folded, f.grid.cell, o.bottom, c.h_bulk_col).mean;
+    } else {
+        const std::string cell = gsa::run_responses(rec, {gsa::parse_response(name)}, o).front();
+        if (const auto n = text::parse_number(cell)) v = *n;
+    }
+    cache[key] = v;
+    return v;
+}
+
+// --- the replay -------------------------------------------------------------------------------
+
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+/// A wave has runs not finished: history_match is stopped at the next wave's first call.
+struct WaveIncomplete {};
+
+/// One call of the simulator: a wave's points of one level.
+struct Call {
+    int wave = 0, level = 0;
+    std::vector<std::vector<double>> x;
+    std::vector<std::vector<std::string>> text; // per point: each factor's value as run
+    std::vector<analysis::SimulatorOutput> out;
+    std::vector<std::size_t> runs, failed; // per point
+    bool complete = true;
+};
+
+struct Layout {
+    std::vector<std::size_t> continuous, choice; // factor indices
+    std::vector<std::string> gammas;             // distinct gamma_n texts, target order
+    std::vector<std::size_t> gamma_of;           // per target
+    int levels = 1;
+    /// The choice factors' values of a level (mixed radix, the first choice factor slowest).
+    std::vector<std::size_t> level_values(const Calibrate& c, int level) const {
+        std::vector<std::size_t> out(choice.size());
+        for (std::size_t j = choice.size(); j-- > 0;) {
+            const std::size_t n = c.factors[choice[j]].choices.size();
+            out[j] = static_cast<std::size_t>(level) % n;
+            level /= static_cast<int>(n);
+        }
+        return out;
+    }
+    std::string level_name(const Calibrate& c, int level) const {
+        if (choice.empty()) return "all";
+        std::string s;
+        const auto v = level_values(c, level);
+        for (std::size_t j = 0; j < choice.size(); ++j)
+            s += (j ? "|" : "") + c.factors[choice[j]].choices[v[j]].text;
+        return s;
+    }
+};
+
+std::string target_name(const CalibrateTarget& t) {
+    return t.response + "@" + t.gamma_text;
+}
+
+std::string csv_cell(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s)
+        q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+}
+
+CalibrationReplay replay(const Sweep& sw, const std::string& root) {
+    const Calibrate& c = *sw.calibrate;
+    Layout lay;
+    std::vector<analysis::CalibrationFactor> factors;
+    for (std::size_t j = 0; j < c.factors.size(); ++j) {
+        const CalibrateFactor& f = c.factors[j];
+        if (f.kind == CalibrateFactor::choice) {
+            lay.choice.push_back(j);
+            lay.levels *= static_cast<int>(f.choices.size());
+            continue;
+        }
+        lay.continuous.push_back(j);
+        const bool log = f.kind == CalibrateFactor::loguniform;
+        factors.push_back({f.key, log ? std::log(f.lo) : f.lo, log ? std::log(f.hi) : f.hi});
+    }
+    std::vector<analysis::CalibrationTarget> targets;
+    for (const CalibrateTarget& t : c.targets) {
+        targets.push_back(
+            {target_name(t), t.value, t.sd * t.sd, t.discrepancy_sd * t.discrepancy_sd});
+        auto g = std::find(lay.gammas.begin(), lay.gammas.end(), t.gamma_text);
+        if (g == lay.gammas.end()) g = lay.gammas.insert(lay.gammas.end(), t.gamma_text);
+        lay.gamma_of.push_back(static_cast<std::size_t>(g - lay.gammas.begin()));
+    }
+    const std::optional<ResultsDir> dir =
+        root.empty() ? std::nullopt : std::optional<ResultsDir>(ResultsDir(root));
+    CalibrationReplay out;
+    std::vector<Call> calls;
+    std::size_t point_count = 0;
+    int wave = 0, last_level = INT_MAX;
+    bool incomplete = false, replaying = false;
+    std::size_t replay_at = 0;
+    const analysis::Simulator sim = [&](int level, const std::vector<std::vector<double>>& pts) {
+        if (level <= last_level) {
+            if (incomplete) throw WaveIncomplete{};
+            ++wave;
+        }
+        last_level = level;
+        if (replaying) return calls.at(replay_at++).out;
+        Call call;
+        call.wave = wave;
+        call.level = level;
+        call.x = pts;
+        // The runs: the sweep with one zipped group listing every (point, gamma_n) of the call.
+        Sweep s2 = sw;
+        s2.calibrate.reset();
+        s2.replicas = c.replicas;
+        AxisGroup g;
+        g.zipped = true;
+        g.line = c.line;
+        const std::vector<std::size_t> lv = lay.level_values(c, level);
+        for (const CalibrateFactor& f : c.factors)
+            g.axes.push_back(Axis{f.key, {}, f.line});
+        g.axes.push_back(Axis{"material.gamma_n", {}, c.line});
+        for (const auto& x : pts) {
+            std::vector<std::string> texts;
+            std::size_t ci = 0, ki = 0;
+            for (const CalibrateFactor& f : c.factors) {
+                if (f.kind == CalibrateFactor::choice) {
+                    texts.push_back(f.choices[lv[ki++]].text);
+                    continue;
+                }
+                const double u = x[ci++];
+                char b[40];
+                std::snprintf(b, sizeof b, "%.8g",
+                              f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
+                texts.push_back(b);
+            }
+            for (const std::string& gt : lay.gammas) {
+                std::size_t a = 0, k2 = 0;
+                for (const CalibrateFactor& f : c.factors) {
+                    const bool quoted =
+                        f.kind == CalibrateFactor::choice && f.choices[lv[k2]].quoted;
+                    k2 += f.kind == CalibrateFactor::choice;
+                    g.axes[a].values.push_back({texts[a], quoted});
+                    ++a;
+                }
+                g.axes[a].values.push_back({gt, false});
+            }
+            call.text.push_back(std::move(texts));
+        }
+        s2.groups = {g};
+        const Expansion e = pts.empty() ? Expansion{} : expand_design(s2);
+        // e.rows: point-major, then gamma_n, replicas innermost (one run per row here).
+        const std::size_t per_point = lay.gammas.size() * static_cast<std::size_t>(c.replicas);
+        call.runs.assign(pts.size(), per_point);
+        call.failed.assign(pts.size(), 0);
+        std::vector<std::vector<std::vector<std::string>>> files(
+            pts.size(), std::vector<std::vector<std::string>>(lay.gammas.size()));
+        for (std::size_t r = 0; r < e.rows.size(); ++r) {
+            RunSpec run = e.runs[e.rows[r].run];
+            const std::size_t i = r / per_point, gi = (r % per_point) / c.replicas;
+            const RunState st = dir ? dir->probe(run.id).state : RunState::pending;
+            if (st == RunState::done) files[i][gi].push_back(dir->run_file(run.id));
+            if (st == RunState::failed) ++call.failed[i];
+            if (st != RunState::done && st != RunState::failed) call.complete = false;
+            run.index = out.expansion.runs.size();
+            out.expansion.rows.push_back({run.index, "", point_count + i});
+            out.expansion.runs.push_back(std::move(run));
+        }
+        point_count += pts.size();
+        call.out.assign(pts.size(), analysis::SimulatorOutput{{}, {}, false});
+        if (call.complete) {
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                analysis::SimulatorOutput o;
+                o.ok = call.failed[i] == 0; // a point with a failed run is recorded, not emulated
+                for (std::size_t t = 0; t < c.targets.size() && o.ok; ++t) {
+                    std::vector<double> v;
+                    for (const std::string& f : files[i][lay.gamma_of[t]])
+                        v.push_back(run_value(c.targets[t].response, f, sw));
+                    double m = 0, s2v = 0;
+                    for (double y : v)
+                        m += y;
+                    m /= static_cast<double>(v.size());
+                    for (double y : v)
+                        s2v += (y - m) * (y - m);
+                    // The variance of the seed mean: the unbiased seed variance over n.
+                    const double n = static_cast<double>(v.size());
+                    const double var = s2v / (n - 1) / n;
+                    if (!std::isfinite(m) || !std::isfinite(var)) o.ok = false;
+                    o.mean.push_back(m);
+                    o.var.push_back(var);
+                }
+                if (!o.ok) o.mean.clear(), o.var.clear();
+                call.out[i] = o;
+            }
+        } else {
+            incomplete = true;
+        }
+        calls.push_back(std::move(call));
+        return calls.back().out;
+    };
+    analysis::HistoryMatchSpec spec;
+    spec.levels = lay.levels;
+    spec.first_wave_runs = c.first;
+    spec.runs_per_wave = c.per_wave;
+    spec.candidates = c.candidates;
+    spec.cut = c.cut;
+    spec.max_waves = c.max_waves;
+    spec.seed = sw.seed;
+    std::optional<analysis::HistoryMatch> hm;
+    try {
+        hm = analysis::history_match(factors, targets, sim, spec);
+    } catch (const WaveIncomplete&) {
+    }
+    const int planned = wave;
+    const int done_waves = incomplete ? planned - 1 : planned;
+    if (incomplete) {
+        hm.reset();
+        if (done_waves > 0) { // the finished waves again, from the outputs already read
+            spec.max_waves = done_waves;
+            wave = 0;
+            last_level = INT_MAX;
+            incomplete = false;
+            replaying = true;
+            hm = analysis::history_match(factors, targets, sim, spec);
+        }
+    }
+    out.waves = planned;
+    out.finished =
+        !replaying && hm.has_value() && !calls.empty() &&
+        std::all_of(calls.begin(), calls.end(), [](const Call& k) { return k.complete; });
+    const std::string stop = hm && !hm->waves.empty() ? hm->waves.back().stop : "";
+    out.state = out.finished
+                    ? "finished after wave " + std::to_string(planned) + ": " + stop
+                    : "running: wave " + std::to_string(planned) + " has runs not finished";
+    // waves/wave_K.csv
+    std::vector<std::string> keys;
+    for (const CalibrateFactor& f : c.factors)
+        keys.push_back(f.key);
+    for (int w = 1; w <= planned; ++w) {
+        std::ostringstream s;
+        s << "# wave " << w << " of the calibration '" << sw.name
+          << "' (docs/calibration.md, \"The calibrate study kind\"): one row per design point; "
+             "mean and sd (of the seed mean) per target, the implausibility by the validated "
+             "emulators of waves 1.."
+          << w << " (cut " << num(c.cut) << ")\n";
+        s << "wave,level";
+        for (const std::string& k : keys)
+            s << "," << k;
+        s << ",runs,failed,ok";
+        for (const CalibrateTarget& t : c.targets)
+            s << "," << target_name(t) << "_mean," << target_name(t) << "_sd";
+        s << ",implausibility,nroy\n";
+        for (const Call& k : calls) {
+            if (k.wave != w) continue;
+            const bool judged = hm && w <= static_cast<int>(hm->waves.size()) && k.complete;
+            for (std::size_t i = 0; i < k.x.size(); ++i) {
+                s << w << "," << csv_cell(lay.level_name(c, k.level));
+                for (const std::string& t : k.text[i])
+                    s << "," << csv_cell(t);
+                s << "," << k.runs[i] << "," << k.failed[i] << ","
+                  << (!k.complete   ? "pending"
+                      : k.out[i].ok ? "yes"
+                                    : "no");
+                for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                    if (k.out[i].ok)
+                        s << "," << num(k.out[i].mean[t]) << "," << num(std::sqrt(k.out[i].var[t]));
+                    else
+                        s << ",,";
+                }
+                if (judged) {
+                    const double I = hm->implausibility(k.level, k.x[i], w);
+                    s << "," << num(I) << "," << (I <= c.cut ? "yes" : "no");
+                } else {
+                    s << ",,";
+                }
+                s << "\n";
+            }
+        }
+        out.files.emplace_back("waves/wave_" + std::to_string(w) + ".csv", s.str());
+    }
+    // waves/summary.csv
+    std::ostringstream s;
+    s << "# the waves of the calibration '" << sw.name
+      << "': runs, failed runs, the share of each level's box not ruled out yet (NROY) and each "
+         "emulator's leave-one-out verdict\n";
+    s << "wave,runs,failed,nroy";
+    for (int l = 0; l < lay.levels; ++l)
+        s << "," << csv_cell("nroy_" + lay.level_name(c, l));
+    for (int l = 0; l < lay.levels; ++l)
+        for (const CalibrateTarget& t : c.targets)
+            s << "," << csv_cell("loo_" + lay.level_name(c, l) + "_" + target_name(t));
+    s << ",stop\n";
+    if (hm)
+        for (const analysis::WaveReport& r : hm->waves) {
+            std::size_t runs = 0, failed = 0;
+            for (const Call& k : calls)
+                if (k.wave == r.wave)
+                    for (std::size_t i = 0; i < k.x.size(); ++i) {
+                        runs += k.runs[i];
+                        failed += k.failed[i];
+                    }
+            s << r.wave << "," << runs << "," << failed << "," << num(r.fraction);
+            for (double f : r.level_fraction)
+                s << "," << num(f);
+            for (const auto& per_level : r.validation)
+                for (const analysis::LooDiagnostics& d : per_level)
+                    s << "," << csv_cell((d.passed ? "passed: " : "failed: ") + d.verdict);
+            s << "," << csv_cell(replaying && r.wave == done_waves ? "" : r.stop) << "\n";
+        }
+    if (hm && !hm->waves.empty()) {
+        const analysis::WaveReport& r = hm->waves.back();
+        s << "# nroy: " << num(r.fraction) << " of the space after wave " << r.wave;
+        for (int l = 0; l < lay.levels; ++l)
+            s << "; " << lay.level_name(c, l) << " " << num(r.level_fraction[l]);
+        s << "\n";
+    }
+    s << "# state: " << out.state << "\n";
+    out.files.emplace_back("waves/summary.csv", s.str());
+    return out;
+}
+
+void write_files(const Prepared& p) {
+    if (!p.calibrate) return;
+    std::error_code ec;
+    fs::create_directories(fs::path(p.dir.root()) / "waves", ec);
+    for (const auto& [name, text] : p.calibrate->files)
+        write_file_atomic((fs::path(p.dir.root()) / name).string(), text);
+}
+
+} // namespace
+
+void register_calibration_kind() {
+    register_calibration(replay, check_response);
+}
+
+int run_calibration(const RunRequest& req) {
+    if (launcher_size() > 1) {
+        // One wave's runs per mpirun (as a refinement's round); rank 0 then writes the waves.
+        const int status = run_mpi(req);
+        if (launcher_rank() == 0) write_files(prepare(req));
+        return status;
+    }
+    const int jobs = req.jobs > 0 ? req.jobs : available_cores();
+    int status = 0;
+    std::size_t last_runs = 0;
+    for (bool first = true;; first = false) {
+        Prepared p = prepare(req);
+        if (!first && (p.calibrate->finished || p.runs.size() == last_runs)) {
+            write_files(p);
+            if (!req.quiet)
+                std::printf("calibration %s%s\n", p.calibrate->state.c_str(),
+                            p.calibrate->finished
+                                ? ""
+                                : " (runs of other shards or runners); the next `study run` "
+                                  "continues it");
+            return status;
+        }
+        last_runs = p.runs.size();
+        Session session(p, req, "local", jobs);
+        const std::vector<std::size_t> todo = session.begin();
+        write_files(p);
+        const bool complete = run_local(session, todo, jobs);
+        status = session.end(!complete);
+        if (!complete) return status;
+        if (p.calibrate->finished) {
+            if (!req.quiet) std::printf("calibration %s\n", p.calibrate->state.c_str());
+            return status;
+        }
+    }
+}
+
+int dry_run_calibration(const RunRequest& req) {
+    if (launcher_size() > 1 && launcher_rank() != 0) return 0;
+    const Prepared p = prepare(req);
+    std::printf("calibration: %d wave%s planned so far (%s); the runs below are every wave's so "
+                "far, the last wave's still to run\n",
+                p.calibrate->waves, p.calibrate->waves == 1 ? "" : "s", p.calibrate->state.c_str());
+    return dry_run(req);
+}
+
+} // namespace gs::study

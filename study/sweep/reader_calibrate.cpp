@@ -1,0 +1,309 @@
+// Sweep files, the `calibrate` block (reader.hpp; docs/calibration.md, "The calibrate study
+// kind"): the factors and their ranges, the targets (a response at a gamma_n, its value and
+// errors), the replicas and the waves. Also the registry of the binary's calibration replayer
+// (sweep.hpp register_calibration).
+#include "study/sweep/reader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/core/errors.hpp"
+#include "engine/text/key_path.hpp"
+#include "engine/text/number.hpp"
+#include "engine/text/yaml.hpp"
+
+namespace gs::study {
+
+namespace {
+
+struct Registry {
+    CalibrationReplayer replay;
+    CalibrationResponseCheck check;
+};
+
+Registry& registry() {
+    static Registry r;
+    return r;
+}
+
+} // namespace
+
+void register_calibration(CalibrationReplayer replay, CalibrationResponseCheck check) {
+    registry() = {std::move(replay), std::move(check)};
+}
+
+CalibrationReplay replay_calibration(const Sweep& sweep, const std::string& root) {
+    if (!registry().replay)
+        throw InputError(sweep.file + ":" + std::to_string(sweep.calibrate->line) +
+                         ": key 'calibrate': this program cannot run calibrations (the `study` "
+                         "binary replays their waves with the analysis)");
+    return registry().replay(sweep, root);
+}
+
+namespace reader {
+
+namespace {
+
+using text::describe;
+using text::line_of;
+
+constexpr const char* kKeys = "factors, targets, replicas, waves";
+const std::string kKeyList[] = {"factors", "targets", "replicas", "waves"};
+constexpr const char* kTargetKeys = "response, gamma_n, value, sd, discrepancy_sd";
+const std::string kTargetKeyList[] = {"response", "gamma_n", "value", "sd", "discrepancy_sd"};
+constexpr const char* kWaveKeys = "first, per_wave, candidates, max, cut";
+const std::string kWaveKeyList[] = {"first", "per_wave", "candidates", "max", "cut"};
+constexpr const char* kForms = "{uniform: [lo, hi]}, {loguniform: [lo, hi]} or {choice: [v, ...]}";
+
+/// The entries of a map block: unknown and duplicate keys refused; key -> (node, line).
+std::map<std::string, std::pair<YAML::Node, int>> entries(const Source& src, const YAML::Node& v,
+                                                          int line, const std::string& where,
+                                                          const char* list,
+                                                          std::span<const std::string> known) {
+    if (!v.IsMap() || v.size() == 0)
+        src.fail(line, where + ": expected a map with the keys " + list + ", got " + describe(v),
+                 where);
+    std::map<std::string, std::pair<YAML::Node, int>> out;
+    for (const auto& kv : v) {
+        const int l = line_of(kv.first, line);
+        const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+        if (std::find(known.begin(), known.end(), k) == known.end())
+            src.fail(l,
+                     where + ": unknown key '" + k + "'; accepted keys: " + list +
+                         text::did_you_mean(k, known),
+                     where + "." + k);
+        if (out.contains(k))
+            src.fail(l,
+                     where + ": duplicate key '" + k + "' (first given on line " +
+                         std::to_string(out[k].second) + ")",
+                     where + "." + k);
+        out[k] = {kv.second, line_of(kv.second, l)};
+    }
+    return out;
+}
+
+int count(const Source& src, const YAML::Node& n, int line, const std::string& key,
+          std::uint64_t lo, std::uint64_t hi, const std::string& what) {
+    const std::optional<std::uint64_t> c =
+        text::is_plain_scalar(n) ? text::parse_count(n.Scalar()) : std::nullopt;
+    if (!c || *c < lo || *c > hi)
+        src.fail(line,
+                 "key '" + key + "': expected an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "] (" + what + "), got " + describe(n),
+                 key);
+    return static_cast<int>(*c);
+}
+
+double finite(const Source& src, const YAML::Node& n, int line, const std::string& key,
+              const std::string& what) {
+    const double v = src.number(n, key, "key '" + key + "'", line);
+    if (!std::isfinite(v))
+        src.fail(line, "key '" + key + "': expected a finite number (" + what + ")", key);
+    return v;
+}
+
+CalibrateFactor read_factor(const Source& src, const std::string& key, const YAML::Node& spec,
+                            int line) {
+    const std::string where = "calibrate factor '" + key + "'";
+    CalibrateFactor f;
+    f.key = key;
+    f.line = line;
+    if (!spec.IsMap() || spec.size() != 1 || !spec.begin()->first.IsScalar())
+        src.fail(line, where + ": expected " + std::string(kForms) + ", got " + describe(spec),
+                 key);
+    const std::string form = spec.begin()->first.Scalar();
+    const YAML::Node a = spec.begin()->second;
+    const int aline = line_of(a, line);
+    if (form == "uniform" || form == "loguniform") {
+        if (!a.IsSequence() || a.size() != 2)
+            src.fail(aline, where + " " + form + ": expected [lo, hi], got " + describe(a), key);
+        f.kind = form == "uniform" ? CalibrateFactor::uniform : CalibrateFactor::loguniform;
+        f.lo = finite(src, a[0], aline, key, form + " lo");
+        f.hi = finite(src, a[1], aline, key, form + " hi");
+        if (!(f.lo < f.hi)) src.fail(aline, where + " " + form + ": expected lo < hi", key);
+        if (f.kind == CalibrateFactor::loguniform && !(f.lo > 0))
+            src.fail(aline, where + " loguniform: expected lo > 0 (the emulator works in ln)", key);
+        return f;
+    }
+    if (form == "choice") {
+        if (!a.IsSequence() || a.size() < 2 || a.size() > 20)
+            src.fail(aline,
+                     where + " choice: expected 2 to 20 values (one emulator each), got " +
+                         describe(a),
+                     key);
+        std::set<std::string> seen;
+        for (const YAML::Node& c : a) {
+            if (!c.IsScalar())
+                src.fail(aline, where + " choice: expected scalars, got " + describe(c), key);
+            if (!seen.insert(c.Scalar()).second)
+                src.fail(aline, where + " choice: value '" + c.Scalar() + "' listed twice", key);
+            f.choices.push_back({c.Scalar(), c.Tag() == "!"});
+        }
+        f.kind = CalibrateFactor::choice;
+        return f;
+    }
+    src.fail(line_of(spec.begin()->first, line),
+             where + ": unknown range '" + form + "'; expected " + kForms, key);
+}
+
+} // namespace
+
+void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_line,
+                    const KeyLines& given) {
+    Calibrate c;
+    c.line = key_line;
+    if (!sw.groups.empty() || !sw.variants.empty() || sw.sample || sw.refine)
+        src.fail(key_line,
+                 "key 'calibrate': a calibration designs its own runs; it takes no vary, zip, "
+                 "variants, sample or refine block (fixed values go in 'set')",
+                 "calibrate");
+    const auto top = entries(src, v, key_line, "calibrate", kKeys, kKeyList);
+    for (const char* k : {"factors", "targets", "waves"})
+        if (!top.contains(k))
+            src.fail(key_line,
+                     std::string("calibrate: missing required key '") + k + "' (" + kKeys + ")",
+                     std::string("calibrate.") + k);
+    // factors: scene keys, not gamma_n (each target sets it), not given by `set`.
+    {
+        const auto& [fn, fline] = top.at("factors");
+        if (!fn.IsMap() || fn.size() == 0)
+            src.fail(fline,
+                     "key 'calibrate.factors': expected a map of scene keys to " +
+                         std::string(kForms) + ", got " + describe(fn),
+                     "calibrate.factors");
+        std::set<std::string> seen;
+        for (const auto& kv : fn) {
+            const int l = line_of(kv.first, fline);
+            const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+            src.check_key(key, l, "calibrate factor");
+            if (key == "material.gamma_n")
+                src.fail(l,
+                         "calibrate factor 'material.gamma_n': gamma_n is the targets' axis "
+                         "(each target names its gamma_n), not a factor",
+                         key);
+            if (given.contains(key))
+                src.fail(l,
+                         "calibrate factor '" + key + "': also given by 'set' on line " +
+                             std::to_string(given.at(key)),
+                         key);
+            if (!seen.insert(key).second)
+                src.fail(l, "calibrate factor '" + key + "': listed twice", key);
+            c.factors.push_back(read_factor(src, key, kv.second, l));
+        }
+        if (std::none_of(c.factors.begin(), c.factors.end(), [](const CalibrateFactor& f) {
+                return f.kind != CalibrateFactor::choice;
+            }))
+            src.fail(fline,
+                     "key 'calibrate.factors': expected at least one uniform or loguniform "
+                     "factor (the emulators are functions of the continuous factors)",
+                     "calibrate.factors");
+    }
+    if (given.contains("material.gamma_n"))
+        src.fail(given.at("material.gamma_n"),
+                 "set 'material.gamma_n': a calibration sets gamma_n from its targets",
+                 "material.gamma_n");
+    // targets
+    {
+        const auto& [tn, tline] = top.at("targets");
+        if (!tn.IsSequence() || tn.size() == 0)
+            src.fail(tline,
+                     "key 'calibrate.targets': expected a list of {" + std::string(kTargetKeys) +
+                         "}, got " + describe(tn),
+                     "calibrate.targets");
+        std::set<std::pair<std::string, double>> seen;
+        for (std::size_t i = 0; i < tn.size(); ++i) {
+            const std::string where = "calibrate.targets[" + std::to_string(i + 1) + "]";
+            const int l = line_of(tn[i], tline);
+            const auto t = entries(src, tn[i], l, where, kTargetKeys, kTargetKeyList);
+            for (const char* k : {"response", "gamma_n", "value", "sd"})
+                if (!t.contains(k))
+                    src.fail(l, where + ": missing required key '" + k + "' (" + kTargetKeys + ")",
+                             where + "." + k);
+            CalibrateTarget g;
+            g.line = l;
+            const auto& [rn, rline] = t.at("response");
+            if (!rn.IsScalar() || rn.Scalar().empty())
+                src.fail(rline, "key '" + where + ".response': expected a response name",
+                         where + ".response");
+            g.response = rn.Scalar();
+            if (registry().check)
+                if (const std::string why = registry().check(g.response); !why.empty())
+                    src.fail(rline, "key '" + where + ".response': " + why, where + ".response");
+            const auto& [gn, gline] = t.at("gamma_n");
+            g.gamma_n = finite(src, gn, gline, where + ".gamma_n", "gamma_n > 0");
+            if (!(g.gamma_n > 0))
+                src.fail(gline, "key '" + where + ".gamma_n': expected a number > 0",
+                         where + ".gamma_n");
+            g.gamma_text = text::format_display(g.gamma_n);
+            g.value = finite(src, t.at("value").first, t.at("value").second, where + ".value",
+                             "the observed value");
+            const auto& [sn, sline] = t.at("sd");
+            g.sd = finite(src, sn, sline, where + ".sd", "the observation error, > 0");
+            if (!(g.sd > 0))
+                src.fail(sline,
+                         "key '" + where +
+                             ".sd': expected a number > 0 (the observation "
+                             "error)",
+                         where + ".sd");
+            if (t.contains("discrepancy_sd")) {
+                const auto& [dn, dline] = t.at("discrepancy_sd");
+                g.discrepancy_sd = finite(src, dn, dline, where + ".discrepancy_sd", ">= 0");
+                if (!(g.discrepancy_sd >= 0))
+                    src.fail(dline, "key '" + where + ".discrepancy_sd': expected a number >= 0",
+                             where + ".discrepancy_sd");
+            }
+            if (!seen.insert({g.response, g.gamma_n}).second)
+                src.fail(l,
+                         where + ": response '" + g.response + "' at gamma_n " + g.gamma_text +
+                             " is already a target",
+                         where);
+            c.targets.push_back(std::move(g));
+        }
+    }
+    if (top.contains("replicas")) {
+        const auto& [rn, rline] = top.at("replicas");
+        c.replicas = count(src, rn, rline, "calibrate.replicas", 2, 1000,
+                           "seeds per point and gamma_n; two at least, for the noise of the mean");
+    }
+    {
+        const auto& [wn, wline] = top.at("waves");
+        const auto w = entries(src, wn, wline, "calibrate.waves", kWaveKeys, kWaveKeyList);
+        for (const char* k : {"first", "per_wave", "max"})
+            if (!w.contains(k))
+                src.fail(wline,
+                         std::string("calibrate.waves: missing required key '") + k + "' (" +
+                             kWaveKeys + ")",
+                         std::string("calibrate.waves.") + k);
+        std::size_t continuous = 0;
+        for (const CalibrateFactor& f : c.factors)
+            continuous += f.kind != CalibrateFactor::choice;
+        c.first = count(src, w.at("first").first, w.at("first").second, "calibrate.waves.first",
+                        continuous + 3, 100000,
+                        "design points per level in wave 1; an emulator needs factors + 3");
+        c.per_wave = count(src, w.at("per_wave").first, w.at("per_wave").second,
+                           "calibrate.waves.per_wave", 1, 100000, "design points per level");
+        c.max_waves = count(src, w.at("max").first, w.at("max").second, "calibrate.waves.max", 1,
+                            100, "waves at most");
+        if (w.contains("candidates"))
+            c.candidates = count(src, w.at("candidates").first, w.at("candidates").second,
+                                 "calibrate.waves.candidates", 100, 10000000,
+                                 "quasi-random candidates per level and wave");
+        if (w.contains("cut")) {
+            const auto& [cn, cline] = w.at("cut");
+            c.cut = finite(src, cn, cline, "calibrate.waves.cut", "the implausibility cut, > 0");
+            if (!(c.cut > 0))
+                src.fail(cline, "key 'calibrate.waves.cut': expected a number > 0",
+                         "calibrate.waves.cut");
+        }
+    }
+    sw.calibrate = std::move(c);
+}
+
+} // namespace reader
+
+} // namespace gs::study
