@@ -100,6 +100,7 @@ gs_study_script(concurrent)
 gs_study_script(stability)
 gs_study_script(gsa_study)
 gs_study_script(refine)
+gs_study_script(calibrate)
 gs_study_script(phase_map)
 if(MPI_C_FOUND)
   # The study command as a build without MPI has it: linked with the no-MPI variant of
@@ -108,6 +109,7 @@ if(MPI_C_FOUND)
   # check_runs, which every study test needs.
   add_executable(study_nompi ${CMAKE_SOURCE_DIR}/study/cli/main.cpp
                              ${CMAKE_SOURCE_DIR}/study/cli/responses.cpp
+                             ${CMAKE_SOURCE_DIR}/study/cli/calibrate.cpp
                              ${CMAKE_SOURCE_DIR}/study/exec/mpi.cpp)
   target_link_libraries(study_nompi PRIVATE gs_study gs_analysis)
   add_dependencies(check_runs study_nompi)

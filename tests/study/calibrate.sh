@@ -1,0 +1,105 @@
+# The calibrate study kind (docs/calibration.md, "The calibrate study kind"): a tiny calibration
+# on studies/scenes/small.yaml (150 grains, 1 + 2 cycles) over the box width (uniform) and the
+# time step as a two-level choice whose second level trips the stability guard in every run, one
+# target (the surface height at gamma_n 5000), 2 replicas, 2 waves of 6 and 3 points per level.
+# --dry-run and `study design` show wave 1 and write nothing; the run makes both waves (36 runs),
+# writes waves/wave_1.csv, wave_2.csv and summary.csv, records the failed level's runs without
+# emulating them; a second `study run` computes nothing and writes identical waves files; a run
+# of wave 2 deleted is recomputed alone with the same result (resume); bad calibrate blocks are
+# refused with file:line and the key.
+source "$(dirname "$0")/lib.sh" "$@"
+cat >"$OUT/c.yaml" <<END_OF_SWEEP
+name: tiny-calibrate
+scene: $SRC/studies/scenes/small.yaml
+seed: 7
+set:
+  schedule.transient_cycles: 1
+  schedule.averaged_cycles: 2
+  output.block_cycles: 1
+calibrate:
+  factors:
+    container.width: {uniform: [24, 40]}
+    integrator.dt: {choice: [2.0e-5, 4.0e-4]}
+  targets:
+    - {response: surface, gamma_n: 5000, value: 30, sd: 1}
+  replicas: 2
+  waves: {first: 6, per_wave: 3, candidates: 500, max: 2}
+END_OF_SWEEP
+R=$OUT/r
+
+# What wave 1 runs: 6 points x 2 levels x 1 gamma_n x 2 replicas; nothing written.
+expect_rc 0 "$OUT/dry.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --dry-run
+expect_in "$OUT/dry.log" "calibration: 1 wave planned so far (running: wave 1 has runs not finished)"
+expect_in "$OUT/dry.log" "24 runs: 0 done, 0 failed, 0 running elsewhere, 24 to run"
+[ ! -e "$R" ] || fail "--dry-run wrote $R"
+"$STUDY" design "$OUT/c.yaml" >"$OUT/design.csv" || fail "study design"
+head -1 "$OUT/design.csv" |
+    grep -qx 'id,seed,replica,block,container.width,integrator.dt,material.gamma_n' ||
+    fail "design header: $(head -1 "$OUT/design.csv")"
+[ "$(tail -n +2 "$OUT/design.csv" | wc -l)" = 24 ] || fail "design: 24 rows of wave 1"
+[ "$(grep -c ',5000$' "$OUT/design.csv")" = 24 ] || fail "design: every run at the target's gamma_n"
+
+# The run: exit 1 (the second level's runs fail), both waves.
+expect_rc 1 "$OUT/1.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --jobs 2 --quiet
+for f in wave_1.csv wave_2.csv summary.csv; do
+    [ -s "$R/waves/$f" ] || fail "waves/$f missing"
+done
+[ "$(tail -n +2 "$R/index.csv" | wc -l)" = 36 ] || fail "index.csv: 36 runs"
+[ "$(grep -c ',done,' "$R/index.csv")" = 18 ] || fail "18 runs done (the 2e-5 level)"
+[ "$(grep -c ',failed,' "$R/index.csv")" = 18 ] || fail "18 runs failed (the 4e-4 level)"
+# wave_K.csv: one row per point; a failed point has no responses and is not emulated.
+[ "$(grep -c '^1,' "$R/waves/wave_1.csv")" = 12 ] || fail "wave 1: 12 points"
+[ "$(grep -c '^2,' "$R/waves/wave_2.csv")" = 6 ] || fail "wave 2: 6 points"
+awk -F, '$1 == 1 && $4 == "4.0e-4" && !($6 == 2 && $7 == "no" && $8 == "")' \
+    "$R/waves/wave_1.csv" | grep -q . && fail "a 4e-4 point is not recorded as failed"
+awk -F, '$1 == 1 && $4 == "2.0e-5" && !($6 == 0 && $7 == "yes" && $8 != "" && $10 != "")' \
+    "$R/waves/wave_1.csv" | grep -q . && fail "a 2e-5 point lacks its response or implausibility"
+# Wave 2's design lies in wave 1's space not ruled out: wave 1's emulator calls it plausible,
+# so its implausibility after wave 1 was <= 3; after wave 2 it is recomputed, at least present.
+awk -F, '$1 == 2 && $4 == "2.0e-5" && $10 == ""' "$R/waves/wave_2.csv" | grep -q . &&
+    fail "a wave-2 point lacks its implausibility"
+# summary.csv: runs and failures per wave, NROY per level, LOO verdicts, the nroy line.
+grep -q '^1,24,12,' "$R/waves/summary.csv" || fail "summary: wave 1 24 runs, 12 failed"
+grep -q '^2,12,6,' "$R/waves/summary.csv" || fail "summary: wave 2 12 runs, 6 failed"
+grep -q 'loo_2.0e-5_surface@5000' "$R/waves/summary.csv" || fail "summary: LOO column"
+grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
+grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summary: state line"
+cp -r "$R/waves" "$OUT/waves-1"
+
+# A rerun computes nothing and writes the same waves.
+mtimes "$R" >"$OUT/before"
+expect_rc 1 "$OUT/2.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --jobs 2
+expect_in "$OUT/2.log" "(0 computed now, 18 already done)"
+expect_in "$OUT/2.log" "calibration finished after wave 2: "
+mtimes "$R" >"$OUT/after"
+cmp "$OUT/before" "$OUT/after" || fail "a rerun touched finished runs"
+diff -r "$OUT/waves-1" "$R/waves" || fail "a rerun changed the waves files"
+
+# Resume: a wave-2 run lost is the only one computed again; the waves come out the same.
+id=$(awk -F, 'NR > 1 && $0 ~ /,done,/ {last = $1} END {print last}' "$R/index.csv")
+[ -n "$id" ] || fail "no done run in index.csv"
+rm -rf "${R:?}/runs/${id:?}"
+expect_rc 1 "$OUT/3.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --jobs 2
+expect_in "$OUT/3.log" "(1 computed now, 17 already done)"
+diff -r "$OUT/waves-1" "$R/waves" || fail "the resumed waves differ"
+
+# Bad blocks: file:line: and the key.
+bad() { # bad NAME SED-EXPRESSION EXPECTED-TEXT
+    sed -e "$2" "$OUT/c.yaml" >"$OUT/$1.yaml"
+    expect_rc 2 "$OUT/$1.log" "$STUDY" run "$OUT/$1.yaml" --dry-run --out "$OUT/never"
+    expect_in "$OUT/$1.log" "$1.yaml:$3"
+}
+bad range 's/\[24, 40\]/[40, 24]/' "10: calibrate factor 'container.width' uniform: expected lo < hi"
+bad response 's/response: surface/response: regime/' \
+    "13: key 'calibrate.targets[1].response': 'regime' is a class"
+bad wavekey 's/per_wave:/per_wav:/' "15: calibrate.waves: unknown key 'per_wav'"
+bad gamma 's/integrator.dt: {choice/material.gamma_n: {choice/' \
+    "11: calibrate factor 'material.gamma_n': gamma_n is the targets' axis"
+bad first 's/first: 6/first: 3/' "15: key 'calibrate.waves.first': expected an integer in [4,"
+bad replicas 's/replicas: 2/replicas: 1/' "14: key 'calibrate.replicas': expected an integer in [2,"
+bad sd 's/sd: 1}/sd: 0}/' "13: key 'calibrate.targets[1].sd': expected a number > 0"
+printf 'vary:\n  material.mu: [0.3, 0.5]\n' >>"$OUT/c.yaml"
+expect_rc 2 "$OUT/vary.log" "$STUDY" design "$OUT/c.yaml"
+expect_in "$OUT/vary.log" "c.yaml:8: key 'calibrate': a calibration designs its own runs"
+[ ! -e "$OUT/never" ] || fail "a refused sweep wrote its folder"
+echo "calibrate: ok"
