@@ -162,6 +162,12 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
                  "key 'calibrate': a calibration designs its own runs; it takes no vary, zip, "
                  "variants, sample or refine block (fixed values go in 'set')",
                  "calibrate");
+    if (sw.replicas != 1)
+        src.fail(key_line,
+                 "key 'calibrate': the seeds per point of a calibration are "
+                 "'calibrate.replicas'; remove the sweep's top-level 'replicas' (" +
+                     std::to_string(sw.replicas) + ")",
+                 "replicas");
     const auto top = entries(src, v, key_line, "calibrate", kKeys, kKeyList);
     for (const char* k : {"factors", "targets", "waves"})
         if (!top.contains(k))
