@@ -295,6 +295,29 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
                            "calibrate.waves.per_wave", 1, 100000, "design points per level");
         c.max_waves = count(src, w.at("max").first, w.at("max").second, "calibrate.waves.max", 1,
                             100, "waves at most");
+        // Wave 1's runs (every level, every distinct gamma_n, every replica) within the limit
+        // on a sweep's runs, the product taken in floating point (no overflow).
+        {
+            long double levels = 1;
+            for (const CalibrateFactor& f : c.factors)
+                if (f.kind == CalibrateFactor::choice)
+                    levels *= static_cast<long double>(f.choices.size());
+            std::set<double> gammas;
+            for (const CalibrateTarget& t : c.targets)
+                gammas.insert(t.gamma_n);
+            const long double runs =
+                levels * c.first * static_cast<long double>(gammas.size()) * c.replicas;
+            if (runs > static_cast<long double>(kMaxRuns))
+                src.fail(w.at("first").second,
+                         "key 'calibrate.waves.first': wave 1 would make " +
+                             text::format_display(static_cast<double>(runs)) + " runs (" +
+                             std::to_string(c.first) + " points x " +
+                             text::format_display(static_cast<double>(levels)) + " levels x " +
+                             std::to_string(gammas.size()) + " gamma_n x " +
+                             std::to_string(c.replicas) + " replicas), more than the " +
+                             std::to_string(kMaxRuns) + " a sweep may have",
+                         "calibrate.waves.first");
+        }
         if (w.contains("candidates"))
             c.candidates = count(src, w.at("candidates").first, w.at("candidates").second,
                                  "calibrate.waves.candidates", 100, 10000000,

@@ -1,0 +1,169 @@
+// The calibrate block of sweep files (study/sweep/reader_calibrate.cpp; docs/calibration.md, "The
+// calibrate study kind"): its reading (factors in file order with their ranges and levels,
+// targets with their gamma_n text, replicas, waves and their defaults), the index columns, its
+// messages (file, line, key), the response check a program registers, and the replayer registry
+// that expand_design goes through (the `study` binary's replayer is tested end to end by
+// tests/study/calibrate.sh).
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "study/sweep/sweep.hpp"
+
+using namespace gs::study;
+using Catch::Contains;
+
+namespace {
+
+const std::string data = std::string(GS_SOURCE_DIR) + "/tests/data/sweeps/";
+
+std::string sweep_text(const std::string& body) {
+    return "name: t\nscene: tiny_scene.yaml\nseed: 11\n" + body;
+}
+
+Sweep parse(const std::string& body) {
+    return parse_sweep(sweep_text(body), data + "mem.yaml");
+}
+
+std::string error_of(const std::string& body) {
+    try {
+        parse(body);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+const std::string kGood = "calibrate:\n"                                      // 4
+                          "  factors:\n"                                      // 5
+                          "    material.mu: {uniform: [0.2, 0.8]}\n"          // 6
+                          "    material.gamma_s: {loguniform: [100, 1000]}\n" // 7
+                          "    material.tangential: {choice: [haff_werner, cundall_strack]}\n"
+                          "  targets:\n"                                               // 9
+                          "    - {response: W, gamma_n: 1e4, value: -0.1, sd: 0.03}\n" // 10
+                          "    - {response: S, gamma_n: 200, value: 0.5, sd: 0.1, discrepancy_sd: "
+                          "0.05}\n"                                     // 11
+                          "  replicas: 3\n"                             // 12
+                          "  waves: {first: 8, per_wave: 4, max: 3}\n"; // 13
+
+} // namespace
+
+TEST_CASE("calibrate block: read, with its defaults and index columns", "[study][calibrate]") {
+    register_calibration({}, {});
+    const Sweep s = parse(kGood);
+    REQUIRE(s.calibrate);
+    const Calibrate& c = *s.calibrate;
+    REQUIRE(c.factors.size() == 3);
+    CHECK(c.factors[0].key == "material.mu");
+    CHECK(c.factors[0].kind == CalibrateFactor::uniform);
+    CHECK(c.factors[0].lo == 0.2);
+    CHECK(c.factors[0].hi == 0.8);
+    CHECK(c.factors[0].line == 6);
+    CHECK(c.factors[1].kind == CalibrateFactor::loguniform);
+    CHECK(c.factors[2].kind == CalibrateFactor::choice);
+    REQUIRE(c.factors[2].choices.size() == 2);
+    CHECK(c.factors[2].choices[1].text == "cundall_strack");
+    REQUIRE(c.targets.size() == 2);
+    CHECK(c.targets[0].response == "W");
+    CHECK(c.targets[0].gamma_n == 1e4);
+    CHECK(c.targets[0].gamma_text == "10000");
+    CHECK(c.targets[0].discrepancy_sd == 0);
+    CHECK(c.targets[1].discrepancy_sd == 0.05);
+    CHECK(c.targets[1].line == 11);
+    CHECK(c.replicas == 3);
+    CHECK(c.first == 8);
+    CHECK(c.per_wave == 4);
+    CHECK(c.max_waves == 3);
+    CHECK(c.candidates == 5000); // defaults
+    CHECK(c.cut == 3);
+    CHECK(s.keys() == std::vector<std::string>{"material.mu", "material.gamma_s",
+                                               "material.tangential", "material.gamma_n"});
+}
+
+TEST_CASE("calibrate block: bad input names the file, line and key", "[study][calibrate]") {
+    register_calibration({}, {});
+    const std::string head = "calibrate:\n  factors:\n";
+    const std::string tail = "  targets:\n    - {response: W, gamma_n: 1e4, value: 0, sd: 1}\n"
+                             "  waves: {first: 4, per_wave: 2, max: 2}\n";
+    CHECK_THAT(error_of("calibrate: 3\n"),
+               Contains("mem.yaml:4") && Contains("calibrate: expected a map"));
+    CHECK_THAT(error_of(head + "    material.mu: {uniform: [0.8, 0.2]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("'material.mu' uniform: expected lo < hi"));
+    CHECK_THAT(error_of(head + "    material.gamma_s: {loguniform: [0, 10]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("expected lo > 0"));
+    CHECK_THAT(error_of(head + "    material.mu: {normal: [0, 1]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("unknown range 'normal'"));
+    CHECK_THAT(error_of(head + "    material.muu: {uniform: [0, 1]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("not a scene key"));
+    CHECK_THAT(error_of(head + "    material.tangential: {choice: [a, b]}\n" + tail),
+               Contains("mem.yaml:5") && Contains("at least one uniform or loguniform"));
+    CHECK_THAT(error_of(head + "    material.gamma_n: {uniform: [1, 2]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("gamma_n is the targets' axis"));
+    CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" +
+                        "  targets:\n    - {response: W, gamma_n: 1e4, value: 0}\n"
+                        "  waves: {first: 4, per_wave: 2, max: 2}\n"),
+               Contains("mem.yaml:8") && Contains("missing required key 'sd'"));
+    CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" +
+                        "  targets:\n    - {response: W, gamma_n: 1e4, value: 0, sd: 1}\n"
+                        "    - {response: W, gamma_n: 10000, value: 1, sd: 1}\n"
+                        "  waves: {first: 4, per_wave: 2, max: 2}\n"),
+               Contains("mem.yaml:9") && Contains("already a target"));
+    CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" + tail + "  cut: 3\n"),
+               Contains("mem.yaml:10") && Contains("unknown key 'cut'"));
+    CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" +
+                        "  targets:\n    - {response: W, gamma_n: 1e4, value: 0, sd: 1}\n"
+                        "  waves: {first: 3, per_wave: 2, max: 2}\n"),
+               Contains("mem.yaml:9") && Contains("key 'calibrate.waves.first'") &&
+                   Contains("[4, 100000]"));
+    CHECK_THAT(error_of("replicas: 2\n" + head + "    material.mu: {uniform: [0, 1]}\n" + tail),
+               Contains("mem.yaml:5") && Contains("remove the sweep's top-level 'replicas'"));
+    CHECK_THAT(error_of("vary:\n  material.mu: [0.3, 0.5]\n" + head +
+                        "    material.gamma_s: {uniform: [1, 2]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("designs its own runs"));
+    // Wave 1 beyond the limit on a sweep's runs: 20^5 levels x 4 points.
+    std::string many = head + "    material.mu: {uniform: [0, 1]}\n";
+    const char* keys[] = {"material.tangential", "material.clamp", "container.bottom",
+                          "material.wall_meff", "integrator.scheme"};
+    for (const char* k : keys) {
+        many += std::string("    ") + k + ": {choice: [";
+        for (int i = 0; i < 20; ++i)
+            many += (i ? ", v" : "v") + std::to_string(i);
+        many += "]}\n";
+    }
+    CHECK_THAT(error_of(many + tail),
+               Contains("mem.yaml:14") && Contains("more than the 1000000 a sweep may have"));
+}
+
+TEST_CASE("calibrate block: the registered response check and replayer", "[study][calibrate]") {
+    register_calibration(
+        {}, [](const std::string& name) { return name == "W" ? std::string() : "only W here"; });
+    CHECK_THAT(error_of(std::string(kGood)), Contains("mem.yaml:11") &&
+                                                 Contains("key 'calibrate.targets[2].response'") &&
+                                                 Contains("only W here"));
+    // Without a replayer (a program without the analysis) a calibration cannot be expanded.
+    register_calibration({}, {});
+    const Sweep s = parse(kGood);
+    CHECK_THROWS_WITH(expand_design(s),
+                      Contains("mem.yaml:4") && Contains("this program cannot run calibrations"));
+    // With one, expand_design is wave 1 of the replay of no folder.
+    std::string seen_root = "unset";
+    register_calibration(
+        [&](const Sweep& sw, const std::string& root) {
+            seen_root = root;
+            CalibrationReplay r;
+            RunSpec run;
+            run.id = "0123456789abcdef";
+            run.params = {{sw.keys().front(), "0.5"}};
+            r.expansion.runs.push_back(run);
+            r.expansion.rows.push_back({0, "", 0});
+            r.waves = 1;
+            return r;
+        },
+        {});
+    const Expansion e = expand_design(s);
+    CHECK(seen_root.empty());
+    REQUIRE(e.runs.size() == 1);
+    CHECK(e.runs.front().id == "0123456789abcdef");
+    register_calibration({}, {});
+}
