@@ -39,3 +39,7 @@ target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
 target_link_libraries(gs_fuzz_analysis PUBLIC gs_scene Eigen3::Eigen GSL::gsl ${HDF5_C_LIBRARIES})
 gs_fuzz_target(options LIBS gs_fuzz_analysis)
 gs_fuzz_target(runfile LIBS gs_fuzz_analysis)
+# study gsa's two CSV tables: analysis/gsa (tables, estimators) from the same library.
+gs_fuzz_target(gsa_csv LIBS gs_fuzz_analysis)
+# The checkpoint reader: engine/io/checkpoint.cpp alone (it needs only engine/core/errors.hpp).
+gs_fuzz_target(checkpoint SOURCES ${SRC}/engine/io/checkpoint.cpp)

@@ -9,7 +9,7 @@ set(SCRATCH ${CMAKE_BINARY_DIR}/study-scratch)
 add_executable(check_runs check_runs.cpp)
 target_link_libraries(check_runs PRIVATE gs_study)
 add_executable(check_transitions check_transitions.cpp)
-target_link_libraries(check_transitions PRIVATE gs_engine yaml-cpp)
+target_link_libraries(check_transitions PRIVATE gs_analysis yaml-cpp)
 
 # A command line: exit status and a regular expression on its output.
 # NOTHING_IN: a folder (the test's own, emptied first) in which the command must write nothing.
@@ -95,6 +95,8 @@ gs_study_script(local_cache)
 gs_study_script(failure)
 gs_study_script(kill_resume)
 gs_study_script(checkpoint_resume)
+gs_study_script(disk_full)
+gs_study_script(bad_paths)
 gs_study_script(interrupt)
 gs_study_script(concurrent)
 gs_study_script(stability)
