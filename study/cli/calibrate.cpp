@@ -13,10 +13,8 @@
 #include "analysis/cli/options.hpp"
 #include "analysis/emulate/history_match.hpp"
 #include "analysis/fields/runs.hpp"
-#include "analysis/fields/surface.hpp"
-#include "analysis/gsa/global_study.hpp"
-#include "analysis/profiles/profiles.hpp"
-#include "analysis/transitions/indicators.hpp"
+#include "analysis/run/observables.hpp"
+#include "analysis/run/run_analysis.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/text/number.hpp"
 #include "study/exec/launcher.hpp"
@@ -33,23 +31,16 @@ namespace {
 
 // --- the responses: one number per complete run file ----------------------------------------
 
-/// The categorical responses of the per-run analysis: no emulator for them.
-bool categorical(const std::string& name) {
-    return name == "regime" || name == "regime_pattern" || name == "regime_topology";
-}
-
+/// "" if `name` is a numeric observable of the per-run analysis (analysis/run/observables.hpp),
+/// else why not, with the names.
 std::string check_response(const std::string& name) {
-    if (name == "W") return "";
-    if (categorical(name))
-        return "'" + name +
-               "' is a class; a calibration target needs a number of the per-run "
-               "analysis (W, S, D, D_raw, R, uy_wall, surface, dominance, G_bulk, "
-               "G_surface, a ledger rate or a run-file path)";
-    try {
-        analysis::gsa::parse_response(name);
-    } catch (const InputError& e) {
-        return std::string(e.what()) + " (or W, the wall flow)";
-    }
+    const analysis::Observable* obs = analysis::find_observable(name);
+    if (!obs)
+        return "unknown response '" + name + "'; expected a numeric observable of the per-run " +
+               "analysis: " + analysis::observable_names();
+    if (obs->type != analysis::Observable::Type::number)
+        return "'" + name + "' is a category; a calibration target needs a number of the " +
+               "per-run analysis (analysis/run/observables.hpp)";
     return "";
 }
 
@@ -62,32 +53,19 @@ analysis::RunRecord run_record(const std::string& file) {
     return d.used.front();
 }
 
-/// One run's value (NaN if it has none): W as the refine response W and the analysis's
-/// `wall_flow` transition define it (the mean u_y of the folded wall column over the bed,
-/// study/cli/responses.cpp), the others as `study gsa` reads them (analysis/gsa).
+/// One run's value of a numeric observable (NaN if it has none), with the options of the
+/// sweep's `analysis:` block, as `study analyze` and the refine responses read it. Kept per
+/// process (the replay of every later wave reads the earlier waves' runs again).
 double run_value(const std::string& name, const std::string& file, const Sweep& sweep) {
     static std::map<std::pair<std::string, std::string>, double> cache; // (file, name)
     const auto key = std::make_pair(file, name);
     if (const auto it = cache.find(key); it != cache.end()) return it->second;
-    using namespace analysis;
     const analysis::RunRecord rec = run_record(file);
-    AnalysisOptions o;
-    apply_analysis_block(o, sweep.text, sweep.file);
-    resolve_options(o, rec.scene);
-    double v = std::numeric_limits<double>::quiet_NaN();
-    if (name == "W") {
-        const Field f = load_binned_field(rec);
-        const std::vector<double> surf = surface_heights(f, {o.surface_fraction, o.bottom});
-        const FoldedColumn sc = folded_column(f, surf, o.surface_x, o.column_width, Component::ux);
-        const FoldedColumn bc = folded_column(f, surf, o.bulk_x, o.column_width, Component::uy);
-        const ColumnIndicators c =
-            column_indicators(sc, bc, f.grid.cell, {o.bottom, o.surface_band, o.significance});
-        v = band_mean(bc.folded, f.grid.cell, o.bottom, c.h_bulk_col).mean;
-    } else {
-        const std::string cell = gsa::run_responses(rec, {gsa::parse_response(name)}, o).front();
-        if (const auto n = text::parse_number(cell)) v = *n;
-    }
-    cache[key] = v;
+    analysis::AnalysisOptions o;
+    analysis::apply_analysis_block(o, sweep.text, sweep.file);
+    analysis::resolve_options(o, rec.scene);
+    const double v = analysis::observable_number(analysis::analyse_run(rec, o), name);
+    cache.emplace(key, v);
     return v;
 }
 

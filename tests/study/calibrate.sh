@@ -91,7 +91,7 @@ bad() { # bad NAME SED-EXPRESSION EXPECTED-TEXT
 }
 bad range 's/\[24, 40\]/[40, 24]/' "10: calibrate factor 'container.width' uniform: expected lo < hi"
 bad response 's/response: surface/response: regime/' \
-    "13: key 'calibrate.targets[1].response': 'regime' is a class"
+    "13: key 'calibrate.targets[1].response': 'regime' is a category"
 bad wavekey 's/per_wave:/per_wav:/' "15: calibrate.waves: unknown key 'per_wav'"
 bad gamma 's/integrator.dt: {choice/material.gamma_n: {choice/' \
     "11: calibrate factor 'material.gamma_n': gamma_n is the targets' axis"
