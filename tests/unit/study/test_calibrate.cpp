@@ -97,7 +97,7 @@ TEST_CASE("calibrate block: bad input names the file, line and key", "[study][ca
     CHECK_THAT(error_of(head + "    material.muu: {uniform: [0, 1]}\n" + tail),
                Contains("mem.yaml:6") && Contains("not a scene key"));
     CHECK_THAT(error_of(head + "    material.tangential: {choice: [a, b]}\n" + tail),
-               Contains("mem.yaml:5") && Contains("at least one uniform or loguniform"));
+               Contains("mem.yaml:6") && Contains("at least one uniform or loguniform"));
     CHECK_THAT(error_of(head + "    material.gamma_n: {uniform: [1, 2]}\n" + tail),
                Contains("mem.yaml:6") && Contains("gamma_n is the targets' axis"));
     CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" +
