@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -39,14 +40,23 @@ H5Handle& H5Handle::operator=(H5Handle&& other) noexcept {
     return *this;
 }
 
+namespace {
+std::atomic<bool> g_close_failed{false};
+} // namespace
+
 int H5Handle::close() noexcept {
     int status = 0;
     if (id_ >= 0 && closer_ != nullptr) status = closer_(id_);
+    if (status < 0) g_close_failed.store(true);
     id_ = -1;
     return status;
 }
 
 } // namespace detail
+
+bool hdf5_close_failed() noexcept {
+    return detail::g_close_failed.load();
+}
 
 namespace {
 

@@ -43,6 +43,14 @@ class H5Handle {
 
 } // namespace detail
 
+/// True once an HDF5 close in this process has failed (a write refused by a full disk or a file
+/// size limit). HDF5 1.10 then keeps the half-closed file in its table of open files and its
+/// termination closes it again and crashes (SIGSEGV in H5F__close_cb). H5dont_atexit() keeps
+/// the C library's exit handler from running, but the C++ library's static destructor (loaded
+/// with OpenTURNS) still calls H5close(): a program that saw such a failure ends with
+/// std::_Exit after flushing its output (study/cli/main.cpp, tests/main.cpp).
+bool hdf5_close_failed() noexcept;
+
 /// Writes one run file atomically. Everything goes to "<final>.tmp" (created with H5F_ACC_TRUNC, so
 /// a stale tmp file from a killed run is overwritten); commit() flushes, closes, fsyncs and renames
 /// it to the final path. A writer destroyed without commit() removes the tmp file, so a killed or

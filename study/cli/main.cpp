@@ -2,6 +2,7 @@
 // status (a sweep's results folder), bench (time loop speed), collide (one head-on collision in the
 // engine), scene-keys (the scene schema's key table). Exit status: 0 success, 1 run failure, 2
 // usage or input error (sweeps: 128 + signal when interrupted).
+#include <cstdlib>
 #include <unistd.h>
 
 #include <yaml-cpp/yaml.h>
@@ -620,7 +621,7 @@ int cmd_scene_keys(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) {
+int dispatch(int argc, char** argv) {
     gs::study::register_analysis_responses(); // the names a sweep's `refine:` block may use
     gs::study::register_calibration_kind();   // a sweep's `calibrate:` block (its waves)
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
@@ -663,4 +664,18 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "study %s: error: %s\n", cmd.c_str(), e.what());
         return kRunFailed;
     }
+}
+
+int main(int argc, char** argv) {
+    const int status = dispatch(argc, argv);
+    // After a failed HDF5 close (a full disk) the library's own termination would crash on the
+    // half-closed file (engine/io/h5file.hpp, hdf5_close_failed): end without exit-time
+    // destructors. Every file this program wrote is complete or removed by then.
+    if (gs::engine::io::hdf5_close_failed()) {
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(nullptr);
+        std::_Exit(status);
+    }
+    return status;
 }
