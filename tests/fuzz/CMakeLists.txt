@@ -26,13 +26,12 @@ gs_fuzz_target(sweep SOURCES ${GS_FUZZ_SWEEP_SOURCES} LIBS GSL::gsl)
 # The list is what the two targets' link maps pull in (no theory, no contact laws).
 file(GLOB GS_FUZZ_ANALYSIS_SOURCES CONFIGURE_DEPENDS
      ${SRC}/analysis/view/*.cpp ${SRC}/analysis/fields/*.cpp ${SRC}/analysis/gsa/*.cpp
-     ${SRC}/analysis/profiles/*.cpp)
+     ${SRC}/analysis/profiles/*.cpp ${SRC}/analysis/flow/*.cpp ${SRC}/analysis/output/*.cpp
+     ${SRC}/analysis/options/*.cpp ${SRC}/analysis/run/*.cpp)
 add_library(gs_fuzz_analysis STATIC ${GS_FUZZ_ANALYSIS_SOURCES}
-            ${SRC}/analysis/transitions/indicators.cpp ${SRC}/analysis/transitions/stream.cpp
-            ${SRC}/analysis/transitions/topology.cpp ${SRC}/analysis/report/regimes.cpp
-            ${SRC}/analysis/accuracy/common.cpp ${SRC}/analysis/report/files.cpp
-            ${SRC}/analysis/plot/gnuplot.cpp ${SRC}/analysis/cli/options.cpp
-            ${SRC}/engine/io/h5file.cpp ${SRC}/engine/io/xdmf.cpp)
+            ${SRC}/analysis/accuracy/common.cpp ${SRC}/analysis/plot/gnuplot.cpp
+            ${SRC}/analysis/cli/options.cpp ${SRC}/engine/io/h5file.cpp
+            ${SRC}/engine/io/xdmf.cpp)
 target_include_directories(gs_fuzz_analysis PUBLIC ${SRC} ${CMAKE_BINARY_DIR}/generated
                                                    ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gs_fuzz_analysis PUBLIC ${HDF5_DEFINITIONS})
