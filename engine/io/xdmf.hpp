@@ -24,8 +24,9 @@ std::string xdmf_views_path(const std::string& run_file);
 
 /// The XDMF text for the run file r, whose datasets are referenced as "<h5_name>:<path>" and
 /// "<views_name>:<path>" (names relative to the sidecar's folder; views_name "" means the name
-/// xdmf_views_path gives h5_name). "" if r has neither frames nor a field. Throws std::runtime_error (naming the file and the dataset) if a dataset it
-/// describes has an unexpected shape.
+/// xdmf_views_path gives h5_name). "" if r has neither frames nor a field. Throws
+/// std::runtime_error (naming the file and the dataset) if a dataset it describes has an unexpected
+/// shape.
 std::string xdmf_text(const RunFileReader& r, const std::string& h5_name,
                       const std::string& views_name = "");
 

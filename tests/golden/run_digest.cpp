@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "engine/core/version.hpp"
-#include "study/exec/store.hpp"
 #include "study/design/hash.hpp"
+#include "study/exec/store.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "analysis/flow/indicators.hpp"
 #include "analysis/order/family.hpp"
 #include "analysis/order/step_fit.hpp"
-#include "analysis/flow/indicators.hpp"
 
 using namespace gs::analysis;
 
