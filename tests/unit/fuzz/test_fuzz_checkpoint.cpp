@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../../fuzz/checkpoint_harness.hpp"
+#include "../analysis/capture.hpp"
 #include "engine/core/version.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
@@ -26,23 +27,10 @@ using namespace gs::engine;
 
 namespace {
 
-class Scratch {
-  public:
-    Scratch() {
-        std::string pattern = (fs::temp_directory_path() / "gs_fuzzck_XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    Scratch(const Scratch&) = delete;
-    Scratch& operator=(const Scratch&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
+// A scratch folder for this file's tests (the shared helper of tests/unit/analysis/capture.hpp).
+struct Scratch : gs::analysis::test::ScratchDir {
+    Scratch()
+        : ScratchDir("gs_fuzzck") {}
 };
 
 std::vector<std::pair<std::string, std::uint32_t>> layout(const std::string& payload) {

@@ -4,6 +4,7 @@
 // final name untouched, and leaves the library usable (the process does not crash in HDF5's exit
 // handler either: this test binary exits normally afterwards); and a reader refuses a dataset
 // whose declared extent is beyond what it may allocate, naming the file and the dataset.
+#include "../analysis/capture.hpp"
 #include "engine/io/h5file.hpp"
 
 #include <catch2/catch.hpp>
@@ -26,23 +27,10 @@ using gs::engine::io::RunFileWriter;
 
 namespace {
 
-class ScratchDir {
-  public:
-    ScratchDir() {
-        std::string pattern = (fs::temp_directory_path() / "gs_h5fault_XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    ScratchDir(const ScratchDir&) = delete;
-    ScratchDir& operator=(const ScratchDir&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
+// A scratch folder for this file's tests (the shared helper of tests/unit/analysis/capture.hpp).
+struct ScratchDir : gs::analysis::test::ScratchDir {
+    ScratchDir()
+        : gs::analysis::test::ScratchDir("gs_h5fault") {}
 };
 
 /// A file size limit for this process while it lives, with SIGXFSZ ignored, so that a write past

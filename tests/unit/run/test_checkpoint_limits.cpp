@@ -7,6 +7,7 @@
 // /dev/zero are refused with an InputError naming the path (nothing blocks or reads without end);
 // a sparse file beyond checkpoint_size_limit() is refused before a byte of it is read; a link to a
 // valid checkpoint resumes; a dangling link is no checkpoint.
+#include "../analysis/capture.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/checkpoint.hpp"
@@ -34,23 +35,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Scratch {
-  public:
-    Scratch() {
-        std::string pattern = (fs::temp_directory_path() / "gs_ckptlim_XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    Scratch(const Scratch&) = delete;
-    Scratch& operator=(const Scratch&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
+// A scratch folder for this file's tests (the shared helper of tests/unit/analysis/capture.hpp).
+struct Scratch : gs::analysis::test::ScratchDir {
+    Scratch()
+        : ScratchDir("gs_ckptlim") {}
 };
 
 /// tests/data/sweeps/tiny_scene.yaml (150 grains, 58 wall particles) with 1 + 3 cycles, field

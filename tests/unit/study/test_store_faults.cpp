@@ -3,6 +3,7 @@
 // tmp file and the cause, leaves no tmp file and the earlier file as it was; ensure_output_folder
 // refuses a folder that cannot be created (a path below a regular file) or is a file, naming it,
 // as an InputError (exit status 2).
+#include "../analysis/capture.hpp"
 #include "study/exec/store.hpp"
 
 #include "engine/core/errors.hpp"
@@ -23,24 +24,10 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-class ScratchDir {
-  public:
-    ScratchDir() {
-        std::string pattern = (fs::temp_directory_path() / "gs_storefault_XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    ScratchDir(const ScratchDir&) = delete;
-    ScratchDir& operator=(const ScratchDir&) = delete;
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-    const fs::path& path() const { return path_; }
-
-  private:
-    fs::path path_;
+// A scratch folder for this file's tests (the shared helper of tests/unit/analysis/capture.hpp).
+struct ScratchDir : gs::analysis::test::ScratchDir {
+    ScratchDir()
+        : gs::analysis::test::ScratchDir("gs_storefault") {}
 };
 
 std::string slurp(const std::string& p) {
