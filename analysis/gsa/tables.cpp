@@ -734,69 +734,20 @@ std::string gsa_report(const TableResult& r, const std::string& command) {
 Table parse_table(const std::string& text_in, const std::string& source) {
     std::string_view text(text_in);
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    // text::parse_csv's dialect, keeping the line each row starts on.
+    text::CsvLines lines;
     std::vector<std::vector<std::string>> rows;
-    std::vector<std::size_t> lines;
-    std::vector<std::string> row;
-    std::string field;
-    bool quoted = false, any = false;
-    std::size_t line = 1, row_line = 1, quote_line = 1;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (quoted) {
-            if (c == '"') {
-                if (i + 1 < text.size() && text[i + 1] == '"') {
-                    field += '"';
-                    ++i;
-                } else {
-                    quoted = false;
-                }
-            } else {
-                if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')))
-                    ++line;
-                field += c;
-            }
-            continue;
-        }
-        if (!any && field.empty() && row.empty()) row_line = line;
-        if (c == '"') {
-            quoted = true;
-            quote_line = line;
-            any = true;
-        } else if (c == ',') {
-            row.push_back(std::move(field));
-            field.clear();
-            any = true;
-        } else if (c == '\n' || c == '\r') {
-            if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-            if (any || !field.empty()) {
-                row.push_back(std::move(field));
-                rows.push_back(std::move(row));
-                lines.push_back(row_line);
-            }
-            row.clear();
-            field.clear();
-            any = false;
-            ++line;
-        } else {
-            field += c;
-            any = true;
-        }
-    }
-    if (quoted)
-        throw InputError(source + ":" + std::to_string(quote_line) +
+    try {
+        rows = text::parse_csv(std::string(text), &lines);
+    } catch (const std::runtime_error&) {
+        throw InputError(source + ":" + std::to_string(lines.open_quote) +
                          ": a quoted field is not closed (a '\"' is missing)");
-    if (any || !field.empty()) {
-        row.push_back(std::move(field));
-        rows.push_back(std::move(row));
-        lines.push_back(row_line);
     }
     if (rows.empty()) throw InputError(source + ": the file is empty (no header)");
     Table t;
     t.source = source;
     t.header = std::move(rows.front());
     t.rows.assign(std::make_move_iterator(rows.begin() + 1), std::make_move_iterator(rows.end()));
-    t.lines = std::move(lines);
+    t.lines = std::move(lines.rows);
     return t;
 }
 

@@ -24,11 +24,13 @@ std::string csv_row(const std::vector<std::string>& fields) {
     return out + "\n";
 }
 
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, CsvLines* lines) {
     std::vector<std::vector<std::string>> rows;
+    std::vector<std::size_t> row_lines;
     std::vector<std::string> row;
     std::string field;
     bool quoted = false, any = false;
+    std::size_t line = 1, row_line = 1, quote_line = 1;
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (quoted) {
@@ -40,12 +42,16 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
                     quoted = false;
                 }
             } else {
+                if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')))
+                    ++line;
                 field += c;
             }
             continue;
         }
+        if (!any && field.empty() && row.empty()) row_line = line;
         if (c == '"') {
             quoted = true;
+            quote_line = line;
             any = true;
         } else if (c == ',') {
             row.push_back(std::move(field));
@@ -56,20 +62,27 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
             if (any || !field.empty()) {
                 row.push_back(std::move(field));
                 rows.push_back(std::move(row));
+                row_lines.push_back(row_line);
             }
             row.clear();
             field.clear();
             any = false;
+            ++line;
         } else {
             field += c;
             any = true;
         }
     }
-    if (quoted) throw std::runtime_error("unterminated quoted field");
+    if (quoted) {
+        if (lines) lines->open_quote = quote_line;
+        throw std::runtime_error("unterminated quoted field");
+    }
     if (any || !field.empty()) {
         row.push_back(std::move(field));
         rows.push_back(std::move(row));
+        row_lines.push_back(row_line);
     }
+    if (lines) lines->rows = std::move(row_lines);
     return rows;
 }
 

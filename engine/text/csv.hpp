@@ -14,8 +14,15 @@ std::string csv_field(const std::string& value);
 /// One row including its "\n".
 std::string csv_row(const std::vector<std::string>& fields);
 
+/// Where the rows of a parsed CSV text start: the 1-based line of each row, and of the quote
+/// left open when the text ends inside a quoted field.
+struct CsvLines {
+    std::vector<std::size_t> rows;
+    std::size_t open_quote = 0;
+};
+
 /// All rows of a CSV text (quoted fields may span lines; CRLF accepted). Throws
-/// std::runtime_error on an unterminated quote.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+/// std::runtime_error on an unterminated quote. With lines, also where each row starts.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text, CsvLines* lines = nullptr);
 
 } // namespace gs::text
