@@ -78,7 +78,8 @@ analysis_levels=(
     "run order"                                     # 3: the one analysis of one run; step fits, grid decisions
     "transitions accuracy"                          # 4: transitions; accuracy (and its helpers)
     "report sensitivity stability phase gsa view"   # 5: the analysis kinds and the viewers
-    "cli"                                           # 6: the commands
+    "convergence"                                   # 6: the damping analysis at many settings
+    "cli"                                           # 7: the commands
 )
 declare -A level
 for i in "${!analysis_levels[@]}"; do

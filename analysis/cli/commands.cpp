@@ -8,12 +8,14 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "analysis/accuracy/bed.hpp"
 #include "analysis/cli/options.hpp"
+#include "analysis/convergence/convergence.hpp"
 #include "analysis/eta/eta_table.hpp"
 #include "analysis/gsa/global_study.hpp"
 #include "analysis/phase/phase_map.hpp"
@@ -23,6 +25,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/number.hpp"
 #include "engine/text/options.hpp"
 
 namespace gs::analysis {
@@ -60,7 +63,8 @@ the boundaries between classes (docs/analysis.md, "Phase maps"). Details: docs/a
 int analyze_command(int argc, char** argv) {
     double cell = 0, bulk_x = 0, surface_x = 0, col_w = 0, bottom = 0, band = 0, frac = 0, sig = 0,
            kw = 0, kc = 0, psi_t = 0, psi_k = 0;
-    int boot = 0, min_cells = 0, levels = 0, bins = 0;
+    int boot = 0, min_cells = 0, levels = 0, bins = 0, blocks = 0, seeds = 0;
+    std::string conv_blocks, conv_seeds;
     double confidence = 0;
     std::uint64_t boot_seed = 0;
     std::string kernel, colour, prun, sweep, out, dir, kind, responses, method, rank_by, units;
@@ -99,7 +103,16 @@ int analyze_command(int argc, char** argv) {
         "sweep", po::value<std::string>(&sweep),
         "expected sweep name (default: sweep.yaml's name, else the most common)")(
         "kind", po::value<std::string>(&kind),
-        "damping | accuracy | sensitivity | stability | sensitivity-global")(
+        "damping | accuracy | sensitivity | stability | sensitivity-global | phase-map | "
+        "convergence")(
+        "blocks", po::value<int>(&blocks),
+        "use the first K averaging blocks of every run (default 0: the whole window)")(
+        "seeds", po::value<int>(&seeds),
+        "use replicas 0 .. N-1 at every gamma_n (default 0: every seed)")(
+        "convergence-blocks", po::value<std::string>(&conv_blocks),
+        "convergence: comma-separated block counts (default: a quarter, a half, all)")(
+        "convergence-seeds", po::value<std::string>(&conv_seeds),
+        "convergence: comma-separated seed counts (default: a quarter, a half, all)")(
         "responses", po::value<std::string>(&responses),
         "sensitivity-global: comma-separated responses (default S,D,uy_wall,surface,regime)")(
         "gsa-method", po::value<std::string>(&method),
@@ -163,7 +176,7 @@ int analyze_command(int argc, char** argv) {
     if (vm.count("kind")) {
         if (!known_kind(kind))
             throw InputError("--kind: expected damping, accuracy, sensitivity, stability, "
-                             "sensitivity-global or phase-map, got '" +
+                             "sensitivity-global, phase-map or convergence, got '" +
                              kind + "'");
         o.kind = kind;
         o.source["kind"] = "flag";
@@ -186,6 +199,29 @@ int analyze_command(int argc, char** argv) {
     flag("levels", "gsa.levels", o.gsa_levels, levels);
     flag("class-bins", "classes.bins", o.class_bins, bins);
     flag("rank-by", "classes.rank_by", o.rank_by, rank_by);
+    flag("blocks", "blocks", o.blocks, blocks);
+    flag("seeds", "seeds", o.seeds, seeds);
+    const auto counts = [](const std::string& flag_name, const std::string& value) {
+        std::vector<int> out;
+        for (const std::string& v : split_names(value)) {
+            const std::optional<text::Integer> i = text::parse_integer(v);
+            if (!i || i->negative || i->magnitude < 1 || i->magnitude > 1000000)
+                throw InputError("--" + flag_name +
+                                 ": expected comma-separated whole numbers 1 .. 1e6, got '" +
+                                 value + "'");
+            out.push_back(static_cast<int>(i->magnitude));
+        }
+        if (out.empty()) throw InputError("--" + flag_name + ": expected a list of counts");
+        return out;
+    };
+    if (vm.count("convergence-blocks")) {
+        o.convergence_blocks = counts("convergence-blocks", conv_blocks);
+        o.source["convergence.blocks"] = "flag";
+    }
+    if (vm.count("convergence-seeds")) {
+        o.convergence_seeds = counts("convergence-seeds", conv_seeds);
+        o.source["convergence.seeds"] = "flag";
+    }
     if (vm.count("sweep")) o.sweep = sweep;
     if (vm.count("out")) o.out = out;
 
@@ -243,6 +279,17 @@ int analyze_command(int argc, char** argv) {
         if (!m.figures_note.empty() && m.figures_note.rfind("figures skipped", 0) != 0) {
             std::fprintf(stderr, "study analyze: figures failed: %s\n", m.figures_note.c_str());
             return 1;
+        }
+        return 0;
+    }
+    if (o.kind == "convergence") {
+        ConvergenceStudy c = analyse_convergence(dir, o, log);
+        write_convergence(c);
+        if (!quiet) {
+            for (const ConvergenceVerdict& v : c.verdicts)
+                std::printf("%-20s %-10s %s\n", v.key.c_str(),
+                            v.definition ? "step fit" : "diagnostic", v.verdict.c_str());
+            std::printf("report: %s\n", (fs::path(c.out_dir) / "report.md").string().c_str());
         }
         return 0;
     }

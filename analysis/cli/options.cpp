@@ -78,6 +78,18 @@ std::vector<std::string> as_list(const YAML::Node& n, const std::string& key,
     return out;
 }
 
+/// A list of positive integers (a sequence, or one comma-separated scalar), e.g. [10, 20, 40].
+std::vector<int> as_counts(const YAML::Node& n, const std::string& key, const std::string& src) {
+    std::vector<int> out;
+    for (const std::string& v : as_list(n, key, src)) {
+        const std::optional<text::Integer> i = text::parse_integer(v);
+        if (!i || i->negative || i->magnitude < 1 || i->magnitude > 1000000)
+            refuse(n, key, src, "a list of whole numbers 1 .. 1e6");
+        out.push_back(static_cast<int>(i->magnitude));
+    }
+    return out;
+}
+
 using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std::string& key,
                                   const std::string& src)>;
 
@@ -183,8 +195,9 @@ const std::map<std::string, Setter>& setters() {
                                                              refuse(n, k, s,
                                                                     "'damping', 'accuracy', "
                                                                     "'sensitivity', 'stability', "
-                                                                    "'sensitivity-global' or "
-                                                                    "'phase-map'");
+                                                                    "'sensitivity-global', "
+                                                                    "'phase-map' or "
+                                                                    "'convergence'");
                                                      }},
                                                     {"axes",
                                                      [](auto& o, auto& n, auto& k, auto& s) {
@@ -284,6 +297,24 @@ const std::map<std::string, Setter>& setters() {
                                                              o.units != "cm/s")
                                                              refuse(n, k, s,
                                                                     "'interval' or 'cm/s'");
+                                                     }},
+                                                    {"blocks",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.blocks =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"seeds",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.seeds =
+                                                             static_cast<int>(as_integer(n, k, s));
+                                                     }},
+                                                    {"convergence.blocks",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.convergence_blocks = as_counts(n, k, s);
+                                                     }},
+                                                    {"convergence.seeds",
+                                                     [](auto& o, auto& n, auto& k, auto& s) {
+                                                         o.convergence_seeds = as_counts(n, k, s);
                                                      }},
                                                     {"fig1.count",
                                                      [](auto& o, auto& n, auto& k, auto& s) {

@@ -54,6 +54,15 @@ void resolve_options(AnalysisOptions& o, const engine::Scene& s) {
     check(o.gsa_levels == 0 || (o.gsa_levels >= 2 && o.gsa_levels % 2 == 0),
           "gsa.levels: expected an even number >= 2");
     check(o.class_bins >= 1 && o.class_bins <= 100, "classes.bins: expected 1 .. 100");
+    check(o.blocks >= 0, "blocks: expected >= 0 (0: the whole averaging window)");
+    check(o.seeds >= 0, "seeds: expected >= 0 (0: every seed)");
+    check(o.blocks == 0 || o.kernel.type == KernelType::none,
+          "blocks: the first blocks of a run are read from its binned field; a kernel field has "
+          "no block means (use kernel.type none)");
+    for (int b : o.convergence_blocks)
+        check(b >= 1, "convergence.blocks: expected block counts >= 1");
+    for (int n : o.convergence_seeds)
+        check(n >= 2, "convergence.seeds: expected seed counts >= 2 (standard errors need two)");
     check(o.sequence_values.size() == o.sequence_classes.size(),
           "sequence.values and sequence.classes: expected lists of the same length, got " +
               std::to_string(o.sequence_values.size()) + " values and " +
@@ -110,7 +119,22 @@ std::vector<std::pair<std::string, std::string>> option_list(const AnalysisOptio
         out.push_back({"sequence.values", "[" + v + "]"});
         out.push_back({"sequence.classes", "[" + c + "]"});
     }
-    if (o.kind == "phase-map") { // listed only where they apply (other outputs unchanged)
+    // Listed only where they apply (other outputs unchanged).
+    if (o.blocks > 0) out.emplace_back("blocks", std::to_string(o.blocks));
+    if (o.seeds > 0) out.emplace_back("seeds", std::to_string(o.seeds));
+    if (o.kind == "convergence") {
+        const auto list = [](const std::vector<int>& v) {
+            std::string t;
+            for (int x : v) {
+                if (!t.empty()) t += ',';
+                t += std::to_string(x);
+            }
+            return t.empty() ? std::string("quarter,half,all") : t;
+        };
+        out.emplace_back("convergence.blocks", list(o.convergence_blocks));
+        out.emplace_back("convergence.seeds", list(o.convergence_seeds));
+    }
+    if (o.kind == "phase-map") {
         std::string axes;
         for (const std::string& a : o.axes)
             axes += (axes.empty() ? "" : ",") + a;
@@ -132,7 +156,8 @@ std::string option_line(const AnalysisOptions& o) {
 
 bool known_kind(const std::string& kind) {
     return kind == "damping" || kind == "accuracy" || kind == "sensitivity" ||
-           kind == "stability" || kind == "sensitivity-global" || kind == "phase-map";
+           kind == "stability" || kind == "sensitivity-global" || kind == "phase-map" ||
+           kind == "convergence";
 }
 
 std::vector<std::string> split_names(const std::string& text) {

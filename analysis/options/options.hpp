@@ -52,8 +52,16 @@ struct AnalysisOptions {
     std::vector<std::string> axes; // phase-map: the two axis keys (empty: sweep's varied)
     double phase_level = 0.95;     // phase-map: two-sided level of the wall-flow class
     std::string collisions;        // accuracy: the collision study's folder ("" = none)
-    std::string sweep;             // expected sweep name ("" = sweep.yaml / majority)
-    std::string out;               // output folder ("" = DIR/analysis)
+    // Shorter averaging and fewer seeds read from a study (docs/analysis.md, "Convergence"):
+    // the first `blocks` averaging blocks of every run (0: the whole window) and, at every
+    // gamma_n, the runs of replicas 0 .. seeds - 1 (0: all).
+    int blocks = 0;
+    int seeds = 0;
+    // convergence: the block counts and seed counts crossed (empty: a quarter, a half and all
+    // of what the study has).
+    std::vector<int> convergence_blocks, convergence_seeds;
+    std::string sweep; // expected sweep name ("" = sweep.yaml / majority)
+    std::string out;   // output folder ("" = DIR/analysis)
 
     /// Where each option's value came from: "default", "<sweep file>:<line>", "flag".
     std::map<std::string, std::string> source;

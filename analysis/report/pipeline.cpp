@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <utility>
 
@@ -22,6 +23,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/version.hpp"
 #include "engine/io/layout.hpp"
+#include "engine/text/number.hpp"
 
 namespace gs::analysis {
 
@@ -222,6 +224,39 @@ void tabulate_eta(AnalysisResults& r, const engine::Scene& scene, std::ostream* 
     }
 }
 
+/// Keeps, at every gamma_n, the runs of replicas 0 .. n - 1 (options.seeds): the study as if it
+/// had been run with n replicas. A run without an integer replica index is an input error (the
+/// subset must be the same runs whatever order the files are found in).
+void keep_seeds(AnalysisResults& r, int n) {
+    Discovery& d = r.discovery;
+    std::vector<RunRecord> kept;
+    std::map<double, int> per_gamma;
+    for (RunRecord& run : d.used) {
+        const std::optional<text::Integer> k = text::parse_integer(run.replica);
+        if (!k || k->negative)
+            throw InputError("analysis option seeds: run " + run.path +
+                             " has no replica index (provenance replica '" + run.replica +
+                             "'); seed subsets are chosen by replica");
+        ++per_gamma[run.gamma_n];
+        if (k->magnitude < static_cast<std::uint64_t>(n)) kept.push_back(std::move(run));
+    }
+    std::map<double, int> kept_per_gamma;
+    for (const RunRecord& run : kept)
+        ++kept_per_gamma[run.gamma_n];
+    std::string short_of;
+    for (const auto& [g, count] : per_gamma)
+        if (kept_per_gamma[g] < n)
+            short_of += (short_of.empty() ? "" : ", ") + num(g) + " (" +
+                        std::to_string(kept_per_gamma[g]) + ")";
+    if (!short_of.empty())
+        r.warnings.push_back("seeds " + std::to_string(n) + ": fewer replicas at gamma_n " +
+                             short_of);
+    d.used = std::move(kept);
+    if (d.used.empty())
+        throw InputError(r.dir + ": analysis option seeds " + std::to_string(n) +
+                         ": no run of replica 0 .. " + std::to_string(n - 1));
+}
+
 } // namespace
 
 AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::ostream* log) {
@@ -242,6 +277,7 @@ AnalysisResults analyse_study(const std::string& dir, AnalysisOptions o, std::os
         }
         throw InputError(why);
     }
+    if (o.seeds > 0) keep_seeds(r, o.seeds);
     const engine::Scene& scene = d.used.front().scene;
     resolve_options(o, scene);
     r.options = o;

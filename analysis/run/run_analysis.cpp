@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "analysis/fields/blocks.hpp"
 #include "analysis/fields/kernel.hpp"
 #include "analysis/fields/surface.hpp"
 #include "analysis/flow/regimes.hpp"
@@ -121,6 +122,9 @@ RunAnalysis analyse_run(const RunRecord& run, const AnalysisOptions& o, FieldCho
     if (field == FieldChoice::none) return a;
     a.field = field == FieldChoice::options ? options_field(run, o, a.method_note)
                                             : load_binned_field(run);
+    if (o.blocks > 0)
+        a.field = leading_blocks(a.field, static_cast<std::size_t>(o.blocks), run.mean_grain_mass,
+                                 run.path.c_str());
     const double cell = a.field.grid.cell;
     a.surface = surface_heights(a.field, SurfaceSpec{o.surface_fraction, o.bottom});
     a.h = median_surface(a.surface);

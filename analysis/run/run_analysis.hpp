@@ -63,8 +63,10 @@ struct RunAnalysis {
 enum class FieldChoice { stored, options, none };
 
 /// Everything about one complete run. `o` must be resolved (resolve_options) for the run's
-/// scene. Throws gs::InputError for an unreadable or inconsistent run file, or a cell that is
-/// not a whole multiple of the stored one.
+/// scene. With o.blocks > 0 the field is that of the first o.blocks averaging blocks
+/// (fields/blocks.hpp), as a run averaged over them alone would have it. Throws gs::InputError for
+/// an unreadable or inconsistent run file, or a cell that is not a whole multiple of the stored
+/// one.
 RunAnalysis analyse_run(const RunRecord& run, const AnalysisOptions& o,
                         FieldChoice field = FieldChoice::stored);
 

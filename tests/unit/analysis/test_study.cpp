@@ -308,3 +308,37 @@ TEST_CASE("analysis: study analyze input errors and help") {
     CHECK_THAT(help, Contains("--bootstrap-seed"));
     CHECK_THAT(help, Contains("--kernel"));
 }
+
+TEST_CASE("analysis: the first blocks and seed subsets of a tiny study, and its convergence "
+          "report") {
+    const fs::path dir = tiny_study();
+    ScratchDir tmp("gs_conv_study");
+    // One block of two and one seed of two: the damping analysis runs on the shorter data and
+    // records the options in its outputs.
+    const fs::path one = tmp.path() / "one";
+    REQUIRE(analyze({"analyze", dir.string(), "--quiet", "--no-figures", "--blocks", "1", "--seeds",
+                     "1", "--out", one.string()}) == 0);
+    CHECK(data_rows(one / "runs.csv") == 3); // replica 0 at each of the three gamma_n
+    const std::string runs = read_file(one / "runs.csv");
+    CHECK_THAT(runs, Contains("blocks=1 (flag)") && Contains("seeds=1 (flag)"));
+    CHECK_THAT(runs, Contains("first 1 of 2 blocks"));
+    // More blocks than a run stores: refused, naming the run file.
+    CHECK_THROWS_WITH(analyze({"analyze", dir.string(), "--quiet", "--no-figures", "--blocks", "3",
+                               "--out", (tmp.path() / "three").string()}),
+                      Contains("run.h5") && Contains("requested, the run stores 2"));
+    // The convergence kind over blocks 1, 2 and seeds 2 (the tiny study has 3 gamma_n, too few
+    // for a step fit, so those rows are "insufficient data" everywhere; the files and the
+    // settings are what is checked here, the rules in test_convergence.cpp).
+    const fs::path conv = tmp.path() / "conv";
+    REQUIRE(analyze({"analyze", dir.string(), "--quiet", "--kind", "convergence",
+                     "--convergence-blocks", "1,2", "--out", conv.string()}) == 0);
+    const std::string csv = read_file(conv / "convergence.csv");
+    CHECK_THAT(csv, Contains("convergence.blocks=1,2 (flag)"));
+    CHECK_THAT(csv, Contains("gamma_2_flow,step fit,1,2,2,insufficient data"));
+    CHECK_THAT(csv, Contains("wall_flow,diagnostic,2,4,2,"));
+    CHECK(data_rows(conv / "steps.csv") > 0);
+    CHECK_THAT(read_file(conv / "report.md"), Contains("| gamma_1_flow | step fit |"));
+    CHECK_THROWS_WITH(analyze({"analyze", dir.string(), "--quiet", "--kind", "convergence",
+                               "--convergence-seeds", "2,3", "--out", conv.string()}),
+                      Contains("convergence.seeds") && Contains("2 .. 2"));
+}
