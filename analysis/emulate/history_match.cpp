@@ -30,7 +30,9 @@ std::vector<std::vector<double>> sobol_points(const std::vector<CalibrationFacto
         for (unsigned j = 0; j < d; ++j) {
             double t = v[j] + shift[j];
             t -= std::floor(t);
-            p[j] = factors[j].lo + t * (factors[j].hi - factors[j].lo);
+            const CalibrationFactor& f = factors[j];
+            p[j] = f.integer ? std::min(f.hi, f.lo + std::floor(t * (f.hi - f.lo + 1)))
+                             : f.lo + t * (f.hi - f.lo);
         }
     }
     gsl_qrng_free(q);

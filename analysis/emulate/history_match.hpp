@@ -23,9 +23,12 @@
 namespace gs::analysis {
 
 /// A continuous factor in the emulator's coordinates (a log-uniform factor enters as its log).
+/// An integer factor (lo, hi integers) is emulated as continuous over [lo, hi]; its candidates,
+/// hence its design points, are integers, each equally likely.
 struct CalibrationFactor {
     std::string name;
     double lo = 0, hi = 1;
+    bool integer = false;
 };
 
 /// An observed value of one response with its observation and model-discrepancy variances.
@@ -101,7 +104,8 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                            const Simulator& simulator, const HistoryMatchSpec& spec);
 
 /// Quasi-random points (Sobol, GSL) over the box, with a random shift modulo 1 (Cranley-Patterson)
-/// drawn from seed so that waves draw fresh candidates.
+/// drawn from seed so that waves draw fresh candidates. An integer factor's coordinate t in
+/// [0, 1) is mapped to lo + floor(t (hi - lo + 1)): each of its integers takes an equal share.
 std::vector<std::vector<double>> sobol_points(const std::vector<CalibrationFactor>& factors,
                                               int count, std::uint64_t seed);
 

@@ -140,7 +140,8 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
         lay.continuous.push_back(j);
         const bool log = f.kind == CalibrateFactor::loguniform;
-        factors.push_back({f.key, log ? std::log(f.lo) : f.lo, log ? std::log(f.hi) : f.hi});
+        factors.push_back({f.key, log ? std::log(f.lo) : f.lo, log ? std::log(f.hi) : f.hi,
+                           f.kind == CalibrateFactor::integer});
     }
     std::vector<analysis::CalibrationTarget> targets;
     for (const CalibrateTarget& t : c.targets) {
@@ -177,8 +178,12 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         g.zipped = true;
         g.line = c.line;
         const std::vector<std::size_t> lv = lay.level_values(c, level);
-        for (const CalibrateFactor& f : c.factors)
-            g.axes.push_back(Axis{f.key, {}, f.line});
+        // One axis per scene key: a factor's own, or each key a coupled factor sets.
+        for (const CalibrateFactor& f : c.factors) {
+            if (f.set.empty()) g.axes.push_back(Axis{f.key, {}, f.line});
+            for (const design::Coupling& cp : f.set)
+                g.axes.push_back(Axis{cp.key, {}, f.line});
+        }
         g.axes.push_back(Axis{"material.gamma_n", {}, c.line});
         for (const auto& x : pts) {
             std::vector<std::string> texts;
@@ -190,18 +195,34 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                 }
                 const double u = x[ci++];
                 char b[40];
-                std::snprintf(b, sizeof b, "%.8g",
-                              f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
+                if (f.kind == CalibrateFactor::integer)
+                    std::snprintf(b, sizeof b, "%.0f", u); // an integer of the candidates
+                else
+                    std::snprintf(b, sizeof b, "%.8g",
+                                  f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
                 texts.push_back(b);
             }
             for (const std::string& gt : lay.gammas) {
                 std::size_t a = 0, k2 = 0;
-                for (const CalibrateFactor& f : c.factors) {
+                for (std::size_t j = 0; j < c.factors.size(); ++j) {
+                    const CalibrateFactor& f = c.factors[j];
                     const bool quoted =
                         f.kind == CalibrateFactor::choice && f.choices[lv[k2]].quoted;
                     k2 += f.kind == CalibrateFactor::choice;
-                    g.axes[a].values.push_back({texts[a], quoted});
-                    ++a;
+                    if (f.set.empty()) g.axes[a++].values.push_back({texts[j], quoted});
+                    // A coupled key: times x^power of the value as run (the sample block's
+                    // coupled_value, rounded to 12 significant digits).
+                    for (const design::Coupling& cp : f.set) {
+                        const auto cv =
+                            design::coupled_value(cp, text::parse_number(texts[j]).value_or(0.0));
+                        if (!cv)
+                            throw InputError(
+                                sw.file + ":" + std::to_string(f.line) + ": calibrate factor '" +
+                                f.key + "' value " + texts[j] + ": '" + cp.key +
+                                "' = " + text::format_display(cp.times) + " * x^" +
+                                text::format_display(cp.power) + " is not a finite number");
+                        g.axes[a++].values.push_back({cv->text, false});
+                    }
                 }
                 g.axes[a].values.push_back({gt, false});
             }
@@ -218,6 +239,20 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         for (std::size_t r = 0; r < e.rows.size(); ++r) {
             RunSpec run = e.runs[e.rows[r].run];
             const std::size_t i = r / per_point, gi = (r % per_point) / c.replicas;
+            // The index columns are the calibration's keys (Sweep::keys): a coupled factor's
+            // value under its name, in place of the scene keys it set.
+            std::vector<std::pair<std::string, std::string>> params;
+            for (std::size_t j = 0; j < c.factors.size(); ++j) {
+                const CalibrateFactor& f = c.factors[j];
+                std::string v = call.text[i][j];
+                if (f.set.empty())
+                    for (const auto& [k, pv] : run.params)
+                        if (k == f.key) v = pv;
+                params.emplace_back(f.key, v);
+            }
+            for (const auto& [k, pv] : run.params)
+                if (k == "material.gamma_n") params.emplace_back(k, pv);
+            run.params = std::move(params);
             const RunState st = dir ? dir->probe(run.id).state : RunState::pending;
             if (st == RunState::done) files[i][gi].push_back(dir->run_file(run.id));
             if (st == RunState::failed) ++call.failed[i];

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -54,6 +55,23 @@ class Source {
   private:
     std::string file_;
 };
+
+/// A factor's distribution, the one entry of `spec` besides `set` where `coupled`: the `sample`
+/// block's forms (uniform, loguniform, normal, integer, choice), shared with `calibrate`; `noun`
+/// names the factor's kind in messages ("sample factor", "calibrate factor").
+design::Distribution read_distribution(const Source& src, const std::string& key,
+                                       const YAML::Node& spec, int line, bool coupled,
+                                       const std::string& noun);
+
+/// Claims a scene key a factor sets (refusing one given elsewhere): (key, line, what).
+using ClaimKey = std::function<void(const std::string&, int, const std::string&)>;
+
+/// A coupled factor (docs/studies.md, "Coupled factors"): a name that is not a scene key, a
+/// numeric distribution and `set:` a map of scene keys to {times: c, power: p} (the key's value
+/// c x^p); each set key is claimed; `seen` holds the names (and keys) given so far.
+design::Factor read_coupled(const Source& src, const std::string& name, const YAML::Node& spec,
+                            int line, std::map<std::string, int>& seen, const ClaimKey& claim,
+                            const std::string& noun);
 
 /// `set`: the fixed values, into sw.set (their keys into `given`).
 void read_set(Sweep& sw, const Source& src, const YAML::Node& v, int key_line, KeyLines& given);

@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "engine/core/errors.hpp"
@@ -58,7 +60,9 @@ constexpr const char* kTargetKeys = "response, gamma_n, value, sd, discrepancy_s
 const std::string kTargetKeyList[] = {"response", "gamma_n", "value", "sd", "discrepancy_sd"};
 constexpr const char* kWaveKeys = "first, per_wave, candidates, max, cut";
 const std::string kWaveKeyList[] = {"first", "per_wave", "candidates", "max", "cut"};
-constexpr const char* kForms = "{uniform: [lo, hi]}, {loguniform: [lo, hi]} or {choice: [v, ...]}";
+constexpr const char* kForms =
+    "{uniform: [lo, hi]}, {loguniform: [lo, hi]}, {integer: [lo, hi]} or {choice: [v, ...]} "
+    "(a coupled factor: a name with one numeric range and 'set: {key: {times: c, power: p}}')";
 
 /// The entries of a map block: unknown and duplicate keys refused; key -> (node, line).
 std::map<std::string, std::pair<YAML::Node, int>> entries(const Source& src, const YAML::Node& v,
@@ -107,48 +111,76 @@ double finite(const Source& src, const YAML::Node& n, int line, const std::strin
     return v;
 }
 
+/// A factor that is not coupled: a choice (at most 20 levels, one emulator each) or a bounded
+/// numeric range read by the sample block's reader (reader_sample.cpp); a coupled one (a name
+/// with `set`) by the sample block's coupled reader. A normal distribution has no box.
 CalibrateFactor read_factor(const Source& src, const std::string& key, const YAML::Node& spec,
-                            int line) {
+                            int line, std::map<std::string, int>& seen, const ClaimKey& claim) {
     const std::string where = "calibrate factor '" + key + "'";
     CalibrateFactor f;
     f.key = key;
     f.line = line;
-    if (!spec.IsMap() || spec.size() != 1 || !spec.begin()->first.IsScalar())
+    const bool coupled = spec.IsMap() && spec["set"].IsDefined();
+    if (!spec.IsMap() || spec.size() != (coupled ? 2u : 1u) || !spec.begin()->first.IsScalar())
         src.fail(line, where + ": expected " + std::string(kForms) + ", got " + describe(spec),
                  key);
-    const std::string form = spec.begin()->first.Scalar();
-    const YAML::Node a = spec.begin()->second;
+    std::string form;
+    YAML::Node a;
+    for (const auto& kv : spec)
+        if (kv.first.IsScalar() && kv.first.Scalar() != "set") {
+            form = kv.first.Scalar();
+            a = kv.second;
+        }
     const int aline = line_of(a, line);
-    if (form == "uniform" || form == "loguniform") {
-        if (!a.IsSequence() || a.size() != 2)
-            src.fail(aline, where + " " + form + ": expected [lo, hi], got " + describe(a), key);
-        f.kind = form == "uniform" ? CalibrateFactor::uniform : CalibrateFactor::loguniform;
-        f.lo = finite(src, a[0], aline, key, form + " lo");
-        f.hi = finite(src, a[1], aline, key, form + " hi");
-        if (!(f.lo < f.hi)) src.fail(aline, where + " " + form + ": expected lo < hi", key);
-        if (f.kind == CalibrateFactor::loguniform && !(f.lo > 0))
-            src.fail(aline, where + " loguniform: expected lo > 0 (the emulator works in ln)", key);
-        return f;
-    }
-    if (form == "choice") {
+    if (form == "choice" && !coupled) {
+        claim(key, line, "calibrate factor");
         if (!a.IsSequence() || a.size() < 2 || a.size() > 20)
             src.fail(aline,
                      where + " choice: expected 2 to 20 values (one emulator each), got " +
                          describe(a),
                      key);
-        std::set<std::string> seen;
+        std::set<std::string> listed;
         for (const YAML::Node& c : a) {
             if (!c.IsScalar())
                 src.fail(aline, where + " choice: expected scalars, got " + describe(c), key);
-            if (!seen.insert(c.Scalar()).second)
+            if (!listed.insert(c.Scalar()).second)
                 src.fail(aline, where + " choice: value '" + c.Scalar() + "' listed twice", key);
             f.choices.push_back({c.Scalar(), c.Tag() == "!"});
         }
         f.kind = CalibrateFactor::choice;
         return f;
     }
-    src.fail(line_of(spec.begin()->first, line),
-             where + ": unknown range '" + form + "'; expected " + kForms, key);
+    if (form != "uniform" && form != "loguniform" && form != "integer" && form != "choice")
+        src.fail(line_of(spec.begin()->first, line),
+                 where + ": unknown range '" + form + "'; expected " + kForms +
+                     (form == "normal" ? " (a calibration's factors need a bounded box)" : ""),
+                 key);
+    design::Distribution d;
+    if (coupled) {
+        const design::Factor df =
+            read_coupled(src, key, spec, line, seen, claim, "calibrate factor");
+        d = df.dist;
+        f.set = df.set;
+    } else {
+        claim(key, line, "calibrate factor");
+        d = read_distribution(src, key, spec, line, false, "calibrate factor");
+    }
+    if (const auto* u = std::get_if<design::Uniform>(&d)) {
+        f.kind = CalibrateFactor::uniform;
+        f.lo = u->lo;
+        f.hi = u->hi;
+    } else if (const auto* l = std::get_if<design::LogUniform>(&d)) {
+        f.kind = CalibrateFactor::loguniform;
+        f.lo = l->lo;
+        f.hi = l->hi;
+    } else if (const auto* n = std::get_if<design::Integer>(&d)) {
+        f.kind = CalibrateFactor::integer;
+        f.lo = static_cast<double>(n->lo);
+        f.hi = static_cast<double>(n->hi);
+    }
+    if (!std::isfinite(f.lo) || !std::isfinite(f.hi))
+        src.fail(aline, where + " " + form + ": expected finite bounds", key);
+    return f;
 }
 
 } // namespace
@@ -182,31 +214,43 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
                      "key 'calibrate.factors': expected a map of scene keys to " +
                          std::string(kForms) + ", got " + describe(fn),
                      "calibrate.factors");
-        std::set<std::string> seen;
-        for (const auto& kv : fn) {
-            const int l = line_of(kv.first, fline);
-            const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
-            src.check_key(key, l, "calibrate factor");
+        std::map<std::string, int> seen; // factor names and the scene keys they set
+        const ClaimKey claim = [&](const std::string& key, int kl, const std::string& what) {
+            src.check_key(key, kl, what);
             if (key == "material.gamma_n")
-                src.fail(l,
-                         "calibrate factor 'material.gamma_n': gamma_n is the targets' axis "
-                         "(each target names its gamma_n), not a factor",
+                src.fail(kl,
+                         what + " 'material.gamma_n': gamma_n is the targets' axis (each target "
+                                "names its gamma_n, the transitions the block's gamma_n grid), "
+                                "not a factor",
                          key);
             if (given.contains(key))
-                src.fail(l,
-                         "calibrate factor '" + key + "': also given by 'set' on line " +
+                src.fail(kl,
+                         what + " '" + key + "': also given by 'set' on line " +
                              std::to_string(given.at(key)),
                          key);
-            if (!seen.insert(key).second)
-                src.fail(l, "calibrate factor '" + key + "': listed twice", key);
-            c.factors.push_back(read_factor(src, key, kv.second, l));
+            if (const auto it = seen.find(key); it != seen.end())
+                src.fail(kl,
+                         what + " '" + key + "': given twice (first on line " +
+                             std::to_string(it->second) + ")",
+                         key);
+            seen[key] = kl;
+        };
+        for (const auto& kv : fn) {
+            const int l = line_of(kv.first, fline);
+            if (!kv.first.IsScalar())
+                src.fail(l,
+                         "calibrate factor: expected a dotted scene key or a coupled factor's "
+                         "name, got " +
+                             describe(kv.first),
+                         "calibrate.factors");
+            c.factors.push_back(read_factor(src, kv.first.Scalar(), kv.second, l, seen, claim));
         }
         if (std::none_of(c.factors.begin(), c.factors.end(), [](const CalibrateFactor& f) {
                 return f.kind != CalibrateFactor::choice;
             }))
             src.fail(fline,
-                     "key 'calibrate.factors': expected at least one uniform or loguniform "
-                     "factor (the emulators are functions of the continuous factors)",
+                     "key 'calibrate.factors': expected at least one uniform, loguniform or "
+                     "integer factor (the emulators are functions of the numeric factors)",
                      "calibrate.factors");
     }
     if (given.contains("material.gamma_n"))

@@ -38,10 +38,14 @@ double dist_number(const Source& src, const YAML::Node& n, const std::string& wh
     return src.number(n, key, what, line_of(n, line));
 }
 
-/// The distribution of a factor: the one entry of `spec` (besides `set`, where coupled).
+} // namespace
+
+namespace reader {
+
 design::Distribution read_distribution(const Source& src, const std::string& key,
-                                       const YAML::Node& spec, int line, bool coupled) {
-    const std::string where = "sample factor '" + key + "'";
+                                       const YAML::Node& spec, int line, bool coupled,
+                                       const std::string& noun) {
+    const std::string where = noun + " '" + key + "'";
     // Copies: the iterator's pairs are temporaries.
     std::vector<std::pair<YAML::Node, YAML::Node>> forms;
     if (spec.IsMap())
@@ -167,10 +171,10 @@ design::Distribution read_distribution(const Source& src, const std::string& key
              where + ": unknown distribution '" + form + "'; expected " + kDistForms, key);
 }
 
-template <class Claim>
 design::Factor read_coupled(const Source& src, const std::string& name, const YAML::Node& spec,
-                            int line, std::map<std::string, int>& seen, Claim& claim) {
-    const std::string where = "sample factor '" + name + "'";
+                            int line, std::map<std::string, int>& seen, const ClaimKey& claim,
+                            const std::string& noun) {
+    const std::string where = noun + " '" + name + "'";
     static const std::regex name_re("[A-Za-z][A-Za-z0-9_]*");
     if (!std::regex_match(name, name_re))
         src.fail(line,
@@ -186,7 +190,7 @@ design::Factor read_coupled(const Source& src, const std::string& name, const YA
     seen[name] = line;
     design::Factor out;
     out.key = name;
-    out.dist = read_distribution(src, name, spec, line, true);
+    out.dist = read_distribution(src, name, spec, line, true, noun);
     if (std::holds_alternative<design::Choice>(out.dist))
         src.fail(line,
                  where + ": a coupled factor needs a numeric distribution (uniform, loguniform, "
@@ -231,10 +235,6 @@ design::Factor read_coupled(const Source& src, const std::string& name, const YA
     }
     return out;
 }
-
-} // namespace
-
-namespace reader {
 
 void read_sample(Sweep& sw, const Source& src, const YAML::Node& v, int key_line,
                  const KeyLines& given) {
@@ -369,9 +369,9 @@ void read_sample(Sweep& sw, const Source& src, const YAML::Node& v, int key_line
         factor.key = key;
         if (!coupled) {
             claim(key, fl, "sample factor");
-            factor.dist = read_distribution(src, key, kv.second, fl, false);
+            factor.dist = read_distribution(src, key, kv.second, fl, false, "sample factor");
         } else {
-            factor = read_coupled(src, key, kv.second, fl, seen, claim);
+            factor = read_coupled(src, key, kv.second, fl, seen, claim, "sample factor");
         }
         d.factors.push_back(std::move(factor));
         smp.factor_lines.push_back(fl);
@@ -387,8 +387,6 @@ void read_sample(Sweep& sw, const Source& src, const YAML::Node& v, int key_line
     }
     sw.sample = std::move(smp);
 }
-
-/// A coupled factor (docs/studies.md, "Coupled factors"): a name that is not a scene key, a
 
 } // namespace reader
 } // namespace gs::study

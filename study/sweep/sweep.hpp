@@ -83,29 +83,42 @@ struct Sample {
 };
 
 /// `calibrate:` (docs/calibration.md, "The calibrate study kind"): history matching in waves over
-/// continuous factors (uniform or loguniform ranges; a loguniform factor is emulated in ln) and
-/// categorical ones (choice: one emulator per combination of levels), against targets that are a
-/// response of the per-run analysis at one gamma_n (set as material.gamma_n); each point runs at
-/// every target's gamma_n with `replicas` seeds.
+/// continuous factors (uniform or loguniform ranges; a loguniform factor is emulated in ln),
+/// integer ones (emulated as continuous, designed and run rounded), coupled ones (a named
+/// numeric factor setting scene keys times x^power, as the sample block's) and categorical ones
+/// (choice: one emulator per combination of levels), against targets that are a response of the
+/// per-run analysis at one gamma_n (set as material.gamma_n) or a transition: the gamma_n where
+/// a response crosses a level, emulated over (factors, ln gamma_n) on the block's gamma_n grid.
+/// Each point runs at every point target's gamma_n and every grid gamma_n with `replicas` seeds.
 struct CalibrateFactor {
-    std::string key; // dotted scene key
-    enum Kind { uniform, loguniform, choice } kind = uniform;
-    double lo = 0, hi = 1;          // uniform, loguniform: the range as written
-    std::vector<AxisValue> choices; // choice: its values
+    std::string key; // dotted scene key; a coupled factor: its name
+    enum Kind { uniform, loguniform, integer, choice } kind = uniform;
+    double lo = 0, hi = 1;             // uniform, loguniform, integer: the range as written
+    std::vector<AxisValue> choices;    // choice: its values
+    std::vector<design::Coupling> set; // coupled: the scene keys it sets (empty: key itself)
     int line = 0;
 };
 
 struct CalibrateTarget {
     std::string response; // a per-run numeric response (the binary's registry)
+    /// A transition target (`crosses`): the response crosses `value` at gamma_n, read with an
+    /// error of ln_sd in ln gamma_n; else the response's value at gamma_n with error sd.
+    bool crossing = false;
     double gamma_n = 0;
-    std::string gamma_text; // material.gamma_n as the runs' scenes have it
+    std::string gamma_text; // material.gamma_n as the runs' scenes have it (point targets)
     double value = 0, sd = 0, discrepancy_sd = 0;
+    double ln_sd = 0; // crossing: the observation error of ln gamma_n
     int line = 0;
 };
 
 struct Calibrate {
     std::vector<CalibrateFactor> factors; // in file order
     std::vector<CalibrateTarget> targets;
+    /// `gamma_n:` the grid the transition targets are emulated on (ascending; empty without
+    /// transition targets), and its texts as the runs' scenes have them.
+    std::vector<double> gamma_grid;
+    std::vector<std::string> gamma_grid_text;
+    int gamma_line = 0;
     int replicas = 2; // seeds per (point, gamma_n), >= 2
     int first = 20, per_wave = 10, candidates = 5000, max_waves = 4;
     double cut = 3;

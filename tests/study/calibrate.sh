@@ -102,4 +102,62 @@ printf 'vary:\n  material.mu: [0.3, 0.5]\n' >>"$OUT/c.yaml"
 expect_rc 2 "$OUT/vary.log" "$STUDY" design "$OUT/c.yaml"
 expect_in "$OUT/vary.log" "c.yaml:8: key 'calibrate': a calibration designs its own runs"
 [ ! -e "$OUT/never" ] || fail "a refused sweep wrote its folder"
+# Integer and coupled factors: one wave of 6 points x 2 replicas on the small scene (12 runs of
+# 1 + 2 cycles). Each run's scene has an integer grain count equal to index.csv's, and the keys
+# the coupled factor sets equal times x^power of its index.csv value (0.6 x and 1.4 x; the
+# reader rounds to 12 significant digits, so they agree to a relative 1e-11).
+cat >"$OUT/f.yaml" <<END_OF_SWEEP
+name: tiny-calibrate-factors
+scene: $SRC/studies/scenes/small.yaml
+seed: 7
+set:
+  schedule.transient_cycles: 1
+  schedule.averaged_cycles: 2
+  output.block_cycles: 1
+calibrate:
+  factors:
+    grains.count: {integer: [120, 160]}
+    wall_size:
+      loguniform: [0.8, 1.2]
+      set:
+        container.wall_radii.min: {times: 0.6}
+        container.wall_radii.max: {times: 1.4}
+    container.width: {uniform: [28, 34]}
+  targets:
+    - {response: surface, gamma_n: 5000, value: 30, sd: 1}
+  replicas: 2
+  waves: {first: 6, per_wave: 3, candidates: 500, max: 1}
+END_OF_SWEEP
+F=$OUT/rf
+expect_rc 0 "$OUT/f.log" "$STUDY" run "$OUT/f.yaml" --out "$F" --jobs 2 --quiet
+head -1 "$F/index.csv" | grep -q ',grains.count,wall_size,container.width,material.gamma_n' ||
+    fail "index.csv header: $(head -1 "$F/index.csv")"
+[ "$(tail -n +2 "$F/index.csv" | wc -l)" = 12 ] || fail "factors: 12 runs"
+# scene_value FILE SECTION KEY: the value of "  KEY:" under "SECTION:" (or "  SECTION:").
+scene_value() {
+    awk -v sec="$2" -v key="$3" '
+        /^[^ ]/ { top = $1 }
+        /^  [^ ]/ { sub2 = $1 }
+        { line = $0; sub(/#.*/, "", line) }
+        (top == sec ":" && line ~ "^  " key ":") ||
+        (sub2 == sec ":" && line ~ "^    " key ":") { split(line, a, ": "); print a[2]; exit }' "$1"
+}
+col() { head -1 "$F/index.csv" | tr , '\n' | grep -nx "$1" | cut -d: -f1; }
+cid=$(col id) ccount=$(col grains.count) csize=$(col wall_size)
+checked=0
+while IFS=, read -r -a row; do
+    id=${row[$((cid - 1))]} n=${row[$((ccount - 1))]} x=${row[$((csize - 1))]}
+    sc="$F/runs/$id/scene.yaml"
+    [ -s "$sc" ] || fail "no scene.yaml for run $id"
+    got=$(scene_value "$sc" grains count)
+    [[ "$got" =~ ^[0-9]+$ ]] || fail "run $id: grains.count '$got' is not an integer"
+    [ "$got" = "$n" ] || fail "run $id: grains.count $got, index.csv $n"
+    rmin=$(scene_value "$sc" wall_radii min) rmax=$(scene_value "$sc" wall_radii max)
+    awk -v x="$x" -v a="$rmin" -v b="$rmax" 'BEGIN {
+        ea = a / (0.6 * x) - 1; eb = b / (1.4 * x) - 1
+        exit !(ea < 1e-11 && -ea < 1e-11 && eb < 1e-11 && -eb < 1e-11) }' ||
+        fail "run $id: wall_radii [$rmin, $rmax], expected 0.6 and 1.4 x $x"
+    checked=$((checked + 1))
+done < <(tail -n +2 "$F/index.csv")
+[ "$checked" = 12 ] || fail "checked $checked runs' scenes, expected 12"
 echo "calibrate: ok"

@@ -203,3 +203,19 @@ TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emu
     CHECK(s[0][0] == Approx(1.0)); // farthest from the existing point at 0
     CHECK(s[1][0] == Approx(0.5)); // then farthest from both
 }
+
+TEST_CASE("emulate: an integer factor's candidates are integers in equal shares", "[emulate]") {
+    // 500 .. 503: four values; 4000 Sobol points give each exactly 1000 up to the random shift's
+    // partial stratum (the first coordinate of a Sobol sequence is stratified in 2^k blocks, so
+    // each quarter of [0, 1) shifted mod 1 holds 1000 +- 1 points).
+    const std::vector<CalibrationFactor> f = {{"n", 500, 503, true}, {"x", 0, 1}};
+    int count[4] = {0, 0, 0, 0};
+    for (const auto& p : sobol_points(f, 4000, 3)) {
+        REQUIRE(p[0] == std::round(p[0]));
+        REQUIRE(p[0] >= 500);
+        REQUIRE(p[0] <= 503);
+        ++count[static_cast<int>(p[0]) - 500];
+    }
+    for (int c : count)
+        CHECK(std::abs(c - 1000) <= 1);
+}

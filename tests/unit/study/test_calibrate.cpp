@@ -93,11 +93,12 @@ TEST_CASE("calibrate block: bad input names the file, line and key", "[study][ca
     CHECK_THAT(error_of(head + "    material.gamma_s: {loguniform: [0, 10]}\n" + tail),
                Contains("mem.yaml:6") && Contains("expected lo > 0"));
     CHECK_THAT(error_of(head + "    material.mu: {normal: [0, 1]}\n" + tail),
-               Contains("mem.yaml:6") && Contains("unknown range 'normal'"));
+               Contains("mem.yaml:6") && Contains("unknown range 'normal'") &&
+                   Contains("need a bounded box"));
     CHECK_THAT(error_of(head + "    material.muu: {uniform: [0, 1]}\n" + tail),
                Contains("mem.yaml:6") && Contains("not a scene key"));
     CHECK_THAT(error_of(head + "    material.tangential: {choice: [a, b]}\n" + tail),
-               Contains("mem.yaml:6") && Contains("at least one uniform or loguniform"));
+               Contains("mem.yaml:6") && Contains("at least one uniform, loguniform or integer"));
     CHECK_THAT(error_of(head + "    material.gamma_n: {uniform: [1, 2]}\n" + tail),
                Contains("mem.yaml:6") && Contains("gamma_n is the targets' axis"));
     CHECK_THAT(error_of(head + "    material.mu: {uniform: [0, 1]}\n" +
@@ -166,4 +167,94 @@ TEST_CASE("calibrate block: the registered response check and replayer", "[study
     REQUIRE(e.runs.size() == 1);
     CHECK(e.runs.front().id == "0123456789abcdef");
     register_calibration({}, {});
+}
+
+TEST_CASE("calibrate block: integer and coupled factors", "[study][calibrate]") {
+    register_calibration({}, {});
+    const Sweep s = parse("calibrate:\n"                                     // 4
+                          "  factors:\n"                                     // 5
+                          "    grains.count: {integer: [100, 160]}\n"        // 6
+                          "    wall_size:\n"                                 // 7
+                          "      loguniform: [0.7, 1.6]\n"                   // 8
+                          "      set:\n"                                     // 9
+                          "        container.wall_radii.min: {times: 0.6}\n" // 10
+                          "        container.wall_radii.max: {times: 1.4}\n" // 11
+                          "    drive_speed:\n"                               // 12
+                          "      uniform: [0.7, 1.4]\n"
+                          "      set:\n"
+                          "        drive.amplitude: {times: 4, power: 2}\n"
+                          "        drive.frequency: {times: 10, power: -1}\n"
+                          "  targets:\n"
+                          "    - {response: W, gamma_n: 1e4, value: -0.1, sd: 0.03}\n"
+                          "  waves: {first: 6, per_wave: 4, max: 3}\n");
+    const Calibrate& c = *s.calibrate;
+    REQUIRE(c.factors.size() == 3);
+    CHECK(c.factors[0].kind == CalibrateFactor::integer);
+    CHECK(c.factors[0].lo == 100);
+    CHECK(c.factors[0].hi == 160);
+    CHECK(c.factors[0].set.empty());
+    CHECK(c.factors[1].key == "wall_size");
+    CHECK(c.factors[1].kind == CalibrateFactor::loguniform);
+    CHECK(c.factors[1].line == 7);
+    REQUIRE(c.factors[1].set.size() == 2);
+    CHECK(c.factors[1].set[0].key == "container.wall_radii.min");
+    CHECK(c.factors[1].set[0].times == 0.6);
+    CHECK(c.factors[1].set[0].power == 1);
+    CHECK(c.factors[2].kind == CalibrateFactor::uniform);
+    REQUIRE(c.factors[2].set.size() == 2);
+    CHECK(c.factors[2].set[1].key == "drive.frequency");
+    CHECK(c.factors[2].set[1].times == 10);
+    CHECK(c.factors[2].set[1].power == -1);
+    // The index columns: a coupled factor under its name.
+    CHECK(s.keys() ==
+          std::vector<std::string>{"grains.count", "wall_size", "drive_speed", "material.gamma_n"});
+}
+
+TEST_CASE("calibrate block: bad integer and coupled factors", "[study][calibrate]") {
+    register_calibration({}, {});
+    const std::string head = "calibrate:\n  factors:\n";
+    const std::string tail = "  targets:\n    - {response: W, gamma_n: 1e4, value: 0, sd: 1}\n"
+                             "  waves: {first: 4, per_wave: 2, max: 2}\n";
+    CHECK_THAT(error_of(head + "    grains.count: {integer: [500.5, 1600]}\n" + tail),
+               Contains("mem.yaml:6") &&
+                   Contains("calibrate factor 'grains.count' integer lo: expected an integer"));
+    CHECK_THAT(error_of(head + "    grains.count: {integer: [1600, 500]}\n" + tail),
+               Contains("mem.yaml:6") && Contains("integer: expected lo < hi"));
+    // A coupled factor: the sample block's rules and messages, named as a calibrate factor.
+    const std::string coupled = "    s:\n      uniform: [0.7, 1.4]\n      set:\n";
+    CHECK_THAT(error_of(head + coupled + "        drive.amplitude: {times: 4, powr: 2}\n" + tail),
+               Contains("mem.yaml:9") &&
+                   Contains("calibrate factor 's' set 'drive.amplitude': unknown key 'powr'"));
+    CHECK_THAT(error_of(head + coupled + "        drive.amplitud: {times: 4}\n" + tail),
+               Contains("mem.yaml:9") && Contains("not a scene key"));
+    CHECK_THAT(error_of(head + coupled + "        material.gamma_n: {times: 4}\n" + tail),
+               Contains("mem.yaml:9") && Contains("gamma_n is the targets' axis"));
+    CHECK_THAT(error_of("set: {drive.amplitude: 3}\n" + head + coupled +
+                        "        drive.amplitude: {times: 4}\n" + tail),
+               Contains("mem.yaml:10") && Contains("also given by 'set' on line 4"));
+    CHECK_THAT(error_of(head + "    drive.amplitude: {uniform: [1, 2]}\n" + coupled +
+                        "        drive.amplitude: {times: 4}\n" + tail),
+               Contains("mem.yaml:10") && Contains("'drive.amplitude': given twice"));
+    CHECK_THAT(error_of(head +
+                        "    s:\n      choice: [1, 2]\n      set:\n"
+                        "        drive.amplitude: {times: 4}\n" +
+                        tail),
+               Contains("mem.yaml:6") && Contains("needs a numeric distribution"));
+    CHECK_THAT(error_of(head +
+                        "    s:\n      normal: {mean: 1, sd: 0.1}\n      set:\n"
+                        "        drive.amplitude: {times: 4}\n" +
+                        tail),
+               Contains("mem.yaml:7") && Contains("unknown range 'normal'"));
+    CHECK_THAT(error_of(head +
+                        "    material.mu:\n      uniform: [0.7, 1.4]\n      set:\n"
+                        "        drive.amplitude: {times: 4}\n" +
+                        tail),
+               Contains("mem.yaml:6") && Contains("is named by a word of letters"));
+    CHECK_THAT(error_of(head +
+                        "    gravity:\n      uniform: [0.7, 1.4]\n      set:\n"
+                        "        drive.amplitude: {times: 4}\n" +
+                        tail),
+               Contains("mem.yaml:6") && Contains("must not be a scene key"));
+    CHECK_THAT(error_of(head + "    s:\n      uniform: [0.7, 1.4]\n      set: 3\n" + tail),
+               Contains("mem.yaml:8") && Contains("expected a map of dotted scene keys"));
 }
