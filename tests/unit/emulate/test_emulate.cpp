@@ -205,9 +205,10 @@ TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emu
 }
 
 TEST_CASE("emulate: an integer factor's candidates are integers in equal shares", "[emulate]") {
-    // 500 .. 503: four values; 4000 Sobol points give each exactly 1000 up to the random shift's
-    // partial stratum (the first coordinate of a Sobol sequence is stratified in 2^k blocks, so
-    // each quarter of [0, 1) shifted mod 1 holds 1000 +- 1 points).
+    // 500 .. 503: four values. The first Sobol coordinate is van der Corput's sequence: each
+    // aligned block of 4 consecutive points is {c, c + 1/4, c + 2/4, c + 3/4} (c < 1/4), and a
+    // shift mod 1 keeps one of them in each quarter of [0, 1): 4000 points give each value
+    // exactly 1000.
     const std::vector<CalibrationFactor> f = {{"n", 500, 503, true}, {"x", 0, 1}};
     int count[4] = {0, 0, 0, 0};
     for (const auto& p : sobol_points(f, 4000, 3)) {
@@ -217,5 +218,5 @@ TEST_CASE("emulate: an integer factor's candidates are integers in equal shares"
         ++count[static_cast<int>(p[0]) - 500];
     }
     for (int c : count)
-        CHECK(std::abs(c - 1000) <= 1);
+        CHECK(c == 1000);
 }
