@@ -18,6 +18,7 @@ struct Emulator::Impl {
     OT::Sample x_unit;           // training inputs in the unit cube
     OT::Sample y_std;            // standardised responses
     OT::Point noise_std;         // noise variances in standardised units
+    std::vector<int> group;      // leave-one-out groups (empty: each point its own)
     EmulatorSpec spec;
     OT::Basis basis;
     OT::CovarianceModel covariance; // the fitted covariance (scales, amplitude)
@@ -85,13 +86,33 @@ Emulator Emulator::fit(const TrainingSet& data, const std::vector<double>& lower
         if (!(upper[j] > lower[j]))
             throw InputError("emulator: input " + std::to_string(j) + " has an empty range [" +
                              std::to_string(lower[j]) + ", " + std::to_string(upper[j]) + "]");
-    if (data.y.size() != n || (!data.noise_var.empty() && data.noise_var.size() != n))
-        throw InputError("emulator: inputs, responses and noise variances differ in length");
+    if (data.y.size() != n || (!data.noise_var.empty() && data.noise_var.size() != n) ||
+        (!data.group.empty() && data.group.size() != n))
+        throw InputError(
+            "emulator: inputs, responses, noise variances and groups differ in length");
     if (n < d + 3)
         throw InputError("emulator: " + std::to_string(n) + " training points for " +
                          std::to_string(d) + " inputs; at least " + std::to_string(d + 3) +
                          " are needed");
+    if (!data.group.empty()) {
+        std::vector<int> g = data.group;
+        std::sort(g.begin(), g.end());
+        std::size_t largest = 0;
+        for (std::size_t i = 0; i < g.size();) {
+            const std::size_t j = static_cast<std::size_t>(
+                std::upper_bound(g.begin() + static_cast<std::ptrdiff_t>(i), g.end(), g[i]) -
+                g.begin());
+            largest = std::max(largest, j - i);
+            i = j;
+        }
+        if (n - largest < d + 2)
+            throw InputError("emulator: a leave-one-out group of " + std::to_string(largest) +
+                             " points leaves " + std::to_string(n - largest) + " for " +
+                             std::to_string(d) + " inputs; at least " + std::to_string(d + 2) +
+                             " are needed");
+    }
     auto impl = std::make_unique<Impl>();
+    impl->group = data.group;
     impl->d = static_cast<int>(d);
     impl->lower = lower;
     impl->upper = upper;
@@ -160,26 +181,46 @@ LooDiagnostics Emulator::leave_one_out() const {
     const Impl& m = *impl_;
     const OT::UnsignedInteger n = m.x_unit.getSize();
     LooDiagnostics out;
+    out.z.assign(n, 0.0);
+    out.y.assign(n, 0.0);
+    out.mean.assign(n, 0.0);
+    out.sd.assign(n, 0.0);
+    out.noise_sd.assign(n, 0.0);
+    const bool noisy = m.noise_std.getDimension() > 0;
+    std::vector<bool> done(n, false);
     double se2 = 0;
     for (OT::UnsignedInteger i = 0; i < n; ++i) {
+        if (done[i]) continue;
+        // The point's group left out, predicted from the rest.
         OT::Indices keep;
+        std::vector<OT::UnsignedInteger> left;
         for (OT::UnsignedInteger k = 0; k < n; ++k)
-            if (k != i) keep.add(k);
+            if (k == i || (!m.group.empty() && m.group[k] == m.group[i]))
+                left.push_back(k);
+            else
+                keep.add(k);
         const OT::Sample x = m.x_unit.select(keep), y = m.y_std.select(keep);
         OT::Point noise;
-        if (m.noise_std.getDimension() > 0) {
-            noise = OT::Point(n - 1);
-            for (OT::UnsignedInteger k = 0; k < n - 1; ++k)
+        if (noisy) {
+            noise = OT::Point(keep.getSize());
+            for (OT::UnsignedInteger k = 0; k < keep.getSize(); ++k)
                 noise[k] = m.noise_std[keep[k]];
         }
         const OT::KrigingResult r = krige(x, y, noise, m.covariance, m.basis, false);
-        const OT::Point u = m.x_unit[i];
-        const double mean = r.getConditionalMean(u)[0];
-        const double var = std::max(r.getConditionalMarginalVariance(u, 0), 0.0) +
-                           (m.noise_std.getDimension() > 0 ? m.noise_std[i] : 0.0);
-        const double err = m.y_std(i, 0) - mean;
-        out.z.push_back(err / std::sqrt(std::max(var, 1e-300)));
-        se2 += err * err;
+        for (const OT::UnsignedInteger p : left) {
+            done[p] = true;
+            const OT::Point u = m.x_unit[p];
+            const double mean = r.getConditionalMean(u)[0];
+            const double em_var = std::max(r.getConditionalMarginalVariance(u, 0), 0.0);
+            const double nv = noisy ? m.noise_std[p] : 0.0;
+            const double err = m.y_std(p, 0) - mean;
+            out.z[p] = err / std::sqrt(std::max(em_var + nv, 1e-300));
+            out.y[p] = m.y_mean + m.y_sd * m.y_std(p, 0);
+            out.mean[p] = m.y_mean + m.y_sd * mean;
+            out.sd[p] = m.y_sd * std::sqrt(em_var);
+            out.noise_sd[p] = m.y_sd * std::sqrt(nv);
+            se2 += err * err;
+        }
     }
     const double nn = static_cast<double>(n);
     int within2 = 0, beyond3 = 0;

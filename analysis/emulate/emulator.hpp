@@ -20,6 +20,10 @@ struct TrainingSet {
     std::vector<std::vector<double>> x;
     std::vector<double> y;
     std::vector<double> noise_var; // >= 0, same units as y^2 (empty: no noise)
+    /// Leave-one-out groups (empty: each point its own): points with the same group are left out
+    /// together, e.g. one factor point's responses at several gamma_n, so that the validation
+    /// predicts a point of the factor space from the others, not from its own neighbours.
+    std::vector<int> group;
 };
 
 struct EmulatorSpec {
@@ -39,10 +43,13 @@ struct Prediction {
 
 struct LooDiagnostics {
     std::vector<double> z; // (y_i - mean_-i) / sqrt(var_-i + noise_i)
-    double within2 = 0;    // share with |z| <= 2
-    double beyond3 = 0;    // share with |z| > 3
-    double mean_z2 = 0;    // ~ 1 for a well-calibrated emulator
-    double rmse = 0;       // of y_i - mean_-i, response units
+    /// Per training point, response units: the value, the mean and sd predicted without its
+    /// group (the emulator's sd, without the noise), and the point's noise sd.
+    std::vector<double> y, mean, sd, noise_sd;
+    double within2 = 0; // share with |z| <= 2
+    double beyond3 = 0; // share with |z| > 3
+    double mean_z2 = 0; // ~ 1 for a well-calibrated emulator
+    double rmse = 0;    // of y_i - mean_-i, response units
     bool passed = false;
     std::string verdict; // why it passed or failed, in words
 };
@@ -50,7 +57,8 @@ struct LooDiagnostics {
 class Emulator {
   public:
     /// Fits on the set; lower, upper: the input box (the unit cube's corners). Throws
-    /// gs::InputError for fewer than d + 3 points, mismatched sizes or an empty box side.
+    /// gs::InputError for fewer than d + 3 points, mismatched sizes, an empty box side or a
+    /// leave-one-out group so large that fewer than d + 2 points remain without it.
     static Emulator fit(const TrainingSet& data, const std::vector<double>& lower,
                         const std::vector<double>& upper, const EmulatorSpec& spec = {});
 

@@ -82,6 +82,33 @@ std::vector<std::vector<double>> maximin_subset(const std::vector<std::vector<do
     return chosen;
 }
 
+CrossingTerms crossing_implausibility(const Emulator& em, const std::vector<double>& x,
+                                      const CalibrationTarget& t) {
+    std::vector<double> xg = x;
+    xg.push_back(t.ln_gamma);
+    const Prediction p = em.predict(xg);
+    const double h = kCrossingSlopeStep;
+    xg.back() = t.ln_gamma + h;
+    const double up = em.predict(xg).mean;
+    xg.back() = t.ln_gamma - h;
+    const double down = em.predict(xg).mean;
+    CrossingTerms out;
+    out.mean = p.mean;
+    out.var = p.var;
+    out.slope = (up - down) / (2 * h);
+    const double s = out.slope * t.ln_sd;
+    out.implausibility = std::abs(p.mean - t.value) / std::sqrt(p.var + s * s + t.discrepancy_var);
+    return out;
+}
+
+std::vector<std::vector<double>> nroy_candidates(const std::vector<CalibrationFactor>& factors,
+                                                 const HistoryMatchSpec& spec, int wave,
+                                                 int level) {
+    const std::uint64_t wave_seed = spec.seed * 1000003ULL + static_cast<std::uint64_t>(wave);
+    return sobol_points(factors, spec.candidates,
+                        wave_seed + 104729ULL * (static_cast<std::uint64_t>(level) + 1) + 17);
+}
+
 double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
     double worst = 0;
     const std::size_t last =
@@ -90,8 +117,13 @@ double HistoryMatch::implausibility(int level, const std::vector<double>& x, int
         const auto& per_target = emulators[w].em[static_cast<std::size_t>(level)];
         for (std::size_t t = 0; t < per_target.size(); ++t) {
             if (!per_target[t]) continue;
-            const Prediction p = per_target[t]->predict(x);
             const CalibrationTarget& tg = targets[t];
+            if (tg.crossing) {
+                worst =
+                    std::max(worst, crossing_implausibility(*per_target[t], x, tg).implausibility);
+                continue;
+            }
+            const Prediction p = per_target[t]->predict(x);
             const double I =
                 std::abs(tg.value - p.mean) / std::sqrt(p.var + tg.obs_var + tg.discrepancy_var);
             worst = std::max(worst, I);
@@ -116,6 +148,16 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
     for (const CalibrationFactor& f : factors)
         if (!(f.hi > f.lo))
             throw InputError("calibration: factor '" + f.name + "' has an empty range");
+    const std::vector<double>& grid = spec.ln_gamma_grid;
+    for (std::size_t k = 1; k < grid.size(); ++k)
+        if (!(grid[k] > grid[k - 1]))
+            throw InputError("calibration: the ln gamma_n grid is not ascending");
+    for (const CalibrationTarget& t : targets)
+        if (t.crossing && (grid.size() < 2 || !(t.ln_gamma >= grid.front()) ||
+                           !(t.ln_gamma <= grid.back()) || !(t.ln_sd > 0)))
+            throw InputError("calibration: the crossing target '" + t.response +
+                             "' needs ln_sd > 0 and a grid of at least two ln gamma_n around its "
+                             "ln gamma_n");
     HistoryMatch hm;
     hm.targets = targets;
     hm.cut = spec.cut;
@@ -159,6 +201,14 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                     throw InputError("calibration: the simulator returned " +
                                      std::to_string(outs[i].mean.size()) + " responses for " +
                                      std::to_string(T) + " targets");
+                for (std::size_t t = 0; t < T && outs[i].ok; ++t)
+                    if (targets[t].crossing &&
+                        (outs[i].curve_mean.size() != T || outs[i].curve_var.size() != T ||
+                         outs[i].curve_mean[t].size() != grid.size() ||
+                         outs[i].curve_var[t].size() != grid.size()))
+                        throw InputError("calibration: the simulator returned no response on "
+                                         "the ln gamma_n grid for the crossing target '" +
+                                         targets[t].response + "'");
                 hm.runs.push_back({wave, level, design[i], outs[i]});
                 ++rep.runs;
                 rep.failed_runs += !outs[i].ok;
@@ -182,12 +232,29 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                     continue;
                 }
                 TrainingSet ts;
-                for (const auto* r : train) {
-                    ts.x.push_back(r->x);
-                    ts.y.push_back(r->out.mean[t]);
-                    ts.noise_var.push_back(r->out.var[t]);
+                std::vector<double> tlo = lo, thi = hi;
+                if (targets[t].crossing) {
+                    // Inputs (factors, ln gamma_n): each run's responses on the grid, one
+                    // leave-one-out group per run (its factor point).
+                    tlo.push_back(grid.front());
+                    thi.push_back(grid.back());
+                    for (std::size_t i = 0; i < train.size(); ++i)
+                        for (std::size_t k = 0; k < grid.size(); ++k) {
+                            std::vector<double> xg = train[i]->x;
+                            xg.push_back(grid[k]);
+                            ts.x.push_back(std::move(xg));
+                            ts.y.push_back(train[i]->out.curve_mean[t][k]);
+                            ts.noise_var.push_back(train[i]->out.curve_var[t][k]);
+                            ts.group.push_back(static_cast<int>(i));
+                        }
+                } else {
+                    for (const auto* r : train) {
+                        ts.x.push_back(r->x);
+                        ts.y.push_back(r->out.mean[t]);
+                        ts.noise_var.push_back(r->out.var[t]);
+                    }
                 }
-                auto em = std::make_shared<Emulator>(Emulator::fit(ts, lo, hi, spec.emulator));
+                auto em = std::make_shared<Emulator>(Emulator::fit(ts, tlo, thi, spec.emulator));
                 rep.validation[lv][t] = em->leave_one_out();
                 if (rep.validation[lv][t].passed) {
                     we.em[lv][t] = em;
@@ -203,8 +270,7 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
         double total = 0;
         for (std::size_t lv = 0; lv < L; ++lv) {
             if (!alive[lv]) continue;
-            const auto cand =
-                sobol_points(factors, spec.candidates, wave_seed + 104729ULL * (lv + 1) + 17);
+            const auto cand = nroy_candidates(factors, spec, wave, static_cast<int>(lv));
             int pass = 0;
             for (const auto& c : cand)
                 pass += hm.non_implausible(static_cast<int>(lv), c);

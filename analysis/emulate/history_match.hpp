@@ -31,19 +31,44 @@ struct CalibrationFactor {
     bool integer = false;
 };
 
-/// An observed value of one response with its observation and model-discrepancy variances.
+/// An observed value of one response with its observation and model-discrepancy variances; or
+/// (crossing) a transition: the response r(x, ln gamma_n) crosses the level `value` at
+/// ln_gamma, that location observed with sd ln_sd. A crossing target's emulator has ln gamma_n
+/// as its last input, trained on the responses at HistoryMatchSpec::ln_gamma_grid; its
+/// implausibility is the delta method's (crossing_implausibility).
 struct CalibrationTarget {
     std::string response;
     double value = 0;
-    double obs_var = 0;
+    double obs_var = 0; // point targets (response units squared)
     double discrepancy_var = 0;
+    bool crossing = false;
+    double ln_gamma = 0, ln_sd = 0; // crossing targets
 };
 
-/// The simulator's answer at one point: per target response, the mean and its sampling variance.
+/// The simulator's answer at one point: per target response, the mean and its sampling variance
+/// (a crossing target's entries are not read); per crossing target, its response's mean and
+/// sampling variance at each ln gamma_n of the grid ([target][grid]; empty for point targets).
 struct SimulatorOutput {
     std::vector<double> mean, var;
     bool ok = true; // false: the run failed (the point is reported, not emulated)
+    std::vector<std::vector<double>> curve_mean{}, curve_var{};
 };
+
+/// Step of the central difference for the slope d E[r] / d ln gamma_n of a crossing target's
+/// emulated mean: 0.05 in ln gamma_n (5 % in gamma_n), a fifth of the paper's reading error
+/// (0.26) and well inside the grid's spacing, so the slope is the local one; the emulator's mean
+/// is smooth (Matern 5/2: twice differentiable), the difference's error (h^2 / 6) r_3 (r_3 the
+/// third derivative) negligible next to the slope.
+inline constexpr double kCrossingSlopeStep = 0.05;
+
+/// The delta method's terms of a crossing target at factor point x: the emulated mean and
+/// variance at (x, ln gamma*), the slope of the mean there, and
+///   I = |mean - level| / sqrt(var + (slope ln_sd)^2 + discrepancy_var).
+struct CrossingTerms {
+    double mean = 0, var = 0, slope = 0, implausibility = 0;
+};
+CrossingTerms crossing_implausibility(const Emulator& em, const std::vector<double>& x,
+                                      const CalibrationTarget& target);
 
 /// Runs the points (one categorical level, continuous coordinates) and returns their outputs.
 using Simulator = std::function<std::vector<SimulatorOutput>(
@@ -59,6 +84,9 @@ struct HistoryMatchSpec {
     double min_shrink = 0.8; // stop when a wave keeps more than this share of the NROY space
     std::uint64_t seed = 1;  // of the candidates' random shift
     EmulatorSpec emulator;
+    /// ln gamma_n of the grid the crossing targets' responses are given on (ascending; >= 2
+    /// values when there is a crossing target).
+    std::vector<double> ln_gamma_grid;
 };
 
 struct WaveReport {
@@ -98,7 +126,8 @@ class HistoryMatch {
 };
 
 /// Runs the waves. Throws gs::InputError for an empty factor list, a target list that does not
-/// match the simulator's outputs, or a spec with non-positive sizes.
+/// match the simulator's outputs, a spec with non-positive sizes, or a crossing target without
+/// a grid of at least two ln gamma_n around its ln_gamma.
 HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                            const std::vector<CalibrationTarget>& targets,
                            const Simulator& simulator, const HistoryMatchSpec& spec);
@@ -108,6 +137,12 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
 /// [0, 1) is mapped to lo + floor(t (hi - lo + 1)): each of its integers takes an equal share.
 std::vector<std::vector<double>> sobol_points(const std::vector<CalibrationFactor>& factors,
                                               int count, std::uint64_t seed);
+
+/// The candidates on which wave `wave` (1, 2, ...) estimates a level's NROY share (the same
+/// points history_match uses: WaveReport::level_fraction is the share of them with
+/// implausibility <= cut by the emulators of waves 1..wave).
+std::vector<std::vector<double>> nroy_candidates(const std::vector<CalibrationFactor>& factors,
+                                                 const HistoryMatchSpec& spec, int wave, int level);
 
 /// Greedy maximin subset: `count` of the points, each the farthest (in box-scaled distance) from
 /// those already chosen and from `existing`.

@@ -86,14 +86,29 @@ struct Call {
     std::vector<std::vector<double>> x;
     std::vector<std::vector<std::string>> text; // per point: each factor's value as run
     std::vector<analysis::SimulatorOutput> out;
-    std::vector<std::size_t> runs, failed; // per point
+    std::vector<std::vector<double>> col_mean, col_var; // per point: each output column's
+    std::vector<std::size_t> runs, failed;              // per point
     bool complete = true;
 };
 
 struct Layout {
     std::vector<std::size_t> continuous, choice; // factor indices
     std::vector<std::string> gammas;             // distinct gamma_n texts, target order
-    std::vector<std::size_t> gamma_of;           // per target
+    /// The measured outputs (wave_K.csv's columns): a response at one gamma_n (index into
+    /// gammas), each once; a point target's, and a transition target's response at every
+    /// gamma_n of the grid.
+    std::vector<std::pair<std::string, std::size_t>> cols;
+    std::vector<std::size_t> col_of;                // per point target: its column
+    std::vector<std::vector<std::size_t>> curve_of; // per transition target: a column per grid
+    std::size_t col(const std::string& response, const std::string& gamma_text) {
+        auto g = std::find(gammas.begin(), gammas.end(), gamma_text);
+        if (g == gammas.end()) g = gammas.insert(gammas.end(), gamma_text);
+        const std::pair<std::string, std::size_t> key(response,
+                                                      static_cast<std::size_t>(g - gammas.begin()));
+        auto k = std::find(cols.begin(), cols.end(), key);
+        if (k == cols.end()) k = cols.insert(cols.end(), key);
+        return static_cast<std::size_t>(k - cols.begin());
+    }
     int levels = 1;
     /// The choice factors' values of a level (mixed radix, the first choice factor slowest).
     std::vector<std::size_t> level_values(const Calibrate& c, int level) const {
@@ -116,6 +131,7 @@ struct Layout {
 };
 
 std::string target_name(const CalibrateTarget& t) {
+    if (t.crossing) return t.response + "=" + text::format_display(t.value) + "@" + t.gamma_text;
     return t.response + "@" + t.gamma_text;
 }
 
@@ -145,12 +161,25 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     }
     std::vector<analysis::CalibrationTarget> targets;
     for (const CalibrateTarget& t : c.targets) {
-        targets.push_back(
-            {target_name(t), t.value, t.sd * t.sd, t.discrepancy_sd * t.discrepancy_sd});
-        auto g = std::find(lay.gammas.begin(), lay.gammas.end(), t.gamma_text);
-        if (g == lay.gammas.end()) g = lay.gammas.insert(lay.gammas.end(), t.gamma_text);
-        lay.gamma_of.push_back(static_cast<std::size_t>(g - lay.gammas.begin()));
+        analysis::CalibrationTarget a{target_name(t), t.value, t.sd * t.sd,
+                                      t.discrepancy_sd * t.discrepancy_sd};
+        lay.col_of.push_back(0);
+        lay.curve_of.emplace_back();
+        if (t.crossing) {
+            a.crossing = true;
+            a.ln_gamma = std::log(t.gamma_n);
+            a.ln_sd = t.ln_sd;
+            for (const std::string& g : c.gamma_grid_text)
+                lay.curve_of.back().push_back(lay.col(t.response, g));
+        } else {
+            lay.col_of.back() = lay.col(t.response, t.gamma_text);
+        }
+        targets.push_back(a);
     }
+    // Every point runs at every gamma_n of the grid, a transition's response or not.
+    for (const std::string& g : c.gamma_grid_text)
+        if (std::find(lay.gammas.begin(), lay.gammas.end(), g) == lay.gammas.end())
+            lay.gammas.push_back(g);
     const std::optional<ResultsDir> dir =
         root.empty() ? std::nullopt : std::optional<ResultsDir>(ResultsDir(root));
     CalibrationReplay out;
@@ -263,14 +292,17 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
         point_count += pts.size();
         call.out.assign(pts.size(), analysis::SimulatorOutput{{}, {}, false});
+        call.col_mean.assign(pts.size(), {});
+        call.col_var.assign(pts.size(), {});
         if (call.complete) {
             for (std::size_t i = 0; i < pts.size(); ++i) {
                 analysis::SimulatorOutput o;
                 o.ok = call.failed[i] == 0; // a point with a failed run is recorded, not emulated
-                for (std::size_t t = 0; t < c.targets.size() && o.ok; ++t) {
+                std::vector<double> cm, cv;
+                for (std::size_t k = 0; k < lay.cols.size() && o.ok; ++k) {
                     std::vector<double> v;
-                    for (const std::string& f : files[i][lay.gamma_of[t]])
-                        v.push_back(run_value(c.targets[t].response, f, sw));
+                    for (const std::string& f : files[i][lay.cols[k].second])
+                        v.push_back(run_value(lay.cols[k].first, f, sw));
                     double m = 0, s2v = 0;
                     for (double y : v)
                         m += y;
@@ -281,10 +313,23 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                     const double n = static_cast<double>(v.size());
                     const double var = s2v / (n - 1) / n;
                     if (!std::isfinite(m) || !std::isfinite(var)) o.ok = false;
-                    o.mean.push_back(m);
-                    o.var.push_back(var);
+                    cm.push_back(m);
+                    cv.push_back(var);
                 }
-                if (!o.ok) o.mean.clear(), o.var.clear();
+                if (o.ok) {
+                    o.curve_mean.assign(c.targets.size(), {});
+                    o.curve_var.assign(c.targets.size(), {});
+                    for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                        o.mean.push_back(c.targets[t].crossing ? 0.0 : cm[lay.col_of[t]]);
+                        o.var.push_back(c.targets[t].crossing ? 0.0 : cv[lay.col_of[t]]);
+                        for (std::size_t k : lay.curve_of[t]) {
+                            o.curve_mean[t].push_back(cm[k]);
+                            o.curve_var[t].push_back(cv[k]);
+                        }
+                    }
+                    call.col_mean[i] = std::move(cm);
+                    call.col_var[i] = std::move(cv);
+                }
                 call.out[i] = o;
             }
         } else {
@@ -301,6 +346,8 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     spec.cut = c.cut;
     spec.max_waves = c.max_waves;
     spec.seed = sw.seed;
+    for (double g : c.gamma_grid)
+        spec.ln_gamma_grid.push_back(std::log(g));
     std::optional<analysis::HistoryMatch> hm;
     try {
         hm = analysis::history_match(factors, targets, sim, spec);
@@ -335,15 +382,17 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         std::ostringstream s;
         s << "# wave " << w << " of the calibration '" << sw.name
           << "' (docs/calibration.md, \"The calibrate study kind\"): one row per design point; "
-             "mean and sd (of the seed mean) per target, the implausibility by the validated "
+             "mean and sd (of the seed mean) per response and gamma_n measured (a transition "
+             "target's at every gamma_n of the grid), the implausibility by the validated "
              "emulators of waves 1.."
           << w << " (cut " << num(c.cut) << ")\n";
         s << "wave,level";
         for (const std::string& k : keys)
             s << "," << k;
         s << ",runs,failed,ok";
-        for (const CalibrateTarget& t : c.targets)
-            s << "," << target_name(t) << "_mean," << target_name(t) << "_sd";
+        for (const auto& [response, gi] : lay.cols)
+            s << "," << response << "@" << lay.gammas[gi] << "_mean," << response << "@"
+              << lay.gammas[gi] << "_sd";
         s << ",implausibility,nroy\n";
         for (const Call& k : calls) {
             if (k.wave != w) continue;
@@ -356,9 +405,9 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                   << (!k.complete   ? "pending"
                       : k.out[i].ok ? "yes"
                                     : "no");
-                for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                for (std::size_t t = 0; t < lay.cols.size(); ++t) {
                     if (k.out[i].ok)
-                        s << "," << num(k.out[i].mean[t]) << "," << num(std::sqrt(k.out[i].var[t]));
+                        s << "," << num(k.col_mean[i][t]) << "," << num(std::sqrt(k.col_var[i][t]));
                     else
                         s << ",,";
                 }

@@ -54,10 +54,13 @@ namespace {
 using text::describe;
 using text::line_of;
 
-constexpr const char* kKeys = "factors, targets, replicas, waves";
-const std::string kKeyList[] = {"factors", "targets", "replicas", "waves"};
-constexpr const char* kTargetKeys = "response, gamma_n, value, sd, discrepancy_sd";
-const std::string kTargetKeyList[] = {"response", "gamma_n", "value", "sd", "discrepancy_sd"};
+constexpr const char* kKeys = "factors, targets, gamma_n, replicas, waves";
+const std::string kKeyList[] = {"factors", "targets", "gamma_n", "replicas", "waves"};
+constexpr const char* kTargetKeys = "response, gamma_n, value, sd, discrepancy_sd (a value), or "
+                                    "response, crosses, at_gamma_n, ln_sd, discrepancy_sd (a "
+                                    "transition)";
+const std::string kTargetKeyList[] = {"response", "gamma_n",    "value", "sd",
+                                      "crosses",  "at_gamma_n", "ln_sd", "discrepancy_sd"};
 constexpr const char* kWaveKeys = "first, per_wave, candidates, max, cut";
 const std::string kWaveKeyList[] = {"first", "per_wave", "candidates", "max", "cut"};
 constexpr const char* kForms =
@@ -270,12 +273,32 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
             const std::string where = "calibrate.targets[" + std::to_string(i + 1) + "]";
             const int l = line_of(tn[i], tline);
             const auto t = entries(src, tn[i], l, where, kTargetKeys, kTargetKeyList);
-            for (const char* k : {"response", "gamma_n", "value", "sd"})
-                if (!t.contains(k))
-                    src.fail(l, where + ": missing required key '" + k + "' (" + kTargetKeys + ")",
-                             where + "." + k);
             CalibrateTarget g;
             g.line = l;
+            g.crossing = t.contains("crosses");
+            for (const char* k : {"gamma_n", "value", "sd", "at_gamma_n", "ln_sd"}) {
+                const bool own =
+                    g.crossing == (std::string(k) == "at_gamma_n" || std::string(k) == "ln_sd");
+                if (!own && t.contains(k))
+                    src.fail(t.at(k).second,
+                             where + ": key '" + k + "' belongs to " +
+                                 (g.crossing ? "a value target (this one, with 'crosses', is a "
+                                               "transition: response, crosses, at_gamma_n, "
+                                               "ln_sd, discrepancy_sd)"
+                                             : "a transition target (with 'crosses')"),
+                             where + "." + k);
+            }
+            for (const char* k : {"response", "gamma_n", "value", "sd"}) {
+                const std::string key = !g.crossing                   ? k
+                                        : std::string(k) == "gamma_n" ? "at_gamma_n"
+                                        : std::string(k) == "value"   ? "crosses"
+                                        : std::string(k) == "sd"      ? "ln_sd"
+                                                                      : k;
+                if (!t.contains(key))
+                    src.fail(l,
+                             where + ": missing required key '" + key + "' (" + kTargetKeys + ")",
+                             where + "." + key);
+            }
             const auto& [rn, rline] = t.at("response");
             if (!rn.IsScalar() || rn.Scalar().empty())
                 src.fail(rline, "key '" + where + ".response': expected a response name",
@@ -284,22 +307,27 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
             if (registry().check)
                 if (const std::string why = registry().check(g.response); !why.empty())
                     src.fail(rline, "key '" + where + ".response': " + why, where + ".response");
-            const auto& [gn, gline] = t.at("gamma_n");
-            g.gamma_n = finite(src, gn, gline, where + ".gamma_n", "gamma_n > 0");
+            const std::string gkey = g.crossing ? "at_gamma_n" : "gamma_n";
+            const auto& [gn, gline] = t.at(gkey);
+            g.gamma_n = finite(src, gn, gline, where + "." + gkey, "gamma_n > 0");
             if (!(g.gamma_n > 0))
-                src.fail(gline, "key '" + where + ".gamma_n': expected a number > 0",
-                         where + ".gamma_n");
+                src.fail(gline, "key '" + where + "." + gkey + "': expected a number > 0",
+                         where + "." + gkey);
             g.gamma_text = text::format_display(g.gamma_n);
-            g.value = finite(src, t.at("value").first, t.at("value").second, where + ".value",
-                             "the observed value");
-            const auto& [sn, sline] = t.at("sd");
-            g.sd = finite(src, sn, sline, where + ".sd", "the observation error, > 0");
-            if (!(g.sd > 0))
+            const std::string vkey = g.crossing ? "crosses" : "value";
+            g.value = finite(src, t.at(vkey).first, t.at(vkey).second, where + "." + vkey,
+                             g.crossing ? "the level the response crosses" : "the observed value");
+            const std::string skey = g.crossing ? "ln_sd" : "sd";
+            const auto& [sn, sline] = t.at(skey);
+            const double e =
+                finite(src, sn, sline, where + "." + skey, "the observation error, > 0");
+            if (!(e > 0))
                 src.fail(sline,
-                         "key '" + where +
-                             ".sd': expected a number > 0 (the observation "
-                             "error)",
-                         where + ".sd");
+                         "key '" + where + "." + skey +
+                             "': expected a number > 0 (the observation error" +
+                             (g.crossing ? " of ln gamma_n)" : ")"),
+                         where + "." + skey);
+            (g.crossing ? g.ln_sd : g.sd) = e;
             if (t.contains("discrepancy_sd")) {
                 const auto& [dn, dline] = t.at("discrepancy_sd");
                 g.discrepancy_sd = finite(src, dn, dline, where + ".discrepancy_sd", ">= 0");
@@ -307,12 +335,63 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
                     src.fail(dline, "key '" + where + ".discrepancy_sd': expected a number >= 0",
                              where + ".discrepancy_sd");
             }
-            if (!seen.insert({g.response, g.gamma_n}).second)
+            if (!seen.insert({g.response + (g.crossing ? " crossing" : ""), g.gamma_n}).second)
                 src.fail(l,
-                         where + ": response '" + g.response + "' at gamma_n " + g.gamma_text +
+                         where + ": response '" + g.response + "' " +
+                             (g.crossing ? "crossing at gamma_n " : "at gamma_n ") + g.gamma_text +
                              " is already a target",
                          where);
             c.targets.push_back(std::move(g));
+        }
+    }
+    // gamma_n: the grid the transition targets are emulated on (and only they).
+    {
+        const bool crossing = std::any_of(c.targets.begin(), c.targets.end(),
+                                          [](const CalibrateTarget& t) { return t.crossing; });
+        if (crossing && !top.contains("gamma_n"))
+            src.fail(key_line,
+                     "calibrate: missing key 'gamma_n', the grid the transition targets are "
+                     "emulated on (a list of at least 3 gamma_n, ascending, around each "
+                     "transition's at_gamma_n)",
+                     "calibrate.gamma_n");
+        if (top.contains("gamma_n")) {
+            const auto& [gn, gline] = top.at("gamma_n");
+            c.gamma_line = gline;
+            if (!crossing)
+                src.fail(gline,
+                         "key 'calibrate.gamma_n': a gamma_n grid is for transition targets "
+                         "(with 'crosses'); value targets name their own gamma_n",
+                         "calibrate.gamma_n");
+            if (!gn.IsSequence() || gn.size() < 3 || gn.size() > 50)
+                src.fail(gline,
+                         "key 'calibrate.gamma_n': expected a list of 3 to 50 numbers > 0, "
+                         "ascending, got " +
+                             describe(gn),
+                         "calibrate.gamma_n");
+            for (const YAML::Node& e : gn) {
+                const double g = finite(src, e, gline, "calibrate.gamma_n", "gamma_n > 0");
+                if (!(g > 0) || (!c.gamma_grid.empty() && !(g > c.gamma_grid.back())))
+                    src.fail(gline,
+                             "key 'calibrate.gamma_n': expected numbers > 0 in ascending order, "
+                             "got " +
+                                 text::format_display(g) +
+                                 (c.gamma_grid.empty()
+                                      ? ""
+                                      : " after " + text::format_display(c.gamma_grid.back())),
+                             "calibrate.gamma_n");
+                c.gamma_grid.push_back(g);
+                c.gamma_grid_text.push_back(text::format_display(g));
+            }
+            for (const CalibrateTarget& t : c.targets)
+                if (t.crossing &&
+                    (t.gamma_n < c.gamma_grid.front() || t.gamma_n > c.gamma_grid.back()))
+                    src.fail(t.line,
+                             "key 'calibrate.targets': the transition of '" + t.response +
+                                 "' at gamma_n " + t.gamma_text +
+                                 " lies outside the gamma_n grid [" + c.gamma_grid_text.front() +
+                                 ", " + c.gamma_grid_text.back() + "] (line " +
+                                 std::to_string(gline) + "): the emulator would extrapolate",
+                             "calibrate.targets");
         }
     }
     if (top.contains("replicas")) {
@@ -346,9 +425,10 @@ void read_calibrate(Sweep& sw, const Source& src, const YAML::Node& v, int key_l
             for (const CalibrateFactor& f : c.factors)
                 if (f.kind == CalibrateFactor::choice)
                     levels *= static_cast<long double>(f.choices.size());
-            std::set<double> gammas;
+            std::set<std::string> gammas; // as the replayer counts them: by the scene's text
             for (const CalibrateTarget& t : c.targets)
-                gammas.insert(t.gamma_n);
+                if (!t.crossing) gammas.insert(t.gamma_text);
+            gammas.insert(c.gamma_grid_text.begin(), c.gamma_grid_text.end());
             const long double runs =
                 levels * c.first * static_cast<long double>(gammas.size()) * c.replicas;
             if (runs > static_cast<long double>(kMaxRuns))

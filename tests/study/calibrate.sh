@@ -160,4 +160,40 @@ while IFS=, read -r -a row; do
     checked=$((checked + 1))
 done < <(tail -n +2 "$F/index.csv")
 [ "$checked" = 12 ] || fail "checked $checked runs' scenes, expected 12"
+# A transition target: the surface height crossing 30 cm at gamma_n 5000 (ln_sd 0.26), emulated
+# over (box width, ln gamma_n) on the grid 2000, 5000, 10000 with a value target at 5000 too:
+# 4 points x 3 gamma_n x 2 replicas = 24 runs in one wave; wave_1.csv has the response at each
+# grid gamma_n once (the value target's column is shared), summary.csv the transition's verdict.
+cat >"$OUT/t.yaml" <<END_OF_SWEEP
+name: tiny-calibrate-transition
+scene: $SRC/studies/scenes/small.yaml
+seed: 7
+set:
+  schedule.transient_cycles: 1
+  schedule.averaged_cycles: 2
+  output.block_cycles: 1
+calibrate:
+  factors:
+    container.width: {uniform: [24, 40]}
+  targets:
+    - {response: surface, crosses: 30, at_gamma_n: 5000, ln_sd: 0.26}
+    - {response: surface, gamma_n: 5000, value: 30, sd: 1}
+  gamma_n: [2000, 5000, 10000]
+  replicas: 2
+  waves: {first: 4, per_wave: 2, candidates: 500, max: 1}
+END_OF_SWEEP
+T=$OUT/rt
+expect_rc 0 "$OUT/t.log" "$STUDY" run "$OUT/t.yaml" --out "$T" --jobs 2 --quiet
+[ "$(tail -n +2 "$T/index.csv" | wc -l)" = 24 ] || fail "transition: 24 runs"
+for g in 2000 5000 10000; do
+    [ "$(grep -c ",$g,[01],[0-9]*,done," "$T/index.csv")" = 8 ] ||
+        fail "transition: 8 runs at gamma_n $g"
+done
+grep -q '^wave,level,container.width,runs,failed,ok,surface@2000_mean,surface@2000_sd,surface@5000_mean,surface@5000_sd,surface@10000_mean,surface@10000_sd,implausibility,nroy$' \
+    "$T/waves/wave_1.csv" || fail "transition: wave_1.csv header: $(grep '^wave' "$T/waves/wave_1.csv")"
+[ "$(grep -c '^1,all,.*,6,0,yes,' "$T/waves/wave_1.csv")" = 4 ] ||
+    fail "transition: 4 points with 6 runs each"
+head -2 "$T/waves/summary.csv" | tail -1 | grep -q ',loo_all_surface=30@5000,loo_all_surface@5000,' ||
+    fail "transition: summary.csv's LOO columns"
+grep -q '^1,24,0,' "$T/waves/summary.csv" || fail "transition: summary wave 1"
 echo "calibrate: ok"

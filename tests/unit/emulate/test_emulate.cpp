@@ -220,3 +220,117 @@ TEST_CASE("emulate: an integer factor's candidates are integers in equal shares"
     for (int c : count)
         CHECK(c == 1000);
 }
+
+namespace {
+
+// A transition of known location: r(x, g) = a(x) (g - c(x)) with g = ln gamma_n crosses 0 at
+// g = c(x) = ln 200 + 3 (x1 - 0.4) + 0.5 x2^2, with slope a(x) = 0.1 (1 + 0.5 x3). The true
+// point (0.4, 0, 0.5) crosses at gamma_n 200 exactly.
+double crossing_c(const std::vector<double>& x) {
+    return std::log(200.0) + 3 * (x[0] - 0.4) + 0.5 * x[1] * x[1];
+}
+double crossing_slope(const std::vector<double>& x) {
+    return 0.1 * (1 + 0.5 * x[2]);
+}
+
+} // namespace
+
+TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5 ln_sd off",
+          "[emulate]") {
+    const double ln_sd = 0.26, noise = 0.005;
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 3; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    CalibrationTarget tg;
+    tg.response = "r";
+    tg.value = 0;
+    tg.crossing = true;
+    tg.ln_gamma = std::log(200.0);
+    tg.ln_sd = ln_sd;
+    HistoryMatchSpec spec;
+    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
+        spec.ln_gamma_grid.push_back(std::log(g));
+    spec.first_wave_runs = 20;
+    spec.runs_per_wave = 15;
+    spec.candidates = 2000;
+    spec.max_waves = 4;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n(0, 1);
+    const Simulator sim = [&](int, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts) {
+            SimulatorOutput o{{0.0}, {0.0}, true, {{}}, {{}}};
+            for (double g : spec.ln_gamma_grid) {
+                o.curve_mean[0].push_back(crossing_slope(p) * (g - crossing_c(p)) + noise * n(rng));
+                o.curve_var[0].push_back(noise * noise);
+            }
+            out.push_back(o);
+        }
+        return out;
+    };
+    const HistoryMatch hm = history_match(factors, {tg}, sim, spec);
+    REQUIRE_FALSE(hm.waves.empty());
+    REQUIRE(hm.waves.front().used[0][0]); // the emulator of (x, ln gamma_n) passed its LOO
+    const std::vector<double> truth = {0.4, 0.0, 0.5};
+    for (std::size_t w = 1; w <= hm.waves.size(); ++w)
+        CHECK(hm.non_implausible(0, truth, static_cast<int>(w)));
+    // The delta method on a response linear in ln gamma_n: I = |c - ln 200| / ln_sd /
+    // sqrt(1 + Var_em / (slope ln_sd)^2). A crossing 3 ln_sd off (x1 = 0.66) sits on the cut's
+    // boundary: I just below 3 by the emulator's variance, and within the emulator's error of
+    // the mean (about 0.002 of a slope x ln_sd of 0.029: 0.07 in I) of it; 3.5 ln_sd off
+    // (x1 = 0.703) is cut. The emulated slope matches a(x) to 5 % (the central difference of a
+    // mean fitted to 5 grid values with noise 0.005 over a span of 2.8 in ln gamma_n).
+    const Emulator& em = *hm.emulators.front().em[0][0];
+    const std::vector<double> at3 = {0.4 + 3 * ln_sd / 3, 0.0, 0.5};
+    const std::vector<double> at35 = {0.4 + 3.5 * ln_sd / 3, 0.0, 0.5};
+    const CrossingTerms c3 = crossing_implausibility(em, at3, tg);
+    CHECK(c3.slope == Approx(crossing_slope(at3)).epsilon(0.05));
+    CHECK(c3.implausibility > 2.8);
+    CHECK(c3.implausibility < 3.15);
+    CHECK(crossing_implausibility(em, at35, tg).implausibility > 3.2);
+    CHECK_FALSE(hm.non_implausible(0, at35));
+    // The transition's own units: I by hand from the terms.
+    CHECK(c3.implausibility ==
+          Approx(std::abs(c3.mean) / std::sqrt(c3.var + c3.slope * c3.slope * ln_sd * ln_sd)));
+    // Against the exact non-implausible set |c(x) - ln 200| <= 3 ln_sd on 20000 fresh points:
+    // kept at least 90 % of it and at most twice its size (as the test of point targets).
+    int exact = 0, exact_kept = 0, kept = 0;
+    for (const auto& x : sobol_points(factors, 20000, 99)) {
+        const bool in = std::abs(crossing_c(x) - std::log(200.0)) <= 3 * ln_sd;
+        const bool k = hm.non_implausible(0, x);
+        exact += in;
+        exact_kept += in && k;
+        kept += k;
+    }
+    REQUIRE(exact > 1000);
+    CHECK(exact_kept >= 0.9 * exact);
+    CHECK(kept <= 2 * exact);
+}
+
+TEST_CASE("emulate: leave-one-out groups leave a point's grid out together", "[emulate]") {
+    // y = x + g on a 12 x 3 grid with noise 0.01: grouped by x, the LOO prediction of a point
+    // comes from the other x only; its values are reported in response units.
+    std::mt19937_64 rng(4);
+    std::normal_distribution<double> n(0, 1);
+    TrainingSet t;
+    for (int i = 0; i < 12; ++i)
+        for (int k = 0; k < 3; ++k) {
+            const double x = (i + 0.5) / 12, g = k / 2.0;
+            t.x.push_back({x, g});
+            t.y.push_back(x + g + 0.01 * n(rng));
+            t.noise_var.push_back(1e-4);
+            t.group.push_back(i);
+        }
+    const Emulator e = Emulator::fit(t, {0, 0}, {1, 1});
+    const LooDiagnostics l = e.leave_one_out();
+    REQUIRE(l.y.size() == 36);
+    for (std::size_t p = 0; p < 36; ++p) {
+        CHECK(l.y[p] == Approx(t.y[p]));
+        CHECK(l.noise_sd[p] == Approx(0.01).epsilon(1e-6));
+        CHECK(l.z[p] == Approx((l.y[p] - l.mean[p]) /
+                               std::sqrt(l.sd[p] * l.sd[p] + l.noise_sd[p] * l.noise_sd[p])));
+    }
+    CHECK(l.passed);
+    t.group.assign(36, 0); // one group: nothing left to predict it from
+    CHECK_THROWS_AS(Emulator::fit(t, {0, 0}, {1, 1}), gs::InputError);
+}

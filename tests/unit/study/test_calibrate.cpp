@@ -258,3 +258,68 @@ TEST_CASE("calibrate block: bad integer and coupled factors", "[study][calibrate
     CHECK_THAT(error_of(head + "    s:\n      uniform: [0.7, 1.4]\n      set: 3\n" + tail),
                Contains("mem.yaml:8") && Contains("expected a map of dotted scene keys"));
 }
+
+TEST_CASE("calibrate block: transition targets and the gamma_n grid", "[study][calibrate]") {
+    register_calibration({}, {});
+    const std::string head = "calibrate:\n"                             // 4
+                             "  factors:\n"                             // 5
+                             "    material.mu: {uniform: [0.2, 0.8]}\n" // 6
+                             "  targets:\n";                            // 7
+    const std::string waves = "  waves: {first: 4, per_wave: 2, max: 2}\n";
+    const Sweep s = parse(head +
+                          "    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26}\n" // 8
+                          "    - {response: W, gamma_n: 1e4, value: -0.1, sd: 0.03}\n"      // 9
+                          "  gamma_n: [100, 200, 400, 1e4]\n" +                             // 10
+                          waves);
+    const Calibrate& c = *s.calibrate;
+    REQUIRE(c.targets.size() == 2);
+    CHECK(c.targets[0].crossing);
+    CHECK(c.targets[0].value == 0);
+    CHECK(c.targets[0].gamma_n == 200);
+    CHECK(c.targets[0].ln_sd == 0.26);
+    CHECK_FALSE(c.targets[1].crossing);
+    CHECK(c.gamma_grid == std::vector<double>{100, 200, 400, 1e4});
+    CHECK(c.gamma_grid_text.back() == "10000");
+    CHECK(c.gamma_line == 10);
+    const std::string cross = "    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26}\n";
+    CHECK_THAT(error_of(head + cross + waves),
+               Contains("mem.yaml:4") && Contains("missing key 'gamma_n'"));
+    CHECK_THAT(error_of(head + "    - {response: W, gamma_n: 1e4, value: 0, sd: 1}\n" +
+                        "  gamma_n: [100, 200, 400]\n" + waves),
+               Contains("mem.yaml:9") && Contains("a gamma_n grid is for transition targets"));
+    CHECK_THAT(error_of(head + cross + "  gamma_n: [100, 400, 200]\n" + waves),
+               Contains("mem.yaml:9") && Contains("ascending order, got 200 after 400"));
+    CHECK_THAT(error_of(head + cross + "  gamma_n: [100, 200]\n" + waves),
+               Contains("mem.yaml:9") && Contains("a list of 3 to 50 numbers"));
+    CHECK_THAT(error_of(head + cross + "  gamma_n: [300, 400, 800]\n" + waves),
+               Contains("mem.yaml:8") && Contains("at gamma_n 200 lies outside the gamma_n grid"));
+    CHECK_THAT(error_of(head +
+                        "    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, "
+                        "sd: 1}\n" +
+                        "  gamma_n: [100, 200, 400]\n" + waves),
+               Contains("mem.yaml:8") &&
+                   Contains("calibrate.targets[1]: key 'sd' belongs to a value target"));
+    CHECK_THAT(error_of(head + "    - {response: W, crosses: 0, at_gamma_n: 200}\n" +
+                        "  gamma_n: [100, 200, 400]\n" + waves),
+               Contains("mem.yaml:8") && Contains("missing required key 'ln_sd'"));
+    CHECK_THAT(error_of(head + "    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0}\n" +
+                        "  gamma_n: [100, 200, 400]\n" + waves),
+               Contains("mem.yaml:8") &&
+                   Contains("key 'calibrate.targets[1].ln_sd': expected a number > 0"));
+    CHECK_THAT(error_of(head + cross + cross + "  gamma_n: [100, 200, 400]\n" + waves),
+               Contains("mem.yaml:9") && Contains("crossing at gamma_n 200 is already a target"));
+    // Wave 1's runs count every gamma_n of the grid: 4 points x 10 gamma_n x 2 replicas x 20^4
+    // levels = 1.28e7 > 1e6.
+    std::string levels;
+    for (const char* k :
+         {"material.tangential", "material.clamp", "container.bottom", "material.wall_meff"}) {
+        levels += std::string("    ") + k + ": {choice: [";
+        for (int i = 0; i < 20; ++i)
+            levels += (i ? ", v" : "v") + std::to_string(i);
+        levels += "]}\n";
+    }
+    CHECK_THAT(error_of("calibrate:\n  factors:\n    material.mu: {uniform: [0.2, 0.8]}\n" +
+                        levels + "  targets:\n" + cross +
+                        "  gamma_n: [100, 150, 200, 250, 300, 350, 400, 450, 500, 550]\n" + waves),
+               Contains("10 gamma_n x 2 replicas") && Contains("more than the 1000000"));
+}
