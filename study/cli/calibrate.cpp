@@ -11,8 +11,10 @@
 #include <sstream>
 
 #include "analysis/cli/options.hpp"
+#include "analysis/emulate/figures.hpp"
 #include "analysis/emulate/history_match.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/plot/gnuplot.hpp"
 #include "analysis/run/observables.hpp"
 #include "analysis/run/run_analysis.hpp"
 #include "engine/core/errors.hpp"
@@ -460,15 +462,68 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     }
     s << "# state: " << out.state << "\n";
     out.files.emplace_back("waves/summary.csv", s.str());
+    // The figures' data (waves/*.csv) and scripts (waves/figures/*.gp, rendered by write_files):
+    // docs/calibration.md, "Figures".
+    if (hm && !hm->waves.empty()) {
+        std::vector<std::string> level_names, target_names, labels;
+        for (int l = 0; l < lay.levels; ++l)
+            level_names.push_back(lay.level_name(c, l));
+        for (const CalibrateTarget& t : c.targets)
+            target_names.push_back(target_name(t));
+        for (const std::size_t j : lay.continuous)
+            labels.push_back((c.factors[j].kind == CalibrateFactor::loguniform ? "ln " : "") +
+                             c.factors[j].key);
+        out.files.emplace_back("waves/nroy.csv", analysis::nroy_csv(*hm, level_names));
+        out.files.emplace_back("waves/figures/nroy.gp",
+                               analysis::nroy_gnuplot(level_names,
+                                                      static_cast<int>(hm->waves.size()),
+                                                      "../nroy.csv", "nroy.png"));
+        for (const analysis::WaveReport& r : hm->waves) {
+            const std::string w = std::to_string(r.wave);
+            for (int l = 0; l < lay.levels; ++l) {
+                // A level ruled out entirely by an earlier wave is not judged again.
+                if (r.wave > 1 &&
+                    hm->waves[static_cast<std::size_t>(r.wave - 2)].level_fraction[l] == 0)
+                    continue;
+                const analysis::ImplausibilityMap m =
+                    analysis::implausibility_map(*hm, factors, spec, r.wave, l);
+                const std::string base = "map_" + w + "_" + std::to_string(l + 1);
+                out.files.emplace_back("waves/" + base + ".csv",
+                                       analysis::map_csv(m, factors, labels));
+                out.files.emplace_back(
+                    "waves/figures/" + base + ".gp",
+                    analysis::map_gnuplot(m, factors, labels, c.cut, "../" + base + ".csv",
+                                          base + ".png",
+                                          sw.name + ", wave " + w + ", level " +
+                                              level_names[static_cast<std::size_t>(l)]));
+            }
+            out.files.emplace_back("waves/loo_" + w + ".csv",
+                                   analysis::loo_csv(*hm, r.wave, level_names, target_names));
+            const std::string gp =
+                analysis::loo_gnuplot(*hm, r.wave, level_names, target_names,
+                                      "../loo_" + w + ".csv", "loo_" + w + ".png");
+            if (!gp.empty()) out.files.emplace_back("waves/figures/loo_" + w + ".gp", gp);
+        }
+    }
     return out;
 }
 
 void write_files(const Prepared& p) {
     if (!p.calibrate) return;
     std::error_code ec;
-    fs::create_directories(fs::path(p.dir.root()) / "waves", ec);
+    const fs::path figures = fs::path(p.dir.root()) / "waves" / "figures";
+    fs::create_directories(figures, ec);
     for (const auto& [name, text] : p.calibrate->files)
         write_file_atomic((fs::path(p.dir.root()) / name).string(), text);
+    // The figures: each script rendered where gnuplot can (else the data and scripts stay).
+    const analysis::GnuplotCheck g = analysis::gnuplot_check();
+    if (!g.ok) return;
+    for (const auto& [name, text] : p.calibrate->files)
+        if (name.starts_with("waves/figures/") && name.ends_with(".gp"))
+            if (const std::string err =
+                    analysis::run_gnuplot(figures.string(), fs::path(name).filename().string());
+                !err.empty())
+                std::fprintf(stderr, "calibration figure %s: %s\n", name.c_str(), err.c_str());
 }
 
 } // namespace

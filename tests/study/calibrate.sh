@@ -64,6 +64,36 @@ grep -q '^2,12,6,' "$R/waves/summary.csv" || fail "summary: wave 2 12 runs, 6 fa
 grep -q 'loo_2.0e-5_surface@5000' "$R/waves/summary.csv" || fail "summary: LOO column"
 grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
 grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summary: state line"
+# The figures' data: nroy.csv repeats summary.csv's shares; each map is made from its wave's
+# NROY candidates, so its cells' candidates x optical depth add up to the level's share (500
+# candidates: the share is a multiple of 1/500, the depths written to 6 digits); the LOO file
+# has a row per training point of a fitted emulator, its run values those of wave_1.csv.
+awk -F, 'FNR == 1 || /^#/ || $1 == "wave" { next }
+    FILENAME ~ /summary/ { s[$1] = $4 "," $5 "," $6; next }
+    { n++; if (s[$1] != $2 "," $3 "," $4) bad = 1 }
+    END { exit !(n == 2 && !bad) }' "$R/waves/summary.csv" "$R/waves/nroy.csv" ||
+    fail "nroy.csv differs from summary.csv"
+for w in 1 2; do
+    share=$(awk -F, -v w=$w '$1 == w { print $5 }' "$R/waves/summary.csv")
+    awk -F, -v share="$share" '/^#/ || $1 == "x" { next }
+        { n += $3; if ($3 > 0) k += $3 * $5 }
+        END { d = k / n - share; exit !(n == 500 && d < 0.002 && -d < 0.002) }' \
+        "$R/waves/map_${w}_1.csv" || fail "map_${w}_1.csv: optical depth does not add up to $share"
+done
+[ "$(grep -c '^1,2.0e-5,surface@5000,' "$R/waves/loo_1.csv")" = 6 ] ||
+    fail "loo_1.csv: 6 training points (the 2e-5 level's 6 points of wave 1)"
+# (wave_K.csv has 6 significant digits, loo_K.csv 10: equal to 1e-5 relative.)
+awk -F, 'FILENAME ~ /wave_1/ { if ($1 == 1 && $7 == "yes") v[++m] = $8; next }
+    /^#/ || $1 == "panel" { next }
+    { n++; hit = 0; for (i = 1; i <= m; i++) { d = v[i] - $5; if (d * d <= 1e-10 * $5 * $5) hit = 1 }
+      if (!hit) bad = 1 }
+    END { exit !(n == 6 && !bad) }' "$R/waves/wave_1.csv" "$R/waves/loo_1.csv" ||
+    fail "loo_1.csv: run values not those of wave_1.csv"
+if command -v gnuplot >/dev/null && [ -z "${GS_NO_GNUPLOT:-}" ]; then
+    for f in nroy map_1_1 map_2_1 loo_1 loo_2; do
+        [ -s "$R/waves/figures/$f.png" ] || fail "waves/figures/$f.png missing"
+    done
+fi
 cp -r "$R/waves" "$OUT/waves-1"
 
 # A rerun computes nothing and writes the same waves.

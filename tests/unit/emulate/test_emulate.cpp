@@ -5,10 +5,13 @@
 // stops by itself.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "analysis/emulate/emulator.hpp"
+#include "analysis/emulate/figures.hpp"
 #include "analysis/emulate/history_match.hpp"
 #include "engine/core/errors.hpp"
 
@@ -305,6 +308,71 @@ TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5
     REQUIRE(exact > 1000);
     CHECK(exact_kept >= 0.9 * exact);
     CHECK(kept <= 2 * exact);
+
+    // The figures' data (one level; the map's y is the runner-up factor). The maps are made from
+    // the wave's own NROY candidates: their share kept is the wave's NROY share exactly, cell by
+    // cell the counts and depths add up to it.
+    for (const WaveReport& r : hm.waves) {
+        const ImplausibilityMap m = implausibility_map(hm, factors, spec, r.wave, 0);
+        CHECK(m.candidates == spec.candidates);
+        CHECK(static_cast<double>(m.kept) / m.candidates == r.level_fraction[0]);
+        int cells = 0;
+        double kept_cells = 0;
+        for (std::size_t k = 0; k < m.count.size(); ++k) {
+            cells += m.count[k];
+            if (m.count[k] > 0) kept_cells += m.depth[k] * m.count[k];
+        }
+        CHECK(cells == m.candidates);
+        CHECK(kept_cells == Approx(m.kept).margin(1e-9));
+        // The crossing moves with x1 (3 per unit) and x2 (0.5 x2^2), not with x3 (the slope
+        // only); x1 can make up for any x2, so only x1 constrains on its own: every slice of
+        // x2 or x3 holds a candidate near the crossing (min I ~ 0), while the outer slices of x1
+        // hold none (x1 in [0.9, 1]: 1.5 above ln 200, 5.8 ln_sd). x1 is the map's x.
+        CHECK(m.fx == 0);
+        CHECK(m.scores[0] > 1.5);
+        CHECK(m.scores[1] < 0.5);
+        CHECK(m.scores[2] < 0.5);
+        // Cells with x1 >= 0.75 - 0.025 (the cell's lower edge) put the crossing at least
+        // 3 (0.725 - 0.4) = 0.975 = 3.75 ln_sd above ln 200 (x2 only adds): every candidate
+        // there is cut; the cells holding the true point's band keep some.
+        for (int ix = 0; ix < m.nx; ++ix)
+            for (int iy = 0; iy < m.ny; ++iy) {
+                const auto k = static_cast<std::size_t>(ix * m.ny + iy);
+                if ((ix + 0.5) / m.nx >= 0.75 && m.count[k] > 0) {
+                    CHECK(m.min_implausibility[k] > 3);
+                    CHECK(m.depth[k] == 0);
+                }
+            }
+        const int truth_cell = static_cast<int>(0.4 * m.nx) * m.ny + 0;
+        CHECK(m.depth[static_cast<std::size_t>(truth_cell)] > 0);
+    }
+    // The NROY file: one row per wave with its shares.
+    const std::string nroy = nroy_csv(hm, {"all"});
+    CHECK_THAT(nroy, Catch::Contains("wave,nroy,nroy_all\n1,"));
+    CHECK(std::count(nroy.begin(), nroy.end(), '\n') == 2 + static_cast<long>(hm.waves.size()));
+    // The emulator-against-run file: a row per training point (a design point's 5 gamma_n each),
+    // z as defined by its columns.
+    const std::string loo = loo_csv(hm, 1, {"all"}, {"r=0@200"});
+    std::istringstream in(loo);
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');)
+            f.push_back(c);
+        REQUIRE(f.size() == 10);
+        CHECK(f[2] == "r=0@200");
+        const double y = std::stod(f[4]), m = std::stod(f[5]), sd = std::stod(f[6]),
+                     nsd = std::stod(f[7]), z = std::stod(f[8]);
+        // 10 significant digits each: y - m is off by at most 1e-10 (|y| + |m|) ~ 3e-11 against
+        // a denominator of ~0.005, so z agrees to 1e-7.
+        CHECK(z == Approx((y - m) / std::sqrt(sd * sd + nsd * nsd)).epsilon(1e-7).margin(1e-7));
+        ++rows;
+    }
+    CHECK(rows == static_cast<int>(hm.emulators.front().em[0][0]->size()));
+    CHECK(rows == 5 * spec.first_wave_runs);
 }
 
 TEST_CASE("emulate: leave-one-out groups leave a point's grid out together", "[emulate]") {
