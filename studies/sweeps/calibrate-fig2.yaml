@@ -1,17 +1,47 @@
-# DRAFT, NOT YET RUN (issue 26 part 4): the calibration of the model's unstated details to the
+# DRAFT, NOT RUN (issue 26 part 4): the calibration of the model's unstated details to the
 # paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
-# results/ comes from this file. The targets' values and errors below are first readings of the
-# paper's text, to be argued before the run:
-# - W at gamma_n = 1e4 < 0: grains slide down the walls at high damping (the wall flow, cm/s);
-# - W at gamma_n = 200 ~ 0: the downward flow along the wall vanishes near gamma_2 ~ 200;
-# - the free surface at y ~ 60 cm in the L = 100 box at gamma_n = 1e4.
-# Not expressible yet, so left out: the grain count (an integer factor), the wall-particle size
-# and the drive speed at 16 g (coupled factors of sweeps/search.yaml), the transitions gamma_1
-# and gamma_2 themselves as targets (study-level, not per-run responses).
-# Cost: wave 1 = 15 points x 3 levels x 2 gamma_n x 2 replicas = 180 runs, each later wave
-# 8 x 3 x 2 x 2 = 96 runs (fewer once a level is ruled out). docs/studies.md's costs (damping.yaml
-# ~19 CPU-s a run of 250 cycles on idle cores, search.yaml ~41 CPU-s a run of 75 cycles on shared
-# ones) put a run of 15 + 100 cycles at 20-60 CPU-s: wave 1 about 1-3 CPU-hours, not measured.
+# results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
+# repository root) lists wave 1's 360 runs without making any.
+#
+# Targets, first readings of the paper's text, to be argued before the run:
+# - transition: the wall flow W (analysis/run/observables.cpp: mean u_y of the wall column over
+#   (bottom, h), cm per interval) crosses 0 at gamma_n ~ 200, where the downward flow along the
+#   wall vanishes (the paper's gamma_2); read off a log axis: ln_sd 0.26 (+-30 % in gamma_n);
+#   discrepancy 0.01 cm per interval, W's block error in the fully averaged studies;
+# - transition: the surface cell's circulation G_surface (the topology's G_s, g per interval)
+#   crosses 4.5 at gamma_n ~ 2000, where surface rolls appear (gamma_1); 4.5 is the presence
+#   level of the seed-pooled field in results/damping (docs/results.md: 4.47), so "appear" reads
+#   as "rises through the level a pooled field detects"; discrepancy 0.5, about G_s's standard
+#   error there. That the model's G_s at the paper scene is above it at every gamma_n (6.0 at
+#   1e4) is what this target asks the details to change;
+# - W < 0 at gamma_n = 1e4 (grains slide down the walls at high damping; fixes the direction of
+#   the crossing, which a transition target leaves open): -0.1 +- 0.05;
+# - the free surface at y ~ 60 cm at gamma_n = 1e4 (the paper's L = 100 box): 60 +- 3.
+#
+# Factors. The bed depth both ways: the grain count 600..1600 and the box width 70..130 cm are
+# both factors, so the box holds the line N = 600..1600 at L = 100 and the line L = 70..130 at
+# N = 1000 (and every combination between). The drive speed at the paper's 16.1 g (A (2 pi f)^2
+# fixed: A = 4 s^2 cm, f = 10 / s Hz) and the wall-particle size s (wall radii [0.6, 1.4] s cm;
+# the bottom row follows, bottom_radii: same) are coupled factors as in sweeps/search.yaml. The
+# tangential law takes the three readings that dissipate (haff_werner_paper, the printed signs
+# without the slip, gains energy at walls and stops on the guard: docs/model.md §1.4), one
+# emulator set each. Left at the paper scene's values, for the cost (each would double the
+# levels and the runs): the walls' m_eff (pair; in the lower half for the wall flow in the
+# screening, docs/results.md "The screening: nine details ...", though its PRCC on Q is -0.39 at
+# 1e4) and the bottom (particles; 3rd for the wall flow at gamma_n 200 there, PRCC on Q 0.29-0.31:
+# leaving it out is a limit of this draft), and the stiffness (the restitution at each gamma_n
+# stays the paper's). Guard stops (fine
+# linings, fast drives) are failed points: recorded, not emulated, never evidence against a
+# region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
+#
+# Cost, NOT MEASURED: every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
+# one of them) x 2 replicas. Wave 1: 12 points x 3 levels x 5 x 2 = 360 runs; waves 2 and 3:
+# 6 x 3 x 5 x 2 = 180 each (fewer once a level is ruled out): 720 runs at most. docs/studies.md's
+# measured costs (damping.yaml 0.074 CPU-s a cycle at 1000 grains on idle cores, search.yaml
+# 0.55 on shared ones) put a run of 15 + 100 cycles at 9-63 CPU-s, times up to 1.6 for 1600 grains
+# and 1.4 for the slowest drive's longer cycles: wave 1 about 1-7 CPU-hours, the three waves
+# 2-14 CPU-hours. The upper end exceeds the issue's 10 CPU-hours: measure wave 1 (it resumes)
+# and lower per_wave or max before the later waves if it does.
 name: calibrate-fig2
 scene: ../scenes/paper.yaml
 seed: 2601
@@ -22,15 +52,32 @@ set:
   guard.max_overlap_fraction: 2.0 # as sweeps/damping.yaml
 calibrate:
   factors:
-    container.width: {uniform: [70, 100]}
+    grains.count: {integer: [600, 1600]}
+    container.width: {uniform: [70, 130]}
     material.tangential: {choice: [haff_werner, cundall_strack, haff_werner_paper_slip]}
     material.mu: {uniform: [0.2, 0.8]}
     container.material.mu: {uniform: [0.0, 1.0]}
     # Up to 1500 /s: Verlet at dt = 3e-5 s needs gamma_s < 2200 here (sweeps/screen.yaml).
     material.gamma_s: {loguniform: [100, 1500]}
+    # From 0.7: the finest linings of sweeps/screen.yaml stopped on the overlap guard.
+    wall_size:
+      loguniform: [0.7, 1.6]
+      set:
+        container.wall_radii.min: {times: 0.6}
+        container.wall_radii.max: {times: 1.4}
+    # Drive speed A 2 pi f = 251 s cm/s at A (2 pi f)^2 = 16.1 g.
+    drive_speed:
+      loguniform: [0.7, 1.4]
+      set:
+        drive.amplitude: {times: 4, power: 2}
+        drive.frequency: {times: 10, power: -1}
   targets:
+    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, discrepancy_sd: 0.01}
+    - {response: G_surface, crosses: 4.5, at_gamma_n: 2000, ln_sd: 0.26, discrepancy_sd: 0.5}
     - {response: W, gamma_n: 1.0e4, value: -0.1, sd: 0.05, discrepancy_sd: 0.02}
-    - {response: W, gamma_n: 200, value: 0, sd: 0.05, discrepancy_sd: 0.02}
     - {response: surface, gamma_n: 1.0e4, value: 60, sd: 3, discrepancy_sd: 1}
+  # Both transitions inside, each by about 2 ln_sd or more on either side (ln 300/200 = 0.41,
+  # ln 2000/1000 = 0.69); 1e4 is the value targets'.
+  gamma_n: [100, 300, 1000, 3000, 1.0e4]
   replicas: 2
-  waves: {first: 15, per_wave: 8, candidates: 5000, max: 4, cut: 3}
+  waves: {first: 12, per_wave: 6, candidates: 5000, max: 3, cut: 3}

@@ -6,7 +6,9 @@
 # writes waves/wave_1.csv, wave_2.csv and summary.csv, records the failed level's runs without
 # emulating them; a second `study run` computes nothing and writes identical waves files; a run
 # of wave 2 deleted is recomputed alone with the same result (resume); bad calibrate blocks are
-# refused with file:line and the key.
+# refused with file:line and the key. Then the figures' data (nroy.csv, map_K_L.csv, loo_K.csv
+# against summary.csv and wave_1.csv), integer and coupled factors (the runs' scenes), a
+# transition target on a gamma_n grid, and the dry run of studies/sweeps/calibrate-fig2.yaml.
 source "$(dirname "$0")/lib.sh" "$@"
 cat >"$OUT/c.yaml" <<END_OF_SWEEP
 name: tiny-calibrate
@@ -226,4 +228,10 @@ grep -q '^wave,level,container.width,runs,failed,ok,surface@2000_mean,surface@20
 head -2 "$T/waves/summary.csv" | tail -1 | grep -q ',loo_all_surface=30@5000,loo_all_surface@5000,' ||
     fail "transition: summary.csv's LOO columns"
 grep -q '^1,24,0,' "$T/waves/summary.csv" || fail "transition: summary wave 1"
+# The Fig. 2 calibration's draft (studies/sweeps/calibrate-fig2.yaml, not run here): its block
+# reads and its dry run lists wave 1's 12 points x 3 levels x 5 gamma_n x 2 replicas = 360 runs,
+# writing nothing (in a scratch output, whatever results/ holds).
+expect_rc 0 "$OUT/fig2.log" "$STUDY" run sweeps/calibrate-fig2.yaml --out "$OUT/fig2" --dry-run
+expect_in "$OUT/fig2.log" "360 runs: 0 done, 0 failed, 0 running elsewhere, 360 to run"
+[ ! -e "$OUT/fig2" ] || fail "the draft's --dry-run wrote its folder"
 echo "calibrate: ok"
