@@ -76,8 +76,8 @@ calibrate:
     - {response: G_surface, crosses: 4.5, at_gamma_n: 2000, ln_sd: 0.26, discrepancy_sd: 0.5}
     - {response: W, gamma_n: 1.0e4, value: -0.1, sd: 0.05, discrepancy_sd: 0.02}
     - {response: surface, gamma_n: 1.0e4, value: 60, sd: 3, discrepancy_sd: 1}
-  # Both transitions inside, each by about 2 ln_sd or more on either side (ln 300/200 = 0.41,
-  # ln 2000/1000 = 0.69); 1e4 is the value targets'.
+  # Both transitions inside, by 1.6 to 2.7 ln_sd on either side (ln 300/200 = 0.41, ln 200/100
+  # = ln 2000/1000 = 0.69, ln 3000/2000 = 0.41); 1e4 is the value targets'.
   gamma_n: [100, 300, 1000, 3000, 1.0e4]
   replicas: 2
   waves: {first: 12, per_wave: 6, candidates: 5000, max: 3, cut: 3}
