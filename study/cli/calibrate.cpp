@@ -11,8 +11,10 @@
 #include <sstream>
 
 #include "analysis/cli/options.hpp"
+#include "analysis/emulate/figures.hpp"
 #include "analysis/emulate/history_match.hpp"
 #include "analysis/fields/runs.hpp"
+#include "analysis/plot/gnuplot.hpp"
 #include "analysis/run/observables.hpp"
 #include "analysis/run/run_analysis.hpp"
 #include "engine/core/errors.hpp"
@@ -86,14 +88,29 @@ struct Call {
     std::vector<std::vector<double>> x;
     std::vector<std::vector<std::string>> text; // per point: each factor's value as run
     std::vector<analysis::SimulatorOutput> out;
-    std::vector<std::size_t> runs, failed; // per point
+    std::vector<std::vector<double>> col_mean, col_var; // per point: each output column's
+    std::vector<std::size_t> runs, failed;              // per point
     bool complete = true;
 };
 
 struct Layout {
     std::vector<std::size_t> continuous, choice; // factor indices
     std::vector<std::string> gammas;             // distinct gamma_n texts, target order
-    std::vector<std::size_t> gamma_of;           // per target
+    /// The measured outputs (wave_K.csv's columns): a response at one gamma_n (index into
+    /// gammas), each once; a point target's, and a transition target's response at every
+    /// gamma_n of the grid.
+    std::vector<std::pair<std::string, std::size_t>> cols;
+    std::vector<std::size_t> col_of;                // per point target: its column
+    std::vector<std::vector<std::size_t>> curve_of; // per transition target: a column per grid
+    std::size_t col(const std::string& response, const std::string& gamma_text) {
+        auto g = std::find(gammas.begin(), gammas.end(), gamma_text);
+        if (g == gammas.end()) g = gammas.insert(gammas.end(), gamma_text);
+        const std::pair<std::string, std::size_t> key(response,
+                                                      static_cast<std::size_t>(g - gammas.begin()));
+        auto k = std::find(cols.begin(), cols.end(), key);
+        if (k == cols.end()) k = cols.insert(cols.end(), key);
+        return static_cast<std::size_t>(k - cols.begin());
+    }
     int levels = 1;
     /// The choice factors' values of a level (mixed radix, the first choice factor slowest).
     std::vector<std::size_t> level_values(const Calibrate& c, int level) const {
@@ -116,6 +133,7 @@ struct Layout {
 };
 
 std::string target_name(const CalibrateTarget& t) {
+    if (t.crossing) return t.response + "=" + text::format_display(t.value) + "@" + t.gamma_text;
     return t.response + "@" + t.gamma_text;
 }
 
@@ -140,16 +158,30 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
         lay.continuous.push_back(j);
         const bool log = f.kind == CalibrateFactor::loguniform;
-        factors.push_back({f.key, log ? std::log(f.lo) : f.lo, log ? std::log(f.hi) : f.hi});
+        factors.push_back({f.key, log ? std::log(f.lo) : f.lo, log ? std::log(f.hi) : f.hi,
+                           f.kind == CalibrateFactor::integer});
     }
     std::vector<analysis::CalibrationTarget> targets;
     for (const CalibrateTarget& t : c.targets) {
-        targets.push_back(
-            {target_name(t), t.value, t.sd * t.sd, t.discrepancy_sd * t.discrepancy_sd});
-        auto g = std::find(lay.gammas.begin(), lay.gammas.end(), t.gamma_text);
-        if (g == lay.gammas.end()) g = lay.gammas.insert(lay.gammas.end(), t.gamma_text);
-        lay.gamma_of.push_back(static_cast<std::size_t>(g - lay.gammas.begin()));
+        analysis::CalibrationTarget a{target_name(t), t.value, t.sd * t.sd,
+                                      t.discrepancy_sd * t.discrepancy_sd};
+        lay.col_of.push_back(0);
+        lay.curve_of.emplace_back();
+        if (t.crossing) {
+            a.crossing = true;
+            a.ln_gamma = std::log(t.gamma_n);
+            a.ln_sd = t.ln_sd;
+            for (const std::string& g : c.gamma_grid_text)
+                lay.curve_of.back().push_back(lay.col(t.response, g));
+        } else {
+            lay.col_of.back() = lay.col(t.response, t.gamma_text);
+        }
+        targets.push_back(a);
     }
+    // Every point runs at every gamma_n of the grid, a transition's response or not.
+    for (const std::string& g : c.gamma_grid_text)
+        if (std::find(lay.gammas.begin(), lay.gammas.end(), g) == lay.gammas.end())
+            lay.gammas.push_back(g);
     const std::optional<ResultsDir> dir =
         root.empty() ? std::nullopt : std::optional<ResultsDir>(ResultsDir(root));
     CalibrationReplay out;
@@ -177,8 +209,12 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         g.zipped = true;
         g.line = c.line;
         const std::vector<std::size_t> lv = lay.level_values(c, level);
-        for (const CalibrateFactor& f : c.factors)
-            g.axes.push_back(Axis{f.key, {}, f.line});
+        // One axis per scene key: a factor's own, or each key a coupled factor sets.
+        for (const CalibrateFactor& f : c.factors) {
+            if (f.set.empty()) g.axes.push_back(Axis{f.key, {}, f.line});
+            for (const design::Coupling& cp : f.set)
+                g.axes.push_back(Axis{cp.key, {}, f.line});
+        }
         g.axes.push_back(Axis{"material.gamma_n", {}, c.line});
         for (const auto& x : pts) {
             std::vector<std::string> texts;
@@ -190,18 +226,34 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                 }
                 const double u = x[ci++];
                 char b[40];
-                std::snprintf(b, sizeof b, "%.8g",
-                              f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
+                if (f.kind == CalibrateFactor::integer)
+                    std::snprintf(b, sizeof b, "%.0f", u); // an integer of the candidates
+                else
+                    std::snprintf(b, sizeof b, "%.8g",
+                                  f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
                 texts.push_back(b);
             }
             for (const std::string& gt : lay.gammas) {
                 std::size_t a = 0, k2 = 0;
-                for (const CalibrateFactor& f : c.factors) {
+                for (std::size_t j = 0; j < c.factors.size(); ++j) {
+                    const CalibrateFactor& f = c.factors[j];
                     const bool quoted =
                         f.kind == CalibrateFactor::choice && f.choices[lv[k2]].quoted;
                     k2 += f.kind == CalibrateFactor::choice;
-                    g.axes[a].values.push_back({texts[a], quoted});
-                    ++a;
+                    if (f.set.empty()) g.axes[a++].values.push_back({texts[j], quoted});
+                    // A coupled key: times x^power of the value as run (the sample block's
+                    // coupled_value, rounded to 12 significant digits).
+                    for (const design::Coupling& cp : f.set) {
+                        const auto cv =
+                            design::coupled_value(cp, text::parse_number(texts[j]).value_or(0.0));
+                        if (!cv)
+                            throw InputError(
+                                sw.file + ":" + std::to_string(f.line) + ": calibrate factor '" +
+                                f.key + "' value " + texts[j] + ": '" + cp.key +
+                                "' = " + text::format_display(cp.times) + " * x^" +
+                                text::format_display(cp.power) + " is not a finite number");
+                        g.axes[a++].values.push_back({cv->text, false});
+                    }
                 }
                 g.axes[a].values.push_back({gt, false});
             }
@@ -218,6 +270,20 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         for (std::size_t r = 0; r < e.rows.size(); ++r) {
             RunSpec run = e.runs[e.rows[r].run];
             const std::size_t i = r / per_point, gi = (r % per_point) / c.replicas;
+            // The index columns are the calibration's keys (Sweep::keys): a coupled factor's
+            // value under its name, in place of the scene keys it set.
+            std::vector<std::pair<std::string, std::string>> params;
+            for (std::size_t j = 0; j < c.factors.size(); ++j) {
+                const CalibrateFactor& f = c.factors[j];
+                std::string v = call.text[i][j];
+                if (f.set.empty())
+                    for (const auto& [k, pv] : run.params)
+                        if (k == f.key) v = pv;
+                params.emplace_back(f.key, v);
+            }
+            for (const auto& [k, pv] : run.params)
+                if (k == "material.gamma_n") params.emplace_back(k, pv);
+            run.params = std::move(params);
             const RunState st = dir ? dir->probe(run.id).state : RunState::pending;
             if (st == RunState::done) files[i][gi].push_back(dir->run_file(run.id));
             if (st == RunState::failed) ++call.failed[i];
@@ -228,14 +294,17 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
         point_count += pts.size();
         call.out.assign(pts.size(), analysis::SimulatorOutput{{}, {}, false});
+        call.col_mean.assign(pts.size(), {});
+        call.col_var.assign(pts.size(), {});
         if (call.complete) {
             for (std::size_t i = 0; i < pts.size(); ++i) {
                 analysis::SimulatorOutput o;
                 o.ok = call.failed[i] == 0; // a point with a failed run is recorded, not emulated
-                for (std::size_t t = 0; t < c.targets.size() && o.ok; ++t) {
+                std::vector<double> cm, cv;
+                for (std::size_t k = 0; k < lay.cols.size() && o.ok; ++k) {
                     std::vector<double> v;
-                    for (const std::string& f : files[i][lay.gamma_of[t]])
-                        v.push_back(run_value(c.targets[t].response, f, sw));
+                    for (const std::string& f : files[i][lay.cols[k].second])
+                        v.push_back(run_value(lay.cols[k].first, f, sw));
                     double m = 0, s2v = 0;
                     for (double y : v)
                         m += y;
@@ -246,10 +315,23 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                     const double n = static_cast<double>(v.size());
                     const double var = s2v / (n - 1) / n;
                     if (!std::isfinite(m) || !std::isfinite(var)) o.ok = false;
-                    o.mean.push_back(m);
-                    o.var.push_back(var);
+                    cm.push_back(m);
+                    cv.push_back(var);
                 }
-                if (!o.ok) o.mean.clear(), o.var.clear();
+                if (o.ok) {
+                    o.curve_mean.assign(c.targets.size(), {});
+                    o.curve_var.assign(c.targets.size(), {});
+                    for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                        o.mean.push_back(c.targets[t].crossing ? 0.0 : cm[lay.col_of[t]]);
+                        o.var.push_back(c.targets[t].crossing ? 0.0 : cv[lay.col_of[t]]);
+                        for (std::size_t k : lay.curve_of[t]) {
+                            o.curve_mean[t].push_back(cm[k]);
+                            o.curve_var[t].push_back(cv[k]);
+                        }
+                    }
+                    call.col_mean[i] = std::move(cm);
+                    call.col_var[i] = std::move(cv);
+                }
                 call.out[i] = o;
             }
         } else {
@@ -266,6 +348,8 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     spec.cut = c.cut;
     spec.max_waves = c.max_waves;
     spec.seed = sw.seed;
+    for (double g : c.gamma_grid)
+        spec.ln_gamma_grid.push_back(std::log(g));
     std::optional<analysis::HistoryMatch> hm;
     try {
         hm = analysis::history_match(factors, targets, sim, spec);
@@ -300,15 +384,17 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         std::ostringstream s;
         s << "# wave " << w << " of the calibration '" << sw.name
           << "' (docs/calibration.md, \"The calibrate study kind\"): one row per design point; "
-             "mean and sd (of the seed mean) per target, the implausibility by the validated "
+             "mean and sd (of the seed mean) per response and gamma_n measured (a transition "
+             "target's at every gamma_n of the grid), the implausibility by the validated "
              "emulators of waves 1.."
           << w << " (cut " << num(c.cut) << ")\n";
         s << "wave,level";
         for (const std::string& k : keys)
             s << "," << k;
         s << ",runs,failed,ok";
-        for (const CalibrateTarget& t : c.targets)
-            s << "," << target_name(t) << "_mean," << target_name(t) << "_sd";
+        for (const auto& [response, gi] : lay.cols)
+            s << "," << response << "@" << lay.gammas[gi] << "_mean," << response << "@"
+              << lay.gammas[gi] << "_sd";
         s << ",implausibility,nroy\n";
         for (const Call& k : calls) {
             if (k.wave != w) continue;
@@ -321,9 +407,9 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                   << (!k.complete   ? "pending"
                       : k.out[i].ok ? "yes"
                                     : "no");
-                for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                for (std::size_t t = 0; t < lay.cols.size(); ++t) {
                     if (k.out[i].ok)
-                        s << "," << num(k.out[i].mean[t]) << "," << num(std::sqrt(k.out[i].var[t]));
+                        s << "," << num(k.col_mean[i][t]) << "," << num(std::sqrt(k.col_var[i][t]));
                     else
                         s << ",,";
                 }
@@ -376,15 +462,68 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     }
     s << "# state: " << out.state << "\n";
     out.files.emplace_back("waves/summary.csv", s.str());
+    // The figures' data (waves/*.csv) and scripts (waves/figures/*.gp, rendered by write_files):
+    // docs/calibration.md, "Figures".
+    if (hm && !hm->waves.empty()) {
+        std::vector<std::string> level_names, target_names, labels;
+        for (int l = 0; l < lay.levels; ++l)
+            level_names.push_back(lay.level_name(c, l));
+        for (const CalibrateTarget& t : c.targets)
+            target_names.push_back(target_name(t));
+        for (const std::size_t j : lay.continuous)
+            labels.push_back((c.factors[j].kind == CalibrateFactor::loguniform ? "ln " : "") +
+                             c.factors[j].key);
+        out.files.emplace_back("waves/nroy.csv", analysis::nroy_csv(*hm, level_names));
+        out.files.emplace_back("waves/figures/nroy.gp",
+                               analysis::nroy_gnuplot(level_names,
+                                                      static_cast<int>(hm->waves.size()),
+                                                      "../nroy.csv", "nroy.png"));
+        for (const analysis::WaveReport& r : hm->waves) {
+            const std::string w = std::to_string(r.wave);
+            for (int l = 0; l < lay.levels; ++l) {
+                // A level ruled out entirely by an earlier wave is not judged again.
+                if (r.wave > 1 &&
+                    hm->waves[static_cast<std::size_t>(r.wave - 2)].level_fraction[l] == 0)
+                    continue;
+                const analysis::ImplausibilityMap m =
+                    analysis::implausibility_map(*hm, factors, spec, r.wave, l);
+                const std::string base = "map_" + w + "_" + std::to_string(l + 1);
+                out.files.emplace_back("waves/" + base + ".csv",
+                                       analysis::map_csv(m, factors, labels));
+                out.files.emplace_back(
+                    "waves/figures/" + base + ".gp",
+                    analysis::map_gnuplot(m, factors, labels, c.cut, "../" + base + ".csv",
+                                          base + ".png",
+                                          sw.name + ", wave " + w + ", level " +
+                                              level_names[static_cast<std::size_t>(l)]));
+            }
+            out.files.emplace_back("waves/loo_" + w + ".csv",
+                                   analysis::loo_csv(*hm, r.wave, level_names, target_names));
+            const std::string gp =
+                analysis::loo_gnuplot(*hm, r.wave, level_names, target_names,
+                                      "../loo_" + w + ".csv", "loo_" + w + ".png");
+            if (!gp.empty()) out.files.emplace_back("waves/figures/loo_" + w + ".gp", gp);
+        }
+    }
     return out;
 }
 
 void write_files(const Prepared& p) {
     if (!p.calibrate) return;
     std::error_code ec;
-    fs::create_directories(fs::path(p.dir.root()) / "waves", ec);
+    const fs::path figures = fs::path(p.dir.root()) / "waves" / "figures";
+    fs::create_directories(figures, ec);
     for (const auto& [name, text] : p.calibrate->files)
         write_file_atomic((fs::path(p.dir.root()) / name).string(), text);
+    // The figures: each script rendered where gnuplot can (else the data and scripts stay).
+    const analysis::GnuplotCheck g = analysis::gnuplot_check();
+    if (!g.ok) return;
+    for (const auto& [name, text] : p.calibrate->files)
+        if (name.starts_with("waves/figures/") && name.ends_with(".gp"))
+            if (const std::string err =
+                    analysis::run_gnuplot(figures.string(), fs::path(name).filename().string());
+                !err.empty())
+                std::fprintf(stderr, "calibration figure %s: %s\n", name.c_str(), err.c_str());
 }
 
 } // namespace

@@ -6,7 +6,9 @@
 # writes waves/wave_1.csv, wave_2.csv and summary.csv, records the failed level's runs without
 # emulating them; a second `study run` computes nothing and writes identical waves files; a run
 # of wave 2 deleted is recomputed alone with the same result (resume); bad calibrate blocks are
-# refused with file:line and the key.
+# refused with file:line and the key. Then the figures' data (nroy.csv, map_K_L.csv, loo_K.csv
+# against summary.csv and wave_1.csv), integer and coupled factors (the runs' scenes), a
+# transition target on a gamma_n grid, and the dry run of studies/sweeps/calibrate-fig2.yaml.
 source "$(dirname "$0")/lib.sh" "$@"
 cat >"$OUT/c.yaml" <<END_OF_SWEEP
 name: tiny-calibrate
@@ -64,6 +66,36 @@ grep -q '^2,12,6,' "$R/waves/summary.csv" || fail "summary: wave 2 12 runs, 6 fa
 grep -q 'loo_2.0e-5_surface@5000' "$R/waves/summary.csv" || fail "summary: LOO column"
 grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
 grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summary: state line"
+# The figures' data: nroy.csv repeats summary.csv's shares; each map is made from its wave's
+# NROY candidates, so its cells' candidates x optical depth add up to the level's share (500
+# candidates: the share is a multiple of 1/500, the depths written to 6 digits); the LOO file
+# has a row per training point of a fitted emulator, its run values those of wave_1.csv.
+awk -F, 'FNR == 1 || /^#/ || $1 == "wave" { next }
+    FILENAME ~ /summary/ { s[$1] = $4 "," $5 "," $6; next }
+    { n++; if (s[$1] != $2 "," $3 "," $4) bad = 1 }
+    END { exit !(n == 2 && !bad) }' "$R/waves/summary.csv" "$R/waves/nroy.csv" ||
+    fail "nroy.csv differs from summary.csv"
+for w in 1 2; do
+    share=$(awk -F, -v w=$w '$1 == w { print $5 }' "$R/waves/summary.csv")
+    awk -F, -v share="$share" '/^#/ || $1 == "x" { next }
+        { n += $3; if ($3 > 0) k += $3 * $5 }
+        END { d = k / n - share; exit !(n == 500 && d < 0.002 && -d < 0.002) }' \
+        "$R/waves/map_${w}_1.csv" || fail "map_${w}_1.csv: optical depth does not add up to $share"
+done
+[ "$(grep -c '^1,2.0e-5,surface@5000,' "$R/waves/loo_1.csv")" = 6 ] ||
+    fail "loo_1.csv: 6 training points (the 2e-5 level's 6 points of wave 1)"
+# (wave_K.csv has 6 significant digits, loo_K.csv 10: equal to 1e-5 relative.)
+awk -F, 'FILENAME ~ /wave_1/ { if ($1 == 1 && $7 == "yes") v[++m] = $8; next }
+    /^#/ || $1 == "panel" { next }
+    { n++; hit = 0; for (i = 1; i <= m; i++) { d = v[i] - $5; if (d * d <= 1e-10 * $5 * $5) hit = 1 }
+      if (!hit) bad = 1 }
+    END { exit !(n == 6 && !bad) }' "$R/waves/wave_1.csv" "$R/waves/loo_1.csv" ||
+    fail "loo_1.csv: run values not those of wave_1.csv"
+if command -v gnuplot >/dev/null && [ -z "${GS_NO_GNUPLOT:-}" ]; then
+    for f in nroy map_1_1 map_2_1 loo_1 loo_2; do
+        [ -s "$R/waves/figures/$f.png" ] || fail "waves/figures/$f.png missing"
+    done
+fi
 cp -r "$R/waves" "$OUT/waves-1"
 
 # A rerun computes nothing and writes the same waves.
@@ -102,4 +134,104 @@ printf 'vary:\n  material.mu: [0.3, 0.5]\n' >>"$OUT/c.yaml"
 expect_rc 2 "$OUT/vary.log" "$STUDY" design "$OUT/c.yaml"
 expect_in "$OUT/vary.log" "c.yaml:8: key 'calibrate': a calibration designs its own runs"
 [ ! -e "$OUT/never" ] || fail "a refused sweep wrote its folder"
+# Integer and coupled factors: one wave of 6 points x 2 replicas on the small scene (12 runs of
+# 1 + 2 cycles). Each run's scene has an integer grain count equal to index.csv's, and the keys
+# the coupled factor sets equal times x^power of its index.csv value (0.6 x and 1.4 x; the
+# reader rounds to 12 significant digits, so they agree to a relative 1e-11).
+cat >"$OUT/f.yaml" <<END_OF_SWEEP
+name: tiny-calibrate-factors
+scene: $SRC/studies/scenes/small.yaml
+seed: 7
+set:
+  schedule.transient_cycles: 1
+  schedule.averaged_cycles: 2
+  output.block_cycles: 1
+calibrate:
+  factors:
+    grains.count: {integer: [120, 160]}
+    wall_size:
+      loguniform: [0.8, 1.2]
+      set:
+        container.wall_radii.min: {times: 0.6}
+        container.wall_radii.max: {times: 1.4}
+    container.width: {uniform: [28, 34]}
+  targets:
+    - {response: surface, gamma_n: 5000, value: 30, sd: 1}
+  replicas: 2
+  waves: {first: 6, per_wave: 3, candidates: 500, max: 1}
+END_OF_SWEEP
+F=$OUT/rf
+expect_rc 0 "$OUT/f.log" "$STUDY" run "$OUT/f.yaml" --out "$F" --jobs 2 --quiet
+head -1 "$F/index.csv" | grep -q ',grains.count,wall_size,container.width,material.gamma_n' ||
+    fail "index.csv header: $(head -1 "$F/index.csv")"
+[ "$(tail -n +2 "$F/index.csv" | wc -l)" = 12 ] || fail "factors: 12 runs"
+# scene_value FILE SECTION KEY: the value of "  KEY:" under "SECTION:" (or "  SECTION:").
+scene_value() {
+    awk -v sec="$2" -v key="$3" '
+        /^[^ ]/ { top = $1 }
+        /^  [^ ]/ { sub2 = $1 }
+        { line = $0; sub(/#.*/, "", line) }
+        (top == sec ":" && line ~ "^  " key ":") ||
+        (sub2 == sec ":" && line ~ "^    " key ":") { split(line, a, ": "); print a[2]; exit }' "$1"
+}
+col() { head -1 "$F/index.csv" | tr , '\n' | grep -nx "$1" | cut -d: -f1; }
+cid=$(col id) ccount=$(col grains.count) csize=$(col wall_size)
+checked=0
+while IFS=, read -r -a row; do
+    id=${row[$((cid - 1))]} n=${row[$((ccount - 1))]} x=${row[$((csize - 1))]}
+    sc="$F/runs/$id/scene.yaml"
+    [ -s "$sc" ] || fail "no scene.yaml for run $id"
+    got=$(scene_value "$sc" grains count)
+    [[ "$got" =~ ^[0-9]+$ ]] || fail "run $id: grains.count '$got' is not an integer"
+    [ "$got" = "$n" ] || fail "run $id: grains.count $got, index.csv $n"
+    rmin=$(scene_value "$sc" wall_radii min) rmax=$(scene_value "$sc" wall_radii max)
+    awk -v x="$x" -v a="$rmin" -v b="$rmax" 'BEGIN {
+        ea = a / (0.6 * x) - 1; eb = b / (1.4 * x) - 1
+        exit !(ea < 1e-11 && -ea < 1e-11 && eb < 1e-11 && -eb < 1e-11) }' ||
+        fail "run $id: wall_radii [$rmin, $rmax], expected 0.6 and 1.4 x $x"
+    checked=$((checked + 1))
+done < <(tail -n +2 "$F/index.csv")
+[ "$checked" = 12 ] || fail "checked $checked runs' scenes, expected 12"
+# A transition target: the surface height crossing 30 cm at gamma_n 5000 (ln_sd 0.26), emulated
+# over (box width, ln gamma_n) on the grid 2000, 5000, 10000 with a value target at 5000 too:
+# 4 points x 3 gamma_n x 2 replicas = 24 runs in one wave; wave_1.csv has the response at each
+# grid gamma_n once (the value target's column is shared), summary.csv the transition's verdict.
+cat >"$OUT/t.yaml" <<END_OF_SWEEP
+name: tiny-calibrate-transition
+scene: $SRC/studies/scenes/small.yaml
+seed: 7
+set:
+  schedule.transient_cycles: 1
+  schedule.averaged_cycles: 2
+  output.block_cycles: 1
+calibrate:
+  factors:
+    container.width: {uniform: [24, 40]}
+  targets:
+    - {response: surface, crosses: 30, at_gamma_n: 5000, ln_sd: 0.26}
+    - {response: surface, gamma_n: 5000, value: 30, sd: 1}
+  gamma_n: [2000, 5000, 10000]
+  replicas: 2
+  waves: {first: 4, per_wave: 2, candidates: 500, max: 1}
+END_OF_SWEEP
+T=$OUT/rt
+expect_rc 0 "$OUT/t.log" "$STUDY" run "$OUT/t.yaml" --out "$T" --jobs 2 --quiet
+[ "$(tail -n +2 "$T/index.csv" | wc -l)" = 24 ] || fail "transition: 24 runs"
+for g in 2000 5000 10000; do
+    [ "$(grep -c ",$g,[01],[0-9]*,done," "$T/index.csv")" = 8 ] ||
+        fail "transition: 8 runs at gamma_n $g"
+done
+grep -q '^wave,level,container.width,runs,failed,ok,surface@2000_mean,surface@2000_sd,surface@5000_mean,surface@5000_sd,surface@10000_mean,surface@10000_sd,implausibility,nroy$' \
+    "$T/waves/wave_1.csv" || fail "transition: wave_1.csv header: $(grep '^wave' "$T/waves/wave_1.csv")"
+[ "$(grep -c '^1,all,.*,6,0,yes,' "$T/waves/wave_1.csv")" = 4 ] ||
+    fail "transition: 4 points with 6 runs each"
+head -2 "$T/waves/summary.csv" | tail -1 | grep -q ',loo_all_surface=30@5000,loo_all_surface@5000,' ||
+    fail "transition: summary.csv's LOO columns"
+grep -q '^1,24,0,' "$T/waves/summary.csv" || fail "transition: summary wave 1"
+# The Fig. 2 calibration's draft (studies/sweeps/calibrate-fig2.yaml, not run here): its block
+# reads and its dry run lists wave 1's 12 points x 3 levels x 5 gamma_n x 2 replicas = 360 runs,
+# writing nothing (in a scratch output, whatever results/ holds).
+expect_rc 0 "$OUT/fig2.log" "$STUDY" run sweeps/calibrate-fig2.yaml --out "$OUT/fig2" --dry-run
+expect_in "$OUT/fig2.log" "360 runs: 0 done, 0 failed, 0 running elsewhere, 360 to run"
+[ ! -e "$OUT/fig2" ] || fail "the draft's --dry-run wrote its folder"
 echo "calibrate: ok"
