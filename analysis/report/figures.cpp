@@ -13,6 +13,7 @@
 #include "analysis/fields/surface.hpp"
 #include "analysis/output/files.hpp"
 #include "analysis/plot/gnuplot.hpp"
+#include "analysis/report/tables.hpp"
 
 namespace gs::analysis {
 
@@ -45,11 +46,7 @@ std::string indicator_label(const std::string& ind) {
 }
 
 /// A figure: its data files and script (written into the output folder).
-struct Figure {
-    std::string name; // base name: name.gp, name.png
-    std::vector<std::pair<std::string, std::string>> data;
-    std::string script;
-};
+using Figure = FigureFiles;
 
 double quantile_abs(std::vector<double> v, double q) {
     std::vector<double> a;
@@ -380,6 +377,94 @@ Figure fig2(const AnalysisResults& r) {
     return f;
 }
 
+} // namespace
+
+FigureFiles order_parameters_figure(const AnalysisResults& r) {
+    Figure f;
+    f.name = "order_parameters";
+    // The numbers of topology.csv (level point), written as the table writes them, so that the
+    // figure shows what the table says; dominance_se is the error dominance_flow fits Q with.
+    std::ostringstream d;
+    d << "# the seed-pooled flow's order parameters per gamma_n: topology.csv's numbers (level "
+         "point), G in g per interval, areas in cm^2, depth in cm; dominance_se propagated from "
+         "G_surface_se and G_bulk_se (analysis/transitions/table.hpp dominance_se)\n";
+    d << "# gamma_n seeds G_surface G_surface_se G_bulk G_bulk_se area_surface area_bulk "
+         "boundary_depth dominance dominance_se\n";
+    for (const GammaGroup& g : r.groups) {
+        const Topology& t = g.topo;
+        d << table_number(g.gamma_n) << " " << g.runs.size();
+        for (const double v :
+             {t.gamma_surface, t.gamma_surface_se, t.gamma_bulk, t.gamma_bulk_se, t.area_surface,
+              t.area_bulk, t.boundary_depth, t.dominance, dominance_se(t)})
+            d << " " << table_number(v);
+        d << "\n";
+    }
+    f.data.emplace_back("order_parameters.dat", d.str());
+    // y ranges from 0 (every quantity is >= 0) to a tenth above the largest value (1 when there
+    // is none, where gnuplot would warn of an empty range).
+    auto top = [&](auto value) {
+        double m = 0;
+        for (const GammaGroup& g : r.groups)
+            if (const double v = value(g.topo); std::isfinite(v)) m = std::max(m, v);
+        return "set yrange [0:" + num(m > 0 ? 1.1 * m : 1.0) + "]\n";
+    };
+    const auto [xa, xb] = gamma_range(r);
+    std::ostringstream s;
+    s << header(r, f.name,
+                "order parameters of the seed-pooled flow (topology.csv, level point) against "
+                "gamma_n: cell amplitudes G with +-1 se bands, areas of the significant cells, "
+                "depth of the surface cells, dominance Q with its +-1 se band; vertical lines and "
+                "shaded bands: the step-fit transitions and their 68 % intervals",
+                900, 1400);
+    // A fixed right margin holds the keys outside the frames, so that the four panels share one
+    // x axis whatever their keys' widths.
+    s << "set multiplot layout 4,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+      << "]\nset grid\n"
+      << gamma_tics(r) << "set rmargin 24\nset key outside right top Left reverse\n"
+      << "set xlabel '{/Symbol g}_n (decreasing)'\n";
+    // Labels of the marks (ranks 0, 1, 2) near the top of each frame.
+    const std::vector<double> label_y = {0.92, 0.82, 0.72};
+    const std::string band = " with filledcurves fs transparent solid 0.25 noborder lc rgb ";
+    const std::string line = " with linespoints pt 7 ps 0.5 lw 1.5 lc rgb ";
+    const char* cs = "'dark-orange'";
+    const char* cb = "'steelblue'";
+    int obj = 0;
+    const std::string reset = "unset arrow\nunset label\nunset object\n";
+    s << top([](const Topology& t) {
+        return std::max(t.gamma_surface + t.gamma_surface_se, t.gamma_bulk + t.gamma_bulk_se);
+    });
+    s << "set ylabel 'G (g per interval)'\nset title 'cell amplitudes: G_s (clockwise, at the "
+         "surface), G_b (counter-clockwise, bulk)'\n";
+    s << panel_marks(r, Panel::order, obj, label_y);
+    s << "plot 'order_parameters.dat' using 1:($3-$4):($3+$4)" << band << cs
+      << " title 'G_s ± se', '' using 1:3" << line << cs
+      << " title 'G_s', '' using 1:($5-$6):($5+$6)" << band << cb
+      << " title 'G_b ± se', '' using 1:5" << line << cb << " title 'G_b'\n";
+    s << reset;
+    s << top([](const Topology& t) { return std::max(t.area_surface, t.area_bulk); });
+    s << "set ylabel 'area (cm^2)'\nset title 'areas of the significant cells'\n";
+    s << panel_marks(r, Panel::order, obj, label_y);
+    s << "plot 'order_parameters.dat' using 1:7" << line << cs << " title 'surface cells', '' "
+      << "using 1:8" << line << cb << " title 'bulk cells'\n";
+    s << reset;
+    s << top([](const Topology& t) { return t.boundary_depth; });
+    s << "set ylabel 'depth (cm)'\nset title 'how deep below the surface the surface cells "
+         "reach'\n";
+    s << panel_marks(r, Panel::order, obj, label_y);
+    s << "plot 'order_parameters.dat' using 1:9" << line << cs << " title 'surface cells'\n";
+    s << reset;
+    s << "set ylabel 'Q'\nset yrange [-1.05:1.05]\nset xzeroaxis lt -1\nset title 'dominance Q = "
+         "(G_s - G_b) / (G_s + G_b): > 0 the surface cell outweighs the bulk cell'\n";
+    s << panel_marks(r, Panel::order, obj, label_y);
+    s << "plot 'order_parameters.dat' using 1:($10-$11):($10+$11)" << band
+      << "'grey50' title 'Q ± se', '' using 1:10" << line << "'black' title 'Q'\n";
+    s << "unset multiplot\n";
+    f.script = s.str();
+    return f;
+}
+
+namespace {
+
 Figure fig_indicators(const AnalysisResults& r) {
     Figure f;
     f.name = "fig_indicators";
@@ -588,6 +673,7 @@ void make_figures(AnalysisResults& r, std::ostream* log) {
     std::vector<Figure> figs;
     figs.push_back(fig1(r));
     figs.push_back(fig2(r));
+    figs.push_back(order_parameters_figure(r)); // beside the column maps in report.md
     figs.push_back(fig_indicators(r));
     figs.push_back(fig_eta(r));
     figs.push_back(fig_particles(r, note));

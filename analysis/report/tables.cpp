@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string num(double v) {
-    return format_g(v, 8);
+    return table_number(v);
 }
 
 template <class T>
@@ -476,6 +476,10 @@ std::string topology_csv(const AnalysisResults& r) {
 }
 
 } // namespace
+
+std::string table_number(double v) {
+    return format_g(v, 8);
+}
 
 std::string csv_preamble(const AnalysisResults& r, const std::string& what) {
     std::ostringstream s;

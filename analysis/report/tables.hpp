@@ -16,4 +16,8 @@ void write_tables(AnalysisResults& r);
 /// the method and the options.
 std::string csv_preamble(const AnalysisResults& r, const std::string& what);
 
+/// A number as the tables write it (8 significant digits, "nan" when not finite): the figures
+/// whose data must be the tables' own numbers (order_parameters.dat) write them with it.
+std::string table_number(double v);
+
 } // namespace gs::analysis

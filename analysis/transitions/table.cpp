@@ -20,14 +20,6 @@ std::string num(double v) {
     return format_g(v, 8);
 }
 
-/// The dominance Q = (s - b) / (s + b) and its error from those of s and b (independent):
-/// dQ/ds = 2 b / (s + b)^2, dQ/db = -2 s / (s + b)^2.
-double dominance_se(const Topology& t) {
-    const double s = t.gamma_surface, b = t.gamma_bulk, n = s + b;
-    if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
-    return 2 * std::hypot(b * t.gamma_surface_se, s * t.gamma_bulk_se) / (n * n);
-}
-
 std::string pooled_method(const char* what, const char* reading) {
     return std::string("pooled flow: ") + what +
            " of the seed-pooled field per grid value with its error; a step m + d tanh((x - x0) "
@@ -44,6 +36,12 @@ double presence_value(const std::string& p) {
 }
 
 } // namespace
+
+double dominance_se(const Topology& t) {
+    const double s = t.gamma_surface, b = t.gamma_bulk, n = s + b;
+    if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return 2 * std::hypot(b * t.gamma_surface_se, s * t.gamma_bulk_se) / (n * n);
+}
 
 const std::vector<TransitionSpec>& transition_specs() {
     static const std::vector<TransitionSpec> t = {
@@ -224,6 +222,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "centre (half-way between its weak- and strong-damping "
                                       "plateaus)");
              },
+         .mark = {Panel::order, 0, "red", "2"},
          .pooled = {[](const Topology& t) { return t.gamma_surface; },
                     [](const Topology& t) { return t.gamma_surface_se; }, StepReading::centre}},
         {.key = "gamma_2_flow",
@@ -242,6 +241,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "centre (half-way between its plateaus; the weak-damping "
                                       "plateau says whether the cell vanishes)");
              },
+         .mark = {Panel::order, 1, "blue", "3"},
          .pooled = {[](const Topology& t) { return t.gamma_bulk; },
                     [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::centre}},
         {.key = "dominance_flow",
@@ -259,6 +259,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "G_b)",
                                       "zero crossing");
              },
+         .mark = {Panel::order, 2, "dark-green", "4"},
          .pooled = {[](const Topology& t) { return t.dominance; }, dominance_se,
                     StepReading::zero}},
     };

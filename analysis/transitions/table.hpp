@@ -41,8 +41,10 @@ struct PooledSeries {
     StepReading reading = StepReading::centre;
 };
 
-/// The indicator panels of the figures (report/figures.cpp) on which a transition is marked.
-enum class Panel { none, surface, bulk, wall };
+/// The indicator panels of the figures (report/figures.cpp) on which a transition is marked:
+/// surface, bulk (fig2_map, fig_indicators), wall (fig_indicators) and order (every panel of
+/// order_parameters, the seed-pooled flow's order parameters against gamma_n).
+enum class Panel { none, surface, bulk, wall, order };
 
 struct FigureMark {
     Panel panel = Panel::none;
@@ -76,6 +78,11 @@ struct TransitionSpec {
     /// then the per-run value of the same quantity, for tables).
     PooledSeries pooled = {};
 };
+
+/// The error of the dominance Q = (G_s - G_b) / (G_s + G_b) from those of G_s and G_b (taken as
+/// independent): dQ/dG_s = 2 G_b / (G_s + G_b)^2, dQ/dG_b = -2 G_s / (G_s + G_b)^2; NaN when
+/// G_s + G_b is not positive. The error dominance_flow fits Q with, and order_parameters draws.
+double dominance_se(const Topology& t);
 
 /// Every transition, in the order of transitions.json.
 const std::vector<TransitionSpec>& transition_specs();

@@ -5,9 +5,11 @@
 // complete ones only, naming the ones left out.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "analysis/cli/commands.hpp"
@@ -17,6 +19,7 @@
 #include "engine/io/h5file.hpp"
 #include "engine/run/simulation.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/csv.hpp"
 
 namespace fs = std::filesystem;
 using namespace gs::analysis;
@@ -87,6 +90,14 @@ std::size_t data_rows(const fs::path& csv) {
     return n;
 }
 
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> v;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+        v.push_back(l);
+    return v;
+}
+
 /// Copies the tiny study's runs and sweep file into dst.
 void copy_study(const fs::path& dst) {
     fs::copy(tiny_study(), dst, fs::copy_options::recursive);
@@ -142,8 +153,8 @@ TEST_CASE("analysis: study analyze on a tiny real study writes every output, ker
         CHECK_THAT(rep, Contains(k));
 
     // Figures: data and scripts always, PNGs when gnuplot works.
-    for (const char* f :
-         {"fig1_fields", "fig2_map", "fig_indicators", "fig_eta", "fig_particles"}) {
+    for (const char* f : {"fig1_fields", "fig2_map", "order_parameters", "fig_indicators",
+                          "fig_eta", "fig_particles"}) {
         INFO(f);
         CHECK(fs::exists(out / (std::string(f) + ".gp")));
         if (gnuplot_check().ok) {
@@ -151,10 +162,71 @@ TEST_CASE("analysis: study analyze on a tiny real study writes every output, ker
             CHECK_THAT(rep, Contains(std::string("](") + f + ".png)"));
         }
     }
-    for (const char* f : {"fig2_ux_surface.dat", "fig2_uy_bulk.dat", "indicators_mean.dat",
-                          "fig_eta.dat", "fig_particles.dat", "fig_walls.dat"})
+    for (const char* f :
+         {"fig2_ux_surface.dat", "fig2_uy_bulk.dat", "indicators_mean.dat", "fig_eta.dat",
+          "fig_particles.dat", "fig_walls.dat", "order_parameters.dat"})
         CHECK(fs::exists(out / f));
     if (!gnuplot_check().ok) CHECK_THAT(rep, Contains("Figures skipped"));
+    if (gnuplot_check().ok) {
+        // The order parameters beside the column maps: listed right after fig2_map.
+        const auto map = rep.find("](fig2_map.png)"), ord = rep.find("](order_parameters.png)");
+        REQUIRE(map != std::string::npos);
+        REQUIRE(ord != std::string::npos);
+        CHECK(ord > map);
+        CHECK(rep.find("](fig_indicators.png)") > ord);
+    }
+    // order_parameters.dat holds topology.csv's own cells for every seed-pooled point.
+    {
+        std::string csv;
+        for (const std::string& l : lines_of(read_file(out / "topology.csv")))
+            if (!l.empty() && l[0] != '#') csv += l + "\n";
+        const auto table = gs::text::parse_csv(csv);
+        REQUIRE(table.size() > 1);
+        const std::vector<std::string>& head = table.front();
+        auto col = [&](const std::string& name) {
+            const auto it = std::find(head.begin(), head.end(), name);
+            REQUIRE(it != head.end());
+            return static_cast<std::size_t>(it - head.begin());
+        };
+        std::vector<std::vector<std::string>> points;
+        for (std::size_t i = 1; i < table.size(); ++i)
+            if (table[i][col("level")] == "point") points.push_back(table[i]);
+        std::vector<std::string> names; // the data file's columns, from its header line
+        std::vector<std::vector<std::string>> dat;
+        for (const std::string& l : lines_of(read_file(out / "order_parameters.dat"))) {
+            std::istringstream ls(l.rfind("# gamma_n ", 0) == 0 ? l.substr(2) : l);
+            std::vector<std::string> cells;
+            for (std::string c; ls >> c;)
+                cells.push_back(c);
+            if (l.rfind("# gamma_n ", 0) == 0)
+                names = cells;
+            else if (!l.empty() && l[0] != '#')
+                dat.push_back(cells);
+        }
+        REQUIRE(names.size() == 11);
+        REQUIRE(dat.size() == 3);
+        REQUIRE(points.size() == dat.size());
+        const std::map<std::string, std::string> in_table = {{"gamma_n", "gamma_n"},
+                                                             {"seeds", "seed_or_seeds"},
+                                                             {"G_surface", "G_surface"},
+                                                             {"G_surface_se", "G_surface_se"},
+                                                             {"G_bulk", "G_bulk"},
+                                                             {"G_bulk_se", "G_bulk_se"},
+                                                             {"area_surface", "area_surface"},
+                                                             {"area_bulk", "area_bulk"},
+                                                             {"boundary_depth", "boundary_depth"},
+                                                             {"dominance", "dominance"}};
+        for (std::size_t i = 0; i < dat.size(); ++i) {
+            REQUIRE(dat[i].size() == names.size());
+            for (std::size_t k = 0; k < names.size(); ++k) {
+                const auto it = in_table.find(names[k]);
+                if (it == in_table.end()) continue; // dominance_se: not a column of the table
+                INFO("gamma_n " << dat[i][0] << ", " << names[k]);
+                CHECK(dat[i][k] == points[i][col(it->second)]);
+            }
+        }
+        CHECK(names.back() == "dominance_se");
+    }
 
     // The kernel variant, without figures.
     const fs::path kout = dir / "analysis_kernel";
