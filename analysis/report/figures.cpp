@@ -400,6 +400,32 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
         d << "\n";
     }
     f.data.emplace_back("order_parameters.dat", d.str());
+    // The last panel: the series the rows marked on Panel::order_columns fit (the paper's column
+    // readings), exactly the points of their step fits (series_point, table.hpp).
+    std::vector<const TransitionSpec*> col_rows;
+    for (int rank = 0; rank < static_cast<int>(transition_specs().size()); ++rank)
+        for (const TransitionSpec& spec : transition_specs())
+            if (spec.mark.panel == Panel::order_columns && spec.mark.rank == rank)
+                col_rows.push_back(&spec);
+    std::ostringstream dc;
+    dc << "# the points the column step fits are fitted to, per gamma_n: the seed mean of each "
+          "row's per-run value and its error (sd / sqrt(n) over the seeds x t_{0.84, n - 1}), "
+          "cm per snapshot interval\n# gamma_n seeds";
+    for (const TransitionSpec* spec : col_rows)
+        dc << " " << spec->indicator << " " << spec->indicator << "_se";
+    dc << "\n";
+    for (const GammaGroup& g : r.groups) {
+        dc << table_number(g.gamma_n) << " " << g.runs.size();
+        for (const TransitionSpec* spec : col_rows) {
+            std::vector<double> v;
+            for (const std::size_t i : g.runs)
+                v.push_back(spec->value(r.runs[i]));
+            const CurvePoint p = series_point(*spec, g.gamma_n, g.topo, v);
+            dc << " " << table_number(p.y) << " " << table_number(p.se);
+        }
+        dc << "\n";
+    }
+    f.data.emplace_back("order_parameters_columns.dat", dc.str());
     // y ranges from 0 (every quantity is >= 0) to a tenth above the largest value (1 when there
     // is none, where gnuplot would warn of an empty range).
     auto top = [&](auto value) {
@@ -413,12 +439,13 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
     s << header(r, f.name,
                 "order parameters of the seed-pooled flow (topology.csv, level point) against "
                 "gamma_n: cell amplitudes G with +-1 se bands, areas of the significant cells, "
-                "depth of the surface cells, dominance Q with its +-1 se band; vertical lines and "
+                "depth of the surface cells, dominance Q with its +-1 se band; last panel: the "
+                "paper's column readings (seed means with their errors); vertical lines and "
                 "shaded bands: the step-fit transitions and their 68 % intervals",
-                900, 1400);
-    // A fixed right margin holds the keys outside the frames, so that the four panels share one
+                900, 1750);
+    // A fixed right margin holds the keys outside the frames, so that the five panels share one
     // x axis whatever their keys' widths.
-    s << "set multiplot layout 4,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+    s << "set multiplot layout 5,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
       << "]\nset grid\n"
       << gamma_tics(r) << "set rmargin 24\nset key outside right top Left reverse\n"
       << "set xlabel '{/Symbol g}_n (decreasing)'\n";
@@ -458,6 +485,22 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
     s << panel_marks(r, Panel::order, obj, label_y);
     s << "plot 'order_parameters.dat' using 1:($10-$11):($10+$11)" << band
       << "'grey50' title 'Q ± se', '' using 1:10" << line << "'black' title 'Q'\n";
+    s << reset;
+    s << "set ylabel 'cm per interval'\nset autoscale y\nset title \"the paper's column "
+         "readings: S (u_x, top "
+      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
+      << "), D_{ho} (downward u_y at x = " << num(r.options.bulk_x) << ")\"\n";
+    s << panel_marks(r, Panel::order_columns, obj, label_y);
+    s << "plot ";
+    for (std::size_t k = 0; k < col_rows.size(); ++k) {
+        const std::string c = k % 2 ? cb : cs;
+        const std::size_t y = 3 + 2 * k; // the row's mean; its error in the next column
+        const std::string label = indicator_label(col_rows[k]->indicator);
+        s << (k ? ", " : "") << "'order_parameters_columns.dat' using 1:($" << y << "-$" << y + 1
+          << "):($" << y << "+$" << y + 1 << ")" << band << c << " title '" << label
+          << " ± se', '' using 1:" << y << line << c << " title '" << label << "'";
+    }
+    s << (col_rows.empty() ? "NaN notitle" : "") << "\n";
     s << "unset multiplot\n";
     f.script = s.str();
     return f;

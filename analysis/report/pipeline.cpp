@@ -172,9 +172,13 @@ void locate_transitions(AnalysisResults& r, const engine::Scene& scene) {
     for (const TransitionSpec& spec : transition_specs()) {
         if (spec.rule == DecisionRule::step_fit) {
             std::vector<CurvePoint> curve;
-            for (const GammaGroup& g : r.groups)
-                curve.push_back(
-                    {std::log(g.gamma_n), spec.pooled.value(g.topo), spec.pooled.se(g.topo)});
+            for (const GammaGroup& g : r.groups) {
+                std::vector<double> seeds; // the per-run values of a seed-mean series
+                if (spec.pooled.source == SeriesSource::seed_mean)
+                    for (std::size_t i : g.runs)
+                        seeds.push_back(spec.value(r.runs[i]));
+                curve.push_back(series_point(spec, g.gamma_n, g.topo, seeds));
+            }
             r.transitions.push_back(
                 locate_pooled_transition(spec, curve, o, scene.container.width));
             continue;

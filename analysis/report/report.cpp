@@ -35,6 +35,61 @@ const EtaRow* eta_at(const AnalysisResults& r, const std::string& point, const c
     return nullptr;
 }
 
+std::string reading(const Transition* t) {
+    if (!t) return "–";
+    if (t->status == "located" || (std::isfinite(t->total_lo) && std::isfinite(t->total_hi)))
+        return (t->status == "located" ? "" : t->status + ", ") + num(t->estimate) + " " +
+               interval(t->total_lo, t->total_hi);
+    return t->status;
+}
+
+/// Which rows are the transitions and which the diagnostics of detection, and the paper's column
+/// readings (step fits of the seed-mean S and D_ho) against the pooled flow's (docs/analysis.md,
+/// "The paper's column readings as step fits").
+void write_column_readings(std::ostringstream& s, const AnalysisResults& r) {
+    s << "### Transitions and diagnostics\n\n";
+    s << "The transitions are the step fits (decision 'step fit ...' in transitions.json): the "
+         "seed-pooled flow's order parameters (family flow: G_s, G_b, Q) and the paper's own "
+         "readings of its Fig. 2, the seed-mean column indicators (gamma_1_columns_fit: S at x = "
+      << num(r.options.surface_x) << ", its zero crossing; gamma_2_columns_fit: D_ho, the band of "
+      << "downward wall flow at x = " << num(r.options.bulk_x)
+      << ", its step's centre), each with its 68 % interval. The rows decided per grid value (the "
+         "t-tests of gamma_1_columns, gamma_2_columns, wall_flow and dominance_topology, the sign "
+         "tests of the topology's seed fractions, the pattern's sign rule) say where single runs "
+         "or seed means *detect* a feature at a stated level: they are diagnostics, and they move "
+         "as averaging and seeds grow.\n\n";
+    s << "### The paper's column readings against the pooled flow\n\n";
+    s << "| transition | columns (step fit) | pooled flow (step fit) | intervals |\n"
+         "|---|---|---|---|\n";
+    const std::pair<const char*, const char*> pairs[] = {{"gamma_1_columns_fit", "gamma_1_flow"},
+                                                         {"gamma_2_columns_fit", "gamma_2_flow"}};
+    for (const auto& [ck, fk] : pairs) {
+        const Transition* c = transition_of(r, ck);
+        const Transition* f = transition_of(r, fk);
+        std::string verdict = "–";
+        if (c && f && c->status == "located" && f->status == "located")
+            verdict = c->total_lo <= f->total_hi && f->total_lo <= c->total_hi ? "overlap"
+                                                                               : "**disjoint**";
+        else if (c && f)
+            verdict = "not both located";
+        s << "| " << transition_spec(ck).symbol << " | " << transition_spec(ck).indicator << ": "
+          << reading(c) << " | " << transition_spec(fk).indicator << ": " << reading(f) << " | "
+          << verdict << " |\n";
+    }
+    s << "\nWhy they can differ: a column samples one x (u_x over the top "
+      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
+      << ", u_y at x = " << num(r.options.bulk_x)
+      << "), the topology the whole cell, so a cell that grows, shrinks or moves sideways with "
+         "gamma_n changes the column's reading without a change of its strength, and a surface "
+         "cell that ends short of x = "
+      << num(r.options.surface_x)
+      << " leaves S negative (its return flow) while G_s is large; and the column's zero "
+         "crossing marks where the surface flow at that x turns (a sign, where the seeds' "
+         "scatter decides how sharply it is seen), the pooled flow's centre where a cell's "
+         "amplitude is half-way between its plateaus (an amplitude). Plateaus and widths of "
+         "every fit are in the notes above.\n\n";
+}
+
 } // namespace
 
 void write_report(AnalysisResults& r) {
@@ -157,9 +212,8 @@ void write_report(AnalysisResults& r) {
             result = t.status + (t.bound.empty() ? std::string() : " (" + t.bound + ")");
         const EtaRow* ep = eta_at(r, t.key + " estimate", "pair");
         const EtaRow* ew = eta_at(r, t.key + " estimate", "wall");
-        const char* view = t.key.ends_with("pattern")    ? "pattern"
-                           : t.key.ends_with("topology") ? "topology"
-                                                         : "columns";
+        // The row's family (columns, pattern, topology, flow), as the table names it.
+        const char* view = transition_spec(t.key).family;
         s << "| " << t.name << " | " << view << " (" << t.indicator << ") | " << result << " | "
           << (std::isfinite(t.median) ? num(t.median) + " " + interval(t.q16, t.q84) : "–") << " | "
           << num(t.half_spacing_log, "%.3f") << " | " << interval(t.total_lo, t.total_hi) << " | "
@@ -176,6 +230,7 @@ void write_report(AnalysisResults& r) {
               << (t.evidence.empty() ? "" : (t.note.empty() ? "" : "; ") + t.evidence) << "\n";
     s << "\nThe paper reads gamma_1 ≈ 2000 (surface rolls appear, eta ≈ 10-13 %) and gamma_2 ≈ "
          "200 (bulk rolls vanish, eta ≈ 1 %) off its Fig. 2 (docs/model.md §2.4, §5.2).\n\n";
+    write_column_readings(s, r);
 
     // Cross-check.
     s << "## Column indicators against the stream-function pattern\n\n";

@@ -30,6 +30,16 @@ std::string pooled_method(const char* what, const char* reading) {
            "their errors (scaled by the Birge ratio when the fit's chi^2/dof exceeds 1)";
 }
 
+std::string column_fit_method(const std::string& what, const char* reading) {
+    return "columns, the paper's reading as a step fit: " + what +
+           "; its seed mean per grid value with the seeds' standard error sd / sqrt(n) scaled by "
+           "t_{0.84, n - 1} (a 68 % interval of the mean); a step m + d tanh((x - x0) / w) fitted "
+           "in x = ln gamma_n by weighted least squares; the transition is the step's " +
+           reading +
+           ", its 68 % interval from refits to the points redrawn within their errors (scaled "
+           "by the Birge ratio when the fit's chi^2/dof exceeds 1)";
+}
+
 /// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
 double presence_value(const std::string& p) {
     return p == "present" ? 0.5 : (p == "absent" ? -0.5 : std::numeric_limits<double>::quiet_NaN());
@@ -262,6 +272,51 @@ const std::vector<TransitionSpec>& transition_specs() {
          .mark = {Panel::order, 2, "dark-green", "4"},
          .pooled = {[](const Topology& t) { return t.dominance; }, dominance_se,
                     StepReading::zero}},
+        // The paper's own readings of its Fig. 2 as step fits of the seed-mean column indicators
+        // (issue 25): the same S and D_ho as gamma_1_columns and gamma_2_columns, whose per-value
+        // t-tests stay as diagnostics of detection, here as curves over the grid with a fitted
+        // step and its interval.
+        {.key = "gamma_1_columns_fit",
+         .name = "surface rolls appear (gamma_1, column step fit)",
+         .family = "columns",
+         .indicator = "S",
+         .value = [](const A& a) { return a.ind.S; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_1",
+         .paper = 2000,
+         .method =
+             [](const O& o, double width) {
+                 return column_fit_method("S = mean u_x over the top " + num(o.surface_band) +
+                                              " cm at x = " + num(o.surface_x) +
+                                              " (and mirrored x = " + num(width - o.surface_x) +
+                                              ")",
+                                          "zero crossing (where the surface shade turns white, "
+                                          "S > 0: the paper's reading)");
+             },
+         .mark = {Panel::order_columns, 0, "red", "2"},
+         .pooled = {nullptr, nullptr, StepReading::zero, SeriesSource::seed_mean}},
+        {.key = "gamma_2_columns_fit",
+         .name = "bulk rolls disappear (gamma_2, column step fit)",
+         .family = "columns",
+         .indicator = "D_ho",
+         .value = [](const A& a) { return a.ind.D_ho; },
+         .present = PresentWhen::negative,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_2",
+         .paper = 200,
+         .method =
+             [](const O& o, double width) {
+                 return column_fit_method(
+                     "D_ho = (1/H) int u_y dy over the downward region of (" + num(o.bottom) +
+                         ", h - " + num(o.surface_band) + ") at x = " + num(o.bulk_x) +
+                         " (and mirrored x = " + num(width - o.bulk_x) +
+                         "), the band of downward wall flow",
+                     "centre (half-way between the band's strong-damping depth and its "
+                     "weak-damping plateau, which says whether the band vanishes)");
+             },
+         .mark = {Panel::order_columns, 1, "blue", "3"},
+         .pooled = {nullptr, nullptr, StepReading::centre, SeriesSource::seed_mean}},
     };
     return t;
 }
@@ -303,6 +358,30 @@ Transition locate_transition(const TransitionSpec& s, const std::vector<SeriesPo
     return t;
 }
 
+CurvePoint series_point(const TransitionSpec& s, double gamma_n, const Topology& pooled,
+                        const std::vector<double>& run_values) {
+    CurvePoint p;
+    p.x = std::log(gamma_n);
+    if (s.pooled.source == SeriesSource::pooled_topology) {
+        p.y = s.pooled.value(pooled);
+        p.se = s.pooled.se(pooled);
+        return p;
+    }
+    std::vector<double> v;
+    for (const double x : run_values)
+        if (std::isfinite(x)) v.push_back(x);
+    const auto [m, se] = mean_and_se(v);
+    p.y = m;
+    p.se = se;
+    // The seed mean's error has n - 1 degrees of freedom: scaled by t_{0.8413, n-1}, +-se is a
+    // 68.27 % interval of the mean as +-1 normal error is (1.32 for 3 seeds, 1.11 for 6); without
+    // it the fit trusts the points whose few seeds happen to agree, and its 68 % interval covered
+    // 0.61 (3 seeds) and 0.66 (6) on the synthetic families of test_column_fit.cpp.
+    if (v.size() >= 2)
+        p.se = se * t_quantile(0.8413447460685429, static_cast<double>(v.size()) - 1.0);
+    return p;
+}
+
 Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<CurvePoint>& curve,
                                     const AnalysisOptions& o, double width) {
     Transition t;
@@ -311,7 +390,10 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     t.indicator = s.indicator;
     t.method = s.method(o, width);
     t.paper = s.paper;
-    t.decision = "step fit of the seed-pooled order parameter (68 % Monte Carlo interval)";
+    const bool seeds = s.pooled.source == SeriesSource::seed_mean;
+    t.decision = seeds ? "step fit of the seed mean of the per-run value (68 % Monte Carlo "
+                         "interval)"
+                       : "step fit of the seed-pooled order parameter (68 % Monte Carlo interval)";
     t.expected = "either";
     t.bootstrap_count = o.bootstrap;
     t.bootstrap_seed = o.bootstrap_seed;
@@ -330,8 +412,10 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     }
     if (usable < 5) {
         t.status = "insufficient data";
-        t.note = std::to_string(usable) + " grid values with a pooled value and an error; the "
-                                          "step fit needs 5";
+        t.note = std::to_string(usable) +
+                 (seeds ? " grid values with a seed mean and its standard error (two or more "
+                          "seeds); the step fit needs 5"
+                        : " grid values with a pooled value and an error; the step fit needs 5");
         return t;
     }
     StepFitSpec fs;
@@ -358,6 +442,11 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
         return t;
     }
     t.estimate = t.median = g(e.value);
+    // Which side the feature is on (a seed-mean row's present sign against its plateaus: weak
+    // damping, low gamma_n, is f.low); the pooled rows leave it unset, as they always have.
+    if (seeds)
+        t.present_below =
+            (s.present == PresentWhen::positive ? 1.0 : -1.0) * (f.low.value - f.high.value) > 0;
     t.q16 = t.total_lo = t.ci_lo = g(e.lo);
     t.q84 = t.total_hi = t.ci_hi = g(e.hi);
     if (e.lo >= xmin && e.hi <= xmax) {

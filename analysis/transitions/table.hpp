@@ -34,17 +34,29 @@ enum class StepReading {
     zero,   // where the step crosses zero (a signed order parameter such as Q)
 };
 
-/// A continuous order parameter of the seed-pooled flow at each grid value, with its error.
+/// Where the points of a step_fit row come from, one per grid value.
+enum class SeriesSource {
+    pooled_topology, // an order parameter of the grid value's seed-pooled topology, its error
+    seed_mean,       // the seed mean of the row's per-run value, its error over the seeds
+};
+
+/// The series a step_fit row fits: pooled_topology reads value and se off the seed-pooled
+/// topology (GammaGroup::topo); seed_mean averages the row's per-run value (TransitionSpec::value)
+/// over the seeds of the grid value, its error the seeds' standard error sd / sqrt(n) scaled by
+/// t_{0.8413, n-1} (a 68 % interval with the error's n - 1 degrees of freedom; NaN, so the point
+/// is left out of the fit, with fewer than two seeds).
 struct PooledSeries {
     double (*value)(const Topology&) = nullptr;
     double (*se)(const Topology&) = nullptr;
     StepReading reading = StepReading::centre;
+    SeriesSource source = SeriesSource::pooled_topology;
 };
 
 /// The indicator panels of the figures (report/figures.cpp) on which a transition is marked:
-/// surface, bulk (fig2_map, fig_indicators), wall (fig_indicators) and order (every panel of
-/// order_parameters, the seed-pooled flow's order parameters against gamma_n).
-enum class Panel { none, surface, bulk, wall, order };
+/// surface, bulk (fig2_map, fig_indicators), wall (fig_indicators), order (every panel of
+/// order_parameters, the seed-pooled flow's order parameters against gamma_n) and order_columns
+/// (order_parameters' last panel: the step-fitted series of the rows marked there).
+enum class Panel { none, surface, bulk, wall, order, order_columns };
 
 struct FigureMark {
     Panel panel = Panel::none;
@@ -101,6 +113,12 @@ DecisionSpec decision_of(const TransitionSpec& s, const AnalysisOptions& o);
 /// row's decision) and fills its key, name, indicator, method and paper value.
 Transition locate_transition(const TransitionSpec& s, const std::vector<SeriesPoint>& points,
                              const BootstrapSpec& boot, const AnalysisOptions& o, double width);
+
+/// The point of a step_fit row at one grid value (x = ln gamma_n): from the seed-pooled topology
+/// `pooled` or, for SeriesSource::seed_mean, the seed mean and standard error of `run_values`
+/// (the row's per-run value of each seed; non-finite ones left out).
+CurvePoint series_point(const TransitionSpec& s, double gamma_n, const Topology& pooled,
+                        const std::vector<double>& run_values);
 
 /// Locates a step_fit row on the seed-pooled order parameter, one point per grid value (x =
 /// ln gamma_n): the step's reading with its Monte Carlo 68 % interval (o.bootstrap draws from

@@ -3,7 +3,8 @@
 // (read back and compared cell by cell and as numbers), Q's error is the propagation formula
 // (hand-computed), and the transitions the table marks on Panel::order are drawn on all four
 // panels (a located one as a line with its shaded interval, an unlocated one as a label) while
-// those of the other panels are not; gnuplot renders the script when it is there.
+// those of the other panels are not; the last panel's data are the column step fits' own points
+// (seed mean and t-scaled error, by hand) with their marks there; gnuplot renders the script.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -48,7 +49,14 @@ AnalysisResults synthetic_study() {
     for (int i = 0; i < 5; ++i) {
         GammaGroup g;
         g.gamma_n = gammas[i];
-        g.runs.assign(static_cast<std::size_t>(3 + i % 2), 0);
+        // 3 or 4 seeds; S = 0.1 i + 0.1 k^2, D_ho = -0.5 + 0.1 i + 0.05 k for seed k.
+        for (int k = 0; k < 3 + i % 2; ++k) {
+            RunAnalysis a;
+            a.ind.S = 0.1 * i + 0.1 * k * k;
+            a.ind.D_ho = -0.5 + 0.1 * i + 0.05 * k;
+            g.runs.push_back(r.runs.size());
+            r.runs.push_back(a);
+        }
         Topology& t = g.topo;
         t.gamma_surface = 1.0 + 0.731 * i;
         t.gamma_surface_se = 0.1 + 0.01 * i;
@@ -78,6 +86,9 @@ AnalysisResults synthetic_study() {
         if (t.key == "dominance_flow") t = transition(t.key, "Q", "located", 777, 650, 910);
         // Marked on the column panels only: must not appear in this figure.
         if (t.key == "gamma_1_columns") t = transition(t.key, "S", "located", 3210, 3000, 3300);
+        // Marked on its last panel only.
+        if (t.key == "gamma_1_columns_fit") t = transition(t.key, "S", "located", 1234, 1100, 1400);
+        if (t.key == "gamma_2_columns_fit") t = transition(t.key, "D_ho", "absent", NAN, NAN, NAN);
     }
     return r;
 }
@@ -103,7 +114,7 @@ TEST_CASE("order figure: the data file is the pooled topology as the tables writ
     const AnalysisResults r = synthetic_study();
     const FigureFiles f = order_parameters_figure(r);
     CHECK(f.name == "order_parameters");
-    REQUIRE(f.data.size() == 1);
+    REQUIRE(f.data.size() == 2);
     CHECK(f.data[0].first == "order_parameters.dat");
     const std::string& text = f.data[0].second;
     CHECK(text.find("# gamma_n seeds G_surface G_surface_se G_bulk G_bulk_se area_surface "
@@ -145,12 +156,49 @@ TEST_CASE("order figure: the data file is the pooled topology as the tables writ
     }
 }
 
+TEST_CASE("order figure: the column panel's data are the column fits' points", "[figures]") {
+    const AnalysisResults r = synthetic_study();
+    const FigureFiles f = order_parameters_figure(r);
+    REQUIRE(f.data.size() == 2);
+    CHECK(f.data[1].first == "order_parameters_columns.dat");
+    const std::string& text = f.data[1].second;
+    CHECK(text.find("# gamma_n seeds S S_se D_ho D_ho_se\n") != std::string::npos);
+    const auto data = rows(text);
+    REQUIRE(data.size() == r.groups.size());
+    // Row 0 (i = 0, 3 seeds): S = {0, 0.1, 0.4}, mean 1/6, deviations -5/30, -2/30, 7/30, sum
+    // of squares 78/900, sd^2 = 39/900, se = sqrt(13/900) = sqrt(13)/30, times t_{0.8413, 2} =
+    // 1.3212774 (test_column_fit.cpp). D_ho = {-0.5, -0.45, -0.4}: mean -0.45, sd 0.05, se
+    // 0.05/sqrt(3), times the same t.
+    REQUIRE(data[0].size() == 6);
+    CHECK(data[0][0] == table_number(8000));
+    CHECK(data[0][1] == "3");
+    CHECK(std::stod(data[0][2]) == Approx(0.5 / 3).epsilon(5e-8));
+    CHECK(std::stod(data[0][3]) == Approx(std::sqrt(13.0) / 30 * 1.3212774).epsilon(1e-6));
+    CHECK(std::stod(data[0][4]) == Approx(-0.45).epsilon(5e-8));
+    CHECK(std::stod(data[0][5]) == Approx(0.05 / std::sqrt(3.0) * 1.3212774).epsilon(1e-6));
+    // Every row: the cells are the rows' own points (series_point), as the tables write numbers.
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        const GammaGroup& g = r.groups[i];
+        int c = 2;
+        for (const char* key : {"gamma_1_columns_fit", "gamma_2_columns_fit"}) {
+            const TransitionSpec& s = transition_spec(key);
+            std::vector<double> v;
+            for (std::size_t k : g.runs)
+                v.push_back(s.value(r.runs[k]));
+            const CurvePoint p = series_point(s, g.gamma_n, g.topo, v);
+            CHECK(data[i][static_cast<std::size_t>(c++)] == table_number(p.y));
+            CHECK(data[i][static_cast<std::size_t>(c++)] == table_number(p.se));
+        }
+    }
+}
+
 TEST_CASE("order figure: the step-fit transitions are marked on every panel", "[figures]") {
     const AnalysisResults r = synthetic_study();
     const FigureFiles f = order_parameters_figure(r);
     const std::string& s = f.script;
-    CHECK(count(s, "set multiplot layout 4,1") == 1);
+    CHECK(count(s, "set multiplot layout 5,1") == 1);
     CHECK(count(s, "\nplot 'order_parameters.dat'") == 4);
+    CHECK(count(s, "\nplot 'order_parameters_columns.dat'") == 1);
     // Located: the line at the estimate and the shaded total interval, once per panel, in the
     // colours of the rows' FigureMark.
     const TransitionSpec& g1 = transition_spec("gamma_1_flow");
@@ -168,8 +216,13 @@ TEST_CASE("order figure: the step-fit transitions are marked on every panel", "[
     CHECK(count(s, "set label 'G_{b}: undetermined'") == 4);
     // A transition of the column panels is not drawn here.
     CHECK(count(s, "3210") == 0);
+    // The column step fits on the last panel only: once each.
+    CHECK(count(s, "set arrow from 1234, graph 0 to 1234, graph 1 nohead lc rgb '" +
+                       std::string(transition_spec("gamma_1_columns_fit").mark.colour) + "'") == 1);
+    CHECK(count(s, "rect from 1100, graph 0 to 1400, graph 1") == 1);
+    CHECK(count(s, "set label 'D_{ho}: absent'") == 1);
     // Every mark is cleared before the next panel.
-    CHECK(count(s, "unset arrow\nunset label\nunset object\n") == 3);
+    CHECK(count(s, "unset arrow\nunset label\nunset object\n") == 4);
 
     if (!gnuplot_check().ok) return;
     ScratchDir dir("gs_order_figure");

@@ -207,7 +207,8 @@ TEST_CASE("transition table: keys unique, partners and orders exist, decisions a
     }
     CHECK_THROWS(transition_spec("gamma_3"));
     // Every panel the figures draw has its first transition, and a rank is used once per panel.
-    for (const Panel p : {Panel::surface, Panel::bulk, Panel::wall, Panel::order}) {
+    for (const Panel p :
+         {Panel::surface, Panel::bulk, Panel::wall, Panel::order, Panel::order_columns}) {
         REQUIRE(first_marked(p) != nullptr);
         std::set<int> ranks;
         for (const TransitionSpec& s : transition_specs())

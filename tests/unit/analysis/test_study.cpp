@@ -162,9 +162,9 @@ TEST_CASE("analysis: study analyze on a tiny real study writes every output, ker
             CHECK_THAT(rep, Contains(std::string("](") + f + ".png)"));
         }
     }
-    for (const char* f :
-         {"fig2_ux_surface.dat", "fig2_uy_bulk.dat", "indicators_mean.dat", "fig_eta.dat",
-          "fig_particles.dat", "fig_walls.dat", "order_parameters.dat"})
+    for (const char* f : {"fig2_ux_surface.dat", "fig2_uy_bulk.dat", "indicators_mean.dat",
+                          "fig_eta.dat", "fig_particles.dat", "fig_walls.dat",
+                          "order_parameters.dat", "order_parameters_columns.dat"})
         CHECK(fs::exists(out / f));
     if (!gnuplot_check().ok) CHECK_THAT(rep, Contains("Figures skipped"));
     if (gnuplot_check().ok) {
