@@ -408,6 +408,9 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
             if (spec.mark.panel == Panel::order_columns && spec.mark.rank == rank)
                 col_rows.push_back(&spec);
     std::ostringstream dc;
+    // The panel's y range from the points and their errors (gnuplot's autoscale fails on a
+    // panel whose points are all undefined, e.g. one seed per grid value with no column).
+    double col_lo = std::numeric_limits<double>::infinity(), col_hi = -col_lo;
     dc << "# the points the column step fits are fitted to, per gamma_n: the seed mean of each "
           "row's per-run value and its error (sd / sqrt(n) over the seeds x t_{0.84, n - 1}), "
           "cm per snapshot interval\n# gamma_n seeds";
@@ -422,6 +425,11 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
                 v.push_back(spec->value(r.runs[i]));
             const CurvePoint p = series_point(*spec, g.gamma_n, g.topo, v);
             dc << " " << table_number(p.y) << " " << table_number(p.se);
+            for (const double e : {p.y, p.y - p.se, p.y + p.se})
+                if (std::isfinite(e)) {
+                    col_lo = std::min(col_lo, e);
+                    col_hi = std::max(col_hi, e);
+                }
         }
         dc << "\n";
     }
@@ -486,7 +494,13 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
     s << "plot 'order_parameters.dat' using 1:($10-$11):($10+$11)" << band
       << "'grey50' title 'Q ± se', '' using 1:10" << line << "'black' title 'Q'\n";
     s << reset;
-    s << "set ylabel 'cm per interval'\nset autoscale y\nset title \"the paper's column "
+    if (!(col_hi > col_lo)) {
+        col_lo = std::isfinite(col_lo) ? col_lo - 1 : -1;
+        col_hi = col_lo + 2;
+    }
+    const double pad = 0.05 * (col_hi - col_lo);
+    s << "set yrange [" << num(col_lo - pad) << ":" << num(col_hi + pad) << "]\n";
+    s << "set ylabel 'cm per interval'\nset title \"the paper's column "
          "readings: S (u_x, top "
       << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
       << "), D_{ho} (downward u_y at x = " << num(r.options.bulk_x) << ")\"\n";

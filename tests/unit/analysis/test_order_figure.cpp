@@ -232,3 +232,19 @@ TEST_CASE("order figure: the step-fit transitions are marked on every panel", "[
     CHECK(run_gnuplot(dir.str(), f.name + ".gp") == "");
     CHECK(is_png(dir.file(f.name + ".png"), 1000));
 }
+
+TEST_CASE("order figure: a column panel without any point still renders", "[figures]") {
+    AnalysisResults r = synthetic_study();
+    for (RunAnalysis& a : r.runs)
+        a.ind.S = a.ind.D_ho = NAN;
+    const FigureFiles f = order_parameters_figure(r);
+    // No finite point: a fixed range of [-1, 1] with 5 % margins (gnuplot's autoscale would fail).
+    CHECK(count(f.script, "set yrange [-1.1:1.1]\n") == 1);
+    if (!gnuplot_check().ok) return;
+    ScratchDir dir("gs_order_figure_empty");
+    for (const auto& [name, text] : f.data)
+        std::ofstream(dir.path() / name) << text;
+    std::ofstream(dir.path() / (f.name + ".gp")) << f.script;
+    CHECK(run_gnuplot(dir.str(), f.name + ".gp") == "");
+    CHECK(is_png(dir.file(f.name + ".png"), 1000));
+}
