@@ -10,6 +10,7 @@
 
 #include <gsl/gsl_cdf.h>
 
+#include "analysis/order/family.hpp"
 #include "engine/core/rng.hpp"
 
 namespace gs::analysis {
@@ -138,14 +139,16 @@ PointTest point_test(double g, const std::vector<double>& values, PresentWhen wh
     pt.t = pt.p_present = pt.p_absent = nan;
     pt.state = "undetermined";
     if (sign_test) {
-        unsigned k = 0, n = 0;
+        // An undetermined run (0) is in n but towards neither side: it counts against both.
+        unsigned k = 0, a = 0;
+        const unsigned n = static_cast<unsigned>(v.size());
         for (double x : v) {
             if (sgn * x > 0) ++k;
-            if (x != 0) ++n;
+            if (sgn * x < 0) ++a;
         }
         if (n == 0) return pt;
         pt.p_present = k == 0 ? 1.0 : gsl_cdf_binomial_Q(k - 1, 0.5, n); // P(X >= k)
-        pt.p_absent = gsl_cdf_binomial_P(k, 0.5, n);                     // P(X <= k)
+        pt.p_absent = a == 0 ? 1.0 : gsl_cdf_binomial_Q(a - 1, 0.5, n);  // P(X >= a)
         if (pt.p_present < alpha)
             pt.state = "present";
         else if (pt.p_absent < alpha)
@@ -170,6 +173,17 @@ PointTest point_test(double g, const std::vector<double>& values, PresentWhen wh
     return pt;
 }
 
+void control_grid(std::vector<PointTest>& tests, double alpha) {
+    std::vector<double> p;
+    for (const PointTest& t : tests) {
+        p.push_back(std::isfinite(t.p_present) ? t.p_present : 1.0);
+        p.push_back(std::isfinite(t.p_absent) ? t.p_absent : 1.0);
+    }
+    const std::vector<bool> rej = holm(p, alpha);
+    for (std::size_t i = 0; i < tests.size(); ++i)
+        tests[i].state = rej[2 * i] ? "present" : (rej[2 * i + 1] ? "absent" : "undetermined");
+}
+
 Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen when,
                            const BootstrapSpec& boot) {
     DecisionSpec d;
@@ -187,18 +201,18 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                   : ds.expect == Expect::present_above ? "present above"
                                                        : "either";
     if (ds.significance) {
-        char b[200];
-        if (ds.sign_test) {
-            // n agreeing seeds give p = 2^-n: the smallest n below alpha.
-            tr.sign_test_min_seeds = 1;
-            while (tr.sign_test_min_seeds < 1100 &&
-                   std::ldexp(1.0, -tr.sign_test_min_seeds) >= ds.alpha)
-                ++tr.sign_test_min_seeds;
-        }
-        if (ds.sign_test)
+        char b[300];
+        if (ds.sign_test && ds.grid_control == DecisionSpec::GridControl::holm)
             std::snprintf(b, sizeof b,
                           "significance: exact sign test of the seeds per grid value (k of n "
-                          "towards present against Binomial(n, 1/2)) at alpha = %.4g",
+                          "towards present against Binomial(n, 1/2), undetermined runs counted "
+                          "against), Holm over the grid at family-wise alpha = %.4g",
+                          ds.alpha);
+        else if (ds.sign_test)
+            std::snprintf(b, sizeof b,
+                          "significance: exact sign test of the seeds per grid value (k of n "
+                          "towards present against Binomial(n, 1/2), undetermined runs counted "
+                          "against) at alpha = %.4g per grid value",
                           ds.alpha);
         else
             std::snprintf(b, sizeof b,
@@ -257,6 +271,17 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         tr.min_seeds = std::min(tr.min_seeds, static_cast<int>(sp.values.size()));
         tr.max_seeds = std::max(tr.max_seeds, static_cast<int>(sp.values.size()));
     }
+    const bool holm_grid =
+        ds.significance && ds.sign_test && ds.grid_control == DecisionSpec::GridControl::holm;
+    if (holm_grid) control_grid(tr.tests, ds.alpha);
+    if (ds.significance && ds.sign_test) {
+        // n agreeing seeds give p = 2^-n: the smallest n below the first level of the rule.
+        const double first =
+            holm_grid ? ds.alpha / (2.0 * static_cast<double>(pts.size())) : ds.alpha;
+        tr.sign_test_min_seeds = 1;
+        while (tr.sign_test_min_seeds < 1100 && std::ldexp(1.0, -tr.sign_test_min_seeds) >= first)
+            ++tr.sign_test_min_seeds;
+    }
     Crossing c = locate_crossing(lg, mean, when, want);
     tr.sign_changes = c.sign_changes;
     // The decision by significance: where the significant points lie.
@@ -271,9 +296,12 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         char ev[320];
         std::snprintf(ev, sizeof ev,
                       "%zu of %zu grid values significantly present, %zu significantly absent "
-                      "(%s at alpha = %.3g, %d-%d seeds)",
-                      P.size(), pts.size(), A.size(), ds.sign_test ? "sign test" : "one-sided t",
-                      ds.alpha, tr.min_seeds, tr.max_seeds);
+                      "(%s at %salpha = %.3g, %d-%d seeds)",
+                      P.size(), pts.size(), A.size(),
+                      holm_grid      ? "sign test, Holm over the grid"
+                      : ds.sign_test ? "sign test"
+                                     : "one-sided t",
+                      holm_grid ? "family-wise " : "", ds.alpha, tr.min_seeds, tr.max_seeds);
         tr.evidence = ev;
         const bool below_ok = !P.empty() && !A.empty() && P.back() < A.front();
         const bool above_ok = !P.empty() && !A.empty() && A.back() < P.front();
@@ -466,10 +494,9 @@ void add_transition_warnings(Transition& t, const std::vector<SeriesPoint>& pts)
     if (t.sign_test_min_seeds > 0) {
         if (t.min_seeds > 0 && t.min_seeds < t.sign_test_min_seeds)
             t.warnings.push_back("the sign test has as few as " + std::to_string(t.min_seeds) +
-                                 " decided seeds at a grid value, which it cannot decide (fewer "
-                                 "than " +
+                                 " seeds at a grid value, which it cannot decide (fewer than " +
                                  std::to_string(t.sign_test_min_seeds) +
-                                 " agreeing seeds: p = 2^-n > alpha)");
+                                 " agreeing seeds: p = 2^-n above the rule's first level)");
     } else if (t.decision.rfind("significance", 0) == 0 && t.min_seeds > 0 && t.min_seeds < 6) {
         t.warnings.push_back("the decision rests on the seed scatter with as few as " +
                              std::to_string(t.min_seeds) +

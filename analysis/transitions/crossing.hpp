@@ -64,10 +64,17 @@ struct DecisionSpec {
     double alpha = 0.02275;   // one-sided level per grid value (Phi(-2))
     Expect expect = Expect::either;
     std::string symbol = "gamma"; // for the bound text, e.g. "gamma_1"
-    /// Binary seed values (a presence fraction: each seed +1/2 or -1/2): an exact sign test per
-    /// grid value (k of n seeds towards "present" against Binomial(n, 1/2)) instead of the t-test,
-    /// whose standard error is 0 whenever the seeds agree, however few.
+    /// Binary seed values (a presence fraction: each seed +1/2 present, -1/2 absent, 0 a run whose
+    /// classifier could not decide): an exact sign test per grid value (k of n seeds towards
+    /// "present" against Binomial(n, 1/2), the undetermined runs in n, so counted against either
+    /// decision) instead of the t-test, whose standard error is 0 whenever the seeds agree.
     bool sign_test = false;
+    /// How the sign test's grid values are decided together (sign_test only; the t-test rows
+    /// keep the per-value level): Holm's step-down rule over the 2m one-sided tests (both
+    /// directions at each of the m grid values) at family-wise rate alpha, or each value alone
+    /// at alpha (per_value: P(some false decision) ~ 1 - (1 - 2 alpha')^m over a null grid).
+    enum class GridControl { per_value, holm };
+    GridControl grid_control = GridControl::holm;
 };
 
 /// A grid value's seed test.
@@ -112,8 +119,9 @@ struct Transition {
     std::string evidence; // the significant points, one line
     std::vector<PointTest> tests; // per grid value (ascending gamma_n)
     int min_seeds = 0, max_seeds = 0;
-    /// With the sign test: the fewest decided seeds that can decide a grid value at its alpha
-    /// (the smallest n with 2^-n < alpha; 0 without the sign test).
+    /// With the sign test: the fewest seeds that can decide a grid value, all agreeing (the
+    /// smallest n with 2^-n below the first level the rule applies: alpha / (2m) under Holm over
+    /// m grid values, alpha per value; 0 without the sign test).
     int sign_test_min_seeds = 0;
     bool present_below = false;
     int bootstrap_count = 0;
@@ -131,10 +139,17 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                            const BootstrapSpec& boot, const DecisionSpec& decision);
 
 /// The seed test of one grid value (values: the seeds'): a one-sided t-test of the seed mean, or
-/// with sign_test the exact sign test (p_present = P(X >= k), p_absent = P(X <= k) for X ~
-/// Binomial(n, 1/2), k the seeds towards "present"; zeros left out; t is NaN).
+/// with sign_test the exact sign test (p_present = P(X >= k), p_absent = P(X >= a) for X ~
+/// Binomial(n, 1/2), k the seeds towards "present", a those towards "absent", n all seeds with a
+/// value: a zero, an undetermined run, counts against both; t is NaN). state at alpha alone.
 PointTest point_test(double gamma_n, const std::vector<double>& values, PresentWhen when,
                      double alpha, bool sign_test = false);
+
+/// The grid's states under Holm's rule: the 2m one-sided p-values (p_present, p_absent of every
+/// test) stepped down at family-wise rate alpha (analysis/order/family.hpp holm); a value is
+/// "present" ("absent") when its p_present (p_absent) is rejected, otherwise "undetermined".
+/// P(some grid value decided wrongly) <= alpha for any dependence between the grid values.
+void control_grid(std::vector<PointTest>& tests, double alpha);
 
 /// Quantile of Student's t distribution with nu degrees of freedom (nu = inf: normal).
 double t_quantile(double p, double nu);

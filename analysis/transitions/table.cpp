@@ -38,9 +38,9 @@ std::string pooled_method(const char* what, const char* reading) {
            "their errors (scaled by the Birge ratio when the fit's chi^2/dof exceeds 1)";
 }
 
-/// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
+/// +1/2 present, -1/2 absent, 0 undetermined (counted against either decision, crossing.hpp).
 double presence_value(const std::string& p) {
-    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : std::numeric_limits<double>::quiet_NaN());
+    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : 0.0);
 }
 
 } // namespace
@@ -146,9 +146,9 @@ const std::vector<TransitionSpec>& transition_specs() {
              },
          .mark = {Panel::wall, 0, "dark-green", "2"}},
         // The topology: the fraction of seeds whose run has a cell of each kind present (seeds
-        // where the classifier cannot decide do not count), decided per grid value by the exact
-        // sign test (6 agreeing seeds reach p = 1/64 < alpha; 5 do not), so a few agreeing seeds
-        // do not decide alone; and the dominance order parameter.
+        // where the classifier cannot decide count against either decision), decided by the exact
+        // sign test under Holm over the grid (crossing.hpp DecisionSpec::grid_control); and the
+        // dominance order parameter.
         {.key = "gamma_1_topology",
          .name = "surface rolls appear (gamma_1)",
          .family = "topology",
@@ -164,7 +164,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                  return std::string(
                      "topology: fraction of seeds whose folded stream function has a "
                      "significant clockwise cell at the free surface (field-wide level), minus "
-                     "1/2 (undecided seeds left out); crossing linear in ln gamma_n");
+                     "1/2 (undecided seeds count against); crossing linear in ln gamma_n");
              },
          .cross_check_with = "gamma_1_columns",
          .cross_check_label = "gamma_1 (columns vs topology)"},
@@ -182,7 +182,7 @@ const std::vector<TransitionSpec>& transition_specs() {
              [](const O&, double) {
                  return std::string(
                      "topology: fraction of seeds with a significant counter-clockwise cell "
-                     "(wall-side flow down), minus 1/2 (undecided seeds left out); crossing "
+                     "(wall-side flow down), minus 1/2 (undecided seeds count against); crossing "
                      "linear in ln gamma_n");
              },
          .cross_check_with = "gamma_2_columns",

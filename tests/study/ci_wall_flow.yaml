@@ -22,7 +22,10 @@ transitions:
   gamma_1_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   gamma_2_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   wall_flow: {status: located, band: [3614, 7727]} # reference 5284 [5014, 5601]
-  gamma_1_topology: {status: located, band: [2922, 1.174e+04]} # reference 5857 [5263, 7254]
+  # gamma_1_topology: the reference located it at 5857 [5263, 7254] deciding each grid value alone;
+  # under Holm over the 8 grid values (docs/analysis.md, "Decisions over the grid") a value needs
+  # 10 unanimous seeds (2^-10 <= Phi(-2) / 16), so 6 seeds decide none: undetermined.
+  gamma_1_topology: {status: [absent, undetermined]}
   gamma_2_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.06 of the resamples
   dominance_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.065 of the resamples
 regimes:

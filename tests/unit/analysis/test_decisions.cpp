@@ -246,7 +246,7 @@ TEST_CASE("analysis: the sign test of binary seed values", "[analysis][transitio
         std::vector<double> v;
         for (int i = 0; i < n; ++i)
             v.push_back(i < k ? 0.5 : -0.5);
-        v.push_back(std::nan("")); // an undecided seed: left out
+        v.push_back(std::nan("")); // a seed without a value: left out
         return point_test(1.0, v, PresentWhen::positive, alpha, true);
     };
     const PointTest a = test(6, 6);
@@ -273,6 +273,19 @@ TEST_CASE("analysis: the sign test of binary seed values", "[analysis][transitio
     CHECK(h.state == "undetermined");
     CHECK(point_test(1.0, {std::nan("")}, PresentWhen::positive, alpha, true).state ==
           "undetermined");
+    // Undetermined runs (0) count against both decisions: 6 present and 2 undetermined is k = 6
+    // of n = 8, (C(8,6) + C(8,7) + 1) / 256 = 37/256, no longer the 1/64 of the 6 decided ones;
+    // 6 absent and 1 undetermined: P(X >= 6 | 7) = 8/128.
+    const PointTest u = point_test(1.0, {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.0, 0.0},
+                                   PresentWhen::positive, alpha, true);
+    CHECK(u.n == 8);
+    CHECK(u.p_present == Approx(37.0 / 256).epsilon(1e-12));
+    CHECK(u.p_absent == 1.0);
+    CHECK(u.state == "undetermined");
+    const PointTest w = point_test(1.0, {-0.5, -0.5, -0.5, -0.5, -0.5, -0.5, 0.0},
+                                   PresentWhen::positive, alpha, true);
+    CHECK(w.p_absent == Approx(8.0 / 128).epsilon(1e-12));
+    CHECK(w.p_present == 1.0);
     // Its size under the null: fair coins, 8 seeds, 20000 tests. P(present) = P(X >= 7 | 8) when
     // 9/256 > alpha, so only X = 8 counts: 1/256 (sd 0.00044).
     gs::engine::Rng rng(17);
@@ -290,10 +303,12 @@ TEST_CASE("analysis: the sign test of binary seed values", "[analysis][transitio
 
 TEST_CASE("analysis: a binary fraction is located only where the sign test decides both sides",
           "[analysis][transitions]") {
-    // Every seed agrees: present (+1/2) below 1000, absent (-1/2) above. With 3 seeds the sign
-    // rule locates it, the t-test would too (se = 0), the sign test decides no grid value
-    // (p = 1/8): undetermined. With 6 seeds (p = 1/64) it is located between the grid values
-    // beside 1000.
+    // Every seed agrees: present (+1/2) below 1000, absent (-1/2) above, on 12 grid values. With
+    // 3 seeds the sign rule locates it, the t-test would too (se = 0), the sign test decides no
+    // grid value (p = 1/8): undetermined. Under Holm over the 24 one-sided tests the first level
+    // is alpha / 24 = 9.5e-4: 6 agreeing seeds (1/64) decide nothing either (they did, per value,
+    // before the grid was one family); 11 (2^-11 = 4.9e-4) decide every value, and the step is
+    // located between the grid values beside 1000.
     auto step = [](int n) {
         std::vector<SeriesPoint> pts;
         for (int k = 0; k < 12; ++k) {
@@ -315,19 +330,25 @@ TEST_CASE("analysis: a binary fraction is located only where the sign test decid
     Transition w = u;
     add_transition_warnings(w, step(3));
     REQUIRE(!w.warnings.empty());
-    CHECK_THAT(w.warnings.front(), Catch::Contains("the sign test has as few as 3 decided seeds"));
-    // The seeds that can decide follow from alpha: 2^-6 < 0.02275 <= 2^-5; 2^-5 < 0.05 <= 2^-4.
-    CHECK(u.sign_test_min_seeds == 6);
+    CHECK_THAT(w.warnings.front(), Catch::Contains("the sign test has as few as 3 seeds"));
+    // The seeds that can decide follow from the first level alpha / 24: 2^-11 < 9.48e-4 <=
+    // 2^-10 at alpha = 0.02275; 2^-9 < 0.05 / 24 = 2.08e-3 <= 2^-8. Per value: 2^-6 < 0.02275.
+    CHECK(u.sign_test_min_seeds == 11);
+    CHECK(find_transition(step(6), PresentWhen::positive, {100, 1}, d).status == "undetermined");
+    DecisionSpec per = d;
+    per.grid_control = DecisionSpec::GridControl::per_value;
+    CHECK(find_transition(step(3), PresentWhen::positive, {100, 1}, per).sign_test_min_seeds == 6);
+    CHECK(find_transition(step(6), PresentWhen::positive, {100, 1}, per).status == "located");
     DecisionSpec d5 = d;
     d5.alpha = 0.05;
-    Transition v = find_transition(step(5), PresentWhen::positive, {100, 1}, d5);
-    CHECK(v.sign_test_min_seeds == 5);
-    CHECK(v.status == "located"); // 5 agreeing seeds: p = 1/32 < 0.05
-    add_transition_warnings(v, step(5));
+    Transition v = find_transition(step(9), PresentWhen::positive, {100, 1}, d5);
+    CHECK(v.sign_test_min_seeds == 9);
+    CHECK(v.status == "located"); // 9 agreeing seeds: p = 1/512 <= 0.05 / 24
+    add_transition_warnings(v, step(9));
     for (const std::string& x : v.warnings)
         CHECK_THAT(x, !Catch::Contains("the sign test has as few as"));
     CHECK(find_transition(step(5), PresentWhen::positive, {100, 1}).sign_test_min_seeds == 0);
-    const Transition t = find_transition(step(6), PresentWhen::positive, {100, 1}, d);
+    const Transition t = find_transition(step(11), PresentWhen::positive, {100, 1}, d);
     REQUIRE(t.status == "located");
     CHECK(t.present_below);
     // The grid values beside 1000: 100 * 100^(5/11) = 811 and 100 * 100^(6/11) = 1233; the
@@ -335,4 +356,147 @@ TEST_CASE("analysis: a binary fraction is located only where the sign test decid
     CHECK(t.bracket_lo == Approx(100.0 * std::pow(100.0, 5.0 / 11.0)));
     CHECK(t.bracket_hi == Approx(100.0 * std::pow(100.0, 6.0 / 11.0)));
     CHECK(t.estimate == Approx(100.0 * std::pow(100.0, 5.5 / 11.0)).epsilon(1e-12));
+}
+
+namespace {
+
+/// A family of binary seed fractions: 30 grid values, n seeds each; at grid value i a seed is
+/// present (+1/2) with probability pres(i), otherwise absent (-1/2) or, with probability
+/// undet(i), undetermined (0).
+template <class P, class U>
+std::vector<SeriesPoint> coin_family(int n, P pres, U undet, gs::engine::Rng& rng) {
+    std::vector<SeriesPoint> pts;
+    for (int i = 0; i < 30; ++i) {
+        SeriesPoint sp;
+        sp.gamma_n = 50.0 * std::pow(200.0, i / 29.0);
+        for (int s = 0; s < n; ++s) {
+            const double u = rng.uniform();
+            sp.values.push_back(u < pres(i) ? 0.5 : (u < pres(i) + undet(i) ? 0.0 : -0.5));
+        }
+        pts.push_back(sp);
+    }
+    return pts;
+}
+
+/// The states of a family under the sign test: per value at alpha, or Holm over the grid.
+std::vector<PointTest> states(const std::vector<SeriesPoint>& pts, double alpha, bool grid) {
+    std::vector<PointTest> t;
+    for (const SeriesPoint& sp : pts)
+        t.push_back(point_test(sp.gamma_n, sp.values, PresentWhen::positive, alpha, true));
+    if (grid) control_grid(t, alpha);
+    return t;
+}
+
+/// P(X >= k) for X ~ Binomial(n, p).
+double binom_tail(int k, int n, double p) {
+    double s = 0;
+    for (int j = k; j <= n; ++j)
+        s += std::exp(std::lgamma(n + 1.0) - std::lgamma(j + 1.0) - std::lgamma(n - j + 1.0) +
+                      j * std::log(p) + (n - j) * std::log1p(-p));
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("analysis: the sign test over the grid keeps its family-wise size",
+          "[analysis][transitions]") {
+    // Fair coins over 30 grid values. Per value at alpha = Phi(-2) = 0.02275 with 6 seeds only 6
+    // of 6 decide (1/64; 5 of 6 give 7/64), in either direction: P(some false decision) = 1 -
+    // (1 - 2/64)^30 = 0.614. Under Holm over the 60 one-sided tests the first level is alpha / 60
+    // = 3.8e-4 > 2^-12, so no grid value of 6 seeds is ever decided (exactly 0); with 12 seeds
+    // only 12 of 12 (2^-12) passes any of Holm's levels (11 of 12: 13/4096 > alpha / 31), so
+    // P(some decision) = 1 - (1 - 2/4096)^30 = 0.0145 <= alpha, exactly. Simulated rates are
+    // checked against these within 3.3 binomial sd (sqrt(p (1 - p) / R)).
+    const double alpha = spec(Expect::either, "g").alpha;
+    gs::engine::Rng rng(2501);
+    const int R = 4000;
+    auto half = [](int) { return 0.5; };
+    auto none = [](int) { return 0.0; };
+    int per6 = 0, holm6 = 0, holm12 = 0, holm12u = 0;
+    for (int r = 0; r < R; ++r) {
+        const auto six = coin_family(6, half, none, rng);
+        auto any = [](const std::vector<PointTest>& t) {
+            for (const PointTest& x : t)
+                if (x.state != "undetermined") return true;
+            return false;
+        };
+        per6 += any(states(six, alpha, false));
+        holm6 += any(states(six, alpha, true));
+        holm12 += any(states(coin_family(12, half, none, rng), alpha, true));
+        // A third of the runs undetermined, the rest fair coins: counted against, they make
+        // every decision rarer (12 of 12 decided the same way: (1/3)^12 per direction).
+        holm12u +=
+            any(states(coin_family(
+                           12, [](int) { return 1.0 / 3; }, [](int) { return 1.0 / 3; }, rng),
+                       alpha, true));
+    }
+    auto band = [&](double p) { return 3.3 * std::sqrt(p * (1 - p) / R); };
+    const double before = 1 - std::pow(1 - 2.0 / 64, 30),
+                 after12 = 1 - std::pow(1 - 2.0 / 4096, 30);
+    CHECK(before == Approx(0.614).margin(5e-4));
+    CHECK(static_cast<double>(per6) / R == Approx(before).margin(band(before)));
+    CHECK(holm6 == 0);
+    CHECK(static_cast<double>(holm12) / R == Approx(after12).margin(band(after12)));
+    CHECK(after12 <= alpha);
+    CHECK(static_cast<double>(holm12u) / R <= alpha + band(alpha));
+}
+
+TEST_CASE("analysis: a plateau at 0.4 no longer locates a transition by one unanimous value",
+          "[analysis][transitions]") {
+    // A bulk-present fraction of 1 over the 12 largest grid values and a plateau at 0.4 over the
+    // 18 below it (the rest absent): gamma_2 has no location, the fraction never reaches 0. Per
+    // value, 6 seeds: a plateau value is decided "absent" when all 6 are absent, 0.6^6 = 0.047,
+    // so P(some plateau value absent) = 1 - (1 - 0.6^6)^18 = 0.577, and the transition is then
+    // "located" (present above, absent below). Under Holm nothing is decided with 6 seeds. With
+    // 12 seeds Holm decides the 12 unanimous values present and then a plateau value absent only
+    // at 12 of 12 (11 of 12: 13/4096 > alpha / 48): 1 - (1 - 0.6^12)^18 = 0.038; the majority
+    // there is in fact absent (0.6), so this is not a false decision of the test, but it is 20
+    // times rarer than per value at 12 seeds (P(a >= 10 | 12, 0.6) = 0.083 per value: 0.79 over
+    // the plateau). Rates within 3.3 binomial sd of the exact values.
+    const double alpha = spec(Expect::either, "g").alpha;
+    gs::engine::Rng rng(2502);
+    const int R = 3000;
+    auto pres = [](int i) { return i >= 18 ? 1.0 : 0.4; };
+    auto none = [](int) { return 0.0; };
+    auto absent_on_plateau = [](const std::vector<PointTest>& t) {
+        for (int i = 0; i < 18; ++i)
+            if (t[static_cast<std::size_t>(i)].state == "absent") return true;
+        return false;
+    };
+    int per6 = 0, holm6 = 0, per12 = 0, holm12 = 0, located6 = 0, located6_holm = 0;
+    DecisionSpec d = spec(Expect::present_above, "gamma_2");
+    d.sign_test = true;
+    DecisionSpec per = d;
+    per.grid_control = DecisionSpec::GridControl::per_value;
+    for (int r = 0; r < R; ++r) {
+        const auto six = coin_family(6, pres, none, rng);
+        per6 += absent_on_plateau(states(six, alpha, false));
+        holm6 += absent_on_plateau(states(six, alpha, true));
+        const auto twelve = coin_family(12, pres, none, rng);
+        per12 += absent_on_plateau(states(twelve, alpha, false));
+        holm12 += absent_on_plateau(states(twelve, alpha, true));
+        if (r < 600) { // the full transition (with a short bootstrap): located or not
+            located6 +=
+                find_transition(six, PresentWhen::positive, {20, 1}, per).status == "located";
+            located6_holm +=
+                find_transition(six, PresentWhen::positive, {20, 1}, d).status == "located";
+        }
+    }
+    auto band = [](double p, int n) { return 3.3 * std::sqrt(p * (1 - p) / n); };
+    const double e_per6 = 1 - std::pow(1 - std::pow(0.6, 6), 18);
+    const double e_holm12 = 1 - std::pow(1 - std::pow(0.6, 12), 18);
+    const double e_per12 = 1 - std::pow(1 - binom_tail(10, 12, 0.6), 18);
+    CHECK(e_per6 == Approx(0.577).margin(5e-4));
+    CHECK(static_cast<double>(per6) / R == Approx(e_per6).margin(band(e_per6, R)));
+    CHECK(holm6 == 0);
+    CHECK(static_cast<double>(per12) / R == Approx(e_per12).margin(band(e_per12, R)));
+    CHECK(static_cast<double>(holm12) / R == Approx(e_holm12).margin(band(e_holm12, R)));
+    // Located needs every plateau value decided absent to lie below every value decided present:
+    // a plateau value of 6 present (0.4^6 = 0.004 each) can interleave, so located <= absent.
+    CHECK(static_cast<double>(located6) / 600 <= e_per6 + band(e_per6, 600));
+    // and it is located at least when no plateau value is decided present: >= 0.577 (1 -
+    // 0.4^6)^18 = 0.535.
+    const double e_lo = e_per6 * std::pow(1 - std::pow(0.4, 6), 18);
+    CHECK(static_cast<double>(located6) / 600 >= e_lo - band(e_lo, 600));
+    CHECK(located6_holm == 0);
 }
