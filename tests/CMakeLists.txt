@@ -38,6 +38,10 @@ add_test(NAME unit.scene_keys_doc
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/scene/scene_keys_doc.cmake)
 set_tests_properties(unit.scene_keys_doc PROPERTIES LABELS unit)
 
+# The topology classifier's power study on real runs (tests/bench/classifier_power.sh); not a test.
+add_executable(classifier_power bench/classifier_power.cpp)
+target_link_libraries(classifier_power PRIVATE gs_analysis)
+
 add_subdirectory(cli)
 # ParaView, ASE and LAMMPS on the run's outputs (label clients; docs/viewing.md).
 add_subdirectory(clients)

@@ -73,7 +73,7 @@ TopologyInput topology_input(const Field& f, const StreamFunction& sf,
     if (sf.se_blocks < 2) return cell_input(f, surface, bottom);
     // The closed psi at the grid nodes (i cell, j cell), folded: node i with its mirror nx - i;
     // the half keeps i = 0 .. nx / 2 (the mirror plane itself when nx is even, where the fold is
-    // 0). Errors of the two mirror nodes combined as independent.
+    // 0). The error of the fold from the blocks' folded values (stream.hpp psi_fold_se).
     const Grid& g = f.grid;
     TopologyInput in;
     in.nx = g.nx / 2 + 1;
@@ -86,7 +86,9 @@ TopologyInput topology_input(const Field& f, const StreamFunction& sf,
         for (int i = 0; i < in.nx; ++i) {
             const std::size_t l = sf.at(i, j), r = sf.at(g.nx - i, j);
             in.psi[in.at(i, j)] = 0.5 * (sf.psi[l] - sf.psi[r]);
-            in.se[in.at(i, j)] = 0.5 * std::hypot(sf.psi_se[l], sf.psi_se[r]);
+            in.se[in.at(i, j)] = sf.psi_fold_se.size() == sf.psi.size()
+                                     ? sf.psi_fold_se[l]
+                                     : 0.5 * std::hypot(sf.psi_se[l], sf.psi_se[r]);
         }
     // The surface at a node: the mean of the two columns beside it, folded.
     auto col = [&](int ix) {

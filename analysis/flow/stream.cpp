@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <Eigen/Sparse>
@@ -45,7 +46,73 @@ std::vector<double> merged(const std::vector<double>& v, int merge) {
 
 } // namespace
 
-StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks) {
+struct DivergenceFree::Impl {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    bool ok = false;
+};
+
+DivergenceFree::DivergenceFree(const Grid& g)
+    : g_(g)
+    , impl_(new Impl) {
+    // Unknowns: phi at the cells 1 .. n - 1 (cell 0 pinned at 0); the matrix is minus the
+    // Neumann Laplacian, symmetric positive definite once one cell is pinned.
+    const int nx = g.nx, ny = g.ny, n = nx * ny;
+    if (n < 2) return;
+    std::vector<Eigen::Triplet<double>> trip;
+    auto id = [&](int ix, int iy) { return iy * nx + ix - 1; };
+    for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix) {
+            const int a = id(ix, iy);
+            if (a < 0) continue;
+            const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+            double diag = 0;
+            for (const auto& d : nb) {
+                const int jx = ix + d[0], jy = iy + d[1];
+                if (jx < 0 || jx >= nx || jy < 0 || jy >= ny) continue;
+                diag += 1;
+                const int b = id(jx, jy);
+                if (b >= 0) trip.emplace_back(a, b, -1.0);
+            }
+            trip.emplace_back(a, a, diag);
+        }
+    Eigen::SparseMatrix<double> A(n - 1, n - 1);
+    A.setFromTriplets(trip.begin(), trip.end());
+    impl_->solver.compute(A);
+    impl_->ok = impl_->solver.info() == Eigen::Success;
+}
+
+DivergenceFree::~DivergenceFree() {
+    delete impl_;
+}
+
+void DivergenceFree::apply(const double* fx, const double* fy, double* fx_out,
+                           double* fy_out) const {
+    const int nx = g_.nx, ny = g_.ny, n = nx * ny;
+    const auto ax = [&](int i, int iy) { return static_cast<std::size_t>(iy * (nx + 1) + i); };
+    const auto ay = [&](int ix, int j) { return static_cast<std::size_t>(j * nx + ix); };
+    std::copy(fx, fx + static_cast<std::size_t>((nx + 1) * ny), fx_out);
+    std::copy(fy, fy + static_cast<std::size_t>(nx * (ny + 1)), fy_out);
+    if (!impl_->ok || n < 2) return;
+    // -L phi = -div: the gradient flux through an interior face is phi(right) - phi(left), so
+    // its divergence in a cell is the Laplacian of phi there.
+    Eigen::VectorXd rhs(n - 1);
+    for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix) {
+            const int a = iy * nx + ix - 1;
+            if (a < 0) continue;
+            rhs(a) = -(fx[ax(ix + 1, iy)] - fx[ax(ix, iy)] + fy[ay(ix, iy + 1)] - fy[ay(ix, iy)]);
+        }
+    const Eigen::VectorXd x = impl_->solver.solve(rhs);
+    auto phi = [&](int ix, int iy) { return iy * nx + ix == 0 ? 0.0 : x(iy * nx + ix - 1); };
+    for (int iy = 0; iy < ny; ++iy)
+        for (int i = 1; i < nx; ++i)
+            fx_out[ax(i, iy)] -= phi(i, iy) - phi(i - 1, iy);
+    for (int j = 1; j < ny; ++j)
+        for (int ix = 0; ix < nx; ++ix)
+            fy_out[ay(ix, j)] -= phi(ix, j) - phi(ix, j - 1);
+}
+
+StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks, BlockError rule) {
     const Grid& g = f.grid;
     StreamFunction s;
     s.grid = g;
@@ -81,36 +148,70 @@ StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks) {
         s.defect = std::max(s.defect, std::abs(p - b - st));
     }
     std::size_t groups = 0;
-    s.psi_se = psi_block_se(f, merge_blocks, &groups);
+    s.psi_se = psi_block_se(f, merge_blocks, &groups, rule, &s.psi_fold_se);
     s.se_blocks = groups >= 2 ? groups : 0;
     return s;
 }
 
-std::vector<double> psi_block_se(const FaceFluxes& f, int merge, std::size_t* groups) {
+std::vector<double> psi_block_se(const FaceFluxes& f, int merge, std::size_t* groups,
+                                 BlockError rule, std::vector<double>* fold_se) {
     const Grid& g = f.grid;
     const std::size_t nn = node_count(g);
     const auto m = static_cast<std::size_t>(std::max(1, merge));
     const std::size_t ng = f.blocks / m;
     if (groups) *groups = ng;
     std::vector<double> se(nn, nan);
+    if (fold_se) fold_se->assign(nn, nan);
     if (ng < 2 || f.block_fx.size() < f.blocks * f.nfx() || f.block_fy.size() < f.blocks * f.nfy())
         return se;
-    std::vector<double> psi(ng * nn, 0.0), one(nn);
+    const bool split = rule == BlockError::storage_telescoped;
+    // psi of each group, and (split) of its divergence-free part.
+    std::vector<double> psi(ng * nn, 0.0), free(split ? ng * nn : 0, 0.0), one(nn);
+    std::vector<double> fx(split ? f.nfx() : 0), fy(split ? f.nfy() : 0);
+    const std::unique_ptr<DivergenceFree> df =
+        split ? std::make_unique<DivergenceFree>(g) : nullptr;
     for (std::size_t b = 0; b < ng * m; ++b) {
-        integrate(g, f.block_fx.data() + b * f.nfx(), f.block_fy.data() + b * f.nfy(), one.data());
+        const double* bx = f.block_fx.data() + b * f.nfx();
+        const double* by = f.block_fy.data() + b * f.nfy();
+        integrate(g, bx, by, one.data());
         double* dst = psi.data() + (b / m) * nn;
         for (std::size_t n = 0; n < nn; ++n)
             dst[n] += one[n] / static_cast<double>(m);
+        if (!split) continue;
+        df->apply(bx, by, fx.data(), fy.data());
+        integrate(g, fx.data(), fy.data(), one.data());
+        double* dst_free = free.data() + (b / m) * nn;
+        for (std::size_t n = 0; n < nn; ++n)
+            dst_free[n] += one[n] / static_cast<double>(m);
     }
     const double k = static_cast<double>(ng);
-    for (std::size_t n = 0; n < nn; ++n) {
+    // sd over the groups of v(n) - minus(n) (minus optional), or of the fold 0.5 (v(n) - v(r)) of
+    // node n with its mirror r.
+    auto sd = [&](const std::vector<double>& v, std::size_t n, const std::vector<double>* minus,
+                  std::size_t r) {
+        auto val = [&](std::size_t q, std::size_t c) {
+            return v[q * nn + c] - (minus ? (*minus)[q * nn + c] : 0.0);
+        };
+        auto x = [&](std::size_t q) { return r == n ? val(q, n) : 0.5 * (val(q, n) - val(q, r)); };
         double mean = 0;
         for (std::size_t q = 0; q < ng; ++q)
-            mean += psi[q * nn + n] / k;
+            mean += x(q) / k;
         double ss = 0;
         for (std::size_t q = 0; q < ng; ++q)
-            ss += (psi[q * nn + n] - mean) * (psi[q * nn + n] - mean);
-        se[n] = std::sqrt(ss / (k - 1) / k);
+            ss += (x(q) - mean) * (x(q) - mean);
+        return std::sqrt(ss / (k - 1));
+    };
+    auto se_at = [&](std::size_t n, std::size_t r) {
+        return split ? sd(free, n, nullptr, r) / std::sqrt(k) + sd(psi, n, &free, r) / k
+                     : sd(psi, n, nullptr, r) / std::sqrt(k);
+    };
+    const auto nx1 = static_cast<std::size_t>(g.nx) + 1;
+    for (std::size_t n = 0; n < nn; ++n) {
+        se[n] = se_at(n, n);
+        if (fold_se) {
+            const std::size_t i = n % nx1, j = n / nx1;
+            (*fold_se)[n] = i == nx1 - 1 - i ? 0.0 : se_at(n, j * nx1 + (nx1 - 1 - i));
+        }
     }
     return se;
 }

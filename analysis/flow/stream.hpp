@@ -58,9 +58,13 @@ struct StreamFunction {
     Grid grid;                  // the cells; psi lives on their corners
     std::vector<double> psi;    // [(ny + 1)][(nx + 1)]
     std::vector<double> psi_se; // standard error from the block means; NaN without blocks
-    std::size_t se_blocks = 0;  // blocks behind psi_se (0: none)
-    bool exact = false;         // from exact face fluxes (else the approximate projection)
-    std::string method;         // "face fluxes" or "projection of the binned flux (approximate)"
+    /// Standard error of the folded psi, 0.5 (psi(i, j) - psi(nx - i, j)), from the blocks' folded
+    /// values (the two mirror nodes' block fluctuations are correlated: a flicker of one cell
+    /// spanning the box moves both the same way and leaves the fold). Same layout and rule.
+    std::vector<double> psi_fold_se;
+    std::size_t se_blocks = 0; // blocks behind psi_se (0: none)
+    bool exact = false;        // from exact face fluxes (else the approximate projection)
+    std::string method;        // "face fluxes" or "projection of the binned flux (approximate)"
     // Closure (exact face fluxes only; psi = 0 at node (0, 0) by construction). The walls, the
     // bottom and the top of the grid should carry no flux, so psi should vanish on the whole
     // boundary; what the right wall and the top hold instead is
@@ -85,7 +89,19 @@ struct StreamFunction {
 /// (psi(i + 1, 0) = psi(i, 0) - fy(i, 0)), then up each vertical line with the vertical faces
 /// (psi(i, j + 1) = psi(i, j) + fx(i, j)); the closure as described above; psi_se from the
 /// block means (merge_blocks consecutive stored blocks per block; see psi_block_se).
-StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks = 1);
+/// How the block means give psi's standard error (psi_block_se).
+///   plain: the scatter of the blocks' psi, se = sd / sqrt(groups);
+///   storage_telescoped (default): each block's face fluxes split into their divergence-free part
+///   and the gradient part that carries the block's storage (the mass its cells gained or lost
+///   between the block's first and last snapshot). The storage of consecutive blocks telescopes
+///   in their mean (a mass that left a cell in one block and returned in the next cancels), so
+///   its share of the mean's error is sd_b(storage psi) / groups, not / sqrt(groups): se =
+///   sd_b(divergence-free psi) / sqrt(groups) + sd_b(storage psi) / groups (the sum of the two
+///   standard deviations bounds that of their sum whatever their correlation).
+enum class BlockError { plain, storage_telescoped };
+
+StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks = 1,
+                                 BlockError rule = BlockError::storage_telescoped);
 
 /// Fallback for fields without face fluxes (older run files, kernel fields): the divergence-free
 /// projection of the binned mass flux. Face fluxes are estimated from the cell-centred jx, jy
@@ -105,7 +121,28 @@ StreamFunction stream_of(const Field& f);
 /// left out), se = sd(group psi) / sqrt(groups). NaN everywhere with fewer than two groups.
 /// Comparing merge = 1, 2, 4, ... is a blocking analysis: while the groups are shorter than the
 /// flow's correlation time the se grows with merge, and it levels off once they are independent.
-std::vector<double> psi_block_se(const FaceFluxes& f, int merge, std::size_t* groups = nullptr);
+/// fold_se (when given): the same for the folded psi at every node (psi_fold_se).
+std::vector<double> psi_block_se(const FaceFluxes& f, int merge, std::size_t* groups = nullptr,
+                                 BlockError rule = BlockError::storage_telescoped,
+                                 std::vector<double>* fold_se = nullptr);
+
+/// The divergence-free part of one layout of face fluxes on grid g (fx [ny][nx + 1], fy
+/// [ny + 1][nx], g per interval): F - grad phi with the cells' 5-point Laplacian of phi equal to
+/// F's divergence (no gradient flux through the grid's boundary faces; phi = 0 at cell 0, which
+/// takes any net outflow of the whole grid). Written to fx_out, fy_out (same layouts).
+class DivergenceFree {
+  public:
+    explicit DivergenceFree(const Grid& g);
+    ~DivergenceFree();
+    DivergenceFree(const DivergenceFree&) = delete;
+    DivergenceFree& operator=(const DivergenceFree&) = delete;
+    void apply(const double* fx, const double* fy, double* fx_out, double* fy_out) const;
+
+  private:
+    struct Impl;
+    Grid g_;
+    Impl* impl_;
+};
 
 /// Standard error of the mean of a series of block values, blocks merged `merge` at a time; NaN
 /// with fewer than two merged blocks. blocking_curve() gives it for merge = 1, 2, 4, ... while at

@@ -41,6 +41,85 @@ std::vector<double> scatter_se(const std::vector<const std::vector<double>*>& fi
     return se;
 }
 
+PooledSe pooled_se(const TopologyInput& in, const std::vector<char>& mask, double radius) {
+    const std::size_t n = static_cast<std::size_t>(in.nx) * static_cast<std::size_t>(in.ny);
+    PooledSe out;
+    out.se.assign(n, std::numeric_limits<double>::quiet_NaN());
+    out.dof = in.dof;
+    auto ok = [&](int ix, int iy) {
+        if (ix < 0 || ix >= in.nx || iy < 0 || iy >= in.ny) return false;
+        const std::size_t c = in.at(ix, iy);
+        return mask[c] != 0 && std::isfinite(in.se[c]) && in.se[c] > 0;
+    };
+    // The correlation of neighbouring variance estimates, per direction: with v = se^2, sum of
+    // (v_i - v_j)^2 over the pairs against 2 Var(v) (1 - r), Var(v) = 2 sigma^4 / nu and
+    // sigma^4 from the pairs' mean: E ((v_i + v_j) / 2)^2 = sigma^4 (1 + (1 + r) / nu).
+    const double nu = in.dof;
+    double rdir[2] = {1, 1};
+    for (int dir = 0; dir < 2; ++dir) {
+        double sd = 0, sm = 0;
+        int pairs = 0;
+        for (int iy = 0; iy < in.ny; ++iy)
+            for (int ix = 0; ix < in.nx; ++ix) {
+                const int jx = ix + (dir == 0), jy = iy + (dir == 1);
+                if (!ok(ix, iy) || !ok(jx, jy)) continue;
+                const double a = in.se[in.at(ix, iy)] * in.se[in.at(ix, iy)];
+                const double b = in.se[in.at(jx, jy)] * in.se[in.at(jx, jy)];
+                sd += (a - b) * (a - b);
+                sm += 0.25 * (a + b) * (a + b);
+                ++pairs;
+            }
+        double rd = 1;
+        if (pairs >= 10 && nu > 0 && sm > 0) {
+            rd = 0.5;
+            for (int it = 0; it < 50; ++it) { // fixed point of r = 1 - sd / (4 sigma^4 / nu)
+                const double sigma4 = sm / (1 + (1 + rd) / nu);
+                rd = std::clamp(1 - sd / (4 * sigma4 / nu), 0.0, 1.0);
+            }
+        }
+        rdir[dir] = rd;
+    }
+    out.r_x = rdir[0];
+    out.r_y = rdir[1];
+    const int reach = static_cast<int>(std::floor(radius + 1e-9));
+    std::vector<int> sizes;
+    for (int iy = 0; iy < in.ny; ++iy)
+        for (int ix = 0; ix < in.nx; ++ix) {
+            if (!ok(ix, iy)) continue;
+            double v = 0;
+            int k = 0;
+            for (int dy = -reach; dy <= reach; ++dy)
+                for (int dx = -reach; dx <= reach; ++dx) {
+                    if (dx * dx + dy * dy > radius * radius + 1e-9 || !ok(ix + dx, iy + dy))
+                        continue;
+                    const double s = in.se[in.at(ix + dx, iy + dy)];
+                    v += s * s;
+                    ++k;
+                }
+            out.se[in.at(ix, iy)] = std::sqrt(v / k);
+            sizes.push_back(k);
+        }
+    if (sizes.empty() || !(nu > 0)) return out;
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2),
+                     sizes.end());
+    out.k = sizes[sizes.size() / 2];
+    // A mean of k variance estimates of nu dof each with pairwise correlations r_ij has the
+    // variance of k^2 / sum_ij r_ij independent ones: over the full disc, scaled to the median
+    // pool (edge pools are smaller).
+    std::vector<std::pair<int, int>> disc;
+    for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx)
+            if (dx * dx + dy * dy <= radius * radius + 1e-9) disc.emplace_back(dx, dy);
+    double sum = 0;
+    for (const auto& [ax, ay] : disc)
+        for (const auto& [bx, by] : disc)
+            sum += std::pow(out.r_x, std::abs(ax - bx)) * std::pow(out.r_y, std::abs(ay - by));
+    const double kd = static_cast<double>(disc.size());
+    out.k_eff = std::max(1.0, kd * kd / sum * out.k / kd);
+    out.dof = nu * out.k_eff;
+    return out;
+}
+
 namespace {
 
 struct Component {
@@ -81,8 +160,20 @@ Topology classify_topology(const TopologyInput& in, const TopologySpec& spec) {
         }
     const double a1 = in.spacing * in.spacing;
     t.bed_area = t.tests * a1;
-    t.z_detect = critical_z(t.tests, spec.alpha, in.dof);
-    t.z_present = std::max(t.z_detect, critical_z(t.tests, spec.alpha_present, in.dof));
+    // The standard errors the tests use: each point's own, or pooled over its neighbours.
+    std::vector<double> se_pooled;
+    t.dof = in.dof;
+    if (spec.pool_radius > 0 && in.dof > 0 && t.tests > 0) {
+        PooledSe p = pooled_se(in, mask, spec.pool_radius);
+        se_pooled = std::move(p.se);
+        t.dof = p.dof;
+        t.pool_rx = p.r_x;
+        t.pool_ry = p.r_y;
+        t.pool_k_eff = p.k_eff;
+    }
+    const std::vector<double>& se = se_pooled.empty() ? in.se : se_pooled;
+    t.z_detect = critical_z(t.tests, spec.alpha, t.dof);
+    t.z_present = std::max(t.z_detect, critical_z(t.tests, spec.alpha_present, t.dof));
     if (t.tests == 0) {
         t.regime = "undetermined";
         t.reason = "no point of the bed has a standard error";
@@ -99,7 +190,7 @@ Topology classify_topology(const TopologyInput& in, const TopologySpec& spec) {
     std::vector<char> done(n, 0);
     std::vector<std::size_t> order;
     for (std::size_t c = 0; c < n; ++c)
-        if (mask[c] && std::abs(in.psi[c]) > spec.region_z * in.se[c]) order.push_back(c);
+        if (mask[c] && std::abs(in.psi[c]) > spec.region_z * se[c]) order.push_back(c);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         return std::abs(in.psi[a]) > std::abs(in.psi[b]);
     });
@@ -120,7 +211,7 @@ Topology classify_topology(const TopologyInput& in, const TopologySpec& spec) {
         }
         done[c] = 1;
         if (roots.empty()) {
-            comp[c] = Component{c, v, in.se[c], 0};
+            comp[c] = Component{c, v, se[c], 0};
             continue;
         }
         std::sort(roots.begin(), roots.end(),
@@ -129,7 +220,7 @@ Topology classify_topology(const TopologyInput& in, const TopologySpec& spec) {
         parent[c] = top;
         for (std::size_t k = 1; k < roots.size(); ++k) {
             Component& w = comp[roots[k]];
-            const double dz = (w.value - v) / std::hypot(w.se, in.se[c]);
+            const double dz = (w.value - v) / std::hypot(w.se, se[c]);
             if (dz < t.z_present) {
                 parent[roots[k]] = top;
                 comp[top].saddle = std::max(comp[top].saddle, w.saddle);

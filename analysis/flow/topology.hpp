@@ -15,10 +15,13 @@
 // Significance: a field-wide search over m points, two-sided (Bonferroni: valid for any
 // correlation of the noise between points, conservative where it is positively correlated, as psi
 // integrated along y is), with Student-t quantiles when the standard errors are estimated from nu
-// degrees of freedom. A cell is present when its |z| exceeds the critical value at family-wise
-// rate alpha_present, absent when its |z| does not reach the one at alpha (>= alpha_present), and
-// undetermined in between; so a field of pure noise comes out "none" with probability >= 1 - alpha
-// and with a cell called present with probability <= alpha_present.
+// degrees of freedom; by default each point's variance is pooled over its neighbours (the few
+// blocks of a run give nu = 5, whose t quantile at the Bonferroni level is 12 against the normal
+// 4), with the pool's degrees of freedom from the measured correlation of the variances. A cell is
+// present when its |z| exceeds the critical value at family-wise rate alpha_present, absent when
+// its |z| does not reach the one at alpha (>= alpha_present), and undetermined in between; so a
+// field of pure noise comes out "none" with probability >= 1 - alpha and with a cell called present
+// with probability <= alpha_present.
 #pragma once
 
 #include <string>
@@ -53,7 +56,29 @@ struct TopologySpec {
     double touch_band = 2.0;     // a region touches a boundary within this many spacings of it
     double region_z = 2.0;       // a cell's region: its points more than region_z se from 0
     double region_level = 0.2;   // and more than this fraction of its extremum
+    /// Pooled variance (0: each point's own se with dof): each point's variance is the mean of
+    /// se^2 over the searched points within this many spacings, with the degrees of freedom of
+    /// that mean from the correlation of the variance estimates measured on the field itself
+    /// (pooled_se).
+    double pool_radius = 2.0;
 };
+
+/// The pooled variance of pool_radius: se per point, its degrees of freedom, the correlations
+/// r_x, r_y of horizontally and vertically neighbouring points' variance estimates it used, the
+/// median pool size k and its effective number of independent estimates k_eff.
+struct PooledSe {
+    std::vector<double> se; // NaN where the point has no finite se > 0
+    double dof = 0, r_x = 0, r_y = 0, k_eff = 1;
+    int k = 0;
+};
+
+/// The pooled standard errors of a field (in.se with in.dof > 0 degrees of freedom), over the
+/// points of `mask` (nonzero: searched). r_x, r_y from the lattice neighbours: E (s_i^2 -
+/// s_j^2)^2 = 2 Var(s^2) (1 - r) with Var(s^2) = 2 sigma^4 / dof for Gaussian block means. The
+/// pool's points (dx, dy) apart are taken as correlated by r_x^|dx| r_y^|dy| (a correlation that
+/// decays at least geometrically with distance), so a pool of k points counts as k_eff = k^2 /
+/// sum_ij r_ij independent estimates and dof = in.dof k_eff.
+PooledSe pooled_se(const TopologyInput& in, const std::vector<char>& mask, double radius);
 
 /// One roll cell (a significant extremum and the region it encloses).
 struct RollCell {
@@ -84,9 +109,12 @@ struct Topology {
     std::string reason;        // why undetermined (empty otherwise)
     std::string bulk, surface; // presence of each kind: "present", "absent", "undetermined"
     int tests = 0;             // m: points searched
-    double z_detect = 0;       // critical |z| at alpha (at or below: absent)
-    double z_present = 0;      // critical |z| at alpha_present (above: present)
-    double bed_area = 0;       // cm^2 searched
+    double dof = 0;            // degrees of freedom of the critical values (pooled: pooled_se)
+    double pool_rx = 0, pool_ry = 0; // pooled: measured correlations of neighbouring variances
+    double pool_k_eff = 0;           // pooled: independent estimates per pool (median pool)
+    double z_detect = 0;             // critical |z| at alpha (at or below: absent)
+    double z_present = 0;            // critical |z| at alpha_present (above: present)
+    double bed_area = 0;             // cm^2 searched
     // Order parameters (regardless of significance, so they vary continuously): the strongest
     // counter-clockwise extremum and the strongest clockwise extremum whose region reaches the
     // surface, g per interval, >= 0, with their standard errors and |z|.

@@ -173,11 +173,11 @@ TEST_CASE("stream: with storage and flux across the top, the residual is what th
     CHECK(s.boundary_flux > 0.05); // and across the top line
     CHECK(s.defect < 1e-11);
     CHECK(s.residual <= s.boundary_flux + s.storage + s.defect);
-    // Blocks: 4 blocks of 5 intervals; the block se from psi_block_se(merge 1) equals the
+    // Blocks: 4 blocks of 5 intervals; the plain block se from psi_block_se(merge 1) equals the
     // two-pass se of the per-block psi computed here by hand at one interior node.
     const FaceFluxes f = faces_of(d);
     std::size_t groups = 0;
-    const std::vector<double> se = psi_block_se(f, 1, &groups);
+    const std::vector<double> se = psi_block_se(f, 1, &groups, BlockError::plain);
     REQUIRE(groups == 4);
     const int ni = 7, nj = 5;
     std::vector<double> vals;
@@ -191,6 +191,23 @@ TEST_CASE("stream: with storage and flux across the top, the residual is what th
         vals.push_back(stream_from_faces(one).psi[s.at(ni, nj)]);
     }
     CHECK(se[s.at(ni, nj)] == Approx(block_se(vals, 1)).epsilon(1e-12));
+    // The default splits each block into its divergence-free part and its storage: se =
+    // sd(free) / sqrt 4 + sd(storage) / 4, by hand from the per-block parts.
+    {
+        const DivergenceFree split(f.grid);
+        std::vector<double> free, store;
+        for (std::size_t b = 0; b < 4; ++b) {
+            FaceFluxes one = f;
+            one.blocks = 0;
+            split.apply(f.block_fx.data() + b * f.nfx(), f.block_fy.data() + b * f.nfy(),
+                        one.fx.data(), one.fy.data());
+            free.push_back(stream_from_faces(one).psi[s.at(ni, nj)]);
+            store.push_back(vals[b] - free.back());
+        }
+        const std::vector<double> tel = psi_block_se(f, 1, &groups);
+        CHECK(tel[s.at(ni, nj)] ==
+              Approx(block_se(free, 1) + block_se(store, 1) * 2 / 4).epsilon(1e-9));
+    }
     // Two blocks of 10: merge = 2 gives two groups.
     CHECK(std::isfinite(psi_block_se(f, 2, &groups)[s.at(ni, nj)]));
     CHECK(groups == 2);
@@ -389,4 +406,107 @@ TEST_CASE("stream: a short real run closes within its storage bound, block means
         ++compared;
     }
     CHECK(compared > 50);
+}
+
+TEST_CASE("stream: the divergence-free split and the telescoping storage of blocks",
+          "[stream][closure]") {
+    // A 12 x 8 grid of unit cells. (1) A divergence-free flux (from a node stream function) is
+    // left unchanged; (2) a gradient flux (grad phi with no flux through the boundary) is
+    // removed entirely; (3) the split of any flux has zero divergence in every cell (round-off).
+    const Grid g{12, 8, 1.0};
+    auto P = [](double x, double y) { return std::sin(0.3 * x) * std::sin(0.4 * y) * x * y; };
+    const FaceFluxes rot = faces_from_psi(g, P);
+    gs::engine::Rng rng(31);
+    std::vector<double> phi(g.size());
+    for (double& v : phi)
+        v = rng.uniform(-1.0, 1.0);
+    FaceFluxes grad = rot;
+    std::fill(grad.fx.begin(), grad.fx.end(), 0.0);
+    std::fill(grad.fy.begin(), grad.fy.end(), 0.0);
+    for (int iy = 0; iy < g.ny; ++iy)
+        for (int i = 1; i < g.nx; ++i)
+            grad.fx[grad.at_x(i, iy)] = phi[g.at(i, iy)] - phi[g.at(i - 1, iy)];
+    for (int j = 1; j < g.ny; ++j)
+        for (int ix = 0; ix < g.nx; ++ix)
+            grad.fy[grad.at_y(ix, j)] = phi[g.at(ix, j)] - phi[g.at(ix, j - 1)];
+    const DivergenceFree split(g);
+    std::vector<double> ox(rot.nfx()), oy(rot.nfy());
+    split.apply(rot.fx.data(), rot.fy.data(), ox.data(), oy.data());
+    CHECK(max_abs_diff(ox, rot.fx) < 1e-12);
+    CHECK(max_abs_diff(oy, rot.fy) < 1e-12);
+    split.apply(grad.fx.data(), grad.fy.data(), ox.data(), oy.data());
+    CHECK(max_abs_diff(ox, std::vector<double>(ox.size(), 0.0)) < 1e-12);
+    CHECK(max_abs_diff(oy, std::vector<double>(oy.size(), 0.0)) < 1e-12);
+    FaceFluxes sum = rot, out = rot;
+    for (std::size_t k = 0; k < sum.fx.size(); ++k)
+        sum.fx[k] += grad.fx[k];
+    for (std::size_t k = 0; k < sum.fy.size(); ++k)
+        sum.fy[k] += grad.fy[k];
+    split.apply(sum.fx.data(), sum.fy.data(), out.fx.data(), out.fy.data());
+    double div = 0;
+    for (int iy = 0; iy < g.ny; ++iy)
+        for (int ix = 0; ix < g.nx; ++ix)
+            div = std::max(div, std::abs(out.divergence(ix, iy)));
+    CHECK(div < 1e-12);
+
+    // Blocks of a steady flow whose only fluctuation is storage that telescopes: block b adds the
+    // gradient of (phi_{b-1} - phi_b), so the mean over B blocks holds only (phi_0 - phi_B) / B.
+    // The plain block se is sd_b / sqrt B; the split's is sd_b / B (the divergence-free parts are
+    // all equal): their ratio is 1 / sqrt B.
+    const std::size_t B = 6;
+    std::vector<std::vector<double>> pot(B + 1, std::vector<double>(g.size()));
+    for (auto& p : pot)
+        for (double& v : p)
+            v = rng.uniform(-1.0, 1.0);
+    FaceFluxes f = rot;
+    f.blocks = B;
+    f.block_intervals = 1;
+    for (std::size_t b = 0; b < B; ++b) {
+        std::vector<double> bx = rot.fx, by = rot.fy;
+        auto d = [&](int ix, int iy) { return pot[b][g.at(ix, iy)] - pot[b + 1][g.at(ix, iy)]; };
+        for (int iy = 0; iy < g.ny; ++iy)
+            for (int i = 1; i < g.nx; ++i)
+                bx[f.at_x(i, iy)] += d(i, iy) - d(i - 1, iy);
+        for (int j = 1; j < g.ny; ++j)
+            for (int ix = 0; ix < g.nx; ++ix)
+                by[f.at_y(ix, j)] += d(ix, j) - d(ix, j - 1);
+        f.block_fx.insert(f.block_fx.end(), bx.begin(), bx.end());
+        f.block_fy.insert(f.block_fy.end(), by.begin(), by.end());
+    }
+    const std::vector<double> plain = psi_block_se(f, 1, nullptr, BlockError::plain);
+    const std::vector<double> tel = psi_block_se(f, 1);
+    const std::size_t n = static_cast<std::size_t>(4 * (g.nx + 1) + 5); // node (5, 4)
+    REQUIRE(plain[n] > 0);
+    CHECK(tel[n] == Approx(plain[n] / std::sqrt(6.0)).epsilon(1e-9));
+}
+
+TEST_CASE("stream: the folded psi's block error sees fluctuations common to both halves",
+          "[stream][closure]") {
+    // Blocks of a mirror-antisymmetric roll pair (kept by the fold) plus a whole-box cell whose
+    // strength fluctuates from block to block; the whole-box cell is mirror-symmetric, so the
+    // fold removes it: the folded psi is the same in every block, its se 0, while the two mirror
+    // nodes' own se combined as independent (the former rule) is not.
+    const Grid g{20, 10, 1.0};
+    const double L = 20, H = 10, pi = std::numbers::pi;
+    const std::size_t B = 5;
+    FaceFluxes f;
+    for (std::size_t b = 0; b < B; ++b) {
+        const double c = 1.0 + 0.5 * static_cast<double>(b % 3);
+        const FaceFluxes one = faces_from_psi(g, [&](double x, double y) {
+            return std::sin(2 * pi * x / L) * std::sin(pi * y / H) +
+                   c * std::sin(pi * x / L) * std::sin(pi * y / H);
+        });
+        if (b == 0) f = one;
+        f.block_fx.insert(f.block_fx.end(), one.fx.begin(), one.fx.end());
+        f.block_fy.insert(f.block_fy.end(), one.fy.begin(), one.fy.end());
+    }
+    f.blocks = B;
+    f.block_intervals = 1;
+    const StreamFunction s = stream_from_faces(f);
+    REQUIRE(s.psi_fold_se.size() == s.psi.size());
+    const std::size_t n = s.at(5, 5), r = s.at(15, 5);
+    CHECK(s.psi_se[n] > 0.1);
+    CHECK(s.psi_fold_se[n] < 1e-12);
+    CHECK(0.5 * std::hypot(s.psi_se[n], s.psi_se[r]) > 0.05);
+    CHECK(s.psi_fold_se[s.at(10, 5)] == 0.0); // the mirror plane: the fold is identically 0
 }

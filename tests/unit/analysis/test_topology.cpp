@@ -411,3 +411,137 @@ TEST_CASE("topology: the dominance order parameter crosses zero where the circul
     CHECK(t.total_lo < g_true);
     CHECK(t.total_hi > g_true);
 }
+
+namespace {
+
+/// The mean of six block fields of folded noise (as a run of 60 cycles in 10-cycle blocks has)
+/// and the standard error of their scatter, 5 dof. `shared`: the fraction of each block's flux
+/// noise common to every column of a row (0: columns independent, as folded_noise).
+void block_noise(TopologyInput& in, const Box& b, double level, double shared,
+                 gs::engine::Rng& rng) {
+    std::vector<Noise> blocks;
+    for (int j = 0; j < 6; ++j) {
+        Noise n = folded_noise(b, level, rng);
+        if (shared > 0) {
+            // Add a row-wise common flux noise integrated up every column the same way.
+            const Noise c = folded_noise(b, level, rng);
+            for (int iy = 0; iy < b.ny(); ++iy)
+                for (int ix = 0; ix < b.nx(); ++ix) {
+                    const std::size_t k = static_cast<std::size_t>(iy * b.nx() + ix);
+                    const std::size_t k0 = static_cast<std::size_t>(iy * b.nx());
+                    n.value[k] =
+                        std::sqrt(1 - shared) * n.value[k] + std::sqrt(shared) * c.value[k0];
+                }
+        }
+        blocks.push_back(n);
+    }
+    std::vector<const std::vector<double>*> ptr;
+    for (const Noise& x : blocks)
+        ptr.push_back(&x.value);
+    in.se = scatter_se(ptr);
+    for (std::size_t c = 0; c < in.psi.size(); ++c) {
+        double s = 0;
+        for (const Noise& x : blocks)
+            s += x.value[c];
+        in.psi[c] += s / 6;
+    }
+    in.dof = 5;
+}
+
+} // namespace
+
+TEST_CASE("topology: pooled variance raises the power on known cells at the blocks' noise") {
+    // One bulk cell filling the half of a deep bed (L = 60, h = 66, 2 cm spacing; ~500 points) and
+    // a shallow bed's surface cell (L = 100, h = 26), the mean of six noise blocks (5 dof) scaled
+    // so that the cell's extremum is 8 standard errors from zero. With each point's own se the
+    // presence level is Bonferroni's t_5 quantile, ~12 (m ~ 500); the extremum's t is 8 /
+    // sqrt(chi2_5 / 5), above 12 with P(chi2_5 < 5 (8 / 12)^2 = 2.2) = 0.18 (the search over the
+    // points near the peak adds a little). Pooling the variance over a radius of 2 spacings (13
+    // points; the columns' flux noise is independent, so r_x ~ 0 and r_y, integrated along y, is
+    // high) gives k_eff ~ 4 and dof ~ 20, a level ~5.2: the t at the peak clears it unless chi2
+    // is very low, P(chi2_20 / 20 > (8 / 5.2)^2)... ~1. Checked: power before < 0.35, after >
+    // 0.9 (binomial sd of 200 fields <= 0.035); and the dof gained is in [10, 40].
+    struct Known {
+        Box box;
+        Bump bump;
+        const char* kind;
+    };
+    const Known known[] = {{{60, 66, 2}, {1, 0, 1, 0, 1}, "bulk"},
+                           {{100, 26, 2}, {-1, 0, 1, 0, 1}, "surface"}};
+    gs::engine::Rng rng(2503);
+    for (const Known& k : known) {
+        const int n = 200;
+        int before = 0, after = 0;
+        double dof = 0;
+        for (int f = 0; f < n; ++f) {
+            TopologyInput in = lattice(k.box);
+            in.psi.assign(static_cast<std::size_t>(in.nx * in.ny), 0.0);
+            block_noise(in, k.box, 1.0, 0.0, rng);
+            // Scale the cell so that its extremum is 8 true standard errors: the true se of a
+            // mean of six blocks is the block se / sqrt 6 (folded_noise's se is one block's).
+            const Noise ref = folded_noise(k.box, 1.0, rng);
+            double peak = 0;
+            std::size_t at = 0;
+            for (int iy = 0; iy < in.ny; ++iy)
+                for (int ix = 0; ix < in.nx; ++ix) {
+                    const double y = in.y(iy);
+                    const double v = y < k.box.h ? psi_of(k.box, {k.bump}, in.x(ix), y) : 0.0;
+                    if (std::abs(v) > peak) {
+                        peak = std::abs(v);
+                        at = in.at(ix, iy);
+                    }
+                }
+            const double scale = 8 * ref.se[at] / std::sqrt(6.0);
+            for (int iy = 0; iy < in.ny; ++iy)
+                for (int ix = 0; ix < in.nx; ++ix) {
+                    const double y = in.y(iy);
+                    if (y < k.box.h)
+                        in.psi[in.at(ix, iy)] +=
+                            scale * psi_of(k.box, {k.bump}, in.x(ix), y) / peak;
+                }
+            TopologySpec old;
+            old.pool_radius = 0;
+            const Topology a = classify_topology(in, old), b = classify_topology(in, {});
+            before += (std::string(k.kind) == "bulk" ? a.bulk : a.surface) == "present";
+            after += (std::string(k.kind) == "bulk" ? b.bulk : b.surface) == "present";
+            dof += b.dof / n;
+        }
+        INFO(k.kind << ": power before " << static_cast<double>(before) / n << ", after "
+                    << static_cast<double>(after) / n << ", pooled dof " << dof);
+        CHECK(static_cast<double>(before) / n < 0.35);
+        CHECK(static_cast<double>(after) / n > 0.9);
+        CHECK(dof > 10);
+        CHECK(dof < 40);
+    }
+}
+
+TEST_CASE("topology: pooled variance keeps the size on noise shared between columns") {
+    // Noise-only fields, six blocks (5 dof), the columns' flux noise partly common (shared = 0,
+    // 0.5, 0.9 of its variance): the more the columns share, the more correlated the variance
+    // estimates of horizontal neighbours (r_x), the fewer independent estimates a pool holds, so
+    // the dof stays honest. Design: P(not none) <= alpha = 0.05, P(a cell present) <= 0.01; 3
+    // binomial sd above them for 400 fields per level.
+    const TopologySpec spec;
+    auto bound = [](double a, int n) { return a + 3.0 * std::sqrt(a * (1 - a) / n); };
+    gs::engine::Rng rng(2504);
+    const Box boxes[] = {{60, 66, 2}, {100, 26, 2}};
+    for (const double shared : {0.0, 0.5, 0.9}) {
+        const int n = 400;
+        int not_none = 0, present = 0;
+        double rx = 0;
+        for (int k = 0; k < n; ++k) {
+            const Box& b = boxes[k % 2];
+            TopologyInput in = lattice(b);
+            in.psi.assign(static_cast<std::size_t>(in.nx * in.ny), 0.0);
+            block_noise(in, b, 1.0, shared, rng);
+            const Topology t = classify_topology(in, spec);
+            not_none += t.regime != "none";
+            present += !t.cells.empty();
+            rx += t.pool_rx / n;
+        }
+        INFO("shared " << shared << ": not none " << static_cast<double>(not_none) / n
+                       << ", present " << static_cast<double>(present) / n << ", r_x " << rx);
+        CHECK(static_cast<double>(not_none) / n < bound(spec.alpha, n));
+        CHECK(static_cast<double>(present) / n < bound(spec.alpha_present, n));
+    }
+}
