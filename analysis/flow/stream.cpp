@@ -81,9 +81,7 @@ DivergenceFree::DivergenceFree(const Grid& g)
     impl_->ok = impl_->solver.info() == Eigen::Success;
 }
 
-DivergenceFree::~DivergenceFree() {
-    delete impl_;
-}
+DivergenceFree::~DivergenceFree() = default;
 
 void DivergenceFree::apply(const double* fx, const double* fy, double* fx_out,
                            double* fy_out) const {

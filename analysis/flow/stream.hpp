@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,10 +86,6 @@ struct StreamFunction {
     }
 };
 
-/// psi from exact face fluxes: psi(0, 0) = 0, along the bottom line with the horizontal faces
-/// (psi(i + 1, 0) = psi(i, 0) - fy(i, 0)), then up each vertical line with the vertical faces
-/// (psi(i, j + 1) = psi(i, j) + fx(i, j)); the closure as described above; psi_se from the
-/// block means (merge_blocks consecutive stored blocks per block; see psi_block_se).
 /// How the block means give psi's standard error (psi_block_se).
 ///   plain: the scatter of the blocks' psi, se = sd / sqrt(groups);
 ///   storage_telescoped (default): each block's face fluxes split into their divergence-free part
@@ -100,6 +97,10 @@ struct StreamFunction {
 ///   standard deviations bounds that of their sum whatever their correlation).
 enum class BlockError { plain, storage_telescoped };
 
+/// psi from exact face fluxes: psi(0, 0) = 0, along the bottom line with the horizontal faces
+/// (psi(i + 1, 0) = psi(i, 0) - fy(i, 0)), then up each vertical line with the vertical faces
+/// (psi(i, j + 1) = psi(i, j) + fx(i, j)); the closure as described above; psi_se from the
+/// block means (merge_blocks consecutive stored blocks per block; see psi_block_se).
 StreamFunction stream_from_faces(const FaceFluxes& f, int merge_blocks = 1,
                                  BlockError rule = BlockError::storage_telescoped);
 
@@ -118,7 +119,8 @@ StreamFunction stream_of(const Field& f);
 
 /// Standard error of psi at every node from the stored block means: psi of each block (the same
 /// integration), grouped `merge` consecutive blocks at a time (a trailing incomplete group is
-/// left out), se = sd(group psi) / sqrt(groups). NaN everywhere with fewer than two groups.
+/// left out), se = sd(group psi) / sqrt(groups) (BlockError::plain) or with the groups' storage
+/// telescoped (BlockError::storage_telescoped, above). NaN everywhere with fewer than two groups.
 /// Comparing merge = 1, 2, 4, ... is a blocking analysis: while the groups are shorter than the
 /// flow's correlation time the se grows with merge, and it levels off once they are independent.
 /// fold_se (when given): the same for the folded psi at every node (psi_fold_se).
@@ -141,7 +143,7 @@ class DivergenceFree {
   private:
     struct Impl;
     Grid g_;
-    Impl* impl_;
+    std::unique_ptr<Impl> impl_;
 };
 
 /// Standard error of the mean of a series of block values, blocks merged `merge` at a time; NaN
