@@ -246,12 +246,11 @@ void judge_convergence(ConvergenceStudy& c) {
                         " settings absent)";
             v.converged = true;
         } else if (!located(full->t) || !located(half->t)) {
-            v.verdict = "not converged: " +
-                        std::string(located(full->t) ? ""
-                                                     : "not located "
-                                                       "with all the "
-                                                       "data; ") +
-                        (located(half->t) ? "" : "not located at the second-longest averaging");
+            std::string r = located(full->t) ? "" : "not located with all the data";
+            if (!located(half->t))
+                r += std::string(r.empty() ? "" : "; ") +
+                     "not located at the second-longest averaging";
+            v.verdict = "not converged: " + r;
         } else if (!why.empty()) {
             v.verdict =
                 "not converged: " + why.front() +

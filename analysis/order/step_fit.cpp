@@ -203,7 +203,7 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
     std::mt19937_64 rng(spec.seed);
     std::normal_distribution<double> normal(0.0, 1.0);
     std::vector<std::vector<double>> samples(7);
-    int zero_missing = 0;
+    int zero_missing = 0, centre_in = 0, zero_in = 0;
     for (int k = 0; k < spec.draws; ++k) {
         for (std::size_t i = 0; i < pts.size(); ++i)
             data.y[i] = pts[i].y + r.birge * pts[i].se * normal(rng);
@@ -217,6 +217,8 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
         for (int j = 0; j < 7; ++j)
             if (std::isfinite(v[j])) samples[static_cast<std::size_t>(j)].push_back(v[j]);
         if (!std::isfinite(v[6])) ++zero_missing;
+        centre_in += v[0] >= r.x_min && v[0] <= r.x_max;
+        zero_in += std::isfinite(v[6]) && v[6] >= r.x_min && v[6] <= r.x_max;
     }
     const double tail = 0.5 * (1 - spec.confidence);
     Estimate* est[7] = {&r.centre, &r.width, &r.low, &r.high, &r.onset_low, &r.onset_high, &r.zero};
@@ -229,6 +231,8 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
     }
     // A crossing of zero that a tail's worth of draws do not have is not located.
     const int good = spec.draws - r.failed_draws;
+    r.centre_in_grid = good > 0 ? static_cast<double>(centre_in) / good : 0.0;
+    r.zero_in_grid = good > 0 ? static_cast<double>(zero_in) / good : 0.0;
     if (good > 0 && zero_missing > tail * good) r.zero = {kNaN, kNaN, kNaN};
     r.centre_inside = r.centre.lo >= r.x_min && r.centre.hi <= r.x_max;
     if (r.failed_draws > 0)

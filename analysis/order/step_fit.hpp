@@ -50,6 +50,10 @@ struct StepFit {
     int failed_draws = 0;
     /// The centre's interval lies inside the data's x range (the step is resolved by the grid).
     bool centre_inside = false;
+    /// Of the converged Monte Carlo refits, the fraction whose centre (zero crossing) lies
+    /// inside the data's x range: how often a redrawn grid locates the step (the analogue of a
+    /// bootstrap's located fraction).
+    double centre_in_grid = 0, zero_in_grid = 0;
     double x_min = 0, x_max = 0;
 };
 

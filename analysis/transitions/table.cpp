@@ -232,6 +232,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "centre (half-way between its weak- and strong-damping "
                                       "plateaus)");
              },
+         .above = "gamma_2_flow",
          .mark = {Panel::order, 0, "red", "2"},
          .pooled = {[](const Topology& t) { return t.gamma_surface; },
                     [](const Topology& t) { return t.gamma_surface_se; }, StepReading::centre}},
@@ -434,7 +435,15 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
              num(f.low.hi) + "], strong damping " + num(f.high.value) + " [" + num(f.high.lo) +
              ", " + num(f.high.hi) + "]; width " + num(f.width.value) + " in ln gamma_n; chi^2 " +
              num(f.chi2) + " for " + std::to_string(f.dof) + " dof";
-    t.located_fraction = fs.draws > 0 ? 1.0 - static_cast<double>(f.failed_draws) / fs.draws : 0.0;
+    // As a bootstrap's: the share of the Monte Carlo refits that locate the transition inside
+    // the grid (the refits that did not converge count as not locating it).
+    {
+        const double good =
+            fs.draws > 0 ? 1.0 - static_cast<double>(f.failed_draws) / fs.draws : 0.0;
+        t.located_fraction =
+            good * (s.pooled.reading == StepReading::zero ? f.zero_in_grid : f.centre_in_grid);
+        t.unlocated_fraction = 1.0 - t.located_fraction;
+    }
     if (!std::isfinite(e.value)) {
         t.status = "absent";
         t.bound = std::string(s.symbol) + ": the fitted step does not cross zero in [" +

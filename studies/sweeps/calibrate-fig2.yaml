@@ -1,19 +1,17 @@
-# DRAFT, NOT RUN (issue 26 part 4): the calibration of the model's unstated details to the
+# DRAFT, wave 1 not complete (issue 26 part 4): the calibration of the model's unstated details to the
 # paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
 # results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
 # repository root) lists wave 1's 360 runs without making any.
 #
 # Targets, first readings of the paper's text, to be argued before the run:
-# - transition: the wall flow W (analysis/run/observables.cpp: mean u_y of the wall column over
-#   (bottom, h), cm per interval) crosses 0 at gamma_n ~ 200, where the downward flow along the
-#   wall vanishes (the paper's gamma_2); read off a log axis: ln_sd 0.26 (+-30 % in gamma_n);
-#   discrepancy 0.01 cm per interval, W's block error in the fully averaged studies;
-# - transition: the surface cell's circulation G_surface (the topology's G_s, g per interval)
-#   crosses 4.5 at gamma_n ~ 2000, where surface rolls appear (gamma_1); 4.5 is the presence
-#   level of the seed-pooled field in results/damping (docs/results.md: 4.47), so "appear" reads
-#   as "rises through the level a pooled field detects"; discrepancy 0.5, about G_s's standard
-#   error there. That the model's G_s at the paper scene is above it at every gamma_n (6.0 at
-#   1e4) is what this target asks the details to change;
+# - transitions, the paper's own column readings as continuous per-run responses
+#   (analysis/run/observables.cpp), read off a log axis: ln_sd 0.26 (+-30 % in gamma_n):
+#   gamma_1 ~ 2000 where S, the mean u_x of the top band at x = 0.3 L, crosses 0 (the white
+#   surface shades of the paper's Fig. 2), and gamma_2 ~ 200 where D_ho, the downward wall band at
+#   x = 0.1 L below the surface cell, crosses 0 (the black band that vanishes); discrepancy 0.01
+#   cm per interval each, about their block errors in the fully averaged studies. In the stated
+#   model (docs/results.md, the converged 75 cm box) S < 0 at every gamma_n in [50, 4e4] and D_ho
+#   weakens but stays < 0: this is what the targets ask the details to change;
 # - W < 0 at gamma_n = 1e4 (grains slide down the walls at high damping; fixes the direction of
 #   the crossing, which a transition target leaves open): -0.1 +- 0.05;
 # - the free surface at y ~ 60 cm at gamma_n = 1e4 (the paper's L = 100 box): 60 +- 3.
@@ -72,8 +70,11 @@ calibrate:
         drive.amplitude: {times: 4, power: 2}
         drive.frequency: {times: 10, power: -1}
   targets:
-    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, discrepancy_sd: 0.01}
-    - {response: G_surface, crosses: 4.5, at_gamma_n: 2000, ln_sd: 0.26, discrepancy_sd: 0.5}
+    # The paper's own readings as continuous responses (docs/results.md, the converged 75 cm
+    # box): gamma_1 where the surface u_x at x = 0.3 L turns positive (S crosses 0), gamma_2 where
+    # the downward wall band at x = 0.1 L vanishes (D_ho crosses 0); +-30 % in gamma_n by eye.
+    - {response: S, crosses: 0, at_gamma_n: 2000, ln_sd: 0.26, discrepancy_sd: 0.01}
+    - {response: D_ho, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, discrepancy_sd: 0.01}
     - {response: W, gamma_n: 1.0e4, value: -0.1, sd: 0.05, discrepancy_sd: 0.02}
     - {response: surface, gamma_n: 1.0e4, value: 60, sd: 3, discrepancy_sd: 1}
   # Both transitions inside, by 1.6 to 2.7 ln_sd on either side (ln 300/200 = 0.41, ln 200/100

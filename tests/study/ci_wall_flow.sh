@@ -1,14 +1,13 @@
-# The CI transition check (issue 13, part 5): in a 1000-grain bed (the 75 cm box) the flow's
-# topology shows the paper's gamma_1, not its gamma_2 (docs/results.md); on a system small enough
-# for CI the model shows two regime boundaries, which CI asserts: the CI
-# system in a 44 cm box (studies/sweeps/ci-wall-flow.yaml, 48 runs of 300 cycles), where grains
-# move down the walls at gamma_n = 1e4 and up them at 500, and a surface cell appears (gamma_1 by
-# the topology) as gamma_n falls. `study analyze` must locate the wall-flow reversal inside the
-# bands of tests/study/ci_wall_flow.yaml (gamma_1_topology: undetermined, since its grid values are
-# decided as one family, which 6 seeds cannot; derived from
-# sweeps/ci-wall-flow-reference.yaml, 6 seeds x 300 cycles), with the other transitions'
-# statuses, the regimes, the trend and the values at every point; then the same analysis against
-# each band moved off its estimate, which must be rejected.
+# The CI transition check: on a system small enough for CI the model shows two regime
+# boundaries, which CI asserts: the CI system in a 44 cm box (studies/sweeps/ci-wall-flow.yaml,
+# 48 runs of 300 cycles), where grains move down the walls at gamma_n = 1e4 and up them at 500,
+# and the seed-pooled flow's surface cell strengthens and bulk cell weakens as gamma_n falls.
+# `study analyze` must locate the wall-flow reversal and the step-fit transition gamma_1_flow
+# inside the bands of tests/study/ci_wall_flow.yaml (derived from
+# sweeps/ci-wall-flow-reference.yaml, 6 seeds x 300 cycles, other seeds), the other transitions' statuses (the seed-fraction rows undetermined: their
+# grid values are decided as one Holm family, which 6 seeds cannot), the regimes, the trend and
+# the values at every point; then the same analysis against each band moved off its estimate,
+# which must be rejected.
 # Usage: ci_wall_flow.sh STUDY CHECK_TRANSITIONS SRC OUT.
 source "$(dirname "$0")/lib.sh" "$@"
 BANDS=$SRC/tests/study/ci_wall_flow.yaml
@@ -20,7 +19,7 @@ expect_rc 0 "$OUT/analyze.log" "$STUDY" analyze "$R" --no-figures --quiet
 
 # The bands are checked: the same analysis against each located band moved up by its own width
 # ([hi, hi^2 / lo], which excludes every estimate inside [lo, hi]) must be rejected.
-for key in wall_flow; do
+for key in wall_flow gamma_1_flow; do
     grep -q "\"key\": \"$key\"" "$R/analysis/transitions.json" || fail "no $key transition"
     band=$(sed -nE "s/^  $key: \{status: located, band: \[([0-9.e+]+), ([0-9.e+]+)\]\}.*/\1 \2/p" "$BANDS")
     [ -n "$band" ] || fail "no $key band in $BANDS"

@@ -1,18 +1,17 @@
-# tests/study/ci_wall_flow.yaml: bands for the CI transition check (ctest transitions.ci_wall_flow,
-# issue 13 part 5): the regime boundaries of the damping axis that the model shows on a small
-# system, the CI system in a 44 cm box (sweeps/ci-wall-flow.yaml, 6 seeds x 300 cycles): the
-# wall-flow reversal and, by the topology of the closed stream function, the paper's gamma_1
-# (surface rolls appear), with the statuses of the other transitions, the regimes, the trend and
-# the values at every point. gamma_2 (bulk rolls vanish) is not shown by this system: no single
-# run has a bulk cell at the field-wide level at any gamma_n (1 of 6 at 1e4 with 300 cycles), so
-# gamma_2_topology is asserted "absent" or "undetermined" as the reference has it.
+# tests/study/ci_wall_flow.yaml: bands for the CI transition check (ctest transitions.ci_wall_flow):
+# the regime boundaries of the damping axis that the model shows on a small system, the CI system
+# in a 44 cm box (sweeps/ci-wall-flow.yaml, 6 seeds x 300 cycles): the wall-flow reversal, and the
+# transitions of the seed-pooled flow (docs/analysis.md, "Transitions of the seed-pooled flow"):
+# gamma_1_flow (the surface cell's G_s step centre), with the statuses of the other transitions, the regimes, the trend and the values at every
+# point. The seed-fraction rows (gamma_*_topology) are decided over the grid as one Holm family;
+# 6 seeds over 8 grid values cannot decide a value, so they read undetermined (diagnostics).
 # Regenerate (from a clean commit: the reference's git revision below must not be -dirty):
 #   build/study run sweeps/ci-wall-flow-reference.yaml && build/study analyze
 #   results/ci-wall-flow-reference && build/tests/study/check_transitions derive
 #   results/ci-wall-flow-reference/analysis 1 (FACTOR = sqrt(6/6 seeds x 300/300 cycles))
 # Acceptance bands for the CI transition check, derived by
 #   check_transitions derive results/ci-wall-flow-reference/analysis 1
-# from the reference study (sweep 'ci-wall-flow-reference', git f8f6823c4c52). FACTOR = expected ratio of the CI study's
+# from the reference study (sweep 'ci-wall-flow-reference', git 340d9ce74652). FACTOR = expected ratio of the CI study's
 # standard errors to the reference's. Regimes only where the reference is decisive
 # (|indicator| > 3 FACTOR max(se_ref, median se_ref)); transition bands: estimate +- (3 FACTOR x 16-84 % half-width
 # + grid half-spacing) in ln gamma_n.
@@ -22,12 +21,18 @@ transitions:
   gamma_1_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   gamma_2_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   wall_flow: {status: located, band: [3614, 7727]} # reference 5284 [5014, 5601]
-  # gamma_1_topology: the reference located it at 5857 [5263, 7254] deciding each grid value alone;
-  # under Holm over the 8 grid values (docs/analysis.md, "Decisions over the grid") a value needs
-  # 10 unanimous seeds (2^-10 <= Phi(-2) / 16), so 6 seeds decide none: undetermined.
-  gamma_1_topology: {status: [absent, undetermined]}
-  gamma_2_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.06 of the resamples
+  gamma_1_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0 of the resamples
+  # gamma_2_topology: not asserted, the reference is not decisive (undetermined, located in 1 of the resamples)
   dominance_topology: {status: [absent, undetermined]} # reference: undetermined, located in 0.065 of the resamples
+  gamma_1_flow: {status: located, band: [2825, 8362]} # reference 4861 [4290, 6160]
+  # gamma_2_flow: not asserted. The reference locates it (3799 [3049, 5539]) in 0.919 of its
+  # Monte Carlo refits, but those draw within the reference's own errors; an independent 6-seed
+  # study differs by sqrt(2) as much, and on this 8-value grid G_b has no weak-damping plateau, so
+  # its step centre runs off the grid (the CI seeds: undetermined, 6.8e4).
+  dominance_flow: {status: [absent, undetermined]} # reference: absent (step fit)
+  gamma_1_columns_fit: {status: [absent, undetermined]} # reference: absent (step fit)
+  # gamma_2_columns_fit: not asserted, for the same reason (reference 4282 [3437, 6731], located
+  # in 0.9 of the refits; the CI seeds: undetermined).
 regimes:
 # se floors (median over gamma_n): D 0.0019, S 0.011
   - {gamma_n: 10000, bulk: present, surface: absent} # reference D = -0.0375 +- 0.0031, S = -0.0893 +- 0.0046

@@ -93,6 +93,15 @@ TEST_CASE("order: a flat curve or a step beyond the grid is not located inside i
     // A step centred at 2e5, two grid spacings beyond the highest value (4e4).
     const StepFit beyond = fit_step(synthetic(7, -3, std::log(2e5), 0.5, 0.2, &rng), spec);
     CHECK_FALSE(beyond.centre_inside);
+    // The share of refits that locate it inside the grid: a step centred mid-grid with errors a
+    // tenth of its rise lands inside in every refit (its 95 % interval is a fraction of the grid),
+    // the one centred beyond the grid's end in few (by symmetry at most about half would if it
+    // sat on the edge; two spacings beyond, far fewer).
+    const StepFit mid = fit_step(synthetic(7, -3, 7.0, 1.0, 0.3, &rng), spec);
+    REQUIRE(mid.ok);
+    CHECK(mid.centre_in_grid == 1.0);
+    CHECK(beyond.centre_in_grid < 0.5);
+    CHECK(mid.zero_in_grid == 0.0); // 7 - 3 tanh never reaches 0
     // Too few points.
     std::vector<CurvePoint> few = synthetic(7, -3, 7.0, 1.0, 0.1, nullptr);
     few.resize(4);
