@@ -5,7 +5,7 @@
 source "$(dirname "$0")/lib.sh" "$@"
 command -v h5diff >/dev/null || fail "h5diff not found (Debian package hdf5-tools, .ci/install-deps)"
 SCENE=$SWEEPS/tiny_scene.yaml
-SETS=(--set schedule.transient_cycles=2 --set schedule.averaged_cycles=4
+SETS=(--set schedule.transient_cycles=2 --set schedule.averaged_cycles=40
       --set schedule.checkpoint_every=1)
 
 # same_runs A B: every run.h5 below A has its twin below B, equal but for /provenance.
@@ -51,11 +51,11 @@ expect_in "$OUT/scene2.log" "resumed from the checkpoint $KDIR/run.h5.ckpt after
 same_runs "$OUT/ref" "$KDIR"
 
 # 2. A sweep, run locally (two at a time), killed and rerun.
-expect_rc 0 "$OUT/sref.log" "$STUDY" run "$SWEEPS/checkpoint.yaml" --out "$OUT/sref" --jobs 2
+expect_rc 0 "$OUT/sref.log" "$STUDY" run "$SWEEPS/checkpoint_slow.yaml" --out "$OUT/sref" --jobs 2
 KDIR=$OUT/sweep
-kill_at_checkpoint "$OUT/sweep1.log" "$STUDY" run "$SWEEPS/checkpoint.yaml" --out "$KDIR" --jobs 2
-expect_rc 0 "$OUT/sweep2.log" "$STUDY" run "$SWEEPS/checkpoint.yaml" --out "$KDIR" --jobs 2
-expect_in "$OUT/sweep2.log" "checkpoint: 4 of 4 runs done, 0 failed"
+kill_at_checkpoint "$OUT/sweep1.log" "$STUDY" run "$SWEEPS/checkpoint_slow.yaml" --out "$KDIR" --jobs 2
+expect_rc 0 "$OUT/sweep2.log" "$STUDY" run "$SWEEPS/checkpoint_slow.yaml" --out "$KDIR" --jobs 2
+expect_in "$OUT/sweep2.log" "checkpoint-slow: 4 of 4 runs done, 0 failed"
 grep -q "resumed from its checkpoint after cycle" "$KDIR"/runs/*/run.log ||
     fail "no run of the sweep resumed from its checkpoint"
 has_checkpoint "$KDIR" && fail "checkpoints left after the sweep completed"
@@ -64,9 +64,9 @@ same_runs "$OUT/sref" "$KDIR"
 # 3. The same sweep in two shards, each killed once and rerun.
 KDIR=$OUT/shard
 for k in 0 1; do
-    kill_at_checkpoint "$OUT/shard$k-1.log" "$STUDY" run "$SWEEPS/checkpoint.yaml" --out "$KDIR" \
+    kill_at_checkpoint "$OUT/shard$k-1.log" "$STUDY" run "$SWEEPS/checkpoint_slow.yaml" --out "$KDIR" \
         --shard "$k/2" --jobs 1
-    expect_rc 0 "$OUT/shard$k-2.log" "$STUDY" run "$SWEEPS/checkpoint.yaml" --out "$KDIR" \
+    expect_rc 0 "$OUT/shard$k-2.log" "$STUDY" run "$SWEEPS/checkpoint_slow.yaml" --out "$KDIR" \
         --shard "$k/2" --jobs 1
 done
 grep -q "resumed from its checkpoint after cycle" "$KDIR"/runs/*/run.log ||
