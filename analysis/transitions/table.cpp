@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/flow/indicators.hpp"
+#include "analysis/order/half_range.hpp"
 #include "analysis/output/files.hpp"
 
 namespace gs::analysis {
@@ -255,6 +256,30 @@ const std::vector<TransitionSpec>& transition_specs() {
          .mark = {Panel::order, 1, "blue", "3"},
          .pooled = {[](const Topology& t) { return t.gamma_bulk; },
                     [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::centre}},
+        // The same G_b read without a step shape (analysis/order/half_range.hpp): the tanh step
+        // misfits G_b in the 75 cm box (Birge ratio 1.8), so its centre's interval is set by the
+        // misfit; the half-way crossing's interval is the points' own.
+        {.key = "gamma_2_flow_half",
+         .name = "bulk cell half-way down (gamma_2, pooled flow, model-free)",
+         .family = "flow",
+         .indicator = "G_b",
+         .value = [](const A& a) { return a.topo.gamma_bulk; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_2",
+         .paper = 200,
+         .method =
+             [](const O&, double) {
+                 return std::string(
+                     "G_b, the strongest counter-clockwise extremum of psi (g per interval), of "
+                     "the seed-pooled topology per grid value with its error; the transition is "
+                     "where the curve through the points (linear in ln gamma_n) crosses the "
+                     "level half-way between its largest and smallest point, its 68 % interval "
+                     "from the points redrawn within their errors (no step shape assumed)");
+             },
+         .mark = {Panel::order, 3, "purple", "4"},
+         .pooled = {[](const Topology& t) { return t.gamma_bulk; },
+                    [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::half_range}},
         {.key = "dominance_flow",
          .name = "surface cell outweighs bulk cell (pooled flow)",
          .family = "flow",
@@ -423,6 +448,32 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     fs.draws = std::max(o.bootstrap, 100);
     fs.seed = o.bootstrap_seed;
     fs.confidence = 0.6827;
+    if (s.pooled.reading == StepReading::half_range) {
+        const HalfRange h = fit_half_range(curve, fs);
+        t.decision = "half-way crossing of the seed-pooled order parameter, model-free (68 % "
+                     "Monte Carlo interval)";
+        t.located_fraction = h.located;
+        t.unlocated_fraction = 1.0 - h.located;
+        t.note = "level " + num(h.level) + " (half-way between the largest and smallest point); " +
+                 num(h.located) + " of the redrawn curves cross it exactly once";
+        if (!std::isfinite(h.crossing.value) || !std::isfinite(h.crossing.lo) || h.located < 0.5) {
+            t.status = "undetermined";
+            t.bound = std::string(s.symbol) + ": " +
+                      (h.note.empty() ? "fewer than half of the redrawn curves cross their "
+                                        "half-way level once"
+                                      : h.note);
+            return t;
+        }
+        t.estimate = t.median = std::exp(h.crossing.value);
+        t.q16 = t.total_lo = t.ci_lo = std::exp(h.crossing.lo);
+        t.q84 = t.total_hi = t.ci_hi = std::exp(h.crossing.hi);
+        t.status = "located";
+        if (h.located < 0.9)
+            t.warnings.push_back("only " + num(h.located) +
+                                 " of the redrawn curves cross the half-way level once: the "
+                                 "interval rests on those");
+        return t;
+    }
     const StepFit f = fit_step(curve, fs);
     if (!f.ok) {
         t.status = "undetermined";

@@ -30,8 +30,9 @@ enum class DecisionRule {
 
 /// Which point of the fitted step is the transition (DecisionRule::step_fit).
 enum class StepReading {
-    centre, // half-way between the two plateaus
-    zero,   // where the step crosses zero (a signed order parameter such as Q)
+    centre,     // half-way between the two plateaus
+    zero,       // where the step crosses zero (a signed order parameter such as Q)
+    half_range, // no step: where the curve crosses half-way between its extreme points
 };
 
 /// Where the points of a step_fit row come from, one per grid value.

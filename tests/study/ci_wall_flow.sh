@@ -2,7 +2,7 @@
 # boundaries, which CI asserts: the CI system in a 44 cm box (studies/sweeps/ci-wall-flow.yaml,
 # 48 runs of 300 cycles), where grains move down the walls at gamma_n = 1e4 and up them at 500,
 # and the seed-pooled flow's surface cell strengthens and bulk cell weakens as gamma_n falls.
-# `study analyze` must locate the wall-flow reversal and the step-fit transition gamma_1_flow
+# `study analyze` must locate the wall-flow reversal, gamma_1_flow and gamma_2_flow_half
 # inside the bands of tests/study/ci_wall_flow.yaml (derived from
 # sweeps/ci-wall-flow-reference.yaml, 6 seeds x 300 cycles, other seeds), the other transitions' statuses (the seed-fraction rows undetermined: their
 # grid values are decided as one Holm family, which 6 seeds cannot), the regimes, the trend and
@@ -19,7 +19,7 @@ expect_rc 0 "$OUT/analyze.log" "$STUDY" analyze "$R" --no-figures --quiet
 
 # The bands are checked: the same analysis against each located band moved up by its own width
 # ([hi, hi^2 / lo], which excludes every estimate inside [lo, hi]) must be rejected.
-for key in wall_flow gamma_1_flow; do
+for key in wall_flow gamma_1_flow gamma_2_flow_half; do
     grep -q "\"key\": \"$key\"" "$R/analysis/transitions.json" || fail "no $key transition"
     band=$(sed -nE "s/^  $key: \{status: located, band: \[([0-9.e+]+), ([0-9.e+]+)\]\}.*/\1 \2/p" "$BANDS")
     [ -n "$band" ] || fail "no $key band in $BANDS"

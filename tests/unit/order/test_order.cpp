@@ -8,6 +8,7 @@
 
 #include "analysis/flow/indicators.hpp"
 #include "analysis/order/family.hpp"
+#include "analysis/order/half_range.hpp"
 #include "analysis/order/step_fit.hpp"
 
 using namespace gs::analysis;
@@ -173,4 +174,44 @@ TEST_CASE("order: Holm over the grid still decides unanimous 12-seed values", "[
     std::vector<SeedCounts> six(30, SeedCounts{0, 6, 0});
     for (int d : decide_grid(six, 0.0227501319))
         CHECK(d == 0);
+}
+
+TEST_CASE("order: the half-way crossing reads a symmetric step at its centre, and its interval "
+          "covers at the nominal rate",
+          "[order]") {
+    // The 12-value grid is symmetric about the midpoint of its 6th and 7th values: a step
+    // centred there has its largest and smallest points symmetric about m, so the level is m
+    // and the linear interpolant crosses it exactly at x0.
+    const std::vector<double> x = grid_x();
+    const double x0 = 0.5 * (x[5] + x[6]);
+    StepFitSpec spec;
+    spec.draws = 300;
+    spec.confidence = 0.6827;
+    const HalfRange exact = fit_half_range(synthetic(5, 3, x0, 1.0, 0.1, nullptr), spec);
+    REQUIRE(exact.ok);
+    CHECK(exact.level == Approx(5).margin(1e-12));
+    CHECK(exact.crossing.value == Approx(x0).margin(1e-12));
+    CHECK(exact.located == 1.0);
+    // Coverage of the 68 % interval over 200 noisy grids (errors a thirtieth of the rise):
+    // Binomial(200, 0.6827) has sd 0.033, so 3 sd is [0.584, 0.782].
+    std::mt19937_64 rng(11);
+    int covered = 0, n = 0;
+    for (int k = 0; k < 200; ++k) {
+        spec.seed = 100 + static_cast<std::uint64_t>(k);
+        const HalfRange h = fit_half_range(synthetic(5, 3, x0, 1.0, 0.2, &rng), spec);
+        if (!std::isfinite(h.crossing.lo)) continue;
+        ++n;
+        covered += h.crossing.lo <= x0 && x0 <= h.crossing.hi;
+    }
+    REQUIRE(n == 200);
+    const double rate = static_cast<double>(covered) / n;
+    CHECK(rate >= 0.584);
+    CHECK(rate <= 0.782);
+    // A flat noisy curve crosses its own half-way level many times: rarely exactly once.
+    const HalfRange flat = fit_half_range(synthetic(5, 0, x0, 1.0, 0.3, &rng), spec);
+    CHECK(flat.located < 0.5);
+    // Too few points.
+    std::vector<CurvePoint> two = synthetic(5, 3, x0, 1.0, 0.1, nullptr);
+    two.resize(2);
+    CHECK_FALSE(fit_half_range(two, spec).ok);
 }
