@@ -12,7 +12,7 @@
 #   results/ci-wall-flow-reference/analysis 1 (FACTOR = sqrt(6/6 seeds x 300/300 cycles))
 # Acceptance bands for the CI transition check, derived by
 #   check_transitions derive results/ci-wall-flow-reference/analysis 1
-# from the reference study (sweep 'ci-wall-flow-reference', git f2008ca99762-dirty). FACTOR = expected ratio of the CI study's
+# from the reference study (sweep 'ci-wall-flow-reference', git 7c145408916c). FACTOR = expected ratio of the CI study's
 # standard errors to the reference's. Regimes only where the reference is decisive
 # (|indicator| > 3 FACTOR max(se_ref, median se_ref)); transition bands: estimate +- (3 FACTOR x 16-84 % half-width
 # + grid half-spacing) in ln gamma_n.
