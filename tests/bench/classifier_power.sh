@@ -5,7 +5,7 @@
 # CPU-minutes in all) under OUT-deep and OUT-shallow, then prints the tables of classifier_power.
 # Usage: tests/bench/classifier_power.sh BUILD_DIR OUT [JOBS]
 #   BUILD_DIR: the build folder (study, tests/classifier_power); OUT: a folder outside the
-#   repository, e.g. /work/runs/power; JOBS: parallel runs (default 2).
+#   repository, e.g. ../runs/power; JOBS: parallel runs (default 2).
 set -euo pipefail
 if [ $# -lt 2 ]; then
     echo "usage: $0 BUILD_DIR OUT [JOBS]" >&2
