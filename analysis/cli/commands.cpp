@@ -25,7 +25,6 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/scene/scene_yaml.hpp"
-#include "engine/text/number.hpp"
 #include "engine/text/options.hpp"
 
 namespace gs::analysis {
@@ -202,17 +201,12 @@ int analyze_command(int argc, char** argv) {
     flag("blocks", "blocks", o.blocks, blocks);
     flag("seeds", "seeds", o.seeds, seeds);
     const auto counts = [](const std::string& flag_name, const std::string& value) {
-        std::vector<int> out;
-        for (const std::string& v : split_names(value)) {
-            const std::optional<text::Integer> i = text::parse_integer(v);
-            if (!i || i->negative || i->magnitude < 1 || i->magnitude > 1000000)
-                throw InputError("--" + flag_name +
-                                 ": expected comma-separated whole numbers 1 .. 1e6, got '" +
-                                 value + "'");
-            out.push_back(static_cast<int>(i->magnitude));
-        }
-        if (out.empty()) throw InputError("--" + flag_name + ": expected a list of counts");
-        return out;
+        const std::optional<std::vector<int>> v = parse_counts(split_names(value));
+        if (!v || v->empty())
+            throw InputError("--" + flag_name +
+                             ": expected comma-separated whole numbers 1 .. 1e6, got '" + value +
+                             "'");
+        return *v;
     };
     if (vm.count("convergence-blocks")) {
         o.convergence_blocks = counts("convergence-blocks", conv_blocks);

@@ -80,14 +80,9 @@ std::vector<std::string> as_list(const YAML::Node& n, const std::string& key,
 
 /// A list of positive integers (a sequence, or one comma-separated scalar), e.g. [10, 20, 40].
 std::vector<int> as_counts(const YAML::Node& n, const std::string& key, const std::string& src) {
-    std::vector<int> out;
-    for (const std::string& v : as_list(n, key, src)) {
-        const std::optional<text::Integer> i = text::parse_integer(v);
-        if (!i || i->negative || i->magnitude < 1 || i->magnitude > 1000000)
-            refuse(n, key, src, "a list of whole numbers 1 .. 1e6");
-        out.push_back(static_cast<int>(i->magnitude));
-    }
-    return out;
+    const std::optional<std::vector<int>> v = parse_counts(as_list(n, key, src));
+    if (!v) refuse(n, key, src, "a list of whole numbers 1 .. 1e6");
+    return *v;
 }
 
 using Setter = std::function<void(AnalysisOptions&, const YAML::Node&, const std::string& key,

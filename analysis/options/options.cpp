@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/core/errors.hpp"
+#include "engine/text/number.hpp"
 
 namespace gs::analysis {
 
@@ -158,6 +159,16 @@ bool known_kind(const std::string& kind) {
     return kind == "damping" || kind == "accuracy" || kind == "sensitivity" ||
            kind == "stability" || kind == "sensitivity-global" || kind == "phase-map" ||
            kind == "convergence";
+}
+
+std::optional<std::vector<int>> parse_counts(const std::vector<std::string>& items) {
+    std::vector<int> out;
+    for (const std::string& v : items) {
+        const std::optional<text::Integer> i = text::parse_integer(v);
+        if (!i || i->negative || i->magnitude < 1 || i->magnitude > 1000000) return std::nullopt;
+        out.push_back(static_cast<int>(i->magnitude));
+    }
+    return out;
 }
 
 std::vector<std::string> split_names(const std::string& text) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,6 +81,10 @@ std::string option_line(const AnalysisOptions& o);
 /// True for the analysis kinds: damping, accuracy, sensitivity, stability, sensitivity-global,
 /// phase-map.
 bool known_kind(const std::string& kind);
+
+/// Whole numbers 1 .. 1e6 (convergence.blocks, convergence.seeds), or nullopt if any item is
+/// not one.
+std::optional<std::vector<int>> parse_counts(const std::vector<std::string>& items);
 
 /// "a, b,c" -> {"a", "b", "c"} (spaces around names trimmed, empty names dropped).
 std::vector<std::string> split_names(const std::string& text);

@@ -29,25 +29,11 @@ double crossing_of(const std::vector<double>& x, const std::vector<double>& y, d
     return count == 1 ? at : kNaN;
 }
 
-double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return kNaN;
-    std::sort(v.begin(), v.end());
-    const double p = q * static_cast<double>(v.size() - 1);
-    const auto i = static_cast<std::size_t>(std::floor(p));
-    const std::size_t j = std::min(i + 1, v.size() - 1);
-    return v[i] + (p - static_cast<double>(i)) * (v[j] - v[i]);
-}
-
 } // namespace
 
 HalfRange fit_half_range(const std::vector<CurvePoint>& points, const StepFitSpec& spec) {
     HalfRange r;
-    std::vector<CurvePoint> pts;
-    for (const CurvePoint& p : points)
-        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0)
-            pts.push_back(p);
-    std::sort(pts.begin(), pts.end(),
-              [](const CurvePoint& a, const CurvePoint& b) { return a.x < b.x; });
+    const std::vector<CurvePoint> pts = usable_points(points);
     r.crossing = {kNaN, kNaN, kNaN};
     if (pts.size() < 3) {
         r.note = std::to_string(pts.size()) + " usable points; the half-way reading needs 3";
@@ -74,8 +60,8 @@ HalfRange fit_half_range(const std::vector<CurvePoint>& points, const StepFitSpe
     }
     r.located = spec.draws > 0 ? static_cast<double>(draws.size()) / spec.draws : 0.0;
     const double tail = 0.5 * (1 - spec.confidence);
-    r.crossing.lo = quantile(draws, tail);
-    r.crossing.hi = quantile(draws, 1 - tail);
+    r.crossing.lo = sample_quantile(draws, tail);
+    r.crossing.hi = sample_quantile(draws, 1 - tail);
     if (!std::isfinite(r.crossing.value))
         r.note = "the points do not cross their half-way level " + std::to_string(r.level) +
                  " exactly once";

@@ -130,7 +130,19 @@ Params best_fit(Data& data, const std::vector<double>& weights, double x_lo, dou
     return best;
 }
 
-double quantile(std::vector<double> v, double q) {
+} // namespace
+
+std::vector<CurvePoint> usable_points(const std::vector<CurvePoint>& points) {
+    std::vector<CurvePoint> pts;
+    for (const CurvePoint& p : points)
+        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0)
+            pts.push_back(p);
+    std::sort(pts.begin(), pts.end(),
+              [](const CurvePoint& a, const CurvePoint& b) { return a.x < b.x; });
+    return pts;
+}
+
+double sample_quantile(std::vector<double> v, double q) {
     if (v.empty()) return kNaN;
     std::sort(v.begin(), v.end());
     const double pos = q * static_cast<double>(v.size() - 1);
@@ -139,20 +151,13 @@ double quantile(std::vector<double> v, double q) {
     return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-} // namespace
-
 double step_value(double m, double d, double x0, double w, double x) {
     return m + d * std::tanh((x - x0) / w);
 }
 
 StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) {
     StepFit r;
-    std::vector<CurvePoint> pts;
-    for (const CurvePoint& p : input)
-        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0)
-            pts.push_back(p);
-    std::sort(pts.begin(), pts.end(),
-              [](const CurvePoint& a, const CurvePoint& b) { return a.x < b.x; });
+    const std::vector<CurvePoint> pts = usable_points(input);
     if (pts.size() < 5) {
         r.note = "fewer than 5 grid values with a value and a standard error";
         return r;
@@ -226,8 +231,8 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
         Estimate& e = *est[j];
         e.value = best[j];
         const auto& s = samples[static_cast<std::size_t>(j)];
-        e.lo = quantile(s, tail);
-        e.hi = quantile(s, 1 - tail);
+        e.lo = sample_quantile(s, tail);
+        e.hi = sample_quantile(s, 1 - tail);
     }
     // A crossing of zero that a tail's worth of draws do not have is not located.
     const int good = spec.draws - r.failed_draws;

@@ -57,6 +57,12 @@ struct StepFit {
     double x_min = 0, x_max = 0;
 };
 
+/// The points with a finite x, y and se > 0, sorted by x (what the fits use).
+std::vector<CurvePoint> usable_points(const std::vector<CurvePoint>& points);
+
+/// The q-quantile of v by linear interpolation between order statistics (NaN for an empty v).
+double sample_quantile(std::vector<double> v, double q);
+
 /// The step model at x.
 double step_value(double m, double d, double x0, double w, double x);
 

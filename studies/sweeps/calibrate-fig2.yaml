@@ -32,7 +32,8 @@
 # linings, fast drives) are failed points: recorded, not emulated, never evidence against a
 # region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
 #
-# Cost, NOT MEASURED: every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
+# Cost, first measured in wave 1 (its first 115 runs: about 67 s a run on 2 shared cores, 17 guard
+# stops at fine linings with fast drives): every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
 # one of them) x 2 replicas. Wave 1: 12 points x 3 levels x 5 x 2 = 360 runs; waves 2 and 3:
 # 6 x 3 x 5 x 2 = 180 each (fewer once a level is ruled out): 720 runs at most. docs/studies.md's
 # measured costs (damping.yaml 0.074 CPU-s a cycle at 1000 grains on idle cores, search.yaml

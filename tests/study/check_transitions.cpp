@@ -244,12 +244,12 @@ int derive(const std::string& dir, double factor) {
         const std::string key = tr["key"].as<std::string>();
         const double frac = tr["bootstrap"]["located_fraction"].as<double>();
         const std::string status = tr["status"].as<std::string>();
-        // A step fit (rows of family flow and the column fits): its located fraction is the share
-        // of Monte Carlo refits that locate it inside the grid. Decisively not located (<= 10 %):
-        // the fitted step misses the grid or does not cross zero, and with other seeds it may do
-        // either, so both are accepted. Decisively located (>= 90 %): the band below.
-        const bool step_fit =
-            tr["decision"] && tr["decision"].as<std::string>().rfind("step fit", 0) == 0;
+        // A step_fit row of the table (the flow rows, the column fits): its located fraction is the
+        // share of Monte Carlo redraws that locate it inside the grid. Decisively not located (<=
+        // 10 %): the fitted step misses the grid or does not cross zero, and with other seeds it
+        // may do either, so both are accepted. Decisively located (>= 90 %): the band below.
+        const bool step_fit = known(key) && gs::analysis::transition_spec(key).rule ==
+                                                gs::analysis::DecisionRule::step_fit;
         if (step_fit && status != "located" && frac <= 0.1) {
             std::printf("  %s: {status: [absent, undetermined]} # reference: %s (step fit)\n",
                         key.c_str(), status.c_str());
