@@ -539,7 +539,7 @@ void RunFileWriter::attr(const std::string& obj, const std::string& name,
     write_attr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space.get(), n > 0 ? v.data() : &none);
 }
 
-void RunFileWriter::commit(const std::string& alt_path) {
+void RunFileWriter::commit(const std::string& alt_path, const BeforeRename& before_rename) {
     const std::string& target = alt_path.empty() ? final_path_ : alt_path;
     const hid_t file = require_open("commit to '" + target + "'");
     check(H5Fflush(file, H5F_SCOPE_GLOBAL), tmp_path_,
@@ -554,6 +554,7 @@ void RunFileWriter::commit(const std::string& alt_path) {
     ::close(fd);
     if (synced != 0 && sync_errno != EINVAL)
         fail(tmp_path_, std::string("cannot fsync: ") + std::strerror(sync_errno));
+    if (before_rename) before_rename(tmp_path_, target);
     std::error_code ec;
     std::filesystem::rename(tmp_path_, target, ec);
     if (ec) fail(tmp_path_, "cannot rename to '" + target + "': " + ec.message());

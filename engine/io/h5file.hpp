@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -98,7 +99,11 @@ class RunFileWriter {
     /// Flushes, closes and renames the tmp file to the final path, or to alt_path if not empty (to
     /// keep a failed run's data under another name such as run.failed.h5); an existing file of
     /// that name is replaced. Afterwards the writer is closed: further calls throw.
-    void commit(const std::string& alt_path = "");
+    /// before_rename, if given, is called with (tmp path, target path) once the tmp file is closed
+    /// and durable, before the rename: files derived from the run file (its XDMF sidecar) are put
+    /// in place there, so the rename stays the one step that makes the result look complete.
+    using BeforeRename = std::function<void(const std::string& tmp, const std::string& target)>;
+    void commit(const std::string& alt_path = "", const BeforeRename& before_rename = {});
 
     /// The temporary path the data are written to: final path + ".tmp".
     const std::string& tmp_path() const { return tmp_path_; }

@@ -487,8 +487,8 @@ std::string xdmf_text(const RunFileReader& r, const std::string& h5_name,
     return build(r, h5_name, views_name.empty() ? xdmf_views_path(h5_name) : views_name, v);
 }
 
-std::string write_xdmf(const std::string& run_file) {
-    const RunFileReader r(run_file);
+std::string write_xdmf(const std::string& run_file, const std::string& read_from) {
+    const RunFileReader r(read_from.empty() ? run_file : read_from);
     const std::string out = xdmf_path(run_file);
     const std::string views = xdmf_views_path(run_file);
     Views v;

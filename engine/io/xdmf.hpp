@@ -32,7 +32,8 @@ std::string xdmf_text(const RunFileReader& r, const std::string& h5_name,
 
 /// Writes the sidecar of run_file (the XDMF file and its views file, each tmp + rename, the XML
 /// last) beside it and returns the XDMF path, or returns "" and writes nothing if the file has
-/// neither frames nor a field.
-std::string write_xdmf(const std::string& run_file);
+/// neither frames nor a field. read_from, if not empty, is the file the data are read from (the
+/// run file's tmp name, before its commit renames it to run_file); the sidecar names run_file.
+std::string write_xdmf(const std::string& run_file, const std::string& read_from = "");
 
 } // namespace gs::engine::io

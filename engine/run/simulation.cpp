@@ -29,11 +29,14 @@ namespace gs::engine {
 
 namespace {
 
-/// Writes the XDMF sidecar of a committed run file; "" on success, else why not (the run file
-/// itself is complete either way, so a failure here never fails the run).
-std::string sidecar(const std::string& run_file) {
+/// Writes the XDMF sidecar of the run file run_file from its data in read_from (its tmp name:
+/// called by the commit before the rename, so a run file under its final name always has its
+/// sidecar beside it and a kill never leaves a finished run with a partial one); "" on success,
+/// else why not (the run file itself is complete either way, so a failure here never fails the
+/// run).
+std::string sidecar(const std::string& run_file, const std::string& read_from) {
     try {
-        io::write_xdmf(run_file);
+        io::write_xdmf(run_file, read_from);
         return "";
     } catch (const std::exception& e) {
         return e.what();
@@ -299,10 +302,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
         if (resumed)
             writer.attr(layout::kProvenance, layout::kResumedAt,
                         static_cast<std::int64_t>(sum.resumed_at));
-        writer.commit(failed_path(opts.out_file));
         // The checkpoint stays: an interrupt (the front end's progress callback throws) resumes
         // from it, and a retried guard stop replays the same steps from it.
-        sidecar(failed_path(opts.out_file));
+        writer.commit(failed_path(opts.out_file),
+                      [](const std::string& tmp, const std::string& to) { sidecar(to, tmp); });
         throw;
     }
     sum.steps = e.sys.step;
@@ -338,9 +341,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& opts) {
     if (resumed)
         writer.attr(layout::kProvenance, layout::kResumedAt,
                     static_cast<std::int64_t>(sum.resumed_at));
-    writer.commit();
+    writer.commit("", [&sum](const std::string& tmp, const std::string& to) {
+        sum.xdmf_error = sidecar(to, tmp);
+    });
     remove_checkpoint(); // after the commit: the run file holds everything now
-    sum.xdmf_error = sidecar(opts.out_file);
     return sum;
 }
 

@@ -227,8 +227,7 @@ Outcome ChildRun::wait(const ResultsDir& dir) {
     }
     Outcome o;
     o.wall_seconds = elapsed();
-    std::error_code ec;
-    fs::remove(dir.run_file(run_->id) + ".tmp", ec); // a killed run's partial file
+    dir.remove_partial(run_->id); // a killed run's partial files
     const RunRecord rec = dir.probe(run_->id);
     if (rec.state == RunState::done) { // rename happened: a complete result, however it ended
         o.state = RunState::done;

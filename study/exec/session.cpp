@@ -91,8 +91,7 @@ ClaimResult claim_run(const ResultsDir& dir, const RunSpec& run, bool retry_fail
         c.lock.reset();
         return c;
     }
-    std::error_code ec;
-    fs::remove(dir.run_file(run.id) + ".tmp", ec);
+    dir.remove_partial(run.id);
     dir.write_scene(run);
     c.what = Claimed::run;
     return c;

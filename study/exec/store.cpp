@@ -20,6 +20,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"
 #include "engine/io/layout.hpp"
+#include "engine/io/xdmf.hpp"
 #include "engine/scene/scene_yaml.hpp"
 #include "engine/text/csv.hpp"
 
@@ -206,17 +207,38 @@ void ResultsDir::adopt(const Sweep& sweep, const std::string& where) const {
     ensure_output_folder((fs::path(root_) / layout::kRunsDir).string(), where);
 }
 
+std::vector<std::string> ResultsDir::partial_files(const std::string& id) const {
+    const std::string tmp = layout::kTmpSuffix;
+    std::vector<std::string> out;
+    for (const std::string& f :
+         {run_file(id), (fs::path(run_dir(id)) / layout::kFailedRunFile).string()}) {
+        out.push_back(f + tmp);
+        out.push_back(engine::io::xdmf_path(f) + tmp);
+        out.push_back(engine::io::xdmf_views_path(f) + tmp);
+    }
+    return out;
+}
+
 int ResultsDir::remove_stale(const std::vector<RunSpec>& runs) const {
     int removed = 0;
     std::error_code ec;
     for (const RunSpec& r : runs) {
-        const std::string tmp = run_file(r.id) + ".tmp";
-        if (!fs::exists(tmp, ec)) continue;
+        const std::vector<std::string> files = partial_files(r.id);
+        if (std::none_of(files.begin(), files.end(),
+                         [&](const std::string& f) { return fs::exists(f, ec); }))
+            continue;
         const std::optional<FileLock> claimed = claim(r.id);
         if (!claimed) continue; // being written by a live run
-        if (fs::remove(tmp, ec)) ++removed;
+        for (const std::string& f : files)
+            if (fs::remove(f, ec)) ++removed;
     }
     return removed;
+}
+
+void ResultsDir::remove_partial(const std::string& id) const {
+    std::error_code ec;
+    for (const std::string& f : partial_files(id))
+        fs::remove(f, ec);
 }
 
 RunRecord ResultsDir::probe(const std::string& id, bool check_lock) const {

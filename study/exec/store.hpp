@@ -73,8 +73,16 @@ class ResultsDir {
     /// Creates the folder and, under its lock, checks ownership again and writes sweep.yaml.
     void adopt(const Sweep& sweep, const std::string& where) const;
 
-    /// Removes runs/<id>/run.h5.tmp left by killed runs that nobody is running now.
+    /// The partial files a run killed while writing can leave in runs/<id>/: the run file's and
+    /// the failed run file's tmp names and those of their XDMF sidecars (the engine writes the
+    /// sidecar before the run file's rename, so none of them belongs to a finished run).
+    std::vector<std::string> partial_files(const std::string& id) const;
+
+    /// Removes the partial_files of runs nobody is running now; returns how many it removed.
     int remove_stale(const std::vector<RunSpec>& runs) const;
+
+    /// Removes the partial_files of one run (the caller holds its claim).
+    void remove_partial(const std::string& id) const;
 
     /// The state on disk: done (complete run.h5) > running (its lock is held) > failed
     /// (failure.yaml, or run.failed.h5 alone) > pending. A run.h5 without the completion marker

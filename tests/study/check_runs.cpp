@@ -6,7 +6,9 @@
 //                              parameters as index.csv does, and its stored scene hashes to its id
 //   check_runs files DIR [--allow-tmp]
 //                              DIR exists and holds at least one complete run.h5, and no run.h5
-//                              lacks the completion marker (and no run.h5.tmp is left)
+//                              lacks the completion marker, every complete run with frames or a
+//                              field has its XDMF sidecar pair (run.xdmf, run.xdmf.h5), and no
+//                              partial file (*.tmp: run file or sidecar) is left
 //   check_runs attr FILE NAME  prints the /provenance attribute NAME of a run file
 // Exit 0 when the check holds, 1 otherwise (with the reason on stderr).
 
@@ -134,15 +136,23 @@ int files(const std::string& dir, bool allow_tmp) {
     std::size_t complete = 0;
     for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
         const std::string name = e.path().filename().string();
-        if (name.ends_with(".h5.tmp") && !allow_tmp)
-            fail("partial file left: " + e.path().string());
+        if (name.ends_with(".tmp") && !allow_tmp) fail("partial file left: " + e.path().string());
         if (name != "run.h5") continue;
         try {
             const RunFileReader r(e.path().string());
-            if (!r.has_attr("/provenance", "complete"))
+            if (!r.has_attr("/provenance", "complete")) {
                 fail("run.h5 without completion marker: " + e.path().string());
-            else
-                ++complete;
+                continue;
+            }
+            ++complete;
+            // The engine puts the sidecar in place before the run file's rename, so a complete
+            // run file without it means a kill or a failure cut the sidecar short.
+            const bool viewable =
+                r.has("/particles/grains/position/value") || r.has("/fields/displacement/ux");
+            const fs::path d = e.path().parent_path();
+            if (viewable && !(fs::is_regular_file(d / "run.xdmf", ec) &&
+                              fs::is_regular_file(d / "run.xdmf.h5", ec)))
+                fail("complete run.h5 without its XDMF sidecar pair: " + e.path().string());
         } catch (const std::exception& ex) {
             fail("unreadable run.h5: " + std::string(ex.what()));
         }

@@ -262,6 +262,38 @@ TEST_CASE("h5file: commit renames the tmp file", "[io][h5file]") {
         CHECK_FALSE(fs::exists(path + ".tmp"));
         CHECK(RunFileReader(alt).attr_string("/", "completion") == "complete");
     }
+    SECTION("after the before-rename step, which sees the closed tmp file and no final file") {
+        std::string seen_tmp, seen_target;
+        bool readable = false, final_absent = false;
+        {
+            RunFileWriter w(path);
+            write_sample(w);
+            w.commit("", [&](const std::string& tmp, const std::string& target) {
+                seen_tmp = tmp;
+                seen_target = target;
+                final_absent = !fs::exists(target);
+                readable = RunFileReader(tmp).attr_string("/", "completion") == "complete";
+            });
+        }
+        CHECK(seen_tmp == path + ".tmp");
+        CHECK(seen_target == path);
+        CHECK(final_absent);
+        CHECK(readable);
+        CHECK(fs::exists(path));
+    }
+    SECTION("not at all if the before-rename step throws (the tmp file is removed)") {
+        {
+            RunFileWriter w(path);
+            write_sample(w);
+            CHECK_THROWS_WITH(w.commit("",
+                                       [](const std::string&, const std::string&) {
+                                           throw std::runtime_error("sidecar failed");
+                                       }),
+                              Contains("sidecar failed"));
+        }
+        CHECK_FALSE(fs::exists(path));
+        CHECK_FALSE(fs::exists(path + ".tmp"));
+    }
 }
 
 TEST_CASE("h5file: the same data give byte-identical files", "[io][h5file]") {

@@ -377,6 +377,35 @@ TEST_CASE("xdmf: without frames the sidecar holds the final state, walls and fie
         CHECK(has(s.grain_attrs, a));
 }
 
+TEST_CASE("xdmf: the run writes its sidecar before the run file gets its final name", "[xdmf]") {
+    // A kill after the run file's rename must not leave a finished run with a partial sidecar:
+    // the sidecar pair is read from the tmp file and put in place first, naming the final file.
+    Scratch dir;
+    const std::string f = (dir.path() / "run.h5").string();
+    bool pair_before_rename = false;
+    {
+        RunFileWriter w(f);
+        const std::vector<double> pos(3 * 5 * 2, 1.0), t = {0, 1, 2}, rad(5, 1.0);
+        w.write(L::kFramePositions, pos, {3, 5, 2});
+        w.write(L::kFrameTimes, t, {3});
+        w.write(L::kGrainRadius, rad, {5});
+        w.commit("", [&](const std::string& tmp, const std::string& target) {
+            CHECK(gs::engine::io::write_xdmf(target, tmp) == (dir.path() / "run.xdmf").string());
+            pair_before_rename = !fs::exists(target) && fs::exists(dir.path() / "run.xdmf") &&
+                                 fs::exists(dir.path() / "run.xdmf.h5");
+        });
+    }
+    CHECK(pair_before_rename);
+    std::ifstream in(dir.path() / "run.xdmf");
+    const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(xml.find("run.h5:") != std::string::npos);
+    CHECK(xml.find(".tmp") == std::string::npos);
+    CHECK(gs::test::xml::parse(xml)->name == "Xdmf");
+    CHECK_NOTHROW(RunFileReader((dir.path() / "run.xdmf.h5").string()));
+    CHECK_FALSE(fs::exists(dir.path() / "run.xdmf.tmp"));
+    CHECK_FALSE(fs::exists(dir.path() / "run.xdmf.h5.tmp"));
+}
+
 TEST_CASE("xdmf: a file with neither frames nor field gets no sidecar", "[xdmf]") {
     Scratch dir;
     const std::string f = (dir.path() / "run.h5").string();
