@@ -153,12 +153,9 @@ int dry_run(const RunRequest& req) {
     if (launcher_size() > 1 && launcher_rank() != 0) return 0;
     const Prepared p = prepare(req);
     const Sweep& s = p.sweep;
-    std::printf("%s: %zu runs (%zu points x %d replicas", s.name.c_str(), p.runs.size(),
-                p.refine ? p.refine->points.size() : s.points(), s.replicas);
-    if (p.refine && p.refine->topped_up > 0)
-        std::printf(", %zu topped up to %d", p.refine->topped_up, s.refine->replicas);
-    std::printf("), scene %s, master seed %llu -> %s\n", s.scene_file.c_str(),
-                static_cast<unsigned long long>(s.seed), p.dir.root().c_str());
+    std::printf("%s: %s, scene %s, master seed %llu -> %s\n", s.name.c_str(), runs_text(p).c_str(),
+                s.scene_file.c_str(), static_cast<unsigned long long>(s.seed),
+                p.dir.root().c_str());
     if (p.refine)
         std::printf("refinement of %s by %s: %d round%s so far, %s: %s\n", s.refine->axis.c_str(),
                     s.refine->response.c_str(), p.refine->rounds, p.refine->rounds == 1 ? "" : "s",

@@ -76,6 +76,23 @@ Prepared prepare(const RunRequest& req) {
     return p;
 }
 
+std::string runs_text(const Prepared& p) {
+    const Sweep& s = p.sweep;
+    std::string t = std::to_string(p.runs.size()) + " runs (";
+    if (p.calibrate) {
+        const int w = p.calibrate->waves;
+        return t + "calibration, " + std::to_string(w) + (w == 1 ? " wave" : " waves") +
+               " so far, " + std::to_string(s.calibrate->replicas) +
+               " replicas per point and gamma_n)";
+    }
+    t += std::to_string(p.refine ? p.refine->points.size() : s.points()) + " points x " +
+         std::to_string(s.replicas) + " replicas";
+    if (p.refine && p.refine->topped_up > 0)
+        t += ", " + std::to_string(p.refine->topped_up) + " topped up to " +
+             std::to_string(s.refine->replicas);
+    return t + ")";
+}
+
 ClaimResult claim_run(const ResultsDir& dir, const RunSpec& run, bool retry_failed, double since) {
     ClaimResult c;
     c.lock = dir.claim(run.id);
@@ -175,11 +192,7 @@ std::vector<std::size_t> Session::begin() {
                                          workers_);
     if (!req_.quiet) {
         const Sweep& s = p_.sweep;
-        std::printf("%s: %zu runs (%zu points x %d replicas", s.name.c_str(), p_.runs.size(),
-                    p_.refine ? p_.refine->points.size() : s.points(), s.replicas);
-        if (p_.refine && p_.refine->topped_up > 0)
-            std::printf(", %zu topped up to %d", p_.refine->topped_up, s.refine->replicas);
-        std::printf(")");
+        std::printf("%s: %s", s.name.c_str(), runs_text(p_).c_str());
         if (p_.refine)
             std::printf(", refinement round %d (%s)", p_.refine->rounds - 1,
                         p_.refine->state.c_str());

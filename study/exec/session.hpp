@@ -47,6 +47,10 @@ struct Prepared {
     std::optional<CalibrationReplay> calibrate; // a calibration: its waves replayed from it
 };
 
+/// The header's description of the runs: "N runs (P points x R replicas[, T topped up to R'])",
+/// or for a calibration "N runs (calibration, W waves so far, R replicas per point and gamma_n)".
+std::string runs_text(const Prepared& p);
+
 /// Loads and expands the sweep, selects the shard and checks (read-only) that the output folder
 /// is this sweep's or new. A refined sweep's runs are those of its rounds so far, replayed from
 /// the folder (refine_rounds.hpp). Throws InputError.

@@ -32,6 +32,7 @@ R=$OUT/r
 # What wave 1 runs: 6 points x 2 levels x 1 gamma_n x 2 replicas; nothing written.
 expect_rc 0 "$OUT/dry.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --dry-run
 expect_in "$OUT/dry.log" "calibration: 1 wave planned so far (running: wave 1 has runs not finished)"
+expect_in "$OUT/dry.log" "24 runs (calibration, 1 wave so far, 2 replicas per point and gamma_n), scene"
 expect_in "$OUT/dry.log" "24 runs: 0 done, 0 failed, 0 running elsewhere, 24 to run"
 [ ! -e "$R" ] || fail "--dry-run wrote $R"
 "$STUDY" design "$OUT/c.yaml" >"$OUT/design.csv" || fail "study design"
