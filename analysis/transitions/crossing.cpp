@@ -214,10 +214,15 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                           "towards present against Binomial(n, 1/2), undetermined runs counted "
                           "against) at alpha = %.4g per grid value",
                           ds.alpha);
+        else if (ds.grid_control == DecisionSpec::GridControl::holm)
+            std::snprintf(b, sizeof b,
+                          "significance: one-sided t-test of the seed mean per grid value (seed "
+                          "scatter, n - 1 dof), Holm over the grid at family-wise alpha = %.4g",
+                          ds.alpha);
         else
             std::snprintf(b, sizeof b,
                           "significance: one-sided t-test of the seed mean per grid value (seed "
-                          "scatter, n - 1 dof) at alpha = %.4g",
+                          "scatter, n - 1 dof) at alpha = %.4g per grid value",
                           ds.alpha);
         tr.decision = b;
     } else {
@@ -271,8 +276,7 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
         tr.min_seeds = std::min(tr.min_seeds, static_cast<int>(sp.values.size()));
         tr.max_seeds = std::max(tr.max_seeds, static_cast<int>(sp.values.size()));
     }
-    const bool holm_grid =
-        ds.significance && ds.sign_test && ds.grid_control == DecisionSpec::GridControl::holm;
+    const bool holm_grid = ds.significance && ds.grid_control == DecisionSpec::GridControl::holm;
     if (holm_grid) control_grid(tr.tests, ds.alpha);
     if (ds.significance && ds.sign_test) {
         // n agreeing seeds give p = 2^-n: the smallest n below the first level of the rule.
@@ -298,9 +302,10 @@ Transition find_transition(const std::vector<SeriesPoint>& points, PresentWhen w
                       "%zu of %zu grid values significantly present, %zu significantly absent "
                       "(%s at %salpha = %.3g, %d-%d seeds)",
                       P.size(), pts.size(), A.size(),
-                      holm_grid      ? "sign test, Holm over the grid"
-                      : ds.sign_test ? "sign test"
-                                     : "one-sided t",
+                      holm_grid && ds.sign_test ? "sign test, Holm over the grid"
+                      : holm_grid               ? "one-sided t, Holm over the grid"
+                      : ds.sign_test            ? "sign test"
+                                                : "one-sided t",
                       holm_grid ? "family-wise " : "", ds.alpha, tr.min_seeds, tr.max_seeds);
         tr.evidence = ev;
         const bool below_ok = !P.empty() && !A.empty() && P.back() < A.front();

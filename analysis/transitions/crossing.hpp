@@ -69,10 +69,10 @@ struct DecisionSpec {
     /// "present" against Binomial(n, 1/2), the undetermined runs in n, so counted against either
     /// decision) instead of the t-test, whose standard error is 0 whenever the seeds agree.
     bool sign_test = false;
-    /// How the sign test's grid values are decided together (sign_test only; the t-test rows
-    /// keep the per-value level): Holm's step-down rule over the 2m one-sided tests (both
-    /// directions at each of the m grid values) at family-wise rate alpha, or each value alone
-    /// at alpha (per_value: P(some false decision) ~ 1 - (1 - 2 alpha')^m over a null grid).
+    /// How the grid values are decided together (the sign test's and the t-test's alike):
+    /// Holm's step-down rule over the 2m one-sided tests (both directions at each of the m grid
+    /// values) at family-wise rate alpha, or each value alone at alpha (per_value: P(some false
+    /// decision) = 1 - (1 - 2 alpha)^m over a null grid of exact tests, 0.43 for m = 12).
     enum class GridControl { per_value, holm };
     GridControl grid_control = GridControl::holm;
 };

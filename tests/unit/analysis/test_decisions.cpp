@@ -500,3 +500,60 @@ TEST_CASE("analysis: a plateau at 0.4 no longer locates a transition by one unan
     CHECK(static_cast<double>(located6) / 600 >= e_lo - band(e_lo, 600));
     CHECK(located6_holm == 0);
 }
+
+TEST_CASE("analysis: the t-test over the grid keeps its family-wise size and finds a clear step",
+          "[analysis][transitions]") {
+    // Null grids: 12 values x 6 seeds N(0, 1), every value's true mean 0. The t-test is exact, and
+    // p_present = 1 - p_absent, so per value at alpha some value is decided with probability
+    // 1 - (1 - 2 alpha)^12 = 0.4281; under Holm over the 24 one-sided tests the first step is
+    // Bonferroni's and nothing is decided unless it rejects, so P(some decision) = 1 - (1 -
+    // alpha / 12)^12 = 0.02250 exactly (independent values). Rates within 3.3 binomial sd.
+    const double alpha = spec(Expect::either, "g").alpha;
+    gs::engine::Rng rng(2503);
+    const int R = 4000;
+    DecisionSpec holm = spec(Expect::present_below, "gamma_1");
+    auto decided = [&](const std::vector<SeriesPoint>& pts, bool grid) {
+        std::vector<PointTest> t;
+        for (const SeriesPoint& sp : pts)
+            t.push_back(point_test(sp.gamma_n, sp.values, PresentWhen::positive, alpha));
+        if (grid) control_grid(t, alpha);
+        for (const PointTest& x : t)
+            if (x.state != "undetermined") return true;
+        return false;
+    };
+    int per_any = 0, holm_any = 0, holm_located = 0;
+    for (int r = 0; r < R; ++r) {
+        const auto null = family([](double) { return 0.0; }, 6, 1.0, rng);
+        per_any += decided(null, false);
+        holm_any += decided(null, true);
+        if (r < 400) {
+            // The full rule on the null grid: a transition needs decisions on both sides.
+            holm_located +=
+                find_transition(null, PresentWhen::positive, {20, 1}, holm).status == "located";
+        }
+    }
+    auto band = [&](double p, int n) { return 3.3 * std::sqrt(p * (1 - p) / n); };
+    const double e_per = 1 - std::pow(1 - 2 * alpha, 12), e_holm = 1 - std::pow(1 - alpha / 12, 12);
+    CHECK(e_per == Approx(0.4281).margin(5e-4));
+    CHECK(e_holm == Approx(0.02250).margin(5e-5));
+    CHECK(static_cast<double>(per_any) / R == Approx(e_per).margin(band(e_per, R)));
+    CHECK(static_cast<double>(holm_any) / R == Approx(e_holm).margin(band(e_holm, R)));
+    CHECK(static_cast<double>(holm_located) / 400 <= e_holm + band(e_holm, 400));
+    // A clear step (mean +1 below gamma_n = 1000, -1 above, seed sd 0.3: t ~ 8 at 5 dof, p ~
+    // 2.5e-4 < alpha / 24 = 9.5e-4) is still decided on both sides and located under Holm, within
+    // the bracket around ln 1000.
+    int located = 0, in_bracket = 0;
+    const int S = 200;
+    for (int r = 0; r < S; ++r) {
+        const auto step =
+            family([](double lg) { return lg < std::log(1000.0) ? 1.0 : -1.0; }, 6, 0.3, rng);
+        const Transition t = find_transition(step, PresentWhen::positive, {50, 2}, holm);
+        located += t.status == "located";
+        in_bracket += t.status == "located" && t.estimate > 658 && t.estimate < 1520;
+    }
+    // Each of the 12 values is decided with probability >= 0.7 (t_5 beyond the Holm level at
+    // its true t of 1 / (0.3 / sqrt 6) = 8.2); locating needs one decided value on each side of
+    // the step, which all but (0.3)^6 of the grids have.
+    CHECK(located >= S - 3);
+    CHECK(in_bracket == located);
+}
