@@ -527,21 +527,24 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
 }
 
 CrossCheck cross_check(const std::string& label, const Transition& col, const Transition& pat) {
+    // Each side is named by its row's key, so a reader sees which reading (a column t-test, a
+    // detection fraction, a pattern sign) is located and which is not.
     CrossCheck c;
     c.transition = label;
     const bool lc = col.status == "located", lp = pat.status == "located";
+    const std::string a = col.key.empty() ? "columns" : col.key;
+    const std::string b = pat.key.empty() ? "pattern" : pat.key;
     if (lc && lp) {
         c.agree = col.total_lo <= pat.total_hi && pat.total_lo <= col.total_hi;
-        c.note = "columns " + num(col.estimate) + " [" + num(col.total_lo) + ", " +
-                 num(col.total_hi) + "], pattern " + num(pat.estimate) + " [" + num(pat.total_lo) +
-                 ", " + num(pat.total_hi) + "]: intervals " +
-                 (c.agree ? "overlap" : "do not overlap");
+        c.note = a + " " + num(col.estimate) + " [" + num(col.total_lo) + ", " + num(col.total_hi) +
+                 "], " + b + " " + num(pat.estimate) + " [" + num(pat.total_lo) + ", " +
+                 num(pat.total_hi) + "]: intervals " + (c.agree ? "overlap" : "do not overlap");
     } else if (!lc && !lp) {
         c.agree = col.status == pat.status;
-        c.note = "columns " + col.status + ", pattern " + pat.status;
+        c.note = a + " " + col.status + ", " + b + " " + pat.status;
     } else {
         c.agree = false;
-        c.note = "columns " + (lc ? "located at " + num(col.estimate) : col.status) + ", pattern " +
+        c.note = a + " " + (lc ? "located at " + num(col.estimate) : col.status) + ", " + b + " " +
                  (lp ? "located at " + num(pat.estimate) : pat.status);
     }
     return c;

@@ -80,7 +80,7 @@ struct TransitionSpec {
     /// The one-line method (options resolved; width: the container's).
     std::string (*method)(const AnalysisOptions& o, double width) = nullptr;
     /// Cross-checked against the transition `cross_check_with` (a key, "" for none), reported
-    /// as `cross_check_label`: the partner as "columns", this one as "pattern".
+    /// as `cross_check_label`; the note names both rows by their keys.
     const char* cross_check_with = "";
     const char* cross_check_label = "";
     /// When this and the transition `above` (a key, "" for none) are both located, this one lies
@@ -134,8 +134,9 @@ struct CrossCheck {
     std::string note;
 };
 
-/// col (the partner, "columns") against pat (the cross-checked row, "pattern"): located both,
-/// agree when their total intervals overlap; neither, when their statuses are the same.
+/// col (the partner) against pat (the cross-checked row): located both, agree when their total
+/// intervals overlap; neither, when their statuses are the same. The note names each by its key
+/// ("columns" / "pattern" for a transition without one).
 CrossCheck cross_check(const std::string& label, const Transition& col, const Transition& pat);
 
 } // namespace gs::analysis
