@@ -182,19 +182,21 @@ void write_report(AnalysisResults& r) {
       << o.bootstrap << " resamples of the seeds at every gamma_n (seed " << o.bootstrap_seed
       << "), median and 16-84 %; total interval adds the grid half-spacing in quadrature. An "
          "indicator that never changes sign is reported as absent from the range.\n\n";
-    s << "Column transitions (S, D_ho, W) are decided by significance: at every gamma_n the seed "
-         "mean is t-tested with the seed scatter (sd / sqrt(n), n - 1 degrees of freedom; the "
-         "seed scatter is the primary error of every seed-averaged quantity) at the one-sided "
-         "level "
+    s << "Column transitions (S, D_ho, W) and the dominance Q are decided by significance: at "
+         "every gamma_n the seed mean is t-tested with the seed scatter (sd / sqrt(n), n - 1 "
+         "degrees of freedom; the seed scatter is the primary error of every seed-averaged "
+         "quantity) in both directions, all grid values one family under Holm's rule at the "
+         "family-wise level "
       << num(one_sided_level(o.significance), "%.4g")
-      << " in both directions; a transition is located when the significant grid values lie "
+      << " (the topology's seed fractions by the exact sign test, under Holm too); a transition "
+         "is located when the significant grid values lie "
          "on the expected sides (surface rolls present below gamma_1, bulk rolls present above "
          "gamma_2) and absent from the range only when the grid value at the far end is "
          "significant, with the side; otherwise undetermined, with a bound where the evidence "
          "gives one (transitions.json: decision, bound, evidence, grid_tests). The total interval "
          "uses the expanded percentile interval (nominal 68 %, t-corrected for few seeds); the "
          "percentile 16-84 % is shown for comparison. The pattern transitions keep the sign "
-         "rule (binary seed fractions).\n\n";
+         "rule (binary seed fractions). The step-fit rows are described below them.\n\n";
     if (!r.presence_control.empty()) s << "Per-run regimes: " << r.presence_control << ".\n\n";
     s << "| transition | method | result | bootstrap median [16 %, 84 %] | grid half-spacing "
          "(ln) | total interval | paper | ratio to paper | eta exact pair / wall at R = "

@@ -273,9 +273,10 @@ const std::vector<TransitionSpec>& transition_specs() {
                  return std::string(
                      "G_b, the strongest counter-clockwise extremum of psi (g per interval), of "
                      "the seed-pooled topology per grid value with its error; the transition is "
-                     "where the curve through the points (linear in ln gamma_n) crosses the "
-                     "level half-way between its largest and smallest point, its 68 % interval "
-                     "from the points redrawn within their errors (no step shape assumed)");
+                     "where the centred isotonic fit of the points (monotone, linear in ln "
+                     "gamma_n between its pooled blocks) crosses the level half-way between its "
+                     "two ends, its 68 % interval from the points redrawn within their errors "
+                     "(no step shape assumed, only monotonicity)");
              },
          .mark = {Panel::order, 3, "purple", "4"},
          .pooled = {[](const Topology& t) { return t.gamma_bulk; },
@@ -450,17 +451,21 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     fs.confidence = 0.6827;
     if (s.pooled.reading == StepReading::half_range) {
         const HalfRange h = fit_half_range(curve, fs);
-        t.decision = "half-way crossing of the seed-pooled order parameter, model-free (68 % "
-                     "Monte Carlo interval)";
+        t.decision = "half-way crossing of the monotone fit of the seed-pooled order parameter, "
+                     "model-free (68 % Monte Carlo interval)";
         t.located_fraction = h.located;
         t.unlocated_fraction = 1.0 - h.located;
-        t.note = "level " + num(h.level) + " (half-way between the largest and smallest point); " +
-                 num(h.located) + " of the redrawn curves cross it exactly once";
+        t.note = "level " + num(h.level) + " (half-way between the " +
+                 (h.increasing ? "increasing" : "decreasing") + " monotone fit's ends, " +
+                 std::to_string(h.blocks) + " blocks, ends " + num(h.rise_z) +
+                 " standard errors apart); the plain interpolant of the points crosses it " +
+                 std::to_string(h.raw_crossings) + " times; " + num(h.located) +
+                 " of the redrawn fits are not flat";
         if (!std::isfinite(h.crossing.value) || !std::isfinite(h.crossing.lo) || h.located < 0.5) {
             t.status = "undetermined";
             t.bound = std::string(s.symbol) + ": " +
-                      (h.note.empty() ? "fewer than half of the redrawn curves cross their "
-                                        "half-way level once"
+                      (h.note.empty() ? "fewer than half of the redrawn fits rise 3 standard "
+                                        "errors from end to end"
                                       : h.note);
             return t;
         }
@@ -470,8 +475,8 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
         t.status = "located";
         if (h.located < 0.9)
             t.warnings.push_back("only " + num(h.located) +
-                                 " of the redrawn curves cross the half-way level once: the "
-                                 "interval rests on those");
+                                 " of the redrawn fits are not flat: the interval rests on "
+                                 "those");
         return t;
     }
     const StepFit f = fit_step(curve, fs);

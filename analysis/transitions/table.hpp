@@ -32,7 +32,7 @@ enum class DecisionRule {
 enum class StepReading {
     centre,     // half-way between the two plateaus
     zero,       // where the step crosses zero (a signed order parameter such as Q)
-    half_range, // no step: where the curve crosses half-way between its extreme points
+    half_range, // no step: where its monotone fit crosses half-way between its two ends
 };
 
 /// Where the points of a step_fit row come from, one per grid value.

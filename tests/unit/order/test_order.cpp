@@ -207,11 +207,94 @@ TEST_CASE("order: the half-way crossing reads a symmetric step at its centre, an
     const double rate = static_cast<double>(covered) / n;
     CHECK(rate >= 0.584);
     CHECK(rate <= 0.782);
-    // A flat noisy curve crosses its own half-way level many times: rarely exactly once.
+    // A flat noisy curve: its monotone fit's ends differ by noise only, under 3 standard errors
+    // in most draws.
     const HalfRange flat = fit_half_range(synthetic(5, 0, x0, 1.0, 0.3, &rng), spec);
     CHECK(flat.located < 0.5);
     // Too few points.
     std::vector<CurvePoint> two = synthetic(5, 3, x0, 1.0, 0.1, nullptr);
     two.resize(2);
     CHECK_FALSE(fit_half_range(two, spec).ok);
+}
+
+TEST_CASE("order: centred isotonic regression pools violators at their weighted centre",
+          "[order]") {
+    // y = 1, 3, 2, 4 at x = 0..3, equal weights: the violating pair (3, 2) pools to 2.5 at x 1.5.
+    const std::vector<IsoBlock> b =
+        centred_isotonic({0, 1, 2, 3}, {1, 3, 2, 4}, {1, 1, 1, 1}, true);
+    REQUIRE(b.size() == 3);
+    CHECK(b[1].x == Approx(1.5));
+    CHECK(b[1].y == Approx(2.5));
+    CHECK(b[1].w == Approx(2));
+    // Weights 1 and 3: (3 + 3 * 2) / 4 = 2.25 at (1 + 3 * 2) / 4 = 1.75.
+    const std::vector<IsoBlock> c =
+        centred_isotonic({0, 1, 2, 3}, {1, 3, 2, 4}, {1, 1, 3, 1}, true);
+    REQUIRE(c.size() == 3);
+    CHECK(c[1].x == Approx(1.75));
+    CHECK(c[1].y == Approx(2.25));
+    // Equal neighbours are pooled (strictly monotone blocks); decreasing mirrors increasing.
+    const std::vector<IsoBlock> t = centred_isotonic({0, 1, 2}, {1, 1, 2}, {1, 1, 1}, true);
+    REQUIRE(t.size() == 2);
+    CHECK(t[0].x == Approx(0.5));
+    const std::vector<IsoBlock> d =
+        centred_isotonic({0, 1, 2, 3}, {4, 2, 3, 1}, {1, 1, 1, 1}, false);
+    REQUIRE(d.size() == 3);
+    CHECK(d[1].y == Approx(2.5));
+    // Already monotone data are their own fit.
+    const std::vector<IsoBlock> m = centred_isotonic({0, 1, 2}, {3, 2, 1}, {1, 1, 1}, false);
+    CHECK(m.size() == 3);
+}
+
+TEST_CASE("order: the half-way crossing reads a dense noisy grid once, and holds its size on "
+          "flat curves",
+          "[order]") {
+    // 30 values over the same range, a wide step (rise 6, 5 -+ 3, width 2 in ln gamma_n,
+    // centred in the range) with errors 0.25 (the damping-narrow study's G_b: 30 values x 6
+    // seeds, se 0.2-0.3): near the centre neighbouring points differ by 0.35 on average, their
+    // noise's difference has sd 0.35, so the plain interpolant crosses the level several times
+    // in many grids; the monotone fit crosses it once in every one. Coverage of the
+    // 68 % interval over 200 grids: within Binomial(200, 0.6827)'s 3 sd, [0.584, 0.782].
+    std::vector<double> x;
+    for (int i = 0; i < 30; ++i)
+        x.push_back(std::log(50.0) + i * (std::log(4e4) - std::log(50.0)) / 29);
+    const double x0 = 0.5 * (x.front() + x.back());
+    std::mt19937_64 rng(12);
+    std::normal_distribution<double> n(0, 1);
+    auto grid = [&](double rise) {
+        std::vector<CurvePoint> pts;
+        for (double xi : x)
+            pts.push_back({xi, step_value(5, rise / 2, x0, 2.0, xi) + 0.25 * n(rng), 0.25});
+        return pts;
+    };
+    StepFitSpec spec;
+    spec.draws = 300;
+    spec.confidence = 0.6827;
+    int covered = 0, several = 0, located = 0;
+    for (int k = 0; k < 200; ++k) {
+        spec.seed = 500 + static_cast<std::uint64_t>(k);
+        const HalfRange h = fit_half_range(grid(6), spec);
+        REQUIRE(h.ok);
+        CHECK(h.increasing);
+        located += std::isfinite(h.crossing.value);
+        several += h.raw_crossings > 1;
+        covered += h.crossing.lo <= x0 && x0 <= h.crossing.hi;
+    }
+    CHECK(located == 200);
+    // Some grids (17 of these 200) the plain interpolant crosses more than once, which the
+    // former reading left undetermined; the monotone fit read every one.
+    CHECK(several > 0);
+    const double rate = covered / 200.0;
+    CHECK(rate >= 0.584);
+    CHECK(rate <= 0.782);
+    // Flat curves (rise 0): the reading needs the fit's ends 3 standard errors apart. The ends
+    // are the blocks that pool the lowest and highest runs of points, so the z of a flat curve
+    // is not normal; the requirement is that a flat curve is read as a transition in at most
+    // 5 % of grids (measured over 400, allowing 3 binomial sd).
+    int false_reading = 0;
+    for (int k = 0; k < 400; ++k) {
+        spec.seed = 900 + static_cast<std::uint64_t>(k);
+        spec.draws = 20;
+        false_reading += std::isfinite(fit_half_range(grid(0), spec).crossing.value);
+    }
+    CHECK(false_reading / 400.0 <= 0.05 + 3 * std::sqrt(0.05 * 0.95 / 400));
 }
