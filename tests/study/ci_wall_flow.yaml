@@ -2,8 +2,8 @@
 # the regime boundaries of the damping axis that the model shows on a small system, the CI system
 # in a 44 cm box (sweeps/ci-wall-flow.yaml, 6 seeds x 300 cycles): the wall-flow reversal, and the
 # transitions of the seed-pooled flow (docs/analysis.md, "Transitions of the seed-pooled flow"):
-# gamma_1_flow (the surface cell's G_s step centre) and gamma_2_flow_half (where the bulk cell's
-# G_b crosses half-way between its extremes), with the statuses of the other transitions, the regimes, the trend and the values at every
+# gamma_1_flow (the surface cell's G_s step centre) and gamma_2_flow_half (where the monotone fit
+# of the bulk cell's G_b crosses half-way between its ends), with the statuses of the other transitions, the regimes, the trend and the values at every
 # point. The seed-fraction rows (gamma_*_topology) are decided over the grid as one Holm family;
 # 6 seeds over 8 grid values cannot decide a value, so they read undetermined (diagnostics).
 # Regenerate (from a clean commit: the reference's git revision below must not be -dirty):
@@ -12,12 +12,12 @@
 #   results/ci-wall-flow-reference/analysis 1 (FACTOR = sqrt(6/6 seeds x 300/300 cycles))
 # Acceptance bands for the CI transition check, derived by
 #   check_transitions derive results/ci-wall-flow-reference/analysis 1
-# from the reference study (sweep 'ci-wall-flow-reference', git 7c145408916c). FACTOR = expected ratio of the CI study's
+# from the reference study (sweep 'ci-wall-flow-reference', git 803946b69334). FACTOR = expected ratio of the CI study's
 # standard errors to the reference's. Regimes only where the reference is decisive
 # (|indicator| > 3 FACTOR max(se_ref, median se_ref)); transition bands: estimate +- (3 FACTOR x 16-84 % half-width
 # + grid half-spacing) in ln gamma_n.
 transitions:
-  gamma_1_columns: {status: [absent, undetermined]} # reference: absent, located in 0 of the resamples
+  gamma_1_columns: {status: [absent, undetermined]} # reference: undetermined, located in 0 of the resamples
   # gamma_2_columns: not asserted, the reference is not decisive (undetermined, located in 0.959 of the resamples)
   gamma_1_pattern: {status: absent} # reference: absent, located in 0 of the resamples
   gamma_2_pattern: {status: absent} # reference: absent, located in 0 of the resamples
@@ -31,7 +31,7 @@ transitions:
   # study differs by sqrt(2) as much, and on this 8-value grid G_b has no weak-damping plateau, so
   # its step centre runs off the grid (the CI seeds: undetermined, 6.8e4). gamma_2_flow_half reads
   # the same G_b without a step shape.
-  gamma_2_flow_half: {status: located, band: [1680, 6104]} # reference 3202 [2553, 3925]
+  gamma_2_flow_half: {status: located, band: [1927, 6247]} # reference 3470 [2787, 4124]
   dominance_flow: {status: [absent, undetermined]} # reference: absent (step fit)
   gamma_1_columns_fit: {status: [absent, undetermined]} # reference: absent (step fit)
   # gamma_2_columns_fit: not asserted, for the same reason (reference 4282 [3437, 6731], located
