@@ -1,5 +1,5 @@
 # Fig. 2-like: seed-mean displacement (cm per snapshot interval) vs height and decreasing gamma_n; white = positive (right/up), black = negative; orange: column surface; lines: transitions (red dashed: columns, blue dotted: pattern; bar at the top: total interval)
-# grainshake analysis (git f8f6823c4c52, 2026-12-18T17:00:47Z) of results/damping-narrow
+# grainshake analysis (git 803946b69334, 2026-12-25T11:42:18Z) of results/damping-narrow
 # method: binning
 # options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=auto; kernel.cutoff=auto; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig2_map.gp
@@ -29,7 +29,7 @@ unset label
 unset object
 set title 'u_y at x = 7.5 (and mirrored)'
 set cbrange [-1.609741:1.609741]
-set label 'D_{ho}: absent' at graph 0.02, graph 0.95 tc rgb 'red' front
+set label 'D_{ho}: undetermined' at graph 0.02, graph 0.95 tc rgb 'red' front
 set label 'P_{ccw}: absent' at graph 0.02, graph 0.88 tc rgb 'blue' front
 plot 'fig2_uy_bulk.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:3 with linespoints pt 7 ps 0.4 lc rgb 'orange'
 unset multiplot

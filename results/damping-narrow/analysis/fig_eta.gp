@@ -1,5 +1,5 @@
 # eta = 1 - eps^2 at v = 2 pi f A: lines exact ODE, dashed paper formula, points engine collision; red/blue lines: located transitions
-# grainshake analysis (git f8f6823c4c52, 2026-12-18T17:00:47Z) of results/damping-narrow
+# grainshake analysis (git 803946b69334, 2026-12-25T11:42:18Z) of results/damping-narrow
 # method: binning
 # options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=auto; kernel.cutoff=auto; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig_eta.gp
@@ -18,7 +18,7 @@ set lmargin 11
 set rmargin 5
 set title sprintf('relative energy loss at v = %.1f cm/s', 251.3274)
 set label 'S: absent' at graph 0.02, graph 0.1 tc rgb 'red' front
-set label 'D_{ho}: absent' at graph 0.02, graph 0.15 tc rgb 'red' front
+set label 'D_{ho}: undetermined' at graph 0.02, graph 0.15 tc rgb 'red' front
 plot 'fig_eta.dat' index 0 using 1:4 with lines lw 2 lc 1 title 'pair R = 0.6', '' index 0 using 1:2 with lines dt 2 lc 1 notitle, '' index 0 using 1:5 with points pt 7 ps 0.6 lc 1 notitle, \
      'fig_eta.dat' index 1 using 1:4 with lines lw 2 lc 2 title 'pair R = 1', '' index 1 using 1:2 with lines dt 2 lc 2 notitle, '' index 1 using 1:5 with points pt 7 ps 0.6 lc 2 notitle, \
      'fig_eta.dat' index 2 using 1:4 with lines lw 2 lc 3 title 'pair R = 1.4', '' index 2 using 1:2 with lines dt 2 lc 3 notitle, '' index 2 using 1:5 with points pt 7 ps 0.6 lc 3 notitle, \

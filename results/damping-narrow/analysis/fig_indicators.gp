@@ -1,5 +1,5 @@
 # roll indicators and wall flow against gamma_n: grey = seeds (own standard errors), black = seed means (errors over seeds); lines: located transitions
-# grainshake analysis (git f8f6823c4c52, 2026-12-18T17:00:47Z) of results/damping-narrow
+# grainshake analysis (git 803946b69334, 2026-12-25T11:42:18Z) of results/damping-narrow
 # method: binning
 # options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=auto; kernel.cutoff=auto; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig_indicators.gp
@@ -27,7 +27,7 @@ unset label
 unset object
 set ylabel 'D (cm per snapshot interval)'
 set title 'bulk-roll indicator D (downward flow at x = 7.5, debiased): < 0 bulk rolls'
-set label 'D_{ho}: absent' at graph 0.02, graph 0.12 tc rgb 'red' front
+set label 'D_{ho}: undetermined' at graph 0.02, graph 0.12 tc rgb 'red' front
 set label 'P_{ccw}: absent' at graph 0.02, graph 0.05 tc rgb 'blue' front
 plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb 'black' title 'seed mean'
 unset arrow

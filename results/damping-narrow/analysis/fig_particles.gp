@@ -1,5 +1,5 @@
 # one run's grains at the end of the run, coloured by radius (cm); grey: wall particles
-# grainshake analysis (git f8f6823c4c52, 2026-12-18T17:00:47Z) of results/damping-narrow
+# grainshake analysis (git 803946b69334, 2026-12-25T11:42:18Z) of results/damping-narrow
 # method: binning
 # options: cell=stored; columns.bulk_x=7.5; columns.surface_x=22.5; columns.width=2; bottom=6; surface.band=4; surface.fraction=0.5; significance=2; bootstrap.count=1000; bootstrap.seed=1; kernel.type=binning; kernel.width=auto; kernel.cutoff=auto; pattern.threshold=0.2; pattern.min_cells=3; pattern.significance=3; figures=true; particles.colour=radius; particles.run=auto; fig1.base=10000; fig1.count=9; fig1.min_phi=0.5; units=interval; kind=damping; collisions=(none); responses=default; gsa.method=from the blocks; gsa.confidence=0.95; gsa.levels=sweep; classes.bins=4; classes.rank_by=auto
 # Re-run in this folder with: gnuplot fig_particles.gp
