@@ -5,7 +5,7 @@
 // contact part rebuilds the law units and their tests, not every unit that reads a scene.
 #pragma once
 
-#include <memory>
+#include "engine/core/box.hpp"
 
 namespace gs::engine::contact {
 
@@ -24,20 +24,9 @@ enum class TangentialLaw {
 /// The scene-wide parameters of every part that declares scene keys (registry.hpp).
 struct PartParams;
 
-/// A PartParams held by value semantics (deep copies) behind a pointer, so that a type holding
-/// one (MaterialSpec) does not need the parts' definitions. Defined in
-/// engine/scene/part_params.cpp.
-class PartParamsBox {
-  public:
-    PartParamsBox(); // the parts' defaults
-    PartParamsBox(const PartParamsBox& o);
-    PartParamsBox& operator=(const PartParamsBox& o);
-    ~PartParamsBox();
-    PartParams& get() { return *p_; }
-    const PartParams& get() const { return *p_; }
-
-  private:
-    std::unique_ptr<PartParams> p_;
-};
+/// A PartParams held with value semantics (deep copies) behind a pointer, so that a type holding
+/// one (MaterialSpec) does not need the parts' definitions. Instantiated in
+/// engine/scene/scene_schema.cpp.
+using PartParamsBox = Box<PartParams>;
 
 } // namespace gs::engine::contact

@@ -5,16 +5,9 @@
 
 #include <optional>
 
-namespace gs::engine::contact {
+#include "engine/contact/pair_coeffs.hpp"
 
-/// Per-pair constants cached when the pair list is built (cached R_eff and m_eff, ARCHITECTURE.md).
-/// Each field is computed by the recipe of the part that reads it (CoeffRecipe::pair).
-struct PairCoeffs {
-    double k_r;    // Hertz: (2/3) Y/(1-nu^2) sqrt(R_eff)    [dyn/cm^{3/2}]
-    double g_r;    // Viscoelastic: gamma_n sqrt(R_eff)      [g/(cm^{1/2} s)]
-    double gs_m;   // HaffWerner: gamma_s m_eff              [g/s]
-    double xi_lim; // Hertz (the guard): largest allowed overlap [cm]
-};
+namespace gs::engine::contact {
 
 /// What a part's per-pair recipe reads about a pair (grain-grain, grain-wall particle, or
 /// grain-flat wall, where R_eff = R_i and m_eff = m_i).

@@ -140,10 +140,23 @@ struct Names<TypeList<P...>> {
 
 } // namespace lists
 
-/// Every law: the product of the slot lists.
-using AnyLaw = typename lists::ToVariant<
-    typename lists::Product<TypeList<>, NormalParts, DampingParts, ClampParts, TangentialChoices,
-                            RollingParts>::type>::type;
+/// Every law: the product of the slot lists, a std::variant of (empty) law types. A class of its
+/// own rather than an alias so that a header can name it without this one
+/// (engine/contact/law_fwd.hpp: the Engine holds the chosen law in a Box); std::visit takes it as
+/// its variant.
+struct AnyLaw
+    : lists::ToVariant<typename lists::Product<TypeList<>, NormalParts, DampingParts, ClampParts,
+                                               TangentialChoices, RollingParts>::type>::type {
+    using Variant =
+        lists::ToVariant<typename lists::Product<TypeList<>, NormalParts, DampingParts, ClampParts,
+                                                 TangentialChoices, RollingParts>::type>::type;
+    using Variant::Variant;
+    AnyLaw() = default;
+};
+/// The number of laws and the law at index I of AnyLaw.
+inline constexpr std::size_t law_count = std::variant_size_v<AnyLaw::Variant>;
+template <std::size_t I>
+using LawAt = std::variant_alternative_t<I, AnyLaw::Variant>;
 
 /// The scene-wide parameters of every part that declares scene keys (Part::keys), one
 /// Part::Params each (a part with keys must appear in one slot list once); held by the scene
@@ -239,9 +252,9 @@ inline AnyLaw select_law(bool damping, bool clamp_zero, TangentialLaw t, int rol
                 found = true;
             }
         };
-        (try_one(std::variant_alternative_t<I, AnyLaw>{}), ...);
+        (try_one(LawAt<I>{}), ...);
     }
-    (std::make_index_sequence<std::variant_size_v<AnyLaw>>{});
+    (std::make_index_sequence<law_count>{});
     return out;
 }
 

@@ -27,6 +27,7 @@ void take_old(HistoryColumn& h, std::size_t n_ids, std::size_t n) {
     h.zeta.resize(n);
     h.c.resize(n);
     h.key.resize(n);
+    h.fresh.clear();
 }
 
 /// The old slot of `key`, or nullptr.
@@ -48,13 +49,12 @@ void remap_pairs(HistoryColumn& h, const Particles& p, const PairList& L, const 
         h.key[k] = pair_key(p, L.i[k], L.j[k]);
         const HistoryColumn::Old* o = carried(h, h.key[k]);
         h.zeta[k] = o ? o->zeta : 0.0;
-        if (o && !stale) {
+        if (o && !stale)
             h.c[k] = o->c;
-        } else {
-            const auto i = static_cast<std::size_t>(L.i[k]), j = static_cast<std::size_t>(L.j[k]);
-            h.c[k] = r.spring(p.radius[i], p.radius[j], p.mass[i], p.mass[j], wall);
-        }
+        else
+            h.fresh.push_back(k);
     }
+    fill_fresh(h, p, L, r, wall);
 }
 
 void remap_plane(HistoryColumn& h, const Particles& p, const PlaneList& L, const CoeffRecipe& r,
@@ -64,13 +64,12 @@ void remap_plane(HistoryColumn& h, const Particles& p, const PlaneList& L, const
         h.key[k] = plane_key(p, L.i[k]);
         const HistoryColumn::Old* o = carried(h, h.key[k]);
         h.zeta[k] = o ? o->zeta : 0.0;
-        if (o && !stale) {
+        if (o && !stale)
             h.c[k] = o->c;
-        } else {
-            const auto i = static_cast<std::size_t>(L.i[k]);
-            h.c[k] = r.spring_plane(p.radius[i], p.mass[i]);
-        }
+        else
+            h.fresh.push_back(k);
     }
+    fill_fresh(h, p, L, r);
 }
 
 } // namespace

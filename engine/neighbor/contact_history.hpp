@@ -8,15 +8,17 @@
 #include <utility>
 #include <vector>
 
-#include "engine/contact/parts/tangential.hpp"
+#include "engine/contact/pair_coeffs.hpp"
 #include "engine/core/particles.hpp"
 
 namespace gs::engine {
 
 class NeighborList;
+struct PairList;
+struct PlaneList;
 
 /// Spring constants of one contact (the Cundall-Strack part's per-pair recipe).
-using SpringCoeffs = contact::CundallStrack::Coeffs;
+using contact::SpringCoeffs;
 
 /// History of one candidate list, slot k belonging to the list's pair k.
 struct HistoryColumn {
@@ -33,15 +35,17 @@ struct HistoryColumn {
     };
     std::vector<Old> old;
     std::vector<std::int32_t> start, cursor;
+    std::vector<std::size_t> fresh; // slots of the last remap that took new constants
 
     std::size_t size() const { return zeta.size(); }
     /// Bytes held, scratch included.
-    std::size_t bytes() const { return capacity_bytes(zeta, c, key, old, start, cursor); }
+    std::size_t bytes() const { return capacity_bytes(zeta, c, key, old, start, cursor, fresh); }
     void clear() {
         zeta.clear();
         c.clear();
         key.clear();
         old.clear();
+        fresh.clear();
     }
     /// zeta of the pair with key `k` (0 if it has none), by a linear scan of the slots; for
     /// tests and diagnostics, not for the time loop.
@@ -85,5 +89,12 @@ inline std::uint64_t plane_key(const Particles& p, Index a) {
 /// O(pairs + particles), no allocation once the vectors have reached their working size.
 /// Called by NeighborList::build when enabled.
 void remap(ContactHistory& h, const Particles& p, const NeighborList& nl);
+
+/// The spring constants of the slots `h.fresh` of a pair or plane list's history, from the
+/// recipe (engine/neighbor/coeffs.cpp, the unit that sees the parts).
+void fill_fresh(HistoryColumn& h, const Particles& p, const PairList& L,
+                const contact::CoeffRecipe& r, bool wall);
+void fill_fresh(HistoryColumn& h, const Particles& p, const PlaneList& L,
+                const contact::CoeffRecipe& r);
 
 } // namespace gs::engine

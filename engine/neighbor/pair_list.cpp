@@ -89,18 +89,6 @@ void NeighborList::consider(const Particles& p, Index a, Index b) {
     L.rsum.push_back(rs);
 }
 
-void NeighborList::fill_coeffs(const Particles& p, PairList& L, bool wall) const {
-    const std::size_t n = L.size();
-    L.c.resize(n);
-    const Index* __restrict I = L.i.data();
-    const Index* __restrict J = L.j.data();
-    const double* __restrict R = p.radius.data();
-    const double* __restrict m = p.mass.data();
-    contact::PairCoeffs* __restrict c = L.c.data();
-    for (std::size_t k = 0; k < n; ++k)
-        c[k] = recipe_.pair(R[I[k]], R[J[k]], m[I[k]], m[J[k]], wall);
-}
-
 void NeighborList::bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b) {
     std::fill(b.start.begin(), b.start.end(), 0);
     b.cell.resize(static_cast<std::size_t>(k1 - k0));
@@ -269,11 +257,9 @@ void NeighborList::build(const Particles& p, double x_box) {
             const double reach = p.radius[u] + skin_;
             if (flat_.distance(0, xc, p.y[u]) < reach) {
                 left_.i.push_back(i);
-                left_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
             if (flat_.distance(1, xc, p.y[u]) < reach) {
                 right_.i.push_back(i);
-                right_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
         }
     }
@@ -283,10 +269,12 @@ void NeighborList::build(const Particles& p, double x_box) {
             const auto u = static_cast<std::size_t>(i);
             if (p.y[u] - flat_.y_floor < p.radius[u] + skin_) {
                 floor_.i.push_back(i);
-                floor_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
         }
     }
+    fill_coeffs(p, left_);
+    fill_coeffs(p, right_);
+    fill_coeffs(p, floor_);
     if (hist_.enabled) remap(hist_, p, *this);
 }
 

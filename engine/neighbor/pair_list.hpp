@@ -10,13 +10,15 @@
 #include <utility>
 #include <vector>
 
-#include "engine/contact/recipe.hpp"
+#include "engine/contact/pair_coeffs.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/contact_history.hpp"
 
 namespace gs::engine {
 
-/// The recipe of the cached constants (the parts' own recipes, engine/contact/recipe.hpp).
+/// The recipe of the cached constants (the parts' own recipes, engine/contact/recipe.hpp; only
+/// declared here: the units that compute constants, engine/neighbor/coeffs.cpp among them,
+/// include it).
 using contact::CoeffRecipe;
 
 /// Candidate pairs (i, j) with i a grain; per-pair constants cached at build time.
@@ -122,7 +124,7 @@ class NeighborList {
     const PlaneList& right_plane() const { return right_; }
     const PlaneList& floor_plane() const { return floor_; }
     const FlatWalls& flat() const { return flat_; }
-    const CoeffRecipe& recipe() const { return recipe_; }
+    const CoeffRecipe& recipe() const { return *recipe_; }
     long builds() const { return builds_; }
 
     /// Keep a per-contact history for the law's tangential spring (carried across rebuilds by
@@ -208,13 +210,15 @@ class NeighborList {
             L.rsum.assign(rsum.begin(), rsum.begin() + static_cast<std::ptrdiff_t>(n));
         }
     };
-    /// The cached constants of every pair in L (CoeffRecipe::pair).
+    /// The cached constants of every pair in L (CoeffRecipe::pair) and of every grain of a plane
+    /// list (CoeffRecipe::plane); in engine/neighbor/coeffs.cpp.
     void fill_coeffs(const Particles& p, PairList& L, bool wall) const;
+    void fill_coeffs(const Particles& p, PlaneList& L) const;
 
     Geometry g_{};
     int nx_ = 0, ny_ = 0;
     double skin_ = 0;
-    CoeffRecipe recipe_;
+    contact::RecipeBox recipe_;
     FlatWalls flat_;
     CellBins grains_, walls_;
     Candidates cand_gg_, cand_gw_;

@@ -76,12 +76,12 @@ std::string above_walls(const System& sys, const GuardLimits& limits, std::size_
 /// impact, not an instability: a smaller dt would not help.
 std::string resolution(const System& sys, bool damping_unstable, double reff, double meff,
                        double xi, double vn, Diagnosis& d, double* impact = nullptr) {
-    const double k_r = sys.recipe.k * std::sqrt(reff);
+    const double k_r = contact::hertz_k(*sys.recipe) * std::sqrt(reff);
     const double v0 =
         std::sqrt(vn * vn + 2.0 * kHertzEnergyFactor * k_r * std::pow(xi, 2.5) / meff);
     if (impact) *impact = v0;
-    const double tc = theory::hertz_contact_time(kYeffPerK * sys.recipe.k, reff, meff,
-                                                 std::max(v0, kMinImpactSpeed));
+    const double tc = theory::hertz_contact_time(kYeffPerK * contact::hertz_k(*sys.recipe), reff,
+                                                 meff, std::max(v0, kMinImpactSpeed));
     d.suggest = std::min(d.suggest, tc / kResolvedSteps);
     const double steps = tc / sys.dt;
     d.resolved = steps >= kResolvedSteps && !damping_unstable;

@@ -2,12 +2,17 @@
 // guard's checks) is LawLoop<Law> (engine/run/law_loop.hpp), instantiated in the law units.
 #include "engine/run/engine.hpp"
 
+#include "engine/contact/registry.hpp"
+#include "engine/core/box_impl.hpp"
+
+template class gs::engine::Box<gs::engine::contact::AnyLaw>;
+
 namespace gs::engine {
 
-void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
+void Engine::configure(const contact::AnyLaw& law, bool gear6, bool ledger) {
     law_ = law;
     sys.nl.set_history(
-        std::visit([](const auto& l) { return std::decay_t<decltype(l)>::has_history; }, law_));
+        std::visit([](const auto& l) { return std::decay_t<decltype(l)>::has_history; }, *law_));
     if (gear6)
         integ_.emplace<Gear6>();
     else
@@ -15,9 +20,13 @@ void Engine::configure(contact::AnyLaw law, bool gear6, bool ledger) {
     ledger_ = ledger;
 }
 
+std::string Engine::law_name() const {
+    return contact::law_name(*law_);
+}
+
 bool Engine::rotation() const {
     return std::visit([](const auto& l) { return std::decay_t<decltype(l)>::needs_rotation; },
-                      law_);
+                      *law_);
 }
 
 const char* Engine::integrator_name() const {
@@ -26,7 +35,7 @@ const char* Engine::integrator_name() const {
 
 void Engine::init() {
     std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::init(sys, integ_); },
-               law_);
+               *law_);
 }
 
 void Engine::advance(long n) {
@@ -34,7 +43,7 @@ void Engine::advance(long n) {
         [&](const auto& law) {
             return LawLoop<std::decay_t<decltype(law)>>::advance(sys, limits, integ_, ledger_, n);
         },
-        law_);
+        *law_);
     if (tripped_)
         diagnose_trip(sys, limits, integrator_name(),
                       sys.overlap_flag ? GuardCause::overlap : GuardCause::lost);
@@ -42,7 +51,7 @@ void Engine::advance(long n) {
 
 void Engine::reset_ledger() {
     // Probe the rates at the current state (forces are recomputed by the next step anyway).
-    std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::probe(sys); }, law_);
+    std::visit([&](const auto& law) { LawLoop<std::decay_t<decltype(law)>>::probe(sys); }, *law_);
     sys.ledger = LedgerTotals{};
     sys.ledger.e0 = engine::mechanical_energy(sys);
 }

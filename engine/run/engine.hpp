@@ -8,7 +8,7 @@
 #include <string>
 #include <variant>
 
-#include "engine/contact/registry.hpp"
+#include "engine/contact/law_fwd.hpp"
 #include "engine/observe/guard.hpp"
 #include "engine/run/law_loop.hpp"
 #include "engine/state/system.hpp"
@@ -21,7 +21,7 @@ class Engine {
     GuardLimits limits;
 
     /// Choose law, integrator and whether the ledger kernels run. Call init() afterwards.
-    void configure(contact::AnyLaw law, bool gear6, bool ledger);
+    void configure(const contact::AnyLaw& law, bool gear6, bool ledger);
     /// Integrator start-up from the current state (one force evaluation).
     void init();
     /// Advance n steps. Throws RunError with a diagnosis if the guard trips.
@@ -35,8 +35,8 @@ class Engine {
     /// Kinetic + rotational + potential + elastic + springs.
     double mechanical_energy() const { return engine::mechanical_energy(sys); }
 
-    const contact::AnyLaw& law() const { return law_; }
-    std::string law_name() const { return contact::law_name(law_); }
+    const contact::AnyLaw& law() const { return *law_; }
+    std::string law_name() const;
     const char* integrator_name() const;
     bool rotation() const;
     long rebuilds() const { return sys.nl.builds(); }
@@ -81,7 +81,7 @@ class Engine {
     }
 
   private:
-    contact::AnyLaw law_;
+    contact::LawBox law_; // engine/contact/registry.hpp
     AnyIntegrator integ_;
     bool ledger_ = false;
     bool tripped_ = false;

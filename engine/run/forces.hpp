@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/contact/recipe.hpp"
 #include "engine/core/simd.hpp"
 #include "engine/state/system.hpp"
 
@@ -319,8 +320,8 @@ inline void compute_forces(System& s, double t) {
     std::fill_n(p.fy.begin(), ng, 0.0);
     if constexpr (Law::needs_rotation) std::fill_n(p.tau.begin(), ng, 0.0);
     const double h = Commit ? s.dt : 0.0;
-    const typename Law::Consts grain = Law::consts(s.mu, s.recipe.parts, false);
-    const typename Law::Consts wall = Law::consts(s.mu_wall.value_or(s.mu), s.recipe.parts, true);
+    const typename Law::Consts grain = Law::consts(s.mu, s.recipe->parts, false);
+    const typename Law::Consts wall = Law::consts(s.mu_wall.value_or(s.mu), s.recipe->parts, true);
     ContactHistory& hist = s.nl.history();
     detail::KernelSums sums;
     detail::pair_pass<Law, Ledger, false, Commit>(s.nl.grain_pairs(), hist.gg, p, grain, h, sums);

@@ -93,8 +93,8 @@ namespace detail {
 template <std::size_t I>
 struct NoLaw {};
 template <std::size_t I>
-using LawAt = typename std::conditional_t<(I < std::variant_size_v<contact::AnyLaw>),
-                                          std::variant_alternative<I, contact::AnyLaw>,
+using LawAt = typename std::conditional_t<(I < contact::law_count),
+                                          std::variant_alternative<I, contact::AnyLaw::Variant>,
                                           std::type_identity<NoLaw<I>>>::type;
 
 } // namespace detail
@@ -102,7 +102,7 @@ using LawAt = typename std::conditional_t<(I < std::variant_size_v<contact::AnyL
 template <std::size_t I>
 struct LawLoop<detail::NoLaw<I>> {};
 
-static_assert(std::variant_size_v<contact::AnyLaw> <= kLawCapacity,
+static_assert(contact::law_count <= kLawCapacity,
               "more laws than the law units instantiate: raise kLawCapacity and the list in "
               "GS_LAW_UNIT");
 

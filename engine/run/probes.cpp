@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "engine/contact/recipe.hpp"
 #include "engine/core/clock.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/h5file.hpp"

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "engine/contact/recipe.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/walls/container.hpp"
 #include "theory/restitution.hpp"
@@ -101,7 +102,7 @@ void setup_neighbors(Engine& e, const Scene& s, double gamma_n, bool settling,
     g.y_hi = grid_top(s);
     g.cell = 2.0 * rmax + s.neighbor.skin;
     e.sys.recipe = recipe_for(s, gamma_n, settling);
-    e.sys.nl.setup(g, s.neighbor.skin, e.sys.recipe, flat);
+    e.sys.nl.setup(g, s.neighbor.skin, *e.sys.recipe, flat);
 }
 
 } // namespace

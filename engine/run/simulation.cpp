@@ -59,7 +59,7 @@ static_assert(sizeof(Gear6) == 15 * 24 && sizeof(Verlet) == 3 * 24,
               "an integrator changed: update its checkpoint_state");
 // The neighbour lists: a new list (e.g. another plane) or history column must be saved too.
 static_assert(sizeof(ContactHistory) == 8 + 5 * sizeof(HistoryColumn) &&
-                  sizeof(NeighborList) == 1720,
+                  sizeof(NeighborList) == 1704,
               "NeighborList or ContactHistory changed: update NeighborList::checkpoint_state");
 #endif
 

@@ -5,6 +5,7 @@
 #include "engine/scene/scene_schema.hpp"
 
 #include "engine/contact/registry.hpp"
+#include "engine/core/box_impl.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 #include "engine/text/key_path.hpp"
@@ -16,6 +17,10 @@
 #include <stdexcept>
 #include <tuple>
 #include <utility>
+
+// The scene's box of the parts' parameters (MaterialSpec::parts, engine/contact/choices.hpp):
+// instantiated here, the unit of the scene library that sees the parts' parameter types anyway.
+template class gs::engine::Box<gs::engine::contact::PartParams>;
 
 namespace gs::engine {
 namespace schema {

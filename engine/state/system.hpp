@@ -43,7 +43,7 @@ struct System {
     Particles p;
     NeighborList nl;
     Drive drive;
-    CoeffRecipe recipe;
+    contact::RecipeBox recipe;     // engine/contact/recipe.hpp
     double mu = 0;                 // Coulomb coefficient
     std::optional<double> mu_wall; // at grain-wall contacts; empty: mu
     double gravity = 0;            // cm/s^2, -y

@@ -74,10 +74,7 @@ struct CundallStrack {
         double v_ref = 10;                  // cm/s, impact speed of linear_normal_stiffness
     };
     /// Spring constants of one contact (cached with the history slot at each rebuild).
-    struct Coeffs {
-        double k_t;  // dyn/cm
-        double gt_m; // gamma_t m_eff, g/s
-    };
+    using Coeffs = SpringCoeffs;
     /// Recipe: k_t from the pair's normal dynamics (k = (2/3) Y/(1-nu^2); m_dyn), gamma_t m_eff
     /// with the m_eff of the tangential terms.
     static Coeffs coeffs(const Params& p, double k, const PairShape& s) {

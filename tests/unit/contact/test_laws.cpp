@@ -108,7 +108,7 @@ System two_body(double r0, double r1, double theta, double xi0, bool wall = fals
     s.p.y[0] = 10.0 + d * std::sin(theta);
     s.recipe = recipe(wall_meff_grain);
     s.mu = mu;
-    s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, s.recipe, flat);
+    s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, *s.recipe, flat);
     s.nl.build(s.p, 0.0);
     return s;
 }
@@ -515,7 +515,7 @@ TEST_CASE("contact: kernel: grain against the flat walls and their end points",
         s.drive.omega = 2.0 * std::numbers::pi * 10.0;
         s.drive.on = true;
         const double xb = s.drive.x(t_probe), vb = s.drive.v(t_probe);
-        s.nl.setup({-2.0, 32.0, -2.0, 40.0, 3.3}, 0.5, s.recipe, flat);
+        s.nl.setup({-2.0, 32.0, -2.0, 40.0, 3.3}, 0.5, *s.recipe, flat);
         Particles& p = s.p;
         p.x[0] = c.xc + xb;
         p.y[0] = c.y;
@@ -638,13 +638,13 @@ TEST_CASE("contact: the registry is the product of the slot lists, named by the 
           "[contact][registry]") {
     // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 5 tangential choices
     // x 2 rolling parts; every law has its own name, and select_law finds each one again.
-    STATIC_REQUIRE(std::variant_size_v<AnyLaw> == 30);
+    STATIC_REQUIRE(contact::law_count == 30);
     std::set<std::string> names;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
         auto one = [&]<class Law>(Law) { names.insert(Law::name()); };
-        (one(std::variant_alternative_t<I, AnyLaw>{}), ...);
+        (one(contact::LawAt<I>{}), ...);
     }
-    (std::make_index_sequence<std::variant_size_v<AnyLaw>>{});
+    (std::make_index_sequence<contact::law_count>{});
     CHECK(names.size() == 30);
     for (const bool damping : {false, true})
         for (const bool clamp : {false, true})
@@ -893,7 +893,7 @@ System crowd() {
     }
     s.recipe = recipe();
     s.mu = mu;
-    s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, s.recipe, FlatWalls{});
+    s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, *s.recipe, FlatWalls{});
     s.nl.build(s.p, 0.0);
     return s;
 }
@@ -903,7 +903,7 @@ void blocked_vs_scalar(const System& s0) {
     System a = s0, b = s0;
     const PairList& L = Wall ? s0.nl.wall_pairs() : s0.nl.grain_pairs();
     HistoryColumn ha = Wall ? s0.nl.history().gw : s0.nl.history().gg, hb = ha;
-    const auto k = Law::consts(0.7 * mu, s0.recipe.parts, Wall);
+    const auto k = Law::consts(0.7 * mu, s0.recipe->parts, Wall);
     const double h = Commit ? 1e-5 : 0.0;
     detail::KernelSums sa, sb;
     detail::pair_pass<Law, Ledger, Wall, Commit>(L, ha, a.p, k, h, sa);
@@ -930,10 +930,10 @@ TEMPLATE_TEST_CASE("contact: kernel: the blocked pair pass gives the scalar pass
                    (Law5<Viscoelastic, ClampZero, NoTan, ConstantTorque>),
                    (Law5<Viscoelastic, ClampZero, CS, ConstantTorque>)) {
     System s = crowd();
-    std::get<ConstantTorque::Params>(s.recipe.parts).mu_roll = 0.1;
-    std::get<ConstantTorque::Params>(s.recipe.parts).mu_roll_wall = 0.2;
+    std::get<ConstantTorque::Params>(s.recipe->parts).mu_roll = 0.1;
+    std::get<ConstantTorque::Params>(s.recipe->parts).mu_roll_wall = 0.2;
     if constexpr (TestType::has_history) { // springs of random length, some pairs apart
-        CoeffRecipe r = s.recipe;
+        CoeffRecipe r = *s.recipe;
         r.gamma_t = 500.0;
         s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, r, FlatWalls{});
         s.nl.set_history(true);

@@ -54,15 +54,15 @@ System pair(bool wall, double mu_roll) {
     s.p.vy[0] = -20.0;
     s.p.omega[0] = 7.0;
     if (!wall) s.p.omega[1] = -2.0;
-    s.recipe.k = 2.0 / 3.0 * 1e8;
-    s.recipe.gamma_n = 1e3;
-    s.recipe.gamma_s = 1e3;
-    s.recipe.overlap_fraction = 0.9;
-    rolling(s.recipe).mu_roll = mu_roll;
-    rolling(s.recipe).mu_roll_wall = 2.0 * mu_roll;
-    rolling(s.recipe).omega_roll = 4.0;
+    s.recipe->k = 2.0 / 3.0 * 1e8;
+    s.recipe->gamma_n = 1e3;
+    s.recipe->gamma_s = 1e3;
+    s.recipe->overlap_fraction = 0.9;
+    rolling(*s.recipe).mu_roll = mu_roll;
+    rolling(*s.recipe).mu_roll_wall = 2.0 * mu_roll;
+    rolling(*s.recipe).omega_roll = 4.0;
     s.mu = 0.5;
-    s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.0 + 0.5}, 0.5, s.recipe, FlatWalls{});
+    s.nl.setup({0.0, 40.0, 0.0, 40.0, 2.0 * 1.0 + 0.5}, 0.5, *s.recipe, FlatWalls{});
     s.nl.build(s.p, 0.0);
     return s;
 }

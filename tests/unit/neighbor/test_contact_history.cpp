@@ -4,6 +4,7 @@
 // 0, flat-wall contacts are keyed per grain and wall, and switching the history off clears it.
 #include "engine/neighbor/contact_history.hpp"
 
+#include "engine/contact/recipe.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/neighbor/pair_list.hpp"
 

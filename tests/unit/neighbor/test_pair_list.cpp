@@ -4,6 +4,7 @@
 // and the flat-wall candidate lists (cell and Verlet lists against a brute-force list).
 #include "engine/neighbor/pair_list.hpp"
 
+#include "engine/contact/recipe.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"

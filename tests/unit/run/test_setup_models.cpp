@@ -65,9 +65,6 @@ TEST_CASE("setup: wall material overrides reach the wall contacts only", "[setup
     Engine e = build_engine(s);
     CHECK(e.sys.mu == s.material.mu);
     CHECK(e.sys.mu_wall == 0.2);
-    CHECK(e.sys.recipe.gamma_n == s.material.gamma_n);
-    CHECK(e.sys.recipe.gamma_n_wall == 40.0);
-    CHECK(e.sys.recipe.gamma_s_wall == 2500.0);
     e.init();
     const PairList& gw = e.sys.nl.wall_pairs();
     const PairList& gg = e.sys.nl.grain_pairs();
@@ -79,8 +76,15 @@ TEST_CASE("setup: wall material overrides reach the wall contacts only", "[setup
         const double b = p.mass[static_cast<std::size_t>(L.j[k])];
         return a * b / (a + b);
     };
+    auto sqrt_reff = [&](const PairList& L, std::size_t k) {
+        const double a = p.radius[static_cast<std::size_t>(L.i[k])];
+        const double b = p.radius[static_cast<std::size_t>(L.j[k])];
+        return std::sqrt(a * b / (a + b));
+    };
     CHECK(gw.c[0].gs_m == Approx(2500.0 * meff(gw, 0)).epsilon(1e-15));
     CHECK(gg.c[0].gs_m == Approx(s.material.gamma_s * meff(gg, 0)).epsilon(1e-15));
+    CHECK(gw.c[0].g_r == Approx(40.0 * sqrt_reff(gw, 0)).epsilon(1e-15));
+    CHECK(gg.c[0].g_r == Approx(s.material.gamma_n * sqrt_reff(gg, 0)).epsilon(1e-15));
     // A scene whose grains are frictionless but whose walls are not still gets friction.
     s.material.mu = 0;
     CHECK(build_engine(s).rotation());
@@ -100,8 +104,10 @@ TEST_CASE("setup: dt auto resolves the Cundall-Strack spring", "[setup][cundall_
     const double r = s.grains.radii.min, m = grain_mass(s.grains, r);
     const double k_r = 2.0 / 3.0 * s.material.y_eff * std::sqrt(0.5 * r);
     const double v = 2 * std::numbers::pi * s.drive.frequency * s.drive.amplitude;
-    const double pair =
-        std::numbers::pi / std::sqrt(contact::linear_normal_stiffness(k_r, 0.5 * m, v) / (0.5 * m));
+    // dF_el/dxi = (3/2) k_r sqrt(xi) at the maximum overlap xi = (5 m_eff v^2 / (4 k_r))^{2/5}
+    // of an elastic head-on impact (docs/model.md §3).
+    const double k_lin = 1.5 * k_r * std::sqrt(std::pow(1.25 * 0.5 * m * v * v / k_r, 0.4));
+    const double pair = std::numbers::pi / std::sqrt(k_lin / (0.5 * m));
     CHECK(t_half <= pair * (1 + 1e-12));
     CHECK(t_half < shortest_contact_time(s));
     s.integrator.dt_auto = true;

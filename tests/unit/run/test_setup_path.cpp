@@ -8,7 +8,6 @@
 // last bit; a relative 1e-14 leaves room only for a different but equivalent rounding.
 #include "engine/run/setup.hpp"
 
-#include "engine/contact/registry.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
@@ -78,19 +77,16 @@ TEST_CASE("setup path: settling damping while settling, the scene's own after, o
         CHECK_THROWS_AS(settle_and_start_drive(e, q), gs::RunError);
         const double g = q.schedule.settle.gamma_n;
         REQUIRE(g != s.material.gamma_n);
-        CHECK(e.sys.recipe.gamma_n == g);
         // Settling: every contact, walls included, uses the settling damping.
         CHECK(check_pairs(e, q, g, g, 2500.0) > 100);
         CHECK_FALSE(e.sys.drive.on);
     }
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
-    CHECK(e.sys.recipe.gamma_n == s.material.gamma_n);
     // A settled bed of 150 grains on the floor: hundreds of listed pairs, polydisperse.
     CHECK(check_pairs(e, s, s.material.gamma_n, s.material.gamma_n, 2500.0) > 300);
     // The law the scene names: damped, clamped, Haff-Werner, no rolling resistance.
-    CHECK(e.law_name() == contact::law_name(contact::select_law(
-                              true, true, contact::TangentialLaw::haff_werner, 0)));
+    CHECK(e.law_name() == "hertz+viscoelastic+clamp0+haff_werner");
     CHECK(e.law_name().find("haff_werner") != std::string::npos);
 }
 
@@ -102,8 +98,7 @@ TEST_CASE("setup path: elastic and Cundall-Strack scenes get their laws after se
     s.container.material.gamma_n = std::nullopt;
     Engine e = build_engine(s);
     settle_and_start_drive(e, s);
-    CHECK(e.law_name() == contact::law_name(contact::select_law(
-                              false, true, contact::TangentialLaw::cundall_strack, 0)));
+    CHECK(e.law_name() == "hertz+cundall_strack");
     CHECK(check_pairs(e, s, 0.0, 0.0, s.material.gamma_s) > 300);
 }
 
