@@ -5,6 +5,8 @@
 // and their ledger term. Parts that are off (`enabled = false`, empty State) add no code.
 #pragma once
 
+#include <cstddef>
+#include <cstring>
 #include <string>
 #include <type_traits>
 
@@ -39,13 +41,67 @@ struct ContactLaw {
     using tangential = typename TangentialChoice::tangential;
     using torques = typename TangentialChoice::torques;
     using rolling = Rolling;
-    /// Per-contact state of the tangential part; empty: the law keeps no contact history.
-    using State = typename tangential::State;
-    static constexpr bool has_history = !std::is_empty_v<State>;
+    /// Per-contact state of the tangential part (`s`, carried from step to step) with its
+    /// per-contact constants (`c`, from the part's recipe when the contact enters the lists); the
+    /// contact history keeps both as records of doubles. An empty part State: no history.
+    struct State {
+        typename tangential::State s;
+        typename tangential::Coeffs c;
+    };
+    static constexpr bool has_history = !std::is_empty_v<typename tangential::State>;
+    /// Doubles per history slot of the part's State and of its constants.
+    template <class T>
+    static constexpr unsigned width() {
+        static_assert(std::is_trivially_copyable_v<T>);
+        static_assert(std::is_empty_v<T> || sizeof(T) % sizeof(double) == 0,
+                      "a history record is made of doubles");
+        return std::is_empty_v<T> ? 1u : static_cast<unsigned>(sizeof(T) / sizeof(double));
+    }
+    static constexpr unsigned kStateWidth = width<typename tangential::State>();
+    static constexpr unsigned kCoeffWidth = width<typename tangential::Coeffs>();
+
+    /// What the contact history stores for this law (`part`: the tangential choice's index in
+    /// the registry's TangentialChoices, given by the registry).
+    static HistoryLayout history_layout(int part) {
+        if constexpr (has_history) return {true, part, kStateWidth, kCoeffWidth};
+        return {};
+    }
+    /// Slot k of history column H (state, coeffs: double records of the widths above); for a
+    /// law without history these compile to nothing.
+    template <class H>
+    static State load(const H& h, std::size_t k) {
+        State st{};
+        if constexpr (has_history) {
+            std::memcpy(&st.s, h.state.data() + k * kStateWidth, sizeof st.s);
+            std::memcpy(&st.c, h.coeffs.data() + k * kCoeffWidth, sizeof st.c);
+        }
+        return st;
+    }
+    template <class H>
+    static void store(H& h, std::size_t k, const State& st) {
+        if constexpr (has_history)
+            std::memcpy(h.state.data() + k * kStateWidth, &st.s, sizeof st.s);
+    }
+    /// The contact ended (or never was): its State back to zeros.
+    template <class H>
+    static void reset(H& h, std::size_t k) {
+        if constexpr (has_history) {
+            const typename tangential::State zero{};
+            std::memcpy(h.state.data() + k * kStateWidth, &zero, sizeof zero);
+        }
+    }
+    /// Energy stored in the contact's tangential part (the ledger's spring term).
+    static double spring_energy(const State& st) {
+        if constexpr (stores_energy_v) return tangential::energy(st.s, st.c);
+        return 0.0;
+    }
     static constexpr bool needs_rotation = tangential::enabled || Rolling::enabled;
     /// Whether tangential() reads the relative rotation and the rolling radius.
     static constexpr bool rolls = Rolling::enabled;
     static constexpr bool stores_energy = tangential::stores_energy;
+    static constexpr bool stores_energy_v = stores_energy;
+    /// Whether the tangential part reads the overlap (its stiffness grows with the contact).
+    static constexpr bool reads_overlap = tangential::reads_overlap;
 
     /// Scene-wide constants of one contact class (grain-grain, or any grain-wall contact).
     struct Consts {
@@ -95,16 +151,17 @@ struct ContactLaw {
     /// Loads of one contact with normal n (from j to i) and normal force fn: relative velocity
     /// (dvx, dvy) = v_i - v_j, spin = omega_i R_i + omega_j R_j (omega_j = 0 at walls), lever
     /// arms ri, rj, and (read when `rolls`) the relative rotation w_rel = omega_i - omega_j and
-    /// the rolling radius r_roll. h: the time a history advances.
+    /// the rolling radius r_roll; xi the overlap (read when `reads_overlap`). h: the time a
+    /// history advances.
     template <bool Ledger>
     static Loads tangential_loads(const Consts& k, double gs_m, double nx, double ny, double fn,
                                   double dvx, double dvy, double spin, double ri, double rj,
-                                  double w_rel, double r_roll, double h, State& st) {
+                                  double w_rel, double r_roll, double xi, double h, State& st) {
         Loads r{fn * nx, fn * ny, 0.0, 0.0, 0.0};
         if constexpr (tangential::enabled) {
             // Slip of i relative to j along t = z x n = (-ny, nx) (§1.4).
             const double g_t = -dvx * ny + dvy * nx - spin;
-            const double ft = tangential::force(gs_m, k.mu, fn, g_t, h, st);
+            const double ft = tangential::force(gs_m, k.mu, fn, g_t, xi, h, st.s, st.c);
             r.fx -= ft * ny;
             r.fy += ft * nx;
             r.ti = torques::on_i(ft * ri);

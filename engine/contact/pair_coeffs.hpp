@@ -25,6 +25,16 @@ struct SpringCoeffs {
     double gt_m; // gamma_t m_eff, g/s
 };
 
+/// What the contact history stores for the law's tangential part (ContactLaw::history_layout):
+/// the part's index in TangentialChoices (registry.hpp; -1: none) and the doubles per slot of its
+/// State and of its per-contact constants. The widths of a law without history are those of
+/// Cundall-Strack's (1, 2), so that the empty columns of its checkpoints keep their element sizes.
+struct HistoryLayout {
+    bool on = false;
+    int part = -1;
+    unsigned state_width = 1, coeff_width = 2;
+};
+
 /// The recipe of these coefficients (engine/contact/recipe.hpp), held behind a Box
 /// (engine/core/box.hpp) by the neighbour list and the System; instantiated in
 /// engine/neighbor/coeffs.cpp.

@@ -1,6 +1,6 @@
 // The per-pair coefficient recipe: the scene-wide parameters of every part and the pair shape
 // (R_eff, m_eff) handed to each part's own recipe. The neighbour list stores what it returns
-// (PairCoeffs per pair, the Cundall-Strack spring constants per history slot).
+// (PairCoeffs per pair, the tangential part's per-contact constants per history slot).
 #pragma once
 
 #include <algorithm>
@@ -36,12 +36,23 @@ struct CoeffRecipe : Hertz::Params,
         return coeffs(shape(ri, rj, mi, mj, wall));
     }
     PairCoeffs plane(double ri, double mi) const { return coeffs(plane_shape(ri, mi)); }
-    /// Spring constants of a pair (read only by laws with a contact history).
-    CundallStrack::Coeffs spring(double ri, double rj, double mi, double mj, bool wall) const {
-        return CundallStrack::coeffs(*this, k, shape(ri, rj, mi, mj, wall));
+    /// The per-contact constants of tangential part Tan for a pair or a grain at a flat wall
+    /// (read only by laws with a contact history).
+    template <class Tan>
+    typename Tan::Coeffs history_coeffs(double ri, double rj, double mi, double mj,
+                                        bool wall) const {
+        return Tan::history_coeffs(*this, shape(ri, rj, mi, mj, wall));
     }
-    CundallStrack::Coeffs spring_plane(double ri, double mi) const {
-        return CundallStrack::coeffs(*this, k, plane_shape(ri, mi));
+    template <class Tan>
+    typename Tan::Coeffs history_coeffs_plane(double ri, double mi) const {
+        return Tan::history_coeffs(*this, plane_shape(ri, mi));
+    }
+    /// Cundall-Strack's spring constants (tests, diagnostics).
+    SpringCoeffs spring(double ri, double rj, double mi, double mj, bool wall) const {
+        return history_coeffs<CundallStrack>(ri, rj, mi, mj, wall);
+    }
+    SpringCoeffs spring_plane(double ri, double mi) const {
+        return history_coeffs_plane<CundallStrack>(ri, mi);
     }
 };
 

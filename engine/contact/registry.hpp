@@ -230,24 +230,93 @@ inline bool rolling_active(int index, const PartParams& parts) {
     return on;
 }
 
-/// The law for a scene: damping iff some contact has gamma_n > 0; the tangential part as asked
-/// (the caller passes `none` when no contact has friction); the clamp policy only matters with
-/// damping (the elastic force is never attractive); the rolling part at `rolling` of
-/// RollingParts (0: none; the caller passes 0 when rolling_active is false).
-inline AnyLaw select_law(bool damping, bool clamp_zero, TangentialLaw t, int rolling = 0) {
+/// Call f.template operator()<C>() for the tangential choice C at `index` of TangentialChoices
+/// (nothing for an index outside it): the one dispatch from a scene's choice to a part's type.
+template <class F>
+void with_tangential(std::size_t index, F&& f) {
+    [&]<class... C>(TypeList<C...>) {
+        std::size_t k = 0;
+        ((k++ == index ? f.template operator()<C>() : void()), ...);
+    }(TangentialChoices{});
+}
+
+/// Whether tangential choice t gives any friction with these parameters (the part's `active`:
+/// Haff-Werner needs mu > 0 and gamma_s > 0 at some contact type, a spring only mu > 0).
+template <class R>
+bool tangential_active(TangentialLaw t, const R& recipe, double mu, double mu_wall) {
+    bool on = false;
+    with_tangential(static_cast<std::size_t>(t),
+                    [&]<class C>() { on = C::tangential::active(recipe, mu, mu_wall); });
+    return on;
+}
+/// The slip-relaxation rate of choice t's dashpot (its `viscous_rate`, 1/s; the larger of the
+/// grain and wall values).
+template <class R>
+double tangential_viscous_rate(TangentialLaw t, const R& recipe) {
+    double g = 0.0;
+    with_tangential(static_cast<std::size_t>(t),
+                    [&]<class C>() { g = C::tangential::viscous_rate(recipe); });
+    return g;
+}
+/// Stiffness of choice t's stuck tangential spring for a pair of this shape (dyn/cm; 0 without
+/// a spring): the part's `reference_stiffness`.
+template <class R>
+double tangential_stiffness(TangentialLaw t, const R& recipe, const PairShape& s) {
+    double k = 0.0;
+    with_tangential(static_cast<std::size_t>(t), [&]<class C>() {
+        if constexpr (C::tangential::stores_energy)
+            k = C::tangential::reference_stiffness(recipe, s);
+    });
+    return k;
+}
+
+/// What the contact history keeps for law L (its tangential part's State and constants).
+template <class L>
+HistoryLayout history_layout() {
+    return L::history_layout(
+        static_cast<int>(lists::IndexOf<typename L::tangential_choice, TangentialChoices>::value));
+}
+
+/// What the contact history keeps for the chosen law.
+inline HistoryLayout history_layout(const AnyLaw& law) {
+    return std::visit([](const auto& l) { return history_layout<std::decay_t<decltype(l)>>(); },
+                      law);
+}
+
+/// Index of part P in slot list List (a LawChoice entry).
+template <class P, class List>
+inline constexpr std::size_t index_in = lists::IndexOf<P, List>::value;
+
+/// One part of each slot, as its index in the slot's list (NormalParts, DampingParts, ClampParts,
+/// TangentialChoices, RollingParts), the first of each by default.
+struct LawChoice {
+    std::size_t normal = 0, damping = 0, clamp = 0, tangential = 0, rolling = 0;
+    bool operator==(const LawChoice&) const = default;
+};
+/// The choice a law of AnyLaw is made of (the clamp as chosen only with damping, else the first).
+template <class L>
+constexpr LawChoice choice_of() {
+    return {lists::IndexOf<typename L::normal_part, NormalParts>::value,
+            lists::IndexOf<typename L::damping, DampingParts>::value,
+            lists::IndexOf<typename L::clamp, ClampParts>::value,
+            lists::IndexOf<typename L::tangential_choice, TangentialChoices>::value,
+            lists::IndexOf<typename L::rolling, RollingParts>::value};
+}
+/// The law of AnyLaw made of choice c, generated from the slot lists: the clamp only matters
+/// with damping (a law without damping is listed once, with the first clamp). An index outside
+/// its list gives the first law.
+inline AnyLaw select_law(LawChoice c) {
+    bool damped = false;
+    [&]<class... D>(TypeList<D...>) {
+        std::size_t k = 0;
+        ((damped |= (k++ == c.damping && D::enabled)), ...);
+    }(DampingParts{});
+    if (!damped) c.clamp = 0;
     AnyLaw out;
-    bool found = false;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
+        bool found = false;
         auto try_one = [&]<class Law>(Law law) {
-            const bool clamp_ok =
-                !Law::damping::enabled ||
-                std::is_same_v<typename Law::clamp, typename lists::Front<ClampParts>::type> ==
-                    clamp_zero;
-            const auto ti =
-                lists::IndexOf<typename Law::tangential_choice, TangentialChoices>::value;
-            const auto ri = lists::IndexOf<typename Law::rolling, RollingParts>::value;
-            if (!found && Law::damping::enabled == damping && clamp_ok &&
-                ti == static_cast<std::size_t>(t) && static_cast<int>(ri) == rolling) {
+            if (!found && choice_of<Law>() == c) {
                 out = law;
                 found = true;
             }
@@ -256,6 +325,19 @@ inline AnyLaw select_law(bool damping, bool clamp_zero, TangentialLaw t, int rol
     }
     (std::make_index_sequence<law_count>{});
     return out;
+}
+
+/// The law for a scene, by flags (a LawChoice of them): damping iff some contact has gamma_n > 0;
+/// the tangential part as asked (the caller passes `none` when no contact has friction); the clamp
+/// policy only matters with damping (the elastic force is never attractive); the rolling part at
+/// `rolling` of RollingParts (0: none; the caller passes 0 when rolling_active is false).
+inline AnyLaw select_law(bool damping, bool clamp_zero, TangentialLaw t, int rolling = 0) {
+    LawChoice c;
+    c.damping = damping ? index_in<Viscoelastic, DampingParts> : index_in<NoDamping, DampingParts>;
+    c.clamp = clamp_zero ? index_in<ClampZero, ClampParts> : index_in<NoClamp, ClampParts>;
+    c.tangential = static_cast<std::size_t>(t);
+    c.rolling = static_cast<std::size_t>(rolling);
+    return select_law(c);
 }
 
 /// Haff-Werner friction or none (the laws of two-body probes and tests).

@@ -50,6 +50,11 @@ class StateWriter {
         static_assert(std::is_trivially_copyable_v<T>);
         entry(name, sizeof(T), v.size(), v.data());
     }
+    /// A column of records of `width` doubles each (a contact part's per-contact state), written
+    /// as elements of width * 8 bytes.
+    void records(const char* name, const std::vector<double>& v, std::size_t width) {
+        entry(name, width * sizeof(double), width ? v.size() / width : 0, v.data());
+    }
     const std::string& bytes() const { return out_; }
     void clear() { out_.clear(); }
 
@@ -110,6 +115,12 @@ class StateReader {
         const std::size_t n = entry(name, sizeof(T));
         v.resize(n);
         take(v.data(), n * sizeof(T));
+    }
+    /// A column written by StateWriter::records: elements of width * 8 bytes.
+    void records(const char* name, std::vector<double>& v, std::size_t width) {
+        const std::size_t n = entry(name, width * sizeof(double));
+        v.resize(n * width);
+        take(v.data(), n * width * sizeof(double));
     }
     /// Throws CheckpointCorrupt unless the whole payload was read.
     void finish() const;

@@ -1,8 +1,12 @@
 // The neighbour list's one unit that sees the contact parts: the cached per-pair constants of the
 // pair and plane lists (NeighborList::fill_coeffs), the history's per-contact constants of new
-// slots (fill_fresh, contact_history.hpp), and the recipe's Box (engine/contact/pair_coeffs.hpp).
+// slots from the recipe of the law's tangential part (fill_fresh, contact_history.hpp), and the
+// recipe's Box (engine/contact/pair_coeffs.hpp).
 // The rest of engine/neighbor/ only stores what these compute, so that editing a part rebuilds
 // this unit and not every unit that holds a neighbour list.
+#include <cstring>
+#include <type_traits>
+
 #include "engine/contact/recipe.hpp"
 #include "engine/core/box_impl.hpp"
 #include "engine/neighbor/pair_list.hpp"
@@ -37,19 +41,43 @@ void NeighborList::fill_coeffs(const Particles& p, PlaneList& L) const {
     }
 }
 
-void fill_fresh(HistoryColumn& h, const Particles& p, const PairList& L, const CoeffRecipe& r,
-                bool wall) {
-    for (const std::size_t k : h.fresh) {
-        const auto i = static_cast<std::size_t>(L.i[k]), j = static_cast<std::size_t>(L.j[k]);
-        h.c[k] = r.spring(p.radius[i], p.radius[j], p.mass[i], p.mass[j], wall);
-    }
+namespace {
+
+/// Slot k's constants of part Tan (its Coeffs as the column's doubles).
+template <class Tan>
+void put(HistoryColumn& h, std::size_t k, const typename Tan::Coeffs& c) {
+    std::memcpy(h.coeffs.data() + k * h.coeff_width, &c, sizeof c);
 }
 
-void fill_fresh(HistoryColumn& h, const Particles& p, const PlaneList& L, const CoeffRecipe& r) {
-    for (const std::size_t k : h.fresh) {
-        const auto i = static_cast<std::size_t>(L.i[k]);
-        h.c[k] = r.spring_plane(p.radius[i], p.mass[i]);
-    }
+} // namespace
+
+void fill_fresh(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
+                const PairList& L, const CoeffRecipe& r, bool wall) {
+    contact::with_tangential(static_cast<std::size_t>(layout.part), [&]<class C>() {
+        using Tan = typename C::tangential;
+        if constexpr (!std::is_empty_v<typename Tan::State>) {
+            for (const std::size_t k : h.fresh) {
+                const auto i = static_cast<std::size_t>(L.i[k]);
+                const auto j = static_cast<std::size_t>(L.j[k]);
+                put<Tan>(
+                    h, k,
+                    r.history_coeffs<Tan>(p.radius[i], p.radius[j], p.mass[i], p.mass[j], wall));
+            }
+        }
+    });
+}
+
+void fill_fresh(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
+                const PlaneList& L, const CoeffRecipe& r) {
+    contact::with_tangential(static_cast<std::size_t>(layout.part), [&]<class C>() {
+        using Tan = typename C::tangential;
+        if constexpr (!std::is_empty_v<typename Tan::State>) {
+            for (const std::size_t k : h.fresh) {
+                const auto i = static_cast<std::size_t>(L.i[k]);
+                put<Tan>(h, k, r.history_coeffs_plane<Tan>(p.radius[i], p.mass[i]));
+            }
+        }
+    });
 }
 
 } // namespace gs::engine

@@ -1,4 +1,6 @@
-// Carrying the per-contact history across neighbour-list rebuilds (see contact_history.hpp).
+// Carrying the per-contact history across neighbour-list rebuilds (see contact_history.hpp). The
+// records are moved as doubles of the widths the part declares; only the constants of new slots
+// need the part (fill_fresh, engine/neighbor/coeffs.cpp).
 #include "engine/neighbor/contact_history.hpp"
 
 #include <algorithm>
@@ -22,10 +24,12 @@ void take_old(HistoryColumn& h, std::size_t n_ids, std::size_t n) {
     for (std::size_t s = 0; s < h.key.size(); ++s) {
         const auto a = static_cast<std::size_t>(h.key[s] >> 32);
         h.old[static_cast<std::size_t>(h.cursor[a]++)] = {
-            static_cast<std::uint32_t>(h.key[s] & 0xffffffffu), h.zeta[s], h.c[s]};
+            static_cast<std::uint32_t>(h.key[s] & 0xffffffffu), static_cast<std::uint32_t>(s)};
     }
-    h.zeta.resize(n);
-    h.c.resize(n);
+    h.old_state.swap(h.state);
+    h.old_coeffs.swap(h.coeffs);
+    h.state.resize(n * h.state_width);
+    h.coeffs.resize(n * h.coeff_width);
     h.key.resize(n);
     h.fresh.clear();
 }
@@ -42,41 +46,47 @@ const HistoryColumn::Old* carried(const HistoryColumn& h, std::uint64_t key) {
     return nullptr;
 }
 
-void remap_pairs(HistoryColumn& h, const Particles& p, const PairList& L, const CoeffRecipe& r,
-                 bool wall, bool stale) {
+/// Slot k of the new column: its pair's old State (zeros if none) and constants (if carried and
+/// not stale; else k is marked fresh).
+void carry(HistoryColumn& h, std::size_t k, bool stale) {
+    const HistoryColumn::Old* o = carried(h, h.key[k]);
+    const std::size_t ws = h.state_width, wc = h.coeff_width;
+    double* st = h.state.data() + k * ws;
+    if (o)
+        std::copy_n(h.old_state.data() + o->slot * ws, ws, st);
+    else
+        std::fill_n(st, ws, 0.0);
+    if (o && !stale)
+        std::copy_n(h.old_coeffs.data() + o->slot * wc, wc, h.coeffs.data() + k * wc);
+    else
+        h.fresh.push_back(k);
+}
+
+void remap_pairs(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
+                 const PairList& L, const CoeffRecipe& r, bool wall, bool stale) {
     take_old(h, static_cast<std::size_t>(p.n), L.size());
     for (std::size_t k = 0; k < L.size(); ++k) {
         h.key[k] = pair_key(p, L.i[k], L.j[k]);
-        const HistoryColumn::Old* o = carried(h, h.key[k]);
-        h.zeta[k] = o ? o->zeta : 0.0;
-        if (o && !stale)
-            h.c[k] = o->c;
-        else
-            h.fresh.push_back(k);
+        carry(h, k, stale);
     }
-    fill_fresh(h, p, L, r, wall);
+    fill_fresh(h, layout, p, L, r, wall);
 }
 
-void remap_plane(HistoryColumn& h, const Particles& p, const PlaneList& L, const CoeffRecipe& r,
-                 bool stale) {
+void remap_plane(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
+                 const PlaneList& L, const CoeffRecipe& r, bool stale) {
     take_old(h, static_cast<std::size_t>(p.n), L.i.size());
     for (std::size_t k = 0; k < L.i.size(); ++k) {
         h.key[k] = plane_key(p, L.i[k]);
-        const HistoryColumn::Old* o = carried(h, h.key[k]);
-        h.zeta[k] = o ? o->zeta : 0.0;
-        if (o && !stale)
-            h.c[k] = o->c;
-        else
-            h.fresh.push_back(k);
+        carry(h, k, stale);
     }
-    fill_fresh(h, p, L, r);
+    fill_fresh(h, layout, p, L, r);
 }
 
 } // namespace
 
 double HistoryColumn::find(std::uint64_t k) const {
     for (std::size_t s = 0; s < key.size(); ++s) {
-        if (key[s] == k) return zeta[s];
+        if (key[s] == k) return state[s * state_width];
     }
     return 0.0;
 }
@@ -84,11 +94,11 @@ double HistoryColumn::find(std::uint64_t k) const {
 void remap(ContactHistory& h, const Particles& p, const NeighborList& nl) {
     const CoeffRecipe& r = nl.recipe();
     const bool stale = h.stale_coeffs;
-    remap_pairs(h.gg, p, nl.grain_pairs(), r, false, stale);
-    remap_pairs(h.gw, p, nl.wall_pairs(), r, true, stale);
-    remap_plane(h.left, p, nl.left_plane(), r, stale);
-    remap_plane(h.right, p, nl.right_plane(), r, stale);
-    remap_plane(h.floor, p, nl.floor_plane(), r, stale);
+    remap_pairs(h.gg, h.layout, p, nl.grain_pairs(), r, false, stale);
+    remap_pairs(h.gw, h.layout, p, nl.wall_pairs(), r, true, stale);
+    remap_plane(h.left, h.layout, p, nl.left_plane(), r, stale);
+    remap_plane(h.right, h.layout, p, nl.right_plane(), r, stale);
+    remap_plane(h.floor, h.layout, p, nl.floor_plane(), r, stale);
     h.stale_coeffs = false;
 }
 

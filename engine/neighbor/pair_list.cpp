@@ -8,12 +8,19 @@
 
 namespace gs::engine {
 
-void NeighborList::set_history(bool on) {
-    if (on && !hist_.enabled) builds_ = 0; // the next check rebuilds, which sizes the history
-    hist_.enabled = on;
-    if (!on) {
+void NeighborList::set_history(const contact::HistoryLayout& layout) {
+    const bool on = layout.on;
+    const bool changed = layout.part != hist_.layout.part;
+    if (on && (!hist_.enabled || changed)) builds_ = 0; // the next check rebuilds and sizes it
+    if (!on || changed) {
         hist_.clear();
         hist_.stale_coeffs = true;
+    }
+    hist_.enabled = on;
+    hist_.layout = layout;
+    for (HistoryColumn* h : {&hist_.gg, &hist_.gw, &hist_.left, &hist_.right, &hist_.floor}) {
+        h->state_width = layout.state_width;
+        h->coeff_width = layout.coeff_width;
     }
 }
 

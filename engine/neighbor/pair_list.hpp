@@ -127,10 +127,11 @@ class NeighborList {
     const CoeffRecipe& recipe() const { return *recipe_; }
     long builds() const { return builds_; }
 
-    /// Keep a per-contact history for the law's tangential spring (carried across rebuilds by
-    /// build()); off clears it. Switching it on marks the lists stale: build() before the next
+    /// Keep a per-contact history of the law's tangential part with this layout (its State and
+    /// constants, ContactLaw::history_layout; carried across rebuilds by build()); a layout that
+    /// is not `on` clears it. Switching it on marks the lists stale: build() before the next
     /// force evaluation sizes the history. Laws without history leave it off and pay nothing.
-    void set_history(bool on);
+    void set_history(const contact::HistoryLayout& layout);
     ContactHistory& history() { return hist_; }
     const ContactHistory& history() const { return hist_; }
     std::size_t overflow_count() const { return over_.size(); }
@@ -174,8 +175,11 @@ class NeighborList {
               std::pair{"nl.hist.left", &hist_.left}, std::pair{"nl.hist.right", &hist_.right},
               std::pair{"nl.hist.floor", &hist_.floor}}) {
             const std::string n(name);
-            a((n + ".zeta").c_str(), H->zeta);
-            a((n + ".c").c_str(), H->c);
+            // The part's State and constants as records of the widths it declares (the entry
+            // names are those of the first history part's zeta and spring constants, which
+            // checkpoints written before the history was generic hold with the same bytes).
+            a.records((n + ".zeta").c_str(), H->state, H->state_width);
+            a.records((n + ".c").c_str(), H->coeffs, H->coeff_width);
             a((n + ".key").c_str(), H->key);
         }
         a("nl.builds", builds_);

@@ -11,8 +11,8 @@ namespace gs::engine {
 
 void Engine::configure(const contact::AnyLaw& law, bool gear6, bool ledger) {
     law_ = law;
-    sys.nl.set_history(
-        std::visit([](const auto& l) { return std::decay_t<decltype(l)>::has_history; }, *law_));
+    sys.nl.set_history(std::visit(
+        [](const auto& l) { return contact::history_layout<std::decay_t<decltype(l)>>(); }, *law_));
     if (gear6)
         integ_.emplace<Gear6>();
     else

@@ -4,7 +4,8 @@
 // contact's forces, torques and ledger terms come from the law's one evaluation
 // (ContactLaw::normal, ContactLaw::tangential_loads). With Ledger = false no energy bookkeeping
 // is compiled in; a law without rotation has no spin loads and no torques; a law whose
-// tangential part has an empty State has no history loads or stores.
+// tangential part has an empty State has no history loads or stores (ContactLaw::load, store,
+// reset: the part's State and constants as records of the contact history).
 #pragma once
 
 #include <algorithm>
@@ -32,7 +33,7 @@ struct ContactBlock {
     // gathered: separation, relative velocity, pair constants, radii, spin term, relative
     // rotation and rolling radius, wall velocity, the tangential part's state
     double d2[N], dx[N], dy[N], dvx[N], dvy[N], rs[N], k_r[N], g_r[N], gs_m[N], xi_lim[N];
-    double ri[N], rj[N], spin[N], wrel[N], rroll[N], vxj[N], vyj[N];
+    double ri[N], rj[N], spin[N], wrel[N], rroll[N], vxj[N], vyj[N], xi[N];
     State st[N];
     // computed: normal, normal force, force on i, torque terms, ledger terms, overlap flag
     double nx[N], ny[N], fn[N], fx[N], fy[N], ti[N], tj[N], pt[N], dn[N], el[N], wp[N], bad[N];
@@ -52,7 +53,6 @@ struct ContactBlock {
 template <class Law, bool Ledger, bool Wall, bool Commit>
 GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Particles& p,
                                      const typename Law::Consts& kc, double h, KernelSums& s) {
-    using Tan = typename Law::tangential;
     constexpr bool kRot = Law::needs_rotation;
     const Index* __restrict I = L.i.data();
     const Index* __restrict J = L.j.data();
@@ -110,11 +110,11 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
                 b.vxj[q] = vx[j];
                 b.vyj[q] = vy[j];
             }
-            b.st[q] = Tan::load(H, k);
+            b.st[q] = Law::load(H, k);
         }
         if constexpr (Commit) { // contacts that ended (or never were) lose their state
             for (std::size_t q = 0; q < kn; ++q)
-                Tan::reset(H, k0 + q);
+                Law::reset(H, k0 + q);
         }
         // Normal force (and its ledger terms), then, in a loop of its own (so that GCC does not
         // merge the two clamps into branches), the tangential loads.
@@ -127,6 +127,7 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
             const double xi_dot = -(b.dvx[q] * nx + b.dvy[q] * ny); // > 0 while approaching
             const contact::NormalForce f = Law::template normal<Ledger>(c, xi, xi_dot);
             b.bad[q] = xi > c.xi_lim ? 1.0 : 0.0;
+            if constexpr (Law::reads_overlap) b.xi[q] = xi;
             b.nx[q] = nx;
             b.ny[q] = ny;
             b.fn[q] = f.fn;
@@ -139,7 +140,8 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
             const contact::Loads l = Law::template tangential_loads<Ledger>(
                 kc, b.gs_m[q], b.nx[q], b.ny[q], b.fn[q], b.dvx[q], b.dvy[q],
                 kRot ? b.spin[q] : 0.0, kRot ? b.ri[q] : 0.0, kRot && !Wall ? b.rj[q] : 0.0,
-                Law::rolls ? b.wrel[q] : 0.0, Law::rolls ? b.rroll[q] : 0.0, h, b.st[q]);
+                Law::rolls ? b.wrel[q] : 0.0, Law::rolls ? b.rroll[q] : 0.0,
+                Law::reads_overlap ? b.xi[q] : 0.0, h, b.st[q]);
             b.fx[q] = l.fx;
             b.fy[q] = l.fy;
             if constexpr (kRot) {
@@ -167,9 +169,9 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
                 diss_n += b.dn[q];
                 elastic += b.el[q];
                 if constexpr (Wall) wall_power += b.wp[q];
-                if constexpr (Law::stores_energy) spring += Tan::energy(b.st[q]);
+                if constexpr (Law::stores_energy) spring += Law::spring_energy(b.st[q]);
             }
-            if constexpr (Commit) Tan::store(H, k, b.st[q]);
+            if constexpr (Commit) Law::store(H, k, b.st[q]);
             bad += b.bad[q];
         }
     }
@@ -186,14 +188,13 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
 template <class Law, bool Ledger, bool Wall, bool Commit>
 inline void pair_pass_scalar(const PairList& L, HistoryColumn& H, Particles& p,
                              const typename Law::Consts& kc, double h, KernelSums& s) {
-    using Tan = typename Law::tangential;
     for (std::size_t k = 0; k < L.size(); ++k) {
         const auto i = static_cast<std::size_t>(L.i[k]), j = static_cast<std::size_t>(L.j[k]);
         const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
         const double d2 = dx * dx + dy * dy;
         const double rs = L.rsum[k];
         if (d2 >= rs * rs) {
-            if constexpr (Commit) Tan::reset(H, k);
+            if constexpr (Commit) Law::reset(H, k);
             continue;
         }
         const contact::PairCoeffs& c = L.c[k];
@@ -208,10 +209,11 @@ inline void pair_pass_scalar(const PairList& L, HistoryColumn& H, Particles& p,
         const double spin = Wall ? Law::torques::spin_wall(p.omega[i] * ri)
                                  : Law::torques::spin(p.omega[i] * ri, p.omega[j] * rj);
         const double w_rel = Wall ? p.omega[i] : p.omega[i] - p.omega[j];
-        typename Law::State st = Tan::load(H, k);
-        const contact::Loads l = Law::template tangential_loads<Ledger>(
-            kc, c.gs_m, nx, ny, f.fn, dvx, dvy, spin, ri, rj, w_rel, ri * rj / (ri + rj), h, st);
-        if constexpr (Commit) Tan::store(H, k, st);
+        typename Law::State st = Law::load(H, k);
+        const contact::Loads l =
+            Law::template tangential_loads<Ledger>(kc, c.gs_m, nx, ny, f.fn, dvx, dvy, spin, ri, rj,
+                                                   w_rel, ri * rj / (ri + rj), xi, h, st);
+        if constexpr (Commit) Law::store(H, k, st);
         if constexpr (Law::needs_rotation) {
             p.tau[i] -= l.ti;
             if constexpr (!Wall) p.tau[j] -= l.tj;
@@ -227,7 +229,7 @@ inline void pair_pass_scalar(const PairList& L, HistoryColumn& H, Particles& p,
             s.diss_n += f.dn;
             s.elastic += f.el;
             if constexpr (Wall) s.wall_power += l.fx * p.vx[j] + l.fy * p.vy[j];
-            if constexpr (Law::stores_energy) s.spring += Tan::energy(st);
+            if constexpr (Law::stores_energy) s.spring += Law::spring_energy(st);
         }
     }
 }
@@ -274,12 +276,11 @@ template <class Law, bool Ledger, bool Commit, class G>
 inline void flat_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
                       const typename Law::Consts& kc, const G& wall, double v_box, double h,
                       KernelSums& s) {
-    using Tan = typename Law::tangential;
     for (std::size_t k = 0; k < L.i.size(); ++k) {
         const auto i = static_cast<std::size_t>(L.i[k]);
         const FlatContact g = wall.contact(p.x[i], p.y[i], p.radius[i]);
         if (g.xi <= 0) {
-            if constexpr (Commit) Tan::reset(H, k);
+            if constexpr (Commit) Law::reset(H, k);
             continue;
         }
         const contact::PairCoeffs& c = L.c[k];
@@ -288,17 +289,17 @@ inline void flat_pass(const PlaneList& L, HistoryColumn& H, Particles& p,
         const contact::NormalForce f = Law::template normal<Ledger>(c, g.xi, xi_dot);
         s.bad |= g.xi > c.xi_lim;
         const double ri = p.radius[i];
-        typename Law::State st = Tan::load(H, k);
+        typename Law::State st = Law::load(H, k);
         const contact::Loads l = Law::template tangential_loads<Ledger>(
             kc, c.gs_m, g.nx, g.ny, f.fn, dvx, dvy, Law::torques::spin_wall(p.omega[i] * ri), ri,
-            0.0, p.omega[i], ri, h, st);
-        if constexpr (Commit) Tan::store(H, k, st);
+            0.0, p.omega[i], ri, g.xi, h, st);
+        if constexpr (Commit) Law::store(H, k, st);
         if constexpr (Law::needs_rotation) p.tau[i] -= l.ti;
         p.fx[i] += l.fx;
         p.fy[i] += l.fy;
         if constexpr (Ledger) {
             if constexpr (Law::needs_rotation) s.diss_t -= l.pt;
-            if constexpr (Law::stores_energy) s.spring += Tan::energy(st);
+            if constexpr (Law::stores_energy) s.spring += Law::spring_energy(st);
             s.diss_n += f.dn;
             s.elastic += f.el;
             s.wall_power += l.fx * v_box;

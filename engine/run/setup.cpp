@@ -32,26 +32,16 @@ double drive_speed(const Scene& s) {
     return std::max(2.0 * std::numbers::pi * s.drive.frequency * s.drive.amplitude, 10.0);
 }
 
+CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling);
+
 /// The tangential part of a scene: none unless some contact type (grain-grain or grain-wall)
-/// has friction: mu > 0, and for Haff-Werner also gamma_s > 0.
+/// has friction by the part's own rule (`active`: mu > 0, and for Haff-Werner also gamma_s > 0).
 TangentialLaw friction_of(const Scene& s) {
     const MaterialSpec& m = s.material;
-    const WallMaterial& w = s.container.material;
-    const double mu_w = w.mu.value_or(m.mu), gs_w = w.gamma_s.value_or(m.gamma_s);
-    const bool hw = (m.mu > 0 && m.gamma_s > 0) || (mu_w > 0 && gs_w > 0);
-    switch (m.tangential) {
-    case TangentialLaw::none:
-        break;
-    case TangentialLaw::haff_werner:
-    case TangentialLaw::haff_werner_paper:
-    case TangentialLaw::haff_werner_paper_slip:
-        if (hw) return m.tangential;
-        break;
-    case TangentialLaw::cundall_strack:
-        if (m.mu > 0 || mu_w > 0) return m.tangential;
-        break;
-    }
-    return TangentialLaw::none;
+    const double mu_w = s.container.material.mu.value_or(m.mu);
+    const bool on =
+        contact::tangential_active(m.tangential, recipe_for(s, m.gamma_n, false), m.mu, mu_w);
+    return on ? m.tangential : TangentialLaw::none;
 }
 
 /// While settling (gamma_n = schedule.settle.gamma_n) every contact uses that damping; afterwards
@@ -65,8 +55,14 @@ contact::AnyLaw law_for(const Scene& s, double gamma_n, bool settling) {
     const int rolling = contact::rolling_active(s.material.rolling, s.material.parts.get())
                             ? s.material.rolling
                             : 0;
-    return contact::select_law(damping, s.material.clamp == ClampPolicy::zero, friction_of(s),
-                               rolling);
+    contact::LawChoice c;
+    using namespace contact;
+    c.damping = damping ? index_in<Viscoelastic, DampingParts> : index_in<NoDamping, DampingParts>;
+    c.clamp = s.material.clamp == ClampPolicy::zero ? index_in<ClampZero, ClampParts>
+                                                    : index_in<NoClamp, ClampParts>;
+    c.tangential = static_cast<std::size_t>(friction_of(s));
+    c.rolling = static_cast<std::size_t>(rolling);
+    return contact::select_law(c);
 }
 
 CoeffRecipe recipe_for(const Scene& s, double gamma_n, bool settling) {
@@ -117,29 +113,32 @@ double shortest_contact_time(const Scene& s) {
 }
 
 double shortest_tangential_half_period(const Scene& s) {
-    if (friction_of(s) != TangentialLaw::cundall_strack) return HUGE_VAL;
+    const TangentialLaw t = friction_of(s);
+    if (t == TangentialLaw::none) return HUGE_VAL;
     const CoeffRecipe rec = recipe_for(s, s.material.gamma_n, false);
+    // The part's stuck-spring stiffness (0 for a part without a spring: HUGE_VAL below).
+    auto k_t = [&](const contact::PairShape& sh) {
+        return contact::tangential_stiffness(t, rec, sh);
+    };
     const double r = s.grains.radii.min, rw = s.container.min_wall_radius();
     const double m = grain_mass(s.grains, r), mw = grain_mass(s.grains, rw);
     const double rot = 1.0 + 1.0 / s.grains.inertia_factor; // m R^2 / I + 1
     // Omega^2 = k_t (1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j); wall particles are immovable.
-    double omega2 = rec.spring(r, r, m, m, false).k_t * 2.0 * rot / m;
-    omega2 = std::max(omega2, rec.spring(r, rw, m, mw, true).k_t * rot / m);
+    double omega2 = k_t(rec.shape(r, r, m, m, false)) * 2.0 * rot / m;
+    omega2 = std::max(omega2, k_t(rec.shape(r, rw, m, mw, true)) * rot / m);
     if (s.container.flat_backing || s.container.bottom == BottomKind::flat)
-        omega2 = std::max(omega2, rec.spring_plane(r, m).k_t * rot / m);
+        omega2 = std::max(omega2, k_t(CoeffRecipe::plane_shape(r, m)) * rot / m);
+    if (!(omega2 > 0)) return HUGE_VAL;
     return std::numbers::pi / std::sqrt(omega2);
 }
 
 double damping_rate(const Scene& s) {
     const MaterialSpec& m = s.material;
     const WallMaterial& w = s.container.material;
-    // Slip relaxation of the viscous part (Haff-Werner: gamma_s, Cundall-Strack: gamma_t).
-    const TangentialLaw f = friction_of(s);
-    double gamma_tan = 0.0;
-    if (f == TangentialLaw::cundall_strack)
-        gamma_tan = std::max(m.gamma_t, w.gamma_t.value_or(m.gamma_t));
-    else if (f != TangentialLaw::none)
-        gamma_tan = std::max(m.gamma_s, w.gamma_s.value_or(m.gamma_s));
+    // Slip relaxation of the viscous part (the part's `viscous_rate`: Haff-Werner gamma_s,
+    // Cundall-Strack gamma_t; the larger of the grain and wall values).
+    const double gamma_tan =
+        contact::tangential_viscous_rate(friction_of(s), recipe_for(s, m.gamma_n, false));
     const double tangential = (1.0 + 1.0 / s.grains.inertia_factor) * gamma_tan;
     const double v = drive_speed(s);
     const double r = s.grains.radii.min, reff = 0.5 * r;

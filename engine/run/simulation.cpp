@@ -58,8 +58,10 @@ static_assert(sizeof(SettleInfo) == 24, "SettleInfo changed: update run_state");
 static_assert(sizeof(Gear6) == 15 * 24 && sizeof(Verlet) == 3 * 24,
               "an integrator changed: update its checkpoint_state");
 // The neighbour lists: a new list (e.g. another plane) or history column must be saved too.
-static_assert(sizeof(ContactHistory) == 8 + 5 * sizeof(HistoryColumn) &&
-                  sizeof(NeighborList) == 1704,
+// (The history's layout and record widths are the law's, set by Engine::configure, not saved.)
+static_assert(sizeof(ContactHistory) ==
+                      8 + sizeof(contact::HistoryLayout) + 5 * sizeof(HistoryColumn) &&
+                  sizeof(HistoryColumn) == 4 * 24 + 16 + 5 * 24 && sizeof(NeighborList) == 2040,
               "NeighborList or ContactHistory changed: update NeighborList::checkpoint_state");
 #endif
 

@@ -114,7 +114,7 @@ void BM_ForceKernelHistory(benchmark::State& st) {
     Engine e = fixture(IntegratorKind::gear6).engine;
     const double t = e.sys.time();
     e.sys.place_walls(t);
-    e.sys.nl.set_history(true);
+    e.sys.nl.set_history(contact::history_layout<ViscoCS>());
     e.sys.nl.build(e.sys.p, e.sys.drive.x(t));
     for (auto _ : st) {
         compute_forces<ViscoCS, false>(e.sys, t);
@@ -127,7 +127,7 @@ void BM_ForceKernelHistory(benchmark::State& st) {
 void BM_NeighborRebuild(benchmark::State& st, bool history) {
     Engine e = fixture(IntegratorKind::gear6).engine;
     const double xb = e.sys.drive.x(e.sys.time());
-    e.sys.nl.set_history(history);
+    e.sys.nl.set_history(history ? contact::history_layout<ViscoCS>() : contact::HistoryLayout{});
     if (history) { // touching pairs get a non-zero zeta, which every rebuild then carries
         e.sys.nl.build(e.sys.p, xb);
         compute_forces<ViscoCS, false>(e.sys, e.sys.time());

@@ -12,6 +12,7 @@
 #include "bodies.hpp"
 
 using namespace gs;
+using engine::contact::SpringCoeffs;
 using engine::contact::TangentialLaw;
 using test::Body;
 using test::World;
@@ -66,9 +67,9 @@ TEST_CASE("tangential: Cundall-Strack holds a loaded contact still, Haff-Werner 
             const auto& h = e.sys.nl.history();
             REQUIRE(h.left.size() == 1);
             REQUIRE(h.right.size() == 1);
-            const double k_t = h.left.c[0].k_t, zeta_eq = -m * kg / (2 * k_t);
-            CHECK(h.left.zeta[0] == Approx(zeta_eq).epsilon(1e-9));
-            CHECK(h.right.zeta[0] == Approx(-zeta_eq).epsilon(1e-9));
+            const double k_t = h.left.coeffs_as<SpringCoeffs>(0).k_t, zeta_eq = -m * kg / (2 * k_t);
+            CHECK(h.left.state[0] == Approx(zeta_eq).epsilon(1e-9));
+            CHECK(h.right.state[0] == Approx(-zeta_eq).epsilon(1e-9));
             // The height follows the spring up to the first-order history update during the
             // transient (zeta sums the slip at the force evaluations, y the integrator's
             // velocities): a fraction of dt * |v|max ~ 1e-5 * 0.5 cm/s of zeta_eq ~ 1.3e-3 cm.
@@ -153,7 +154,7 @@ TEST_CASE("tangential: a stuck Cundall-Strack contact oscillates with the period
             test::make_engine({{0, rw + r - xi_eq, 0.2, 0, 0, r}, {0, 0, 0, 0, 0, rw, true}}, w);
         const auto& h = e.sys.nl.history().gw;
         REQUIRE(h.size() == 1);
-        const double k_t = h.c[0].k_t;
+        const double k_t = h.coeffs_as<SpringCoeffs>(0).k_t;
         const double omega = std::sqrt(k_t * (1.0 / m + r * r / (0.4 * m * r * r)));
         const double period = 2 * std::numbers::pi / omega;
         std::vector<double> crossings;
@@ -161,7 +162,7 @@ TEST_CASE("tangential: a stuck Cundall-Strack contact oscillates with the period
         const long steps = std::lround(10.25 * period / w.dt);
         for (long k = 0; k < steps; ++k) {
             e.advance(1);
-            const double z = h.zeta[0], t = e.sys.time();
+            const double z = h.state[0], t = e.sys.time();
             zmax = std::max(zmax, std::abs(z));
             if (k > 0 && (z > 0) != (z_prev > 0))
                 crossings.push_back(t_prev + (t - t_prev) * z_prev / (z_prev - z));
@@ -222,9 +223,9 @@ TEST_CASE("tangential: the spring history survives list rebuilds bit for bit",
         const auto &h1 = e1.sys.nl.history(), &h2 = e2.sys.nl.history();
         REQUIRE(h1.gg.size() == 1);
         REQUIRE(h2.gg.size() == 1);
-        CHECK(h1.gg.zeta[0] != 0.0); // loaded springs: the comparison is not vacuous
+        CHECK(h1.gg.state[0] != 0.0); // loaded springs: the comparison is not vacuous
         CHECK(h1.gw.find(engine::pair_key(p1, 0, 2)) != 0.0);
-        CHECK(h1.gg.zeta[0] == h2.gg.zeta[0]);
+        CHECK(h1.gg.state[0] == h2.gg.state[0]);
         CHECK(h1.gw.find(engine::pair_key(p1, 0, 2)) == h2.gw.find(engine::pair_key(p2, 0, 2)));
     }
 }

@@ -1,8 +1,13 @@
 // Tangential slot (docs/model.md §1.4, §1.4b). Every part has the same interface: a per-contact
 // State (empty for history-free parts; the contact history carries a non-empty one across list
-// rebuilds), load/store/reset of that state in a history column, and force(), the signed force
-// on i along t = z x n. A part whose State stores energy says so (`stores_energy`, the ledger's
-// spring term).
+// rebuilds, all zeros for a new contact) and per-contact constants Coeffs (its recipe
+// history_coeffs, cached with the history slot), both trivially copyable records of doubles;
+// force(), the signed force on i along t = z x n, which may advance the State; and its set-up
+// rules: `active` (does a scene's values give any friction), `viscous_rate` (the slip-relaxation
+// rate gamma of its dashpot, for the time step's damping limit) and, for a part with a spring,
+// `reference_stiffness` (for the stuck-spring period of `dt: auto`). A part whose State stores
+// energy says so (`stores_energy`, `energy`: the ledger's spring term); one whose force reads the
+// overlap says so (`reads_overlap`).
 #pragma once
 
 #include <algorithm>
@@ -19,16 +24,24 @@ struct NoTangential {
     static constexpr const char* name = "";
     static constexpr bool enabled = false;
     static constexpr bool stores_energy = false;
+    static constexpr bool reads_overlap = false;
     struct State {};
-    template <class H>
-    static State load(const H&, std::size_t) {
+    struct Coeffs {};
+    template <class R>
+    static Coeffs history_coeffs(const R&, const PairShape&) {
         return {};
     }
-    template <class H>
-    static void store(H&, std::size_t, const State&) {}
-    template <class H>
-    static void reset(H&, std::size_t) {}
-    static double force(double, double, double, double, double, State&) { return 0.0; }
+    template <class R>
+    static bool active(const R&, double, double) {
+        return false;
+    }
+    template <class R>
+    static double viscous_rate(const R&) {
+        return 0.0;
+    }
+    static double force(double, double, double, double, double, double, State&, const Coeffs&) {
+        return 0.0;
+    }
 };
 
 /// Haff-Werner viscous friction with Coulomb cap (§1.4). The signed tangential force on i along
@@ -50,8 +63,18 @@ struct HaffWerner : NoTangential {
         const double cap = mu * std::max(fn, 0.0);
         return -std::clamp(gs_m * g_t, -cap, cap);
     }
-    static double force(double gs_m, double mu, double fn, double g_t, double, State&) {
+    static double force(double gs_m, double mu, double fn, double g_t, double, double, State&,
+                        const Coeffs&) {
         return force(gs_m, mu, fn, g_t);
+    }
+    /// Friction at some contact: mu > 0 and gamma_s > 0 at grain-grain or at grain-wall ones.
+    template <class R>
+    static bool active(const R& r, double mu, double mu_wall) {
+        return (mu > 0 && r.gamma_s > 0) || (mu_wall > 0 && r.gamma_s_wall.value_or(r.gamma_s) > 0);
+    }
+    template <class R>
+    static double viscous_rate(const R& r) {
+        return std::max(r.gamma_s, r.gamma_s_wall.value_or(r.gamma_s));
     }
 };
 
@@ -67,6 +90,7 @@ struct CundallStrack {
     static constexpr const char* name = "cundall_strack";
     static constexpr bool enabled = true;
     static constexpr bool stores_energy = true;
+    static constexpr bool reads_overlap = false;
     struct Params {
         double k_t_ratio = 2.0 / 7.0;       // k_t / linear_normal_stiffness
         double gamma_t = 0;                 // 1/s
@@ -82,23 +106,28 @@ struct CundallStrack {
         const double gt = s.wall ? p.gamma_t_wall.value_or(p.gamma_t) : p.gamma_t;
         return {p.k_t_ratio * linear_normal_stiffness(k_r, s.m_dyn, p.v_ref), gt * s.m_tan};
     }
+    /// The recipe (CoeffRecipe, which holds Params and Hertz's k) of one contact's constants.
+    template <class R>
+    static Coeffs history_coeffs(const R& r, const PairShape& s) {
+        return coeffs(static_cast<const Params&>(r), r.k, s);
+    }
+    /// k_t, for the stuck-spring period of `dt: auto`.
+    template <class R>
+    static double reference_stiffness(const R& r, const PairShape& s) {
+        return history_coeffs(r, s).k_t;
+    }
+    /// Friction at some contact: mu > 0 at grain-grain or at grain-wall ones.
+    template <class R>
+    static bool active(const R&, double mu, double mu_wall) {
+        return mu > 0 || mu_wall > 0;
+    }
+    template <class R>
+    static double viscous_rate(const R& r) {
+        return std::max(r.gamma_t, r.gamma_t_wall.value_or(r.gamma_t));
+    }
     struct State {
-        double zeta;
-        Coeffs c;
+        double zeta; // cm
     };
-    template <class H>
-    static State load(const H& h, std::size_t k) {
-        return {h.zeta[k], h.c[k]};
-    }
-    template <class H>
-    static void store(H& h, std::size_t k, const State& s) {
-        h.zeta[k] = s.zeta;
-    }
-    /// The contact ended (or never was).
-    template <class H>
-    static void reset(H& h, std::size_t k) {
-        h.zeta[k] = 0.0;
-    }
     static double force(double k_t, double gt_m, double mu, double fn, double g_t, double h,
                         double& zeta) {
         double z = zeta + g_t * h;
@@ -112,12 +141,13 @@ struct CundallStrack {
         zeta = z;
         return f;
     }
-    static double force(double, double mu, double fn, double g_t, double h, State& s) {
-        return force(s.c.k_t, s.c.gt_m, mu, fn, g_t, h, s.zeta);
+    static double force(double, double mu, double fn, double g_t, double, double h, State& s,
+                        const Coeffs& c) {
+        return force(c.k_t, c.gt_m, mu, fn, g_t, h, s.zeta);
     }
     /// Energy stored in the spring, (1/2) k_t zeta^2 (the ledger's spring term).
     static double energy(double k_t, double zeta) { return 0.5 * k_t * zeta * zeta; }
-    static double energy(const State& s) { return energy(s.c.k_t, s.zeta); }
+    static double energy(const State& s, const Coeffs& c) { return energy(c.k_t, s.zeta); }
 };
 
 /// Torque convention (a part of the tangential choice): the torque term ti that the kernel

@@ -245,9 +245,10 @@ TEST_CASE("contact: HaffWerner viscous branch, Coulomb cap, sign and F_N <= 0", 
     CHECK(HaffWerner::force(gs_m, mu, -50.0, -3.0) == 0.0);
 
     NoTangential::State empty;
-    CHECK(NoTangential::force(gs_m, mu, fn, 3.0, 1e-5, empty) == 0.0);
+    CHECK(NoTangential::force(gs_m, mu, fn, 3.0, 0.01, 1e-5, empty, {}) == 0.0);
     HaffWerner::State none;
-    CHECK(HaffWerner::force(gs_m, mu, fn, 1.5, 1e-5, none) == -3000.0); // h and State unused
+    // xi, h and State unused
+    CHECK(HaffWerner::force(gs_m, mu, fn, 1.5, 0.01, 1e-5, none, {}) == -3000.0);
     STATIC_REQUIRE(HaffWerner::enabled);
     STATIC_REQUIRE_FALSE(NoTangential::enabled);
     STATIC_REQUIRE(ViscoHW::needs_rotation);
@@ -587,9 +588,10 @@ TEST_CASE("contact: CundallStrack stick, Coulomb cut and spring energy", "[conta
     }
     CHECK(CundallStrack::energy(k_t, 0.001953125) == 0.5 * k_t * 0.001953125 * 0.001953125);
     // The State interface: a history for Cundall-Strack only, its energy the spring's.
-    CundallStrack::State st{0.001953125, {k_t, gt_m}};
-    CHECK(CundallStrack::energy(st) == CundallStrack::energy(k_t, 0.001953125));
-    CHECK(CundallStrack::force(0.0, mu, fn, 0.5, h, st) ==
+    CundallStrack::State st{0.001953125};
+    const CundallStrack::Coeffs cc{k_t, gt_m};
+    CHECK(CundallStrack::energy(st, cc) == CundallStrack::energy(k_t, 0.001953125));
+    CHECK(CundallStrack::force(0.0, mu, fn, 0.5, 0.01, h, st, cc) ==
           -k_t * (0.001953125 + 0.5 / 1024) - gt_m * 0.5);
     STATIC_REQUIRE(ViscoCS::has_history);
     STATIC_REQUIRE(ViscoCS::stores_energy);
@@ -674,7 +676,7 @@ namespace {
 void with_history(System& s, const CoeffRecipe& r, FlatWalls flat = {}) {
     s.recipe = r;
     s.nl.setup({-2.0, 40.0, -2.0, 40.0, 2.0 * 1.4 + 0.5}, 0.5, r, flat);
-    s.nl.set_history(true);
+    s.nl.set_history(history_layout<ViscoCS>());
     s.nl.build(s.p, 0.0);
 }
 
@@ -706,55 +708,60 @@ TEST_CASE("contact: kernel: Cundall-Strack on two grains, probe vs step, history
     const double m0 = sphere_mass(1.0), m1 = sphere_mass(0.75), meff = m0 * m1 / (m0 + m1);
     const double k_r = k_hertz * std::sqrt(0.75 / 1.75);
     const double k_t = 0.3 * 1.5 * k_r * std::sqrt(std::pow(5 * meff * 1e4 / (4 * k_r), 0.4));
-    CHECK(close(h.c[0].k_t, k_t, 1e-14, k_t));
-    CHECK(close(h.c[0].gt_m, 500.0 * meff, 2 * eps, 500.0 * meff));
+    CHECK(close(h.coeffs_as<SpringCoeffs>(0).k_t, k_t, 1e-14, k_t));
+    CHECK(close(h.coeffs_as<SpringCoeffs>(0).gt_m, 500.0 * meff, 2 * eps, 500.0 * meff));
 
     const double zeta0 = 2e-4;
     const Hand hd = hand_for<ViscoHW>(s); // normal force and slip (the tangential part is ours)
     REQUIRE(hd.f_n > 0);
-    auto expect = [&](double z) { return -h.c[0].k_t * z - h.c[0].gt_m * hd.g_t; };
+    auto expect = [&](double z) {
+        return -h.coeffs_as<SpringCoeffs>(0).k_t * z - h.coeffs_as<SpringCoeffs>(0).gt_m * hd.g_t;
+    };
     SECTION("a step advances zeta by g_t dt and uses it") {
-        h.zeta[0] = zeta0;
+        h.state[0] = zeta0;
         compute_forces<ViscoCS, true, true>(s, 0.0);
         const double z = zeta0 + hd.g_t * s.dt, ft = expect(z);
         REQUIRE(std::abs(ft) < mu * hd.f_n);
-        CHECK(close(h.zeta[0], z, 4 * eps, z));
+        CHECK(close(h.state[0], z, 4 * eps, z));
         const double scale = hd.f_n + std::abs(ft);
         CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, ft, kernel_tol, scale));
         CHECK(close(p.fx[0] * hd.nx + p.fy[0] * hd.ny, hd.f_n, kernel_tol, scale));
         CHECK(p.fx[0] == -p.fx[1]);
         CHECK(close(p.tau[0], -1.0 * ft, kernel_tol, scale));
         CHECK(close(p.tau[1], -0.75 * ft, kernel_tol, scale));
-        CHECK(close(s.rates.spring, 0.5 * h.c[0].k_t * z * z, kernel_tol, h.c[0].k_t * z * z));
+        CHECK(close(s.rates.spring, 0.5 * h.coeffs_as<SpringCoeffs>(0).k_t * z * z, kernel_tol,
+                    h.coeffs_as<SpringCoeffs>(0).k_t * z * z));
         CHECK(close(s.rates.diss_tangential, -ft * hd.g_t, kernel_tol, std::abs(ft * hd.g_t)));
     }
     SECTION("a probe (Commit = false) evaluates zeta as it is and leaves it") {
-        h.zeta[0] = zeta0;
+        h.state[0] = zeta0;
         compute_forces<ViscoCS, true, false>(s, 0.0);
-        CHECK(h.zeta[0] == zeta0);
+        CHECK(h.state[0] == zeta0);
         CHECK(close(p.fx[0] * hd.tx + p.fy[0] * hd.ty, expect(zeta0), kernel_tol, hd.f_n));
     }
     SECTION("beyond mu F_N the force is cut and the spring shortened") {
-        h.zeta[0] = -0.5; // k_t zeta ~ 2e6 dyn >> mu F_N ~ 2.4e5 dyn
+        h.state[0] = -0.5; // k_t zeta ~ 2e6 dyn >> mu F_N ~ 2.4e5 dyn
         compute_forces<ViscoCS, true, true>(s, 0.0);
         const double ft = p.fx[0] * hd.tx + p.fy[0] * hd.ty;
         CHECK(close(ft, mu * hd.f_n, kernel_tol, hd.f_n));
-        CHECK(close(h.zeta[0], -(mu * hd.f_n + h.c[0].gt_m * hd.g_t) / h.c[0].k_t, 1e-12,
-                    std::abs(h.zeta[0])));
+        CHECK(close(h.state[0],
+                    -(mu * hd.f_n + h.coeffs_as<SpringCoeffs>(0).gt_m * hd.g_t) /
+                        h.coeffs_as<SpringCoeffs>(0).k_t,
+                    1e-12, std::abs(h.state[0])));
     }
     SECTION("a contact that ends drops its zeta; a new one starts from g_t dt") {
-        h.zeta[0] = zeta0;
+        h.state[0] = zeta0;
         const double x0 = p.x[0], y0 = p.y[0];
         p.x[0] = 10.0 + 1.9 * n[0]; // 0.15 apart: in the list, not touching
         p.y[0] = 10.0 + 1.9 * n[1];
         compute_forces<ViscoCS, true, true>(s, 0.0);
-        CHECK(h.zeta[0] == 0.0);
+        CHECK(h.state[0] == 0.0);
         CHECK(p.fx[0] == 0.0);
         CHECK(s.rates.spring == 0.0);
         p.x[0] = x0;
         p.y[0] = y0;
         compute_forces<ViscoCS, true, true>(s, 0.0);
-        CHECK(close(h.zeta[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
+        CHECK(close(h.state[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
     }
 }
 
@@ -767,13 +774,15 @@ TEST_CASE("contact: kernel: Cundall-Strack at wall particles and flat walls",
         HistoryColumn& h = s.nl.history().gw;
         REQUIRE(h.size() == 1);
         const double k_r = k_hertz * std::sqrt(0.9 * 1.2 / 2.1), m = sphere_mass(0.9);
-        CHECK(close(h.c[0].k_t, 0.3 * linear_normal_stiffness(k_r, m, 100.0), 4 * eps, h.c[0].k_t));
+        CHECK(close(h.coeffs_as<SpringCoeffs>(0).k_t, 0.3 * linear_normal_stiffness(k_r, m, 100.0),
+                    4 * eps, h.coeffs_as<SpringCoeffs>(0).k_t));
         s.p.vx[0] = 7.0;
         s.p.omega[0] = 3.0;
         compute_forces<ViscoCS, true, true>(s, 0.0);
         const Hand hd = hand_for<ViscoHW>(s);
-        CHECK(close(h.zeta[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
-        const double ft = -h.c[0].k_t * h.zeta[0] - h.c[0].gt_m * hd.g_t;
+        CHECK(close(h.state[0], hd.g_t * s.dt, kernel_tol, std::abs(hd.g_t * s.dt)));
+        const double ft = -h.coeffs_as<SpringCoeffs>(0).k_t * h.state[0] -
+                          h.coeffs_as<SpringCoeffs>(0).gt_m * hd.g_t;
         CHECK(close(s.p.fx[0] * hd.tx + s.p.fy[0] * hd.ty, ft, kernel_tol, hd.f_n));
         CHECK(close(s.p.tau[0], -0.9 * ft, kernel_tol, hd.f_n));
     }
@@ -798,11 +807,13 @@ TEST_CASE("contact: kernel: Cundall-Strack at wall particles and flat walls",
         CHECK(s.nl.history().right.size() == 0);
         CHECK(h.key[0] == plane_key(s.p, 0));
         const double m = sphere_mass(0.8);
-        CHECK(close(h.c[0].k_t, 0.3 * linear_normal_stiffness(k_hertz * std::sqrt(0.8), m, 100.0),
-                    4 * eps, h.c[0].k_t));
+        CHECK(close(h.coeffs_as<SpringCoeffs>(0).k_t,
+                    0.3 * linear_normal_stiffness(k_hertz * std::sqrt(0.8), m, 100.0), 4 * eps,
+                    h.coeffs_as<SpringCoeffs>(0).k_t));
         compute_forces<ViscoCS, true, true>(s, 0.0);
-        CHECK(close(h.zeta[0], 4.4 * 1e-5, 4 * eps, 4.4e-5));
-        const double ft = -h.c[0].k_t * h.zeta[0] - 500.0 * m * (6.0 - 0.8 * 2.0);
+        CHECK(close(h.state[0], 4.4 * 1e-5, 4 * eps, 4.4e-5));
+        const double ft =
+            -h.coeffs_as<SpringCoeffs>(0).k_t * h.state[0] - 500.0 * m * (6.0 - 0.8 * 2.0);
         CHECK(close(s.p.fy[0], ft, kernel_tol, std::abs(s.p.fx[0])));
         CHECK(close(s.p.tau[0], -0.8 * ft, kernel_tol, std::abs(s.p.fx[0])));
     }
@@ -912,7 +923,7 @@ void blocked_vs_scalar(const System& s0) {
     for (std::size_t q = 0; q < a.p.fx.size(); ++q)
         differ += a.p.fx[q] != b.p.fx[q] || a.p.fy[q] != b.p.fy[q] || a.p.tau[q] != b.p.tau[q];
     CHECK(differ == 0);
-    CHECK(ha.zeta == hb.zeta);
+    CHECK(ha.state == hb.state);
     CHECK(sa.wall_power == sb.wall_power);
     CHECK(sa.diss_n == sb.diss_n);
     CHECK(sa.diss_t == sb.diss_t);
@@ -936,12 +947,12 @@ TEMPLATE_TEST_CASE("contact: kernel: the blocked pair pass gives the scalar pass
         CoeffRecipe r = *s.recipe;
         r.gamma_t = 500.0;
         s.nl.setup({-2.0, 62.0, -2.0, 44.0, 2.0 * 1.2 + 0.5}, 0.5, r, FlatWalls{});
-        s.nl.set_history(true);
+        s.nl.set_history(history_layout<TestType>());
         s.nl.build(s.p, 0.0);
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> u(-0.01, 0.01);
         for (HistoryColumn* h : {&s.nl.history().gg, &s.nl.history().gw})
-            for (double& z : h->zeta)
+            for (double& z : h->state)
                 z = u(rng);
     }
     // Several blocks of 128 listed pairs, and contacts in most of them.

@@ -59,7 +59,8 @@ Particles cloud(std::uint64_t seed) {
 NeighborList make_list(const FlatWalls& flat = {}) {
     NeighborList nl;
     nl.setup({-3.0, 25.0, -3.0, 25.0, 2.0 * 1.4 + 0.5}, 0.5, recipe(), flat);
-    nl.set_history(true);
+    nl.set_history(contact::history_layout(
+        contact::select_law(false, true, contact::TangentialLaw::cundall_strack)));
     return nl;
 }
 
@@ -69,8 +70,8 @@ std::map<std::uint64_t, double> fill(NeighborList& nl) {
     double v = 1e-4;
     for (HistoryColumn* h : {&nl.history().gg, &nl.history().gw}) {
         for (std::size_t k = 0; k < h->size(); ++k) {
-            h->zeta[k] = (v += 1e-5) * (k % 2 ? 1 : -1);
-            z[h->key[k]] = h->zeta[k];
+            h->state[k] = (v += 1e-5) * (k % 2 ? 1 : -1);
+            z[h->key[k]] = h->state[k];
         }
     }
     return z;
@@ -81,7 +82,7 @@ std::map<std::uint64_t, double> read(const NeighborList& nl) {
     std::map<std::uint64_t, double> z;
     for (const HistoryColumn* h : {&nl.history().gg, &nl.history().gw})
         for (std::size_t k = 0; k < h->size(); ++k)
-            z[h->key[k]] = h->zeta[k];
+            z[h->key[k]] = h->state[k];
     return z;
 }
 
@@ -109,12 +110,12 @@ TEST_CASE("history: keys, slots and spring constants after a build", "[neighbor]
         const Index i = nl.grain_pairs().i[k], j = nl.grain_pairs().j[k];
         CHECK(h.gg.key[k] == pair_key(p, i, j));
         CHECK(h.gg.key[k] == pair_key(p, j, i)); // order-free
-        CHECK(h.gg.zeta[k] == 0.0);              // first build: no contact has history yet
+        CHECK(h.gg.state[k] == 0.0);             // first build: no contact has history yet
         const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
         const SpringCoeffs c =
             recipe().spring(p.radius[ui], p.radius[uj], p.mass[ui], p.mass[uj], false);
-        CHECK(h.gg.c[k].k_t == c.k_t);
-        CHECK(h.gg.c[k].gt_m == c.gt_m);
+        CHECK(h.gg.coeffs_as<SpringCoeffs>(k).k_t == c.k_t);
+        CHECK(h.gg.coeffs_as<SpringCoeffs>(k).gt_m == c.gt_m);
     }
     CHECK(pair_key(p, 3, 7) == ((std::uint64_t{3} << 32) | 7));
 }
@@ -144,7 +145,7 @@ TEST_CASE("history: zeta follows its pair through rebuilds in another order and 
     for (std::size_t k = 0; k < gg.size(); ++k) {
         const auto i = static_cast<std::size_t>(nl.grain_pairs().i[k]);
         const auto j = static_cast<std::size_t>(nl.grain_pairs().j[k]);
-        CHECK(gg.c[k].k_t ==
+        CHECK(gg.coeffs_as<SpringCoeffs>(k).k_t ==
               recipe().spring(p.radius[i], p.radius[j], p.mass[i], p.mass[j], false).k_t);
     }
 }
@@ -194,15 +195,15 @@ TEST_CASE("history: flat-wall contacts per grain and wall, off clears everything
     REQUIRE(left.size() > 0);
     for (std::size_t k = 0; k < left.size(); ++k) {
         CHECK(left.key[k] == plane_key(p, nl.left_plane().i[k]));
-        left.zeta[k] = 1e-3 * static_cast<double>(k + 1);
+        left.state[k] = 1e-3 * static_cast<double>(k + 1);
     }
     const std::vector<std::uint64_t> keys = left.key;
-    const std::vector<double> zetas = left.zeta;
+    const std::vector<double> zetas = left.state;
     swap_slots(p, 0, 39);
     nl.build(p, 0.0);
     for (std::size_t k = 0; k < keys.size(); ++k)
         CHECK(left.find(keys[k]) == zetas[k]);
-    nl.set_history(false);
+    nl.set_history({});
     CHECK(nl.history().gg.size() == 0);
     CHECK(nl.history().left.size() == 0);
     nl.build(p, 0.0);
