@@ -12,13 +12,14 @@ namespace gs::engine::contact {
 /// The scene's material.tangential (docs/model.md §1.4, §1.4b, §1.4c), in the order of
 /// TangentialChoices (registry.hpp): none; Haff-Werner with the consistent torque signs;
 /// Haff-Werner with the paper's printed torque signs; Cundall-Strack; Haff-Werner with the
-/// printed torque signs and the slip that makes them dissipative.
+/// printed torque signs and the slip that makes them dissipative; the Hertz-Mindlin spring.
 enum class TangentialLaw {
     none,
     haff_werner,
     haff_werner_paper,
     cundall_strack,
-    haff_werner_paper_slip
+    haff_werner_paper_slip,
+    mindlin
 };
 
 /// The scene-wide parameters of every part that declares scene keys (registry.hpp).

@@ -17,6 +17,7 @@
 #include "engine/contact/choices.hpp"
 #include "engine/contact/law.hpp"
 #include "engine/contact/parts/constant_torque.hpp"
+#include "engine/contact/parts/mindlin.hpp"
 
 namespace gs::engine::contact {
 
@@ -27,7 +28,7 @@ using ClampParts = TypeList<ClampZero, NoClamp>;
 using TangentialChoices =
     TypeList<TangentialChoice<NoTangential>, TangentialChoice<HaffWerner>,
              TangentialChoice<HaffWerner, PaperTorques>, TangentialChoice<CundallStrack>,
-             TangentialChoice<HaffWerner, PaperSlip>>;
+             TangentialChoice<HaffWerner, PaperSlip>, TangentialChoice<Mindlin>>;
 /// The first is the default (no rolling resistance).
 using RollingParts = TypeList<NoRolling, ConstantTorque>;
 
@@ -204,13 +205,14 @@ struct TangentialNames<TypeList<C...>> {
 inline constexpr auto tangential_names = lists::TangentialNames<TangentialChoices>::value;
 
 // TangentialLaw (choices.hpp) lists the choices in the order of TangentialChoices.
-static_assert(tangential_names.size() == 5 &&
+static_assert(tangential_names.size() == 6 &&
                   tangential_names[int(TangentialLaw::none)] == "none" &&
                   tangential_names[int(TangentialLaw::haff_werner)] == "haff_werner" &&
                   tangential_names[int(TangentialLaw::haff_werner_paper)] == "haff_werner_paper" &&
                   tangential_names[int(TangentialLaw::cundall_strack)] == "cundall_strack" &&
                   tangential_names[int(TangentialLaw::haff_werner_paper_slip)] ==
-                      "haff_werner_paper_slip",
+                      "haff_werner_paper_slip" &&
+                  tangential_names[int(TangentialLaw::mindlin)] == "mindlin",
               "TangentialLaw (engine/contact/choices.hpp) must follow TangentialChoices");
 
 /// Scene name of a tangential choice (material.tangential), see tangential_names.

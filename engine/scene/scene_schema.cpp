@@ -451,7 +451,9 @@ constexpr KeyDoc key_docs[] = {
     {"material.tangential", "",
      "tangential force law: Haff-Werner, Haff-Werner with the paper's printed torque signs, "
      "Haff-Werner with the printed torque signs and the slip that makes them dissipative "
-     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, or none"},
+     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, the Hertz-Mindlin spring "
+     "(`mindlin`, "
+     "docs/contact-laws.md), or none"},
     {"material.k_t_ratio", "",
      "Cundall-Strack: k_t / k_n,lin, k_n,lin the pair's linearised Hertz stiffness at its "
      "drive-speed impact overlap"},

@@ -638,16 +638,20 @@ TEST_CASE("contact: select_law with the tangential kinds", "[contact][registry]"
 
 TEST_CASE("contact: the registry is the product of the slot lists, named by the parts",
           "[contact][registry]") {
-    // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 5 tangential choices
-    // x 2 rolling parts; every law has its own name, and select_law finds each one again.
-    STATIC_REQUIRE(contact::law_count == 30);
+    // 1 normal x 3 (damping, clamp: no clamp variant without damping) x 6 tangential choices
+    // x 2 rolling parts; every law has its own name, and select_law finds each one again, from
+    // the flags and from its LawChoice (the indices of its parts in the slot lists).
+    STATIC_REQUIRE(contact::law_count == 36);
     std::set<std::string> names;
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-        auto one = [&]<class Law>(Law) { names.insert(Law::name()); };
+        auto one = [&]<class Law>(Law) {
+            names.insert(Law::name());
+            CHECK(law_name(select_law(choice_of<Law>())) == Law::name());
+        };
         (one(contact::LawAt<I>{}), ...);
     }
     (std::make_index_sequence<contact::law_count>{});
-    CHECK(names.size() == 30);
+    CHECK(names.size() == 36);
     for (const bool damping : {false, true})
         for (const bool clamp : {false, true})
             for (std::size_t t = 0; t < tangential_count; ++t)
@@ -668,6 +672,11 @@ TEST_CASE("contact: the registry is the product of the slot lists, named by the 
     CHECK(tangential_name(TangentialLaw::haff_werner_paper) == "haff_werner_paper");
     CHECK(tangential_name(TangentialLaw::cundall_strack) == "cundall_strack");
     CHECK(tangential_name(TangentialLaw::haff_werner_paper_slip) == "haff_werner_paper_slip");
+    CHECK(tangential_name(TangentialLaw::mindlin) == "mindlin");
+    // Without damping the clamp is not a choice: the law is the one listed with the first.
+    LawChoice elastic_noclamp;
+    elastic_noclamp.clamp = 1;
+    CHECK(law_name(select_law(elastic_noclamp)) == "hertz");
 }
 
 namespace {

@@ -709,7 +709,8 @@ TEST_CASE("scene_yaml: model options: tangential laws, wall material, mass model
     CHECK_THAT(
         error_of(with(base, "clamp: zero", "clamp: zero\n  tangential: spring")),
         Contains("bad.yaml:14: key 'material.tangential': expected one of 'haff_werner', "
-                 "'haff_werner_paper', 'cundall_strack', 'haff_werner_paper_slip', 'none', got "
+                 "'haff_werner_paper', 'cundall_strack', 'haff_werner_paper_slip', 'mindlin', "
+                 "'none', got "
                  "'spring'"));
     CHECK_THAT(error_of(with(base, "clamp: zero", "clamp: zero\n  k_t_ratio: 0")),
                Contains("bad.yaml:14: key 'material.k_t_ratio': expected a number > 0, got '0'"));
