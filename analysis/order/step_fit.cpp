@@ -130,7 +130,19 @@ Params best_fit(Data& data, const std::vector<double>& weights, double x_lo, dou
     return best;
 }
 
-double quantile(std::vector<double> v, double q) {
+} // namespace
+
+std::vector<CurvePoint> usable_points(const std::vector<CurvePoint>& points) {
+    std::vector<CurvePoint> pts;
+    for (const CurvePoint& p : points)
+        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0)
+            pts.push_back(p);
+    std::sort(pts.begin(), pts.end(),
+              [](const CurvePoint& a, const CurvePoint& b) { return a.x < b.x; });
+    return pts;
+}
+
+double sample_quantile(std::vector<double> v, double q) {
     if (v.empty()) return kNaN;
     std::sort(v.begin(), v.end());
     const double pos = q * static_cast<double>(v.size() - 1);
@@ -139,20 +151,13 @@ double quantile(std::vector<double> v, double q) {
     return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-} // namespace
-
 double step_value(double m, double d, double x0, double w, double x) {
     return m + d * std::tanh((x - x0) / w);
 }
 
 StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) {
     StepFit r;
-    std::vector<CurvePoint> pts;
-    for (const CurvePoint& p : input)
-        if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.se) && p.se > 0)
-            pts.push_back(p);
-    std::sort(pts.begin(), pts.end(),
-              [](const CurvePoint& a, const CurvePoint& b) { return a.x < b.x; });
+    const std::vector<CurvePoint> pts = usable_points(input);
     if (pts.size() < 5) {
         r.note = "fewer than 5 grid values with a value and a standard error";
         return r;
@@ -203,7 +208,7 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
     std::mt19937_64 rng(spec.seed);
     std::normal_distribution<double> normal(0.0, 1.0);
     std::vector<std::vector<double>> samples(7);
-    int zero_missing = 0;
+    int zero_missing = 0, centre_in = 0, zero_in = 0;
     for (int k = 0; k < spec.draws; ++k) {
         for (std::size_t i = 0; i < pts.size(); ++i)
             data.y[i] = pts[i].y + r.birge * pts[i].se * normal(rng);
@@ -217,6 +222,8 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
         for (int j = 0; j < 7; ++j)
             if (std::isfinite(v[j])) samples[static_cast<std::size_t>(j)].push_back(v[j]);
         if (!std::isfinite(v[6])) ++zero_missing;
+        centre_in += v[0] >= r.x_min && v[0] <= r.x_max;
+        zero_in += std::isfinite(v[6]) && v[6] >= r.x_min && v[6] <= r.x_max;
     }
     const double tail = 0.5 * (1 - spec.confidence);
     Estimate* est[7] = {&r.centre, &r.width, &r.low, &r.high, &r.onset_low, &r.onset_high, &r.zero};
@@ -224,11 +231,13 @@ StepFit fit_step(const std::vector<CurvePoint>& input, const StepFitSpec& spec) 
         Estimate& e = *est[j];
         e.value = best[j];
         const auto& s = samples[static_cast<std::size_t>(j)];
-        e.lo = quantile(s, tail);
-        e.hi = quantile(s, 1 - tail);
+        e.lo = sample_quantile(s, tail);
+        e.hi = sample_quantile(s, 1 - tail);
     }
     // A crossing of zero that a tail's worth of draws do not have is not located.
     const int good = spec.draws - r.failed_draws;
+    r.centre_in_grid = good > 0 ? static_cast<double>(centre_in) / good : 0.0;
+    r.zero_in_grid = good > 0 ? static_cast<double>(zero_in) / good : 0.0;
     if (good > 0 && zero_missing > tail * good) r.zero = {kNaN, kNaN, kNaN};
     r.centre_inside = r.centre.lo >= r.x_min && r.centre.hi <= r.x_max;
     if (r.failed_draws > 0)

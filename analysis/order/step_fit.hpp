@@ -50,8 +50,18 @@ struct StepFit {
     int failed_draws = 0;
     /// The centre's interval lies inside the data's x range (the step is resolved by the grid).
     bool centre_inside = false;
+    /// Of the converged Monte Carlo refits, the fraction whose centre (zero crossing) lies
+    /// inside the data's x range: how often a redrawn grid locates the step (the analogue of a
+    /// bootstrap's located fraction).
+    double centre_in_grid = 0, zero_in_grid = 0;
     double x_min = 0, x_max = 0;
 };
+
+/// The points with a finite x, y and se > 0, sorted by x (what the fits use).
+std::vector<CurvePoint> usable_points(const std::vector<CurvePoint>& points);
+
+/// The q-quantile of v by linear interpolation between order statistics (NaN for an empty v).
+double sample_quantile(std::vector<double> v, double q);
 
 /// The step model at x.
 double step_value(double m, double d, double x0, double w, double x);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/flow/indicators.hpp"
+#include "analysis/order/half_range.hpp"
 #include "analysis/output/files.hpp"
 
 namespace gs::analysis {
@@ -20,14 +21,6 @@ std::string num(double v) {
     return format_g(v, 8);
 }
 
-/// The dominance Q = (s - b) / (s + b) and its error from those of s and b (independent):
-/// dQ/ds = 2 b / (s + b)^2, dQ/db = -2 s / (s + b)^2.
-double dominance_se(const Topology& t) {
-    const double s = t.gamma_surface, b = t.gamma_bulk, n = s + b;
-    if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
-    return 2 * std::hypot(b * t.gamma_surface_se, s * t.gamma_bulk_se) / (n * n);
-}
-
 std::string pooled_method(const char* what, const char* reading) {
     return std::string("pooled flow: ") + what +
            " of the seed-pooled field per grid value with its error; a step m + d tanh((x - x0) "
@@ -38,12 +31,28 @@ std::string pooled_method(const char* what, const char* reading) {
            "their errors (scaled by the Birge ratio when the fit's chi^2/dof exceeds 1)";
 }
 
-/// +1/2 present, -1/2 absent, NaN undetermined (left out of the seed mean).
+std::string column_fit_method(const std::string& what, const char* reading) {
+    return "columns, the paper's reading as a step fit: " + what +
+           "; its seed mean per grid value with the seeds' standard error sd / sqrt(n) scaled by "
+           "t_{0.84, n - 1} (a 68 % interval of the mean); a step m + d tanh((x - x0) / w) fitted "
+           "in x = ln gamma_n by weighted least squares; the transition is the step's " +
+           reading +
+           ", its 68 % interval from refits to the points redrawn within their errors (scaled "
+           "by the Birge ratio when the fit's chi^2/dof exceeds 1)";
+}
+
+/// +1/2 present, -1/2 absent, 0 undetermined (counted against either decision, crossing.hpp).
 double presence_value(const std::string& p) {
-    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : std::numeric_limits<double>::quiet_NaN());
+    return p == "present" ? 0.5 : (p == "absent" ? -0.5 : 0.0);
 }
 
 } // namespace
+
+double dominance_se(const Topology& t) {
+    const double s = t.gamma_surface, b = t.gamma_bulk, n = s + b;
+    if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return 2 * std::hypot(b * t.gamma_surface_se, s * t.gamma_bulk_se) / (n * n);
+}
 
 const std::vector<TransitionSpec>& transition_specs() {
     static const std::vector<TransitionSpec> t = {
@@ -146,9 +155,9 @@ const std::vector<TransitionSpec>& transition_specs() {
              },
          .mark = {Panel::wall, 0, "dark-green", "2"}},
         // The topology: the fraction of seeds whose run has a cell of each kind present (seeds
-        // where the classifier cannot decide do not count), decided per grid value by the exact
-        // sign test (6 agreeing seeds reach p = 1/64 < alpha; 5 do not), so a few agreeing seeds
-        // do not decide alone; and the dominance order parameter.
+        // where the classifier cannot decide count against either decision), decided by the exact
+        // sign test under Holm over the grid (crossing.hpp DecisionSpec::grid_control); and the
+        // dominance order parameter.
         {.key = "gamma_1_topology",
          .name = "surface rolls appear (gamma_1)",
          .family = "topology",
@@ -164,7 +173,7 @@ const std::vector<TransitionSpec>& transition_specs() {
                  return std::string(
                      "topology: fraction of seeds whose folded stream function has a "
                      "significant clockwise cell at the free surface (field-wide level), minus "
-                     "1/2 (undecided seeds left out); crossing linear in ln gamma_n");
+                     "1/2 (undecided seeds count against); crossing linear in ln gamma_n");
              },
          .cross_check_with = "gamma_1_columns",
          .cross_check_label = "gamma_1 (columns vs topology)"},
@@ -182,7 +191,7 @@ const std::vector<TransitionSpec>& transition_specs() {
              [](const O&, double) {
                  return std::string(
                      "topology: fraction of seeds with a significant counter-clockwise cell "
-                     "(wall-side flow down), minus 1/2 (undecided seeds left out); crossing "
+                     "(wall-side flow down), minus 1/2 (undecided seeds count against); crossing "
                      "linear in ln gamma_n");
              },
          .cross_check_with = "gamma_2_columns",
@@ -224,6 +233,8 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "centre (half-way between its weak- and strong-damping "
                                       "plateaus)");
              },
+         .above = "gamma_2_flow",
+         .mark = {Panel::order, 0, "red", "2"},
          .pooled = {[](const Topology& t) { return t.gamma_surface; },
                     [](const Topology& t) { return t.gamma_surface_se; }, StepReading::centre}},
         {.key = "gamma_2_flow",
@@ -242,8 +253,33 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "centre (half-way between its plateaus; the weak-damping "
                                       "plateau says whether the cell vanishes)");
              },
+         .mark = {Panel::order, 1, "blue", "3"},
          .pooled = {[](const Topology& t) { return t.gamma_bulk; },
                     [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::centre}},
+        // The same G_b read without a step shape (analysis/order/half_range.hpp): the tanh step
+        // misfits G_b in the 75 cm box (Birge ratio 1.8), so its centre's interval is set by the
+        // misfit; the half-way crossing's interval is the points' own.
+        {.key = "gamma_2_flow_half",
+         .name = "bulk cell half-way down (gamma_2, pooled flow, model-free)",
+         .family = "flow",
+         .indicator = "G_b",
+         .value = [](const A& a) { return a.topo.gamma_bulk; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_2",
+         .paper = 200,
+         .method =
+             [](const O&, double) {
+                 return std::string(
+                     "G_b, the strongest counter-clockwise extremum of psi (g per interval), of "
+                     "the seed-pooled topology per grid value with its error; the transition is "
+                     "where the curve through the points (linear in ln gamma_n) crosses the "
+                     "level half-way between its largest and smallest point, its 68 % interval "
+                     "from the points redrawn within their errors (no step shape assumed)");
+             },
+         .mark = {Panel::order, 3, "purple", "4"},
+         .pooled = {[](const Topology& t) { return t.gamma_bulk; },
+                    [](const Topology& t) { return t.gamma_bulk_se; }, StepReading::half_range}},
         {.key = "dominance_flow",
          .name = "surface cell outweighs bulk cell (pooled flow)",
          .family = "flow",
@@ -259,8 +295,54 @@ const std::vector<TransitionSpec>& transition_specs() {
                                       "G_b)",
                                       "zero crossing");
              },
+         .mark = {Panel::order, 2, "dark-green", "4"},
          .pooled = {[](const Topology& t) { return t.dominance; }, dominance_se,
                     StepReading::zero}},
+        // The paper's own readings of its Fig. 2 as step fits of the seed-mean column indicators
+        // (issue 25): the same S and D_ho as gamma_1_columns and gamma_2_columns, whose per-value
+        // t-tests stay as diagnostics of detection, here as curves over the grid with a fitted
+        // step and its interval.
+        {.key = "gamma_1_columns_fit",
+         .name = "surface rolls appear (gamma_1, column step fit)",
+         .family = "columns",
+         .indicator = "S",
+         .value = [](const A& a) { return a.ind.S; },
+         .present = PresentWhen::positive,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_1",
+         .paper = 2000,
+         .method =
+             [](const O& o, double width) {
+                 return column_fit_method("S = mean u_x over the top " + num(o.surface_band) +
+                                              " cm at x = " + num(o.surface_x) +
+                                              " (and mirrored x = " + num(width - o.surface_x) +
+                                              ")",
+                                          "zero crossing (where the surface shade turns white, "
+                                          "S > 0: the paper's reading)");
+             },
+         .mark = {Panel::order_columns, 0, "red", "2"},
+         .pooled = {nullptr, nullptr, StepReading::zero, SeriesSource::seed_mean}},
+        {.key = "gamma_2_columns_fit",
+         .name = "bulk rolls disappear (gamma_2, column step fit)",
+         .family = "columns",
+         .indicator = "D_ho",
+         .value = [](const A& a) { return a.ind.D_ho; },
+         .present = PresentWhen::negative,
+         .rule = DecisionRule::step_fit,
+         .symbol = "gamma_2",
+         .paper = 200,
+         .method =
+             [](const O& o, double width) {
+                 return column_fit_method(
+                     "D_ho = (1/H) int u_y dy over the downward region of (" + num(o.bottom) +
+                         ", h - " + num(o.surface_band) + ") at x = " + num(o.bulk_x) +
+                         " (and mirrored x = " + num(width - o.bulk_x) +
+                         "), the band of downward wall flow",
+                     "centre (half-way between the band's strong-damping depth and its "
+                     "weak-damping plateau, which says whether the band vanishes)");
+             },
+         .mark = {Panel::order_columns, 1, "blue", "3"},
+         .pooled = {nullptr, nullptr, StepReading::centre, SeriesSource::seed_mean}},
     };
     return t;
 }
@@ -302,6 +384,30 @@ Transition locate_transition(const TransitionSpec& s, const std::vector<SeriesPo
     return t;
 }
 
+CurvePoint series_point(const TransitionSpec& s, double gamma_n, const Topology& pooled,
+                        const std::vector<double>& run_values) {
+    CurvePoint p;
+    p.x = std::log(gamma_n);
+    if (s.pooled.source == SeriesSource::pooled_topology) {
+        p.y = s.pooled.value(pooled);
+        p.se = s.pooled.se(pooled);
+        return p;
+    }
+    std::vector<double> v;
+    for (const double x : run_values)
+        if (std::isfinite(x)) v.push_back(x);
+    const auto [m, se] = mean_and_se(v);
+    p.y = m;
+    p.se = se;
+    // The seed mean's error has n - 1 degrees of freedom: scaled by t_{0.8413, n-1}, +-se is a
+    // 68.27 % interval of the mean as +-1 normal error is (1.32 for 3 seeds, 1.11 for 6); without
+    // it the fit trusts the points whose few seeds happen to agree, and its 68 % interval covered
+    // 0.61 (3 seeds) and 0.66 (6) on the synthetic families of test_column_fit.cpp.
+    if (v.size() >= 2)
+        p.se = se * t_quantile(0.8413447460685429, static_cast<double>(v.size()) - 1.0);
+    return p;
+}
+
 Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<CurvePoint>& curve,
                                     const AnalysisOptions& o, double width) {
     Transition t;
@@ -310,7 +416,10 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     t.indicator = s.indicator;
     t.method = s.method(o, width);
     t.paper = s.paper;
-    t.decision = "step fit of the seed-pooled order parameter (68 % Monte Carlo interval)";
+    const bool seeds = s.pooled.source == SeriesSource::seed_mean;
+    t.decision = seeds ? "step fit of the seed mean of the per-run value (68 % Monte Carlo "
+                         "interval)"
+                       : "step fit of the seed-pooled order parameter (68 % Monte Carlo interval)";
     t.expected = "either";
     t.bootstrap_count = o.bootstrap;
     t.bootstrap_seed = o.bootstrap_seed;
@@ -329,14 +438,42 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     }
     if (usable < 5) {
         t.status = "insufficient data";
-        t.note = std::to_string(usable) + " grid values with a pooled value and an error; the "
-                                          "step fit needs 5";
+        t.note = std::to_string(usable) +
+                 (seeds ? " grid values with a seed mean and its standard error (two or more "
+                          "seeds); the step fit needs 5"
+                        : " grid values with a pooled value and an error; the step fit needs 5");
         return t;
     }
     StepFitSpec fs;
     fs.draws = std::max(o.bootstrap, 100);
     fs.seed = o.bootstrap_seed;
     fs.confidence = 0.6827;
+    if (s.pooled.reading == StepReading::half_range) {
+        const HalfRange h = fit_half_range(curve, fs);
+        t.decision = "half-way crossing of the seed-pooled order parameter, model-free (68 % "
+                     "Monte Carlo interval)";
+        t.located_fraction = h.located;
+        t.unlocated_fraction = 1.0 - h.located;
+        t.note = "level " + num(h.level) + " (half-way between the largest and smallest point); " +
+                 num(h.located) + " of the redrawn curves cross it exactly once";
+        if (!std::isfinite(h.crossing.value) || !std::isfinite(h.crossing.lo) || h.located < 0.5) {
+            t.status = "undetermined";
+            t.bound = std::string(s.symbol) + ": " +
+                      (h.note.empty() ? "fewer than half of the redrawn curves cross their "
+                                        "half-way level once"
+                                      : h.note);
+            return t;
+        }
+        t.estimate = t.median = std::exp(h.crossing.value);
+        t.q16 = t.total_lo = t.ci_lo = std::exp(h.crossing.lo);
+        t.q84 = t.total_hi = t.ci_hi = std::exp(h.crossing.hi);
+        t.status = "located";
+        if (h.located < 0.9)
+            t.warnings.push_back("only " + num(h.located) +
+                                 " of the redrawn curves cross the half-way level once: the "
+                                 "interval rests on those");
+        return t;
+    }
     const StepFit f = fit_step(curve, fs);
     if (!f.ok) {
         t.status = "undetermined";
@@ -349,7 +486,15 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
              num(f.low.hi) + "], strong damping " + num(f.high.value) + " [" + num(f.high.lo) +
              ", " + num(f.high.hi) + "]; width " + num(f.width.value) + " in ln gamma_n; chi^2 " +
              num(f.chi2) + " for " + std::to_string(f.dof) + " dof";
-    t.located_fraction = fs.draws > 0 ? 1.0 - static_cast<double>(f.failed_draws) / fs.draws : 0.0;
+    // As a bootstrap's: the share of the Monte Carlo refits that locate the transition inside
+    // the grid (the refits that did not converge count as not locating it).
+    {
+        const double good =
+            fs.draws > 0 ? 1.0 - static_cast<double>(f.failed_draws) / fs.draws : 0.0;
+        t.located_fraction =
+            good * (s.pooled.reading == StepReading::zero ? f.zero_in_grid : f.centre_in_grid);
+        t.unlocated_fraction = 1.0 - t.located_fraction;
+    }
     if (!std::isfinite(e.value)) {
         t.status = "absent";
         t.bound = std::string(s.symbol) + ": the fitted step does not cross zero in [" +
@@ -357,6 +502,11 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
         return t;
     }
     t.estimate = t.median = g(e.value);
+    // Which side the feature is on (a seed-mean row's present sign against its plateaus: weak
+    // damping, low gamma_n, is f.low); the pooled rows leave it unset, as they always have.
+    if (seeds)
+        t.present_below =
+            (s.present == PresentWhen::positive ? 1.0 : -1.0) * (f.low.value - f.high.value) > 0;
     t.q16 = t.total_lo = t.ci_lo = g(e.lo);
     t.q84 = t.total_hi = t.ci_hi = g(e.hi);
     if (e.lo >= xmin && e.hi <= xmax) {

@@ -5,10 +5,13 @@
 // stops by itself.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "analysis/emulate/emulator.hpp"
+#include "analysis/emulate/figures.hpp"
 #include "analysis/emulate/history_match.hpp"
 #include "engine/core/errors.hpp"
 
@@ -202,4 +205,200 @@ TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emu
     REQUIRE(s.size() == 2);
     CHECK(s[0][0] == Approx(1.0)); // farthest from the existing point at 0
     CHECK(s[1][0] == Approx(0.5)); // then farthest from both
+}
+
+TEST_CASE("emulate: an integer factor's candidates are integers in equal shares", "[emulate]") {
+    // 500 .. 503: four values. The first Sobol coordinate is van der Corput's sequence: each
+    // aligned block of 4 consecutive points is {c, c + 1/4, c + 2/4, c + 3/4} (c < 1/4), and a
+    // shift mod 1 keeps one of them in each quarter of [0, 1): 4000 points give each value
+    // exactly 1000.
+    const std::vector<CalibrationFactor> f = {{"n", 500, 503, true}, {"x", 0, 1}};
+    int count[4] = {0, 0, 0, 0};
+    for (const auto& p : sobol_points(f, 4000, 3)) {
+        REQUIRE(p[0] == std::round(p[0]));
+        REQUIRE(p[0] >= 500);
+        REQUIRE(p[0] <= 503);
+        ++count[static_cast<int>(p[0]) - 500];
+    }
+    for (int c : count)
+        CHECK(c == 1000);
+}
+
+namespace {
+
+// A transition of known location: r(x, g) = a(x) (g - c(x)) with g = ln gamma_n crosses 0 at
+// g = c(x) = ln 200 + 3 (x1 - 0.4) + 0.5 x2^2, with slope a(x) = 0.1 (1 + 0.5 x3). The true
+// point (0.4, 0, 0.5) crosses at gamma_n 200 exactly.
+double crossing_c(const std::vector<double>& x) {
+    return std::log(200.0) + 3 * (x[0] - 0.4) + 0.5 * x[1] * x[1];
+}
+double crossing_slope(const std::vector<double>& x) {
+    return 0.1 * (1 + 0.5 * x[2]);
+}
+
+} // namespace
+
+TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5 ln_sd off",
+          "[emulate]") {
+    const double ln_sd = 0.26, noise = 0.005;
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 3; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    CalibrationTarget tg;
+    tg.response = "r";
+    tg.value = 0;
+    tg.crossing = true;
+    tg.ln_gamma = std::log(200.0);
+    tg.ln_sd = ln_sd;
+    HistoryMatchSpec spec;
+    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
+        spec.ln_gamma_grid.push_back(std::log(g));
+    spec.first_wave_runs = 20;
+    spec.runs_per_wave = 15;
+    spec.candidates = 2000;
+    spec.max_waves = 4;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n(0, 1);
+    const Simulator sim = [&](int, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts) {
+            SimulatorOutput o{{0.0}, {0.0}, true, {{}}, {{}}};
+            for (double g : spec.ln_gamma_grid) {
+                o.curve_mean[0].push_back(crossing_slope(p) * (g - crossing_c(p)) + noise * n(rng));
+                o.curve_var[0].push_back(noise * noise);
+            }
+            out.push_back(o);
+        }
+        return out;
+    };
+    const HistoryMatch hm = history_match(factors, {tg}, sim, spec);
+    REQUIRE_FALSE(hm.waves.empty());
+    REQUIRE(hm.waves.front().used[0][0]); // the emulator of (x, ln gamma_n) passed its LOO
+    const std::vector<double> truth = {0.4, 0.0, 0.5};
+    for (std::size_t w = 1; w <= hm.waves.size(); ++w)
+        CHECK(hm.non_implausible(0, truth, static_cast<int>(w)));
+    // The delta method on a response linear in ln gamma_n: I = |c - ln 200| / ln_sd /
+    // sqrt(1 + Var_em / (slope ln_sd)^2). A crossing 3 ln_sd off (x1 = 0.66) sits on the cut's
+    // boundary: I just below 3 by the emulator's variance, and within the emulator's error of
+    // the mean (about 0.002 of a slope x ln_sd of 0.029: 0.07 in I) of it; 3.5 ln_sd off
+    // (x1 = 0.703) is cut. The emulated slope matches a(x) to 5 % (the central difference of a
+    // mean fitted to 5 grid values with noise 0.005 over a span of 2.8 in ln gamma_n).
+    const Emulator& em = *hm.emulators.front().em[0][0];
+    const std::vector<double> at3 = {0.4 + 3 * ln_sd / 3, 0.0, 0.5};
+    const std::vector<double> at35 = {0.4 + 3.5 * ln_sd / 3, 0.0, 0.5};
+    const CrossingTerms c3 = crossing_implausibility(em, at3, tg);
+    CHECK(c3.slope == Approx(crossing_slope(at3)).epsilon(0.05));
+    CHECK(c3.implausibility > 2.8);
+    CHECK(c3.implausibility < 3.15);
+    CHECK(crossing_implausibility(em, at35, tg).implausibility > 3.2);
+    CHECK_FALSE(hm.non_implausible(0, at35));
+    // The transition's own units: I by hand from the terms.
+    CHECK(c3.implausibility ==
+          Approx(std::abs(c3.mean) / std::sqrt(c3.var + c3.slope * c3.slope * ln_sd * ln_sd)));
+    // Against the exact non-implausible set |c(x) - ln 200| <= 3 ln_sd on 20000 fresh points:
+    // kept at least 90 % of it and at most twice its size (as the test of point targets).
+    int exact = 0, exact_kept = 0, kept = 0;
+    for (const auto& x : sobol_points(factors, 20000, 99)) {
+        const bool in = std::abs(crossing_c(x) - std::log(200.0)) <= 3 * ln_sd;
+        const bool k = hm.non_implausible(0, x);
+        exact += in;
+        exact_kept += in && k;
+        kept += k;
+    }
+    REQUIRE(exact > 1000);
+    CHECK(exact_kept >= 0.9 * exact);
+    CHECK(kept <= 2 * exact);
+
+    // The figures' data (one level; the map's y is the runner-up factor). The maps are made from
+    // the wave's own NROY candidates: their share kept is the wave's NROY share exactly, cell by
+    // cell the counts and depths add up to it.
+    for (const WaveReport& r : hm.waves) {
+        const ImplausibilityMap m = implausibility_map(hm, factors, spec, r.wave, 0);
+        CHECK(m.candidates == spec.candidates);
+        CHECK(static_cast<double>(m.kept) / m.candidates == r.level_fraction[0]);
+        int cells = 0;
+        double kept_cells = 0;
+        for (std::size_t k = 0; k < m.count.size(); ++k) {
+            cells += m.count[k];
+            if (m.count[k] > 0) kept_cells += m.depth[k] * m.count[k];
+        }
+        CHECK(cells == m.candidates);
+        CHECK(kept_cells == Approx(m.kept).margin(1e-9));
+        // The crossing moves with x1 (3 per unit) and x2 (0.5 x2^2), not with x3 (the slope
+        // only); x1 can make up for any x2, so only x1 constrains on its own: every slice of
+        // x2 or x3 holds a candidate near the crossing (min I ~ 0), while the outer slices of x1
+        // hold none (x1 in [0.9, 1]: 1.5 above ln 200, 5.8 ln_sd). x1 is the map's x.
+        CHECK(m.fx == 0);
+        CHECK(m.scores[0] > 1.5);
+        CHECK(m.scores[1] < 0.5);
+        CHECK(m.scores[2] < 0.5);
+        // Cells with x1 >= 0.75 - 0.025 (the cell's lower edge) put the crossing at least
+        // 3 (0.725 - 0.4) = 0.975 = 3.75 ln_sd above ln 200 (x2 only adds): every candidate
+        // there is cut; the cells holding the true point's band keep some.
+        for (int ix = 0; ix < m.nx; ++ix)
+            for (int iy = 0; iy < m.ny; ++iy) {
+                const auto k = static_cast<std::size_t>(ix * m.ny + iy);
+                if ((ix + 0.5) / m.nx >= 0.75 && m.count[k] > 0) {
+                    CHECK(m.min_implausibility[k] > 3);
+                    CHECK(m.depth[k] == 0);
+                }
+            }
+        const int truth_cell = static_cast<int>(0.4 * m.nx) * m.ny + 0;
+        CHECK(m.depth[static_cast<std::size_t>(truth_cell)] > 0);
+    }
+    // The NROY file: one row per wave with its shares.
+    const std::string nroy = nroy_csv(hm, {"all"});
+    CHECK_THAT(nroy, Catch::Contains("wave,nroy,nroy_all\n1,"));
+    CHECK(std::count(nroy.begin(), nroy.end(), '\n') == 2 + static_cast<long>(hm.waves.size()));
+    // The emulator-against-run file: a row per training point (a design point's 5 gamma_n each),
+    // z as defined by its columns.
+    const std::string loo = loo_csv(hm, 1, {"all"}, {"r=0@200"});
+    std::istringstream in(loo);
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'p') continue;
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');)
+            f.push_back(c);
+        REQUIRE(f.size() == 10);
+        CHECK(f[2] == "r=0@200");
+        const double y = std::stod(f[4]), m = std::stod(f[5]), sd = std::stod(f[6]),
+                     nsd = std::stod(f[7]), z = std::stod(f[8]);
+        // 10 significant digits each: y - m is off by at most 1e-10 (|y| + |m|) ~ 3e-11 against
+        // a denominator of ~0.005, so z agrees to 1e-7.
+        CHECK(z == Approx((y - m) / std::sqrt(sd * sd + nsd * nsd)).epsilon(1e-7).margin(1e-7));
+        ++rows;
+    }
+    CHECK(rows == static_cast<int>(hm.emulators.front().em[0][0]->size()));
+    CHECK(rows == 5 * spec.first_wave_runs);
+}
+
+TEST_CASE("emulate: leave-one-out groups leave a point's grid out together", "[emulate]") {
+    // y = x + g on a 12 x 3 grid with noise 0.01: grouped by x, the LOO prediction of a point
+    // comes from the other x only; its values are reported in response units.
+    std::mt19937_64 rng(4);
+    std::normal_distribution<double> n(0, 1);
+    TrainingSet t;
+    for (int i = 0; i < 12; ++i)
+        for (int k = 0; k < 3; ++k) {
+            const double x = (i + 0.5) / 12, g = k / 2.0;
+            t.x.push_back({x, g});
+            t.y.push_back(x + g + 0.01 * n(rng));
+            t.noise_var.push_back(1e-4);
+            t.group.push_back(i);
+        }
+    const Emulator e = Emulator::fit(t, {0, 0}, {1, 1});
+    const LooDiagnostics l = e.leave_one_out();
+    REQUIRE(l.y.size() == 36);
+    for (std::size_t p = 0; p < 36; ++p) {
+        CHECK(l.y[p] == Approx(t.y[p]));
+        CHECK(l.noise_sd[p] == Approx(0.01).epsilon(1e-6));
+        CHECK(l.z[p] == Approx((l.y[p] - l.mean[p]) /
+                               std::sqrt(l.sd[p] * l.sd[p] + l.noise_sd[p] * l.noise_sd[p])));
+    }
+    CHECK(l.passed);
+    t.group.assign(36, 0); // one group: nothing left to predict it from
+    CHECK_THROWS_AS(Emulator::fit(t, {0, 0}, {1, 1}), gs::InputError);
 }
