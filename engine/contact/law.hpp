@@ -44,11 +44,14 @@ struct ContactLaw {
     /// Per-contact state of the tangential part (`s`, carried from step to step) with its
     /// per-contact constants (`c`, from the part's recipe when the contact enters the lists); the
     /// contact history keeps both as records of doubles. An empty part State: no history.
+    /// Empty members take no room: a law without history has a one-byte State, as its part's
+    /// own (the kernel's block of contacts keeps its layout, engine/run/forces.hpp).
     struct State {
-        typename tangential::State s;
-        typename tangential::Coeffs c;
+        [[no_unique_address]] typename tangential::State s;
+        [[no_unique_address]] typename tangential::Coeffs c;
     };
     static constexpr bool has_history = !std::is_empty_v<typename tangential::State>;
+    static_assert(has_history || sizeof(State) == 1, "a law without history has an empty State");
     /// Doubles per history slot of the part's State and of its constants.
     template <class T>
     static constexpr unsigned width() {
@@ -73,7 +76,8 @@ struct ContactLaw {
         State st{};
         if constexpr (has_history) {
             std::memcpy(&st.s, h.state.data() + k * kStateWidth, sizeof st.s);
-            std::memcpy(&st.c, h.coeffs.data() + k * kCoeffWidth, sizeof st.c);
+            if constexpr (!std::is_empty_v<typename tangential::Coeffs>)
+                std::memcpy(&st.c, h.coeffs.data() + k * kCoeffWidth, sizeof st.c);
         }
         return st;
     }

@@ -27,16 +27,32 @@ struct KernelSums {
     bool bad = false;
 };
 
-/// Columns of the touching pairs of one block of a pair list (pair_pass).
-template <std::size_t N, class State>
+/// The overlap column of a ContactBlock, kept only for a tangential part that reads the overlap
+/// (On); otherwise empty (reads give 0), so that the block of every other law keeps its layout.
+template <std::size_t N, bool On>
+struct OverlapColumn {
+    double v[N];
+    double& operator[](std::size_t q) { return v[q]; }
+};
+template <std::size_t N>
+struct OverlapColumn<N, false> {
+    double operator[](std::size_t) const { return 0.0; }
+};
+
+/// Columns of the touching pairs of one block of a pair list (pair_pass). Its layout is part of
+/// the kernel's speed (about 30 kB on the stack, near the size of an L1 data cache): a column
+/// that a law does not read is left out (the overlap, `Overlap`; an empty State takes one byte).
+template <std::size_t N, class State, bool Overlap>
 struct ContactBlock {
     // gathered: separation, relative velocity, pair constants, radii, spin term, relative
     // rotation and rolling radius, wall velocity, the tangential part's state
     double d2[N], dx[N], dy[N], dvx[N], dvy[N], rs[N], k_r[N], g_r[N], gs_m[N], xi_lim[N];
-    double ri[N], rj[N], spin[N], wrel[N], rroll[N], vxj[N], vyj[N], xi[N];
+    double ri[N], rj[N], spin[N], wrel[N], rroll[N], vxj[N], vyj[N];
     State st[N];
     // computed: normal, normal force, force on i, torque terms, ledger terms, overlap flag
     double nx[N], ny[N], fn[N], fx[N], fy[N], ti[N], tj[N], pt[N], dn[N], el[N], wp[N], bad[N];
+    // gathered when the tangential part reads it: the overlap
+    [[no_unique_address]] OverlapColumn<N, Overlap> xi;
 };
 
 /// Pairs (i, j) of list L; Wall = true: j is a kinematic wall particle (no write-back, no spin).
@@ -70,7 +86,7 @@ GS_SIMD_CLONES inline void pair_pass(const PairList& L, HistoryColumn& H, Partic
     const std::size_t n = L.size();
     constexpr std::size_t kBlock = 128; // listed pairs per block
     std::uint32_t touch[kBlock];
-    ContactBlock<kBlock, typename Law::State> b;
+    ContactBlock<kBlock, typename Law::State, Law::reads_overlap> b;
     double wall_power = s.wall_power, diss_n = s.diss_n, diss_t = s.diss_t, elastic = s.elastic;
     double spring = s.spring, bad = 0;
     for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
