@@ -47,10 +47,12 @@ const HistoryColumn::Old* carried(const HistoryColumn& h, std::uint64_t key) {
 }
 
 /// Slot k of the new column: its pair's old State (zeros if none) and constants (if carried and
-/// not stale; else k is marked fresh).
-void carry(HistoryColumn& h, std::size_t k, bool stale) {
+/// not stale; else k is marked fresh). WS, WC: the record widths when known at compile time (0:
+/// the column's), so that the copies of the usual widths compile to moves, not memmove calls.
+template <std::size_t WS, std::size_t WC>
+[[gnu::always_inline]] inline void carry(HistoryColumn& h, std::size_t k, bool stale) {
     const HistoryColumn::Old* o = carried(h, h.key[k]);
-    const std::size_t ws = h.state_width, wc = h.coeff_width;
+    const std::size_t ws = WS ? WS : h.state_width, wc = WC ? WC : h.coeff_width;
     double* st = h.state.data() + k * ws;
     if (o)
         std::copy_n(h.old_state.data() + o->slot * ws, ws, st);
@@ -62,23 +64,35 @@ void carry(HistoryColumn& h, std::size_t k, bool stale) {
         h.fresh.push_back(k);
 }
 
+/// Keys and carried records of the n slots of the new column (key_of(k): slot k's pair key), the
+/// widths dispatched once: Cundall-Strack's (1, 2), Mindlin's (2, 2), else any.
+template <class KeyOf>
+void carry_all(HistoryColumn& h, std::size_t n, bool stale, KeyOf key_of) {
+    auto run = [&]<std::size_t WS, std::size_t WC>() {
+        for (std::size_t k = 0; k < n; ++k) {
+            h.key[k] = key_of(k);
+            carry<WS, WC>(h, k, stale);
+        }
+    };
+    if (h.state_width == 1 && h.coeff_width == 2)
+        run.template operator()<1, 2>();
+    else if (h.state_width == 2 && h.coeff_width == 2)
+        run.template operator()<2, 2>();
+    else
+        run.template operator()<0, 0>();
+}
+
 void remap_pairs(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
                  const PairList& L, const CoeffRecipe& r, bool wall, bool stale) {
     take_old(h, static_cast<std::size_t>(p.n), L.size());
-    for (std::size_t k = 0; k < L.size(); ++k) {
-        h.key[k] = pair_key(p, L.i[k], L.j[k]);
-        carry(h, k, stale);
-    }
+    carry_all(h, L.size(), stale, [&](std::size_t k) { return pair_key(p, L.i[k], L.j[k]); });
     fill_fresh(h, layout, p, L, r, wall);
 }
 
 void remap_plane(HistoryColumn& h, const contact::HistoryLayout& layout, const Particles& p,
                  const PlaneList& L, const CoeffRecipe& r, bool stale) {
     take_old(h, static_cast<std::size_t>(p.n), L.i.size());
-    for (std::size_t k = 0; k < L.i.size(); ++k) {
-        h.key[k] = plane_key(p, L.i[k]);
-        carry(h, k, stale);
-    }
+    carry_all(h, L.i.size(), stale, [&](std::size_t k) { return plane_key(p, L.i[k]); });
     fill_fresh(h, layout, p, L, r);
 }
 

@@ -79,7 +79,10 @@ bool NeighborList::needs_rebuild(const Particles& p, double x_box) const {
     return far != 0;
 }
 
-void NeighborList::consider(const Particles& p, Index a, Index b) {
+// Inlined into build()'s overflow loops, its only caller (the call's overhead was a quarter of
+// its cost when many grains fly above the grid, and a call made its speed depend on where the
+// linker put it).
+[[gnu::always_inline]] inline void NeighborList::consider(const Particles& p, Index a, Index b) {
     const bool wa = a >= p.ng, wb = b >= p.ng;
     if (wa && wb) return; // wall-wall pairs are never evaluated
     if (wa) std::swap(a, b);
