@@ -8,12 +8,19 @@
 
 namespace gs::engine {
 
-void NeighborList::set_history(bool on) {
-    if (on && !hist_.enabled) builds_ = 0; // the next check rebuilds, which sizes the history
-    hist_.enabled = on;
-    if (!on) {
+void NeighborList::set_history(const contact::HistoryLayout& layout) {
+    const bool on = layout.on;
+    const bool changed = layout.part != hist_.layout.part;
+    if (on && (!hist_.enabled || changed)) builds_ = 0; // the next check rebuilds and sizes it
+    if (!on || changed) {
         hist_.clear();
         hist_.stale_coeffs = true;
+    }
+    hist_.enabled = on;
+    hist_.layout = layout;
+    for (HistoryColumn* h : {&hist_.gg, &hist_.gw, &hist_.left, &hist_.right, &hist_.floor}) {
+        h->state_width = layout.state_width;
+        h->coeff_width = layout.coeff_width;
     }
 }
 
@@ -72,7 +79,10 @@ bool NeighborList::needs_rebuild(const Particles& p, double x_box) const {
     return far != 0;
 }
 
-void NeighborList::consider(const Particles& p, Index a, Index b) {
+// Inlined into build()'s overflow loops, its only caller (the call's overhead was a quarter of
+// its cost when many grains fly above the grid, and a call made its speed depend on where the
+// linker put it).
+[[gnu::always_inline]] inline void NeighborList::consider(const Particles& p, Index a, Index b) {
     const bool wa = a >= p.ng, wb = b >= p.ng;
     if (wa && wb) return; // wall-wall pairs are never evaluated
     if (wa) std::swap(a, b);
@@ -87,18 +97,6 @@ void NeighborList::consider(const Particles& p, Index a, Index b) {
     L.i.push_back(a);
     L.j.push_back(b);
     L.rsum.push_back(rs);
-}
-
-void NeighborList::fill_coeffs(const Particles& p, PairList& L, bool wall) const {
-    const std::size_t n = L.size();
-    L.c.resize(n);
-    const Index* __restrict I = L.i.data();
-    const Index* __restrict J = L.j.data();
-    const double* __restrict R = p.radius.data();
-    const double* __restrict m = p.mass.data();
-    contact::PairCoeffs* __restrict c = L.c.data();
-    for (std::size_t k = 0; k < n; ++k)
-        c[k] = recipe_.pair(R[I[k]], R[J[k]], m[I[k]], m[J[k]], wall);
 }
 
 void NeighborList::bin(const Particles& p, double x_box, Index k0, Index k1, CellBins& b) {
@@ -269,11 +267,9 @@ void NeighborList::build(const Particles& p, double x_box) {
             const double reach = p.radius[u] + skin_;
             if (flat_.distance(0, xc, p.y[u]) < reach) {
                 left_.i.push_back(i);
-                left_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
             if (flat_.distance(1, xc, p.y[u]) < reach) {
                 right_.i.push_back(i);
-                right_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
         }
     }
@@ -283,10 +279,12 @@ void NeighborList::build(const Particles& p, double x_box) {
             const auto u = static_cast<std::size_t>(i);
             if (p.y[u] - flat_.y_floor < p.radius[u] + skin_) {
                 floor_.i.push_back(i);
-                floor_.c.push_back(recipe_.plane(p.radius[u], p.mass[u]));
             }
         }
     }
+    fill_coeffs(p, left_);
+    fill_coeffs(p, right_);
+    fill_coeffs(p, floor_);
     if (hist_.enabled) remap(hist_, p, *this);
 }
 

@@ -10,13 +10,15 @@
 #include <utility>
 #include <vector>
 
-#include "engine/contact/recipe.hpp"
+#include "engine/contact/pair_coeffs.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/contact_history.hpp"
 
 namespace gs::engine {
 
-/// The recipe of the cached constants (the parts' own recipes, engine/contact/recipe.hpp).
+/// The recipe of the cached constants (the parts' own recipes, engine/contact/recipe.hpp; only
+/// declared here: the units that compute constants, engine/neighbor/coeffs.cpp among them,
+/// include it).
 using contact::CoeffRecipe;
 
 /// Candidate pairs (i, j) with i a grain; per-pair constants cached at build time.
@@ -122,13 +124,14 @@ class NeighborList {
     const PlaneList& right_plane() const { return right_; }
     const PlaneList& floor_plane() const { return floor_; }
     const FlatWalls& flat() const { return flat_; }
-    const CoeffRecipe& recipe() const { return recipe_; }
+    const CoeffRecipe& recipe() const { return *recipe_; }
     long builds() const { return builds_; }
 
-    /// Keep a per-contact history for the law's tangential spring (carried across rebuilds by
-    /// build()); off clears it. Switching it on marks the lists stale: build() before the next
+    /// Keep a per-contact history of the law's tangential part with this layout (its State and
+    /// constants, ContactLaw::history_layout; carried across rebuilds by build()); a layout that
+    /// is not `on` clears it. Switching it on marks the lists stale: build() before the next
     /// force evaluation sizes the history. Laws without history leave it off and pay nothing.
-    void set_history(bool on);
+    void set_history(const contact::HistoryLayout& layout);
     ContactHistory& history() { return hist_; }
     const ContactHistory& history() const { return hist_; }
     std::size_t overflow_count() const { return over_.size(); }
@@ -172,8 +175,11 @@ class NeighborList {
               std::pair{"nl.hist.left", &hist_.left}, std::pair{"nl.hist.right", &hist_.right},
               std::pair{"nl.hist.floor", &hist_.floor}}) {
             const std::string n(name);
-            a((n + ".zeta").c_str(), H->zeta);
-            a((n + ".c").c_str(), H->c);
+            // The part's State and constants as records of the widths it declares (the entry
+            // names are those of the first history part's zeta and spring constants, which
+            // checkpoints written before the history was generic hold with the same bytes).
+            a.records((n + ".zeta").c_str(), H->state, H->state_width);
+            a.records((n + ".c").c_str(), H->coeffs, H->coeff_width);
             a((n + ".key").c_str(), H->key);
         }
         a("nl.builds", builds_);
@@ -208,13 +214,15 @@ class NeighborList {
             L.rsum.assign(rsum.begin(), rsum.begin() + static_cast<std::ptrdiff_t>(n));
         }
     };
-    /// The cached constants of every pair in L (CoeffRecipe::pair).
+    /// The cached constants of every pair in L (CoeffRecipe::pair) and of every grain of a plane
+    /// list (CoeffRecipe::plane); in engine/neighbor/coeffs.cpp.
     void fill_coeffs(const Particles& p, PairList& L, bool wall) const;
+    void fill_coeffs(const Particles& p, PlaneList& L) const;
 
     Geometry g_{};
     int nx_ = 0, ny_ = 0;
     double skin_ = 0;
-    CoeffRecipe recipe_;
+    contact::RecipeBox recipe_;
     FlatWalls flat_;
     CellBins grains_, walls_;
     Candidates cand_gg_, cand_gw_;

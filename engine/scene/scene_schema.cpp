@@ -5,6 +5,7 @@
 #include "engine/scene/scene_schema.hpp"
 
 #include "engine/contact/registry.hpp"
+#include "engine/core/box_impl.hpp"
 #include "engine/scene/scene_yaml.hpp"
 
 #include "engine/text/key_path.hpp"
@@ -16,6 +17,10 @@
 #include <stdexcept>
 #include <tuple>
 #include <utility>
+
+// The scene's box of the parts' parameters (MaterialSpec::parts, engine/contact/choices.hpp):
+// instantiated here, the unit of the scene library that sees the parts' parameter types anyway.
+template class gs::engine::Box<gs::engine::contact::PartParams>;
 
 namespace gs::engine {
 namespace schema {
@@ -446,7 +451,9 @@ constexpr KeyDoc key_docs[] = {
     {"material.tangential", "",
      "tangential force law: Haff-Werner, Haff-Werner with the paper's printed torque signs, "
      "Haff-Werner with the printed torque signs and the slip that makes them dissipative "
-     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, or none"},
+     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, the Hertz-Mindlin spring "
+     "(`mindlin`, "
+     "docs/contact-laws.md), or none"},
     {"material.k_t_ratio", "",
      "Cundall-Strack: k_t / k_n,lin, k_n,lin the pair's linearised Hertz stiffness at its "
      "drive-speed impact overlap"},
