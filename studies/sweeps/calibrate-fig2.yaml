@@ -1,4 +1,4 @@
-# DRAFT, wave 1 not complete (issue 26 part 4): the calibration of the model's unstated details to the
+# IN PROGRESS (issue 26 part 4; wave 1 done, wave 2 running): the calibration of the model's unstated details to the
 # paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
 # results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
 # repository root) lists wave 1's 360 runs without making any.
@@ -32,8 +32,12 @@
 # linings, fast drives) are failed points: recorded, not emulated, never evidence against a
 # region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
 #
-# Cost, first measured in wave 1 (its first 115 runs: about 67 s a run on 2 shared cores, 17 guard
-# stops at fine linings with fast drives): every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
+# Wave 1, measured: 360 runs, 30 failed (guard stops: fine linings with fast drives, and grains
+# thrown over the lining in shallow wide beds), 35-150 s a run on 2 shared cores. A point with a
+# failed run is not emulated, so haff_werner kept 8 of its 12 points and haff_werner_paper_slip 7:
+# too few to fit, their boxes stay whole; cundall_strack's W and surface emulators
+# pass leave-one-out (11 of 12 within 2 sd), its S and D_ho crossing emulators do not (47 and 42
+# of 60, 48 needed), and W and surface rule out 61 % of its box. Every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
 # one of them) x 2 replicas. Wave 1: 12 points x 3 levels x 5 x 2 = 360 runs; waves 2 and 3:
 # 6 x 3 x 5 x 2 = 180 each (fewer once a level is ruled out): 720 runs at most. docs/studies.md's
 # measured costs (damping.yaml 0.074 CPU-s a cycle at 1000 grains on idle cores, search.yaml
