@@ -52,7 +52,8 @@ class ChildRun {
     double elapsed() const;
     /// SIGKILL; the outcome of wait() is then "interrupted" (pending), not a failure.
     void kill();
-    /// Waits for the child and classifies its end; removes a partial run.h5.tmp. Call once.
+    /// Waits for the child and classifies its end; removes the run's partial files
+    /// (ResultsDir::partial_files). Call once.
     Outcome wait(const ResultsDir& dir);
 
   private:
