@@ -226,9 +226,22 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                 hi.push_back(f.hi);
             }
             for (std::size_t t = 0; t < T; ++t) {
-                if (train.size() < factors.size() + 3) {
+                // The points measured for this target: a point whose runs failed at some gamma_n
+                // (a NaN entry) trains on the entries it has.
+                std::size_t measured = 0;
+                for (const auto* r : train) {
+                    bool any = false;
+                    if (targets[t].crossing) {
+                        for (double y : r->out.curve_mean[t])
+                            any = any || std::isfinite(y);
+                    } else {
+                        any = std::isfinite(r->out.mean[t]);
+                    }
+                    measured += any;
+                }
+                if (measured < factors.size() + 3) {
                     rep.validation[lv][t].verdict =
-                        "not fitted: " + std::to_string(train.size()) + " runs inside the space";
+                        "not fitted: " + std::to_string(measured) + " runs inside the space";
                     continue;
                 }
                 TrainingSet ts;
@@ -240,6 +253,7 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                     thi.push_back(grid.back());
                     for (std::size_t i = 0; i < train.size(); ++i)
                         for (std::size_t k = 0; k < grid.size(); ++k) {
+                            if (!std::isfinite(train[i]->out.curve_mean[t][k])) continue;
                             std::vector<double> xg = train[i]->x;
                             xg.push_back(grid[k]);
                             ts.x.push_back(std::move(xg));
@@ -249,6 +263,7 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
                         }
                 } else {
                     for (const auto* r : train) {
+                        if (!std::isfinite(r->out.mean[t])) continue;
                         ts.x.push_back(r->x);
                         ts.y.push_back(r->out.mean[t]);
                         ts.noise_var.push_back(r->out.var[t]);

@@ -48,9 +48,11 @@ struct CalibrationTarget {
 /// The simulator's answer at one point: per target response, the mean and its sampling variance
 /// (a crossing target's entries are not read); per crossing target, its response's mean and
 /// sampling variance at each ln gamma_n of the grid ([target][grid]; empty for point targets).
+/// A NaN mean marks an entry not measured (its runs failed): the emulators train on the point's
+/// other entries, and a target none of whose entries were measured does not see the point.
 struct SimulatorOutput {
     std::vector<double> mean, var;
-    bool ok = true; // false: the run failed (the point is reported, not emulated)
+    bool ok = true; // false: every run failed (the point is reported, not emulated)
     std::vector<std::vector<double>> curve_mean{}, curve_var{};
 };
 

@@ -1,4 +1,4 @@
-# IN PROGRESS (issue 26 part 4; wave 1 done, wave 2 running): the calibration of the model's unstated details to the
+# IN PROGRESS (issue 26 part 4; wave 1 done, waves 2-3 running): the calibration of the model's unstated details to the
 # paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
 # results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
 # repository root) lists wave 1's 360 runs without making any.
@@ -7,11 +7,18 @@
 # - transitions, the paper's own column readings as continuous per-run responses
 #   (analysis/run/observables.cpp), read off a log axis: ln_sd 0.26 (+-30 % in gamma_n):
 #   gamma_1 ~ 2000 where S, the mean u_x of the top band at x = 0.3 L, crosses 0 (the white
-#   surface shades of the paper's Fig. 2), and gamma_2 ~ 200 where D_ho, the downward wall band at
-#   x = 0.1 L below the surface cell, crosses 0 (the black band that vanishes); discrepancy 0.01
-#   cm per interval each, about their block errors in the fully averaged studies. In the stated
-#   model (docs/results.md, the converged 75 cm box) S < 0 at every gamma_n in [50, 4e4] and D_ho
-#   weakens but stays < 0: this is what the targets ask the details to change;
+#   surface shades of the paper's Fig. 2), and gamma_2 ~ 200 where W, the mean u_y of the wall
+#   column at x = 0.1 L over the bed, crosses 0 (the downward flow along the wall vanishes: the
+#   project's wall_flow transition); discrepancy 0.01 cm per interval each, about their block
+#   errors in the fully averaged studies. The first draft read gamma_2 from D_ho (the downward
+#   band alone); wave 1 showed it cannot be emulated: D_ho chooses its region where the flow is
+#   most downward, and with no downward flow that is a single row whose mirror value jumps
+#   (1e-4 to 6.3 cm per interval between neighbouring gamma_n of one point), so its emulator
+#   failed leave-one-out (42 of 60 within 2 sd, 48 needed) where W's, a plain mean, passes. W
+#   replaced it before wave 2 (wave 1's runs are the same runs; wave 2 was redesigned). In the stated
+#   model (docs/results.md, the converged 75 cm box) S < 0 at every gamma_n in [50, 4e4] and W
+#   crosses 0 near 950 (wall_flow 969 and 931), 5x the paper's 200: this is what the targets ask
+#   the details to change;
 # - W < 0 at gamma_n = 1e4 (grains slide down the walls at high damping; fixes the direction of
 #   the crossing, which a transition target leaves open): -0.1 +- 0.05;
 # - the free surface at y ~ 60 cm at gamma_n = 1e4 (the paper's L = 100 box): 60 +- 3.
@@ -29,15 +36,15 @@
 # 1e4) and the bottom (particles; 3rd for the wall flow at gamma_n 200 there, PRCC on Q 0.29-0.31:
 # leaving it out is a limit of this draft), and the stiffness (the restitution at each gamma_n
 # stays the paper's). Guard stops (fine
-# linings, fast drives) are failed points: recorded, not emulated, never evidence against a
-# region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
+# linings, fast drives) remove their own gamma_n from the emulators' training, never evidence
+# against a region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
 #
-# Wave 1, measured: 360 runs, 30 failed (guard stops: fine linings with fast drives, and grains
-# thrown over the lining in shallow wide beds), 35-150 s a run on 2 shared cores. A point with a
-# failed run is not emulated, so haff_werner kept 8 of its 12 points and haff_werner_paper_slip 7:
-# too few to fit, their boxes stay whole; cundall_strack's W and surface emulators
-# pass leave-one-out (11 of 12 within 2 sd), its S and D_ho crossing emulators do not (47 and 42
-# of 60, 48 needed), and W and surface rule out 61 % of its box. Every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
+# Wave 1, measured: 360 runs, 30 failed (guard stops at fast drives: grains pushed through the
+# lining or thrown far above the walls), 35-150 s a run on 2 shared cores. Dropping every point
+# with a failed run (the first rule) left haff_werner 8 of its 12 points and
+# haff_werner_paper_slip 7, too few to fit; with the failed gamma_n dropped alone each level
+# trains on 51 of its 60 (point, gamma_n) entries, and wave 1 keeps 0.353, 0.389 and 0.255 of the
+# three levels' boxes (0.332 pooled). Every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
 # one of them) x 2 replicas. Wave 1: 12 points x 3 levels x 5 x 2 = 360 runs; waves 2 and 3:
 # 6 x 3 x 5 x 2 = 180 each (fewer once a level is ruled out): 720 runs at most. docs/studies.md's
 # measured costs (damping.yaml 0.074 CPU-s a cycle at 1000 grains on idle cores, search.yaml
@@ -77,9 +84,11 @@ calibrate:
   targets:
     # The paper's own readings as continuous responses (docs/results.md, the converged 75 cm
     # box): gamma_1 where the surface u_x at x = 0.3 L turns positive (S crosses 0), gamma_2 where
-    # the downward wall band at x = 0.1 L vanishes (D_ho crosses 0); +-30 % in gamma_n by eye.
+    # the downward flow of the wall column at x = 0.1 L vanishes (W crosses 0: the project's
+    # wall_flow reading, not D_ho, whose region selection makes it a poor emulator response:
+    # see the header); +-30 % in gamma_n by eye.
     - {response: S, crosses: 0, at_gamma_n: 2000, ln_sd: 0.26, discrepancy_sd: 0.01}
-    - {response: D_ho, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, discrepancy_sd: 0.01}
+    - {response: W, crosses: 0, at_gamma_n: 200, ln_sd: 0.26, discrepancy_sd: 0.01}
     - {response: W, gamma_n: 1.0e4, value: -0.1, sd: 0.05, discrepancy_sd: 0.02}
     - {response: surface, gamma_n: 1.0e4, value: 60, sd: 3, discrepancy_sd: 1}
   # Both transitions inside, by 1.6 to 2.7 ln_sd on either side (ln 300/200 = 0.41, ln 200/100

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -78,6 +79,9 @@ std::string num(double v) {
     std::snprintf(b, sizeof b, "%.6g", v);
     return b;
 }
+
+/// A response not measured at a point (fewer than two of its replicas ran).
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
 /// A wave has runs not finished: history_match is stopped at the next wave's first call.
 struct WaveIncomplete {};
@@ -298,13 +302,21 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         call.col_var.assign(pts.size(), {});
         if (call.complete) {
             for (std::size_t i = 0; i < pts.size(); ++i) {
+                // A response at a gamma_n is measured when at least two of its replicas ran (a
+                // seed variance needs two); a point none of whose responses was measured is
+                // recorded, not emulated. A guard stop removes its own gamma_n only.
                 analysis::SimulatorOutput o;
-                o.ok = call.failed[i] == 0; // a point with a failed run is recorded, not emulated
+                o.ok = false;
                 std::vector<double> cm, cv;
-                for (std::size_t k = 0; k < lay.cols.size() && o.ok; ++k) {
+                for (std::size_t k = 0; k < lay.cols.size(); ++k) {
                     std::vector<double> v;
                     for (const std::string& f : files[i][lay.cols[k].second])
                         v.push_back(run_value(lay.cols[k].first, f, sw));
+                    if (v.size() < 2) {
+                        cm.push_back(kNotMeasured);
+                        cv.push_back(kNotMeasured);
+                        continue;
+                    }
                     double m = 0, s2v = 0;
                     for (double y : v)
                         m += y;
@@ -314,9 +326,10 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                     // The variance of the seed mean: the unbiased seed variance over n.
                     const double n = static_cast<double>(v.size());
                     const double var = s2v / (n - 1) / n;
-                    if (!std::isfinite(m) || !std::isfinite(var)) o.ok = false;
-                    cm.push_back(m);
-                    cv.push_back(var);
+                    const bool finite = std::isfinite(m) && std::isfinite(var);
+                    o.ok = o.ok || finite;
+                    cm.push_back(finite ? m : kNotMeasured);
+                    cv.push_back(finite ? var : kNotMeasured);
                 }
                 if (o.ok) {
                     o.curve_mean.assign(c.targets.size(), {});
@@ -404,11 +417,12 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                 for (const std::string& t : k.text[i])
                     s << "," << csv_cell(t);
                 s << "," << k.runs[i] << "," << k.failed[i] << ","
-                  << (!k.complete   ? "pending"
-                      : k.out[i].ok ? "yes"
-                                    : "no");
+                  << (!k.complete    ? "pending"
+                      : !k.out[i].ok ? "no"
+                      : k.failed[i]  ? "partial"
+                                     : "yes");
                 for (std::size_t t = 0; t < lay.cols.size(); ++t) {
-                    if (k.out[i].ok)
+                    if (k.out[i].ok && std::isfinite(k.col_mean[i][t]))
                         s << "," << num(k.col_mean[i][t]) << "," << num(std::sqrt(k.col_var[i][t]));
                     else
                         s << ",,";

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -373,6 +374,98 @@ TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5
     }
     CHECK(rows == static_cast<int>(hm.emulators.front().em[0][0]->size()));
     CHECK(rows == 5 * spec.first_wave_runs);
+}
+
+// Guard stops: a point whose runs failed at some gamma_n (NaN entries) trains the emulators on
+// the entries it has; a point whose runs all failed is reported, not emulated. The simulator is
+// the transition above plus a point target q(x) = x1 + x2 at the grid's top; its runs "fail" at
+// the two lowest gamma_n wherever x3 > 0.5 (half the box: a drive that throws grains out at low
+// damping), everywhere (all entries, ok = false) where x3 > 0.9.
+TEST_CASE("emulate: a point with failed gamma_n trains on the entries it has", "[emulate]") {
+    const double ln_sd = 0.26, noise = 0.005;
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 3; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    CalibrationTarget tg;
+    tg.response = "r";
+    tg.crossing = true;
+    tg.ln_gamma = std::log(200.0);
+    tg.ln_sd = ln_sd;
+    CalibrationTarget tq;
+    tq.response = "q";
+    tq.value = 0.4; // the true point's x1 + x2
+    tq.obs_var = 0.05 * 0.05;
+    HistoryMatchSpec spec;
+    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
+        spec.ln_gamma_grid.push_back(std::log(g));
+    spec.first_wave_runs = 24;
+    spec.runs_per_wave = 12;
+    spec.candidates = 2000;
+    spec.max_waves = 2;
+    std::mt19937_64 rng(12);
+    std::normal_distribution<double> n(0, 1);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    int points = 0, all_failed = 0, entries = 0;
+    const Simulator sim = [&](int, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts) {
+            const bool dead = p[2] > 0.9;
+            SimulatorOutput o{{0.0, dead ? nan : p[0] + p[1] + noise * n(rng)},
+                              {0.0, noise * noise},
+                              !dead,
+                              {{}, {}},
+                              {{}, {}}};
+            for (std::size_t k = 0; k < spec.ln_gamma_grid.size(); ++k) {
+                const double g = spec.ln_gamma_grid[k];
+                const bool failed = dead || (p[2] > 0.5 && k < 2);
+                o.curve_mean[0].push_back(
+                    failed ? nan : crossing_slope(p) * (g - crossing_c(p)) + noise * n(rng));
+                o.curve_var[0].push_back(noise * noise);
+                entries += !failed;
+            }
+            ++points;
+            all_failed += dead;
+            out.push_back(o);
+        }
+        return out;
+    };
+    const HistoryMatch hm = history_match(factors, {tg, tq}, sim, spec);
+    REQUIRE_FALSE(hm.waves.empty());
+    const WaveReport& w1 = hm.waves.front();
+    // The failures are real in the design, and both emulators were fitted and passed.
+    REQUIRE(all_failed > 0);
+    REQUIRE(entries < 5 * (points - all_failed));
+    REQUIRE(w1.used[0][0]);
+    REQUIRE(w1.used[0][1]);
+    CHECK(w1.failed_runs > 0);
+    // Wave 1: the crossing emulator holds exactly the measured (point, gamma_n) entries of its
+    // points, the point target's emulator a row per point that did not fail everywhere.
+    int wave1_entries = 0, wave1_alive = 0;
+    for (const auto& r : hm.runs) {
+        if (r.wave != 1) continue;
+        wave1_alive += r.out.ok;
+        for (double y : r.out.curve_mean[0])
+            wave1_entries += std::isfinite(y);
+    }
+    CHECK(static_cast<int>(hm.emulators.front().em[0][0]->size()) == wave1_entries);
+    CHECK(static_cast<int>(hm.emulators.front().em[0][1]->size()) == wave1_alive);
+    CHECK(wave1_alive < spec.first_wave_runs);
+    // The true point is kept, and the failed half of the box is judged, not ruled out by its
+    // failures: the crossing is known there from the three gamma_n that ran. Against the exact
+    // set (|c(x) - ln 200| <= 3 ln_sd and |x1 + x2 - 0.4| <= 3 sd), restricted to x3 in
+    // (0.5, 0.9], most of it is kept.
+    CHECK(hm.non_implausible(0, {0.4, 0.0, 0.5}));
+    CHECK(hm.non_implausible(0, {0.4, 0.0, 0.7}));
+    int exact = 0, exact_kept = 0;
+    for (const auto& x : sobol_points(factors, 20000, 98)) {
+        if (x[2] <= 0.5 || x[2] > 0.9) continue;
+        const bool in = std::abs(crossing_c(x) - std::log(200.0)) <= 3 * ln_sd &&
+                        std::abs(x[0] + x[1] - 0.4) <= 3 * 0.05;
+        exact += in;
+        exact_kept += in && hm.non_implausible(0, x);
+    }
+    REQUIRE(exact > 200);
+    CHECK(exact_kept >= 0.9 * exact);
 }
 
 TEST_CASE("emulate: leave-one-out groups leave a point's grid out together", "[emulate]") {
