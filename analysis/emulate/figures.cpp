@@ -235,6 +235,74 @@ std::string loo_gnuplot(const HistoryMatch& hm, int wave,
     return g.str();
 }
 
+TargetCompatibility target_compatibility(const HistoryMatch& hm,
+                                         const std::vector<CalibrationFactor>& factors,
+                                         const HistoryMatchSpec& spec, int wave, int level) {
+    TargetCompatibility tc;
+    tc.wave = wave;
+    tc.level = level;
+    const std::size_t T = hm.targets.size();
+    tc.judged.assign(T, false);
+    tc.kept.assign(T, std::vector<double>(T, 0.0));
+    tc.stops.assign(T, 0.0);
+    const std::vector<std::vector<double>> cand = nroy_candidates(factors, spec, wave, level);
+    tc.candidates = static_cast<int>(cand.size());
+    if (cand.empty()) return tc;
+    std::vector<std::vector<int>> kept(T, std::vector<int>(T, 0));
+    std::vector<int> stops(T, 0);
+    int all = 0;
+    std::vector<bool> in(T);
+    for (const auto& c : cand) {
+        const std::vector<double> I = hm.target_implausibility(level, c, wave);
+        std::size_t worst = T;
+        for (std::size_t t = 0; t < T; ++t) {
+            tc.judged[t] = tc.judged[t] || !std::isnan(I[t]);
+            in[t] = std::isnan(I[t]) || I[t] <= hm.cut;
+            if (!std::isnan(I[t]) && (worst == T || I[t] > I[worst])) worst = t;
+        }
+        bool every = true;
+        for (std::size_t a = 0; a < T; ++a) {
+            every = every && in[a];
+            for (std::size_t b = a; b < T; ++b)
+                kept[a][b] += in[a] && in[b];
+        }
+        all += every;
+        if (!every) ++stops[worst];
+    }
+    const auto n = static_cast<double>(cand.size());
+    for (std::size_t a = 0; a < T; ++a) {
+        for (std::size_t b = a; b < T; ++b)
+            tc.kept[a][b] = tc.kept[b][a] = kept[a][b] / n;
+        tc.stops[a] = stops[a] / n;
+    }
+    tc.kept_all = all / n;
+    return tc;
+}
+
+std::string compatibility_csv(const std::vector<TargetCompatibility>& levels,
+                              const std::vector<std::string>& level_names,
+                              const std::vector<std::string>& target_names) {
+    std::ostringstream s;
+    s << "# which target rules out which part of each level's box, and which pairs cannot be met "
+         "together (docs/calibration.md, \"Figures\"): shares of the wave's whole-box candidates "
+         "kept by each target alone and by each pair; stops_a: the share ruled out with target "
+         "a's implausibility the largest\n";
+    s << "wave,level,target_a,target_b,judged_a,judged_b,kept_a,kept_b,kept_both,independent,"
+         "stops_a,kept_all\n";
+    for (const TargetCompatibility& tc : levels) {
+        const std::size_t T = tc.judged.size();
+        for (std::size_t a = 0; a < T; ++a)
+            for (std::size_t b = a; b < T; ++b)
+                s << tc.wave << "," << plain(level_names[static_cast<std::size_t>(tc.level)]) << ","
+                  << plain(target_names[a]) << "," << plain(target_names[b]) << ","
+                  << (tc.judged[a] ? 1 : 0) << "," << (tc.judged[b] ? 1 : 0) << ","
+                  << num(tc.kept[a][a]) << "," << num(tc.kept[b][b]) << "," << num(tc.kept[a][b])
+                  << "," << num(tc.kept[a][a] * tc.kept[b][b]) << "," << num(tc.stops[a]) << ","
+                  << num(tc.kept_all) << "\n";
+    }
+    return s.str();
+}
+
 std::string nroy_csv(const HistoryMatch& hm, const std::vector<std::string>& level_names) {
     std::ostringstream s;
     s << "# the share of the space not ruled out yet after each wave, pooled and per level\n";

@@ -70,6 +70,32 @@ std::string loo_gnuplot(const HistoryMatch& hm, int wave,
                         const std::vector<std::string>& target_names, const std::string& csv,
                         const std::string& png);
 
+/// Which target rules out which part of one level's box at one wave, and which targets cannot be
+/// met together: on the wave's whole-box candidates (nroy_candidates, as the map), each target's
+/// implausibility by its validated emulators of waves 1..wave (HistoryMatch::
+/// target_implausibility). A target no emulator judges keeps every candidate.
+struct TargetCompatibility {
+    int wave = 0, level = 0, candidates = 0;
+    std::vector<bool> judged; // per target: some validated emulator of waves 1..wave judges it
+    /// [a][b]: the share of candidates with I_a <= cut and I_b <= cut (a == b: target a alone).
+    std::vector<std::vector<double>> kept;
+    double kept_all = 0; // every target: the wave's NROY share of the level
+    /// Per target: the share of the candidates ruled out whose largest implausibility is this
+    /// target's (what stops them); the shares add up to 1 - kept_all.
+    std::vector<double> stops;
+};
+TargetCompatibility target_compatibility(const HistoryMatch& hm,
+                                         const std::vector<CalibrationFactor>& factors,
+                                         const HistoryMatchSpec& spec, int wave, int level);
+
+/// The compatibilities of every level of a wave as CSV: one row per level and pair of targets
+/// (a <= b; a == b the target alone): level, target_a, target_b, judged_a, judged_b, kept_a,
+/// kept_b, kept_both, independent (kept_a kept_b: the pair's share if the two cut independently),
+/// stops_a, kept_all. kept_both = 0 with kept_a, kept_b > 0: the two cannot be met together.
+std::string compatibility_csv(const std::vector<TargetCompatibility>& levels,
+                              const std::vector<std::string>& level_names,
+                              const std::vector<std::string>& target_names);
+
 /// The NROY share per wave as CSV (wave, nroy, then one column per level) and its script.
 std::string nroy_csv(const HistoryMatch& hm, const std::vector<std::string>& level_names);
 std::string nroy_gnuplot(const std::vector<std::string>& level_names, int waves,

@@ -109,26 +109,34 @@ std::vector<std::vector<double>> nroy_candidates(const std::vector<CalibrationFa
                         wave_seed + 104729ULL * (static_cast<std::uint64_t>(level) + 1) + 17);
 }
 
-double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
-    double worst = 0;
+std::vector<double> HistoryMatch::target_implausibility(int level, const std::vector<double>& x,
+                                                        int upto) const {
+    std::vector<double> out(targets.size(), std::numeric_limits<double>::quiet_NaN());
     const std::size_t last =
         upto <= 0 ? emulators.size() : std::min(emulators.size(), static_cast<std::size_t>(upto));
     for (std::size_t w = 0; w < last; ++w) {
         const auto& per_target = emulators[w].em[static_cast<std::size_t>(level)];
-        for (std::size_t t = 0; t < per_target.size(); ++t) {
+        for (std::size_t t = 0; t < per_target.size() && t < out.size(); ++t) {
             if (!per_target[t]) continue;
             const CalibrationTarget& tg = targets[t];
+            double I = 0;
             if (tg.crossing) {
-                worst =
-                    std::max(worst, crossing_implausibility(*per_target[t], x, tg).implausibility);
-                continue;
+                I = crossing_implausibility(*per_target[t], x, tg).implausibility;
+            } else {
+                const Prediction p = per_target[t]->predict(x);
+                I = std::abs(tg.value - p.mean) /
+                    std::sqrt(p.var + tg.obs_var + tg.discrepancy_var);
             }
-            const Prediction p = per_target[t]->predict(x);
-            const double I =
-                std::abs(tg.value - p.mean) / std::sqrt(p.var + tg.obs_var + tg.discrepancy_var);
-            worst = std::max(worst, I);
+            out[t] = std::isnan(out[t]) ? I : std::max(out[t], I);
         }
     }
+    return out;
+}
+
+double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
+    double worst = 0;
+    for (const double I : target_implausibility(level, x, upto))
+        if (!std::isnan(I)) worst = std::max(worst, I);
     return worst;
 }
 

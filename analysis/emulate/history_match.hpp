@@ -116,6 +116,11 @@ class HistoryMatch {
     /// Largest implausibility over the targets of the emulators of waves 1..upto (all waves
     /// when upto <= 0) that passed their validation; 0 when none can judge the point.
     double implausibility(int level, const std::vector<double>& x, int upto = 0) const;
+    /// Per target, the largest implausibility of that target's validated emulators of waves
+    /// 1..upto (all waves when upto <= 0); NaN where none of them judges the point.
+    /// implausibility() is the largest of these (0 when all are NaN).
+    std::vector<double> target_implausibility(int level, const std::vector<double>& x,
+                                              int upto = 0) const;
     bool non_implausible(int level, const std::vector<double>& x, int upto = 0) const;
 
     /// Emulators of a wave: [level][target], null where none was fitted or it failed.

@@ -511,6 +511,13 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                                           sw.name + ", wave " + w + ", level " +
                                               level_names[static_cast<std::size_t>(l)]));
             }
+            std::vector<analysis::TargetCompatibility> compat;
+            for (int l = 0; l < lay.levels; ++l)
+                if (r.wave == 1 ||
+                    hm->waves[static_cast<std::size_t>(r.wave - 2)].level_fraction[l] > 0)
+                    compat.push_back(analysis::target_compatibility(*hm, factors, spec, r.wave, l));
+            out.files.emplace_back("waves/targets_" + w + ".csv",
+                                   analysis::compatibility_csv(compat, level_names, target_names));
             out.files.emplace_back("waves/loo_" + w + ".csv",
                                    analysis::loo_csv(*hm, r.wave, level_names, target_names));
             const std::string gp =

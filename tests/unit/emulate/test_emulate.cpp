@@ -197,6 +197,65 @@ TEST_CASE("emulate: an unreachable target empties the space and says so", "[emul
     CHECK(hm.waves.front().stop.find("empty") == 0);
 }
 
+// Two targets each met on a strip of the box but never together: q1 = x1 + x2 / 2 observed 0.3,
+// q2 = x1 - x2 / 2 observed 0.9 (sd 0.03 each; noise-free linear responses, which the emulator's
+// linear trend reproduces). Together they need x2 = q1 - q2 = -0.6 +- 0.18, outside [0, 1]: the
+// pair keeps nothing, and target_compatibility must say that the pair, not either target alone,
+// empties the box.
+TEST_CASE("emulate: target compatibility finds the pair that cannot be met together", "[emulate]") {
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 3; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationTarget> targets = {{"q1", 0.3, 0.03 * 0.03, 0.0},
+                                                    {"q2", 0.9, 0.03 * 0.03, 0.0}};
+    const Simulator sim = [](int, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts)
+            out.push_back({{p[0] + p[1] / 2, p[0] - p[1] / 2}, {1e-8, 1e-8}, true});
+        return out;
+    };
+    HistoryMatchSpec spec;
+    spec.first_wave_runs = 20;
+    spec.candidates = 4000;
+    spec.max_waves = 1;
+    const HistoryMatch hm = history_match(factors, targets, sim, spec);
+    REQUIRE(hm.waves.size() == 1);
+    REQUIRE(hm.waves[0].used[0][0]);
+    REQUIRE(hm.waves[0].used[0][1]);
+    const TargetCompatibility tc = target_compatibility(hm, factors, spec, 1, 0);
+    CHECK(tc.candidates == spec.candidates);
+    CHECK(tc.judged[0]);
+    CHECK(tc.judged[1]);
+    // Exact shares alone (x3 plays no part): the area of each strip |q - z| <= 3 sd = 0.09 in the
+    // unit square, by a fine grid (q1's by hand: 0.42 x 0.18 + 0.36 x 0.18 / 2 = 0.108, the strip
+    // full width for x2 <= 0.42 and tapering to 0 at x2 = 0.78). The emulator's variance widens
+    // each strip slightly: tolerance 0.02.
+    double exact1 = 0, exact2 = 0;
+    const int n = 600;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double x1 = (i + 0.5) / n, x2 = (j + 0.5) / n;
+            exact1 += std::abs(x1 + x2 / 2 - 0.3) <= 0.09;
+            exact2 += std::abs(x1 - x2 / 2 - 0.9) <= 0.09;
+        }
+    exact1 /= n * n;
+    exact2 /= n * n;
+    CHECK(exact1 == Approx(0.108).margin(0.002));
+    CHECK(tc.kept[0][0] == Approx(exact1).margin(0.02));
+    CHECK(tc.kept[1][1] == Approx(exact2).margin(0.02));
+    CHECK(tc.kept[0][1] == 0);
+    CHECK(tc.kept[1][0] == 0);
+    CHECK(tc.kept_all == 0);
+    CHECK(tc.kept_all == hm.waves[0].level_fraction[0]);
+    // What stops the candidates: every one is ruled out, by whichever target is further off.
+    CHECK(tc.stops[0] + tc.stops[1] == Approx(1.0 - tc.kept_all));
+    CHECK(tc.stops[0] > 0.3);
+    CHECK(tc.stops[1] > 0.3);
+    const std::string csv = compatibility_csv({tc}, {"all"}, {"q1@1", "q2@1"});
+    CHECK_THAT(csv, Catch::Contains("\n1,all,q1@1,q2@1,1,1,"));
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 2 + 3);
+}
+
 TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emulate]") {
     std::vector<CalibrationFactor> f = {{"a", 0, 1}};
     std::vector<std::vector<double>> pts;
