@@ -94,6 +94,7 @@ struct Call {
     std::vector<analysis::SimulatorOutput> out;
     std::vector<std::vector<double>> col_mean, col_var; // per point: each output column's
     std::vector<std::size_t> runs, failed;              // per point
+    std::vector<double> seconds; // per point: its finished runs' wall-clock seconds
     bool complete = true;
 };
 
@@ -269,6 +270,7 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         const std::size_t per_point = lay.gammas.size() * static_cast<std::size_t>(c.replicas);
         call.runs.assign(pts.size(), per_point);
         call.failed.assign(pts.size(), 0);
+        call.seconds.assign(pts.size(), 0.0);
         std::vector<std::vector<std::vector<std::string>>> files(
             pts.size(), std::vector<std::vector<std::string>>(lay.gammas.size()));
         for (std::size_t r = 0; r < e.rows.size(); ++r) {
@@ -288,7 +290,10 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
             for (const auto& [k, pv] : run.params)
                 if (k == "material.gamma_n") params.emplace_back(k, pv);
             run.params = std::move(params);
-            const RunState st = dir ? dir->probe(run.id).state : RunState::pending;
+            const RunRecord rec = dir ? dir->probe(run.id) : RunRecord{};
+            const RunState st = dir ? rec.state : RunState::pending;
+            if ((st == RunState::done || st == RunState::failed) && std::isfinite(rec.wall_seconds))
+                call.seconds[i] += rec.wall_seconds;
             if (st == RunState::done) files[i][gi].push_back(dir->run_file(run.id));
             if (st == RunState::failed) ++call.failed[i];
             if (st != RunState::done && st != RunState::failed) call.complete = false;
@@ -443,7 +448,7 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     s << "# the waves of the calibration '" << sw.name
       << "': runs, failed runs, the share of each level's box not ruled out yet (NROY) and each "
          "emulator's leave-one-out verdict\n";
-    s << "wave,runs,failed,nroy";
+    s << "wave,runs,failed,run_seconds,nroy";
     for (int l = 0; l < lay.levels; ++l)
         s << "," << csv_cell("nroy_" + lay.level_name(c, l));
     for (int l = 0; l < lay.levels; ++l)
@@ -453,13 +458,16 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     if (hm)
         for (const analysis::WaveReport& r : hm->waves) {
             std::size_t runs = 0, failed = 0;
+            double seconds = 0;
             for (const Call& k : calls)
                 if (k.wave == r.wave)
                     for (std::size_t i = 0; i < k.x.size(); ++i) {
                         runs += k.runs[i];
                         failed += k.failed[i];
+                        seconds += k.seconds[i];
                     }
-            s << r.wave << "," << runs << "," << failed << "," << num(r.fraction);
+            s << r.wave << "," << runs << "," << failed << "," << num(seconds) << ","
+              << num(r.fraction);
             for (double f : r.level_fraction)
                 s << "," << num(f);
             for (const auto& per_level : r.validation)

@@ -65,6 +65,14 @@ awk -F, '$1 == 2 && $4 == "2.0e-5" && $10 == ""' "$R/waves/wave_2.csv" | grep -q
 grep -q '^1,24,12,' "$R/waves/summary.csv" || fail "summary: wave 1 24 runs, 12 failed"
 grep -q '^2,12,6,' "$R/waves/summary.csv" || fail "summary: wave 2 12 runs, 6 failed"
 grep -q 'loo_2.0e-5_surface@5000' "$R/waves/summary.csv" || fail "summary: LOO column"
+# run_seconds: the wall seconds of the wave's runs, those index.csv lists (wave 1: its first 24
+# rows), within index.csv's rounding (3 decimals a run: 24 x 0.0005 s) and summary.csv's (6
+# significant digits).
+w1=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_seconds") c = i }
+              NR > 1 && NR <= 25 { s += $c } END { printf "%.6g", s }' "$R/index.csv")
+awk -F, -v w="$w1" '$1 == 1 && $4 + 0 > 0 && ($4 - w) ^ 2 <= (0.012 + 1e-5 * w) ^ 2 { ok = 1 }
+                    END { exit !ok }' \
+    "$R/waves/summary.csv" || fail "summary: wave 1's run_seconds is not index.csv's $w1"
 grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
 grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summary: state line"
 # The figures' data: nroy.csv repeats summary.csv's shares; each map is made from its wave's
@@ -72,12 +80,12 @@ grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summar
 # candidates: the share is a multiple of 1/500, the depths written to 6 digits); the LOO file
 # has a row per training point of a fitted emulator, its run values those of wave_1.csv.
 awk -F, 'FNR == 1 || /^#/ || $1 == "wave" { next }
-    FILENAME ~ /summary/ { s[$1] = $4 "," $5 "," $6; next }
+    FILENAME ~ /summary/ { s[$1] = $5 "," $6 "," $7; next }
     { n++; if (s[$1] != $2 "," $3 "," $4) bad = 1 }
     END { exit !(n == 2 && !bad) }' "$R/waves/summary.csv" "$R/waves/nroy.csv" ||
     fail "nroy.csv differs from summary.csv"
 for w in 1 2; do
-    share=$(awk -F, -v w=$w '$1 == w { print $5 }' "$R/waves/summary.csv")
+    share=$(awk -F, -v w=$w '$1 == w { print $6 }' "$R/waves/summary.csv")
     awk -F, -v share="$share" '/^#/ || $1 == "x" { next }
         { n += $3; if ($3 > 0) k += $3 * $5 }
         END { d = k / n - share; exit !(n == 500 && d < 0.002 && -d < 0.002) }' \
@@ -114,7 +122,13 @@ id=$(awk -F, 'NR > 1 && $0 ~ /,done,/ {last = $1} END {print last}' "$R/index.cs
 rm -rf "${R:?}/runs/${id:?}"
 expect_rc 1 "$OUT/3.log" "$STUDY" run "$OUT/c.yaml" --out "$R" --jobs 2
 expect_in "$OUT/3.log" "(1 computed now, 17 already done)"
-diff -r "$OUT/waves-1" "$R/waves" || fail "the resumed waves differ"
+# The waves are the same; only wave 2's run_seconds (summary.csv's 4th column) counts the run
+# made again.
+diff -r -x summary.csv "$OUT/waves-1" "$R/waves" || fail "the resumed waves differ"
+diff <(cut -d, --complement -f4 "$OUT/waves-1/summary.csv") \
+    <(cut -d, --complement -f4 "$R/waves/summary.csv") || fail "the resumed summary differs"
+cmp -s "$OUT/waves-1/summary.csv" "$R/waves/summary.csv" &&
+    fail "summary.csv's run_seconds does not count the run made again"
 
 # Bad blocks: file:line: and the key.
 bad() { # bad NAME SED-EXPRESSION EXPECTED-TEXT
