@@ -35,7 +35,10 @@ done
 echo "mpirun: $passes passes"
 [ "$passes" = 2 ] || fail "expected one mpirun per wave (2), took $passes"
 expect_in "$OUT/mpi1.log" "with 2 MPI workers"
-diff -r "$OUT/local/waves" "$OUT/mpi/waves" || fail "MPI reached other waves"
+# The same waves; only summary.csv's run_seconds (4th column, the runs' own times) differs.
+diff -r -x summary.csv "$OUT/local/waves" "$OUT/mpi/waves" || fail "MPI reached other waves"
+diff <(cut -d, --complement -f4 "$OUT/local/waves/summary.csv") \
+    <(cut -d, --complement -f4 "$OUT/mpi/waves/summary.csv") || fail "MPI's summary differs"
 cmp <(tail -n +2 "$OUT/local/index.csv" | cut -d, -f1-5 | sort) \
     <(tail -n +2 "$OUT/mpi/index.csv" | cut -d, -f1-5 | sort) || fail "MPI ran other runs"
 echo "mpi_calibrate: ok"
