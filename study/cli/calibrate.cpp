@@ -195,6 +195,28 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     int wave = 0, last_level = INT_MAX;
     bool incomplete = false, replaying = false;
     std::size_t replay_at = 0;
+    // Each factor's value as run at a point of a level (emulator coordinates: a log-uniform
+    // factor's log; the choices from the level).
+    const auto factor_texts = [&](int level, const std::vector<double>& x) {
+        const std::vector<std::size_t> lv = lay.level_values(c, level);
+        std::vector<std::string> texts;
+        std::size_t ci = 0, ki = 0;
+        for (const CalibrateFactor& f : c.factors) {
+            if (f.kind == CalibrateFactor::choice) {
+                texts.push_back(f.choices[lv[ki++]].text);
+                continue;
+            }
+            const double u = x[ci++];
+            char b[40];
+            if (f.kind == CalibrateFactor::integer)
+                std::snprintf(b, sizeof b, "%.0f", u); // an integer of the candidates
+            else
+                std::snprintf(b, sizeof b, "%.8g",
+                              f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
+            texts.push_back(b);
+        }
+        return texts;
+    };
     const analysis::Simulator sim = [&](int level, const std::vector<std::vector<double>>& pts) {
         if (level <= last_level) {
             if (incomplete) throw WaveIncomplete{};
@@ -222,22 +244,7 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
         g.axes.push_back(Axis{"material.gamma_n", {}, c.line});
         for (const auto& x : pts) {
-            std::vector<std::string> texts;
-            std::size_t ci = 0, ki = 0;
-            for (const CalibrateFactor& f : c.factors) {
-                if (f.kind == CalibrateFactor::choice) {
-                    texts.push_back(f.choices[lv[ki++]].text);
-                    continue;
-                }
-                const double u = x[ci++];
-                char b[40];
-                if (f.kind == CalibrateFactor::integer)
-                    std::snprintf(b, sizeof b, "%.0f", u); // an integer of the candidates
-                else
-                    std::snprintf(b, sizeof b, "%.8g",
-                                  f.kind == CalibrateFactor::loguniform ? std::exp(u) : u);
-                texts.push_back(b);
-            }
+            std::vector<std::string> texts = factor_texts(level, x);
             for (const std::string& gt : lay.gammas) {
                 std::size_t a = 0, k2 = 0;
                 for (std::size_t j = 0; j < c.factors.size(); ++j) {
@@ -484,6 +491,53 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     }
     s << "# state: " << out.state << "\n";
     out.files.emplace_back("waves/summary.csv", s.str());
+    // waves/best.csv: per level still judged, the run design point and the emulated candidate
+    // with the smallest implausibility after wave w (the confirmation runs' candidates).
+    const auto best_csv = [&](int w) {
+        std::ostringstream b;
+        b << "# the least implausible points of each level after wave " << w
+          << " (docs/calibration.md, \"Files\"): kind run = a design point with measured "
+             "responses, emulated = the wave's candidate of smallest implausibility; the "
+             "largest implausibility over the targets, then each target's (empty: not judged)\n";
+        b << "wave,level,kind";
+        for (const CalibrateFactor& f : c.factors)
+            b << "," << csv_cell(f.key);
+        b << ",implausibility";
+        for (const CalibrateTarget& t : c.targets)
+            b << "," << csv_cell("I_" + target_name(t));
+        b << "\n";
+        for (int l = 0; l < lay.levels; ++l) {
+            if (w > 1 && hm->waves[static_cast<std::size_t>(w - 2)].level_fraction[l] == 0)
+                continue;
+            const auto row = [&](const char* kind, const std::vector<double>& x) {
+                b << w << "," << csv_cell(lay.level_name(c, l)) << "," << kind;
+                for (const std::string& t : factor_texts(l, x))
+                    b << "," << csv_cell(t);
+                b << "," << num(hm->implausibility(l, x, w));
+                for (const double I : hm->target_implausibility(l, x, w))
+                    b << "," << (std::isnan(I) ? "" : num(I));
+                b << "\n";
+            };
+            const std::vector<double>* best_run = nullptr;
+            double best_I = std::numeric_limits<double>::infinity();
+            for (const analysis::HistoryMatch::Run& r : hm->runs)
+                if (r.level == l && r.out.ok)
+                    if (const double I = hm->implausibility(l, r.x, w); I < best_I) {
+                        best_I = I;
+                        best_run = &r.x;
+                    }
+            if (best_run) row("run", *best_run);
+            best_I = std::numeric_limits<double>::infinity();
+            std::vector<double> best_cand;
+            for (const auto& x : analysis::nroy_candidates(factors, spec, w, l))
+                if (const double I = hm->implausibility(l, x, w); I < best_I) {
+                    best_I = I;
+                    best_cand = x;
+                }
+            if (!best_cand.empty()) row("emulated", best_cand);
+        }
+        return b.str();
+    };
     // The figures' data (waves/*.csv) and scripts (waves/figures/*.gp, rendered by write_files):
     // docs/calibration.md, "Figures".
     if (hm && !hm->waves.empty()) {
@@ -519,6 +573,8 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                                           sw.name + ", wave " + w + ", level " +
                                               level_names[static_cast<std::size_t>(l)]));
             }
+            if (r.wave == static_cast<int>(hm->waves.size()))
+                out.files.emplace_back("waves/best.csv", best_csv(r.wave));
             std::vector<analysis::TargetCompatibility> compat;
             for (int l = 0; l < lay.levels; ++l)
                 if (r.wave == 1 ||

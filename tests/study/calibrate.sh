@@ -74,6 +74,22 @@ awk -F, -v w="$w1" '$1 == 1 && $4 + 0 > 0 && ($4 - w) ^ 2 <= (0.012 + 1e-5 * w) 
                     END { exit !ok }' \
     "$R/waves/summary.csv" || fail "summary: wave 1's run_seconds is not index.csv's $w1"
 grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
+# best.csv: per level the least implausible run point (a design point of some wave, no more
+# implausible after wave 2 than any wave-2 point, which wave_2.csv judges by the same emulators)
+# and emulated candidate; the failed level has no run point and no emulator (implausibility 0).
+grep -qx 'wave,level,kind,container.width,integrator.dt,implausibility,I_surface@5000' \
+    "$R/waves/best.csv" || fail "best.csv: header"
+[ "$(grep -c '^2,2.0e-5,run,' "$R/waves/best.csv")" = 1 ] || fail "best.csv: the run point"
+[ "$(grep -c '^2,2.0e-5,emulated,' "$R/waves/best.csv")" = 1 ] || fail "best.csv: emulated"
+grep -q '^2,4.0e-4,run,' "$R/waves/best.csv" && fail "best.csv: a failed level has a run point"
+grep -q '^2,4.0e-4,emulated,[0-9.]*,4.0e-4,0,$' "$R/waves/best.csv" ||
+    fail "best.csv: the failed level's candidate is not judged"
+awk -F, 'FILENAME ~ /best/ { if ($3 == "run") { w = $4; I = $6 } next }
+    /^#/ || $1 == "wave" || $7 != "yes" { next }
+    $3 == w { seen = 1 }
+    $1 == 2 && $4 == "2.0e-5" && $10 + 0 < I - 1e-6 { bad = 1 }
+    END { exit !(seen && !bad) }' "$R/waves/best.csv" "$R/waves/wave_1.csv" "$R/waves/wave_2.csv" ||
+    fail "best.csv: the run point is not the least implausible design point"
 grep -q '^# state: finished after wave 2' "$R/waves/summary.csv" || fail "summary: state line"
 # The figures' data: nroy.csv repeats summary.csv's shares; each map is made from its wave's
 # NROY candidates, so its cells' candidates x optical depth add up to the level's share (500
