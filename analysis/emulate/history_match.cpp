@@ -223,11 +223,19 @@ HistoryMatch history_match(const std::vector<CalibrationFactor>& factors,
             }
             // This wave's emulators: trained on every successful run of the level that lies in
             // the NROY space of the previous waves (the space they will be asked about).
+            // Too few of them for an emulator (a small wave in a small NROY space: fewer than
+            // the factors + 3 an emulator needs): every successful run of the level instead, the
+            // leave-one-out test judging whether that emulator can speak for the NROY space.
             TrainingSet base;
             std::vector<const HistoryMatch::Run*> train;
             for (const auto& r : hm.runs)
                 if (r.level == level && r.out.ok && hm.non_implausible(level, r.x))
                     train.push_back(&r);
+            if (train.size() < factors.size() + 3) {
+                train.clear();
+                for (const auto& r : hm.runs)
+                    if (r.level == level && r.out.ok) train.push_back(&r);
+            }
             std::vector<double> lo, hi;
             for (const CalibrationFactor& f : factors) {
                 lo.push_back(f.lo);

@@ -256,6 +256,41 @@ TEST_CASE("emulate: target compatibility finds the pair that cannot be met toget
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 2 + 3);
 }
 
+// A small wave in a small NROY space: wave 1 (8 points over 3 factors) keeps the strip
+// |x1 - 0.2| <= 3 x 0.03 (plus the emulator's variance), about 0.2 of the box, so only one or two
+// of its points lie inside; with wave 2's 3 new points that is fewer than the 3 + 3 an emulator
+// needs. Wave 2's emulator then trains on every run of the level (all 11) instead of none.
+TEST_CASE("emulate: too few runs inside the space train on every run of the level", "[emulate]") {
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < 3; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationTarget> targets = {{"q", 0.2, 0.03 * 0.03, 0.0}};
+    const Simulator sim = [](int, const std::vector<std::vector<double>>& pts) {
+        std::vector<SimulatorOutput> out;
+        for (const auto& p : pts)
+            out.push_back({{p[0] + 0.1 * p[1] * p[2]}, {1e-8}, true});
+        return out;
+    };
+    HistoryMatchSpec spec;
+    spec.first_wave_runs = 8;
+    spec.runs_per_wave = 3;
+    spec.candidates = 2000;
+    spec.max_waves = 2;
+    spec.min_shrink = 1.0; // never stop for shrinking: wave 2 is what the test looks at
+    const HistoryMatch hm = history_match(factors, targets, sim, spec);
+    REQUIRE(hm.waves.size() == 2);
+    REQUIRE(hm.waves[0].used[0][0]);
+    int inside = 0;
+    for (const auto& r : hm.runs)
+        inside += hm.non_implausible(0, r.x, 1);
+    REQUIRE(inside < 6); // too few inside wave 1's space for an emulator
+    REQUIRE(hm.runs.size() == 11);
+    REQUIRE(hm.emulators[1].em[0][0] != nullptr);
+    CHECK(hm.emulators[1].em[0][0]->size() == 11);
+    CHECK(hm.waves[1].used[0][0]);
+    CHECK(hm.non_implausible(0, {0.2, 0.5, 0.5}));
+}
+
 TEST_CASE("emulate: maximin subsets spread out and avoid existing points", "[emulate]") {
     std::vector<CalibrationFactor> f = {{"a", 0, 1}};
     std::vector<std::vector<double>> pts;
