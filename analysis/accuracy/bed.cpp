@@ -244,9 +244,9 @@ BedStudy analyse_bed_accuracy(const std::string& dir, const std::string& collisi
     }
     if (best) {
         best->chosen = true;
-        b.choice = best->integrator + " at dt = " + num(best->dt) + " s (" +
-                   num(best->seconds_per_cycle) + " s per cycle, restitution error " +
-                   sci(best->restitution_error) + ", field q = " + num(best->q_field) +
+        b.choice = best->integrator + " at dt = " + format_g(best->dt, 6) + " s (" +
+                   format_g(best->seconds_per_cycle, 6) + " s per cycle, restitution error " +
+                   sci(best->restitution_error) + ", field q = " + format_g(best->q_field, 6) +
                    ", ledger residual " + sci(best->residual) + ")";
     } else {
         b.choice = collisions_dir.empty()
@@ -275,10 +275,12 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
              "cells,S_z,D_z,restitution_error,contact_time_error,reference,field_ok,on_front,"
              "chosen,failure\n";
         for (const BedPoint& p : b.points)
-            o << p.integrator << "," << num(p.dt) << "," << p.runs << "," << p.failed << ","
-              << sci(p.residual) << "," << num(p.seconds_per_cycle) << "," << num(p.surface) << ","
-              << num(p.S) << "," << num(p.S_se) << "," << num(p.D) << "," << num(p.D_se) << ","
-              << num(p.q_field) << "," << p.cells << "," << num(p.S_z) << "," << num(p.D_z) << ","
+            o << p.integrator << "," << format_g(p.dt, 6) << "," << p.runs << "," << p.failed << ","
+              << sci(p.residual) << "," << format_g(p.seconds_per_cycle, 6) << ","
+              << format_g(p.surface, 6) << "," << format_g(p.S, 6) << "," << format_g(p.S_se, 6)
+              << "," << format_g(p.D, 6) << "," << format_g(p.D_se, 6) << ","
+              << format_g(p.q_field, 6) << "," << p.cells << "," << format_g(p.S_z, 6) << ","
+              << format_g(p.D_z, 6) << ","
               << (p.restitution_error < 0 ? "nan" : sci(p.restitution_error)) << ","
               << (p.contact_time_error < 0 ? "nan" : sci(p.contact_time_error)) << ","
               << p.reference << "," << p.field_ok << "," << p.on_front << "," << p.chosen << ",\""
@@ -292,8 +294,8 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
         auto block = [&](auto pred) {
             for (const BedPoint& p : b.points)
                 if (pred(p))
-                    d << sci(p.restitution_error) << " " << num(p.seconds_per_cycle) << " "
-                      << num(p.dt) << " " << num(p.q_field) << "\n";
+                    d << sci(p.restitution_error) << " " << format_g(p.seconds_per_cycle, 6) << " "
+                      << format_g(p.dt, 6) << " " << format_g(p.q_field, 6) << "\n";
             d << "\n\n";
         };
         auto known = [](const BedPoint& p) { return p.runs > 0 && p.restitution_error >= 0; };
@@ -306,8 +308,8 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
             return a->restitution_error < c->restitution_error;
         });
         for (const BedPoint* p : front)
-            d << sci(p->restitution_error) << " " << num(p->seconds_per_cycle) << " " << num(p->dt)
-              << " " << num(p->q_field) << "\n";
+            d << sci(p->restitution_error) << " " << format_g(p->seconds_per_cycle, 6) << " "
+              << format_g(p->dt, 6) << " " << format_g(p->q_field, 6) << "\n";
         d << "\n\n";
         block([](const BedPoint& p) { return p.chosen; });
         // Points that fail a criterion other than the restitution bound (crossed out).
@@ -324,7 +326,7 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
              "set title 'Run time against error; labels: dt (s); line: front of the admissible "
              "points'\n"
              "set arrow from first "
-          << num(b.eps_threshold) << ", graph 0 to first " << num(b.eps_threshold)
+          << format_g(b.eps_threshold, 6) << ", graph 0 to first " << format_g(b.eps_threshold, 6)
           << ", graph 1 nohead dt 3 lc rgb 'gray40'\n"
              "plot 'fig_pareto.dat' index 2 using 1:2 with lines lw 2 lc rgb 'gray50' title "
              "'front', '' index 0 using 1:2 with points pt 7 ps 1.3 lc 1 title 'Gear-6', '' "
@@ -342,8 +344,9 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
         for (const char* name : {"gear6", "verlet"}) {
             for (const BedPoint& p : b.points)
                 if (p.integrator == name && std::isfinite(p.q_field))
-                    d << num(p.dt) << " " << num(p.q_field) << " " << num(std::abs(p.S_z)) << " "
-                      << num(std::abs(p.D_z)) << "\n";
+                    d << format_g(p.dt, 6) << " " << format_g(p.q_field, 6) << " "
+                      << format_g(std::abs(p.S_z), 6) << " " << format_g(std::abs(p.D_z), 6)
+                      << "\n";
             d << "\n\n";
         }
         write_text(b.files, b.out_dir, "fig_field_error.dat", d.str());
@@ -353,7 +356,7 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
              "set xlabel 'dt (s)'\nset ylabel 'q = field difference^2 / seed noise^2'\n"
              "set title 'Averaged displacement field against the reference, in seed noise'\n"
              "set arrow from graph 0, first "
-          << num(b.q_threshold) << " to graph 1, first " << num(b.q_threshold)
+          << format_g(b.q_threshold, 6) << " to graph 1, first " << format_g(b.q_threshold, 6)
           << " nohead dt 3 lc rgb 'gray40'\n"
              "set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb 'gray70'\n"
              "plot 'fig_field_error.dat' index 0 using 1:2 with linespoints lw 2 pt 7 lc 1 title "
@@ -367,22 +370,23 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
     r << "# Bed-level accuracy: " << b.dir << "\n\n"
       << "grainshake " << engine::build::version << " (" << engine::build::git_revision << "), "
       << utc_now() << ".\n\n**Default chosen from the data: " << b.choice << ".**\n\n"
-      << "Reference: " << ref.integrator << " at dt = " << num(ref.dt) << " s (" << ref.runs
+      << "Reference: " << ref.integrator << " at dt = " << format_g(ref.dt, 6) << " s (" << ref.runs
       << " seeds). Criteria: stable (no guard stop), worst restitution error < "
-      << num(b.eps_threshold) << " (collision study"
+      << format_g(b.eps_threshold, 6) << " (collision study"
       << (b.collisions_dir.empty() ? ": none" : " " + b.collisions_dir) << "), field q < "
-      << num(b.q_threshold) << " and both indicators within " << num(b.z_threshold)
+      << format_g(b.q_threshold, 6) << " and both indicators within " << format_g(b.z_threshold, 6)
       << " combined standard errors of the reference, ledger residual < "
-      << num(b.residual_threshold) << "; among those the cheapest.\n\n"
+      << format_g(b.residual_threshold, 6) << "; among those the cheapest.\n\n"
       << "| integrator | dt (s) | runs | failed | ledger residual | s / cycle | surface (cm) | S | "
          "D | q field | S_z | D_z | restitution error | front | default |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BedPoint& p : b.points)
-        r << "| " << p.integrator << " | " << num(p.dt) << (p.reference ? " (ref)" : "") << " | "
-          << p.runs << " | " << p.failed << " | " << sci(p.residual) << " | "
-          << num(p.seconds_per_cycle) << " | " << num(p.surface) << " | " << num(p.S) << " ± "
-          << num(p.S_se) << " | " << num(p.D) << " ± " << num(p.D_se) << " | " << num(p.q_field)
-          << " | " << num(p.S_z) << " | " << num(p.D_z) << " | "
+        r << "| " << p.integrator << " | " << format_g(p.dt, 6) << (p.reference ? " (ref)" : "")
+          << " | " << p.runs << " | " << p.failed << " | " << sci(p.residual) << " | "
+          << format_g(p.seconds_per_cycle, 6) << " | " << format_g(p.surface, 6) << " | "
+          << format_g(p.S, 6) << " ± " << format_g(p.S_se, 6) << " | " << format_g(p.D, 6) << " ± "
+          << format_g(p.D_se, 6) << " | " << format_g(p.q_field, 6) << " | " << format_g(p.S_z, 6)
+          << " | " << format_g(p.D_z, 6) << " | "
           << (p.restitution_error < 0 ? "?" : sci(p.restitution_error)) << " | "
           << (p.on_front ? "yes" : "") << " | " << (p.chosen ? "**yes**" : "") << " |\n";
     bool any_failed = false;
@@ -390,14 +394,14 @@ void write_bed_study(BedStudy& b, bool figures, std::ostream* log) {
         if (p.failed > 0) {
             if (!any_failed) r << "\nGuard stops:\n\n";
             any_failed = true;
-            r << "- " << p.integrator << " dt = " << num(p.dt) << ": " << p.failed
+            r << "- " << p.integrator << " dt = " << format_g(p.dt, 6) << ": " << p.failed
               << " run(s); first: " << p.failure << "\n";
         }
     r << "\nq is the squared difference of the seed-mean displacement field to the reference, "
          "summed over the cells inside the bed (area fraction >= 0.3, above the bottom layer), "
          "divided by its expectation from the seed-to-seed variance (pooled per cell): q ~ 1 "
          "means the difference is seed noise. The bound "
-      << num(b.q_threshold)
+      << format_g(b.q_threshold, 6)
       << " allows for the correlation of neighbouring cells (about 20 independent roll-sized "
          "patches give a 3-sigma band of 1 +- 0.9). Wall time per cycle includes the settling, "
          "spread over the cycles. Per-point data: `accuracy.csv`.\n\n"

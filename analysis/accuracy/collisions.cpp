@@ -123,8 +123,8 @@ CollisionStudy analyse_collisions(const std::string& dir) {
         for (const CollisionRow* r : rows) {
             if (std::abs(r->eps_error) > s.max_eps_error) {
                 s.max_eps_error = std::abs(r->eps_error);
-                s.worst = std::string(r->wall ? "wall" : "pair") + " R = " + num(r->r1) + "/" +
-                          num(r->r2) + ", gamma_n = " + num(r->gamma_n);
+                s.worst = std::string(r->wall ? "wall" : "pair") + " R = " + format_g(r->r1, 6) +
+                          "/" + format_g(r->r2, 6) + ", gamma_n = " + format_g(r->gamma_n, 6);
             }
             s.max_contact_time_error =
                 std::max(s.max_contact_time_error, std::abs(r->contact_time_error));
@@ -153,22 +153,24 @@ void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool f
           << "id,integrator,dt,gamma_n,r1,r2,wall,eps,eps_exact,eps_error,contact_time,"
              "contact_time_exact,contact_time_error,steps,seconds_per_collision\n";
         for (const CollisionRow& r : c.rows)
-            o << r.id << "," << r.integrator << "," << num(r.dt) << "," << num(r.gamma_n) << ","
-              << num(r.r1) << "," << num(r.r2) << "," << (r.wall ? 1 : 0) << "," << num(r.eps)
-              << "," << num(r.eps_exact) << "," << sci(r.eps_error) << "," << num(r.contact_time)
-              << "," << num(r.contact_time_exact) << "," << sci(r.contact_time_error) << ","
-              << num(r.steps) << "," << sci(r.seconds_per_collision) << "\n";
+            o << r.id << "," << r.integrator << "," << format_g(r.dt, 6) << ","
+              << format_g(r.gamma_n, 6) << "," << format_g(r.r1, 6) << "," << format_g(r.r2, 6)
+              << "," << (r.wall ? 1 : 0) << "," << format_g(r.eps, 6) << ","
+              << format_g(r.eps_exact, 6) << "," << sci(r.eps_error) << ","
+              << format_g(r.contact_time, 6) << "," << format_g(r.contact_time_exact, 6) << ","
+              << sci(r.contact_time_error) << "," << format_g(r.steps, 6) << ","
+              << sci(r.seconds_per_collision) << "\n";
         write_text(c.files, c.out_dir, "collisions.csv", o.str());
     }
     {
         std::ostringstream o;
         o << head << "# observed order: least-squares slope of ln|error| vs ln dt over dt <= "
-          << num(c.fit_dt_max) << " s (points with |error| > 1e-12)\n"
+          << format_g(c.fit_dt_max, 6) << " s (points with |error| > 1e-12)\n"
           << "integrator,gamma_n,r1,r2,wall,order_eps,order_contact_time,points\n";
         for (const OrderFit& f : c.fits)
-            o << f.integrator << "," << num(f.gamma_n) << "," << num(f.r1) << "," << num(f.r2)
-              << "," << (f.wall ? 1 : 0) << "," << num(f.order_eps) << ","
-              << num(f.order_contact_time) << "," << f.points << "\n";
+            o << f.integrator << "," << format_g(f.gamma_n, 6) << "," << format_g(f.r1, 6) << ","
+              << format_g(f.r2, 6) << "," << (f.wall ? 1 : 0) << "," << format_g(f.order_eps, 6)
+              << "," << format_g(f.order_contact_time, 6) << "," << f.points << "\n";
         write_text(c.files, c.out_dir, "orders.csv", o.str());
     }
     {
@@ -177,9 +179,9 @@ void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool f
           << "integrator,dt,cases,max_abs_eps_error,max_abs_contact_time_error,worst_case,"
              "median_steps,median_seconds_per_collision\n";
         for (const StepSummary& s : c.steps)
-            o << s.integrator << "," << num(s.dt) << "," << s.cases << "," << sci(s.max_eps_error)
-              << "," << sci(s.max_contact_time_error) << ",\"" << s.worst << "\","
-              << num(s.median_steps) << "," << sci(s.median_seconds) << "\n";
+            o << s.integrator << "," << format_g(s.dt, 6) << "," << s.cases << ","
+              << sci(s.max_eps_error) << "," << sci(s.max_contact_time_error) << ",\"" << s.worst
+              << "\"," << format_g(s.median_steps, 6) << "," << sci(s.median_seconds) << "\n";
         write_text(c.files, c.out_dir, "steps.csv", o.str());
     }
     // Figure: worst-case errors against dt.
@@ -191,8 +193,9 @@ void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool f
             d << "# " << name << "\n";
             for (const StepSummary& s : c.steps)
                 if (s.integrator == name)
-                    d << num(s.dt) << " " << sci(s.max_eps_error) << " "
-                      << sci(s.max_contact_time_error) << " " << num(s.median_steps) << "\n";
+                    d << format_g(s.dt, 6) << " " << sci(s.max_eps_error) << " "
+                      << sci(s.max_contact_time_error) << " " << format_g(s.median_steps, 6)
+                      << "\n";
             d << "\n\n";
         }
         write_text(c.files, c.out_dir, "fig_convergence.dat", d.str());
@@ -229,10 +232,11 @@ void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool f
       << "| integrator | dt (s) | cases | max abs eps error | max rel. contact-time error | "
          "worst case | steps/collision | us/collision |\n|---|---|---|---|---|---|---|---|\n";
     for (const StepSummary& s : c.steps)
-        r << "| " << s.integrator << " | " << num(s.dt) << " | " << s.cases << " | "
+        r << "| " << s.integrator << " | " << format_g(s.dt, 6) << " | " << s.cases << " | "
           << sci(s.max_eps_error) << " | " << sci(s.max_contact_time_error) << " | " << s.worst
-          << " | " << num(s.median_steps) << " | " << num(1e6 * s.median_seconds) << " |\n";
-    r << "\n## Observed convergence order (dt <= " << num(c.fit_dt_max) << " s)\n\n"
+          << " | " << format_g(s.median_steps, 6) << " | " << format_g(1e6 * s.median_seconds, 6)
+          << " |\n";
+    r << "\n## Observed convergence order (dt <= " << format_g(c.fit_dt_max, 6) << " s)\n\n"
       << "| integrator | cases | median order (eps) | range | median order (contact time) | "
          "range |\n|---|---|---|---|---|---|\n";
     for (const char* name : {"gear6", "verlet"}) {
@@ -248,10 +252,10 @@ void write_collision_study(CollisionStudy& c, const std::string& out_dir, bool f
                     v.end());
             if (v.empty()) return std::string("-");
             const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-            return num(*lo) + " .. " + num(*hi);
+            return format_g(*lo, 6) + " .. " + format_g(*hi, 6);
         };
-        r << "| " << name << " | " << oe.size() << " | " << num(median(oe)) << " | " << range(oe)
-          << " | " << num(median(ot)) << " | " << range(ot) << " |\n";
+        r << "| " << name << " | " << oe.size() << " | " << format_g(median(oe), 6) << " | "
+          << range(oe) << " | " << format_g(median(ot), 6) << " | " << range(ot) << " |\n";
     }
     r << "\nPer-case orders: `orders.csv`; every collision: `collisions.csv`; worst cases: "
          "`steps.csv`.\n\n"

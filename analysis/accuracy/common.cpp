@@ -17,10 +17,6 @@ namespace layout = engine::layout;
 namespace fs = std::filesystem;
 using engine::io::RunFileReader;
 
-std::string num(double v) {
-    return format_g(v, 6);
-}
-
 std::string sci(double v) {
     if (!std::isfinite(v)) return "nan";
     char b[40];

@@ -14,8 +14,6 @@ namespace gs::analysis::accuracy {
 
 inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-/// %g with 6 significant digits.
-std::string num(double v);
 /// %.2e, "nan" for a non-finite value.
 std::string sci(double v);
 /// Median of the finite values; NaN if there is none.

@@ -36,10 +36,6 @@ constexpr double kZ95 = 1.959963984540054;
 // two. A ratio passes up to two of those sd above its expectation: expected x (1 + 2 x 0.42).
 constexpr double kRatioSlack = 1.85;
 
-std::string num(double v) {
-    return format_g(v, 6);
-}
-
 /// The settings: the options' lists, or a quarter, a half and all of `full` (distinct, >= lo).
 std::vector<int> settings(const std::vector<int>& given, int full, int lo) {
     std::vector<int> v = given;
@@ -228,9 +224,9 @@ void judge_convergence(ConvergenceStudy& c) {
                 ++v.steps_stayed;
             } else {
                 std::ostringstream w;
-                w << "moved " << num(st.shift) << " in ln gamma_n from " << st.from->cycles
+                w << "moved " << format_g(st.shift, 6) << " in ln gamma_n from " << st.from->cycles
                   << " cycles x " << st.from->seeds << " seeds to " << st.to->cycles << " x "
-                  << st.to->seeds << " (allowed " << num(st.allowed) << ")";
+                  << st.to->seeds << " (allowed " << format_g(st.allowed, 6) << ")";
                 why.push_back(w.str());
             }
         }
@@ -257,8 +253,8 @@ void judge_convergence(ConvergenceStudy& c) {
                 (why.size() > 1 ? " (and " + std::to_string(why.size() - 1) + " more)" : "");
         } else if (std::isfinite(v.overall_ratio) &&
                    v.overall_ratio > kRatioSlack * v.overall_expected) {
-            v.verdict = "not converged: the interval shrank by " + num(v.overall_ratio) +
-                        " where the data predict " + num(v.overall_expected);
+            v.verdict = "not converged: the interval shrank by " + format_g(v.overall_ratio, 6) +
+                        " where the data predict " + format_g(v.overall_expected, 6);
         } else {
             v.verdict = "converged";
             v.converged = true;
@@ -298,7 +294,8 @@ void write_convergence(ConvergenceStudy& c) {
     md << "# Convergence of the transitions: " << c.dir << "\n\n"
        << "Written by `study analyze " << c.dir << " --kind convergence` (" << analysis_stamp()
        << "). " << c.runs << " runs; every run stores at least " << c.stored_blocks
-       << " averaging blocks of " << num(c.block_cycles) << " cycles; at least " << c.replicas
+       << " averaging blocks of " << format_g(c.block_cycles, 6) << " cycles; at least "
+       << c.replicas
        << " replicas at every gamma_n. Each setting below is the damping analysis of the study "
           "read with the first K blocks of every run and replicas 0 .. N-1 (docs/analysis.md, "
           "\"Convergence\").\n\n"
@@ -308,7 +305,7 @@ void write_convergence(ConvergenceStudy& c) {
           "the data and with half the averaging, every step between located settings stays, "
           "and its 68 % interval shrank from the first located setting to the full study by no "
           "more than "
-       << num(kRatioSlack)
+       << format_g(kRatioSlack, 6)
        << " x the ratio the data predict (sqrt of the data ratio). Step-fit rows are the "
           "definitions under test; the others are detection diagnostics.\n\n";
     for (const std::string& w : c.warnings)
@@ -319,13 +316,13 @@ void write_convergence(ConvergenceStudy& c) {
     for (const ConvergenceVerdict& v : c.verdicts)
         md << "| " << v.key << " | " << (v.definition ? "step fit" : "diagnostic") << " | "
            << v.verdict << " | " << v.located << " / " << v.cells << " | " << v.steps_stayed
-           << " / " << v.steps_tested << " | " << num(v.overall_ratio) << " ("
-           << num(v.overall_expected) << ") |\n";
+           << " / " << v.steps_tested << " | " << format_g(v.overall_ratio, 6) << " ("
+           << format_g(v.overall_expected, 6) << ") |\n";
     for (const ConvergenceVerdict& v : c.verdicts) {
         md << "\n## " << v.key << ": " << v.name << "\n\nestimate [68 % interval] by averaged "
            << "cycles (columns) and seeds (rows):\n\n| seeds |";
         for (int b : c.blocks)
-            md << " " << num(b * c.block_cycles) << " cycles |";
+            md << " " << format_g(b * c.block_cycles, 6) << " cycles |";
         md << "\n|---|";
         for (std::size_t i = 0; i < c.blocks.size(); ++i)
             md << "---|";
@@ -336,8 +333,8 @@ void write_convergence(ConvergenceStudy& c) {
                 for (const ConvergenceCell& x : c.cells)
                     if (x.key == v.key && x.blocks == b && x.seeds == s) {
                         if (located(x.t))
-                            md << " " << num(x.t.estimate) << " [" << num(x.t.q16) << ", "
-                               << num(x.t.q84) << "] |";
+                            md << " " << format_g(x.t.estimate, 6) << " [" << format_g(x.t.q16, 6)
+                               << ", " << format_g(x.t.q84, 6) << "] |";
                         else
                             md << " " << x.t.status << " |";
                     }

@@ -8,16 +8,11 @@
 #include <numeric>
 #include <sstream>
 
+#include "engine/text/number.hpp"
+
 namespace gs::analysis {
 
 namespace {
-
-std::string num(double v) {
-    if (std::isnan(v)) return "NaN";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
 
 /// 10 significant digits: the emulator-against-run data, whose differences are checked.
 std::string num10(double v) {
@@ -113,15 +108,19 @@ std::string map_csv(const ImplausibilityMap& m, const std::vector<CalibrationFac
       << m.kept << " non-implausible; the two most constraining factors x = " << plain(labels[m.fx])
       << ", y = " << plain(labels[m.fy]) << " (scores";
     for (std::size_t j = 0; j < factors.size(); ++j)
-        s << (j ? "; " : " ") << plain(labels[j]) << " " << num(m.scores[j]);
+        s << (j ? "; " : " ") << plain(labels[j]) << " "
+          << text::format_significant(m.scores[j], 6, "NaN");
     s << ")\n";
     s << "x,y,candidates,min_implausibility,optical_depth\n";
     for (int ix = 0; ix < m.nx; ++ix)
         for (int iy = 0; iy < m.ny; ++iy) {
             const auto k = static_cast<std::size_t>(ix * m.ny + iy);
-            s << num(centre(factors[m.fx], ix, m.nx)) << ","
-              << (m.ny == 1 ? "0" : num(centre(factors[m.fy], iy, m.ny))) << "," << m.count[k]
-              << "," << num(m.min_implausibility[k]) << "," << num(m.depth[k]) << "\n";
+            s << text::format_significant(centre(factors[m.fx], ix, m.nx), 6, "NaN") << ","
+              << (m.ny == 1 ? "0"
+                            : text::format_significant(centre(factors[m.fy], iy, m.ny), 6, "NaN"))
+              << "," << m.count[k] << ","
+              << text::format_significant(m.min_implausibility[k], 6, "NaN") << ","
+              << text::format_significant(m.depth[k], 6, "NaN") << "\n";
         }
     return s.str();
 }
@@ -131,35 +130,42 @@ std::string map_gnuplot(const ImplausibilityMap& m, const std::vector<Calibratio
                         const std::string& png, const std::string& title) {
     const CalibrationFactor& fx = factors[m.fx];
     const CalibrationFactor& fy = factors[m.fy];
-    const std::string cap = num(2 * cut);
+    const std::string cap = text::format_significant(2 * cut, 6, "NaN");
     std::ostringstream g;
     g << "set terminal pngcairo size 1200,520 font 'sans,10' noenhanced\n"
       << "set output '" << png << "'\n"
       << "set datafile separator ','\nset key autotitle columnhead\n"
       << "set multiplot layout 1,2 title '" << plain(title) << "'\n"
       << "set xlabel '" << plain(labels[m.fx]) << "'\n"
-      << "set xrange [" << num(fx.lo) << ":" << num(fx.hi) << "]\n";
+      << "set xrange [" << text::format_significant(fx.lo, 6, "NaN") << ":"
+      << text::format_significant(fx.hi, 6, "NaN") << "]\n";
     if (m.ny == 1) { // one factor: the profiles
         g << "set yrange [0:" << cap << "]\nset ylabel 'minimum implausibility'\n"
-          << "set title 'minimum implausibility (cut " << num(cut) << ")'\n"
+          << "set title 'minimum implausibility (cut " << text::format_significant(cut, 6, "NaN")
+          << ")'\n"
           << "plot '" << csv << "' using 1:($4>" << cap << "?" << cap
-          << ":$4) with histeps notitle, " << num(cut) << " with lines dt 2 notitle\n"
+          << ":$4) with histeps notitle, " << text::format_significant(cut, 6, "NaN")
+          << " with lines dt 2 notitle\n"
           << "set yrange [0:1.05]\nset ylabel 'optical depth'\n"
-          << "set title 'optical depth: share of candidates with I <= " << num(cut) << "'\n"
+          << "set title 'optical depth: share of candidates with I <= "
+          << text::format_significant(cut, 6, "NaN") << "'\n"
           << "plot '" << csv << "' using 1:5 with histeps notitle\n";
     } else {
         g << "set ylabel '" << plain(labels[m.fy]) << "'\n"
-          << "set yrange [" << num(fy.lo) << ":" << num(fy.hi) << "]\n"
+          << "set yrange [" << text::format_significant(fy.lo, 6, "NaN") << ":"
+          << text::format_significant(fy.hi, 6, "NaN") << "]\n"
           << "set cbrange [0:" << cap
           << "]\n"
           // Green below the cut, red above it; the cut is the scale's middle.
           << "set palette defined (0 '#1a9850', 0.5 '#ffffbf', 1 '#d73027')\n"
-          << "set title 'minimum implausibility (cut " << num(cut) << " at mid-scale; white: no "
+          << "set title 'minimum implausibility (cut " << text::format_significant(cut, 6, "NaN")
+          << " at mid-scale; white: no "
           << "candidate)'\n"
           << "plot '" << csv << "' using 1:2:($4>" << cap << "?" << cap
           << ":$4) with image notitle\n"
           << "set cbrange [0:1]\nset palette defined (0 'white', 1 '#08306b')\n"
-          << "set title 'optical depth: share of candidates with I <= " << num(cut) << "'\n"
+          << "set title 'optical depth: share of candidates with I <= "
+          << text::format_significant(cut, 6, "NaN") << "'\n"
           << "plot '" << csv << "' using 1:2:5 with image notitle\n";
     }
     g << "unset multiplot\n";
@@ -243,9 +249,9 @@ std::string nroy_csv(const HistoryMatch& hm, const std::vector<std::string>& lev
         s << ",nroy_" << plain(l);
     s << "\n";
     for (const WaveReport& r : hm.waves) {
-        s << r.wave << "," << num(r.fraction);
+        s << r.wave << "," << text::format_significant(r.fraction, 6, "NaN");
         for (double f : r.level_fraction)
-            s << "," << num(f);
+            s << "," << text::format_significant(f, 6, "NaN");
         s << "\n";
     }
     return s.str();

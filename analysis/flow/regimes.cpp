@@ -14,14 +14,6 @@ namespace gs::analysis {
 
 namespace {
 
-std::string num(double v) {
-    return format_g(v, 3);
-}
-
-} // namespace
-
-namespace {
-
 /// The fallback without block errors of psi (no face fluxes): stream_pattern's fold at the cell
 /// centres, its standard error from the flux errors.
 TopologyInput cell_input(const Field& f, const std::vector<double>& surface, double bottom) {
@@ -162,8 +154,8 @@ std::string regime_disagreement(const ColumnIndicators& ind, const Topology& t,
     if (same(ind.regime, t.regime)) return "";
     if (t.regime == "undetermined") return "topology undetermined: " + t.reason;
     if (ind.regime == "unclear")
-        return "column indicators unclear (S = " + num(ind.S) + " ± " + num(ind.S_se) +
-               " without a significant return flow, or no standard errors)";
+        return "column indicators unclear (S = " + format_g(ind.S, 3) + " ± " +
+               format_g(ind.S_se, 3) + " without a significant return flow, or no standard errors)";
     std::vector<std::string> why;
     const std::string cs = column_presence(ind.surface), cb = column_presence(ind.bulk);
     const double xs = o.surface_x, xb = o.bulk_x, w = 0.5 * o.column_width;
@@ -179,32 +171,35 @@ std::string regime_disagreement(const ColumnIndicators& ind, const Topology& t,
             double reach = 0;
             for (const RollCell& c : t.cells)
                 if (c.kind == "surface") reach = std::max(reach, c.x_max);
-            why.push_back("the surface cell does not reach the column x = " + num(xs) +
-                          " (it ends at x = " + num(reach) + ")");
+            why.push_back("the surface cell does not reach the column x = " + format_g(xs, 3) +
+                          " (it ends at x = " + format_g(reach, 3) + ")");
         } else {
-            why.push_back("a surface cell covers x = " + num(xs) + " but S = " + num(ind.S) +
-                          " ± " + num(ind.S_se) + " over the top " + num(o.surface_band) +
+            why.push_back("a surface cell covers x = " + format_g(xs, 3) +
+                          " but S = " + format_g(ind.S, 3) + " ± " + format_g(ind.S_se, 3) +
+                          " over the top " + format_g(o.surface_band, 3) +
                           " cm is not significant with a return flow there");
         }
     }
     if (cs == "present" && t.surface != "present")
-        why.push_back("the column's S is significant (" + num(ind.S) + " ± " + num(ind.S_se) +
-                      " at " + num(o.significance) +
+        why.push_back("the column's S is significant (" + format_g(ind.S, 3) + " ± " +
+                      format_g(ind.S_se, 3) + " at " + format_g(o.significance, 3) +
                       " se) but no clockwise cell at the surface is at the field-wide level "
                       "(strongest |z| = " +
-                      num(t.z_surface) + ", needed " + num(t.z_present) + ")");
+                      format_g(t.z_surface, 3) + ", needed " + format_g(t.z_present, 3) + ")");
     if (t.bulk == "present" && cb != "present") {
         if (!reaches("bulk", xb))
-            why.push_back("the bulk cell does not reach the column x = " + num(xb));
+            why.push_back("the bulk cell does not reach the column x = " + format_g(xb, 3));
         else
-            why.push_back("a bulk cell covers x = " + num(xb) + " but D = " + num(ind.D) + " ± " +
-                          num(ind.D_se) + " is not significantly negative there");
+            why.push_back("a bulk cell covers x = " + format_g(xb, 3) +
+                          " but D = " + format_g(ind.D, 3) + " ± " + format_g(ind.D_se, 3) +
+                          " is not significantly negative there");
     }
     if (cb == "present" && t.bulk != "present")
-        why.push_back("the column's D is significant (" + num(ind.D) + " ± " + num(ind.D_se) +
+        why.push_back("the column's D is significant (" + format_g(ind.D, 3) + " ± " +
+                      format_g(ind.D_se, 3) +
                       ") but no counter-clockwise cell is at the field-wide level (strongest "
                       "|z| = " +
-                      num(t.z_bulk) + ", needed " + num(t.z_present) + ")");
+                      format_g(t.z_bulk, 3) + ", needed " + format_g(t.z_present, 3) + ")");
     if (why.empty()) why.push_back("columns '" + ind.regime + "', topology '" + t.regime + "'");
     std::string s;
     for (const std::string& x : why)

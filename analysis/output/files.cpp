@@ -30,6 +30,13 @@ std::string format_g(double v, int digits, std::string_view non_finite) {
     return b;
 }
 
+std::string format_fixed(double v, int decimals, std::string_view non_finite) {
+    if (!std::isfinite(v)) return std::string(non_finite);
+    char b[352]; // %f of DBL_MAX: 309 digits before the point
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    return b;
+}
+
 std::string format_roundtrip(double v, std::string_view non_finite) {
     if (!std::isfinite(v)) return std::string(non_finite);
     char b[40];

@@ -37,10 +37,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-    return format_g(v, 4);
-}
-
 /// The numeric value of a scene key (the axes must be numbers).
 double axis_value(const engine::Scene& s, const std::string& key, const std::string& where) {
     const std::string v = engine::canonical_value_of(s, key);
@@ -141,8 +137,8 @@ PhaseMap analyse_phase_map(const std::string& dir, AnalysisOptions o, std::ostre
         const std::string text = engine::canonical_yaml_without(rec.scene, {"seed"});
         const auto [it, fresh] = scene_at.try_emplace({r.a, r.b}, text);
         if (!fresh && it->second != text)
-            throw InputError(rec.path + ": runs at " + m.key_a + " = " + num(r.a) + ", " + m.key_b +
-                             " = " + num(r.b) +
+            throw InputError(rec.path + ": runs at " + m.key_a + " = " + format_g(r.a, 4) + ", " +
+                             m.key_b + " = " + format_g(r.b, 4) +
                              " differ in keys other than the seed; a phase map needs one scene "
                              "per grid point (analyse them with kind: sensitivity)");
         // Columns at the same fractions of each run's own width.
@@ -321,15 +317,17 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
       << "# per grid point: W = seed mean of u_y at the folded wall column over the bed (cm per "
          "snapshot interval, < 0 down along the walls), its seed standard error (one run: its "
          "block error), t = W / se, the two-sided t quantile at level "
-      << num(m.level) << " and the class; h_over_L, speed = A 2 pi f / sqrt(L g) seed means\n"
+      << format_g(m.level, 4)
+      << " and the class; h_over_L, speed = A 2 pi f / sqrt(L g) seed means\n"
       << m.key_a << "," << m.key_b
       << ",runs,failed,W,W_se,t,t_crit,wall_flow,h_over_L,speed,regimes,topology,dominance,"
          "kappa\n";
     for (const PhasePoint& p : m.points)
-        c << num(p.a) << "," << num(p.b) << "," << p.runs << "," << p.failed << "," << num(p.W)
-          << "," << num(p.W_se) << "," << num(p.t) << "," << num(p.t_crit) << "," << p.wall_flow
-          << "," << num(p.h_over_L) << "," << num(p.speed) << ",\"" << p.regimes << "\","
-          << p.topology << "," << num(p.dominance) << "," << num(p.kappa) << "\n";
+        c << format_g(p.a, 4) << "," << format_g(p.b, 4) << "," << p.runs << "," << p.failed << ","
+          << format_g(p.W, 4) << "," << format_g(p.W_se, 4) << "," << format_g(p.t, 4) << ","
+          << format_g(p.t_crit, 4) << "," << p.wall_flow << "," << format_g(p.h_over_L, 4) << ","
+          << format_g(p.speed, 4) << ",\"" << p.regimes << "\"," << p.topology << ","
+          << format_g(p.dominance, 4) << "," << format_g(p.kappa, 4) << "\n";
     put("phase.csv", c.str());
 
     std::ostringstream r;
@@ -337,10 +335,10 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
       << "run," << m.key_a << "," << m.key_b
       << ",W,W_se,S,D,surface,width,speed,regime,topology,dominance\n";
     for (const PhaseRun& v : m.run_values)
-        r << v.id << "," << num(v.a) << "," << num(v.b) << "," << num(v.W) << "," << num(v.W_se)
-          << "," << num(v.S) << "," << num(v.D) << "," << num(v.h) << "," << num(v.width) << ","
-          << num(v.speed) << ",\"" << v.regime << "\"," << v.topology << "," << num(v.dominance)
-          << "\n";
+        r << v.id << "," << format_g(v.a, 4) << "," << format_g(v.b, 4) << "," << format_g(v.W, 4)
+          << "," << format_g(v.W_se, 4) << "," << format_g(v.S, 4) << "," << format_g(v.D, 4) << ","
+          << format_g(v.h, 4) << "," << format_g(v.width, 4) << "," << format_g(v.speed, 4) << ",\""
+          << v.regime << "\"," << v.topology << "," << format_g(v.dominance, 4) << "\n";
     put("phase_runs.csv", r.str());
 
     std::ostringstream b;
@@ -351,10 +349,10 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
          "sign (located_fraction)\n"
       << "along,at_key,at,lo,hi,estimate,q16,q84,located_fraction,from,to,decided\n";
     for (const PhaseBoundary& x : m.boundaries)
-        b << x.along << "," << x.at_key << "," << num(x.at) << "," << num(x.lo) << "," << num(x.hi)
-          << "," << num(x.estimate) << "," << num(x.q16) << "," << num(x.q84) << ","
-          << num(x.located_fraction) << "," << x.from << "," << x.to << "," << (x.decided ? 1 : 0)
-          << "\n";
+        b << x.along << "," << x.at_key << "," << format_g(x.at, 4) << "," << format_g(x.lo, 4)
+          << "," << format_g(x.hi, 4) << "," << format_g(x.estimate, 4) << "," << format_g(x.q16, 4)
+          << "," << format_g(x.q84, 4) << "," << format_g(x.located_fraction, 4) << "," << x.from
+          << "," << x.to << "," << (x.decided ? 1 : 0) << "\n";
     put("phase_boundaries.csv", b.str());
 
     // The figure: classes on the grid, boundaries along the first axis with their intervals.
@@ -395,7 +393,7 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
                 if (!lg || v.size() < 2 || v.back() >= 10 * v.front()) return t.str();
                 t << "set " << axis << "tics (";
                 for (std::size_t k = 0; k < v.size(); ++k)
-                    t << (k ? ", " : "") << "'" << num(v[k]) << "' " << v[k];
+                    t << (k ? ", " : "") << "'" << format_g(v[k], 4) << "' " << v[k];
                 t << ")\n";
                 return t.str();
             };
@@ -423,7 +421,7 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
                        << ", " << sp / n << ") at graph 1.02, first " << m.b_values[ib]
                        << " left\n";
             }
-            gp << "set title 'wall flow at the column x = 0.1 L (" << num(100 * m.level)
+            gp << "set title 'wall flow at the column x = 0.1 L (" << format_g(100 * m.level, 4)
                << " % t-test over seeds)'\n"
                << "set key below horizontal\n"
                << "plot 'phase_map.dat' using 1:($3==0?$2:1/0) with points pt 7 ps 2.2 lc rgb "
@@ -451,29 +449,29 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
           "from the bottom layer to the top band) is 'down' (the paper's high-damping bulk "
           "rolls) or 'up' (grains rising at the walls, the low-damping pattern) when |W| exceeds "
           "t se, with se the seed standard error and t the two-sided Student quantile at level "
-       << num(m.level)
+       << format_g(m.level, 4)
        << " for n - 1 degrees of freedom (one seed: its block error and the normal quantile); "
           "'undetermined' otherwise. Each cell: class, W ± se, h/L; then the roll regime from "
           "the topology of the seed-pooled stream function (docs/analysis.md, \"Roll cells and "
           "regime\"). The seeds' column regimes and the dominance Q are in `phase.csv`.\n\n| "
        << m.key_b << " \\ " << m.key_a << " |";
     for (const double a : m.a_values)
-        md << " " << num(a) << " |";
+        md << " " << format_g(a, 4) << " |";
     md << "\n|---|";
     for (std::size_t k = 0; k < m.a_values.size(); ++k)
         md << "---|";
     md << "\n";
     for (std::size_t ib = 0; ib < m.b_values.size(); ++ib) {
-        md << "| " << num(m.b_values[ib]) << " |";
+        md << "| " << format_g(m.b_values[ib], 4) << " |";
         for (std::size_t ia = 0; ia < m.a_values.size(); ++ia) {
             const PhasePoint& p = *m.at(ia, ib);
             if (p.runs == 0) {
                 md << " (" << p.failed << " failed) |";
                 continue;
             }
-            md << " " << p.wall_flow << " " << num(p.W) << " ± " << num(p.W_se) << ", h/L "
-               << format_g(p.h_over_L, 2) << "; " << p.topology << (p.failed ? " (+failed)" : "")
-               << " |";
+            md << " " << p.wall_flow << " " << format_g(p.W, 4) << " ± " << format_g(p.W_se, 4)
+               << ", h/L " << format_g(p.h_over_L, 2) << "; " << p.topology
+               << (p.failed ? " (+failed)" : "") << " |";
         }
         md << "\n";
     }
@@ -483,18 +481,19 @@ void write_phase_map(PhaseMap& m, bool figures, std::ostream* log) {
           "decided.\n\n| along | at | bracket | estimate | 16-84 % | located | from → to | "
           "decided |\n|---|---|---|---|---|---|---|---|\n";
     for (const PhaseBoundary& x : m.boundaries)
-        md << "| " << x.along << " | " << x.at_key << " = " << num(x.at) << " | " << num(x.lo)
-           << " – " << num(x.hi) << " | " << num(x.estimate) << " | " << num(x.q16) << " – "
-           << num(x.q84) << " | " << format_g(100 * x.located_fraction, 3) << " % | " << x.from
-           << " → " << x.to << " | " << (x.decided ? "yes" : "no") << " |\n";
+        md << "| " << x.along << " | " << x.at_key << " = " << format_g(x.at, 4) << " | "
+           << format_g(x.lo, 4) << " – " << format_g(x.hi, 4) << " | " << format_g(x.estimate, 4)
+           << " | " << format_g(x.q16, 4) << " – " << format_g(x.q84, 4) << " | "
+           << format_g(100 * x.located_fraction, 3) << " % | " << x.from << " → " << x.to << " | "
+           << (x.decided ? "yes" : "no") << " |\n";
     if (m.boundaries.empty()) md << "| none | | | | | | | |\n";
     bool any = false;
     for (const PhasePoint& p : m.points)
         if (p.failed > 0) {
             if (!any) md << "\nGuard stops:\n\n";
             any = true;
-            md << "- " << m.key_a << " = " << num(p.a) << ", " << m.key_b << " = " << num(p.b)
-               << ": " << p.failed << " run(s); first: " << p.failure << "\n";
+            md << "- " << m.key_a << " = " << format_g(p.a, 4) << ", " << m.key_b << " = "
+               << format_g(p.b, 4) << ": " << p.failed << " run(s); first: " << p.failure << "\n";
         }
     if (!m.left_out.empty()) {
         md << "\nLeft out:\n\n";

@@ -21,10 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-    return format_g(v, 7, "NaN");
-}
-
 /// text for an enhanced-text gnuplot label in single quotes: literal underscores and carets.
 std::string esc(const std::string& t) {
     std::string o;
@@ -79,17 +75,20 @@ std::string mark(const Transition* t, const std::string& colour, const std::stri
         // Over a colour map a shaded band would change the colours a reader compares: there the
         // interval is a bar with end marks at the top of the frame instead.
         if (!shade && std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
-            s << "set arrow from " << num(t->total_lo) << ", graph " << label_y - 0.03 << " to "
-              << num(t->total_hi) << ", graph " << label_y - 0.03
-              << " heads size screen 0.005,90 lc rgb '" << colour << "' lw 2 front\n";
+            s << "set arrow from " << format_g(t->total_lo, 7, "NaN") << ", graph "
+              << label_y - 0.03 << " to " << format_g(t->total_hi, 7, "NaN") << ", graph "
+              << label_y - 0.03 << " heads size screen 0.005,90 lc rgb '" << colour
+              << "' lw 2 front\n";
         else if (std::isfinite(t->total_lo) && std::isfinite(t->total_hi))
-            s << "set object " << ++obj << " rect from " << num(t->total_lo) << ", graph 0 to "
-              << num(t->total_hi) << ", graph 1 front fc rgb '" << colour
-              << "' fs transparent solid 0.12 noborder\n";
-        s << "set arrow from " << num(t->estimate) << ", graph 0 to " << num(t->estimate)
-          << ", graph 1 nohead lc rgb '" << colour << "' lw 2 dt " << dash << " front\n";
-        s << "set label '" << indicator_label(t->indicator) << ": " << num(std::round(t->estimate))
-          << "' at " << num(t->estimate) << ", graph " << label_y << " offset 0.5,0 tc rgb '"
+            s << "set object " << ++obj << " rect from " << format_g(t->total_lo, 7, "NaN")
+              << ", graph 0 to " << format_g(t->total_hi, 7, "NaN") << ", graph 1 front fc rgb '"
+              << colour << "' fs transparent solid 0.12 noborder\n";
+        s << "set arrow from " << format_g(t->estimate, 7, "NaN") << ", graph 0 to "
+          << format_g(t->estimate, 7, "NaN") << ", graph 1 nohead lc rgb '" << colour
+          << "' lw 2 dt " << dash << " front\n";
+        s << "set label '" << indicator_label(t->indicator) << ": "
+          << format_g(std::round(t->estimate), 7, "NaN") << "' at "
+          << format_g(t->estimate, 7, "NaN") << ", graph " << label_y << " offset 0.5,0 tc rgb '"
           << colour << "' front\n";
     } else {
         s << "set label '" << indicator_label(t->indicator) << ": " << t->status
@@ -145,7 +144,7 @@ std::string gamma_tics(const AnalysisResults& r) {
     s << "set xtics (";
     for (std::size_t i = 0; i < r.groups.size(); ++i)
         s << (i ? ", " : "") << "'" << tic_label(r.groups[i].gamma_n) << "' "
-          << num(r.groups[i].gamma_n);
+          << format_g(r.groups[i].gamma_n, 7, "NaN");
     s << ")";
     if (r.groups.size() > 6) s << " rotate by 45 right";
     s << "\nset mxtics 1\nset bmargin " << (r.groups.size() > 6 ? 5 : 4)
@@ -191,14 +190,16 @@ Figure fig1(const AnalysisResults& r) {
                 "Fig. 1-like: seed-pooled displacement field (" + unit_label(r) +
                     ", container frame); arrows scaled by S_k (edit to restyle), red arrow: "
                     "scale key; dashed: surface; grey +: cells below " +
-                    num(o.fig1_min_phi) + " x the bed's median solid fraction (masked)",
+                    format_g(o.fig1_min_phi, 7, "NaN") +
+                    " x the bed's median solid fraction (masked)",
                 cols * pw, rows * ph + 40);
     s << "set multiplot layout " << rows << "," << cols << " title '"
       << esc("cycle-averaged displacement field (" + r.method + "; " + unit_label(r) +
              "; red: arrow-scale key; grey +: masked dilute cells)")
       << "'\n";
-    s << "unset key\nset size ratio -1\nset xrange [0:" << num(g0.width())
-      << "]\nset yrange [0:" << num(ymax) << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
+    s << "unset key\nset size ratio -1\nset xrange [0:" << format_g(g0.width(), 7, "NaN")
+      << "]\nset yrange [0:" << format_g(ymax, 7, "NaN")
+      << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
     for (std::size_t pi = 0; pi < panels.size(); ++pi) {
         const Panel& p = panels[pi];
         const Field& fl = p.g->pooled;
@@ -206,8 +207,8 @@ Figure fig1(const AnalysisResults& r) {
         const std::string sdat = "fig1_panel" + std::to_string(pi + 1) + "_surface.dat";
         std::ostringstream d, sd;
         const double uf = unit_factor(r);
-        d << "# x y ux uy (cm, " << unit_label(r) << "); gamma_n = " << num(p.g->gamma_n) << ", "
-          << p.g->runs.size()
+        d << "# x y ux uy (cm, " << unit_label(r)
+          << "); gamma_n = " << format_g(p.g->gamma_n, 7, "NaN") << ", " << p.g->runs.size()
           << " seeds; cells with solid fraction < fig1.min_phi x the bed's "
              "median are in "
           << "fig1_panel" << pi + 1 << "_masked.dat\n";
@@ -223,8 +224,9 @@ Figure fig1(const AnalysisResults& r) {
         const double phi_cut =
             o.fig1_min_phi * (bed_phi.empty() ? 1.0 : bed_phi[bed_phi.size() / 2]);
         std::ostringstream md;
-        md << "# x y phi: cells with solid fraction below " << num(phi_cut) << " = fig1.min_phi "
-           << num(o.fig1_min_phi) << " x the bed's median (no arrow drawn)\n";
+        md << "# x y phi: cells with solid fraction below " << format_g(phi_cut, 7, "NaN")
+           << " = fig1.min_phi " << format_g(o.fig1_min_phi, 7, "NaN")
+           << " x the bed's median (no arrow drawn)\n";
         std::vector<double> mag;
         for (int iy = 0; iy < fl.grid.ny; ++iy)
             for (int ix = 0; ix < fl.grid.nx; ++ix) {
@@ -235,18 +237,21 @@ Figure fig1(const AnalysisResults& r) {
                 // few fast grains: its mean displacement is large and noisy, and would dominate
                 // the arrows and their scale.
                 if (c < fl.phi.size() && fl.phi[c] < phi_cut) {
-                    md << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(fl.phi[c])
+                    md << format_g(fl.grid.x(ix), 7, "NaN") << " "
+                       << format_g(fl.grid.y(iy), 7, "NaN") << " " << format_g(fl.phi[c], 7, "NaN")
                        << "\n";
                     continue;
                 }
-                d << num(fl.grid.x(ix)) << " " << num(fl.grid.y(iy)) << " " << num(uf * fl.ux[c])
-                  << " " << num(uf * fl.uy[c]) << "\n";
+                d << format_g(fl.grid.x(ix), 7, "NaN") << " " << format_g(fl.grid.y(iy), 7, "NaN")
+                  << " " << format_g(uf * fl.ux[c], 7, "NaN") << " "
+                  << format_g(uf * fl.uy[c], 7, "NaN") << "\n";
                 mag.push_back(uf * std::hypot(fl.ux[c], fl.uy[c]));
             }
         const std::vector<double> h = surface_heights(fl, {o.surface_fraction, o.bottom});
         sd << "# x h (cm)\n";
         for (int ix = 0; ix < fl.grid.nx; ++ix)
-            sd << num(fl.grid.x(ix)) << " " << num(h[static_cast<std::size_t>(ix)]) << "\n";
+            sd << format_g(fl.grid.x(ix), 7, "NaN") << " "
+               << format_g(h[static_cast<std::size_t>(ix)], 7, "NaN") << "\n";
         const double q = quantile_abs(mag, 0.95);
         const double scale = q > 0 ? 1.5 * fl.grid.cell / q : 1.0;
         // The arrow-scale key: an arrow of a round length near the 95 % quantile, top left.
@@ -258,7 +263,8 @@ Figure fig1(const AnalysisResults& r) {
         const std::string kdat = "fig1_panel" + std::to_string(pi + 1) + "_key.dat";
         std::ostringstream kd;
         kd << "# x y dx dy label: the arrow-scale key (" << unit_label(r) << ")\n"
-           << num(0.04 * g0.width()) << " " << num(ymax - 1.5 * g0.cell) << " " << num(ref) << " 0 "
+           << format_g(0.04 * g0.width(), 7, "NaN") << " "
+           << format_g(ymax - 1.5 * g0.cell, 7, "NaN") << " " << format_g(ref, 7, "NaN") << " 0 "
            << "\"" << format_g(ref, 3) << " " << (uf == 1.0 ? "cm/interval" : "cm/s") << "\"\n";
         f.data.emplace_back(dat, d.str());
         f.data.emplace_back(sdat, sd.str());
@@ -270,10 +276,12 @@ Figure fig1(const AnalysisResults& r) {
             if (!ks.empty()) ks.push_back(',');
             ks.append(std::to_string(k));
         }
-        s << sk << " = " << num(scale) << "\n";
+        s << sk << " = " << format_g(scale, 7, "NaN") << "\n";
         s << "set title sprintf('{/Symbol g}_n = %g";
-        if (!p.ks.empty()) s << " (nearest to " << num(o.fig1_base) << "/2^{" << ks << "})";
-        s << ", %d seeds', " << num(p.g->gamma_n) << ", " << p.g->runs.size() << ")\n";
+        if (!p.ks.empty())
+            s << " (nearest to " << format_g(o.fig1_base, 7, "NaN") << "/2^{" << ks << "})";
+        s << ", %d seeds', " << format_g(p.g->gamma_n, 7, "NaN") << ", " << p.g->runs.size()
+          << ")\n";
         s << "plot '" << dat << "' using 1:2:($3*" << sk << "):($4*" << sk
           << ") with vectors head size 0.6,20 filled lc rgb 'black', '" << sdat
           << "' using 1:2 with lines dt 2 lc rgb 'grey40', '"
@@ -313,11 +321,11 @@ Figure fig2(const AnalysisResults& r) {
     std::ostringstream du, dv, ds;
     const std::string cols =
         "# gamma_lo gamma_hi y_lo y_hi value gamma_n y (value: seed mean, " + unit_label(r) + ")\n";
-    du << "# u_x at x = " << num(r.options.surface_x)
-       << " (folded with x = " << num(g0.width() - r.options.surface_x) << ")\n"
+    du << "# u_x at x = " << format_g(r.options.surface_x, 7, "NaN")
+       << " (folded with x = " << format_g(g0.width() - r.options.surface_x, 7, "NaN") << ")\n"
        << cols;
-    dv << "# u_y at x = " << num(r.options.bulk_x)
-       << " (folded with x = " << num(g0.width() - r.options.bulk_x) << ")\n"
+    dv << "# u_y at x = " << format_g(r.options.bulk_x, 7, "NaN")
+       << " (folded with x = " << format_g(g0.width() - r.options.bulk_x, 7, "NaN") << ")\n"
        << cols;
     ds << "# gamma_n h_surface_col h_bulk_col (cm)\n";
     std::vector<double> vu, vv;
@@ -328,17 +336,19 @@ Figure fig2(const AnalysisResults& r) {
         for (std::size_t k = 0; k < g.ux_surface.y.size(); ++k) {
             const double y = g.ux_surface.y[k];
             if (y > ymax) continue;
-            const std::string row = num(std::exp(down)) + " " + num(std::exp(up)) + " " +
-                                    num(y - 0.5 * cell) + " " + num(y + 0.5 * cell) + " ";
+            const std::string row =
+                format_g(std::exp(down), 7, "NaN") + " " + format_g(std::exp(up), 7, "NaN") + " " +
+                format_g(y - 0.5 * cell, 7, "NaN") + " " + format_g(y + 0.5 * cell, 7, "NaN") + " ";
             const double uf = unit_factor(r);
-            du << row << num(uf * g.ux_surface.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
-               << "\n";
-            dv << row << num(uf * g.uy_bulk.mean[k]) << " " << num(g.gamma_n) << " " << num(y)
-               << "\n";
+            du << row << format_g(uf * g.ux_surface.mean[k], 7, "NaN") << " "
+               << format_g(g.gamma_n, 7, "NaN") << " " << format_g(y, 7, "NaN") << "\n";
+            dv << row << format_g(uf * g.uy_bulk.mean[k], 7, "NaN") << " "
+               << format_g(g.gamma_n, 7, "NaN") << " " << format_g(y, 7, "NaN") << "\n";
             vu.push_back(uf * g.ux_surface.mean[k]);
             vv.push_back(uf * g.uy_bulk.mean[k]);
         }
-        ds << num(g.gamma_n) << " " << num(g.h_surface_col) << " " << num(g.h_bulk_col) << "\n";
+        ds << format_g(g.gamma_n, 7, "NaN") << " " << format_g(g.h_surface_col, 7, "NaN") << " "
+           << format_g(g.h_bulk_col, 7, "NaN") << "\n";
     }
     f.data.emplace_back("fig2_ux_surface.dat", du.str());
     f.data.emplace_back("fig2_uy_bulk.dat", dv.str());
@@ -353,21 +363,22 @@ Figure fig2(const AnalysisResults& r) {
                     "negative; orange: column surface; lines: transitions (red dashed: columns, "
                     "blue dotted: pattern; bar at the top: total interval)",
                 1200, 560);
-    s << "set multiplot layout 1,2\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
-      << "]\nset yrange [0:" << num(ymax) << "]\n";
+    s << "set multiplot layout 1,2\nset logscale x\nset xrange [" << format_g(xa, 7, "NaN") << ":"
+      << format_g(xb, 7, "NaN") << "]\nset yrange [0:" << format_g(ymax, 7, "NaN") << "]\n";
     s << "set palette defined (0 'black', 0.5 'grey50', 1 'white')\nunset key\n";
     s << gamma_tics(r) << "set cblabel '" << esc(unit_label(r)) << "'\n";
     s << "set xlabel '{/Symbol g}_n (decreasing)'\nset ylabel 'y (cm)'\n";
     int obj = 0;
-    s << "set title 'u_x at x = " << num(r.options.surface_x) << " (and mirrored)'\n";
-    s << "set cbrange [" << num(-mu) << ":" << num(mu) << "]\n";
+    s << "set title 'u_x at x = " << format_g(r.options.surface_x, 7, "NaN")
+      << " (and mirrored)'\n";
+    s << "set cbrange [" << format_g(-mu, 7, "NaN") << ":" << format_g(mu, 7, "NaN") << "]\n";
     s << panel_marks(r, Panel::surface, obj, {0.95, 0.88}, false);
     s << "plot 'fig2_ux_surface.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:2 with linespoints pt 7 "
          "ps 0.4 lc rgb 'orange'\n";
     s << "unset arrow\nunset label\nunset object\n";
-    s << "set title 'u_y at x = " << num(r.options.bulk_x) << " (and mirrored)'\n";
-    s << "set cbrange [" << num(-mv) << ":" << num(mv) << "]\n";
+    s << "set title 'u_y at x = " << format_g(r.options.bulk_x, 7, "NaN") << " (and mirrored)'\n";
+    s << "set cbrange [" << format_g(-mv, 7, "NaN") << ":" << format_g(mv, 7, "NaN") << "]\n";
     s << panel_marks(r, Panel::bulk, obj, {0.95, 0.88}, false);
     s << "plot 'fig2_uy_bulk.dat' using (sqrt($1*$2)):(($3+$4)/2):1:2:3:4:5 with boxxyerror "
          "fs solid 1.0 noborder lc palette, 'fig2_surface.dat' using 1:3 with linespoints pt 7 "
@@ -440,7 +451,7 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
         double m = 0;
         for (const GammaGroup& g : r.groups)
             if (const double v = value(g.topo); std::isfinite(v)) m = std::max(m, v);
-        return "set yrange [0:" + num(m > 0 ? 1.1 * m : 1.0) + "]\n";
+        return "set yrange [0:" + format_g(m > 0 ? 1.1 * m : 1.0, 7, "NaN") + "]\n";
     };
     const auto [xa, xb] = gamma_range(r);
     std::ostringstream s;
@@ -453,8 +464,8 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
                 900, 1750);
     // A fixed right margin holds the keys outside the frames, so that the five panels share one
     // x axis whatever their keys' widths.
-    s << "set multiplot layout 5,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
-      << "]\nset grid\n"
+    s << "set multiplot layout 5,1\nset logscale x\nset xrange [" << format_g(xa, 7, "NaN") << ":"
+      << format_g(xb, 7, "NaN") << "]\nset grid\n"
       << gamma_tics(r) << "set rmargin 24\nset key outside right top Left reverse\n"
       << "set xlabel '{/Symbol g}_n (decreasing)'\n";
     // Labels of the marks (ranks 0, 1, 2) near the top of each frame.
@@ -499,11 +510,13 @@ FigureFiles order_parameters_figure(const AnalysisResults& r) {
         col_hi = col_lo + 2;
     }
     const double pad = 0.05 * (col_hi - col_lo);
-    s << "set yrange [" << num(col_lo - pad) << ":" << num(col_hi + pad) << "]\n";
+    s << "set yrange [" << format_g(col_lo - pad, 7, "NaN") << ":"
+      << format_g(col_hi + pad, 7, "NaN") << "]\n";
     s << "set ylabel 'cm per interval'\nset title \"the paper's column "
          "readings: S (u_x, top "
-      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
-      << "), D_{ho} (downward u_y at x = " << num(r.options.bulk_x) << ")\"\n";
+      << format_g(r.options.surface_band, 7, "NaN")
+      << " cm at x = " << format_g(r.options.surface_x, 7, "NaN")
+      << "), D_{ho} (downward u_y at x = " << format_g(r.options.bulk_x, 7, "NaN") << ")\"\n";
     s << panel_marks(r, Panel::order_columns, obj, label_y);
     s << "plot ";
     for (std::size_t k = 0; k < col_rows.size(); ++k) {
@@ -537,10 +550,11 @@ Figure fig_indicators(const AnalysisResults& r) {
         double se_s = 0, se_d = 0;
         for (std::size_t i : g.runs) {
             const ColumnIndicators& c = r.runs[i].ind;
-            dr << num(g.gamma_n) << " " << num(uf * c.S) << " " << num(uf * c.S_se) << " "
-               << num(uf * c.D) << " " << num(uf * c.D_se) << " " << r.runs[i].run.seed << " "
-               << r.runs[i].run.id << " " << num(uf * r.runs[i].W) << " "
-               << num(uf * r.runs[i].W_se) << "\n";
+            dr << format_g(g.gamma_n, 7, "NaN") << " " << format_g(uf * c.S, 7, "NaN") << " "
+               << format_g(uf * c.S_se, 7, "NaN") << " " << format_g(uf * c.D, 7, "NaN") << " "
+               << format_g(uf * c.D_se, 7, "NaN") << " " << r.runs[i].run.seed << " "
+               << r.runs[i].run.id << " " << format_g(uf * r.runs[i].W, 7, "NaN") << " "
+               << format_g(uf * r.runs[i].W_se, 7, "NaN") << "\n";
             if (std::isfinite(c.S)) {
                 ss += c.S;
                 ss2 += c.S * c.S;
@@ -558,10 +572,11 @@ Figure fig_indicators(const AnalysisResults& r) {
             if (n >= 2) return std::sqrt(std::max(0.0, (s2 - s * s / n) / (n - 1)) / n);
             return single;
         };
-        dm << num(g.gamma_n) << " " << num(uf * (ns ? ss / ns : NAN)) << " "
-           << num(uf * err(ss, ss2, ns, se_s)) << " " << num(uf * (nd ? sd / nd : NAN)) << " "
-           << num(uf * err(sd, sd2, nd, se_d)) << " " << g.runs.size() << " " << num(uf * g.W)
-           << " " << num(uf * g.W_se) << "\n";
+        dm << format_g(g.gamma_n, 7, "NaN") << " " << format_g(uf * (ns ? ss / ns : NAN), 7, "NaN")
+           << " " << format_g(uf * err(ss, ss2, ns, se_s), 7, "NaN") << " "
+           << format_g(uf * (nd ? sd / nd : NAN), 7, "NaN") << " "
+           << format_g(uf * err(sd, sd2, nd, se_d), 7, "NaN") << " " << g.runs.size() << " "
+           << format_g(uf * g.W, 7, "NaN") << " " << format_g(uf * g.W_se, 7, "NaN") << "\n";
     }
     f.data.emplace_back("indicators_runs.dat", dr.str());
     f.data.emplace_back("indicators_mean.dat", dm.str());
@@ -571,15 +586,16 @@ Figure fig_indicators(const AnalysisResults& r) {
                 "roll indicators and wall flow against gamma_n: grey = seeds (own standard "
                 "errors), black = seed means (errors over seeds); lines: located transitions",
                 900, 1150);
-    s << "set multiplot layout 3,1\nset logscale x\nset xrange [" << num(xa) << ":" << num(xb)
+    s << "set multiplot layout 3,1\nset logscale x\nset xrange [" << format_g(xa, 7, "NaN") << ":"
+      << format_g(xb, 7, "NaN")
       << "]\nset xzeroaxis lt -1\nset key top right opaque box\nset grid\n"
       << gamma_tics(r);
     const std::string ul = esc(unit_label(r));
     s << "set xlabel '{/Symbol g}_n (decreasing)'\n";
     int obj = 0;
     s << "set ylabel 'S (" << ul << ")'\nset title 'surface-roll indicator S (top "
-      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
-      << "): > 0 surface rolls'\n";
+      << format_g(r.options.surface_band, 7, "NaN")
+      << " cm at x = " << format_g(r.options.surface_x, 7, "NaN") << "): > 0 surface rolls'\n";
     s << panel_marks(r, Panel::surface, obj, {0.12, 0.05});
     s << "plot 'indicators_runs.dat' using 1:2:3 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:2:3 with yerrorlines pt 7 lc rgb "
@@ -588,15 +604,14 @@ Figure fig_indicators(const AnalysisResults& r) {
     s << "set ylabel 'D (" << ul
       << ")'\nset title 'bulk-roll indicator D (downward flow at x "
          "= "
-      << num(r.options.bulk_x) << ", debiased): < 0 bulk rolls'\n";
+      << format_g(r.options.bulk_x, 7, "NaN") << ", debiased): < 0 bulk rolls'\n";
     s << panel_marks(r, Panel::bulk, obj, {0.12, 0.05});
     s << "plot 'indicators_runs.dat' using 1:4:5 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:4:5 with yerrorlines pt 7 lc rgb "
          "'black' title 'seed mean'\n";
     s << "unset arrow\nunset label\nunset object\n";
-    s << "set ylabel 'W (" << ul
-      << ")'\nset title 'wall flow W (mean u_y over the bed at x = " << num(r.options.bulk_x)
-      << "): > 0 up along the walls, < 0 down'\n";
+    s << "set ylabel 'W (" << ul << ")'\nset title 'wall flow W (mean u_y over the bed at x = "
+      << format_g(r.options.bulk_x, 7, "NaN") << "): > 0 up along the walls, < 0 down'\n";
     s << panel_marks(r, Panel::wall, obj, {0.12});
     s << "plot 'indicators_runs.dat' using 1:8:9 with yerrorbars pt 6 ps 0.6 lc rgb 'grey60' "
          "title 'seeds', 'indicators_mean.dat' using 1:7:8 with yerrorlines pt 7 lc rgb "
@@ -615,7 +630,7 @@ Figure fig_eta(const AnalysisResults& r) {
     std::vector<std::string> titles;
     for (const char* kind : {"pair", "wall"})
         for (double rad : r.radii) {
-            d << "# " << kind << " R = " << num(rad) << "\n";
+            d << "# " << kind << " R = " << format_g(rad, 7, "NaN") << "\n";
             std::vector<const EtaRow*> rows;
             for (const EtaRow& e : r.eta)
                 if (e.point == "grid" && e.kind == kind && std::abs(e.r1 - rad) < 1e-12)
@@ -623,10 +638,12 @@ Figure fig_eta(const AnalysisResults& r) {
             std::sort(rows.begin(), rows.end(),
                       [](const EtaRow* a, const EtaRow* b) { return a->gamma_n < b->gamma_n; });
             for (const EtaRow* e : rows)
-                d << num(e->gamma_n) << " " << num(e->eta_paper) << " " << num(e->eta_pade) << " "
-                  << num(e->eta_exact) << " " << num(e->eta_engine) << "\n";
+                d << format_g(e->gamma_n, 7, "NaN") << " " << format_g(e->eta_paper, 7, "NaN")
+                  << " " << format_g(e->eta_pade, 7, "NaN") << " "
+                  << format_g(e->eta_exact, 7, "NaN") << " " << format_g(e->eta_engine, 7, "NaN")
+                  << "\n";
             d << "\n\n";
-            titles.push_back(std::string(kind) + " R = " + num(rad));
+            titles.push_back(std::string(kind) + " R = " + format_g(rad, 7, "NaN"));
         }
     f.data.emplace_back("fig_eta.dat", d.str());
     const auto [xa, xb] = gamma_range(r);
@@ -635,12 +652,12 @@ Figure fig_eta(const AnalysisResults& r) {
                 "eta = 1 - eps^2 at v = 2 pi f A: lines exact ODE, dashed paper formula, points "
                 "engine collision; red/blue lines: located transitions",
                 900, 650);
-    s << "set logscale xy\nset xrange [" << num(xb) << ":" << num(xa)
+    s << "set logscale xy\nset xrange [" << format_g(xb, 7, "NaN") << ":" << format_g(xa, 7, "NaN")
       << "]\nset grid\nset key top left opaque box\nset xlabel '{/Symbol g}_n'\nset ylabel "
          "'{/Symbol h} = 1 - {/Symbol e}^2'\n"
       << gamma_tics(r);
-    s << "set title sprintf('relative energy loss at v = %.1f cm/s', " << num(r.eta_setup.v)
-      << ")\n";
+    s << "set title sprintf('relative energy loss at v = %.1f cm/s', "
+      << format_g(r.eta_setup.v, 7, "NaN") << ")\n";
     int obj = 0;
     for (const auto& [panel, label_y] :
          {std::pair{Panel::surface, 0.1}, std::pair{Panel::bulk, 0.15}})
@@ -684,12 +701,13 @@ Figure fig_particles(const AnalysisResults& r, std::string& note) {
     }
     const ParticlePicture p = load_particles(pick->run);
     std::ostringstream d, w;
-    d << "# final state of run " << pick->run.id << " (gamma_n = " << num(pick->run.gamma_n)
-      << ", seed " << pick->run.seed << "), container frame: x y r speed (cm, cm/s)\n";
+    d << "# final state of run " << pick->run.id
+      << " (gamma_n = " << format_g(pick->run.gamma_n, 7, "NaN") << ", seed " << pick->run.seed
+      << "), container frame: x y r speed (cm, cm/s)\n";
     double ymax = 0;
     for (std::size_t i = 0; i < p.x.size(); ++i) {
-        d << num(p.x[i]) << " " << num(p.y[i]) << " " << num(p.r[i]) << " " << num(p.speed[i])
-          << "\n";
+        d << format_g(p.x[i], 7, "NaN") << " " << format_g(p.y[i], 7, "NaN") << " "
+          << format_g(p.r[i], 7, "NaN") << " " << format_g(p.speed[i], 7, "NaN") << "\n";
         ymax = std::max(ymax, p.y[i] + p.r[i]);
     }
     const double width = pick->run.scene.container.width;
@@ -697,7 +715,8 @@ Figure fig_particles(const AnalysisResults& r, std::string& note) {
     w << "# wall particles: x y r (cm)\n";
     for (std::size_t i = 0; i < p.wx.size(); ++i)
         if (p.wy[i] <= ymax)
-            w << num(p.wx[i]) << " " << num(p.wy[i]) << " " << num(p.wr[i]) << "\n";
+            w << format_g(p.wx[i], 7, "NaN") << " " << format_g(p.wy[i], 7, "NaN") << " "
+              << format_g(p.wr[i], 7, "NaN") << "\n";
     f.data.emplace_back("fig_particles.dat", d.str());
     f.data.emplace_back("fig_walls.dat", w.str());
     const bool speed = o.particles_colour == "speed";
@@ -707,12 +726,13 @@ Figure fig_particles(const AnalysisResults& r, std::string& note) {
                 "one run's grains at the end of the run, coloured by " +
                     std::string(speed ? "speed (cm/s)" : "radius (cm)") + "; grey: wall particles",
                 900, std::min(std::max(h, 300), 2000));
-    s << "set size ratio -1\nunset key\nset xrange [-2:" << num(width + 2)
-      << "]\nset yrange [-2:" << num(ymax) << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
+    s << "set size ratio -1\nunset key\nset xrange [-2:" << format_g(width + 2, 7, "NaN")
+      << "]\nset yrange [-2:" << format_g(ymax, 7, "NaN")
+      << "]\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n";
     s << "set palette rgb 33,13,10\nset cblabel '" << (speed ? "speed (cm/s)" : "radius (cm)")
       << "'\n";
     s << "set title sprintf('run %s: {/Symbol g}_n = %g, seed %d', '" << esc(pick->run.id) << "', "
-      << num(pick->run.gamma_n) << ", " << pick->run.seed << ")\n";
+      << format_g(pick->run.gamma_n, 7, "NaN") << ", " << pick->run.seed << ")\n";
     s << "plot 'fig_walls.dat' using 1:2:3 with circles fc rgb 'grey70' fs solid noborder, "
          "'fig_particles.dat' using 1:2:3:"
       << (speed ? 4 : 3) << " with circles lc palette fs solid 0.9 border lc rgb 'grey30'\n";

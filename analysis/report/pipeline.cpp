@@ -33,10 +33,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-    return format_g(v, 8);
-}
-
 std::vector<SeriesPoint> series(const AnalysisResults& r, double (*value)(const RunAnalysis&)) {
     std::vector<SeriesPoint> pts;
     for (const GammaGroup& g : r.groups) {
@@ -73,8 +69,9 @@ void analyse_runs(AnalysisResults& r) {
         r.presence_control = "per-run presences: one-sided tests S > 0, R < 0, D_ho < 0 with " +
                              std::string("the runs' block standard errors, Benjamini-Hochberg "
                                          "false discovery rate ") +
-                             num(alpha) + " over the " + std::to_string(3 * r.runs.size()) +
-                             " tests of the study (largest rejected p-value " + num(thr) + ")";
+                             format_g(alpha, 8) + " over the " + std::to_string(3 * r.runs.size()) +
+                             " tests of the study (largest rejected p-value " + format_g(thr, 8) +
+                             ")";
     }
     if (o.kernel.type == KernelType::none)
         r.method = r.runs.front().field.method;
@@ -158,7 +155,7 @@ void group_seeds(AnalysisResults& r) {
     std::string few;
     for (const GammaGroup& g : r.groups)
         if (g.runs.size() < 3)
-            few += (few.empty() ? "" : ", ") + num(g.gamma_n) + " (" +
+            few += (few.empty() ? "" : ", ") + format_g(g.gamma_n, 8) + " (" +
                    std::to_string(g.runs.size()) + ")";
     if (!few.empty())
         r.warnings.push_back("fewer than three seeds at gamma_n " + few +
@@ -250,7 +247,7 @@ void keep_seeds(AnalysisResults& r, int n) {
     std::string short_of;
     for (const auto& [g, count] : per_gamma)
         if (kept_per_gamma[g] < n)
-            short_of += (short_of.empty() ? "" : ", ") + num(g) + " (" +
+            short_of += (short_of.empty() ? "" : ", ") + format_g(g, 8) + " (" +
                         std::to_string(kept_per_gamma[g]) + ")";
     if (!short_of.empty())
         r.warnings.push_back("seeds " + std::to_string(n) + ": fewer replicas at gamma_n " +

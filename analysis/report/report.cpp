@@ -9,23 +9,18 @@
 #include <map>
 #include <sstream>
 
+#include "analysis/output/files.hpp"
+
 namespace gs::analysis {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v, const char* f = "%.4g") {
-    if (!std::isfinite(v)) return "–";
-    char b[40];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
-
 std::string interval(double a, double b) {
     if (!std::isfinite(a) || !std::isfinite(b)) return "–";
     std::string s = "[";
-    s.append(num(a)).append(", ").append(num(b)).append("]");
+    s.append(format_g(a, 4, "–")).append(", ").append(format_g(b, 4, "–")).append("]");
     return s;
 }
 
@@ -38,8 +33,8 @@ const EtaRow* eta_at(const AnalysisResults& r, const std::string& point, const c
 std::string reading(const Transition* t) {
     if (!t) return "–";
     if (t->status == "located" || (std::isfinite(t->total_lo) && std::isfinite(t->total_hi)))
-        return (t->status == "located" ? "" : t->status + ", ") + num(t->estimate) + " " +
-               interval(t->total_lo, t->total_hi);
+        return (t->status == "located" ? "" : t->status + ", ") + format_g(t->estimate, 4, "–") +
+               " " + interval(t->total_lo, t->total_hi);
     return t->status;
 }
 
@@ -51,8 +46,9 @@ void write_column_readings(std::ostringstream& s, const AnalysisResults& r) {
     s << "The transitions are the step fits (decision 'step fit ...' in transitions.json): the "
          "seed-pooled flow's order parameters (family flow: G_s, G_b, Q) and the paper's own "
          "readings of its Fig. 2, the seed-mean column indicators (gamma_1_columns_fit: S at x = "
-      << num(r.options.surface_x) << ", its zero crossing; gamma_2_columns_fit: D_ho, the band of "
-      << "downward wall flow at x = " << num(r.options.bulk_x)
+      << format_g(r.options.surface_x, 4, "–")
+      << ", its zero crossing; gamma_2_columns_fit: D_ho, the band of "
+      << "downward wall flow at x = " << format_g(r.options.bulk_x, 4, "–")
       << ", its step's centre), each with its 68 % interval. The rows decided per grid value (the "
          "t-tests of gamma_1_columns, gamma_2_columns, wall_flow and dominance_topology, the sign "
          "tests of the topology's seed fractions, the pattern's sign rule) say where single runs "
@@ -77,12 +73,13 @@ void write_column_readings(std::ostringstream& s, const AnalysisResults& r) {
           << verdict << " |\n";
     }
     s << "\nWhy they can differ: a column samples one x (u_x over the top "
-      << num(r.options.surface_band) << " cm at x = " << num(r.options.surface_x)
-      << ", u_y at x = " << num(r.options.bulk_x)
+      << format_g(r.options.surface_band, 4, "–")
+      << " cm at x = " << format_g(r.options.surface_x, 4, "–")
+      << ", u_y at x = " << format_g(r.options.bulk_x, 4, "–")
       << "), the topology the whole cell, so a cell that grows, shrinks or moves sideways with "
          "gamma_n changes the column's reading without a change of its strength, and a surface "
          "cell that ends short of x = "
-      << num(r.options.surface_x)
+      << format_g(r.options.surface_x, 4, "–")
       << " leaves S negative (its return flow) while G_s is large; and the column's zero "
          "crossing marks where the surface flow at that x turns (a sign, where the seeds' "
          "scatter decides how sharply it is seen), the pooled flow's centre where a cell's "
@@ -117,13 +114,14 @@ void write_report(AnalysisResults& r) {
     // Wall flow: the direction of the flow along the side walls, per gamma_n.
     {
         s << "## Wall flow\n\n";
-        s << "W = mean vertical displacement u_y of the wall column (x = " << num(o.bulk_x)
-          << " cm and its mirror, " << num(o.column_width) << " cm wide) over the bed, from "
-          << num(o.bottom)
+        s << "W = mean vertical displacement u_y of the wall column (x = "
+          << format_g(o.bulk_x, 4, "–") << " cm and its mirror, "
+          << format_g(o.column_width, 4, "–") << " cm wide) over the bed, from "
+          << format_g(o.bottom, 4, "–")
           << " cm to the column's surface, in cm per snapshot interval (> 0: the grains rise "
              "along the walls, < 0: they sink). Per gamma_n: seed mean ± standard error (sd / "
              "sqrt(n) over seeds; one seed: its block standard error); direction where |W| exceeds "
-          << num(o.significance)
+          << format_g(o.significance, 4, "–")
           << " standard errors with one seed, the t quantile for n - 1 degrees of freedom at "
              "the same one-sided level with seeds. Profiles: profiles_mean.csv (uy_bulk); "
              "table: wall_flow.csv.\n\n";
@@ -134,20 +132,21 @@ void write_report(AnalysisResults& r) {
                                  : r.runs.front().run.scene.drive.frequency *
                                        r.runs.front().run.scene.schedule.snapshots_per_cycle;
         for (const GammaGroup& g : r.groups)
-            s << "| " << num(g.gamma_n) << " | " << g.runs.size() << " | " << num(g.W, "%.3g")
-              << " ± " << num(g.W_se, "%.2g") << (g.runs.size() == 1 ? " (blocks)" : "") << " | "
-              << num(g.W * per_s, "%.3g") << " | " << g.wall_flow << " |\n";
+            s << "| " << format_g(g.gamma_n, 4, "–") << " | " << g.runs.size() << " | "
+              << format_g(g.W, 3, "–") << " ± " << format_g(g.W_se, 2, "–")
+              << (g.runs.size() == 1 ? " (blocks)" : "") << " | " << format_g(g.W * per_s, 3, "–")
+              << " | " << g.wall_flow << " |\n";
         const TransitionSpec* wall = first_marked(Panel::wall);
         for (const Transition& t : r.transitions)
             if (wall && t.key == wall->key) {
                 s << "\nWhere it changes sign: ";
                 if (t.status == "located")
-                    s << "gamma_n ≈ " << num(t.estimate) << " (total interval "
+                    s << "gamma_n ≈ " << format_g(t.estimate, 4, "–") << " (total interval "
                       << interval(t.total_lo, t.total_hi) << "; upward flow "
                       << (t.present_below ? "below" : "above") << " it)";
                 else if (t.status == "absent")
-                    s << "no sign change in [" << num(t.range_min) << ", " << num(t.range_max)
-                      << "]";
+                    s << "no sign change in [" << format_g(t.range_min, 4, "–") << ", "
+                      << format_g(t.range_max, 4, "–") << "]";
                 else
                     s << t.status;
                 s << ".\n\n";
@@ -160,10 +159,11 @@ void write_report(AnalysisResults& r) {
     for (const RunAnalysis& a : r.runs)
         ++per_gamma[a.run.gamma_n];
     s << r.runs.size() << " complete runs used at " << r.groups.size() << " values of gamma_n in ["
-      << num(r.groups.back().gamma_n) << ", " << num(r.groups.front().gamma_n)
-      << "] g/(cm s); seeds per value:";
+      << format_g(r.groups.back().gamma_n, 4, "–") << ", "
+      << format_g(r.groups.front().gamma_n, 4, "–") << "] g/(cm s); seeds per value:";
     for (const GammaGroup& g : r.groups)
-        s << " " << num(g.gamma_n) << ": " << g.runs.size() << (&g == &r.groups.back() ? "." : ",");
+        s << " " << format_g(g.gamma_n, 4, "–") << ": " << g.runs.size()
+          << (&g == &r.groups.back() ? "." : ",");
     s << "\n\n";
     if (!r.discovery.note.empty()) s << "Note: " << r.discovery.note << ".\n\n";
     if (r.discovery.left_out.empty()) {
@@ -187,7 +187,7 @@ void write_report(AnalysisResults& r) {
          "degrees of freedom; the seed scatter is the primary error of every seed-averaged "
          "quantity) in both directions, all grid values one family under Holm's rule at the "
          "family-wise level "
-      << num(one_sided_level(o.significance), "%.4g")
+      << format_g(one_sided_level(o.significance), 4, "–")
       << " (the topology's seed fractions by the exact sign test, under Holm too); a transition "
          "is located when the significant grid values lie "
          "on the expected sides (surface rolls present below gamma_1, bulk rolls present above "
@@ -200,15 +200,17 @@ void write_report(AnalysisResults& r) {
     if (!r.presence_control.empty()) s << "Per-run regimes: " << r.presence_control << ".\n\n";
     s << "| transition | method | result | bootstrap median [16 %, 84 %] | grid half-spacing "
          "(ln) | total interval | paper | ratio to paper | eta exact pair / wall at R = "
-      << num(0.5 * (r.radii.front() + r.radii.back())) << " | eta paper formula (wall) |\n";
+      << format_g(0.5 * (r.radii.front() + r.radii.back()), 4, "–")
+      << " | eta paper formula (wall) |\n";
     s << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Transition& t : r.transitions) {
         std::string result;
         if (t.status == "located")
-            result = num(t.estimate) + " (present " +
+            result = format_g(t.estimate, 4, "–") + " (present " +
                      std::string(t.present_below ? "below" : "above") + ")";
         else if (t.status == "absent")
-            result = "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]" +
+            result = "absent in [" + format_g(t.range_min, 4, "–") + ", " +
+                     format_g(t.range_max, 4, "–") + "]" +
                      (t.bound.empty() ? std::string() : ": " + t.bound);
         else
             result = t.status + (t.bound.empty() ? std::string() : " (" + t.bound + ")");
@@ -217,13 +219,18 @@ void write_report(AnalysisResults& r) {
         // The row's family (columns, pattern, topology, flow), as the table names it.
         const char* view = transition_spec(t.key).family;
         s << "| " << t.name << " | " << view << " (" << t.indicator << ") | " << result << " | "
-          << (std::isfinite(t.median) ? num(t.median) + " " + interval(t.q16, t.q84) : "–") << " | "
-          << num(t.half_spacing_log, "%.3f") << " | " << interval(t.total_lo, t.total_hi) << " | "
-          << (t.paper > 0 ? "≈ " + num(t.paper) : "–") << " | "
-          << (t.status == "located" && t.paper > 0 ? num(t.estimate / t.paper, "%.2f") : "–")
+          << (std::isfinite(t.median) ? format_g(t.median, 4, "–") + " " + interval(t.q16, t.q84)
+                                      : "–")
+          << " | " << format_fixed(t.half_spacing_log, 3, "–") << " | "
+          << interval(t.total_lo, t.total_hi) << " | "
+          << (t.paper > 0 ? "≈ " + format_g(t.paper, 4, "–") : "–") << " | "
+          << (t.status == "located" && t.paper > 0 ? format_fixed(t.estimate / t.paper, 2, "–")
+                                                   : "–")
           << " | "
-          << (ep && ew ? num(ep->eta_exact, "%.3f") + " / " + num(ew->eta_exact, "%.3f") : "–")
-          << " | " << (ew ? num(ew->eta_paper, "%.3f") : "–") << " |\n";
+          << (ep && ew ? format_fixed(ep->eta_exact, 3, "–") + " / " +
+                             format_fixed(ew->eta_exact, 3, "–")
+                       : "–")
+          << " | " << (ew ? format_fixed(ew->eta_paper, 3, "–") : "–") << " |\n";
     }
     s << "\n";
     for (const Transition& t : r.transitions)
@@ -289,12 +296,14 @@ void write_report(AnalysisResults& r) {
                     best = count;
                     col = name;
                 }
-            s << "| " << num(g.gamma_n) << " | " << g.runs.size() << " | " << g.topo.regime << " | "
-              << g.topo_runs << " | " << nb << " / " << ns << " | "
-              << num(g.topo.gamma_bulk, "%.3g") << " ± " << num(g.topo.gamma_bulk_se, "%.2g")
-              << " | " << num(g.topo.gamma_surface, "%.3g") << " ± "
-              << num(g.topo.gamma_surface_se, "%.2g") << " | " << num(g.topo.dominance, "%.2f")
-              << " | " << num(g.topo.boundary_depth, "%.3g") << " | " << num(g.kappa, "%.2f")
+            s << "| " << format_g(g.gamma_n, 4, "–") << " | " << g.runs.size() << " | "
+              << g.topo.regime << " | " << g.topo_runs << " | " << nb << " / " << ns << " | "
+              << format_g(g.topo.gamma_bulk, 3, "–") << " ± "
+              << format_g(g.topo.gamma_bulk_se, 2, "–") << " | "
+              << format_g(g.topo.gamma_surface, 3, "–") << " ± "
+              << format_g(g.topo.gamma_surface_se, 2, "–") << " | "
+              << format_fixed(g.topo.dominance, 2, "–") << " | "
+              << format_g(g.topo.boundary_depth, 3, "–") << " | " << format_fixed(g.kappa, 2, "–")
               << " | " << col << " (" << best << "/" << g.runs.size() << ") |\n";
         }
         int dis = 0;
@@ -307,8 +316,8 @@ void write_report(AnalysisResults& r) {
             int shown = 0;
             for (const RunAnalysis& a : r.runs)
                 if (!a.topo_disagreement.empty() && shown++ < 20)
-                    s << "- " << a.run.id << " (gamma_n " << num(a.run.gamma_n) << "): columns '"
-                      << a.ind.regime << "', topology '" << a.topo.regime
+                    s << "- " << a.run.id << " (gamma_n " << format_g(a.run.gamma_n, 4, "–")
+                      << "): columns '" << a.ind.regime << "', topology '" << a.topo.regime
                       << "': " << a.topo_disagreement << "\n";
             if (dis > 20) s << "- ... " << dis - 20 << " more in topology.csv\n";
         } else {
@@ -323,10 +332,11 @@ void write_report(AnalysisResults& r) {
          "topology |\n";
     s << "|---|---|---|---|---|---|---|---|---|\n";
     for (const RunAnalysis& a : r.runs)
-        s << "| " << a.run.id << " | " << num(a.run.gamma_n) << " | " << a.run.seed << " | "
-          << num(a.h, "%.1f") << " | " << num(a.ind.S, "%.3g") << " ± " << num(a.ind.S_se, "%.2g")
-          << " | " << num(a.ind.D_ho, "%.3g") << " ± " << num(a.ind.D_ho_se, "%.2g") << " | "
-          << a.ind.regime << " | " << a.pattern.regime << " | " << a.topo.regime << " |\n";
+        s << "| " << a.run.id << " | " << format_g(a.run.gamma_n, 4, "–") << " | " << a.run.seed
+          << " | " << format_fixed(a.h, 1, "–") << " | " << format_g(a.ind.S, 3, "–") << " ± "
+          << format_g(a.ind.S_se, 2, "–") << " | " << format_g(a.ind.D_ho, 3, "–") << " ± "
+          << format_g(a.ind.D_ho_se, 2, "–") << " | " << a.ind.regime << " | " << a.pattern.regime
+          << " | " << a.topo.regime << " |\n";
     s << "\n";
     bool notes = false;
     for (const RunAnalysis& a : r.runs)
@@ -339,11 +349,12 @@ void write_report(AnalysisResults& r) {
 
     // eta.
     s << "## eta\n\n";
-    s << "Head-on collisions at v = " << num(r.eta_setup.v) << " cm/s (2 pi f A) for R = ";
+    s << "Head-on collisions at v = " << format_g(r.eta_setup.v, 4, "–")
+      << " cm/s (2 pi f A) for R = ";
     for (std::size_t i = 0; i < r.radii.size(); ++i)
-        s << (i ? ", " : "") << num(r.radii[i]);
+        s << (i ? ", " : "") << format_g(r.radii[i], 4, "–");
     s << " cm, pair and wall, in eta.csv (paper formula, Pade, exact ODE, engine at dt = "
-      << num(r.eta_setup.dt) << " s).\n\n";
+      << format_g(r.eta_setup.dt, 4, "–") << " s).\n\n";
     s << "| gamma_n | eta paper (wall, R mean) | eta exact (wall) | eta exact (pair) | eta engine "
          "(pair) |\n|---|---|---|---|---|\n";
     const double rm = 0.5 * (r.radii.front() + r.radii.back());
@@ -358,9 +369,10 @@ void write_report(AnalysisResults& r) {
                     p = &e;
             }
         if (!w || !p) continue;
-        s << "| " << num(g.gamma_n) << " | " << num(w->eta_paper, "%.4f") << " | "
-          << num(w->eta_exact, "%.4f") << " | " << num(p->eta_exact, "%.4f") << " | "
-          << num(p->eta_engine, "%.4f") << " |\n";
+        s << "| " << format_g(g.gamma_n, 4, "–") << " | " << format_fixed(w->eta_paper, 4, "–")
+          << " | " << format_fixed(w->eta_exact, 4, "–") << " | "
+          << format_fixed(p->eta_exact, 4, "–") << " | " << format_fixed(p->eta_engine, 4, "–")
+          << " |\n";
     }
     s << "\n";
 

@@ -20,10 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-    return table_number(v);
-}
-
 template <class T>
 std::string str(T v) {
     return std::to_string(v);
@@ -52,7 +48,8 @@ Json transition_json(const Transition& t) {
     j.set("paper_value", t.paper);
     j.set("range", Json::numbers({t.range_min, t.range_max}));
     if (t.status == "absent")
-        j.set("result", "absent in [" + num(t.range_min) + ", " + num(t.range_max) + "]" +
+        j.set("result", "absent in [" + table_number(t.range_min) + ", " +
+                            table_number(t.range_max) + "]" +
                             (t.bound.empty() ? std::string() : ": " + t.bound));
     j.set("decision", t.decision);
     j.set("expected", t.expected);
@@ -112,43 +109,43 @@ std::string runs_csv(const AnalysisResults& r) {
     };
     CsvTable<A> t{
         {"run_id", [](const A& a) { return a.run.id; }},
-        {"gamma_n", [](const A& a) { return num(a.run.gamma_n); }},
+        {"gamma_n", [](const A& a) { return table_number(a.run.gamma_n); }},
         {"seed", [](const A& a) { return str(a.run.seed); }},
         {"replica", [](const A& a) { return a.run.replica; }},
         {"path", [](const A& a) { return a.run.path; }},
         {"method", [](const A& a) { return a.field.method; }},
-        {"surface_h", [](const A& a) { return num(a.h); }},
-        {"h_surface_col", [](const A& a) { return num(a.ind.h_surface_col); }},
-        {"h_bulk_col", [](const A& a) { return num(a.ind.h_bulk_col); }},
-        {"S", [](const A& a) { return num(a.ind.S); }},
-        {"S_se", [](const A& a) { return num(a.ind.S_se); }},
-        {"R", [](const A& a) { return num(a.ind.R); }},
-        {"R_se", [](const A& a) { return num(a.ind.R_se); }},
-        {"R_lo", [](const A& a) { return num(a.ind.R_lo); }},
-        {"R_hi", [](const A& a) { return num(a.ind.R_hi); }},
-        {"D_raw", [](const A& a) { return num(a.ind.D_raw); }},
-        {"D", [](const A& a) { return num(a.ind.D); }},
-        {"D_se", [](const A& a) { return num(a.ind.D_se); }},
+        {"surface_h", [](const A& a) { return table_number(a.h); }},
+        {"h_surface_col", [](const A& a) { return table_number(a.ind.h_surface_col); }},
+        {"h_bulk_col", [](const A& a) { return table_number(a.ind.h_bulk_col); }},
+        {"S", [](const A& a) { return table_number(a.ind.S); }},
+        {"S_se", [](const A& a) { return table_number(a.ind.S_se); }},
+        {"R", [](const A& a) { return table_number(a.ind.R); }},
+        {"R_se", [](const A& a) { return table_number(a.ind.R_se); }},
+        {"R_lo", [](const A& a) { return table_number(a.ind.R_lo); }},
+        {"R_hi", [](const A& a) { return table_number(a.ind.R_hi); }},
+        {"D_raw", [](const A& a) { return table_number(a.ind.D_raw); }},
+        {"D", [](const A& a) { return table_number(a.ind.D); }},
+        {"D_se", [](const A& a) { return table_number(a.ind.D_se); }},
         {"surface_rolls", [](const A& a) { return std::string(presence_name(a.ind.surface)); }},
         {"bulk_rolls", [](const A& a) { return std::string(presence_name(a.ind.bulk)); }},
         {"regime_columns", [](const A& a) { return a.ind.regime; }},
-        {"psi_ccw_max", [](const A& a) { return num(a.pattern.ccw_max); }},
-        {"psi_cw_max", [](const A& a) { return num(a.pattern.cw_max); }},
-        {"psi_threshold", [](const A& a) { return num(a.pattern.threshold); }},
+        {"psi_ccw_max", [](const A& a) { return table_number(a.pattern.ccw_max); }},
+        {"psi_cw_max", [](const A& a) { return table_number(a.pattern.cw_max); }},
+        {"psi_threshold", [](const A& a) { return table_number(a.pattern.threshold); }},
         {"n_ccw", [&](const A& a) { return rolls(a, +1); }},
         {"n_cw", [&](const A& a) { return rolls(a, -1); }},
         {"regime_pattern", [](const A& a) { return a.pattern.regime; }},
         {"agree", [](const A& a) { return std::string(a.agree ? "yes" : "no"); }},
         {"note", [](const A& a) { return in_quotes(a.method_note); }},
-        {"W", [](const A& a) { return num(a.W); }},
-        {"W_se", [](const A& a) { return num(a.W_se); }},
+        {"W", [](const A& a) { return table_number(a.W); }},
+        {"W_se", [](const A& a) { return table_number(a.W_se); }},
         {"regime_topology", [](const A& a) { return a.topo.regime; }},
         {"topology_disagreement", [](const A& a) { return in_quotes(a.topo_disagreement); }},
-        {"D_ho", [](const A& a) { return num(a.ind.D_ho); }},
-        {"D_ho_se", [](const A& a) { return num(a.ind.D_ho_se); }},
-        {"p_S", [](const A& a) { return num(a.ind.p_S); }},
-        {"p_R", [](const A& a) { return num(a.ind.p_R); }},
-        {"p_D", [](const A& a) { return num(a.ind.p_D); }},
+        {"D_ho", [](const A& a) { return table_number(a.ind.D_ho); }},
+        {"D_ho_se", [](const A& a) { return table_number(a.ind.D_ho_se); }},
+        {"p_S", [](const A& a) { return table_number(a.ind.p_S); }},
+        {"p_R", [](const A& a) { return table_number(a.ind.p_R); }},
+        {"p_D", [](const A& a) { return table_number(a.ind.p_D); }},
     };
     for (const A& a : r.runs)
         t.add(a);
@@ -183,20 +180,21 @@ std::string surface_csv(const AnalysisResults& r) {
     };
     CsvTable<Row> t{
         {"run_id", [](const Row& w) { return w.a.run.id; }},
-        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"gamma_n", [](const Row& w) { return table_number(w.a.run.gamma_n); }},
         {"seed", [](const Row& w) { return str(w.a.run.seed); }},
         {"ix", [](const Row& w) { return str(w.ix); }},
-        {"x", [](const Row& w) { return num(w.a.field.grid.x(w.ix)); }},
-        {"h", [](const Row& w) { return num(w.a.surface[static_cast<std::size_t>(w.ix)]); }},
+        {"x", [](const Row& w) { return table_number(w.a.field.grid.x(w.ix)); }},
+        {"h",
+         [](const Row& w) { return table_number(w.a.surface[static_cast<std::size_t>(w.ix)]); }},
     };
     for (const RunAnalysis& a : r.runs)
         for (int ix = 0; ix < a.field.grid.nx; ++ix)
             t.add({a, ix});
     return csv_preamble(r, "surface.csv: free surface per column: highest y where the area "
                            "fraction exceeds " +
-                               num(o.surface_fraction) +
-                               " x its bulk value (max 3-cell mean above y = " + num(o.bottom) +
-                               " cm)") +
+                               table_number(o.surface_fraction) +
+                               " x its bulk value (max 3-cell mean above y = " +
+                               table_number(o.bottom) + " cm)") +
            t.text();
 }
 
@@ -210,38 +208,40 @@ std::string profiles_csv(const AnalysisResults& r) {
         const FoldedColumn& bc() const { return a.bulk_col; }
     };
     CsvTable<Row> t{
-        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"gamma_n", [](const Row& w) { return table_number(w.a.run.gamma_n); }},
         {"seed", [](const Row& w) { return str(w.a.run.seed); }},
         {"replica", [](const Row& w) { return w.a.run.replica; }},
         {"run_id", [](const Row& w) { return w.a.run.id; }},
         {"iy", [](const Row& w) { return str(w.k); }},
-        {"y", [](const Row& w) { return num(w.sc().folded.y[w.k]); }},
-        {"depth", [](const Row& w) { return num(w.sc().h - w.sc().folded.y[w.k]); }},
-        {"ux_surface_col", [](const Row& w) { return num(w.sc().folded.u[w.k]); }},
-        {"ux_surface_col_se", [](const Row& w) { return num(w.sc().folded.se[w.k]); }},
-        {"ux_left", [](const Row& w) { return num(w.sc().left.u[w.k]); }},
-        {"ux_left_se", [](const Row& w) { return num(w.sc().left.se[w.k]); }},
-        {"ux_right_mirrored", [](const Row& w) { return num(w.sc().right.u[w.k]); }},
-        {"ux_right_se", [](const Row& w) { return num(w.sc().right.se[w.k]); }},
-        {"uy_bulk_col", [](const Row& w) { return num(w.bc().folded.u[w.k]); }},
-        {"uy_bulk_col_se", [](const Row& w) { return num(w.bc().folded.se[w.k]); }},
-        {"uy_left", [](const Row& w) { return num(w.bc().left.u[w.k]); }},
-        {"uy_left_se", [](const Row& w) { return num(w.bc().left.se[w.k]); }},
-        {"uy_right", [](const Row& w) { return num(w.bc().right.u[w.k]); }},
-        {"uy_right_se", [](const Row& w) { return num(w.bc().right.se[w.k]); }},
-        {"phi_surface_col", [](const Row& w) { return num(w.sc().folded.phi[w.k]); }},
-        {"phi_bulk_col", [](const Row& w) { return num(w.bc().folded.phi[w.k]); }},
-        {"samples_surface_col", [](const Row& w) { return num(w.sc().folded.samples[w.k]); }},
-        {"samples_bulk_col", [](const Row& w) { return num(w.bc().folded.samples[w.k]); }},
+        {"y", [](const Row& w) { return table_number(w.sc().folded.y[w.k]); }},
+        {"depth", [](const Row& w) { return table_number(w.sc().h - w.sc().folded.y[w.k]); }},
+        {"ux_surface_col", [](const Row& w) { return table_number(w.sc().folded.u[w.k]); }},
+        {"ux_surface_col_se", [](const Row& w) { return table_number(w.sc().folded.se[w.k]); }},
+        {"ux_left", [](const Row& w) { return table_number(w.sc().left.u[w.k]); }},
+        {"ux_left_se", [](const Row& w) { return table_number(w.sc().left.se[w.k]); }},
+        {"ux_right_mirrored", [](const Row& w) { return table_number(w.sc().right.u[w.k]); }},
+        {"ux_right_se", [](const Row& w) { return table_number(w.sc().right.se[w.k]); }},
+        {"uy_bulk_col", [](const Row& w) { return table_number(w.bc().folded.u[w.k]); }},
+        {"uy_bulk_col_se", [](const Row& w) { return table_number(w.bc().folded.se[w.k]); }},
+        {"uy_left", [](const Row& w) { return table_number(w.bc().left.u[w.k]); }},
+        {"uy_left_se", [](const Row& w) { return table_number(w.bc().left.se[w.k]); }},
+        {"uy_right", [](const Row& w) { return table_number(w.bc().right.u[w.k]); }},
+        {"uy_right_se", [](const Row& w) { return table_number(w.bc().right.se[w.k]); }},
+        {"phi_surface_col", [](const Row& w) { return table_number(w.sc().folded.phi[w.k]); }},
+        {"phi_bulk_col", [](const Row& w) { return table_number(w.bc().folded.phi[w.k]); }},
+        {"samples_surface_col",
+         [](const Row& w) { return table_number(w.sc().folded.samples[w.k]); }},
+        {"samples_bulk_col", [](const Row& w) { return table_number(w.bc().folded.samples[w.k]); }},
     };
     for (const RunAnalysis& a : r.runs)
         for (std::size_t k = 0; k < a.surface_col.folded.y.size(); ++k)
             t.add({a, k});
     return csv_preamble(
                r, "profiles.csv: one row per (gamma_n, seed, height): u_x of the column x = " +
-                      num(o.surface_x) + " folded with its mirror (sign flipped) and u_y of x = " +
-                      num(o.bulk_x) + " folded with its mirror; column width " +
-                      num(o.column_width) + " cm; cm per snapshot interval") +
+                      table_number(o.surface_x) +
+                      " folded with its mirror (sign flipped) and u_y of x = " +
+                      table_number(o.bulk_x) + " folded with its mirror; column width " +
+                      table_number(o.column_width) + " cm; cm per snapshot interval") +
            t.text();
 }
 
@@ -252,18 +252,18 @@ std::string profiles_mean_csv(const AnalysisResults& r) {
         std::size_t k;
     };
     CsvTable<Row> t{
-        {"gamma_n", [](const Row& w) { return num(w.g.gamma_n); }},
+        {"gamma_n", [](const Row& w) { return table_number(w.g.gamma_n); }},
         {"n_seeds", [](const Row& w) { return str(w.g.runs.size()); }},
         {"iy", [](const Row& w) { return str(w.k); }},
-        {"y", [](const Row& w) { return num(w.g.ux_surface.y[w.k]); }},
-        {"ux_surface_col", [](const Row& w) { return num(w.g.ux_surface.mean[w.k]); }},
-        {"ux_se_seeds", [](const Row& w) { return num(w.g.ux_surface.se_seeds[w.k]); }},
-        {"ux_se_within", [](const Row& w) { return num(w.g.ux_surface.se_within[w.k]); }},
-        {"uy_bulk_col", [](const Row& w) { return num(w.g.uy_bulk.mean[w.k]); }},
-        {"uy_se_seeds", [](const Row& w) { return num(w.g.uy_bulk.se_seeds[w.k]); }},
-        {"uy_se_within", [](const Row& w) { return num(w.g.uy_bulk.se_within[w.k]); }},
-        {"h_surface_col", [](const Row& w) { return num(w.g.h_surface_col); }},
-        {"h_bulk_col", [](const Row& w) { return num(w.g.h_bulk_col); }},
+        {"y", [](const Row& w) { return table_number(w.g.ux_surface.y[w.k]); }},
+        {"ux_surface_col", [](const Row& w) { return table_number(w.g.ux_surface.mean[w.k]); }},
+        {"ux_se_seeds", [](const Row& w) { return table_number(w.g.ux_surface.se_seeds[w.k]); }},
+        {"ux_se_within", [](const Row& w) { return table_number(w.g.ux_surface.se_within[w.k]); }},
+        {"uy_bulk_col", [](const Row& w) { return table_number(w.g.uy_bulk.mean[w.k]); }},
+        {"uy_se_seeds", [](const Row& w) { return table_number(w.g.uy_bulk.se_seeds[w.k]); }},
+        {"uy_se_within", [](const Row& w) { return table_number(w.g.uy_bulk.se_within[w.k]); }},
+        {"h_surface_col", [](const Row& w) { return table_number(w.g.h_surface_col); }},
+        {"h_bulk_col", [](const Row& w) { return table_number(w.g.h_bulk_col); }},
     };
     for (const GammaGroup& g : r.groups)
         for (std::size_t k = 0; k < g.ux_surface.y.size(); ++k)
@@ -286,24 +286,25 @@ std::string fields_mean_csv(const AnalysisResults& r) {
         std::size_t c() const { return f().grid.at(ix, iy); }
     };
     CsvTable<Row> t{
-        {"gamma_n", [](const Row& w) { return num(w.g.gamma_n); }},
+        {"gamma_n", [](const Row& w) { return table_number(w.g.gamma_n); }},
         {"n_seeds", [](const Row& w) { return str(w.g.runs.size()); }},
         {"ix", [](const Row& w) { return str(w.ix); }},
         {"iy", [](const Row& w) { return str(w.iy); }},
-        {"x", [](const Row& w) { return num(w.f().grid.x(w.ix)); }},
-        {"y", [](const Row& w) { return num(w.f().grid.y(w.iy)); }},
-        {"ux", [](const Row& w) { return num(w.f().ux[w.c()]); }},
-        {"uy", [](const Row& w) { return num(w.f().uy[w.c()]); }},
-        {"ux_se", [](const Row& w) { return num(w.f().ux_se[w.c()]); }},
-        {"uy_se", [](const Row& w) { return num(w.f().uy_se[w.c()]); }},
-        {"samples", [](const Row& w) { return num(w.f().samples[w.c()]); }},
-        {"phi", [](const Row& w) { return num(w.f().phi[w.c()]); }},
-        {"jx", [](const Row& w) { return num(w.f().jx[w.c()]); }},
-        {"jy", [](const Row& w) { return num(w.f().jy[w.c()]); }},
-        {"psi", [](const Row& w) { return num(w.psi[w.c()]); }},
+        {"x", [](const Row& w) { return table_number(w.f().grid.x(w.ix)); }},
+        {"y", [](const Row& w) { return table_number(w.f().grid.y(w.iy)); }},
+        {"ux", [](const Row& w) { return table_number(w.f().ux[w.c()]); }},
+        {"uy", [](const Row& w) { return table_number(w.f().uy[w.c()]); }},
+        {"ux_se", [](const Row& w) { return table_number(w.f().ux_se[w.c()]); }},
+        {"uy_se", [](const Row& w) { return table_number(w.f().uy_se[w.c()]); }},
+        {"samples", [](const Row& w) { return table_number(w.f().samples[w.c()]); }},
+        {"phi", [](const Row& w) { return table_number(w.f().phi[w.c()]); }},
+        {"jx", [](const Row& w) { return table_number(w.f().jx[w.c()]); }},
+        {"jy", [](const Row& w) { return table_number(w.f().jy[w.c()]); }},
+        {"psi", [](const Row& w) { return table_number(w.psi[w.c()]); }},
         {"psi_fold",
          [](const Row& w) {
-             return w.ix < w.pat.half.nx ? num(w.pat.psi_fold[w.pat.half.at(w.ix, w.iy)]) : "";
+             return w.ix < w.pat.half.nx ? table_number(w.pat.psi_fold[w.pat.half.at(w.ix, w.iy)])
+                                         : "";
          }},
     };
     for (const GammaGroup& g : r.groups) {
@@ -331,12 +332,12 @@ std::string rolls_csv(const AnalysisResults& r) {
     };
     CsvTable<Row> t{
         {"run_id", [](const Row& w) { return w.a.run.id; }},
-        {"gamma_n", [](const Row& w) { return num(w.a.run.gamma_n); }},
+        {"gamma_n", [](const Row& w) { return table_number(w.a.run.gamma_n); }},
         {"seed", [](const Row& w) { return str(w.a.run.seed); }},
         {"sign", [](const Row& w) { return str(w.x.sign); }},
-        {"psi", [](const Row& w) { return num(w.x.psi); }},
-        {"x", [](const Row& w) { return num(w.x.x); }},
-        {"y", [](const Row& w) { return num(w.x.y); }},
+        {"psi", [](const Row& w) { return table_number(w.x.psi); }},
+        {"x", [](const Row& w) { return table_number(w.x.x); }},
+        {"y", [](const Row& w) { return table_number(w.x.y); }},
         {"cells", [](const Row& w) { return str(w.x.cells); }},
         {"regime_pattern", [](const Row& w) { return w.a.pattern.regime; }},
     };
@@ -380,28 +381,28 @@ std::string cells_csv(const AnalysisResults& r) {
     CsvTable<Row> t{
         {"level", [](const Row& x) { return x.w.level; }},
         {"run_id", [](const Row& x) { return x.w.run_id; }},
-        {"gamma_n", [](const Row& x) { return num(x.w.gamma_n); }},
+        {"gamma_n", [](const Row& x) { return table_number(x.w.gamma_n); }},
         {"seed_or_seeds", [](const Row& x) { return x.w.seeds; }},
         {"cell", [](const Row& x) { return str(x.i); }},
         {"kind", [](const Row& x) { return x.c().kind; }},
         {"sense", [](const Row& x) { return str(x.c().sense); }},
         {"wall_flow",
          [](const Row& x) { return std::string(x.c().wall_flow < 0 ? "down" : "up"); }},
-        {"extremum", [](const Row& x) { return num(x.c().extremum); }},
-        {"extremum_se", [](const Row& x) { return num(x.c().extremum_se); }},
-        {"z", [](const Row& x) { return num(x.c().z); }},
-        {"saddle", [](const Row& x) { return num(x.c().saddle); }},
-        {"x", [](const Row& x) { return num(x.c().x); }},
-        {"y", [](const Row& x) { return num(x.c().y); }},
-        {"centroid_x", [](const Row& x) { return num(x.c().cx); }},
-        {"centroid_y", [](const Row& x) { return num(x.c().cy); }},
-        {"x_min", [](const Row& x) { return num(x.c().x_min); }},
-        {"x_max", [](const Row& x) { return num(x.c().x_max); }},
-        {"y_min", [](const Row& x) { return num(x.c().y_min); }},
-        {"y_max", [](const Row& x) { return num(x.c().y_max); }},
-        {"area", [](const Row& x) { return num(x.c().area); }},
-        {"circulation", [](const Row& x) { return num(x.c().circulation); }},
-        {"depth", [](const Row& x) { return num(x.c().depth); }},
+        {"extremum", [](const Row& x) { return table_number(x.c().extremum); }},
+        {"extremum_se", [](const Row& x) { return table_number(x.c().extremum_se); }},
+        {"z", [](const Row& x) { return table_number(x.c().z); }},
+        {"saddle", [](const Row& x) { return table_number(x.c().saddle); }},
+        {"x", [](const Row& x) { return table_number(x.c().x); }},
+        {"y", [](const Row& x) { return table_number(x.c().y); }},
+        {"centroid_x", [](const Row& x) { return table_number(x.c().cx); }},
+        {"centroid_y", [](const Row& x) { return table_number(x.c().cy); }},
+        {"x_min", [](const Row& x) { return table_number(x.c().x_min); }},
+        {"x_max", [](const Row& x) { return table_number(x.c().x_max); }},
+        {"y_min", [](const Row& x) { return table_number(x.c().y_min); }},
+        {"y_max", [](const Row& x) { return table_number(x.c().y_max); }},
+        {"area", [](const Row& x) { return table_number(x.c().area); }},
+        {"circulation", [](const Row& x) { return table_number(x.c().circulation); }},
+        {"depth", [](const Row& x) { return table_number(x.c().depth); }},
         {"touches_wall", [&](const Row& x) { return yes(x.c().touches_wall); }},
         {"touches_surface", [&](const Row& x) { return yes(x.c().touches_surface); }},
         {"touches_bottom", [&](const Row& x) { return yes(x.c().touches_bottom); }},
@@ -433,7 +434,7 @@ std::string topology_csv(const AnalysisResults& r) {
     CsvTable<W> t{
         {"level", [](const W& w) { return w.level; }},
         {"run_id", [](const W& w) { return w.run_id; }},
-        {"gamma_n", [](const W& w) { return num(w.gamma_n); }},
+        {"gamma_n", [](const W& w) { return table_number(w.gamma_n); }},
         {"seed_or_seeds", [](const W& w) { return w.seeds; }},
         {"regime", [](const W& w) { return w.t.regime; }},
         {"bulk", [](const W& w) { return w.t.bulk; }},
@@ -442,20 +443,21 @@ std::string topology_csv(const AnalysisResults& r) {
         {"n_surface", [&](const W& w) { return kinds(w.t, "surface"); }},
         {"n_buried", [&](const W& w) { return kinds(w.t, "buried"); }},
         {"tests", [](const W& w) { return str(w.t.tests); }},
-        {"z_detect", [](const W& w) { return num(w.t.z_detect); }},
-        {"z_present", [](const W& w) { return num(w.t.z_present); }},
-        {"G_bulk", [](const W& w) { return num(w.t.gamma_bulk); }},
-        {"G_bulk_se", [](const W& w) { return num(w.t.gamma_bulk_se); }},
-        {"z_bulk", [](const W& w) { return num(w.t.z_bulk); }},
-        {"G_surface", [](const W& w) { return num(w.t.gamma_surface); }},
-        {"G_surface_se", [](const W& w) { return num(w.t.gamma_surface_se); }},
-        {"z_surface", [](const W& w) { return num(w.t.z_surface); }},
-        {"dominance", [](const W& w) { return num(w.t.dominance); }},
-        {"area_bulk", [](const W& w) { return num(w.t.area_bulk); }},
-        {"area_surface", [](const W& w) { return num(w.t.area_surface); }},
-        {"bed_area", [](const W& w) { return num(w.t.bed_area); }},
-        {"boundary_depth", [](const W& w) { return num(w.t.boundary_depth); }},
-        {"kappa", [](const W& w) { return w.group ? num(w.group->kappa) : std::string(); }},
+        {"z_detect", [](const W& w) { return table_number(w.t.z_detect); }},
+        {"z_present", [](const W& w) { return table_number(w.t.z_present); }},
+        {"G_bulk", [](const W& w) { return table_number(w.t.gamma_bulk); }},
+        {"G_bulk_se", [](const W& w) { return table_number(w.t.gamma_bulk_se); }},
+        {"z_bulk", [](const W& w) { return table_number(w.t.z_bulk); }},
+        {"G_surface", [](const W& w) { return table_number(w.t.gamma_surface); }},
+        {"G_surface_se", [](const W& w) { return table_number(w.t.gamma_surface_se); }},
+        {"z_surface", [](const W& w) { return table_number(w.t.z_surface); }},
+        {"dominance", [](const W& w) { return table_number(w.t.dominance); }},
+        {"area_bulk", [](const W& w) { return table_number(w.t.area_bulk); }},
+        {"area_surface", [](const W& w) { return table_number(w.t.area_surface); }},
+        {"bed_area", [](const W& w) { return table_number(w.t.bed_area); }},
+        {"boundary_depth", [](const W& w) { return table_number(w.t.boundary_depth); }},
+        {"kappa",
+         [](const W& w) { return w.group ? table_number(w.group->kappa) : std::string(); }},
         {"regime_columns", [](const W& w) { return w.run ? w.run->ind.regime : std::string(); }},
         {"runs_classes", [](const W& w) { return in_quotes(w.group ? w.group->topo_runs : ""); }},
         {"reason", [](const W& w) { return in_quotes(w.t.reason); }},
@@ -509,12 +511,12 @@ void write_tables(AnalysisResults& r) {
         std::ostringstream s;
         s << csv_preamble(
             r, "eta.csv: relative energy loss eta = 1 - eps^2 of head-on collisions at v = " +
-                   num(r.eta_setup.v) +
+                   table_number(r.eta_setup.v) +
                    " cm/s (2 pi f A): paper formula (docs/model.md §2.3), "
                    "Pade (§2.2), exact ODE (GSL odeiv2), engine collision (" +
                    std::string(r.eta_setup.integrator == engine::IntegratorKind::gear6 ? "gear6"
                                                                                        : "verlet") +
-                   ", dt " + num(r.eta_setup.dt) +
+                   ", dt " + table_number(r.eta_setup.dt) +
                    " s); pair = two free spheres, wall = "
                    "sphere vs immovable wall particle of equal radius; point = grid or a "
                    "located transition");
@@ -526,10 +528,10 @@ void write_tables(AnalysisResults& r) {
     // wall_flow.csv
     {
         CsvTable<GammaGroup> t{
-            {"gamma_n", [](const GammaGroup& g) { return num(g.gamma_n); }},
+            {"gamma_n", [](const GammaGroup& g) { return table_number(g.gamma_n); }},
             {"seeds", [](const GammaGroup& g) { return str(g.runs.size()); }},
-            {"W", [](const GammaGroup& g) { return num(g.W); }},
-            {"W_se", [](const GammaGroup& g) { return num(g.W_se); }},
+            {"W", [](const GammaGroup& g) { return table_number(g.W); }},
+            {"W_se", [](const GammaGroup& g) { return table_number(g.W_se); }},
             {"W_se_from", [](const GammaGroup& g) { return in_quotes(g.W_se_from); }},
             {"direction", [](const GammaGroup& g) { return g.wall_flow; }},
         };

@@ -25,10 +25,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-    return format_g(v, 8);
-}
-
 /// The field a run is analysed with, per the options.
 Field options_field(const RunRecord& run, const AnalysisOptions& o, std::string& note) {
     Field stored = load_binned_field(run);
@@ -37,9 +33,9 @@ Field options_field(const RunRecord& run, const AnalysisOptions& o, std::string&
             const double ratio = o.cell / stored.grid.cell;
             const int k = static_cast<int>(std::lround(ratio));
             if (k < 1 || std::abs(ratio - k) > 1e-6)
-                throw InputError("analysis option cell: " + num(o.cell) +
+                throw InputError("analysis option cell: " + format_g(o.cell, 8) +
                                  " cm is not a whole multiple of the stored cell " +
-                                 num(stored.grid.cell) + " cm (" + run.path +
+                                 format_g(stored.grid.cell, 8) + " cm (" + run.path +
                                  "); re-binning merges whole cells");
             return rebin(stored, k);
         }

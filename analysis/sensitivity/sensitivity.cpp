@@ -31,10 +31,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-    return format_g(v, 4);
-}
-
 /// A canonical scalar as a table shows it: numbers to 6 significant digits, text as it is.
 std::string short_value(const std::string& v) {
     char* end = nullptr;
@@ -248,10 +244,11 @@ void write_sensitivity(SensitivityStudy& st) {
          "regime,failure\n";
     for (const SensitivityRow& r : st.rows)
         c << r.variant << ",\"" << st.labels[static_cast<std::size_t>(r.variant)] << "\","
-          << num(r.gamma_n) << "," << r.runs << "," << r.failed << "," << num(r.surface) << ","
-          << num(r.S) << "," << num(r.S_se) << "," << num(r.D) << "," << num(r.D_se) << ","
-          << num(r.uy_wall) << "," << num(r.uy_wall_se) << "," << r.wall_flow << ",\"" << r.regime
-          << "\",\"" << r.failure << "\"\n";
+          << format_g(r.gamma_n, 4) << "," << r.runs << "," << r.failed << ","
+          << format_g(r.surface, 4) << "," << format_g(r.S, 4) << "," << format_g(r.S_se, 4) << ","
+          << format_g(r.D, 4) << "," << format_g(r.D_se, 4) << "," << format_g(r.uy_wall, 4) << ","
+          << format_g(r.uy_wall_se, 4) << "," << r.wall_flow << ",\"" << r.regime << "\",\""
+          << r.failure << "\"\n";
     put("sensitivity.csv", c.str());
 
     std::ostringstream m;
@@ -277,11 +274,12 @@ void write_sensitivity(SensitivityStudy& st) {
          "u_y at the wall column | wall flow | regime "
          "|\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SensitivityRow& r : st.rows)
-        m << "| " << st.labels[static_cast<std::size_t>(r.variant)] << " | " << num(r.gamma_n)
-          << " | " << r.runs << " | " << r.failed << " | " << num(r.surface) << " | " << num(r.S)
-          << " ± " << num(r.S_se) << " | " << num(r.D) << " ± " << num(r.D_se) << " | "
-          << num(r.uy_wall) << " ± " << num(r.uy_wall_se) << " | " << r.wall_flow << " | "
-          << r.regime << " |\n";
+        m << "| " << st.labels[static_cast<std::size_t>(r.variant)] << " | "
+          << format_g(r.gamma_n, 4) << " | " << r.runs << " | " << r.failed << " | "
+          << format_g(r.surface, 4) << " | " << format_g(r.S, 4) << " ± " << format_g(r.S_se, 4)
+          << " | " << format_g(r.D, 4) << " ± " << format_g(r.D_se, 4) << " | "
+          << format_g(r.uy_wall, 4) << " ± " << format_g(r.uy_wall_se, 4) << " | " << r.wall_flow
+          << " | " << r.regime << " |\n";
     m << "\nS > 0: flow away from the wall along the surface (surface roll); D < 0: downward "
          "flow at the wall column (bulk roll; debiased, docs/analysis.md); u_y at the wall "
          "column averaged from the bottom layer to the top band, 'up'/'down' beyond 2 standard "
@@ -292,7 +290,7 @@ void write_sensitivity(SensitivityStudy& st) {
             if (!any) m << "\nGuard stops:\n\n";
             any = true;
             m << "- " << st.labels[static_cast<std::size_t>(r.variant)]
-              << ", gamma_n = " << num(r.gamma_n) << ": " << r.failed
+              << ", gamma_n = " << format_g(r.gamma_n, 4) << ": " << r.failed
               << " run(s); first: " << r.failure << "\n";
         }
     if (!st.left_out.empty()) {

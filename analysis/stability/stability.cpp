@@ -19,6 +19,7 @@
 #include "engine/io/layout.hpp"
 #include "engine/run/setup.hpp"
 #include "engine/scene/scene_yaml.hpp"
+#include "engine/text/number.hpp"
 #include "theory/restitution.hpp"
 
 namespace gs::analysis {
@@ -28,14 +29,6 @@ namespace layout = engine::layout;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string num(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.3g", v);
-    return b;
-}
 
 /// CSV/Markdown-safe text: no line breaks, double quotes doubled (CSV) or pipes escaped (md).
 std::string csv_text(const std::string& s) {
@@ -122,7 +115,8 @@ void scan(const engine::io::RunFileReader& r, const std::string& group, FiniteCh
         for (std::size_t k = 0; k < v.size(); ++k) {
             if (std::isfinite(v[k]) || (std::isnan(v[k]) && ok[k])) continue;
             if (out.bad_values++ == 0)
-                out.first_bad = path + " [" + std::to_string(k) + "] = " + num(v[k]);
+                out.first_bad =
+                    path + " [" + std::to_string(k) + "] = " + text::format_significant(v[k], 3);
         }
     }
 }
@@ -267,23 +261,25 @@ std::vector<std::string> contract_problems(const StabilityCase& c) {
                     " value(s), first " + c.finite.first_bad);
     if (c.ledger.present && !c.ledger.finite) p.push_back("non-finite energy ledger row");
     if (c.ledger.present && !(c.ledger.max_relative <= c.ledger_bound))
-        p.push_back("runaway energy in " + c.file + ": ledger residual " +
-                    num(c.ledger.max_relative) +
-                    " of the wall work at t = " + num(c.ledger.at_time) +
-                    " s, above guard.max_ledger_residual = " + num(c.ledger_bound));
+        p.push_back(
+            "runaway energy in " + c.file + ": ledger residual " +
+            text::format_significant(c.ledger.max_relative, 3) +
+            " of the wall work at t = " + text::format_significant(c.ledger.at_time, 3) +
+            " s, above guard.max_ledger_residual = " + text::format_significant(c.ledger_bound, 3));
     if (c.outcome == "completed" && !c.ledger_closed) {
         if (!c.ledger.present)
             p.push_back("completed without an energy ledger (output.ledger: false): unchecked");
         else if (!(c.ledger.max_consistency <= 1e-9))
             p.push_back("ledger rows inconsistent: stored residual differs from its parts by " +
-                        num(c.ledger.max_consistency));
+                        text::format_significant(c.ledger.max_consistency, 3));
     }
     if (c.dt_auto) {
         if (c.outcome != "completed")
             p.push_back("dt: auto run did not complete (" + c.outcome + ")");
         if (!(c.dt <= c.limits.dt_stable * (1 + 1e-12))) // dt: auto rounds down to the limit
-            p.push_back("dt: auto chose dt = " + num(c.dt) + " s above the stable limit " +
-                        num(c.limits.dt_stable) + " s");
+            p.push_back("dt: auto chose dt = " + text::format_significant(c.dt, 3) +
+                        " s above the stable limit " +
+                        text::format_significant(c.limits.dt_stable, 3) + " s");
     }
     return p;
 }
@@ -344,10 +340,12 @@ StabilityStudy analyse_stability(const std::string& dir, const AnalysisOptions& 
             if (v != mode[k]) c.group += (c.group.empty() ? "" : ", ") + k + "=" + short_value(v);
         }
         if (c.group.empty()) c.group = "base";
-        c.label = std::string(c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6"
-                                                                                       : "verlet") +
-                  " dt=" + (c.dt_auto ? std::string("auto") : short_value(num(c.dt))) + ", " +
-                  c.group;
+        c.label =
+            std::string(c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6"
+                                                                                 : "verlet") +
+            " dt=" +
+            (c.dt_auto ? std::string("auto") : short_value(text::format_significant(c.dt, 3))) +
+            ", " + c.group;
         c.problems = contract_problems(c);
         st.stopped += c.outcome == "stopped by guard";
         st.failed_other += c.outcome == "failed (not the guard)";
@@ -391,7 +389,8 @@ void write_stability(StabilityStudy& st) {
     };
     // No row with wall work yet (a stop in settling or the first cycle): nothing to show.
     auto residual = [](const StabilityCase& c) {
-        return c.ledger.rows_with_work > 0 ? num(c.ledger.max_relative) : std::string("—");
+        return c.ledger.rows_with_work > 0 ? text::format_significant(c.ledger.max_relative, 3)
+                                           : std::string("—");
     };
     auto scheme = [](const StabilityCase& c) {
         return c.scene.integrator.kind == engine::IntegratorKind::gear6 ? "gear6" : "verlet";
@@ -406,15 +405,21 @@ void write_stability(StabilityStudy& st) {
            "ledger_closed,nonfinite_values,violation,message,problems\n";
     for (const StabilityCase& c : st.cases)
         csv << c.folder << "," << csv_text(c.label) << "," << scheme(c) << ","
-            << (c.dt_auto ? 1 : 0) << "," << num(c.dt) << "," << num(c.limits.dt_stable) << ","
-            << num(c.dt / c.limits.dt_stable) << "," << num(c.limits.dt_oscillation) << ","
-            << num(c.limits.dt_damping) << "," << num(c.limits.omega) << "," << num(c.limits.lambda)
-            << "," << c.outcome << "," << c.phase << ","
-            << (c.outcome == "completed" ? "" : num(c.stop_time)) << ","
-            << (c.outcome == "completed" ? "" : std::to_string(c.stop_step)) << "," << c.ledger.rows
-            << "," << (c.ledger.rows_with_work > 0 ? num(c.ledger.max_relative) : "") << ","
-            << num(c.ledger_bound) << "," << (c.ledger_closed ? 1 : 0) << "," << c.finite.bad_values
-            << "," << (c.problems.empty() ? 0 : 1) << "," << csv_text(c.message) << ","
+            << (c.dt_auto ? 1 : 0) << "," << text::format_significant(c.dt, 3) << ","
+            << text::format_significant(c.limits.dt_stable, 3) << ","
+            << text::format_significant(c.dt / c.limits.dt_stable, 3) << ","
+            << text::format_significant(c.limits.dt_oscillation, 3) << ","
+            << text::format_significant(c.limits.dt_damping, 3) << ","
+            << text::format_significant(c.limits.omega, 3) << ","
+            << text::format_significant(c.limits.lambda, 3) << "," << c.outcome << "," << c.phase
+            << "," << (c.outcome == "completed" ? "" : text::format_significant(c.stop_time, 3))
+            << "," << (c.outcome == "completed" ? "" : std::to_string(c.stop_step)) << ","
+            << c.ledger.rows << ","
+            << (c.ledger.rows_with_work > 0 ? text::format_significant(c.ledger.max_relative, 3)
+                                            : "")
+            << "," << text::format_significant(c.ledger_bound, 3) << ","
+            << (c.ledger_closed ? 1 : 0) << "," << c.finite.bad_values << ","
+            << (c.problems.empty() ? 0 : 1) << "," << csv_text(c.message) << ","
             << csv_text(problems(c)) << "\n";
     put("stability.csv", csv.str());
 
@@ -441,10 +446,11 @@ void write_stability(StabilityStudy& st) {
          "max \\|residual\\| / wall work |\n|---|---|---|---|---|---|---|\n";
     for (const StabilityCase& c : st.cases)
         if (c.dt_auto)
-            m << "| " << md_text(c.label) << " | " << scheme(c) << " | " << num(c.dt) << " | "
-              << num(c.limits.dt_stable) << " | " << num(c.dt / c.limits.dt_stable) << " | "
-              << c.outcome << (c.problems.empty() ? "" : " — **VIOLATION**") << " | " << residual(c)
-              << " |\n";
+            m << "| " << md_text(c.label) << " | " << scheme(c) << " | "
+              << text::format_significant(c.dt, 3) << " | "
+              << text::format_significant(c.limits.dt_stable, 3) << " | "
+              << text::format_significant(c.dt / c.limits.dt_stable, 3) << " | " << c.outcome
+              << (c.problems.empty() ? "" : " — **VIOLATION**") << " | " << residual(c) << " |\n";
     m << "\n## Cases\n\nVaried keys: ";
     for (std::size_t k = 0; k < st.varied.size(); ++k)
         m << (k ? ", " : "") << "`" << st.varied[k] << "`";
@@ -456,11 +462,11 @@ void write_stability(StabilityStudy& st) {
         if (c.outcome == "completed")
             outcome += c.ledger_closed ? ", ledger closed" : ", ledger VIOLATION";
         if (!c.problems.empty()) outcome += " — **VIOLATION**";
-        m << "| " << md_text(c.label) << " | " << num(c.dt / c.limits.dt_stable) << " | " << outcome
-          << " | "
-          << (c.outcome == "completed"
-                  ? std::string("—")
-                  : c.phase + ", " + num(c.stop_time) + ", " + std::to_string(c.stop_step))
+        m << "| " << md_text(c.label) << " | "
+          << text::format_significant(c.dt / c.limits.dt_stable, 3) << " | " << outcome << " | "
+          << (c.outcome == "completed" ? std::string("—")
+                                       : c.phase + ", " + text::format_significant(c.stop_time, 3) +
+                                             ", " + std::to_string(c.stop_step))
           << " | " << residual(c) << " | " << c.finite.bad_values << " | "
           << md_text(c.message.empty() ? "—" : c.message) << " |\n";
     }

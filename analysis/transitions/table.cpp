@@ -17,10 +17,6 @@ namespace {
 using A = RunAnalysis;
 using O = AnalysisOptions;
 
-std::string num(double v) {
-    return format_g(v, 8);
-}
-
 std::string pooled_method(const char* what, const char* reading) {
     return std::string("pooled flow: ") + what +
            " of the seed-pooled field per grid value with its error; a step m + d tanh((x - x0) "
@@ -68,9 +64,9 @@ const std::vector<TransitionSpec>& transition_specs() {
          .paper = 2000,
          .method =
              [](const O& o, double width) {
-                 return "columns: S = mean u_x over the top " + num(o.surface_band) +
-                        " cm at x = " + num(o.surface_x) +
-                        " (and mirrored x = " + num(width - o.surface_x) +
+                 return "columns: S = mean u_x over the top " + format_g(o.surface_band, 8) +
+                        " cm at x = " + format_g(o.surface_x, 8) +
+                        " (and mirrored x = " + format_g(width - o.surface_x, 8) +
                         "); sign change of the seed mean (present: S > 0), linear in ln gamma_n";
              },
          .above = "gamma_2_columns",
@@ -88,9 +84,9 @@ const std::vector<TransitionSpec>& transition_specs() {
          .method =
              [](const O& o, double width) {
                  return "columns: D_ho = (1/H) int u_y dy over the downward region of (" +
-                        num(o.bottom) + ", h - " + num(o.surface_band) +
-                        ") at x = " + num(o.bulk_x) +
-                        " (and mirrored x = " + num(width - o.bulk_x) +
+                        format_g(o.bottom, 8) + ", h - " + format_g(o.surface_band, 8) +
+                        ") at x = " + format_g(o.bulk_x, 8) +
+                        " (and mirrored x = " + format_g(width - o.bulk_x, 8) +
                         "), the region chosen on the mirror column (cross-fitted); sign change "
                         "of the seed mean (present: D_ho < 0), linear in ln gamma_n";
              },
@@ -147,9 +143,9 @@ const std::vector<TransitionSpec>& transition_specs() {
          .paper = 0, // the paper does not report it
          .method =
              [](const O& o, double width) {
-                 return "columns: W = mean u_y over (" + num(o.bottom) +
-                        ", h) at x = " + num(o.bulk_x) +
-                        " (and mirrored x = " + num(width - o.bulk_x) +
+                 return "columns: W = mean u_y over (" + format_g(o.bottom, 8) +
+                        ", h) at x = " + format_g(o.bulk_x, 8) +
+                        " (and mirrored x = " + format_g(width - o.bulk_x, 8) +
                         "); sign change of the seed mean (present: W > 0, grains rise along the "
                         "wall), linear in ln gamma_n";
              },
@@ -314,12 +310,12 @@ const std::vector<TransitionSpec>& transition_specs() {
          .paper = 2000,
          .method =
              [](const O& o, double width) {
-                 return column_fit_method("S = mean u_x over the top " + num(o.surface_band) +
-                                              " cm at x = " + num(o.surface_x) +
-                                              " (and mirrored x = " + num(width - o.surface_x) +
-                                              ")",
-                                          "zero crossing (where the surface shade turns white, "
-                                          "S > 0: the paper's reading)");
+                 return column_fit_method(
+                     "S = mean u_x over the top " + format_g(o.surface_band, 8) +
+                         " cm at x = " + format_g(o.surface_x, 8) +
+                         " (and mirrored x = " + format_g(width - o.surface_x, 8) + ")",
+                     "zero crossing (where the surface shade turns white, "
+                     "S > 0: the paper's reading)");
              },
          .mark = {Panel::order_columns, 0, "red", "2"},
          .pooled = {nullptr, nullptr, StepReading::zero, SeriesSource::seed_mean}},
@@ -335,10 +331,10 @@ const std::vector<TransitionSpec>& transition_specs() {
          .method =
              [](const O& o, double width) {
                  return column_fit_method(
-                     "D_ho = (1/H) int u_y dy over the downward region of (" + num(o.bottom) +
-                         ", h - " + num(o.surface_band) + ") at x = " + num(o.bulk_x) +
-                         " (and mirrored x = " + num(width - o.bulk_x) +
-                         "), the band of downward wall flow",
+                     "D_ho = (1/H) int u_y dy over the downward region of (" +
+                         format_g(o.bottom, 8) + ", h - " + format_g(o.surface_band, 8) +
+                         ") at x = " + format_g(o.bulk_x, 8) + " (and mirrored x = " +
+                         format_g(width - o.bulk_x, 8) + "), the band of downward wall flow",
                      "centre (half-way between the band's strong-damping depth and its "
                      "weak-damping plateau, which says whether the band vanishes)");
              },
@@ -455,11 +451,11 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
                      "model-free (68 % Monte Carlo interval)";
         t.located_fraction = h.located;
         t.unlocated_fraction = 1.0 - h.located;
-        t.note = "level " + num(h.level) + " (half-way between the " +
+        t.note = "level " + format_g(h.level, 8) + " (half-way between the " +
                  (h.increasing ? "increasing" : "decreasing") + " monotone fit's ends, " +
-                 std::to_string(h.blocks) + " blocks, ends " + num(h.rise_z) +
+                 std::to_string(h.blocks) + " blocks, ends " + format_g(h.rise_z, 8) +
                  " standard errors apart); the plain interpolant of the points crosses it " +
-                 std::to_string(h.raw_crossings) + " times; " + num(h.located) +
+                 std::to_string(h.raw_crossings) + " times; " + format_g(h.located, 8) +
                  " of the redrawn fits are not flat";
         if (!std::isfinite(h.crossing.value) || !std::isfinite(h.crossing.lo) || h.located < 0.5) {
             t.status = "undetermined";
@@ -474,7 +470,7 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
         t.q84 = t.total_hi = t.ci_hi = std::exp(h.crossing.hi);
         t.status = "located";
         if (h.located < 0.9)
-            t.warnings.push_back("only " + num(h.located) +
+            t.warnings.push_back("only " + format_g(h.located, 8) +
                                  " of the redrawn fits are not flat: the interval rests on "
                                  "those");
         return t;
@@ -487,10 +483,11 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     }
     const Estimate& e = s.pooled.reading == StepReading::zero ? f.zero : f.centre;
     auto g = [](double x) { return std::exp(x); };
-    t.note = "plateaus: weak damping " + num(f.low.value) + " [" + num(f.low.lo) + ", " +
-             num(f.low.hi) + "], strong damping " + num(f.high.value) + " [" + num(f.high.lo) +
-             ", " + num(f.high.hi) + "]; width " + num(f.width.value) + " in ln gamma_n; chi^2 " +
-             num(f.chi2) + " for " + std::to_string(f.dof) + " dof";
+    t.note = "plateaus: weak damping " + format_g(f.low.value, 8) + " [" + format_g(f.low.lo, 8) +
+             ", " + format_g(f.low.hi, 8) + "], strong damping " + format_g(f.high.value, 8) +
+             " [" + format_g(f.high.lo, 8) + ", " + format_g(f.high.hi, 8) + "]; width " +
+             format_g(f.width.value, 8) + " in ln gamma_n; chi^2 " + format_g(f.chi2, 8) + " for " +
+             std::to_string(f.dof) + " dof";
     // As a bootstrap's: the share of the Monte Carlo refits that locate the transition inside
     // the grid (the refits that did not converge count as not locating it).
     {
@@ -503,7 +500,7 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
     if (!std::isfinite(e.value)) {
         t.status = "absent";
         t.bound = std::string(s.symbol) + ": the fitted step does not cross zero in [" +
-                  num(t.range_min) + ", " + num(t.range_max) + "]";
+                  format_g(t.range_min, 8) + ", " + format_g(t.range_max, 8) + "]";
         return t;
     }
     t.estimate = t.median = g(e.value);
@@ -518,13 +515,13 @@ Transition locate_pooled_transition(const TransitionSpec& s, const std::vector<C
         t.status = "located";
     } else {
         t.status = "undetermined";
-        t.bound = std::string(s.symbol) + ": the step's interval [" + num(t.q16) + ", " +
-                  num(t.q84) + "] reaches beyond the grid [" + num(t.range_min) + ", " +
-                  num(t.range_max) + "]";
+        t.bound = std::string(s.symbol) + ": the step's interval [" + format_g(t.q16, 8) + ", " +
+                  format_g(t.q84, 8) + "] reaches beyond the grid [" + format_g(t.range_min, 8) +
+                  ", " + format_g(t.range_max, 8) + "]";
     }
     if (f.birge > 1.5)
         t.warnings.push_back("the step fits the points worse than their errors say (Birge ratio " +
-                             num(f.birge) + "): the interval is widened by that factor");
+                             format_g(f.birge, 8) + "): the interval is widened by that factor");
     if (f.failed_draws > fs.draws / 20)
         t.warnings.push_back(std::to_string(f.failed_draws) + " of " + std::to_string(fs.draws) +
                              " Monte Carlo refits failed");
@@ -541,16 +538,17 @@ CrossCheck cross_check(const std::string& label, const Transition& col, const Tr
     const std::string b = pat.key.empty() ? "pattern" : pat.key;
     if (lc && lp) {
         c.agree = col.total_lo <= pat.total_hi && pat.total_lo <= col.total_hi;
-        c.note = a + " " + num(col.estimate) + " [" + num(col.total_lo) + ", " + num(col.total_hi) +
-                 "], " + b + " " + num(pat.estimate) + " [" + num(pat.total_lo) + ", " +
-                 num(pat.total_hi) + "]: intervals " + (c.agree ? "overlap" : "do not overlap");
+        c.note = a + " " + format_g(col.estimate, 8) + " [" + format_g(col.total_lo, 8) + ", " +
+                 format_g(col.total_hi, 8) + "], " + b + " " + format_g(pat.estimate, 8) + " [" +
+                 format_g(pat.total_lo, 8) + ", " + format_g(pat.total_hi, 8) + "]: intervals " +
+                 (c.agree ? "overlap" : "do not overlap");
     } else if (!lc && !lp) {
         c.agree = col.status == pat.status;
         c.note = a + " " + col.status + ", " + b + " " + pat.status;
     } else {
         c.agree = false;
-        c.note = a + " " + (lc ? "located at " + num(col.estimate) : col.status) + ", " + b + " " +
-                 (lp ? "located at " + num(pat.estimate) : pat.status);
+        c.note = a + " " + (lc ? "located at " + format_g(col.estimate, 8) : col.status) + ", " +
+                 b + " " + (lp ? "located at " + format_g(pat.estimate, 8) : pat.status);
     }
     return c;
 }

@@ -7,17 +7,11 @@
 #include <limits>
 
 #include "engine/core/errors.hpp"
+#include "engine/text/number.hpp"
 
 namespace gs::analysis {
 
 namespace {
-
-/// Shortest text that reads back to the same double ("%.17g"); "nan"/"inf" as C prints them.
-std::string num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
 
 struct Particle {
     double x, y, vx, vy, r, m, w;
@@ -69,18 +63,24 @@ void write_export(std::ostream& out, const RunView& v, ExportFormat fmt) {
             // The layout of LAMMPS' `dump custom` with `dump_modify time yes`: OVITO maps the
             // columns by name (radius -> Radius, omegaz -> Angular Velocity.Z, ...).
             out << "ITEM: TIME\n"
-                << num(f.time) << "\nITEM: TIMESTEP\n"
+                << text::format_significant(f.time, 17) << "\nITEM: TIMESTEP\n"
                 << (f.step >= 0 ? f.step : static_cast<std::int64_t>(k))
                 << "\nITEM: NUMBER OF ATOMS\n"
                 << n << "\nITEM: BOX BOUNDS ff ff pp\n"
-                << num(b.xlo) << ' ' << num(b.xhi) << '\n'
-                << num(b.ylo) << ' ' << num(b.yhi) << '\n'
-                << num(b.zlo) << ' ' << num(b.zhi) << '\n'
+                << text::format_significant(b.xlo, 17) << ' ' << text::format_significant(b.xhi, 17)
+                << '\n'
+                << text::format_significant(b.ylo, 17) << ' ' << text::format_significant(b.yhi, 17)
+                << '\n'
+                << text::format_significant(b.zlo, 17) << ' ' << text::format_significant(b.zhi, 17)
+                << '\n'
                 << "ITEM: ATOMS id type x y z vx vy vz radius mass omegaz\n";
             each_particle(v, f, [&](std::size_t i, bool wall, const Particle& p) {
-                out << i + 1 << ' ' << (wall ? 2 : 1) << ' ' << num(p.x) << ' ' << num(p.y) << " 0 "
-                    << num(p.vx) << ' ' << num(p.vy) << " 0 " << num(p.r) << ' ' << num(p.m) << ' '
-                    << num(p.w) << '\n';
+                out << i + 1 << ' ' << (wall ? 2 : 1) << ' ' << text::format_significant(p.x, 17)
+                    << ' ' << text::format_significant(p.y, 17) << " 0 "
+                    << text::format_significant(p.vx, 17) << ' '
+                    << text::format_significant(p.vy, 17) << " 0 "
+                    << text::format_significant(p.r, 17) << ' ' << text::format_significant(p.m, 17)
+                    << ' ' << text::format_significant(p.w, 17) << '\n';
             });
         } else {
             // Extended XYZ, read by ASE (ase.io.read(..., index=':')) and OVITO: species are
@@ -89,17 +89,23 @@ void write_export(std::ostream& out, const RunView& v, ExportFormat fmt) {
             // `momenta` and `masses` (Atoms.get_velocities() = momenta / masses), `wall` 0 or 1.
             // The cell as Lattice (its three vectors) and Origin; pbc none (the container has
             // walls, the z extent is nominal).
-            out << n << "\nLattice=\"" << num(b.xhi - b.xlo) << " 0 0 0 " << num(b.yhi - b.ylo)
-                << " 0 0 0 " << num(b.zhi - b.zlo) << "\" Origin=\"" << num(b.xlo) << ' '
-                << num(b.ylo) << ' ' << num(b.zlo) << "\" Properties=" << kXyzProperties
-                << " Time=" << num(f.time)
+            out << n << "\nLattice=\"" << text::format_significant(b.xhi - b.xlo, 17) << " 0 0 0 "
+                << text::format_significant(b.yhi - b.ylo, 17) << " 0 0 0 "
+                << text::format_significant(b.zhi - b.zlo, 17) << "\" Origin=\""
+                << text::format_significant(b.xlo, 17) << ' ' << text::format_significant(b.ylo, 17)
+                << ' ' << text::format_significant(b.zlo, 17) << "\" Properties=" << kXyzProperties
+                << " Time=" << text::format_significant(f.time, 17)
                 << " Timestep=" << (f.step >= 0 ? f.step : static_cast<std::int64_t>(k))
                 << " pbc=\"F F F\"\n";
             each_particle(v, f, [&](std::size_t, bool wall, const Particle& p) {
-                out << (wall ? kXyzWallSpecies : kXyzGrainSpecies) << ' ' << num(p.x) << ' '
-                    << num(p.y) << " 0 " << num(p.vx) << ' ' << num(p.vy) << " 0 "
-                    << num(p.m * p.vx) << ' ' << num(p.m * p.vy) << " 0 " << num(p.m) << ' '
-                    << num(p.r) << ' ' << num(p.w) << ' ' << (wall ? 1 : 0) << '\n';
+                out << (wall ? kXyzWallSpecies : kXyzGrainSpecies) << ' '
+                    << text::format_significant(p.x, 17) << ' ' << text::format_significant(p.y, 17)
+                    << " 0 " << text::format_significant(p.vx, 17) << ' '
+                    << text::format_significant(p.vy, 17) << " 0 "
+                    << text::format_significant(p.m * p.vx, 17) << ' '
+                    << text::format_significant(p.m * p.vy, 17) << " 0 "
+                    << text::format_significant(p.m, 17) << ' ' << text::format_significant(p.r, 17)
+                    << ' ' << text::format_significant(p.w, 17) << ' ' << (wall ? 1 : 0) << '\n';
             });
         }
     }

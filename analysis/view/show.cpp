@@ -17,6 +17,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/layout.hpp"
 #include "engine/text/csv.hpp"
+#include "engine/text/number.hpp"
 
 namespace gs::analysis {
 
@@ -44,12 +45,6 @@ std::string lines(const std::vector<std::string>& parts) {
         }
     }
     return o + "\"";
-}
-
-std::string num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
 }
 
 /// The colour value of grain i in frame f.
@@ -299,8 +294,8 @@ std::string write_show_script(const std::vector<RunView>& runs,
         s << "set terminal pngcairo size " << w << "," << h << " noenhanced font 'sans,10'\n";
     s << "set output " << quoted(out) << "\n"
       << "set size ratio -1\nunset key\nset xlabel 'x (cm)'\nset ylabel 'y (cm)'\n"
-      << "set cblabel " << quoted(colour_label(o.colour)) << "\nset cbrange [" << num(cmin) << ":"
-      << num(cmax) << "]\n";
+      << "set cblabel " << quoted(colour_label(o.colour)) << "\nset cbrange ["
+      << text::format_significant(cmin, 9) << ":" << text::format_significant(cmax, 9) << "]\n";
     if (o.colour == Colour::spin)
         s << "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\n";
     else
@@ -317,7 +312,9 @@ std::string write_show_script(const std::vector<RunView>& runs,
         {
             std::ostringstream d;
             for (std::size_t j = 0; j < v.wx.size(); ++j)
-                d << num(v.wx[j]) << ' ' << num(v.wy[j]) << ' ' << num(v.wr[j]) << '\n';
+                d << text::format_significant(v.wx[j], 9) << ' '
+                  << text::format_significant(v.wy[j], 9) << ' '
+                  << text::format_significant(v.wr[j], 9) << '\n';
             if (v.wx.empty()) d << "nan nan nan\n"; // gnuplot refuses an empty file
             write_or_throw(dir / walls, d.str());
         }
@@ -327,8 +324,10 @@ std::string write_show_script(const std::vector<RunView>& runs,
                 const ViewFrame& f = v.frames[k];
                 if (k > 0) d << "\n\n";
                 for (std::size_t i = 0; i < v.grains; ++i)
-                    d << num(f.xy[2 * i]) << ' ' << num(f.xy[2 * i + 1]) << ' ' << num(v.radius[i])
-                      << ' ' << num(colour_value(v, f, i, o.colour)) << '\n';
+                    d << text::format_significant(f.xy[2 * i], 9) << ' '
+                      << text::format_significant(f.xy[2 * i + 1], 9) << ' '
+                      << text::format_significant(v.radius[i], 9) << ' '
+                      << text::format_significant(colour_value(v, f, i, o.colour), 9) << '\n';
             }
             write_or_throw(dir / grains, d.str());
         }
@@ -346,9 +345,11 @@ std::string write_show_script(const std::vector<RunView>& runs,
                 for (std::size_t ix = 0; ix < v.nx; ++ix) {
                     const std::size_t c = iy * v.nx + ix;
                     if (!std::isfinite(v.ux[c]) || !std::isfinite(v.uy[c])) continue;
-                    d << num((static_cast<double>(ix) + 0.5) * v.cell) << ' '
-                      << num((static_cast<double>(iy) + 0.5) * v.cell) << ' '
-                      << num(scale * v.ux[c]) << ' ' << num(scale * v.uy[c]) << '\n';
+                    d << text::format_significant((static_cast<double>(ix) + 0.5) * v.cell, 9)
+                      << ' '
+                      << text::format_significant((static_cast<double>(iy) + 0.5) * v.cell, 9)
+                      << ' ' << text::format_significant(scale * v.ux[c], 9) << ' '
+                      << text::format_significant(scale * v.uy[c], 9) << '\n';
                 }
             if (d.str().empty()) d << "nan nan nan nan\n";
             write_or_throw(dir / field, d.str());
@@ -356,8 +357,10 @@ std::string write_show_script(const std::vector<RunView>& runs,
                      " using 1:2:3:4 with vectors head filled size screen 0.006,20 lw 1.2 "
                      "lc rgb 'black'";
         }
-        s << "set xrange [" << num(b.xlo) << ":" << num(b.xhi) << "]\nset yrange [" << num(b.ylo)
-          << ":" << num(b.yhi) << "]\n";
+        s << "set xrange [" << text::format_significant(b.xlo, 9) << ":"
+          << text::format_significant(b.xhi, 9) << "]\nset yrange ["
+          << text::format_significant(b.ylo, 9) << ":" << text::format_significant(b.yhi, 9)
+          << "]\n";
         const std::string base = "plot " + quoted(walls) +
                                  " using 1:2:3 with circles lc rgb 'grey60' fs solid 1.0 "
                                  "noborder, " +

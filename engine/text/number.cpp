@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
 
 namespace gs::text {
@@ -89,6 +90,14 @@ std::string format_canonical(double v) {
     char buf[32];
     const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
     return std::string(buf, res.ptr);
+}
+
+std::string format_significant(double v, int digits, std::string_view nan) {
+    if (std::isnan(v)) return std::string(nan);
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
 }
 
 } // namespace gs::text

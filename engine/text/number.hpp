@@ -37,4 +37,9 @@ std::string format_display(double v);
 /// "%.17g", independent of the C locale.
 std::string format_canonical(double v);
 
+/// v in printf's %g with `digits` significant digits (1 ... 17), infinities as "inf" and "-inf",
+/// NaN as `nan` whatever its sign bit (printf would write "-nan" for some): a number in a text
+/// where a non-finite value is itself the finding (a run's first bad value, a gnuplot datum).
+std::string format_significant(double v, int digits, std::string_view nan = "nan");
+
 } // namespace gs::text

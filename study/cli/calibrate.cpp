@@ -74,12 +74,6 @@ double run_value(const std::string& name, const std::string& file, const Sweep& 
 
 // --- the replay -------------------------------------------------------------------------------
 
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
 /// A response not measured at a point (fewer than two of its replicas ran).
 constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
@@ -400,7 +394,7 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
              "mean and sd (of the seed mean) per response and gamma_n measured (a transition "
              "target's at every gamma_n of the grid), the implausibility by the validated "
              "emulators of waves 1.."
-          << w << " (cut " << num(c.cut) << ")\n";
+          << w << " (cut " << text::format_significant(c.cut, 6) << ")\n";
         s << "wave,level";
         for (const std::string& k : keys)
             s << "," << k;
@@ -423,13 +417,15 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                                      : "yes");
                 for (std::size_t t = 0; t < lay.cols.size(); ++t) {
                     if (k.out[i].ok && std::isfinite(k.col_mean[i][t]))
-                        s << "," << num(k.col_mean[i][t]) << "," << num(std::sqrt(k.col_var[i][t]));
+                        s << "," << text::format_significant(k.col_mean[i][t], 6) << ","
+                          << text::format_significant(std::sqrt(k.col_var[i][t]), 6);
                     else
                         s << ",,";
                 }
                 if (judged) {
                     const double I = hm->implausibility(k.level, k.x[i], w);
-                    s << "," << num(I) << "," << (I <= c.cut ? "yes" : "no");
+                    s << "," << text::format_significant(I, 6) << ","
+                      << (I <= c.cut ? "yes" : "no");
                 } else {
                     s << ",,";
                 }
@@ -459,9 +455,10 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                         runs += k.runs[i];
                         failed += k.failed[i];
                     }
-            s << r.wave << "," << runs << "," << failed << "," << num(r.fraction);
+            s << r.wave << "," << runs << "," << failed << ","
+              << text::format_significant(r.fraction, 6);
             for (double f : r.level_fraction)
-                s << "," << num(f);
+                s << "," << text::format_significant(f, 6);
             for (const auto& per_level : r.validation)
                 for (const analysis::LooDiagnostics& d : per_level)
                     s << "," << csv_cell((d.passed ? "passed: " : "failed: ") + d.verdict);
@@ -469,9 +466,11 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         }
     if (hm && !hm->waves.empty()) {
         const analysis::WaveReport& r = hm->waves.back();
-        s << "# nroy: " << num(r.fraction) << " of the space after wave " << r.wave;
+        s << "# nroy: " << text::format_significant(r.fraction, 6) << " of the space after wave "
+          << r.wave;
         for (int l = 0; l < lay.levels; ++l)
-            s << "; " << lay.level_name(c, l) << " " << num(r.level_fraction[l]);
+            s << "; " << lay.level_name(c, l) << " "
+              << text::format_significant(r.level_fraction[l], 6);
         s << "\n";
     }
     s << "# state: " << out.state << "\n";

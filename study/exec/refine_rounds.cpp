@@ -18,13 +18,10 @@ namespace gs::study {
 
 namespace {
 
-std::string num(double v) {
-    return text::format_display(v);
-}
-
 std::string bracket_text(const Axis& axis, std::size_t count, const Bracket& b) {
-    return std::string("[") + num(grid_point_value(axis, count, b.lo)) + ", " +
-           num(grid_point_value(axis, count, b.hi)) + "] (width " + num(b.width) + ")";
+    return std::string("[") + text::format_display(grid_point_value(axis, count, b.lo)) + ", " +
+           text::format_display(grid_point_value(axis, count, b.hi)) + "] (width " +
+           text::format_display(b.width) + ")";
 }
 
 } // namespace
@@ -126,7 +123,7 @@ RefineRounds replay_refinement(const Sweep& sw, const ResultsDir& dir) {
                 RefinedPoint p;
                 p.at = g;
                 p.value = grid_point_value(axis, count, g);
-                p.text = num(p.value);
+                p.text = text::format_display(p.value);
                 p.round = r.rounds;
                 ks.push_back(r.points.size());
                 r.points.push_back(p);
@@ -189,18 +186,20 @@ RefineRounds replay_refinement(const Sweep& sw, const ResultsDir& dir) {
                 std::string("the next round would exceed max_runs ") + std::to_string(rf.max_runs) +
                 " (" +
                 (plan.kept_out > 0
-                     ? std::to_string(plan.kept_out) + " brackets still wider than " + num(rf.width)
+                     ? std::to_string(plan.kept_out) + " brackets still wider than " +
+                           text::format_display(rf.width)
                      : std::to_string(top.kept_out) + " undecided bracket ends not topped up") +
                 "); " + where + topped;
         } else if (plan.stuck > 0) {
             r.state = "stuck";
-            r.detail = std::to_string(plan.stuck) + " brackets wider than " + num(rf.width) +
+            r.detail = std::to_string(plan.stuck) + " brackets wider than " +
+                       text::format_display(rf.width) +
                        " have an undecided midpoint (its runs failed or gave no class); " + where +
                        topped;
         } else {
             r.state = "converged";
-            r.detail = std::string("every bracket is at most ") + num(rf.width) + " wide; " +
-                       where + topped;
+            r.detail = std::string("every bracket is at most ") + text::format_display(rf.width) +
+                       " wide; " + where + topped;
         }
         return r;
     }
@@ -213,8 +212,9 @@ std::string refine_csv(const Sweep& sw, const RefineRounds& r) {
     s << "# refine.csv: the rounds of a refined sweep (docs/studies.md, \"Refining a boundary\")\n"
       << "# refine: axis " << rf.axis << " ("
       << (axis.form == AxisForm::logspace ? "logspace, width in ln" : "linspace") << " ["
-      << num(axis.first) << ", " << num(axis.last) << ", " << axis.values.size() << "]), response "
-      << rf.response << ", width " << num(rf.width) << ", max_runs " << rf.max_runs << ", replicas "
+      << text::format_display(axis.first) << ", " << text::format_display(axis.last) << ", "
+      << axis.values.size() << "]), response " << rf.response << ", width "
+      << text::format_display(rf.width) << ", max_runs " << rf.max_runs << ", replicas "
       << sw.replicas;
     if (rf.replicas > 0) s << " (bracket ends topped up to " << rf.replicas << ")";
     s << "\n"

@@ -1,5 +1,5 @@
 // The shared text utility (engine/text/): one number lexer for scene, sweep and analysis-option
-// files (one sign at most, decimal only, finite), the two number formats, dotted key paths and
+// files (one sign at most, decimal only, finite), the number formats, dotted key paths and
 // did-you-mean, the structured SourceError, and YAML loading with line-numbered syntax errors.
 
 #include "engine/text/key_path.hpp"
@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,24 @@ TEST_CASE("text: number formats") {
     CHECK(format_display(60.1846146447) == "60.1846146447");
     CHECK(format_display(1e20) == "1e+20");
     CHECK(format_display(0) == "0");
+}
+
+TEST_CASE("text: %g with infinities signed and one spelling of NaN") {
+    CHECK(format_significant(0.000123456, 3) == "0.000123");
+    CHECK(format_significant(1234567.0, 3) == "1.23e+06");
+    CHECK(format_significant(2.75e-4, 6) == "0.000275");
+    CHECK(format_significant(0.1, 17) == "0.10000000000000001");
+    CHECK(format_significant(-2.5, 9) == "-2.5");
+    CHECK(format_significant(0, 6) == "0");
+    const double inf = std::numeric_limits<double>::infinity();
+    CHECK(format_significant(inf, 3) == "inf");
+    CHECK(format_significant(-inf, 3) == "-inf");
+    // Either sign of NaN (0/0 on x86 sets the sign bit, which printf shows as "-nan").
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    CHECK(format_significant(nan, 3) == "nan");
+    CHECK(format_significant(std::copysign(nan, -1.0), 3) == "nan");
+    CHECK(format_significant(-nan, 6, "NaN") == "NaN");
+    CHECK(format_significant(inf, 6, "NaN") == "inf");
 }
 
 TEST_CASE("text: dotted key paths") {
