@@ -12,6 +12,7 @@
 #include "analysis/gsa/tables.hpp"
 #include "analysis/options/options.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/text/options.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -61,21 +62,14 @@ int gsa_command(int argc, char** argv) {
         "confidence", po::value<double>()->default_value(0.95, "0.95"), "level of the intervals")(
         "seed", po::value<unsigned long long>()->default_value(1),
         "bootstrap seed")("out,o", po::value<std::string>()->default_value("gsa"), "output folder");
-    po::variables_map vm;
     try {
-        po::store(po::command_line_parser(argc, argv).options(opts).run(), vm);
-        po::notify(vm);
-    } catch (const po::error& e) {
-        std::cerr << "study gsa: " << e.what() << " (see study gsa --help)\n";
-        return 2;
-    }
-    if (vm.count("help")) {
-        std::cout << opts << "\n";
-        return 0;
-    }
-    try {
+        const po::variables_map vm = text::parse_options(argc, argv, opts, {}, "gsa");
+        if (vm.count("help")) {
+            std::cout << opts << "\n";
+            return 0;
+        }
         if (!vm.count("design") || !vm.count("responses"))
-            throw InputError("study gsa needs --design and --responses (see study gsa --help)");
+            throw InputError("needs --design and --responses (see 'study gsa --help')");
         gsa::TableOptions o;
         o.method = vm["method"].as<std::string>();
         if (vm.count("factors")) o.factors = split_names(vm["factors"].as<std::string>());

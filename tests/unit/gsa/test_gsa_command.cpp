@@ -1,5 +1,6 @@
 // `study gsa` on files: a folder or a missing file given as --design, exit status 2 with the
-// reason, and the exit status of a table error (no id matching) and of bootstrap 0.
+// reason, and the exit status of a table error (no id matching), of bootstrap 0 and of a bad
+// option.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -69,4 +70,17 @@ TEST_CASE("study gsa: a folder, a missing file, no matching id and bootstrap 0",
                "--bootstrap", "0", "-o", out},
               err) == 0);
     CHECK(fs::exists(dir / "out" / "gsa.csv"));
+}
+
+TEST_CASE("study gsa: a bad option is a usage error pointing at the command's help", "[gsa]") {
+    // The shared option wrapper (engine/text/options.hpp): the same words as every command.
+    std::string err;
+    CHECK(gsa({"--nope"}, err) == 2);
+    CHECK(err == "study gsa: unrecognised option '--nope' (see 'study gsa --help')\n");
+    CHECK(gsa({"--levels", "four"}, err) == 2);
+    CHECK(err.find("'--levels' is invalid (see 'study gsa --help')") != std::string::npos);
+    CHECK(gsa({"--design"}, err) == 2);
+    CHECK(err.find("(see 'study gsa --help')") != std::string::npos);
+    CHECK(gsa({}, err) == 2);
+    CHECK(err == "study gsa: needs --design and --responses (see 'study gsa --help')\n");
 }
