@@ -14,7 +14,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 
@@ -59,6 +62,56 @@ constexpr auto tangential_choices = [] {
     }
     return c;
 }();
+/// What each material.tangential choice is, by its spelling (contact::tangential_names), with the
+/// page that derives it; one line per choice of the registry (checked below), so that a choice
+/// added there fails to build until it is described here.
+struct ChoiceDoc {
+    std::string_view name;
+    std::string_view doc;
+    std::string_view ref;
+};
+constexpr ChoiceDoc tangential_docs[] = {
+    {"haff_werner", "Haff-Werner", ""},
+    {"haff_werner_paper", "Haff-Werner with the paper's printed torque signs", ""},
+    {"cundall_strack", "Cundall-Strack spring with a Coulomb limit", ""},
+    {"haff_werner_paper_slip",
+     "Haff-Werner with the printed torque signs and the slip that makes them dissipative",
+     "docs/model.md §1.4c"},
+    {"mindlin", "the Hertz-Mindlin spring", "docs/contact-laws.md"},
+    {"none", "no tangential force", ""},
+};
+static_assert(
+    std::size(tangential_docs) == tangential_choices.size() &&
+        [] {
+            for (const Choice& c : tangential_choices) {
+                if (std::count_if(std::begin(tangential_docs), std::end(tangential_docs),
+                                  [&](const ChoiceDoc& d) { return d.name == c.name; }) != 1)
+                    return false;
+            }
+            return true;
+        }(),
+    "every material.tangential choice of the registry needs one line in tangential_docs");
+
+/// material.tangential's meaning, its choices in their order: "tangential force law: DOC
+/// (`name`), ..., or DOC (`name`)".
+const char* tangential_doc() {
+    static const std::string doc = [] {
+        std::string s = "tangential force law: ";
+        for (std::size_t i = 0; i < tangential_choices.size(); ++i) {
+            const std::string_view name = tangential_choices[i].name;
+            const ChoiceDoc& d =
+                *std::find_if(std::begin(tangential_docs), std::end(tangential_docs),
+                              [&](const ChoiceDoc& x) { return x.name == name; });
+            if (i > 0) s += i + 1 == tangential_choices.size() ? ", or " : ", ";
+            s.append(d.doc).append(" (`").append(name).append("`");
+            if (!d.ref.empty()) s.append(", ").append(d.ref);
+            s += ")";
+        }
+        return s;
+    }();
+    return doc.c_str();
+}
+
 constexpr Choice mass_choices[] = {{"sphere", int(MassModel::sphere)},
                                    {"disc", int(MassModel::disc)}};
 constexpr Choice wall_meff_choices[] = {{"pair", int(WallMeff::pair)},
@@ -258,10 +311,13 @@ std::vector<Entry> make_entries() {
         "material.clamp", optional, clamp_choices,
         [](const Scene& s) { return int(s.material.clamp); },
         [](Scene& s, int v) { s.material.clamp = ClampPolicy(v); }));
-    e.push_back(choice_key(
+    Entry tangential = choice_key(
         "material.tangential", optional, tangential_choices,
         [](const Scene& s) { return int(s.material.tangential); },
-        [](Scene& s, int v) { s.material.tangential = TangentialLaw(v); }));
+        [](Scene& s, int v) { s.material.tangential = TangentialLaw(v); });
+    tangential.unit = "";
+    tangential.doc = tangential_doc();
+    e.push_back(tangential);
     e.push_back(
         omitted_at_default(real_key("material.k_t_ratio", optional, above(0),
                                     [](Scene& s) -> double& { return s.material.k_t_ratio; })));
@@ -448,12 +504,6 @@ constexpr KeyDoc key_docs[] = {
     {"material.gamma_s", "1/s", "Haff-Werner tangential damping"},
     {"material.mu", "", "Coulomb friction coefficient"},
     {"material.clamp", "", "attractive normal force clamped at 0 (`zero`) or kept (`none`)"},
-    {"material.tangential", "",
-     "tangential force law: Haff-Werner, Haff-Werner with the paper's printed torque signs, "
-     "Haff-Werner with the printed torque signs and the slip that makes them dissipative "
-     "(docs/model.md §1.4c), Cundall-Strack spring with a Coulomb limit, the Hertz-Mindlin spring "
-     "(`mindlin`, "
-     "docs/contact-laws.md), or none"},
     {"material.k_t_ratio", "",
      "Cundall-Strack: k_t / k_n,lin, k_n,lin the pair's linearised Hertz stiffness at its "
      "drive-speed impact overlap"},

@@ -66,8 +66,9 @@ struct Entry {
     /// keys are left out). Keys added to the schema after model version 1 carry it, so that the
     /// canonical text, and with it the id, of every scene that does not use them stays the same.
     bool omit_default = false;
-    /// Unit and meaning of a key its declarer documents itself (a contact part's ParamKey);
-    /// null: the schema's own table (key_docs, scene_schema.cpp).
+    /// Unit and meaning of a key documented where it is declared (a contact part's ParamKey;
+    /// material.tangential, from the registry's choices); null: the schema's own table
+    /// (key_docs, scene_schema.cpp).
     const char* unit = nullptr;
     const char* doc = nullptr;
 };
