@@ -13,6 +13,12 @@
 
 namespace gs::test {
 
+/// Gravity of the tests that load a contact with a grain's weight, cm/s^2.
+inline constexpr double kg = 981.0;
+/// The Hertz prefactor (2/3) Y/(1 - nu^2) of World's default y_eff (1e8 dyn/cm^2): the normal
+/// force is kHertz sqrt(R_eff) xi^(3/2).
+inline constexpr double kHertz = 2.0 / 3.0 * 1e8;
+
 struct Body {
     double x = 0, y = 0, vx = 0, vy = 0, omega = 0, r = 1;
     bool wall = false; // kinematic wall particle (must come after all grains)

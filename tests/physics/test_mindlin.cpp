@@ -15,13 +15,13 @@ using namespace gs;
 using engine::contact::Mindlin;
 using engine::contact::TangentialLaw;
 using test::Body;
+using test::kg;
+using test::kHertz;
 using test::World;
 
 namespace {
 
-constexpr double kg = 981.0;               // cm/s^2
-constexpr double kHertz = 2.0 / 3.0 * 1e8; // (2/3) Y/(1-nu^2)
-constexpr double kKappa = 14.0 / 17.0;     // the part's default k_t / k_n (nu = 0.3)
+constexpr double kKappa = 14.0 / 17.0; // the part's default k_t / k_n (nu = 0.3)
 
 } // namespace
 

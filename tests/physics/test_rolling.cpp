@@ -7,12 +7,11 @@
 #include "bodies.hpp"
 
 using namespace gs;
+using test::kg;
+using test::kHertz;
 using test::World;
 
 namespace {
-
-constexpr double kg = 981.0;               // cm/s^2
-constexpr double kHertz = 2.0 / 3.0 * 1e8; // (2/3) Y/(1-nu^2)
 
 // A grain (R = 1, I = 0.4 m R^2) on a wall particle of radius R_w = 1e6 at its Hertz
 // equilibrium overlap, rolling at v0 = 40 cm/s without slip (omega R = -v0); mu_r = 0.1,

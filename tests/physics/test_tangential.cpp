@@ -15,12 +15,11 @@ using namespace gs;
 using engine::contact::SpringCoeffs;
 using engine::contact::TangentialLaw;
 using test::Body;
+using test::kg;
+using test::kHertz;
 using test::World;
 
 namespace {
-
-constexpr double kg = 981.0;               // cm/s^2
-constexpr double kHertz = 2.0 / 3.0 * 1e8; // (2/3) Y/(1-nu^2)
 
 /// A grain of radius 1 squeezed between two vertical flat walls (overlap xi0 with each) under
 /// gravity: the walls' normal forces k_r xi0^{3/2} (k_r = (2/3) Y sqrt(R), R_eff = R) are
