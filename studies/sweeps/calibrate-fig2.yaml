@@ -95,4 +95,4 @@ calibrate:
   # = ln 2000/1000 = 0.69, ln 3000/2000 = 0.41); 1e4 is the value targets'.
   gamma_n: [100, 300, 1000, 3000, 1.0e4]
   replicas: 2
-  waves: {first: 12, per_wave: 6, candidates: 5000, max: 3, cut: 3}
+  waves: {first: 12, per_wave: 6, candidates: 5000, max: 5, cut: 3}
