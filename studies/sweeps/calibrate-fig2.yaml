@@ -1,7 +1,8 @@
-# IN PROGRESS (issue 26 part 4; wave 1 done, waves 2-3 running): the calibration of the model's unstated details to the
+# IN PROGRESS (issue 26 part 4; waves 1-3 done, waves 4-5 running): the calibration of the model's unstated details to the
 # paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
 # results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
-# repository root) lists wave 1's 360 runs without making any.
+# repository root) lists wave 1's 360 runs without making any; with --out at a results folder,
+# every wave's runs so far.
 #
 # Targets, first readings of the paper's text, to be argued before the run:
 # - transitions, the paper's own column readings as continuous per-run responses
@@ -39,19 +40,16 @@
 # linings, fast drives) remove their own gamma_n from the emulators' training, never evidence
 # against a region (docs/calibration.md, "Failed runs"); read summary.csv's `failed` column.
 #
-# Wave 1, measured: 360 runs, 30 failed (guard stops at fast drives: grains pushed through the
-# lining or thrown far above the walls), 35-150 s a run on 2 shared cores. Dropping every point
-# with a failed run (the first rule) left haff_werner 8 of its 12 points and
-# haff_werner_paper_slip 7, too few to fit; with the failed gamma_n dropped alone each level
-# trains on 51 of its 60 (point, gamma_n) entries, and wave 1 keeps 0.353, 0.389 and 0.255 of the
-# three levels' boxes (0.332 pooled). Every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is
-# one of them) x 2 replicas. Wave 1: 12 points x 3 levels x 5 x 2 = 360 runs; waves 2 and 3:
-# 6 x 3 x 5 x 2 = 180 each (fewer once a level is ruled out): 720 runs at most. docs/studies.md's
-# measured costs (damping.yaml 0.074 CPU-s a cycle at 1000 grains on idle cores, search.yaml
-# 0.55 on shared ones) put a run of 15 + 100 cycles at 9-63 CPU-s, times up to 1.6 for 1600 grains
-# and 1.4 for the slowest drive's longer cycles: wave 1 about 1-7 CPU-hours, the three waves
-# 2-14 CPU-hours. The upper end exceeds the issue's 10 CPU-hours: measure wave 1 (it resumes)
-# and lower per_wave or max before the later waves if it does.
+# Every point runs at the 5 gamma_n of the grid (the value targets' 1e4 is one of them) x 2
+# replicas: a wave of n points per level costs n x 3 x 5 x 2 runs (wave 1: 12 points, 360 runs;
+# later waves 6 points, 180 runs). Measured (summary.csv's run_seconds; docs/calibration.md, "The
+# Fig. 2 calibration"): wave 1 360 runs, 30 guard stops, 10 463 run-seconds; wave 2 180, 5,
+# 5 344; wave 3 180, 2, 2 138 (smaller beds and slower drives inside the space kept): 5.0
+# CPU-hours for three waves, so max was raised from 3 to 5 (wave 3 still kept only 0.656 of the
+# space wave 2 had kept; two more waves cost about 1-3 CPU-hours, within the issue's 10).
+# With the first rule (a point with any failed run dropped) two levels had 7-8 of 12 points in
+# wave 1, too few to fit; with the failed gamma_n dropped alone each level trains on 51 of its
+# 60 (point, gamma_n) entries.
 name: calibrate-fig2
 scene: ../scenes/paper.yaml
 seed: 2601
