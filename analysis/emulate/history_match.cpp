@@ -133,6 +133,21 @@ std::vector<double> HistoryMatch::target_implausibility(int level, const std::ve
     return out;
 }
 
+std::optional<Prediction> HistoryMatch::target_prediction(int level, const std::vector<double>& x,
+                                                          std::size_t t, int upto) const {
+    const std::size_t last =
+        upto <= 0 ? emulators.size() : std::min(emulators.size(), static_cast<std::size_t>(upto));
+    for (std::size_t w = last; w-- > 0;) {
+        const auto& per_target = emulators[w].em[static_cast<std::size_t>(level)];
+        if (t >= per_target.size() || !per_target[t]) continue;
+        if (!targets[t].crossing) return per_target[t]->predict(x);
+        std::vector<double> xg = x;
+        xg.push_back(targets[t].ln_gamma);
+        return per_target[t]->predict(xg);
+    }
+    return std::nullopt;
+}
+
 double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
     double worst = 0;
     for (const double I : target_implausibility(level, x, upto))

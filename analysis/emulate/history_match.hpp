@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,11 @@ class HistoryMatch {
     /// implausibility() is the largest of these (0 when all are NaN).
     std::vector<double> target_implausibility(int level, const std::vector<double>& x,
                                               int upto = 0) const;
+    /// Target t's response at x as the latest validated emulator of waves 1..upto (all when
+    /// upto <= 0) predicts it (a crossing target's at its ln gamma_n): mean and variance;
+    /// nullopt where no validated emulator of the target exists.
+    std::optional<Prediction> target_prediction(int level, const std::vector<double>& x,
+                                                std::size_t t, int upto = 0) const;
     bool non_implausible(int level, const std::vector<double>& x, int upto = 0) const;
 
     /// Emulators of a wave: [level][target], null where none was fitted or it failed.

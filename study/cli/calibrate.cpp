@@ -497,13 +497,18 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         b << "# the least implausible points of each level after wave " << w
           << " (docs/calibration.md, \"Files\"): kind run = a design point with measured "
              "responses, emulated = the wave's candidate of smallest implausibility; the "
-             "largest implausibility over the targets, then each target's (empty: not judged)\n";
+             "largest implausibility over the targets, then each target's (empty: not judged), "
+             "then "
+             "each target's response as its latest validated emulator predicts it: mean E_ and sd "
+             "sd_ (a transition's at its gamma_n)\n";
         b << "wave,level,kind";
         for (const CalibrateFactor& f : c.factors)
             b << "," << csv_cell(f.key);
         b << ",implausibility";
         for (const CalibrateTarget& t : c.targets)
             b << "," << csv_cell("I_" + target_name(t));
+        for (const CalibrateTarget& t : c.targets)
+            b << "," << csv_cell("E_" + target_name(t)) << "," << csv_cell("sd_" + target_name(t));
         b << "\n";
         for (int l = 0; l < lay.levels; ++l) {
             if (w > 1 && hm->waves[static_cast<std::size_t>(w - 2)].level_fraction[l] == 0)
@@ -515,6 +520,14 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                 b << "," << text::format_significant(hm->implausibility(l, x, w), 6);
                 for (const double I : hm->target_implausibility(l, x, w))
                     b << "," << (std::isnan(I) ? "" : text::format_significant(I, 6));
+                for (std::size_t t = 0; t < c.targets.size(); ++t) {
+                    const auto p = hm->target_prediction(l, x, t, w);
+                    if (p)
+                        b << "," << text::format_significant(p->mean, 6) << ","
+                          << text::format_significant(std::sqrt(p->var), 6);
+                    else
+                        b << ",,";
+                }
                 b << "\n";
             };
             const std::vector<double>* best_run = nullptr;

@@ -77,12 +77,12 @@ grep -q '^# nroy: ' "$R/waves/summary.csv" || fail "summary: nroy line"
 # best.csv: per level the least implausible run point (a design point of some wave, no more
 # implausible after wave 2 than any wave-2 point, which wave_2.csv judges by the same emulators)
 # and emulated candidate; the failed level has no run point and no emulator (implausibility 0).
-grep -qx 'wave,level,kind,container.width,integrator.dt,implausibility,I_surface@5000' \
+grep -qx 'wave,level,kind,container.width,integrator.dt,implausibility,I_surface@5000,E_surface@5000,sd_surface@5000' \
     "$R/waves/best.csv" || fail "best.csv: header"
 [ "$(grep -c '^2,2.0e-5,run,' "$R/waves/best.csv")" = 1 ] || fail "best.csv: the run point"
 [ "$(grep -c '^2,2.0e-5,emulated,' "$R/waves/best.csv")" = 1 ] || fail "best.csv: emulated"
 grep -q '^2,4.0e-4,run,' "$R/waves/best.csv" && fail "best.csv: a failed level has a run point"
-grep -q '^2,4.0e-4,emulated,[0-9.]*,4.0e-4,0,$' "$R/waves/best.csv" ||
+grep -q '^2,4.0e-4,emulated,[0-9.]*,4.0e-4,0,,,$' "$R/waves/best.csv" ||
     fail "best.csv: the failed level's candidate is not judged"
 awk -F, 'FILENAME ~ /best/ { if ($3 == "run") { w = $4; I = $6 } next }
     /^#/ || $1 == "wave" || $7 != "yes" { next }

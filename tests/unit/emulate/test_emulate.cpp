@@ -247,6 +247,16 @@ TEST_CASE("emulate: target compatibility finds the pair that cannot be met toget
     CHECK(tc.kept[1][0] == 0);
     CHECK(tc.kept_all == 0);
     CHECK(tc.kept_all == hm.waves[0].level_fraction[0]);
+    // Each target's emulated response: the linear responses reproduced within 3 sd of the
+    // prediction (plus 1e-3 for the noise-free fit's numerical floor).
+    for (const std::vector<double>& x : {std::vector<double>{0.3, 0.4, 0.5}, {0.8, 0.1, 0.9}}) {
+        const auto p1 = hm.target_prediction(0, x, 0);
+        const auto p2 = hm.target_prediction(0, x, 1);
+        REQUIRE(p1);
+        REQUIRE(p2);
+        CHECK(std::abs(p1->mean - (x[0] + x[1] / 2)) <= 3 * std::sqrt(p1->var) + 1e-3);
+        CHECK(std::abs(p2->mean - (x[0] - x[1] / 2)) <= 3 * std::sqrt(p2->var) + 1e-3);
+    }
     // What stops the candidates: every one is ruled out, by whichever target is further off.
     CHECK(tc.stops[0] + tc.stops[1] == Approx(1.0 - tc.kept_all));
     CHECK(tc.stops[0] > 0.3);
@@ -379,6 +389,11 @@ TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5
     // (x1 = 0.703) is cut. The emulated slope matches a(x) to 5 % (the central difference of a
     // mean fitted to 5 grid values with noise 0.005 over a span of 2.8 in ln gamma_n).
     const Emulator& em = *hm.emulators.front().em[0][0];
+    // The response at the target's gamma_n by the latest validated emulator: 0 at the truth
+    // (r = a (g - c) with c = ln 200), within 3 sd of the prediction and the runs' noise.
+    const auto at_truth = hm.target_prediction(0, truth, 0);
+    REQUIRE(at_truth);
+    CHECK(std::abs(at_truth->mean) <= 3 * std::sqrt(at_truth->var + noise * noise));
     const std::vector<double> at3 = {0.4 + 3 * ln_sd / 3, 0.0, 0.5};
     const std::vector<double> at35 = {0.4 + 3.5 * ln_sd / 3, 0.0, 0.5};
     const CrossingTerms c3 = crossing_implausibility(em, at3, tg);
