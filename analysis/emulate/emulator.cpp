@@ -2,6 +2,7 @@
 #include "analysis/emulate/emulator.hpp"
 
 #include <openturns/OT.hxx>
+#include <openturns/TBB.hxx>
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +44,12 @@ OT::KrigingResult krige(const OT::Sample& x, const OT::Sample& y, const OT::Poin
     // The amplitude is fitted with the scales: OpenTURNS' closed-form amplitude estimate holds
     // only for noise-free data, and the training responses carry their sampling noise.
     OT::ResourceMap::SetAsBool("GeneralLinearModelAlgorithm-UseAnalyticalAmplitudeEstimate", false);
+    // One thread: OpenTURNS shares the likelihood's and the predictions' sums among TBB threads
+    // in an order that varies from call to call, so two fits of the same data differed in their
+    // last bits, and a calibration's replay (which must design the next wave from the same runs
+    // every time) could differ between invocations. The fits take seconds; the engine's runs
+    // use the cores.
+    OT::TBB::SetThreadsNumber(1);
     // OpenTURNS warns on every construction that it narrows its default scale bounds to the
     // data's extent; the bounds used are set below (and reported by scales()), so the warning
     // channel is closed and errors still reach stderr.

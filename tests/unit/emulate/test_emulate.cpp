@@ -66,6 +66,42 @@ TEST_CASE("emulate: predictions of a smooth function are within their uncertaint
     CHECK(l.z.size() == 40);
 }
 
+// A calibration replays its waves in every `study run` and must design the same next wave
+// from the same runs: a fit of the same data gives bit-identical predictions and leave-one-out
+// errors, for a training set as large as a calibration's (110 points of 8 inputs), where
+// OpenTURNS would otherwise share the likelihood's work among threads in a varying order.
+TEST_CASE("emulate: the same data give bit-identical emulators", "[emulate]") {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    TrainingSet t;
+    for (int i = 0; i < 110; ++i) {
+        std::vector<double> x(8);
+        double y = 0;
+        for (int j = 0; j < 8; ++j) {
+            x[j] = u(rng);
+            y += std::sin(3 * x[j] + j) / (1 + j);
+        }
+        t.x.push_back(x);
+        t.y.push_back(y + 0.05 * (u(rng) - 0.5));
+        t.noise_var.push_back(0.05 * 0.05 / 12);
+    }
+    const std::vector<double> lo(8, 0.0), hi(8, 1.0);
+    const Emulator a = Emulator::fit(t, lo, hi);
+    for (int k = 0; k < 3; ++k) {
+        const Emulator b = Emulator::fit(t, lo, hi);
+        for (int i = 0; i < 50; ++i) {
+            std::vector<double> x(8);
+            for (double& v : x)
+                v = u(rng);
+            const Prediction pa = a.predict(x), pb = b.predict(x);
+            REQUIRE(pa.mean == pb.mean);
+            REQUIRE(pa.var == pb.var);
+        }
+        const LooDiagnostics la = a.leave_one_out(), lb = b.leave_one_out();
+        REQUIRE(la.z == lb.z);
+    }
+}
+
 TEST_CASE("emulate: leave-one-out refuses an emulator whose noise is understated", "[emulate]") {
     // The responses carry noise of sd 0.3 but are declared with sd 0.001 and the function is
     // rough on the design's scale: the standardised errors are far beyond 3.
