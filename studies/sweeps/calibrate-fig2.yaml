@@ -1,6 +1,6 @@
-# IN PROGRESS (issue 26 part 4; waves 1-3 done, waves 4-5 running): the calibration of the model's unstated details to the
-# paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Nothing in
-# results/ comes from this file. `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
+# IN PROGRESS (issue 26 part 4; five waves done, the confirmations running): the calibration of the model's unstated details to the
+# paper's Fig. 2 by history matching (docs/calibration.md, "The calibrate study kind"). Its waves'
+# files are results/calibrate-fig2/waves/ (copied from the results folder after wave 5). `build/study run sweeps/calibrate-fig2.yaml --dry-run` (from the
 # repository root) lists wave 1's 360 runs without making any; with --out at a results folder,
 # every wave's runs so far.
 #
@@ -46,7 +46,8 @@
 # Fig. 2 calibration"): wave 1 360 runs, 30 guard stops, 10 463 run-seconds; wave 2 180, 5,
 # 5 344; wave 3 180, 2, 2 138 (smaller beds and slower drives inside the space kept): 5.0
 # CPU-hours for three waves, so max was raised from 3 to 5 (wave 3 still kept only 0.656 of the
-# space wave 2 had kept; two more waves cost about 1-3 CPU-hours, within the issue's 10).
+# space wave 2 had kept); waves 4 and 5: 180 runs each, 0 and 3 guard stops, 1 945 and 2 819
+# run-seconds: 1 080 runs, 6.3 CPU-hours in all.
 # With the first rule (a point with any failed run dropped) two levels had 7-8 of 12 points in
 # wave 1, too few to fit; with the failed gamma_n dropped alone each level trains on 51 of its
 # 60 (point, gamma_n) entries.
