@@ -56,18 +56,38 @@ std::vector<double> constraint_scores(const std::vector<std::vector<double>>& ca
     return out;
 }
 
+JudgedCandidates judge_candidates(const HistoryMatch& hm,
+                                  const std::vector<CalibrationFactor>& factors,
+                                  const HistoryMatchSpec& spec, int wave, int level) {
+    JudgedCandidates j;
+    j.wave = wave;
+    j.level = level;
+    j.cut = hm.cut;
+    j.points = nroy_candidates(factors, spec, wave, level);
+    j.target_implausibility.reserve(j.points.size());
+    j.implausibility.reserve(j.points.size());
+    for (const auto& c : j.points) {
+        j.target_implausibility.push_back(hm.target_implausibility(level, c, wave));
+        j.implausibility.push_back(largest_implausibility(j.target_implausibility.back()));
+    }
+    return j;
+}
+
 ImplausibilityMap implausibility_map(const HistoryMatch& hm,
                                      const std::vector<CalibrationFactor>& factors,
                                      const HistoryMatchSpec& spec, int wave, int level, int bins) {
+    return implausibility_map(judge_candidates(hm, factors, spec, wave, level), factors, bins);
+}
+
+ImplausibilityMap implausibility_map(const JudgedCandidates& judged,
+                                     const std::vector<CalibrationFactor>& factors, int bins) {
     ImplausibilityMap m;
-    m.wave = wave;
-    m.level = level;
-    const std::vector<std::vector<double>> cand = nroy_candidates(factors, spec, wave, level);
-    std::vector<double> I;
-    I.reserve(cand.size());
-    for (const auto& c : cand)
-        I.push_back(hm.implausibility(level, c, wave));
-    m.scores = constraint_scores(cand, I, factors, hm.cut);
+    m.wave = judged.wave;
+    m.level = judged.level;
+    const std::vector<std::vector<double>>& cand = judged.points;
+    const std::vector<double>& I = judged.implausibility;
+    const double cut = judged.cut;
+    m.scores = constraint_scores(cand, I, factors, cut);
     std::vector<std::size_t> order(factors.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
@@ -86,7 +106,7 @@ ImplausibilityMap implausibility_map(const HistoryMatch& hm,
         const auto k = static_cast<std::size_t>(ix * m.ny + iy);
         ++m.count[k];
         m.min_implausibility[k] = std::min(m.min_implausibility[k], I[i]);
-        const bool in = I[i] <= hm.cut;
+        const bool in = I[i] <= cut;
         kept[k] += in;
         m.kept += in;
     }
@@ -244,26 +264,29 @@ std::string loo_gnuplot(const HistoryMatch& hm, int wave,
 TargetCompatibility target_compatibility(const HistoryMatch& hm,
                                          const std::vector<CalibrationFactor>& factors,
                                          const HistoryMatchSpec& spec, int wave, int level) {
+    return target_compatibility(judge_candidates(hm, factors, spec, wave, level));
+}
+
+TargetCompatibility target_compatibility(const JudgedCandidates& judged) {
     TargetCompatibility tc;
-    tc.wave = wave;
-    tc.level = level;
-    const std::size_t T = hm.targets.size();
+    tc.wave = judged.wave;
+    tc.level = judged.level;
+    const std::size_t T =
+        judged.target_implausibility.empty() ? 0 : judged.target_implausibility.front().size();
     tc.judged.assign(T, false);
     tc.kept.assign(T, std::vector<double>(T, 0.0));
     tc.stops.assign(T, 0.0);
-    const std::vector<std::vector<double>> cand = nroy_candidates(factors, spec, wave, level);
-    tc.candidates = static_cast<int>(cand.size());
-    if (cand.empty()) return tc;
+    tc.candidates = static_cast<int>(judged.points.size());
+    if (judged.points.empty()) return tc;
     std::vector<std::vector<int>> kept(T, std::vector<int>(T, 0));
     std::vector<int> stops(T, 0);
     int all = 0;
     std::vector<bool> in(T);
-    for (const auto& c : cand) {
-        const std::vector<double> I = hm.target_implausibility(level, c, wave);
+    for (const std::vector<double>& I : judged.target_implausibility) {
         std::size_t worst = T;
         for (std::size_t t = 0; t < T; ++t) {
             tc.judged[t] = tc.judged[t] || !std::isnan(I[t]);
-            in[t] = std::isnan(I[t]) || I[t] <= hm.cut;
+            in[t] = std::isnan(I[t]) || I[t] <= judged.cut;
             if (!std::isnan(I[t]) && (worst == T || I[t] > I[worst])) worst = t;
         }
         bool every = true;
@@ -275,7 +298,7 @@ TargetCompatibility target_compatibility(const HistoryMatch& hm,
         all += every;
         if (!every) ++stops[worst];
     }
-    const auto n = static_cast<double>(cand.size());
+    const auto n = static_cast<double>(judged.points.size());
     for (std::size_t a = 0; a < T; ++a) {
         for (std::size_t b = a; b < T; ++b)
             tc.kept[a][b] = tc.kept[b][a] = kept[a][b] / n;

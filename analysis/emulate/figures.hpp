@@ -22,6 +22,21 @@ std::vector<double> constraint_scores(const std::vector<std::vector<double>>& ca
                                       const std::vector<CalibrationFactor>& factors, double cut,
                                       int bins = 10);
 
+/// One wave's whole-box candidates of one level (nroy_candidates) judged once by the emulators
+/// of waves 1..wave: each target's implausibility (HistoryMatch::target_implausibility, NaN
+/// where none judges) and the largest (HistoryMatch::implausibility). The map, the target
+/// compatibilities and a calibration's best candidate are all read from it.
+struct JudgedCandidates {
+    int wave = 0, level = 0;
+    double cut = 3.0;
+    std::vector<std::vector<double>> points;
+    std::vector<std::vector<double>> target_implausibility; // [point][target]
+    std::vector<double> implausibility;                     // [point]
+};
+JudgedCandidates judge_candidates(const HistoryMatch& hm,
+                                  const std::vector<CalibrationFactor>& factors,
+                                  const HistoryMatchSpec& spec, int wave, int level);
+
 /// A 2D projection of one wave's judgement of one level's candidates.
 struct ImplausibilityMap {
     int wave = 0, level = 0;
@@ -42,6 +57,8 @@ ImplausibilityMap implausibility_map(const HistoryMatch& hm,
                                      const std::vector<CalibrationFactor>& factors,
                                      const HistoryMatchSpec& spec, int wave, int level,
                                      int bins = 20);
+ImplausibilityMap implausibility_map(const JudgedCandidates& judged,
+                                     const std::vector<CalibrationFactor>& factors, int bins = 20);
 
 /// The map as CSV: a comment line naming the wave, level and factors, a header row, one row per
 /// cell: x, y (cell centres, emulator coordinates), candidates, min_implausibility,
@@ -87,6 +104,7 @@ struct TargetCompatibility {
 TargetCompatibility target_compatibility(const HistoryMatch& hm,
                                          const std::vector<CalibrationFactor>& factors,
                                          const HistoryMatchSpec& spec, int wave, int level);
+TargetCompatibility target_compatibility(const JudgedCandidates& judged);
 
 /// The compatibilities of every level of a wave as CSV: one row per level and pair of targets
 /// (a <= b; a == b the target alone): level, target_a, target_b, judged_a, judged_b, kept_a,

@@ -148,11 +148,15 @@ std::optional<Prediction> HistoryMatch::target_prediction(int level, const std::
     return std::nullopt;
 }
 
-double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
+double largest_implausibility(const std::vector<double>& per_target) {
     double worst = 0;
-    for (const double I : target_implausibility(level, x, upto))
+    for (const double I : per_target)
         if (!std::isnan(I)) worst = std::max(worst, I);
     return worst;
+}
+
+double HistoryMatch::implausibility(int level, const std::vector<double>& x, int upto) const {
+    return largest_implausibility(target_implausibility(level, x, upto));
 }
 
 bool HistoryMatch::non_implausible(int level, const std::vector<double>& x, int upto) const {

@@ -103,6 +103,9 @@ struct WaveReport {
     std::string stop;                    // why the loop stopped after this wave (or empty)
 };
 
+/// The largest of per-target implausibilities, NaN (not judged) skipped; 0 when none is judged.
+double largest_implausibility(const std::vector<double>& per_target);
+
 /// The waves' emulators and reports, and every run made.
 class HistoryMatch {
   public:

@@ -492,7 +492,11 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
     out.files.emplace_back("waves/summary.csv", s.str());
     // waves/best.csv: per level still judged, the run design point and the emulated candidate
     // with the smallest implausibility after wave w (the confirmation runs' candidates).
-    const auto best_csv = [&](int w) {
+    // A level is judged at wave w unless an earlier wave ruled out all of it.
+    const auto level_judged = [&](int w, int l) {
+        return w == 1 || hm->waves[static_cast<std::size_t>(w - 2)].level_fraction[l] > 0;
+    };
+    const auto best_csv = [&](int w, const std::vector<analysis::JudgedCandidates>& judged) {
         std::ostringstream b;
         b << "# the least implausible points of each level after wave " << w
           << " (docs/calibration.md, \"Files\"): kind run = a design point with measured "
@@ -510,9 +514,8 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
         for (const CalibrateTarget& t : c.targets)
             b << "," << csv_cell("E_" + target_name(t)) << "," << csv_cell("sd_" + target_name(t));
         b << "\n";
-        for (int l = 0; l < lay.levels; ++l) {
-            if (w > 1 && hm->waves[static_cast<std::size_t>(w - 2)].level_fraction[l] == 0)
-                continue;
+        for (const analysis::JudgedCandidates& j : judged) {
+            const int l = j.level;
             const auto row = [&](const char* kind, const std::vector<double>& x) {
                 b << w << "," << csv_cell(lay.level_name(c, l)) << "," << kind;
                 for (const std::string& t : factor_texts(l, x))
@@ -539,14 +542,11 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                         best_run = &r.x;
                     }
             if (best_run) row("run", *best_run);
-            best_I = std::numeric_limits<double>::infinity();
-            std::vector<double> best_cand;
-            for (const auto& x : analysis::nroy_candidates(factors, spec, w, l))
-                if (const double I = hm->implausibility(l, x, w); I < best_I) {
-                    best_I = I;
-                    best_cand = x;
-                }
-            if (!best_cand.empty()) row("emulated", best_cand);
+            const auto best_cand =
+                std::min_element(j.implausibility.begin(), j.implausibility.end());
+            if (best_cand != j.implausibility.end())
+                row("emulated",
+                    j.points[static_cast<std::size_t>(best_cand - j.implausibility.begin())]);
         }
         return b.str();
     };
@@ -568,13 +568,17 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                                                       "../nroy.csv", "nroy.png"));
         for (const analysis::WaveReport& r : hm->waves) {
             const std::string w = std::to_string(r.wave);
+            // Each level's candidates judged once, for its map, the compatibilities and (after
+            // the last wave) the best candidate; a level ruled out entirely by an earlier wave
+            // is not judged again.
+            std::vector<analysis::JudgedCandidates> judged;
+            std::vector<analysis::TargetCompatibility> compat;
             for (int l = 0; l < lay.levels; ++l) {
-                // A level ruled out entirely by an earlier wave is not judged again.
-                if (r.wave > 1 &&
-                    hm->waves[static_cast<std::size_t>(r.wave - 2)].level_fraction[l] == 0)
-                    continue;
+                if (!level_judged(r.wave, l)) continue;
+                judged.push_back(analysis::judge_candidates(*hm, factors, spec, r.wave, l));
+                compat.push_back(analysis::target_compatibility(judged.back()));
                 const analysis::ImplausibilityMap m =
-                    analysis::implausibility_map(*hm, factors, spec, r.wave, l);
+                    analysis::implausibility_map(judged.back(), factors);
                 const std::string base = "map_" + w + "_" + std::to_string(l + 1);
                 out.files.emplace_back("waves/" + base + ".csv",
                                        analysis::map_csv(m, factors, labels));
@@ -586,12 +590,7 @@ CalibrationReplay replay(const Sweep& sw, const std::string& root) {
                                               level_names[static_cast<std::size_t>(l)]));
             }
             if (r.wave == static_cast<int>(hm->waves.size()))
-                out.files.emplace_back("waves/best.csv", best_csv(r.wave));
-            std::vector<analysis::TargetCompatibility> compat;
-            for (int l = 0; l < lay.levels; ++l)
-                if (r.wave == 1 ||
-                    hm->waves[static_cast<std::size_t>(r.wave - 2)].level_fraction[l] > 0)
-                    compat.push_back(analysis::target_compatibility(*hm, factors, spec, r.wave, l));
+                out.files.emplace_back("waves/best.csv", best_csv(r.wave, judged));
             out.files.emplace_back("waves/targets_" + w + ".csv",
                                    analysis::compatibility_csv(compat, level_names, target_names));
             out.files.emplace_back("waves/loo_" + w + ".csv",

@@ -32,6 +32,14 @@ std::string indexed(const char* stem, int i) {
     return s;
 }
 
+// n factors over [0, 1], named x1 ... xn.
+std::vector<CalibrationFactor> unit_factors(int n) {
+    std::vector<CalibrationFactor> factors;
+    for (int j = 0; j < n; ++j)
+        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    return factors;
+}
+
 } // namespace
 
 TEST_CASE("emulate: predictions of a smooth function are within their uncertainty", "[emulate]") {
@@ -150,9 +158,7 @@ TEST_CASE("emulate: history matching keeps the true point, shrinks the space and
     const std::vector<double> truth = {0.3, 0.6, 0.4, 0.7, 0.2, 0.5};
     const int true_level = 1;
     const double noise = 0.1;
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 6; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationFactor> factors = unit_factors(6);
     const std::vector<double> z = synthetic_truth(true_level, truth);
     std::vector<CalibrationTarget> targets;
     for (int t = 0; t < 3; ++t)
@@ -213,9 +219,7 @@ TEST_CASE("emulate: history matching keeps the true point, shrinks the space and
 
 TEST_CASE("emulate: an unreachable target empties the space and says so", "[emulate]") {
     // f1 <= 2 + 1 + 0.5 + 0.8 = 4.3 everywhere: a target of 10 with sd 0.1 is 57 sd away.
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 6; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationFactor> factors = unit_factors(6);
     const std::vector<CalibrationTarget> targets = {{"f1", 10.0, 0.01, 0.0}};
     const Simulator sim = [](int level, const std::vector<std::vector<double>>& pts) {
         std::vector<SimulatorOutput> out;
@@ -239,9 +243,7 @@ TEST_CASE("emulate: an unreachable target empties the space and says so", "[emul
 // pair keeps nothing, and target_compatibility must say that the pair, not either target alone,
 // empties the box.
 TEST_CASE("emulate: target compatibility finds the pair that cannot be met together", "[emulate]") {
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 3; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationFactor> factors = unit_factors(3);
     const std::vector<CalibrationTarget> targets = {{"q1", 0.3, 0.03 * 0.03, 0.0},
                                                     {"q2", 0.9, 0.03 * 0.03, 0.0}};
     const Simulator sim = [](int, const std::vector<std::vector<double>>& pts) {
@@ -307,9 +309,7 @@ TEST_CASE("emulate: target compatibility finds the pair that cannot be met toget
 // of its points lie inside; with wave 2's 3 new points that is fewer than the 3 + 3 an emulator
 // needs. Wave 2's emulator then trains on every run of the level (all 11) instead of none.
 TEST_CASE("emulate: too few runs inside the space train on every run of the level", "[emulate]") {
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 3; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
+    const std::vector<CalibrationFactor> factors = unit_factors(3);
     const std::vector<CalibrationTarget> targets = {{"q", 0.2, 0.03 * 0.03, 0.0}};
     const Simulator sim = [](int, const std::vector<std::vector<double>>& pts) {
         std::vector<SimulatorOutput> out;
@@ -377,23 +377,31 @@ double crossing_slope(const std::vector<double>& x) {
     return 0.1 * (1 + 0.5 * x[2]);
 }
 
+// The transition tests' target (r crosses 0 at gamma_n 200, read with ln_sd) and grid (gamma_n
+// 50 ... 800, doubling).
+CalibrationTarget crossing_at_200(double ln_sd) {
+    CalibrationTarget tg{"r", 0.0, 0.0, 0.0};
+    tg.crossing = true;
+    tg.ln_gamma = std::log(200.0);
+    tg.ln_sd = ln_sd;
+    return tg;
+}
+std::vector<double> doubling_grid() {
+    std::vector<double> grid;
+    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
+        grid.push_back(std::log(g));
+    return grid;
+}
+
 } // namespace
 
 TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5 ln_sd off",
           "[emulate]") {
     const double ln_sd = 0.26, noise = 0.005;
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 3; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
-    CalibrationTarget tg;
-    tg.response = "r";
-    tg.value = 0;
-    tg.crossing = true;
-    tg.ln_gamma = std::log(200.0);
-    tg.ln_sd = ln_sd;
+    const std::vector<CalibrationFactor> factors = unit_factors(3);
+    const CalibrationTarget tg = crossing_at_200(ln_sd);
     HistoryMatchSpec spec;
-    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
-        spec.ln_gamma_grid.push_back(std::log(g));
+    spec.ln_gamma_grid = doubling_grid();
     spec.first_wave_runs = 20;
     spec.runs_per_wave = 15;
     spec.candidates = 2000;
@@ -528,21 +536,14 @@ TEST_CASE("emulate: a transition target keeps the true crossing and cuts one 3.5
 // damping), everywhere (all entries, ok = false) where x3 > 0.9.
 TEST_CASE("emulate: a point with failed gamma_n trains on the entries it has", "[emulate]") {
     const double ln_sd = 0.26, noise = 0.005;
-    std::vector<CalibrationFactor> factors;
-    for (int j = 0; j < 3; ++j)
-        factors.push_back({indexed("x", j + 1), 0.0, 1.0});
-    CalibrationTarget tg;
-    tg.response = "r";
-    tg.crossing = true;
-    tg.ln_gamma = std::log(200.0);
-    tg.ln_sd = ln_sd;
+    const std::vector<CalibrationFactor> factors = unit_factors(3);
+    const CalibrationTarget tg = crossing_at_200(ln_sd);
     CalibrationTarget tq;
     tq.response = "q";
     tq.value = 0.4; // the true point's x1 + x2
     tq.obs_var = 0.05 * 0.05;
     HistoryMatchSpec spec;
-    for (double g : {50.0, 100.0, 200.0, 400.0, 800.0})
-        spec.ln_gamma_grid.push_back(std::log(g));
+    spec.ln_gamma_grid = doubling_grid();
     spec.first_wave_runs = 24;
     spec.runs_per_wave = 12;
     spec.candidates = 2000;
